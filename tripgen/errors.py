@@ -1,0 +1,43 @@
+"""The one exception hierarchy of tripgen.
+
+Every error a user can cause is a :class:`TripgenError`, a ``ValueError`` subclass, whose message
+names the file, element, group, transformation or joint at fault.  Where TriP's manual documents a
+``KeyError`` or ``RuntimeError`` the matching subclass also derives from that built-in type, so code
+written against TriP keeps catching what it caught before.
+"""
+
+
+class TripgenError(ValueError):
+    """Base class of every error tripgen raises for bad input."""
+
+    def __str__(self):  # KeyError would otherwise quote the message
+        return str(self.args[0]) if self.args else ""
+
+
+class ModelError(TripgenError):
+    """A Transformation, KinematicGroup or Robot is built or used wrongly."""
+
+
+class ModelKeyError(ModelError, KeyError):
+    """A name (end effector, actuator, transformation) is unknown or duplicated."""
+
+
+class ModelRuntimeError(ModelError, RuntimeError):
+    """A mapping or state update cannot be carried out (TriP documents RuntimeError here)."""
+
+
+class ClosureError(ModelRuntimeError):
+    """A closure equation could not be solved: the state is outside what the mechanism can reach."""
+
+
+class NotTraceableError(ModelError):
+    """A group's mappings cannot be evaluated on casadi symbols, so no symbolic form exists."""
+
+
+class URDFError(ModelError):
+    """A URDF file is malformed or uses something tripgen cannot model."""
+
+    def __init__(self, path, line, element, message):
+        where = f"{path}:{line}" if line else f"{path}"
+        super().__init__(f"{where}: {element}: {message}")
+        self.path, self.line, self.element = path, line, element

@@ -1,0 +1,56 @@
+"""Resolve a MODEL argument to a Robot: a ``.urdf`` file, ``path/to/file.py:attribute`` or
+``package.module:attribute`` naming a Robot or a function returning one."""
+import importlib
+import importlib.util
+import os
+
+from .errors import ModelError
+from .model import Robot
+from .urdf import from_urdf
+
+
+def load_robot(spec):
+    """The Robot that ``spec`` names; ModelError (naming the spec) if it names none."""
+    if not isinstance(spec, str) or not spec:
+        raise ModelError(f"model {spec!r}: expected a .urdf file or module:attribute")
+    if spec.lower().endswith(".urdf"):
+        if not os.path.isfile(spec):
+            raise ModelError(f"model {spec!r}: no such URDF file")
+        return Robot(from_urdf(spec))
+    target, sep, attribute = spec.rpartition(":")
+    if not sep or not target or not attribute:
+        raise ModelError(f"model {spec!r}: expected a .urdf file, path/to/file.py:attribute or "
+                         f"package.module:attribute")
+    module = _load_module(target, spec)
+    if not hasattr(module, attribute):
+        raise ModelError(f"model {spec!r}: {target!r} has no attribute {attribute!r}")
+    value = getattr(module, attribute)
+    if callable(value) and not isinstance(value, Robot):
+        value = value()
+    if not isinstance(value, Robot):
+        raise ModelError(f"model {spec!r}: {attribute!r} is a {type(value).__name__}, not a Robot "
+                         f"or a function returning one")
+    return value
+
+
+def _load_module(target, spec):
+    if target.endswith(".py"):
+        if not os.path.isfile(target):
+            raise ModelError(f"model {spec!r}: no such file {target!r}")
+        name = "tripgen_model_" + os.path.splitext(os.path.basename(target))[0]
+        module_spec = importlib.util.spec_from_file_location(name, target)
+        module = importlib.util.module_from_spec(module_spec)
+        _run(lambda: module_spec.loader.exec_module(module), spec)
+        return module
+    return _run(lambda: importlib.import_module(target), spec)
+
+
+def _run(action, spec):
+    try:
+        return action()
+    except ModelError:
+        raise
+    except ModuleNotFoundError as exc:
+        raise ModelError(f"model {spec!r}: cannot import {exc.name!r}") from exc
+    except Exception as exc:  # the user's model file failed: report it as the model's error
+        raise ModelError(f"model {spec!r}: loading it raised {type(exc).__name__}: {exc}") from exc

@@ -1,0 +1,138 @@
+"""Closure equations: mappings derived from ``g(virtual, actuated) = 0``.
+
+A :class:`ClosureEquation` holds a casadi-traceable residual function.  tripgen derives both
+mappings of a KinematicGroup from it by a bounded damped Gauss–Newton iteration on the unknown side,
+started from a warm start.
+
+Branch rule: the solution is the one the iteration reaches from the warm start.  A group passes its
+current state as the warm start, so a mechanism stays on the branch (elbow up/down, swing sign) it is
+on; the first solve starts from the values the virtual chain and ``actuated_state`` were built with.
+A solve that does not bring ``|g|`` below the tolerance within the iteration bound raises
+:class:`tripgen.errors.ClosureError`: the other side's state is one the mechanism cannot take.
+"""
+import warnings
+
+import casadi
+import numpy as np
+
+from ..errors import ClosureError, ModelError
+
+
+def gauss_newton(residual_and_jacobian, x0, tolerance, max_iterations):
+    """Damped Gauss–Newton (Levenberg–Marquardt) on ``r(x) = 0`` from ``x0``.
+
+    Returns ``(x, residual_norm, iterations)``.  The damping grows when a step does not reduce the
+    residual and shrinks when it does, so the iteration is bounded and never divides by zero.
+    """
+    x = np.array(x0, dtype=float)
+    r, jac = residual_and_jacobian(x)
+    norm = float(np.linalg.norm(r))
+    damping = 1e-9
+    for iteration in range(1, max_iterations + 1):
+        if norm <= tolerance:
+            return x, norm, iteration - 1
+        jtj = jac.T @ jac
+        scale = max(1.0, float(np.max(np.abs(np.diag(jtj)))) if jtj.size else 1.0)
+        step = np.linalg.solve(jtj + damping * scale * np.eye(x.size), jac.T @ r)
+        candidate = x - step
+        r_new, jac_new = residual_and_jacobian(candidate)
+        norm_new = float(np.linalg.norm(r_new))
+        if np.isfinite(norm_new) and norm_new < norm:
+            x, r, jac, norm = candidate, r_new, jac_new, norm_new
+            damping = max(damping * 0.1, 1e-12)
+        else:
+            damping = min(damping * 100.0, 1e12)
+    return x, norm, max_iterations
+
+
+class ClosureEquation:
+    """A closure equation ``g(virtual, actuated) = 0`` of one KinematicGroup.
+
+    Args:
+        residual: ``residual(virtual, actuated)`` with ``virtual = {transformation: {key: value}}``
+            and ``actuated = {name: value}``; returns a sequence (or casadi column) of residuals.  It
+            must run on casadi SX symbols (use casadi or ``tripgen.utility`` maths, not ``math``).
+        tolerance: a solve has converged when the residual's 2-norm is at most this.
+        max_iterations: bound of the Gauss–Newton iteration of one solve.
+    """
+
+    def __init__(self, residual, tolerance=1e-12, max_iterations=60):
+        if not callable(residual):
+            raise ModelError(f"ClosureEquation: residual must be callable, got {residual!r}")
+        self.residual = residual
+        self.tolerance = float(tolerance)
+        self.max_iterations = int(max_iterations)
+        self._functions = None
+        self._owner = "closure equation"
+
+    def __deepcopy__(self, memo):  # immutable apart from its cache: share it between copies
+        return self
+
+    def bind(self, owner, virtual_keys, actuated_names):
+        """Trace the residual on symbols of the group's coordinates; called by KinematicGroup."""
+        self._owner = owner
+        v = casadi.SX.sym("v", len(virtual_keys))
+        a = casadi.SX.sym("a", len(actuated_names))
+        virtual = {}
+        for i, (trafo, key) in enumerate(virtual_keys):
+            virtual.setdefault(trafo, {})[key] = v[i]
+        actuated = {name: a[i] for i, name in enumerate(actuated_names)}
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", FutureWarning)
+                g = casadi.vertcat(*[casadi.SX(e) for e in _as_list(self.residual(virtual, actuated))])
+        except Exception as exc:  # user code: report what failed, not where inside casadi
+            raise ModelError(f"{owner}: the closure residual cannot be evaluated on casadi "
+                             f"symbols ({type(exc).__name__}: {exc}); write it with casadi or "
+                             f"tripgen.utility functions") from exc
+        if g.numel() == 0:
+            raise ModelError(f"{owner}: the closure residual returned no equations")
+        self.virtual_keys, self.actuated_names = list(virtual_keys), list(actuated_names)
+        self.symbols = (v, a)
+        self.expression = g
+        self._functions = {
+            "virtual": casadi.Function("closure_v", [v, a], [g, casadi.jacobian(g, v)]),
+            "actuated": casadi.Function("closure_a", [a, v], [g, casadi.jacobian(g, a)]),
+            "derivatives": casadi.Function("closure_d", [v, a],
+                                           [casadi.jacobian(g, v), casadi.jacobian(g, a)]),
+        }
+        return self
+
+    def _solve(self, unknown, warm, fixed, what):
+        func = self._functions[unknown]
+
+        def residual_and_jacobian(x):
+            r, j = func(x, fixed)
+            return np.array(r, dtype=float).ravel(), np.array(j, dtype=float)
+
+        x, norm, _ = gauss_newton(residual_and_jacobian, warm, self.tolerance, self.max_iterations)
+        if not (norm <= self.tolerance and np.all(np.isfinite(x))):
+            raise ClosureError(f"{self._owner}: the closure equation has no solution near the "
+                               f"warm start for {what} (residual {norm:.3g} after "
+                               f"{self.max_iterations} iterations): the mechanism cannot take "
+                               f"this state")
+        return x
+
+    def solve_virtual(self, actuated_vector, warm_virtual_vector):
+        """Virtual coordinates (vector in ``virtual_keys`` order) for the given actuated ones."""
+        return self._solve("virtual", warm_virtual_vector, actuated_vector,
+                           f"actuated state {dict(zip(self.actuated_names, actuated_vector))}")
+
+    def solve_actuated(self, virtual_vector, warm_actuated_vector):
+        """Actuated coordinates for the given virtual ones."""
+        return self._solve("actuated", warm_actuated_vector, virtual_vector,
+                           f"virtual state {dict(zip(self.virtual_keys, virtual_vector))}")
+
+    def virtual_derivative(self, virtual_vector, actuated_vector):
+        """``d virtual / d actuated`` at a solution, by the implicit function theorem."""
+        g_v, g_a = self._functions["derivatives"](virtual_vector, actuated_vector)
+        g_v, g_a = np.array(g_v, dtype=float), np.array(g_a, dtype=float)
+        return -np.linalg.lstsq(g_v, g_a, rcond=None)[0]
+
+
+def _as_list(value):
+    if isinstance(value, (casadi.SX, casadi.MX, casadi.DM)):
+        return [value[i] for i in range(value.numel())]
+    if isinstance(value, np.ndarray):
+        return list(value.ravel())
+    return list(value)

@@ -1,0 +1,166 @@
+"""Symbolic forward kinematics and Jacobians of a Robot, in virtual or actuated coordinates.
+
+Everything here is a pure function of the robot's structure (never of its current state), so the
+results are cached on the robot.  Consecutive static transformations are multiplied numerically
+first, so the expressions hold arithmetic only where a coordinate enters.
+"""
+import warnings
+
+import casadi
+import numpy as np
+
+from ..errors import ModelError, NotTraceableError
+from ..model.group import MimicGroup
+
+
+def cached(robot, key, build):
+    cache = robot._symbolic_cache
+    if key not in cache:
+        cache[key] = build()
+    return cache[key]
+
+
+def symbols(names):
+    return casadi.vertcat(*[casadi.SX.sym(n) for n in names]) if names else casadi.SX(0, 1)
+
+
+def pose_of_virtual(robot, endeffector, v):
+    """4×4 SX pose of ``endeffector`` as a function of the virtual-coordinate column ``v``."""
+    index = {vk: i for i, vk in enumerate(robot.virtual_keys)}
+    pose, static = None, np.eye(4)
+    for trafo in robot.chain_to(endeffector):
+        if not trafo.state_variables:
+            static = static @ trafo.get_transformation_matrix()
+            continue
+        m = trafo.matrix_with({k: v[index[(trafo.get_name(), k)]] for k in trafo.state_variables})
+        left = casadi.SX(static) if pose is None else casadi.mtimes(pose, casadi.SX(static))
+        pose, static = casadi.mtimes(left, m), np.eye(4)
+    if pose is None:
+        return casadi.SX(static)
+    return casadi.mtimes(pose, casadi.SX(static))
+
+
+def virtual_of_actuated(robot, a):
+    """SX column of the virtual coordinates as functions of the actuated column ``a``.
+
+    Raises NotTraceableError for a group whose mappings do not run on casadi symbols, and for
+    closure-equation groups (which have no explicit form; their derivatives come from the
+    implicit function theorem in :func:`actuated_derivative`).
+    """
+    a_of = {name: a[i] for i, name in enumerate(robot.actuated_names)}
+    values = []
+    for group in robot.groups:
+        values.extend(group_virtual_of_actuated(group, a_of))
+    return casadi.vertcat(*values) if values else casadi.SX(0, 1)
+
+
+def group_virtual_of_actuated(group, a_of):
+    """List of SX virtual coordinates of one group (``virtual_keys`` order)."""
+    if group.kind == "open":
+        names = group.actuated_of_virtual_key
+        return [a_of[names[vk]] for vk in group.virtual_keys]
+    if isinstance(group, MimicGroup):
+        return [group.multiplier * a_of[group.master] + group.offset]
+    if group.kind == "closure":
+        raise NotTraceableError(f"KinematicGroup {group.get_name()!r} is defined by a closure "
+                                f"equation and has no explicit actuated-to-virtual expression")
+    a2v = group.mappings[0]
+    state = {n: a_of[n] for n in group.actuated_names}
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            result = a2v(state) if group._a2v_args is None else a2v(state, group._a2v_args)
+        return [casadi.SX(result[t][k]) for t, k in group.virtual_keys]
+    except Exception as exc:  # user code that only works on floats
+        raise NotTraceableError(
+            f"KinematicGroup {group.get_name()!r}: its actuated_to_virtual mapping cannot be "
+            f"evaluated on casadi symbols ({type(exc).__name__}: {exc}). Write it with casadi or "
+            f"numpy ufuncs that accept casadi values (np.sqrt, np.arccos, ...) instead of math, "
+            f"or declare the group with a ClosureEquation") from exc
+
+
+def geometric_jacobian(pose, x):
+    """6×N SX Jacobian of a 4×4 pose w.r.t. ``x``: rows linear velocity, then angular velocity,
+    both in the base frame.  The angular part is the axial vector of ``(dR/dx_k) Rᵀ``."""
+    position = pose[0:3, 3]
+    rotation = pose[0:3, 0:3]
+    linear = casadi.jacobian(position, x)
+    columns = []
+    for k in range(x.numel()):
+        d_rot = casadi.reshape(casadi.jacobian(casadi.vec(rotation), x[k]), 3, 3)
+        s = casadi.mtimes(d_rot, rotation.T)
+        columns.append(casadi.vertcat(0.5 * (s[2, 1] - s[1, 2]), 0.5 * (s[0, 2] - s[2, 0]),
+                                      0.5 * (s[1, 0] - s[0, 1])))
+    angular = casadi.horzcat(*columns) if columns else casadi.SX(3, 0)
+    return casadi.vertcat(linear, angular)
+
+
+def virtual_functions(robot, endeffector):
+    """casadi Functions ``pose(v)`` and ``jacobian(v)`` (6×NV geometric) of one end effector."""
+    frame = robot.resolve_endeffector(endeffector)
+
+    def build():
+        v = robot.virtual_symbols
+        pose = pose_of_virtual(robot, frame, v)
+        jac = geometric_jacobian(pose, v)
+        return (casadi.Function("pose", [v], [pose]), casadi.Function("jacobian", [v], [jac]))
+
+    return cached(robot, ("virtual", frame), build)
+
+
+def actuated_derivative(robot):
+    """d(virtual)/d(actuated) at the current state, NV×NQ (numpy)."""
+    names = robot.actuated_names
+    col = {n: i for i, n in enumerate(names)}
+    state = robot.get_actuated_state()
+    blocks = []
+    for group in robot.groups:
+        block = np.zeros((len(group.virtual_keys), len(names)))
+        if isinstance(group, MimicGroup):
+            block[0, col[group.master]] = group.multiplier
+        elif group.kind == "open":
+            amap = group.actuated_of_virtual_key
+            for i, vk in enumerate(group.virtual_keys):
+                block[i, col[amap[vk]]] = 1.0
+        elif group.kind == "closure":
+            vstate = group.get_virtual_state()
+            vvec = [vstate[t][k] for t, k in group.virtual_keys]
+            avec = [state[n] for n in group.actuated_names]
+            d = group.closure.virtual_derivative(vvec, avec)
+            for j, n in enumerate(group.actuated_names):
+                block[:, col[n]] = d[:, j]
+        else:
+            func = cached(robot, ("mapping_jacobian", group.get_name()),
+                          lambda g=group: _mapping_jacobian(g))
+            d = np.array(func([state[n] for n in group.actuated_names]), dtype=float)
+            for j, n in enumerate(group.actuated_names):
+                block[:, col[n]] = d[:, j]
+        blocks.append(block)
+    return np.vstack(blocks) if blocks else np.zeros((0, len(names)))
+
+
+def _mapping_jacobian(group):
+    a = symbols([f"{group.get_name()}.{n}" for n in group.actuated_names])
+    values = group_virtual_of_actuated(group, {n: a[i] for i, n in enumerate(group.actuated_names)})
+    return casadi.Function("dmap", [a], [casadi.jacobian(casadi.vertcat(*values), a)])
+
+
+def numeric_jacobian(robot, endeffector, coordinates, kind):
+    if coordinates not in ("actuated", "virtual"):
+        raise ModelError(f"jacobian: coordinates must be 'actuated' or 'virtual', got "
+                         f"{coordinates!r}")
+    if kind not in ("geometric", "position"):
+        raise ModelError(f"jacobian: kind must be 'geometric' or 'position', got {kind!r}")
+    _, jac_fn = virtual_functions(robot, endeffector)
+    jac = np.array(jac_fn(robot.virtual_vector()), dtype=float)
+    if coordinates == "actuated":
+        jac = jac @ actuated_derivative(robot)
+    return jac[:3] if kind == "position" else jac
+
+
+def pose_of_actuated(robot, endeffector, a):
+    """4×4 SX pose as a function of the actuated column ``a`` (explicitly traceable groups)."""
+    frame = robot.resolve_endeffector(endeffector)
+    v = virtual_of_actuated(robot, a)
+    pose = pose_of_virtual(robot, frame, robot.virtual_symbols)
+    return casadi.substitute(pose, robot.virtual_symbols, v)

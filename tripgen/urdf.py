@@ -1,0 +1,334 @@
+"""URDF import: the only module that knows XML.
+
+``from_urdf(path)`` returns a list of model objects for ``Robot(...)``:
+
+* the root link is a static identity Transformation named after it;
+* a fixed joint is a static Transformation named after its child link;
+* a revolute, continuous or prismatic joint is an OpenKinematicGroup named after the joint whose
+  one actuated coordinate carries the joint's name.  Its chain is ``<joint>_origin`` (the joint's
+  ``<origin>``) and then the child link's frame.  For an axis other than +x, +y or +z the chain
+  rotates the axis onto z: ``<joint>_origin`` (origin·A), ``<joint>_motion`` (the motion about or
+  along z) and the child link ``Aᵀ``, where ``A`` maps z onto the axis;
+* a ``<mimic>`` joint is a MimicGroup following its master joint (mimics of mimics are composed).
+
+Every link is a frame under its own name.  Actuated coordinates come in the kinematic tree's
+depth-first order, children in file order.  URDF's ``rpy`` is ``Rz(yaw)·Ry(pitch)·Rx(roll)``; it
+is converted to the Transformation convention ``Rx·Ry·Rz``.  ``<limit>`` gives the bounds of
+revolute and prismatic joints (a missing ``lower`` or ``upper`` is unbounded rather than URDF's
+default 0, which would freeze the joint); continuous joints are unbounded.
+
+Errors are :class:`tripgen.errors.URDFError` naming the file, line, element and name.
+"""
+import math
+import os
+import xml.parsers.expat
+
+import numpy as np
+
+from .errors import ModelError, URDFError
+from .model.group import MimicGroup, OpenKinematicGroup
+from .model.transformation import Transformation
+from .utility import matrix_to_euler_xyz
+
+MOVABLE = ("revolute", "continuous", "prismatic")
+UNSUPPORTED = ("floating", "planar")
+
+
+class _Element:
+    __slots__ = ("tag", "attrib", "children", "line")
+
+    def __init__(self, tag, attrib, line):
+        self.tag, self.attrib, self.children, self.line = tag, attrib, [], line
+
+    def find(self, tag):
+        for child in self.children:
+            if child.tag == tag:
+                return child
+        return None
+
+    def findall(self, tag):
+        return [c for c in self.children if c.tag == tag]
+
+
+def _parse_xml(text, path):
+    """Parse XML into _Elements that remember their line (ElementTree's C parser does not)."""
+    parser = xml.parsers.expat.ParserCreate()
+    stack, root = [], []
+
+    def start(tag, attrib):
+        element = _Element(tag, attrib, parser.CurrentLineNumber)
+        (stack[-1].children if stack else root).append(element)
+        stack.append(element)
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = lambda tag: stack.pop()
+    try:
+        parser.Parse(text, True)
+    except xml.parsers.expat.ExpatError as exc:
+        raise URDFError(path, exc.lineno, "XML", f"malformed XML: {exc}") from None
+    return root[0]
+
+
+class _Reader:
+    def __init__(self, path):
+        self.path = path
+
+    def fail(self, element, message):
+        raise URDFError(self.path, element.line, self.describe(element), message)
+
+    @staticmethod
+    def describe(element):
+        name = element.attrib.get("name")
+        return f"<{element.tag} name={name!r}>" if name is not None else f"<{element.tag}>"
+
+    def name(self, element):
+        name = element.attrib.get("name")
+        if not name:
+            self.fail(element, "has no name attribute")
+        return name
+
+    def vector(self, element, attribute, default, owner):
+        if element is None or attribute not in element.attrib:
+            return list(default)
+        text = element.attrib[attribute]
+        parts = text.split()
+        if len(parts) != 3:
+            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
+                            f"{attribute}={text!r} must be three numbers")
+        try:
+            values = [float(p) for p in parts]
+        except ValueError:
+            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
+                            f"{attribute}={text!r} is not numeric") from None
+        if not all(math.isfinite(v) for v in values):
+            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
+                            f"{attribute}={text!r} must be finite")
+        return values
+
+    def number(self, element, attribute, owner, default=None):
+        if attribute not in element.attrib:
+            return default
+        text = element.attrib[attribute]
+        try:
+            value = float(text)
+        except ValueError:
+            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
+                            f"{attribute}={text!r} is not a number") from None
+        if math.isnan(value):
+            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
+                            f"{attribute} is NaN")
+        return value
+
+
+def _rpy_matrix(roll, pitch, yaw):
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                              math.cos(yaw), math.sin(yaw))
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    return rz @ ry @ rx
+
+
+def _align_z_to(axis):
+    """A rotation A with A·z = axis (unit).  Exact for ±z."""
+    z = np.array([0.0, 0.0, 1.0])
+    c = float(axis @ z)
+    if c > 1 - 1e-15:
+        return np.eye(3)
+    if c < -1 + 1e-15:
+        return np.diag([1.0, -1.0, -1.0])   # rotation by π about x
+    v = np.cross(z, axis)
+    s = np.linalg.norm(v)
+    k = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / s
+    angle = math.atan2(s, c)
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
+
+
+def _values(rotation, translation):
+    rx, ry, rz = matrix_to_euler_xyz(rotation)
+    values = {"tx": translation[0], "ty": translation[1], "tz": translation[2],
+              "rx": rx, "ry": ry, "rz": rz}
+    return {k: float(v) for k, v in values.items()}
+
+
+def from_urdf(path):
+    """Read a URDF file into a list of Transformations and groups for ``Robot(...)``.
+
+    Raises URDFError (a ValueError) naming the file, line, element and name for malformed XML,
+    missing or duplicate links and joints, several roots, cycles, floating or planar joints,
+    non-numeric or wrong-length attributes, a zero axis and ``lower > upper``.
+    """
+    path = os.fspath(path)
+    try:
+        with open(path, "rb") as handle:
+            text = handle.read()
+    except OSError as exc:
+        raise URDFError(path, None, "file", f"cannot be read: {exc.strerror}") from None
+    root = _parse_xml(text, path)
+    return _Builder(path, root).build()
+
+
+class _Builder(_Reader):
+    def __init__(self, path, root):
+        super().__init__(path)
+        if root.tag != "robot":
+            self.fail(root, "the root element of a URDF file must be <robot>")
+        self.root = root
+        self.links = {}
+        for link in root.findall("link"):
+            name = self.name(link)
+            if name in self.links:
+                self.fail(link, f"duplicate link name (first defined on line "
+                                f"{self.links[name].line})")
+            self.links[name] = link
+        if not self.links:
+            self.fail(root, "has no <link>")
+        self.joints, self.child_joint, self.children = {}, {}, {}
+        for joint in root.findall("joint"):
+            self._read_joint(joint)
+
+    def _read_joint(self, joint):
+        name = self.name(joint)
+        if name in self.joints:
+            self.fail(joint, f"duplicate joint name (first defined on line "
+                             f"{self.joints[name].line})")
+        kind = joint.attrib.get("type")
+        if kind in UNSUPPORTED:
+            self.fail(joint, f"type {kind!r} is not supported (tripgen models revolute, "
+                             f"continuous, prismatic and fixed joints)")
+        if kind not in MOVABLE + ("fixed",):
+            self.fail(joint, f"unknown joint type {kind!r}")
+        ends = {}
+        for end in ("parent", "child"):
+            element = joint.find(end)
+            if element is None or not element.attrib.get("link"):
+                self.fail(joint, f"has no <{end} link=...>")
+            link = element.attrib["link"]
+            if link not in self.links:
+                self.fail(joint, f"{end} link {link!r} does not exist")
+            ends[end] = link
+        if ends["parent"] == ends["child"]:
+            self.fail(joint, f"joins link {ends['parent']!r} to itself")
+        if ends["child"] in self.child_joint:
+            other = self.child_joint[ends["child"]]
+            self.fail(joint, f"link {ends['child']!r} is already the child of joint "
+                             f"{other.attrib['name']!r} (line {other.line}); a URDF is a tree")
+        self.joints[name] = joint
+        self.child_joint[ends["child"]] = joint
+        self.children.setdefault(ends["parent"], []).append((joint, ends["child"]))
+
+    def build(self):
+        roots = [n for n in self.links if n not in self.child_joint]
+        if len(roots) != 1:
+            if not roots:
+                self.fail(self.root, "has no root link: the joints form a cycle")
+            self.fail(self.root, f"has several root links {roots}; a URDF robot is one tree")
+        objects = [Transformation(roots[0], {})]
+        frame_of = {roots[0]: objects[0]}
+        order = []
+        stack = [roots[0]]
+        while stack:
+            link = stack.pop()
+            order.append(link)
+            for joint, child in reversed(self.children.get(link, [])):
+                stack.append(child)
+        unreached = [n for n in self.links if n not in order]
+        if unreached:
+            joint = self.child_joint[unreached[0]]
+            self.fail(joint, f"links {unreached} form a cycle not connected to the root "
+                             f"{roots[0]!r}")
+        try:
+            for link in order[1:]:
+                objects.append(self._joint_object(self.child_joint[link], link, frame_of))
+        except ModelError as exc:
+            if isinstance(exc, URDFError):
+                raise
+            raise URDFError(self.path, None, "model", str(exc)) from None
+        return objects
+
+    def _joint_object(self, joint, child, frame_of):
+        name = joint.attrib["name"]
+        kind = joint.attrib["type"]
+        parent = frame_of[joint.find("parent").attrib["link"]]
+        origin = joint.find("origin")
+        xyz = self.vector(origin, "xyz", (0, 0, 0), joint)
+        rpy = self.vector(origin, "rpy", (0, 0, 0), joint)
+        rotation = _rpy_matrix(*rpy)
+        if kind == "fixed":
+            frame_of[child] = Transformation(child, _values(rotation, xyz), parent=parent)
+            return frame_of[child]
+        axis = np.array(self.vector(joint.find("axis"), "xyz", (1, 0, 0), joint), dtype=float)
+        norm = np.linalg.norm(axis)
+        if norm < 1e-12:
+            self.fail(joint.find("axis") or joint, "axis has zero length")
+        axis = axis / norm
+        lower, upper = self._limits(joint, kind)
+        chain = self._motion_chain(name, child, kind, axis, rotation, xyz, parent, (lower, upper))
+        frame_of[child] = chain[-1]
+        mimic = joint.find("mimic")
+        if mimic is not None:
+            master, multiplier, offset = self._resolve_mimic(joint)
+            return MimicGroup(name, chain, master, multiplier, offset, parent=parent)
+        motion = next(t for t in chain if t.state_variables)
+        return OpenKinematicGroup(name, chain, parent=parent,
+                                  actuated_names={(motion.get_name(),
+                                                   motion.state_variables[0]): name},
+                                  actuated_limits={name: (lower, upper)})
+
+    def _motion_chain(self, name, child, kind, axis, rotation, xyz, parent, limits):
+        prefix = "t" if kind == "prismatic" else "r"
+        basis = [i for i in range(3) if axis[i] == 1.0]
+        if basis:
+            key = prefix + "xyz"[basis[0]]
+            origin = Transformation(f"{name}_origin", _values(rotation, xyz), parent=parent)
+            motion = Transformation(child, {key: 0.0}, [key], parent=origin,
+                                    limits={key: limits})
+            return [origin, motion]
+        align = _align_z_to(axis)
+        key = prefix + "z"
+        origin = Transformation(f"{name}_origin", _values(rotation @ align, xyz), parent=parent)
+        motion = Transformation(f"{name}_motion", {key: 0.0}, [key], parent=origin,
+                                limits={key: limits})
+        back = Transformation(child, _values(align.T, (0.0, 0.0, 0.0)), parent=motion)
+        return [origin, motion, back]
+
+    def _limits(self, joint, kind):
+        if kind == "continuous":
+            return -math.inf, math.inf
+        limit = joint.find("limit")
+        if limit is None:
+            return -math.inf, math.inf
+        lower = self.number(limit, "lower", joint, -math.inf)
+        upper = self.number(limit, "upper", joint, math.inf)
+        if lower > upper:
+            raise URDFError(self.path, limit.line, f"{self.describe(joint)} <limit>",
+                            f"lower={lower} is greater than upper={upper}")
+        return lower, upper
+
+    def _resolve_mimic(self, joint):
+        multiplier, offset, seen = 1.0, 0.0, [joint.attrib["name"]]
+        current = joint
+        while True:
+            mimic = current.find("mimic")
+            if mimic is None:
+                return current.attrib["name"], multiplier, offset
+            master = mimic.attrib.get("joint")
+            if not master or master not in self.joints:
+                raise URDFError(self.path, mimic.line, f"{self.describe(current)} <mimic>",
+                                f"joint={master!r} is not a joint of this file")
+            if master in seen:
+                raise URDFError(self.path, mimic.line, f"{self.describe(current)} <mimic>",
+                                f"mimic joints {seen} follow each other in a cycle")
+            if self.joints[master].attrib.get("type") not in MOVABLE:
+                raise URDFError(self.path, mimic.line, f"{self.describe(current)} <mimic>",
+                                f"follows {master!r}, which is not a movable joint")
+            m = self.number(mimic, "multiplier", current, 1.0)
+            o = self.number(mimic, "offset", current, 0.0)
+            if not (math.isfinite(m) and math.isfinite(o)):
+                raise URDFError(self.path, mimic.line, f"{self.describe(current)} <mimic>",
+                                "multiplier and offset must be finite")
+            # value = m_cur * master + o_cur, master = m_next * next + o_next, composed
+            offset = multiplier * o + offset
+            multiplier = multiplier * m
+            seen.append(master)
+            current = self.joints[master]
