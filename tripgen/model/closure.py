@@ -22,15 +22,20 @@ def gauss_newton(residual_and_jacobian, x0, tolerance, max_iterations):
     """Damped Gauss–Newton (Levenberg–Marquardt) on ``r(x) = 0`` from ``x0``.
 
     Returns ``(x, residual_norm, iterations)``.  The damping grows when a step does not reduce the
-    residual and shrinks when it does, so the iteration is bounded and never divides by zero.
+    residual and shrinks when it does, so the iteration is bounded and never divides by zero.  Once
+    the residual is within ``tolerance`` up to two more steps polish it (Newton converges
+    quadratically there), so the solution is accurate to rounding, not just to the tolerance.
     """
     x = np.array(x0, dtype=float)
     r, jac = residual_and_jacobian(x)
     norm = float(np.linalg.norm(r))
     damping = 1e-9
+    polish = 2
     for iteration in range(1, max_iterations + 1):
         if norm <= tolerance:
-            return x, norm, iteration - 1
+            if polish == 0 or norm == 0.0:
+                return x, norm, iteration - 1
+            polish -= 1
         jtj = jac.T @ jac
         scale = max(1.0, float(np.max(np.abs(np.diag(jtj)))) if jtj.size else 1.0)
         step = np.linalg.solve(jtj + damping * scale * np.eye(x.size), jac.T @ r)
@@ -40,6 +45,8 @@ def gauss_newton(residual_and_jacobian, x0, tolerance, max_iterations):
         if np.isfinite(norm_new) and norm_new < norm:
             x, r, jac, norm = candidate, r_new, jac_new, norm_new
             damping = max(damping * 0.1, 1e-12)
+        elif norm <= tolerance:
+            return x, norm, iteration
         else:
             damping = min(damping * 100.0, 1e12)
     return x, norm, max_iterations
