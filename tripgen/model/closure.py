@@ -72,12 +72,14 @@ class ClosureEquation:
         self._functions = None
         self._owner = "closure equation"
 
-    def __deepcopy__(self, memo):  # immutable apart from its cache: share it between copies
+    def __deepcopy__(self, memo):  # immutable once bound: robots built from one group share it
         return self
 
-    def bind(self, owner, virtual_keys, actuated_names):
-        """Trace the residual on symbols of the group's coordinates; called by KinematicGroup."""
-        self._owner = owner
+    def bind(self, owner, virtual_keys, actuated_names, initial):
+        """A copy bound to one group: the residual traced on symbols of its coordinates; called by KinematicGroup
+        with ``initial = (virtual vector, actuated vector)`` of the group's initial state."""
+        bound = ClosureEquation(self.residual, self.tolerance, self.max_iterations)
+        bound._owner = owner
         v = casadi.SX.sym("v", len(virtual_keys))
         a = casadi.SX.sym("a", len(actuated_names))
         virtual = {}
@@ -94,16 +96,22 @@ class ClosureEquation:
                              f"tripgen.utility functions") from exc
         if g.numel() == 0:
             raise ModelError(f"{owner}: the closure residual returned no equations")
-        self.virtual_keys, self.actuated_names = list(virtual_keys), list(actuated_names)
-        self.symbols = (v, a)
-        self.expression = g
-        self._functions = {
+        # math.sin and friends silently turn casadi symbols into NaN
+        at_start = np.array(casadi.Function("g0", [v, a], [g])(initial[0], initial[1]), dtype=float)
+        if not np.all(np.isfinite(at_start)):
+            raise ModelError(f"{owner}: the closure residual is NaN on casadi symbols at the "
+                             f"initial state; write it with casadi or tripgen.utility functions "
+                             f"(math functions turn casadi symbols into NaN)")
+        bound.virtual_keys, bound.actuated_names = list(virtual_keys), list(actuated_names)
+        bound.symbols = (v, a)
+        bound.expression = g
+        bound._functions = {
             "virtual": casadi.Function("closure_v", [v, a], [g, casadi.jacobian(g, v)]),
             "actuated": casadi.Function("closure_a", [a, v], [g, casadi.jacobian(g, a)]),
             "derivatives": casadi.Function("closure_d", [v, a],
                                            [casadi.jacobian(g, v), casadi.jacobian(g, a)]),
         }
-        return self
+        return bound
 
     def _solve(self, unknown, warm, fixed, what):
         func = self._functions[unknown]

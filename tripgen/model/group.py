@@ -138,7 +138,10 @@ class KinematicGroup:
         self._actuated_state = {str(k): check_number(v, f"{owner}: actuated state {k!r}")
                                 for k, v in actuated_state.items()}
         if closure is not None:
-            self._closure = closure.bind(owner, self._virtual_keys, list(self._actuated_state))
+            initial = ([self._trafo(t).get_state()[k] for t, k in self._virtual_keys],
+                       list(self._actuated_state.values()))
+            self._closure = closure.bind(owner, self._virtual_keys, list(self._actuated_state),
+                                         initial)
         else:
             self._a2v, self._v2a = a2v, v2a
         # TriP checks both mappings once at construction; a mapping that cannot be evaluated at

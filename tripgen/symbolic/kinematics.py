@@ -64,19 +64,39 @@ def group_virtual_of_actuated(group, a_of):
     if group.kind == "closure":
         raise NotTraceableError(f"KinematicGroup {group.get_name()!r} is defined by a closure "
                                 f"equation and has no explicit actuated-to-virtual expression")
+    traced = _traced_mapping(group)
+    return list(casadi.vertsplit(traced(casadi.vertcat(*[a_of[n] for n in group.actuated_names]))))
+
+
+def _traced_mapping(group):
+    """The group's actuated_to_virtual mapping as a casadi Function, checked against its numeric
+    result at the current state (``math`` functions silently turn casadi symbols into NaN)."""
+    name = group.get_name()
+    a = symbols([f"{name}.{n}" for n in group.actuated_names])
     a2v = group.mappings[0]
-    state = {n: a_of[n] for n in group.actuated_names}
+    state = {n: a[i] for i, n in enumerate(group.actuated_names)}
+    hint = ("Write it with casadi or numpy ufuncs that accept casadi values (np.sqrt, np.arccos, "
+            "...) instead of math, or declare the group with a ClosureEquation")
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             result = a2v(state) if group._a2v_args is None else a2v(state, group._a2v_args)
-        return [casadi.SX(result[t][k]) for t, k in group.virtual_keys]
+            values = casadi.vertcat(*[casadi.SX(result[t][k]) for t, k in group.virtual_keys])
     except Exception as exc:  # user code that only works on floats
         raise NotTraceableError(
-            f"KinematicGroup {group.get_name()!r}: its actuated_to_virtual mapping cannot be "
-            f"evaluated on casadi symbols ({type(exc).__name__}: {exc}). Write it with casadi or "
-            f"numpy ufuncs that accept casadi values (np.sqrt, np.arccos, ...) instead of math, "
-            f"or declare the group with a ClosureEquation") from exc
+            f"KinematicGroup {name!r}: its actuated_to_virtual mapping cannot be evaluated on "
+            f"casadi symbols ({type(exc).__name__}: {exc}). {hint}") from exc
+    function = casadi.Function("a2v", [a], [values])
+    actuated = group.get_actuated_state()
+    virtual = group.get_virtual_state()
+    traced = np.array(function([actuated[n] for n in group.actuated_names]), dtype=float).ravel()
+    numeric = np.array([virtual[t][k] for t, k in group.virtual_keys])
+    if not np.allclose(traced, numeric, rtol=1e-9, atol=1e-9):
+        raise NotTraceableError(
+            f"KinematicGroup {name!r}: its actuated_to_virtual mapping gives {traced.tolist()} on "
+            f"casadi symbols but {numeric.tolist()} on numbers at the current state, so it cannot "
+            f"be evaluated on casadi symbols. {hint}")
+    return function
 
 
 def geometric_jacobian(pose, x):
@@ -141,8 +161,7 @@ def actuated_derivative(robot):
 
 def _mapping_jacobian(group):
     a = symbols([f"{group.get_name()}.{n}" for n in group.actuated_names])
-    values = group_virtual_of_actuated(group, {n: a[i] for i, n in enumerate(group.actuated_names)})
-    return casadi.Function("dmap", [a], [casadi.jacobian(casadi.vertcat(*values), a)])
+    return casadi.Function("dmap", [a], [casadi.jacobian(_traced_mapping(group)(a), a)])
 
 
 def numeric_jacobian(robot, endeffector, coordinates, kind):

@@ -1,0 +1,108 @@
+"""Jacobians against finite differences; symbolic poses against the numeric model."""
+import math
+
+import casadi
+import numpy as np
+import pytest
+
+from tripgen import (KinematicGroup, NotTraceableError, Robot, Transformation, forward_kinematics)
+from tripgen.robots import EXAMPLES, panda, ur5
+from tripgen.symbolic.kinematics import pose_of_actuated
+
+
+def sample_state(robot, rng):
+    state = {}
+    for name, (lower, upper) in robot.actuated_limits.items():
+        lower, upper = max(lower, -math.pi), min(upper, math.pi)
+        state[name] = rng.uniform(lower, upper)
+    return state
+
+
+def finite_difference_jacobian(robot, ee, h=1e-7):
+    """6×N from central differences of the numeric FK; angular part from dR·Rᵀ."""
+    base = robot.get_actuated_state()
+    rotation = forward_kinematics(robot, ee)[:3, :3]
+    columns = []
+    for name in robot.actuated_names:
+        poses = []
+        for sign in (1, -1):
+            robot.set_actuated_state({**base, name: base[name] + sign * h})
+            poses.append(forward_kinematics(robot, ee))
+        d = (poses[0] - poses[1]) / (2 * h)
+        w = d[:3, :3] @ rotation.T
+        columns.append(np.concatenate([d[:3, 3], [w[2, 1], w[0, 2], w[1, 0]]]))
+    robot.set_actuated_state(base)
+    return np.column_stack(columns)
+
+
+@pytest.mark.parametrize("build,ee", [(ur5, "tool0"), (panda, "panda_hand_tcp"), (panda, "panda_link4")])
+def test_serial_arm_jacobians_against_finite_differences(build, ee, rng):
+    robot = build()
+    for _ in range(20):
+        robot.set_actuated_state(sample_state(robot, rng))
+        jac = robot.jacobian(ee)
+        assert jac.shape == (6, len(robot.actuated_names))
+        np.testing.assert_allclose(jac, finite_difference_jacobian(robot, ee), atol=1e-7)
+        np.testing.assert_array_equal(robot.jacobian(ee, kind="position"), jac[:3])
+
+
+@pytest.mark.parametrize("name", sorted(EXAMPLES))
+def test_symbolic_pose_equals_numeric_pose(name, rng):
+    robot = EXAMPLES[name]()
+    for ee in robot.leaf_frames:
+        f = casadi.Function("f", [robot.virtual_symbols], [robot.get_symbolic_rep(ee)])
+        for _ in range(5):
+            robot.set_actuated_state(sample_state(robot, rng) if name != "triped" else
+                                     {n: rng.uniform(-0.4, 0.4) for n in robot.actuated_names})
+            np.testing.assert_allclose(np.array(f(robot.virtual_vector())),
+                                       forward_kinematics(robot, ee), atol=1e-13)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "excavator"])
+def test_symbolic_pose_in_actuated_coordinates(name, rng):
+    robot = EXAMPLES[name]()
+    a = casadi.SX.sym("a", len(robot.actuated_names))
+    ee = robot.leaf_frames[-1]
+    f = casadi.Function("f", [a], [pose_of_actuated(robot, ee, a)])
+    for _ in range(10):
+        state = sample_state(robot, rng)
+        robot.set_actuated_state(state)
+        np.testing.assert_allclose(np.array(f(robot.actuated_vector())), forward_kinematics(robot, ee),
+                                   atol=1e-12)
+
+
+def test_quaternion_joint_jacobian(rng):
+    ball = Transformation("ball", {"qw": 1, "qx": 0, "qy": 0, "qz": 0}, ["qw", "qx", "qy", "qz"])
+    arm = Transformation("arm", {"tx": 0.5, "tz": 0.2}, parent=ball)
+    robot = Robot([ball, arm])
+    q = rng.normal(size=4)
+    q /= np.linalg.norm(q)
+    robot.set_virtual_state({"ball": dict(zip(["qw", "qx", "qy", "qz"], q))})
+    jac = robot.jacobian("arm", coordinates="virtual")
+    # a tangent quaternion velocity dq = 0.5 * (0, w) ⊗ q rotates the arm at angular velocity w
+    w = np.array([0.3, -0.2, 0.5])
+    qw, qv = q[0], q[1:]
+    dq = 0.5 * np.concatenate([[-w @ qv], qw * w + np.cross(w, qv)])
+    twist = jac @ dq
+    np.testing.assert_allclose(twist[3:], w, atol=1e-12)
+    position = forward_kinematics(robot, "arm")[:3, 3]
+    np.testing.assert_allclose(twist[:3], np.cross(w, position), atol=1e-12)
+
+
+def test_untraceable_mapping_gives_a_clear_error():
+    joint = Transformation("j", {"rz": 0}, ["rz"])
+    group = KinematicGroup("float only", [joint], {"a": 0.0},
+                           lambda s, t=None: {"j": {"rz": math.atan(s["a"])}},
+                           lambda s, t=None: {"a": math.tan(s["j"]["rz"])})
+    robot = Robot([group])
+    with pytest.raises(NotTraceableError, match="'float only'.*cannot be evaluated on casadi"):
+        robot.jacobian("j")
+    np.testing.assert_allclose(robot.jacobian("j", coordinates="virtual")[5], [1.0])
+
+
+def test_closure_written_with_math_is_rejected():
+    from tripgen import ClosureEquation, ModelError
+    joint = Transformation("j", {"rz": 0}, ["rz"])
+    with pytest.raises(ModelError, match="'bad'.*NaN on casadi symbols"):
+        KinematicGroup("bad", [joint], {"a": 0.0},
+                       closure=ClosureEquation(lambda v, a: [math.sin(v["j"]["rz"]) - a["a"]]))
