@@ -39,9 +39,9 @@ def describe(robot, title):
     lines.append(f"  end effectors (leaf frames): {', '.join(robot.leaf_frames)}")
     lines.append(f"  all frames: {len(robot.get_endeffectors())}")
     for ee in robot.leaf_frames:
-        pose = forward_kinematics(robot, ee) + 0.0   # + 0.0 turns -0.0 into 0.0
+        pose = np.round(forward_kinematics(robot, ee), 6) + 0.0   # + 0.0 turns -0.0 into 0.0
         lines.append(f"  pose of {ee} at this state (4x4, metres):")
-        lines.extend("    " + " ".join(f"{x: .6f}" for x in row) for row in np.round(pose, 12))
+        lines.extend("    " + " ".join(f"{x: .6f}" for x in row) for row in pose)
     return "\n".join(lines)
 
 
