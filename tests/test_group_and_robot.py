@@ -172,3 +172,27 @@ def test_limits_of_robot():
     assert robot.actuated_limits == {"j_rz": (-1, 1), "h_a": (0, math.inf),
                                      "g_a": (-math.inf, math.inf)}
     assert robot.virtual_limits[("j", "rz")] == (-1, 1)
+
+
+@pytest.mark.parametrize("call,message", [
+    (lambda r: r.set_actuated_state({"j_rz": "x"}), "must be a real number"),
+    (lambda r: r.set_actuated_state({"j_rz": None}), "must be a real number"),
+    (lambda r: r.set_actuated_state({"j_rz": float("nan")}), "must be finite"),
+    (lambda r: r.set_actuated_state([1.0]), "must be a dict"),
+    (lambda r: r.set_virtual_state({"j": {"rz": np.inf}}), "must be finite"),
+    (lambda r: r.set_virtual_state({"j": 1.0}), "not a stateful transformation"),
+    (lambda r: r.jacobian("nope"), "'nope' is not an end effector"),
+    (lambda r: r.jacobian("tip", coordinates="joint"), "coordinates must be"),
+    (lambda r: r.jacobian("tip", kind="analytic"), "kind must be"),
+    (lambda r: forward_kinematics(r, None), "None is not an end effector"),
+    (lambda r: forward_kinematics("robot", "tip"), "expected a Robot"),
+    (lambda r: Robot([]), "non-empty list"),
+    (lambda r: KinematicGroup("g", "chain"), "non-empty list of Transformations"),
+])
+def test_bad_input_is_a_tripgen_error_not_a_traceback(call, message):
+    from tripgen import TripgenError
+    joint = Transformation("j", {"rz": 0}, ["rz"])
+    robot = Robot([joint, Transformation("tip", {"tx": 1}, parent=joint)])
+    with pytest.raises(TripgenError, match=message):
+        call(robot)
+    assert robot.get_actuated_state() == {"j_rz": 0.0}
