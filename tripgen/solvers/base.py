@@ -1,0 +1,176 @@
+"""What every solver shares: TriP's constructor and solve methods, targets, seeds, results."""
+import copy
+import math
+
+import numpy as np
+
+from ..errors import ModelError
+from ..model import Robot
+from ..symbolic.ik import IKFunctions
+from .result import IKResult, IKSolution, active_limits
+from .targets import parse_seed, parse_target, parse_weights
+
+
+class Solver:
+    """Base of the IK solvers: ``solve_virtual`` / ``solve_actuated`` as in TriP's manual.
+
+    Args:
+        robot: the Robot.
+        endeffector: the name of the end effector (any frame or group name).
+        orientation: targets specify orientation too (a 4×4 target); default position only.
+        update_robot: set the robot to the solution after each solve.
+        options: solver-specific settings (see each solver).
+        weights: six per-axis weights (vx vy vz wx wy wz); overrides ``orientation``'s default.
+    """
+
+    name = "solver"
+
+    def __init__(self, robot, endeffector, orientation=False, update_robot=False, options=None,
+                 weights=None):
+        if not isinstance(robot, Robot):
+            raise ModelError(f"{type(self).__name__}: expected a Robot, got {robot!r}")
+        self.robot = robot
+        self.endeffector = robot.resolve_endeffector(endeffector)
+        self.orientation = bool(orientation)
+        self.update_robot = bool(update_robot)
+        self.options = self._check_options(options)
+        self.owner = f"{type(self).__name__}({self.endeffector!r})"
+        self.weights = parse_weights(weights, self.orientation, self.owner)
+        self._functions = {}
+        self.last_result = None
+
+    def _check_options(self, options):
+        defaults = dict(self.default_options)
+        for key, value in (options or {}).items():
+            if key not in defaults:
+                raise ModelError(f"{type(self).__name__}: unknown option {key!r}; options are "
+                                 f"{sorted(defaults)}")
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+                    not math.isfinite(value) or value < 0:
+                raise ModelError(f"{type(self).__name__}: option {key!r} must be a non-negative "
+                                 f"finite number, got {value!r}")
+            defaults[key] = type(defaults[key])(value)
+        return defaults
+
+    default_options = {}
+
+    def functions(self, coordinates):
+        if coordinates not in self._functions:
+            self._functions[coordinates] = IKFunctions(self.robot, self.endeffector, coordinates)
+        return self._functions[coordinates]
+
+    # --- TriP's API -----------------------------------------------------------------------------
+    def solve_actuated(self, target, initial_tip=None, mapping_argument=None):
+        """The actuated state that puts the end effector on ``target``.
+
+        Returns an :class:`IKSolution`: the ``{name: value}`` dict TriP returns (the solved
+        coordinates), with ``.converged``, ``.position_error`` ... of its :class:`IKResult`.
+        ``initial_tip`` is a seed: an actuated ``{name: value}`` or a virtual state
+        ``{transformation: {key: value}}``; None starts from zeros (clamped into the limits).
+        """
+        if mapping_argument is not None:
+            self.robot.pass_group_arg_v_to_a(mapping_argument)
+        result = self.solve(target, self._seed(initial_tip, "actuated"), "actuated")
+        return IKSolution(result.q, result)
+
+    def solve_virtual(self, target, initial_tip=None):
+        """The virtual state ``{transformation: {key: value}}`` that reaches ``target``."""
+        result = self.solve(target, self._seed(initial_tip, "virtual"), "virtual")
+        state = {}
+        for name, value in result.q.items():
+            trafo, key = name.rsplit(".", 1)
+            state.setdefault(trafo, {})[key] = value
+        return IKSolution(state, result)
+
+    # --- shared machinery ---------------------------------------------------------------------
+    def _seed(self, initial_tip, coordinates):
+        names = self.functions(coordinates).names
+        if initial_tip is None:
+            return np.zeros(len(names))
+        if isinstance(initial_tip, dict) and initial_tip and \
+                all(isinstance(v, dict) for v in initial_tip.values()):
+            flat = {f"{t}.{k}": v for t, ks in initial_tip.items() for k, v in ks.items()}
+            if coordinates == "virtual":
+                return parse_seed({k: v for k, v in flat.items() if k in names}, names,
+                                  self.owner)
+            return self._actuated_seed_from_virtual(initial_tip, names)
+        return parse_seed(initial_tip, names, self.owner)
+
+    def _actuated_seed_from_virtual(self, virtual, names):
+        robot = copy.deepcopy(self.robot)   # mapping the seed must not move the user's robot
+        robot.set_virtual_state(virtual)
+        state = robot.get_actuated_state()
+        return np.array([state[n] for n in names])
+
+    def solve(self, target, seed=None, coordinates="actuated"):
+        """Solve for ``target`` from ``seed`` (vector or dict over the solved coordinates);
+        returns an :class:`IKResult`."""
+        functions = self.functions(coordinates)
+        pose, has_orientation = parse_target(target, self.orientation, self.owner)
+        weights = self.weights.copy()
+        if not has_orientation:
+            weights[3:] = 0.0
+        seed = parse_seed(seed, functions.names, self.owner)
+        result = self._solve(functions, pose, weights, seed)
+        self.last_result = result
+        if self.update_robot and result.status != "unreachable_seed":
+            self._apply(result)
+        return result
+
+    def _apply(self, result):
+        if result.coordinates == "actuated":
+            self.robot.set_actuated_state(result.actuated_state)
+        else:
+            self.robot.set_virtual_state(result.virtual_state)
+
+    def make_result(self, functions, q, vc, target, weights, iterations, restarts, status,
+                    quaternions=False):
+        """Evaluate the state honestly and package it."""
+        q = np.asarray(q, dtype=float)
+        error = np.array(functions.error(q, vc, target), dtype=float).ravel()
+        position_error = float(np.linalg.norm(error[:3][weights[:3] > 0]))
+        orientation_error = float(np.linalg.norm(error[3:][weights[3:] > 0]))
+        tol_p, tol_o = self.tolerances()
+        converged = status != "unreachable_seed" and position_error <= tol_p and \
+            orientation_error <= tol_o
+        if status != "unreachable_seed":
+            status = "converged" if converged else "not_converged"
+        actuated, virtual = self._full_state(functions, q, vc)
+        pose = np.array(functions.fk(q, vc), dtype=float)
+        message = {
+            "converged": f"reached the target within {tol_p:g} m / {tol_o:g} rad",
+            "not_converged": f"did not reach the target: closest pose found is "
+                             f"{position_error:.3g} m / {orientation_error:.3g} rad away",
+            "unreachable_seed": "no seed the mechanism can take was found",
+        }[status]
+        return IKResult(converged=converged, status=status, coordinates=functions.coordinates,
+                        q=dict(zip(functions.names, (float(v) for v in q))),
+                        actuated_state=actuated, virtual_state=virtual, pose=pose,
+                        position_error=position_error, orientation_error=orientation_error,
+                        iterations=int(iterations), restarts=int(restarts),
+                        active_limits=active_limits(functions.names, q, functions.lower,
+                                                    functions.upper),
+                        quaternions_normalised=quaternions, message=message, solver=self.name)
+
+    def tolerances(self):
+        return self.options.get("tolerance_position", 1e-9), \
+            self.options.get("tolerance_orientation", 1e-9)
+
+    def _full_state(self, functions, q, vc):
+        """Actuated and virtual state of the whole robot at the solution (robot unchanged)."""
+        robot = self.robot
+        virtual = robot.get_virtual_state()
+        actuated = robot.get_actuated_state()
+        if functions.coordinates == "virtual":
+            for name, value in zip(functions.names, q):
+                trafo, key = name.rsplit(".", 1)
+                virtual[trafo][key] = float(value)
+            return actuated, virtual
+        for name, value in zip(functions.names, q):
+            actuated[name] = float(value)
+        full_v = np.array(functions.virtual_of(q, vc), dtype=float).ravel()
+        for (trafo, key), value in zip(robot.virtual_keys, full_v):
+            if robot.group_of(trafo) in functions.groups:
+                virtual[trafo][key] = float(value)
+        return actuated, virtual
+

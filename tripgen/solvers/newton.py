@@ -1,0 +1,115 @@
+"""The damped least-squares (Levenberg–Marquardt) IK solver: the algorithm the generated C runs.
+
+Each step is ``IKFunctions.step`` (see ``tripgen.symbolic.ik``); this module is the loop around it,
+which the C template reproduces:
+
+1. Attempt 0 starts from the seed clamped into the limits; attempt ``k ≥ 1`` from point ``k`` of a
+   Halton sequence over the limits box (``[-π, π]`` where unbounded) — deterministic restarts.
+2. An attempt iterates at most ``max_iterations`` steps.  After each step unbounded revolute
+   coordinates are wrapped into (−π, π], quaternion joints are normalised, and closure groups are
+   re-solved from the previous state (a step the mechanism cannot take is halved, up to
+   ``max_halvings`` times).
+3. It ends when both residuals are within the tolerances (converged), or it stalls: the weighted
+   error has not fallen below ``(1 − stall_ratio)`` of its best value in ``stall_iterations``
+   steps.  A stalled attempt is followed by the next restart, up to ``max_restarts``.
+4. The state with the smallest weighted error over all attempts is returned; its residuals are
+   evaluated, not assumed.
+"""
+import math
+
+import numpy as np
+
+from .base import Solver
+from .targets import halton, sampling_box
+
+
+class NewtonSolver(Solver):
+    """Damped least-squares IK with limits, per-axis weights and deterministic restarts.
+
+    Options (``options={...}``): ``max_iterations`` (per attempt, 100), ``max_restarts`` (20),
+    ``tolerance_position`` (1e-9 m), ``tolerance_orientation`` (1e-9 rad), ``damping`` (the
+    damping floor λ_min, 1e-9), ``stall_iterations`` (10), ``stall_ratio`` (0.01),
+    ``max_halvings`` (8).
+    """
+
+    name = "newton"
+    default_options = {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
+                       "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
+                       "stall_ratio": 0.01, "max_halvings": 8}
+
+    def _solve(self, functions, target, weights, seed):
+        opts = self.options
+        lower, upper = functions.lower, functions.upper
+        box_lo, box_hi = sampling_box(lower, upper)
+        tol_p, tol_o = self.tolerances()
+        vc_start = functions.initial_vc()
+        best = None          # (weighted error, q, vc)
+        iterations = restarts = 0
+        for attempt in range(int(opts["max_restarts"]) + 1):
+            if attempt == 0:
+                q = np.clip(seed, lower, upper)
+            else:
+                restarts += 1
+                q = box_lo + halton(attempt, q.size) * (box_hi - box_lo)
+            q = self._project(functions, q)
+            vc = functions.solve_closures(q, vc_start)
+            if vc is None:
+                continue
+            stall_best, stall_count = math.inf, 0
+            for _ in range(int(opts["max_iterations"]) + 1):
+                error = np.array(functions.error(q, vc, target), dtype=float).ravel()
+                weighted = float(np.linalg.norm(weights * error))
+                if best is None or weighted < best[0]:
+                    best = (weighted, q.copy(), vc.copy())
+                if self._within(error, weights, tol_p, tol_o):
+                    return self.make_result(functions, q, vc, target, weights, iterations,
+                                            restarts, "converged", bool(functions.quaternions))
+                if weighted < (1.0 - opts["stall_ratio"]) * stall_best:
+                    stall_best, stall_count = weighted, 0
+                else:
+                    stall_count += 1
+                    if stall_count >= opts["stall_iterations"]:
+                        break
+                if _ == int(opts["max_iterations"]):
+                    break
+                q_new, _err = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
+                iterations += 1
+                q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
+                q, vc = self._close(functions, q, q_new, vc)
+                if q is None:
+                    break
+        if best is None:
+            return self.make_result(functions, np.clip(seed, lower, upper), vc_start, target,
+                                    weights, iterations, restarts, "unreachable_seed",
+                                    bool(functions.quaternions))
+        return self.make_result(functions, best[1], best[2], target, weights, iterations,
+                                restarts, "not_converged", bool(functions.quaternions))
+
+    @staticmethod
+    def _within(error, weights, tol_p, tol_o):
+        return np.linalg.norm(error[:3][weights[:3] > 0]) <= tol_p and \
+            np.linalg.norm(error[3:][weights[3:] > 0]) <= tol_o
+
+    @staticmethod
+    def _project(functions, q):
+        """Wrap unbounded angles into (−π, π] and normalise quaternion joints."""
+        q = q.copy()
+        for i in functions.wrapped:
+            q[i] = math.pi - math.fmod(math.pi - q[i], 2 * math.pi) if q[i] <= -math.pi \
+                else (q[i] + math.pi) % (2 * math.pi) - math.pi if q[i] > math.pi else q[i]
+        for quad in functions.quaternions:
+            idx = list(quad)
+            norm = np.linalg.norm(q[idx])
+            q[idx] = q[idx] / norm if norm > 1e-12 else [1.0, 0.0, 0.0, 0.0]
+        return q
+
+    def _close(self, functions, q, q_new, vc):
+        """Re-solve the closure groups at ``q_new``, halving the step while they cannot close."""
+        if not functions.closure_groups:
+            return q_new, vc
+        for _ in range(int(self.options["max_halvings"]) + 1):
+            vc_new = functions.solve_closures(q_new, vc)
+            if vc_new is not None:
+                return q_new, vc_new
+            q_new = 0.5 * (q + q_new)
+        return None, None

@@ -1,0 +1,238 @@
+"""The inverse-kinematics problem of one end effector as casadi Functions.
+
+The damped Newton step built here is the single source of the IK algorithm: the Python reference
+solver (``tripgen.solvers.newton``) evaluates these Functions, and the C generator emits the same
+expressions, so Python and C take the same steps.
+
+Coordinates ``q`` are the actuated coordinates that move the end effector (or, for
+``coordinates='virtual'``, the virtual ones).  Groups defined by a closure equation contribute
+extra inputs ``vc``: their virtual coordinates, which the caller keeps solved
+(``g(vc, q) = 0``); the Jacobian then follows the implicit-function theorem,
+``d vc / d q = -(∂g/∂vc)⁻¹ ∂g/∂q``.
+
+The step (weighted Levenberg–Marquardt with error-dependent damping, after Sugihara 2011):
+
+    e = W · err(pose(q), target)           err = (p_target - p, rotvec(R_target · Rᵀ))
+    J = W · jacobian(q), with the columns of coordinates at a limit that the descent direction
+        Jᵀe pushes further out set to zero (they stay where they are this step)
+    λ = ½ eᵀe + λ_min
+    Δq = (JᵀJ + λ I)⁻¹ Jᵀ e,   q_new = clamp(q + Δq, lower, upper)
+"""
+import math
+
+import casadi
+import numpy as np
+
+from ..errors import ModelError
+from ..model.group import MimicGroup
+from . import kinematics
+
+
+def rotation_vector(rotation):
+    """Axis-angle vector (3×1 SX) of a 3×3 SX rotation; exact for angles in [0, π)."""
+    v = 0.5 * casadi.vertcat(rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0],
+                             rotation[1, 0] - rotation[0, 1])
+    s = casadi.norm_2(v)
+    c = 0.5 * (rotation[0, 0] + rotation[1, 1] + rotation[2, 2] - 1.0)
+    angle = casadi.atan2(s, c)
+    # near 0 the factor angle/sin(angle) tends to 1; the guard keeps 0/0 out of the expression
+    factor = casadi.if_else(s > 1e-12, angle / casadi.fmax(s, 1e-12), 1.0)
+    return factor * v
+
+
+def pose_error(pose, target):
+    """6×1 SX error: position ``p_target − p`` then rotation vector of ``R_target·Rᵀ``."""
+    position = target[0:3, 3] - pose[0:3, 3]
+    rotation = casadi.mtimes(target[0:3, 0:3], pose[0:3, 0:3].T)
+    return casadi.vertcat(position, rotation_vector(rotation))
+
+
+def damped_step(q, jac, error, weights, lower, upper, damping_min):
+    """One weighted, damped, limit-aware Newton step (pure SX expression); see module doc."""
+    n = q.numel()
+    e = weights * error
+    j = casadi.mtimes(casadi.diag(weights), jac)
+    descent = casadi.mtimes(j.T, e)
+    free = []
+    for i in range(n):
+        stuck = casadi.logic_or(casadi.logic_and(q[i] <= lower[i], descent[i] < 0),
+                                casadi.logic_and(q[i] >= upper[i], descent[i] > 0))
+        free.append(casadi.if_else(stuck, 0.0, 1.0))
+    j = casadi.mtimes(j, casadi.diag(casadi.vertcat(*free)))
+    damping = 0.5 * casadi.dot(e, e) + damping_min
+    step = casadi.solve(casadi.mtimes(j.T, j) + damping * casadi.SX.eye(n), casadi.mtimes(j.T, e))
+    return casadi.fmin(casadi.fmax(q + step, lower), upper)
+
+
+class IKFunctions:
+    """Everything the IK of one end effector needs, as casadi Functions and plain data.
+
+    Attributes:
+        names: the solved coordinates, in model order.
+        lower, upper: their limits (numpy, ±inf where unbounded).
+        wrapped: indices of unbounded revolute coordinates (kept in (−π, π]).
+        quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
+        closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
+        fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;  error(q, vc, target) -> 6×1;
+        step(q, vc, target, weights, lower, upper, damping_min) -> (q_new, error).
+    """
+
+    def __init__(self, robot, endeffector, coordinates="actuated"):
+        if coordinates not in ("actuated", "virtual"):
+            raise ModelError(f"IK: coordinates must be 'actuated' or 'virtual', got "
+                             f"{coordinates!r}")
+        self.robot, self.coordinates = robot, coordinates
+        self.endeffector = robot.resolve_endeffector(endeffector)
+        groups = self.groups = self._groups_on_chain()
+        if coordinates == "virtual":
+            self._build_virtual(groups)
+        else:
+            self._build_actuated(groups)
+        self._build_functions()
+
+    # --- which coordinates move the end effector ----------------------------------------------
+    def _groups_on_chain(self):
+        robot = self.robot
+        owners = []
+        for trafo in robot.chain_to(self.endeffector):
+            group = robot.group_of(trafo.get_name())
+            if group not in owners:
+                owners.append(group)
+        return [g for g in robot.groups if g in owners]
+
+    def _build_virtual(self, groups):
+        keys = [vk for g in groups if not isinstance(g, MimicGroup) for vk in g.virtual_keys]
+        self.names = [f"{t}.{k}" for t, k in keys]
+        self.q = kinematics.symbols(self.names)
+        index = {vk: i for i, vk in enumerate(keys)}
+        limits = self.robot.virtual_limits
+        self.lower = np.array([limits[vk][0] for vk in keys])
+        self.upper = np.array([limits[vk][1] for vk in keys])
+        values = []
+        for vk in self.robot.virtual_keys:
+            group = self.robot.group_of(vk[0])
+            if vk in index:
+                values.append(self.q[index[vk]])
+            elif isinstance(group, MimicGroup) and group in groups:
+                raise ModelError(f"IK in virtual coordinates: mimic joint {group.get_name()!r} "
+                                 f"is on the chain; solve in actuated coordinates instead")
+            else:
+                values.append(casadi.SX(0.0))
+        self.vc = casadi.SX(0, 1)
+        self.closure_groups = []
+        self.virtual = casadi.vertcat(*values)
+        self._angle_keys(keys)
+
+    def _build_actuated(self, groups):
+        robot = self.robot
+        names = []
+        for g in groups:
+            names += g.actuated_names
+            if isinstance(g, MimicGroup) and g.master not in names:
+                names.append(g.master)
+        order = robot.actuated_names
+        self.names = [n for n in order if n in names]
+        self.q = kinematics.symbols(self.names)
+        limits = robot.actuated_limits
+        self.lower = np.array([limits[n][0] for n in self.names])
+        self.upper = np.array([limits[n][1] for n in self.names])
+        a_of = {n: self.q[i] for i, n in enumerate(self.names)}
+        values, vc_names, self.closure_groups = {}, [], []
+        for g in robot.groups:
+            if g not in groups:
+                for vk in g.virtual_keys:
+                    values[vk] = casadi.SX(0.0)
+                continue
+            if g.kind == "closure":
+                start = len(vc_names)
+                vc_names += [f"{t}.{k}" for t, k in g.virtual_keys]
+                self.closure_groups.append((g, slice(start, len(vc_names))))
+                continue
+            for vk, expr in zip(g.virtual_keys, kinematics.group_virtual_of_actuated(g, a_of)):
+                values[vk] = expr
+        self.vc = kinematics.symbols(vc_names)
+        for g, sl in self.closure_groups:
+            for i, vk in enumerate(g.virtual_keys):
+                values[vk] = self.vc[sl.start + i]
+        self.virtual = casadi.vertcat(*[values[vk] for vk in robot.virtual_keys])
+        open_keys = {}
+        for g in groups:
+            if g.kind == "open":
+                for vk, name in g.actuated_of_virtual_key.items():
+                    open_keys[name] = vk
+        self._angle_keys([open_keys.get(n) for n in self.names])
+
+    def _angle_keys(self, keys):
+        self.wrapped, self.quaternions = [], []
+        for i, vk in enumerate(keys):
+            if vk is not None and vk[1] in ("rx", "ry", "rz") and \
+                    math.isinf(self.lower[i]) and math.isinf(self.upper[i]):
+                self.wrapped.append(i)
+            if vk is not None and vk[1] == "qw":
+                quad = [i]
+                for key in ("qx", "qy", "qz"):
+                    quad += [j for j, other in enumerate(keys) if other == (vk[0], key)]
+                if len(quad) == 4:
+                    self.quaternions.append(tuple(quad))
+
+    # --- the Functions -------------------------------------------------------------------------
+    def _build_functions(self):
+        q, vc = self.q, self.vc
+        pose = kinematics.pose_of_virtual(self.robot, self.endeffector, self.virtual)
+        jac = kinematics.geometric_jacobian(pose, q)
+        if self.closure_groups:
+            jac = jac + casadi.mtimes(kinematics.geometric_jacobian(pose, vc),
+                                      self._closure_derivative())
+        target = casadi.SX.sym("target", 4, 4)
+        weights = casadi.SX.sym("weights", 6)
+        lower, upper = casadi.SX.sym("lower", q.numel()), casadi.SX.sym("upper", q.numel())
+        damping_min = casadi.SX.sym("damping_min")
+        error = pose_error(pose, target)
+        self.pose_expression, self.jacobian_expression = pose, jac
+        self.fk = casadi.Function("fk", [q, vc], [pose])
+        self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
+        self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
+        self.error = casadi.Function("error", [q, vc, target], [error])
+        self.step = casadi.Function(
+            "ik_step", [q, vc, target, weights, lower, upper, damping_min],
+            [damped_step(q, jac, error, weights, lower, upper, damping_min), error])
+        self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
+                                  for g, sl in self.closure_groups]
+
+    def _closure_derivative(self):
+        """d vc / d q (SX), block by block, by the implicit-function theorem."""
+        rows = []
+        for g, sl in self.closure_groups:
+            v, a = g.closure.symbols
+            q_of = casadi.vertcat(*[self.q[self.names.index(n)] for n in g.actuated_names])
+            g_expr = casadi.substitute(g.closure.expression, casadi.vertcat(v, a),
+                                       casadi.vertcat(self.vc[sl], q_of))
+            g_v = casadi.jacobian(g_expr, self.vc[sl])
+            g_q = casadi.jacobian(g_expr, self.q)
+            if g_v.shape[0] != g_v.shape[1]:
+                raise ModelError(f"KinematicGroup {g.get_name()!r}: its closure equation has "
+                                 f"{g_v.shape[0]} equations for {g_v.shape[1]} virtual "
+                                 f"coordinates; IK in actuated coordinates needs as many "
+                                 f"equations as virtual coordinates")
+            rows.append(-casadi.solve(g_v, g_q))
+        return casadi.vertcat(*rows)
+
+    # --- numeric helpers ------------------------------------------------------------------------
+    def solve_closures(self, q, vc_warm):
+        """The closure groups' virtual coordinates for ``q``, warm-started from ``vc_warm``;
+        None where a closure has no solution (the mechanism cannot take ``q``)."""
+        vc = np.array(vc_warm, dtype=float)
+        for g, sl, a_index in self.closure_functions:
+            try:
+                vc[sl] = g.closure.solve_virtual([q[i] for i in a_index], vc[sl])
+            except ModelError:
+                return None
+        return vc
+
+    def initial_vc(self):
+        """The closure groups' current virtual coordinates in the robot."""
+        values = []
+        state = self.robot.get_virtual_state()
+        for g, _ in self.closure_groups:
+            values += [state[t][k] for t, k in g.virtual_keys]
+        return np.array(values, dtype=float)
