@@ -3,6 +3,7 @@ from . import utility
 from .errors import (ClosureError, ModelError, NotTraceableError, TripgenError, URDFError)
 from .model import (ClosureEquation, KinematicGroup, MimicGroup, ModelWarning, OpenKinematicGroup,
                     Robot, Transformation, array_find, forward_kinematics)
+from .solvers import CCDSolver, IKResult, IKSolution, NewtonSolver, SimpleInvKinSolver
 from .urdf import from_urdf
 from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
                       hom_translation_matrix, identity_transformation, quat_rotation_matrix,
@@ -11,7 +12,7 @@ from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
 __version__ = "0.1.0"
 
 __all__ = [
-    "ClosureEquation", "ClosureError", "KinematicGroup", "MimicGroup", "ModelError",
+    "CCDSolver", "IKResult", "IKSolution", "NewtonSolver", "SimpleInvKinSolver", "ClosureEquation", "ClosureError", "KinematicGroup", "MimicGroup", "ModelError",
     "ModelWarning", "NotTraceableError", "OpenKinematicGroup", "Robot", "Rotation",
     "Transformation", "TripgenError", "URDFError", "array_find", "forward_kinematics",
     "from_urdf", "get_rotation", "get_translation", "hom_rotation", "hom_translation_matrix",

@@ -1,0 +1,218 @@
+"""CCDSolver: cyclic coordinate descent, one joint at a time, each in closed form.
+
+TriP's "CCD" was fixed-step gradient descent.  Here each sweep visits the virtual chain's joints
+from the tip to the base and sets each to its exact optimum with the others fixed:
+
+* a revolute coordinate (``rx``, ``ry``, ``rz``) about its world axis ``k`` through the joint's
+  origin ``o`` maximises ``A cos δ + B sin δ`` with, for the position, ``u = p_target − o``,
+  ``v = p − o``: ``A = u·v − (k·u)(k·v)``, ``B = k·(v × u)``, and the same terms over the
+  end-effector axes ``r_j`` and target axes ``d_j`` for the orientation; so ``δ = atan2(B, A)``,
+  clamped to the limits (the objective is unimodal on the circle, so the nearer bound is the
+  constrained optimum);
+* a prismatic coordinate moves by ``k·(p_target − p)``;
+* a quaternion (ball) joint turns by the rotation that best aligns the same vectors (Kabsch).
+
+``solve_actuated`` on a chain with mapped or closure groups runs CCD on the virtual chain, maps the
+result to actuated coordinates and refines it with the Newton solver in actuated coordinates, so
+it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``.
+
+Options: ``max_iterations`` (sweeps, 500), ``precision`` (stop when a sweep changes the coordinates
+by less than this in total, 1e-12), ``stepsize`` (fraction of each closed-form step, 1.0),
+``orientation_weight`` (m², scales the orientation terms against the position terms, 1.0),
+``tolerance_position`` (1e-9 m), ``tolerance_orientation`` (1e-9 rad).
+"""
+import copy
+import math
+
+import numpy as np
+
+from ..errors import ModelError
+from ..utility import Rotation
+from .base import Solver
+from .newton import NewtonSolver
+from .targets import parse_seed, parse_target
+
+
+class CCDSolver(Solver):
+    """Cyclic coordinate descent with closed-form joint updates and limits."""
+
+    name = "ccd"
+    default_options = {"max_iterations": 500, "precision": 1e-12, "stepsize": 1.0,
+                       "orientation_weight": 1.0, "tolerance_position": 1e-9,
+                       "tolerance_orientation": 1e-9}
+
+    def solve(self, target, seed=None, coordinates="actuated"):
+        if coordinates == "virtual" or all(g.kind == "open"
+                                           for g in self.functions("actuated").groups):
+            return super().solve(target, seed, coordinates)
+        return self._solve_mapped(target, seed)
+
+    def _solve_mapped(self, target, seed):
+        actuated, virtual = self.functions("actuated"), self.functions("virtual")
+        pose, has_orientation = parse_target(target, self.orientation, self.owner)
+        weights = self.weights.copy()
+        if not has_orientation:
+            weights[3:] = 0.0
+        seed = np.clip(parse_seed(seed, actuated.names, self.owner), actuated.lower,
+                       actuated.upper)
+        robot = copy.deepcopy(self.robot)   # mapping states must not move the user's robot
+        robot.set_actuated_state(dict(zip(actuated.names, seed)))
+        state = robot.get_virtual_state()
+        virtual_seed = [state[t][k] for t, k in (n.rsplit(".", 1) for n in virtual.names)]
+        q_virtual, sweeps = self._ccd(virtual, pose, weights, np.array(virtual_seed))
+        try:
+            robot.set_virtual_state(_nested(virtual.names, q_virtual))
+            start = [robot.get_actuated_state()[n] for n in actuated.names]
+        except ModelError:           # the virtual solution is not a state of the mechanism
+            start = seed
+        refine = NewtonSolver(self.robot, self.endeffector, self.orientation, weights=self.weights,
+                              options={"tolerance_position": self.options["tolerance_position"],
+                                       "tolerance_orientation":
+                                           self.options["tolerance_orientation"]})
+        result = refine.solve(target, start, "actuated")
+        result.iterations += sweeps
+        result.solver = "ccd+newton"
+        self.last_result = result
+        if self.update_robot and result.status != "unreachable_seed":
+            self._apply(result)
+        return result
+
+    def _solve(self, functions, target, weights, seed):
+        if functions.coordinates == "actuated":
+            # only open groups: actuated and virtual coordinates coincide
+            virtual = self.functions("virtual")
+            order = [virtual.names.index(_virtual_name(functions, n)) for n in functions.names]
+            vseed = np.zeros(len(virtual.names))
+            vseed[order] = seed
+            q, sweeps = self._ccd(virtual, target, weights, vseed)
+            return self.make_result(functions, q[order], functions.initial_vc(), target, weights,
+                                    sweeps, 0, "done")
+        q, sweeps = self._ccd(functions, target, weights, seed)
+        return self.make_result(functions, q, functions.initial_vc(), target, weights, sweeps, 0,
+                                "done", bool(functions.quaternions))
+
+    # --- the sweeps -----------------------------------------------------------------------------
+    def _ccd(self, functions, target, weights, seed):
+        opts = self.options
+        chain = self.robot.chain_to(self.endeffector)
+        index = {name: i for i, name in enumerate(functions.names)}
+        q = NewtonSolver._project(functions, np.clip(seed, functions.lower, functions.upper))
+        w_position = 1.0 if np.any(weights[:3] > 0) else 0.0
+        w_orientation = opts["orientation_weight"] * float(np.mean(weights[3:]))
+        tol_p, tol_o = self.tolerances()
+        joints = [(i, t) for i, t in enumerate(chain) if t.state_variables]
+        sweeps = 0
+        for sweeps in range(1, int(opts["max_iterations"]) + 1):
+            change = 0.0
+            for position, trafo in reversed(joints):
+                for key in trafo.state_variables:
+                    if key in ("qx", "qy", "qz"):
+                        continue
+                    change += self._update(chain, position, trafo, key, q, index, functions,
+                                           target, w_position, w_orientation)
+            q = NewtonSolver._project(functions, q)
+            pose = self._pose(chain, q, index)
+            p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
+            o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
+                                   .as_rotvec()) if w_orientation else 0.0
+            if (p_err <= tol_p and o_err <= tol_o) or change < opts["precision"]:
+                break
+        return q, sweeps
+
+    @staticmethod
+    def _values(trafo, q, index):
+        return {k: q[index[f"{trafo.get_name()}.{k}"]] for k in trafo.state_variables
+                if f"{trafo.get_name()}.{k}" in index}
+
+    def _pose(self, chain, q, index, upto=None):
+        pose = np.eye(4)
+        for i, trafo in enumerate(chain):
+            if i == upto:
+                break
+            pose = pose @ (trafo.matrix_with(self._values(trafo, q, index))
+                           if trafo.state_variables else trafo.get_transformation_matrix())
+        return pose
+
+    def _update(self, chain, position, trafo, key, q, index, functions, target, wp, wo):
+        name = f"{trafo.get_name()}.{key}"
+        i = index[name]
+        parent = self._pose(chain, q, index, upto=position)
+        values = self._values(trafo, q, index)
+        constants = trafo.constants
+        translation = np.array([constants.get(k, values.get(k, 0.0)) for k in ("tx", "ty", "tz")])
+        origin = parent[:3, :3] @ translation + parent[:3, 3]
+        pose = self._pose(chain, q, index)
+        step = self.options["stepsize"]
+        old = q[i]
+        if key in ("tx", "ty", "tz"):
+            axis = parent[:3, :3][:, "xyz".index(key[1])]
+            delta = step * float(axis @ (target[:3, 3] - pose[:3, 3])) if wp else 0.0
+        elif key == "qw":
+            return self._update_ball(trafo, q, index, parent, origin, pose, target, wp, wo)
+        else:
+            axis = self._rotation_axis(trafo, key, values, parent)
+            a = b = 0.0
+            if wp:
+                u, v = target[:3, 3] - origin, pose[:3, 3] - origin
+                a += wp * (u @ v - (axis @ u) * (axis @ v))
+                b += wp * axis @ np.cross(v, u)
+            for j in range(3):
+                if wo:
+                    r, d = pose[:3, j], target[:3, j]
+                    a += wo * (d @ r - (axis @ d) * (axis @ r))
+                    b += wo * axis @ np.cross(r, d)
+            delta = step * math.atan2(b, a) if (a or b) else 0.0
+        q[i] = min(max(old + delta, functions.lower[i]), functions.upper[i])
+        return abs(q[i] - old)
+
+    @staticmethod
+    def _rotation_axis(trafo, key, values, parent):
+        """World axis of Euler coordinate ``key`` in ``R = Rx·Ry·Rz`` after ``parent``."""
+        full = {**trafo.constants, **values}
+        rx, ry = full.get("rx", 0.0), full.get("ry", 0.0)
+        base = parent[:3, :3]
+        if key == "rx":
+            return base[:, 0]
+        cx, sx = math.cos(rx), math.sin(rx)
+        after_x = base @ np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+        if key == "ry":
+            return after_x[:, 1]
+        cy, sy = math.cos(ry), math.sin(ry)
+        return (after_x @ np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]]))[:, 2]
+
+    def _update_ball(self, trafo, q, index, parent, origin, pose, target, wp, wo):
+        pairs = []
+        if wp:
+            pairs.append((wp, pose[:3, 3] - origin, target[:3, 3] - origin))
+        for j in range(3):
+            if wo:
+                pairs.append((wo, pose[:3, j], target[:3, j]))
+        h = sum(w * np.outer(a, b) for w, a, b in pairs)
+        u, _, vt = np.linalg.svd(h)
+        d = np.sign(np.linalg.det(vt.T @ u.T)) or 1.0
+        turn = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+        keys = [f"{trafo.get_name()}.{k}" for k in ("qw", "qx", "qy", "qz")]
+        current = Rotation.from_quat([q[index[k]] for k in keys]).as_matrix()
+        base = parent[:3, :3]
+        new = Rotation.from_matrix(base.T @ turn @ base @ current).as_quat()
+        change = 0.0
+        for k, value in zip(keys, new):
+            change += abs(q[index[k]] - value)
+            q[index[k]] = value
+        return change
+
+
+def _virtual_name(functions, actuated_name):
+    for g in functions.groups:
+        for (trafo, key), name in g.actuated_of_virtual_key.items():
+            if name == actuated_name:
+                return f"{trafo}.{key}"
+    raise KeyError(actuated_name)
+
+
+def _nested(names, values):
+    state = {}
+    for name, value in zip(names, values):
+        trafo, key = name.rsplit(".", 1)
+        state.setdefault(trafo, {})[key] = float(value)
+    return state
