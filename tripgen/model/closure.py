@@ -4,11 +4,15 @@ A :class:`ClosureEquation` holds a casadi-traceable residual function.  tripgen 
 mappings of a KinematicGroup from it by a bounded damped Gauss–Newton iteration on the unknown side,
 started from a warm start.
 
-Branch rule: the solution is the one the iteration reaches from the warm start.  A group passes its
-current state as the warm start, so a mechanism stays on the branch (elbow up/down, swing sign) it is
-on; the first solve starts from the values the virtual chain and ``actuated_state`` were built with.
-A solve that does not bring ``|g|`` below the tolerance within the iteration bound raises
-:class:`tripgen.errors.ClosureError`: the other side's state is one the mechanism cannot take.
+Branch rule: a mechanism keeps its assembly mode.  A solve starts from the warm start (a group
+passes its current state; the first solve starts from the values the virtual chain and
+``actuated_state`` were built with) and accepts a solution only where the Jacobian of ``g`` with
+respect to the unknowns has the same determinant sign as at the warm start (where it is square):
+switching modes means passing through a singularity, which a real mechanism cannot do without
+disassembly.  If the direct solve fails or lands in another mode and the other side's previous
+state is known, the change is followed in 2, 4, then 8 equal sub-steps (continuation).  No solution
+within the iteration bound raises :class:`tripgen.errors.ClosureError`: the state is one the
+mechanism cannot take from where it is.
 """
 import warnings
 
@@ -113,7 +117,15 @@ class ClosureEquation:
         }
         return bound
 
-    def _solve(self, unknown, warm, fixed, what):
+    def _mode(self, unknown, x, fixed):
+        """Sign of det(∂g/∂unknown) (None where ∂g/∂unknown is not square)."""
+        _, jac = self._functions[unknown](x, fixed)
+        jac = np.array(jac, dtype=float)
+        if jac.shape[0] != jac.shape[1]:
+            return None
+        return np.sign(np.linalg.det(jac))
+
+    def _newton(self, unknown, warm, fixed, mode):
         func = self._functions[unknown]
 
         def residual_and_jacobian(x):
@@ -121,21 +133,39 @@ class ClosureEquation:
             return np.array(r, dtype=float).ravel(), np.array(j, dtype=float)
 
         x, norm, _ = gauss_newton(residual_and_jacobian, warm, self.tolerance, self.max_iterations)
-        if not (norm <= self.tolerance and np.all(np.isfinite(x))):
-            raise ClosureError(f"{self._owner}: the closure equation has no solution near the "
-                               f"warm start for {what} (residual {norm:.3g} after "
-                               f"{self.max_iterations} iterations): the mechanism cannot take "
-                               f"this state")
+        ok = norm <= self.tolerance and np.all(np.isfinite(x)) and \
+            (mode is None or mode == 0 or self._mode(unknown, x, fixed) == mode)
+        return (x if ok else None), norm
+
+    def _solve(self, unknown, warm, fixed, previous_fixed, what):
+        warm, fixed = np.asarray(warm, dtype=float), np.asarray(fixed, dtype=float)
+        start = fixed if previous_fixed is None else np.asarray(previous_fixed, dtype=float)
+        mode = self._mode(unknown, warm, start)
+        x, norm = self._newton(unknown, warm, fixed, mode)
+        if x is None and previous_fixed is not None:
+            for pieces in (2, 4, 8):
+                x = warm
+                for k in range(1, pieces + 1):
+                    x, norm = self._newton(unknown, x, start + (fixed - start) * k / pieces, mode)
+                    if x is None:
+                        break
+                if x is not None:
+                    break
+        if x is None:
+            raise ClosureError(f"{self._owner}: the closure equation has no solution in the "
+                               f"mechanism's assembly mode near the warm start for {what} "
+                               f"(residual {norm:.3g}): the mechanism cannot take this state")
         return x
 
-    def solve_virtual(self, actuated_vector, warm_virtual_vector):
-        """Virtual coordinates (vector in ``virtual_keys`` order) for the given actuated ones."""
-        return self._solve("virtual", warm_virtual_vector, actuated_vector,
+    def solve_virtual(self, actuated_vector, warm_virtual_vector, previous_actuated=None):
+        """Virtual coordinates (vector in ``virtual_keys`` order) for the given actuated ones,
+        from the warm start (the virtual state at ``previous_actuated``, if known)."""
+        return self._solve("virtual", warm_virtual_vector, actuated_vector, previous_actuated,
                            f"actuated state {dict(zip(self.actuated_names, actuated_vector))}")
 
-    def solve_actuated(self, virtual_vector, warm_actuated_vector):
-        """Actuated coordinates for the given virtual ones."""
-        return self._solve("actuated", warm_actuated_vector, virtual_vector,
+    def solve_actuated(self, virtual_vector, warm_actuated_vector, previous_virtual=None):
+        """Actuated coordinates for the given virtual ones (see :meth:`solve_virtual`)."""
+        return self._solve("actuated", warm_actuated_vector, virtual_vector, previous_virtual,
                            f"virtual state {dict(zip(self.virtual_keys, virtual_vector))}")
 
     def virtual_derivative(self, virtual_vector, actuated_vector):

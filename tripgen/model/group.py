@@ -173,7 +173,9 @@ class KinematicGroup:
             return {vk: actuated[self._actuated_names[vk]] for vk in self._virtual_keys}
         if self._closure is not None:
             warm = [self._trafo(t).get_state()[k] for t, k in self._virtual_keys]
-            x = self._closure.solve_virtual([actuated[n] for n in self._actuated_state], warm)
+            x = self._closure.solve_virtual([actuated[n] for n in self._actuated_state], warm,
+                                            None if initial else
+                                            list(self._actuated_state.values()))
             return dict(zip(self._virtual_keys, (float(v) for v in x)))
         result = self._a2v(dict(actuated)) if self._a2v_args is None else \
             self._a2v(dict(actuated), self._a2v_args)
@@ -186,7 +188,10 @@ class KinematicGroup:
             return {self._actuated_names[(t, k)]: v for t, ks in virtual.items() for k, v in ks.items()}
         if self._closure is not None:
             vec = [virtual[t][k] for t, k in self._virtual_keys]
-            x = self._closure.solve_actuated(vec, list(self._actuated_state.values()))
+            previous = self.get_virtual_state()
+            x = self._closure.solve_actuated(vec, list(self._actuated_state.values()),
+                                             None if initial else
+                                             [previous[t][k] for t, k in self._virtual_keys])
             return dict(zip(self._actuated_state, (float(v) for v in x)))
         result = self._v2a(_copy_virtual(virtual)) if self._v2a_args is None else \
             self._v2a(_copy_virtual(virtual), self._v2a_args)

@@ -16,8 +16,9 @@ from the tip to the base and sets each to its exact optimum with the others fixe
 result to actuated coordinates and refines it with the Newton solver in actuated coordinates, so
 it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``.
 
-Options: ``max_iterations`` (sweeps, 500), ``precision`` (stop when a sweep changes the coordinates
-by less than this in total, 1e-12), ``stepsize`` (fraction of each closed-form step, 1.0),
+Options: ``max_iterations`` (sweeps per attempt, 200), ``max_restarts`` (attempts after the first,
+from deterministic Halton points of the limits box, 10), ``precision`` (an attempt has stalled when a
+sweep changes the coordinates by less than this in total, 1e-12), ``stepsize`` (fraction of each closed-form step, 1.0),
 ``orientation_weight`` (m², scales the orientation terms against the position terms, 1.0),
 ``tolerance_position`` (1e-9 m), ``tolerance_orientation`` (1e-9 rad).
 """
@@ -30,14 +31,15 @@ from ..errors import ModelError
 from ..utility import Rotation
 from .base import Solver
 from .newton import NewtonSolver
-from .targets import parse_seed, parse_target
+from .targets import halton, parse_seed, parse_target, sampling_box
 
 
 class CCDSolver(Solver):
     """Cyclic coordinate descent with closed-form joint updates and limits."""
 
     name = "ccd"
-    default_options = {"max_iterations": 500, "precision": 1e-12, "stepsize": 1.0,
+    default_options = {"max_iterations": 200, "max_restarts": 10, "precision": 1e-12,
+                       "stepsize": 1.0,
                        "orientation_weight": 1.0, "tolerance_position": 1e-9,
                        "tolerance_orientation": 1e-9}
 
@@ -59,7 +61,7 @@ class CCDSolver(Solver):
         robot.set_actuated_state(dict(zip(actuated.names, seed)))
         state = robot.get_virtual_state()
         virtual_seed = [state[t][k] for t, k in (n.rsplit(".", 1) for n in virtual.names)]
-        q_virtual, sweeps = self._ccd(virtual, pose, weights, np.array(virtual_seed))
+        q_virtual, sweeps, _ = self._ccd(virtual, pose, weights, np.array(virtual_seed))
         try:
             robot.set_virtual_state(_nested(virtual.names, q_virtual))
             start = [robot.get_actuated_state()[n] for n in actuated.names]
@@ -84,40 +86,52 @@ class CCDSolver(Solver):
             order = [virtual.names.index(_virtual_name(functions, n)) for n in functions.names]
             vseed = np.zeros(len(virtual.names))
             vseed[order] = seed
-            q, sweeps = self._ccd(virtual, target, weights, vseed)
+            q, sweeps, restarts = self._ccd(virtual, target, weights, vseed)
             return self.make_result(functions, q[order], functions.initial_vc(), target, weights,
-                                    sweeps, 0, "done")
-        q, sweeps = self._ccd(functions, target, weights, seed)
-        return self.make_result(functions, q, functions.initial_vc(), target, weights, sweeps, 0,
-                                "done", bool(functions.quaternions))
+                                    sweeps, restarts, "done", bool(virtual.quaternions))
+        q, sweeps, restarts = self._ccd(functions, target, weights, seed)
+        return self.make_result(functions, q, functions.initial_vc(), target, weights, sweeps,
+                                restarts, "done", bool(functions.quaternions))
 
     # --- the sweeps -----------------------------------------------------------------------------
     def _ccd(self, functions, target, weights, seed):
+        """Sweeps from the seed; a stalled attempt (stuck at a limit, or converging too slowly)
+        restarts from the next Halton point of the limits box, as the Newton solver does.
+        Returns the best state found, the total number of sweeps and the number of restarts."""
         opts = self.options
         chain = self.robot.chain_to(self.endeffector)
         index = {name: i for i, name in enumerate(functions.names)}
-        q = NewtonSolver._project(functions, np.clip(seed, functions.lower, functions.upper))
         w_position = 1.0 if np.any(weights[:3] > 0) else 0.0
         w_orientation = opts["orientation_weight"] * float(np.mean(weights[3:]))
         tol_p, tol_o = self.tolerances()
         joints = [(i, t) for i, t in enumerate(chain) if t.state_variables]
-        sweeps = 0
-        for sweeps in range(1, int(opts["max_iterations"]) + 1):
-            change = 0.0
-            for position, trafo in reversed(joints):
-                for key in trafo.state_variables:
-                    if key in ("qx", "qy", "qz"):
-                        continue
-                    change += self._update(chain, position, trafo, key, q, index, functions,
-                                           target, w_position, w_orientation)
-            q = NewtonSolver._project(functions, q)
-            pose = self._pose(chain, q, index)
-            p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
-            o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
-                                   .as_rotvec()) if w_orientation else 0.0
-            if (p_err <= tol_p and o_err <= tol_o) or change < opts["precision"]:
-                break
-        return q, sweeps
+        box_lo, box_hi = sampling_box(functions.lower, functions.upper)
+        best, sweeps = (math.inf, None), 0
+        for attempt in range(int(opts["max_restarts"]) + 1):
+            start = seed if attempt == 0 else box_lo + halton(attempt, seed.size) * (box_hi - box_lo)
+            q = NewtonSolver._project(functions, np.clip(start, functions.lower, functions.upper))
+            for _ in range(int(opts["max_iterations"])):
+                sweeps += 1
+                change = 0.0
+                for position, trafo in reversed(joints):
+                    for key in trafo.state_variables:
+                        if key in ("qx", "qy", "qz"):
+                            continue
+                        change += self._update(chain, position, trafo, key, q, index, functions,
+                                               target, w_position, w_orientation)
+                q = NewtonSolver._project(functions, q)
+                pose = self._pose(chain, q, index)
+                p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
+                o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
+                                       .as_rotvec()) if w_orientation else 0.0
+                score = p_err + o_err
+                if score < best[0]:
+                    best = (score, q.copy())
+                if p_err <= tol_p and o_err <= tol_o:
+                    return q, sweeps, attempt
+                if change < opts["precision"]:
+                    break
+        return best[1], sweeps, attempt
 
     @staticmethod
     def _values(trafo, q, index):

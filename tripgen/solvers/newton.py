@@ -42,7 +42,7 @@ class NewtonSolver(Solver):
         lower, upper = functions.lower, functions.upper
         box_lo, box_hi = sampling_box(lower, upper)
         tol_p, tol_o = self.tolerances()
-        vc_start = functions.initial_vc()
+        vc_start, q_start = functions.initial_vc(), functions.initial_q()
         best = None          # (weighted error, q, vc)
         iterations = restarts = 0
         for attempt in range(int(opts["max_restarts"]) + 1):
@@ -52,7 +52,7 @@ class NewtonSolver(Solver):
                 restarts += 1
                 q = box_lo + halton(attempt, q.size) * (box_hi - box_lo)
             q = self._project(functions, q)
-            vc = functions.solve_closures(q, vc_start)
+            vc = functions.solve_closures(q, vc_start, q_start)
             if vc is None:
                 continue
             stall_best, stall_count = math.inf, 0
@@ -108,7 +108,7 @@ class NewtonSolver(Solver):
         if not functions.closure_groups:
             return q_new, vc
         for _ in range(int(self.options["max_halvings"]) + 1):
-            vc_new = functions.solve_closures(q_new, vc)
+            vc_new = functions.solve_closures(q_new, vc, q)
             if vc_new is not None:
                 return q_new, vc_new
             q_new = 0.5 * (q + q_new)

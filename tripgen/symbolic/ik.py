@@ -218,16 +218,27 @@ class IKFunctions:
         return casadi.vertcat(*rows)
 
     # --- numeric helpers ------------------------------------------------------------------------
-    def solve_closures(self, q, vc_warm):
-        """The closure groups' virtual coordinates for ``q``, warm-started from ``vc_warm``;
-        None where a closure has no solution (the mechanism cannot take ``q``)."""
+    def solve_closures(self, q, vc_warm, q_warm=None):
+        """The closure groups' virtual coordinates for ``q``, warm-started from ``vc_warm`` (their
+        values at ``q_warm``, if known), in the same assembly mode; None where a closure has no
+        such solution (the mechanism cannot take ``q`` from there)."""
         vc = np.array(vc_warm, dtype=float)
         for g, sl, a_index in self.closure_functions:
             try:
-                vc[sl] = g.closure.solve_virtual([q[i] for i in a_index], vc[sl])
+                vc[sl] = g.closure.solve_virtual(
+                    [q[i] for i in a_index], vc[sl],
+                    None if q_warm is None else [q_warm[i] for i in a_index])
             except ModelError:
                 return None
         return vc
+
+    def initial_q(self):
+        """The solved coordinates' current values in the robot."""
+        if self.coordinates == "virtual":
+            state = self.robot.get_virtual_state()
+            return np.array([state[t][k] for t, k in (n.rsplit(".", 1) for n in self.names)])
+        state = self.robot.get_actuated_state()
+        return np.array([state[n] for n in self.names], dtype=float)
 
     def initial_vc(self):
         """The closure groups' current virtual coordinates in the robot."""
