@@ -289,7 +289,7 @@ def test_continuous_joint_angles_stay_wrapped(rng):
         a = rng.uniform(-math.pi, math.pi)
         result = solver.solve([1.2 * math.cos(a), 1.2 * math.sin(a), 0.0], rng.uniform(-20, 20, 2))
         assert result.converged
-        assert all(-math.pi < v <= math.pi for v in result.q.values())
+        assert all(-math.pi <= v < math.pi for v in result.q.values())
 
 
 def test_triped_leg_lands_on_target_for_same_sign_swings(rng):

@@ -127,9 +127,8 @@ class Solver:
                     quaternions=False):
         """Evaluate the state honestly and package it."""
         q = np.asarray(q, dtype=float)
-        error = np.array(functions.error(q, vc, target), dtype=float).ravel()
-        position_error = float(np.linalg.norm(error[:3][weights[:3] > 0]))
-        orientation_error = float(np.linalg.norm(error[3:][weights[3:] > 0]))
+        position_error, orientation_error, _ = (
+            float(v) for v in np.array(functions.residual(q, vc, target, weights)).ravel())
         tol_p, tol_o = self.tolerances()
         converged = status != "unreachable_seed" and position_error <= tol_p and \
             orientation_error <= tol_o

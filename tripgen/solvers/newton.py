@@ -6,7 +6,7 @@ which the C template reproduces:
 1. Attempt 0 starts from the seed clamped into the limits; attempt ``k ≥ 1`` from point ``k`` of a
    Halton sequence over the limits box (``[-π, π]`` where unbounded) — deterministic restarts.
 2. An attempt iterates at most ``max_iterations`` steps.  After each step unbounded revolute
-   coordinates are wrapped into (−π, π], quaternion joints are normalised, and closure groups are
+   coordinates are wrapped into [−π, π), quaternion joints are normalised, and closure groups are
    re-solved from the previous state (a step the mechanism cannot take is halved, up to
    ``max_halvings`` times).
 3. It ends when both residuals are within the tolerances (converged), or it stalls: the weighted
@@ -43,6 +43,7 @@ class NewtonSolver(Solver):
         box_lo, box_hi = sampling_box(lower, upper)
         tol_p, tol_o = self.tolerances()
         vc_start, q_start = functions.initial_vc(), functions.initial_q()
+        max_iterations = int(opts["max_iterations"])
         best = None          # (weighted error, q, vc)
         iterations = restarts = 0
         for attempt in range(int(opts["max_restarts"]) + 1):
@@ -56,12 +57,12 @@ class NewtonSolver(Solver):
             if vc is None:
                 continue
             stall_best, stall_count = math.inf, 0
-            for _ in range(int(opts["max_iterations"]) + 1):
-                error = np.array(functions.error(q, vc, target), dtype=float).ravel()
-                weighted = float(np.linalg.norm(weights * error))
+            for iteration in range(max_iterations + 1):
+                q_new, res = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
+                position, orientation, weighted = np.array(res, dtype=float).ravel()
                 if best is None or weighted < best[0]:
                     best = (weighted, q.copy(), vc.copy())
-                if self._within(error, weights, tol_p, tol_o):
+                if position <= tol_p and orientation <= tol_o:
                     return self.make_result(functions, q, vc, target, weights, iterations,
                                             restarts, "converged", bool(functions.quaternions))
                 if weighted < (1.0 - opts["stall_ratio"]) * stall_best:
@@ -70,9 +71,8 @@ class NewtonSolver(Solver):
                     stall_count += 1
                     if stall_count >= opts["stall_iterations"]:
                         break
-                if _ == int(opts["max_iterations"]):
+                if iteration == max_iterations:
                     break
-                q_new, _err = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
                 iterations += 1
                 q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
                 q, vc = self._close(functions, q, q_new, vc)
@@ -86,22 +86,11 @@ class NewtonSolver(Solver):
                                 restarts, "not_converged", bool(functions.quaternions))
 
     @staticmethod
-    def _within(error, weights, tol_p, tol_o):
-        return np.linalg.norm(error[:3][weights[:3] > 0]) <= tol_p and \
-            np.linalg.norm(error[3:][weights[3:] > 0]) <= tol_o
-
-    @staticmethod
     def _project(functions, q):
-        """Wrap unbounded angles into (−π, π] and normalise quaternion joints."""
-        q = q.copy()
-        for i in functions.wrapped:
-            q[i] = math.pi - math.fmod(math.pi - q[i], 2 * math.pi) if q[i] <= -math.pi \
-                else (q[i] + math.pi) % (2 * math.pi) - math.pi if q[i] > math.pi else q[i]
-        for quad in functions.quaternions:
-            idx = list(quad)
-            norm = np.linalg.norm(q[idx])
-            q[idx] = q[idx] / norm if norm > 1e-12 else [1.0, 0.0, 0.0, 0.0]
-        return q
+        """Wrap unbounded angles into [−π, π) and normalise quaternion joints."""
+        if not functions.wrapped and not functions.quaternions:
+            return np.array(q, dtype=float)
+        return np.array(functions.project(q), dtype=float).ravel()
 
     def _close(self, functions, q, q_new, vc):
         """Re-solve the closure groups at ``q_new``, halving the step while they cannot close."""

@@ -47,6 +47,28 @@ def pose_error(pose, target):
     return casadi.vertcat(position, rotation_vector(rotation))
 
 
+def residuals(error, weights):
+    """SX column (position error m, orientation error rad, weighted error norm): the norms over
+    the axes whose weight is non-zero, and ``|W·err|``."""
+    active = [casadi.if_else(weights[i] > 0, 1.0, 0.0) for i in range(6)]
+    position = casadi.sqrt(sum(active[i] * error[i] ** 2 for i in range(3)))
+    orientation = casadi.sqrt(sum(active[i] * error[i] ** 2 for i in range(3, 6)))
+    return casadi.vertcat(position, orientation, casadi.norm_2(weights * error))
+
+
+def project(q, wrapped, quaternions):
+    """Wrap unbounded angles into [−π, π) and normalise quaternion joints (SX)."""
+    out = [q[i] for i in range(q.numel())]
+    for i in wrapped:
+        out[i] = q[i] - 2 * math.pi * casadi.floor((q[i] + math.pi) / (2 * math.pi))
+    for quad in quaternions:
+        norm = casadi.sqrt(sum(q[i] ** 2 for i in quad))
+        for j, i in enumerate(quad):
+            out[i] = casadi.if_else(norm > 1e-12, q[i] / casadi.fmax(norm, 1e-12),
+                                    1.0 if j == 0 else 0.0)
+    return casadi.vertcat(*out) if out else casadi.SX(0, 1)
+
+
 def damped_step(q, jac, error, weights, lower, upper, damping_min):
     """One weighted, damped, limit-aware Newton step (pure SX expression); see module doc."""
     n = q.numel()
@@ -74,7 +96,9 @@ class IKFunctions:
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;  error(q, vc, target) -> 6×1;
-        step(q, vc, target, weights, lower, upper, damping_min) -> (q_new, error).
+        step(q, vc, target, weights, lower, upper, damping_min) -> (q_new, residuals at q);
+        residual(q, vc, target, weights) -> (position error, orientation error, weighted norm);
+        project(q) -> q with unbounded angles wrapped and quaternions normalised.
     """
 
     def __init__(self, robot, endeffector, coordinates="actuated"):
@@ -193,9 +217,13 @@ class IKFunctions:
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
         self.error = casadi.Function("error", [q, vc, target], [error])
+        res = residuals(error, weights)
         self.step = casadi.Function(
             "ik_step", [q, vc, target, weights, lower, upper, damping_min],
-            [damped_step(q, jac, error, weights, lower, upper, damping_min), error])
+            [damped_step(q, jac, error, weights, lower, upper, damping_min), res])
+        self.residual = casadi.Function("residual", [q, vc, target, weights], [res])
+        self.project = casadi.Function("project", [q], [project(q, self.wrapped,
+                                                                self.quaternions)])
         self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
                                   for g, sl in self.closure_groups]
 

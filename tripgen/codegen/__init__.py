@@ -1,0 +1,1 @@
+"""Model → IR → C text → disk.  ``api.generate`` is the entry point."""

@@ -1,0 +1,110 @@
+"""Every C identifier, macro and file name, derived once from the robot name and model names.
+
+Rules (documented for users in the README):
+
+* ``--name`` (the prefix ``<p>``) must already be a lower-case C identifier: ``[a-z_][a-z0-9_]*``,
+  at most 32 characters, not a C keyword or reserved name; anything else is a usage error.
+* An end-effector name becomes ``<ee>`` by lower-casing it, turning every run of characters other
+  than ``[a-z0-9]`` into one ``_``, stripping leading/trailing ``_`` and prefixing ``ee_`` if it
+  would start with a digit, be empty or be a C keyword.  Names that collide after this get ``_2``,
+  ``_3``, … in model order.
+* Model names that reach C text as strings are escaped as C string literals; in comments, ``*/``
+  and non-printable characters are neutralised, so no model name can end a comment or a string.
+"""
+import re
+
+from ..errors import TripgenError
+
+C_KEYWORDS = frozenset("""
+auto break case char const continue default do double else enum extern float for goto if inline int
+long register restrict return short signed sizeof static struct switch typedef union unsigned void
+volatile while _Bool _Complex _Imaginary _Alignas _Alignof _Atomic _Generic _Noreturn
+_Static_assert _Thread_local bool true false asm fortran main errno assert
+""".split())
+PREFIX_PATTERN = re.compile(r"[a-z_][a-z0-9_]*\Z")
+MAX_PREFIX = 32
+
+
+class NamingError(TripgenError):
+    """A name given on the command line cannot be used as a C prefix."""
+
+
+def check_prefix(name):
+    """Validate ``--name``; returns it unchanged."""
+    if not isinstance(name, str) or not PREFIX_PATTERN.match(name):
+        raise NamingError(f"--name {name!r} is not a lower-case C identifier "
+                          f"([a-z_][a-z0-9_]*), e.g. 'my_arm'")
+    if len(name) > MAX_PREFIX:
+        raise NamingError(f"--name {name!r} is longer than {MAX_PREFIX} characters")
+    if name in C_KEYWORDS or name.startswith("__") or name.startswith("casadi"):
+        raise NamingError(f"--name {name!r} is a C keyword or a reserved name")
+    if name.endswith("_"):
+        raise NamingError(f"--name {name!r} must not end with '_' (symbols are <name>_...)")
+    return name
+
+
+def c_identifier(name):
+    """The lower-case C identifier of a model name (before de-duplication)."""
+    ident = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
+    if not ident or ident[0].isdigit() or ident in C_KEYWORDS:
+        ident = "ee_" + ident
+    return ident
+
+
+def unique_identifiers(names):
+    """``{model name: C identifier}``, de-duplicated with ``_2``, ``_3`` … in the given order."""
+    result, used = {}, set()
+    for name in names:
+        base = c_identifier(name)
+        ident, n = base, 1
+        while ident in used:
+            n += 1
+            ident = f"{base}_{n}"
+        used.add(ident)
+        result[name] = ident
+    return result
+
+
+def c_string(text):
+    """A C string literal (with quotes) whose value is ``text`` encoded as UTF-8."""
+    out = []
+    for byte in text.encode("utf-8"):
+        ch = chr(byte)
+        if ch in "\\\"":
+            out.append("\\" + ch)
+        elif ch == "?":
+            out.append("\\?")          # no trigraphs
+        elif 32 <= byte < 127:
+            out.append(ch)
+        else:
+            out.append(f"\\{byte:03o}")
+    return '"' + "".join(out) + '"'
+
+
+def c_comment(text):
+    """Text safe inside a ``/* */`` comment: printable ASCII, no ``*/`` and no ``/*``."""
+    safe = "".join(ch if 32 <= ord(ch) < 127 else "?" for ch in text)
+    while "*/" in safe or "/*" in safe:
+        safe = safe.replace("*/", "* /").replace("/*", "/ *")
+    return safe
+
+
+class Names:
+    """All C names of one generated robot."""
+
+    def __init__(self, prefix, endeffectors):
+        self.prefix = check_prefix(prefix)
+        self.macro = prefix.upper()
+        self.endeffectors = unique_identifiers(endeffectors)
+
+    def symbol(self, suffix):
+        return f"{self.prefix}_{suffix}"
+
+    def kernel(self, kind, ee):
+        """Name of a casadi-generated kernel, e.g. ``p_k_fk_tool0``."""
+        return f"{self.prefix}_k_{kind}_{self.endeffectors[ee]}"
+
+    @property
+    def files(self):
+        return {"header": f"{self.prefix}.h", "source": f"{self.prefix}.c",
+                "kernels": f"{self.prefix}_kernels.c", "kernels_header": f"{self.prefix}_kernels.h"}
