@@ -1,0 +1,81 @@
+"""The frozen, JSON-serialisable description of what is generated.  Templates see only this."""
+import hashlib
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Optional, Tuple
+
+# generation-time bounds: the worst-case work of one IK call is fixed when the code is generated
+MAX_ITERATIONS = 1000
+MAX_RESTARTS = 32
+
+DEFAULTS = {
+    "double": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
+               "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
+               "stall_ratio": 0.01},
+    "float": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 2e-5,
+              "tolerance_orientation": 2e-5, "damping": 1e-6, "stall_iterations": 10,
+              "stall_ratio": 0.01},
+}
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    kind: str
+    symbol: str
+    sz_arg: int
+    sz_res: int
+    sz_iw: int
+    sz_w: int
+
+
+@dataclass(frozen=True)
+class EndEffectorSpec:
+    name: str                      # model name
+    ident: str                     # C identifier
+    frame: str                     # the frame it resolves to
+    indices: Tuple[int, ...]       # its coordinates' positions in q
+    coordinate_names: Tuple[str, ...]
+    position_only_default: bool    # fewer than 6 coordinates: options NULL means position only
+    has_project: bool
+    restart_seeds: Tuple[Tuple[float, ...], ...]    # MAX_RESTARTS rows, one per restart
+    kernels: Tuple[KernelSpec, ...]
+
+    def kernel(self, kind):
+        return next(k for k in self.kernels if k.kind == kind)
+
+
+@dataclass(frozen=True)
+class GenSpec:
+    prefix: str
+    macro: str
+    real: str                      # "float" or "double"
+    model: str                     # how the model was named (for the banner)
+    nq: int
+    nv: int
+    actuated_names: Tuple[str, ...]
+    lower: Tuple[Optional[float], ...]   # None: unbounded (-INFINITY)
+    upper: Tuple[Optional[float], ...]   # None: unbounded (INFINITY)
+    endeffectors: Tuple[EndEffectorSpec, ...]
+    defaults: Tuple[Tuple[str, float], ...]
+    max_iterations: int = MAX_ITERATIONS
+    max_restarts: int = MAX_RESTARTS
+    tripgen_version: str = ""
+    casadi_version: str = ""
+    model_hash: str = ""
+    files: Tuple[Tuple[str, str], ...] = field(default_factory=tuple)
+
+    def to_json(self):
+        return json.dumps(asdict(self), sort_keys=True, separators=(",", ":"))
+
+
+def bound(value):
+    return None if math.isinf(value) else float(value)
+
+
+def model_hash(spec_json, kernel_texts):
+    """SHA-256 over the IR (without the hash) and the kernels' casadi expressions."""
+    digest = hashlib.sha256(spec_json.encode())
+    for text in kernel_texts:
+        digest.update(text.encode())
+    return digest.hexdigest()

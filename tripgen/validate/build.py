@@ -1,0 +1,56 @@
+"""Build a generated directory into a Python extension with cffi (API mode, out of line).
+
+The extension is compiled in a temporary directory (or one the caller names), never in the
+generated directory or the source tree, and loaded from there.
+"""
+import importlib.util
+import json
+import os
+import sys
+import tempfile
+
+from ..errors import TripgenError
+
+
+class ValidationError(TripgenError):
+    """A generated directory cannot be built or loaded."""
+
+
+def read_manifest(directory):
+    path = os.path.join(directory, "tripgen.json")
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return json.load(handle)
+    except FileNotFoundError:
+        raise ValidationError(f"{directory}: no tripgen.json; is this a directory tripgen "
+                              f"generated?") from None
+    except (OSError, ValueError) as exc:
+        raise ValidationError(f"{path}: cannot be read: {exc}") from None
+
+
+def build(directory, cdef, build_dir=None):
+    """Compile ``directory``'s C files with cffi; returns the loaded module (``.lib``, ``.ffi``)."""
+    import cffi
+
+    manifest = read_manifest(directory)
+    prefix = manifest["name"]
+    directory = os.path.abspath(directory)
+    sources = [os.path.join(directory, f) for f in (f"{prefix}.c", f"{prefix}_kernels.c")]
+    for source in sources:
+        if not os.path.isfile(source):
+            raise ValidationError(f"{directory}: {os.path.basename(source)} is missing")
+    build_dir = build_dir or tempfile.mkdtemp(prefix=f"tripgen_{prefix}_")
+    module_name = f"_tripgen_validate_{prefix}_{manifest['model_hash'][:12]}_{manifest['real']}"
+    ffi = cffi.FFI()
+    ffi.cdef(cdef)
+    ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
+                   include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
+    try:
+        library = ffi.compile(tmpdir=build_dir, verbose=False)
+    except Exception as exc:   # a compiler failure: name the directory, keep the message short
+        raise ValidationError(f"{directory}: the generated C does not build: {exc}") from exc
+    spec = importlib.util.spec_from_file_location(module_name, library)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    sys.modules.setdefault(module_name, module)
+    return module
