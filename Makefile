@@ -1,11 +1,11 @@
-# Quick start:  make demo  (set up, then run tripgen on the shipped examples)
+# Quick start:  make demo  (set up, then generate and validate C for the shipped UR5-like arm)
 #               make test  (set up, then run every test)
 PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean
+.PHONY: demo test venv clean generate check-generated
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -16,11 +16,18 @@ $(STAMP): pyproject.toml
 venv: $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/tripgen info tripgen.robots:triped_leg
 	$(BIN)/tripgen info tripgen/robots/ur5.urdf
+	$(BIN)/tripgen generate tripgen/robots/ur5.urdf --name ur5 --out build/demo/ur5 --validate
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+# regenerate the committed C of the example robots / fail if it is stale
+generate: $(STAMP)
+	$(BIN)/python -m tripgen.robots.examples generated
+
+check-generated: $(STAMP)
+	$(BIN)/python -m tripgen.robots.examples generated --check
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -31,6 +31,7 @@ import copy
 import math
 import os
 import platform
+import subprocess
 import sys
 import time
 import zlib
@@ -210,11 +211,27 @@ def describe_failures(row):
     return "; ".join(parts)
 
 
+def source_version():
+    """The tripgen checkout's commit and whether its solver/model sources have local changes."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(tripgen.__file__)))
+    try:
+        commit = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True, check=True).stdout.strip()
+        changed = subprocess.run(["git", "-C", root, "status", "--porcelain", "--", "tripgen"],
+                                 capture_output=True, text=True, check=True).stdout.split("\n")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+    changed = [line[3:] for line in changed if line.strip()]
+    return f"commit {commit}" + (f" + uncommitted changes in {', '.join(changed)}" if changed
+                                 else "")
+
+
 def environment():
     return [f"- machine: {platform.platform()}, {platform.machine()}, "
             f"{os.cpu_count()} CPUs ({platform.processor() or 'processor unknown'})",
             f"- python {platform.python_version()} ({platform.python_implementation()}), "
-            f"numpy {np.__version__}, casadi {casadi.__version__}, tripgen {tripgen.__version__}"]
+            f"numpy {np.__version__}, casadi {casadi.__version__}, tripgen {tripgen.__version__}",
+            f"- tripgen source: {source_version()}"]
 
 
 def main(argv=None):

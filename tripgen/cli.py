@@ -1,6 +1,7 @@
 """The ``tripgen`` command line.
 
-Exit codes: 0 success, 2 usage error, 3 model error.  Errors are one line on stderr, never a
+Exit codes: 0 success, 1 stale (check) or failed validation, 2 usage error (a bad ``--name`` or an
+output directory that cannot be written included), 3 model error.  Errors are one line on stderr, never a
 traceback.
 """
 import argparse
@@ -10,6 +11,9 @@ import sys
 import numpy as np
 
 from . import __version__
+from .codegen.api import generate
+from .codegen.naming import NamingError, check_prefix
+from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
 from .loading import load_robot
 from .model import forward_kinematics
@@ -51,6 +55,57 @@ def _info(args):
     return EXIT_OK
 
 
+def _render(args):
+    check_prefix(args.name)        # a bad --name is a usage error, before the model is loaded
+    robot = load_robot(args.model)
+    return generate(robot, args.name, args.endeffector, args.real, args.model)
+
+
+def _generate(args):
+    files = _render(args)
+    changed = write_files(files, args.out)
+    print(f"tripgen: {args.out}: {len(changed)} of {len(files)} files written"
+          + (f" ({', '.join(changed)})" if changed else ", all up to date"))
+    if args.validate:
+        return _run_validation(args.out)
+    return EXIT_OK
+
+
+def _check(args):
+    files = _render(args)
+    stale = stale_files(files, args.out)
+    if stale:
+        print(f"tripgen: {args.out} is stale; regenerate it. Files that would change:")
+        for name in stale:
+            print(f"  {name}")
+        return EXIT_STALE
+    print(f"tripgen: {args.out} is up to date ({len(files)} files)")
+    return EXIT_OK
+
+
+def _validate(args):
+    return _run_validation(args.directory, args.model, args.samples)
+
+
+def _run_validation(directory, model=None, samples=200):
+    from .validate.compare import validate_directory
+    robot = load_robot(model) if model else None
+    report = validate_directory(directory, robot=robot, samples=samples)
+    print(report.table())
+    return EXIT_OK if report.passed else EXIT_STALE
+
+
+def _add_generation_arguments(parser):
+    parser.add_argument("model", help="a .urdf file, path/to/file.py:attribute or "
+                                      "package.module:attribute")
+    parser.add_argument("--name", required=True, help="C prefix <p>: a lower-case C identifier")
+    parser.add_argument("--out", required=True, help="output directory")
+    parser.add_argument("--endeffector", action="append", metavar="EE",
+                        help="an end effector to generate (repeatable); default: every leaf frame")
+    parser.add_argument("--real", choices=("float", "double"), default="double",
+                        help="the C floating-point type (default double)")
+
+
 def build_parser():
     parser = _Parser(prog="tripgen", description="Kinematics of rigid mechanisms as "
                                                  "dependency-free C.")
@@ -60,6 +115,22 @@ def build_parser():
     info.add_argument("model", help="a .urdf file, path/to/file.py:attribute or "
                                     "package.module:attribute")
     info.set_defaults(run=_info)
+    gen = verbs.add_parser("generate", help="generate C for a model (atomic, only what changed)")
+    _add_generation_arguments(gen)
+    gen.add_argument("--validate", action="store_true",
+                     help="then build the output through cffi and compare it with the model")
+    gen.set_defaults(run=_generate)
+    check = verbs.add_parser("check", help="exit 1, listing the files, if generate would change "
+                                           "the output directory")
+    _add_generation_arguments(check)
+    check.set_defaults(run=_check)
+    validate = verbs.add_parser("validate", help="build a generated directory through cffi and "
+                                                 "compare every function with the model")
+    validate.add_argument("directory")
+    validate.add_argument("--model", help="the model (default: the one recorded in "
+                                          "DIR/tripgen.json)")
+    validate.add_argument("--samples", type=int, default=200, help="random states per function")
+    validate.set_defaults(run=_validate)
     return parser
 
 
@@ -67,6 +138,9 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
+    except (NamingError, OutputError) as exc:
+        print(f"tripgen: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
     except TripgenError as exc:
         print(f"tripgen: error: {exc}", file=sys.stderr)
         return EXIT_MODEL

@@ -60,6 +60,8 @@ class NewtonSolver(Solver):
             for iteration in range(max_iterations + 1):
                 q_new, res = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
                 position, orientation, weighted = np.array(res, dtype=float).ravel()
+                if not math.isfinite(weighted):
+                    break
                 if best is None or weighted < best[0]:
                     best = (weighted, q.copy(), vc.copy())
                 if position <= tol_p and orientation <= tol_o:

@@ -1,0 +1,111 @@
+"""The only code that writes generated files: atomic, and only what changed.
+
+Every file is rendered before the first byte is written.  All changed files are first written to
+temporary files in the output directory; only then are they renamed over the old ones, and if a
+rename fails the files already replaced are restored from backups, so the directory holds either
+the old generation or the new one, never a mix.  A new output directory is staged complete in a
+sibling temporary directory and renamed into place.
+"""
+import os
+import shutil
+import tempfile
+
+from ..errors import TripgenError
+
+
+class OutputError(TripgenError):
+    """The output directory cannot be written."""
+
+
+def stale_files(files, out_dir):
+    """Relative paths of ``files`` whose content on disk differs (or that are missing)."""
+    stale = []
+    for relative, text in sorted(files.items()):
+        path = os.path.join(out_dir, relative)
+        try:
+            with open(path, "rb") as handle:
+                if handle.read() == text.encode("utf-8"):
+                    continue
+        except (FileNotFoundError, IsADirectoryError, NotADirectoryError):
+            pass
+        except OSError as exc:
+            raise OutputError(f"{path}: cannot be read: {exc.strerror}") from None
+        stale.append(relative)
+    return stale
+
+
+def write_files(files, out_dir):
+    """Write ``{relative path: text}`` into ``out_dir``; returns the paths that changed."""
+    out_dir = os.path.abspath(out_dir)
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise OutputError(f"output directory {out_dir} is a file")
+    changed = stale_files(files, out_dir) if os.path.isdir(out_dir) else sorted(files)
+    if not changed:
+        return []
+    try:
+        if not os.path.isdir(out_dir):
+            _write_new_directory(files, out_dir)
+        else:
+            _replace_files(out_dir, {relative: files[relative] for relative in changed})
+    except PermissionError as exc:
+        raise OutputError(f"output directory {out_dir} is not writable "
+                          f"({exc.filename}: {exc.strerror})") from None
+    except OSError as exc:
+        raise OutputError(f"cannot write into {out_dir}: {exc.strerror} "
+                          f"({exc.filename})") from None
+    return changed
+
+
+def _write_new_directory(files, out_dir):
+    parent = os.path.dirname(out_dir)
+    os.makedirs(parent, exist_ok=True)
+    staging = tempfile.mkdtemp(prefix=".tripgen-", dir=parent)
+    try:
+        for relative, text in files.items():
+            path = os.path.join(staging, relative)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "w", encoding="utf-8", newline="\n") as handle:
+                handle.write(text)
+        os.chmod(staging, 0o777 & ~_umask())
+        os.rename(staging, out_dir)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+
+
+def _replace_files(out_dir, files):
+    temporaries, backups, replaced = {}, {}, []
+    try:
+        for relative, text in files.items():
+            path = os.path.join(out_dir, relative)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            handle, temporary = tempfile.mkstemp(prefix=".tripgen-", dir=os.path.dirname(path))
+            temporaries[relative] = temporary
+            with os.fdopen(handle, "w", encoding="utf-8", newline="\n") as stream:
+                stream.write(text)
+            os.chmod(temporary, 0o666 & ~_umask())
+            if os.path.isfile(path):
+                backup = temporary + ".old"
+                shutil.copy2(path, backup)
+                backups[relative] = backup
+        for relative, temporary in temporaries.items():
+            os.replace(temporary, os.path.join(out_dir, relative))
+            replaced.append(relative)
+    except BaseException:
+        for relative in replaced:   # put the previous generation back
+            path = os.path.join(out_dir, relative)
+            if relative in backups:
+                os.replace(backups.pop(relative), path)
+            else:
+                os.unlink(path)
+        raise
+    finally:
+        for path in list(temporaries.values()) + list(backups.values()):
+            if os.path.exists(path):
+                os.unlink(path)
+
+
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

@@ -1,0 +1,247 @@
+"""Compare a generated directory, loaded through cffi, with the Python model.
+
+``validate_directory`` checks every generated function: FK and Jacobians on seeded random states
+and degenerate ones (zeros, ±π/2, π, the limits), IK against the Python reference solver (the same
+algorithm: in double the same iterations and the same answer), and the status codes of bad input.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from ..codegen import emit
+from ..codegen.api import build_spec
+from ..loading import load_robot
+from ..model import forward_kinematics
+from ..solvers import NewtonSolver
+from ..utility import Rotation
+from .build import ValidationError, build, read_manifest
+
+TOLERANCE = {"double": 1e-12, "float": 1e-5}
+IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
+
+
+@dataclass
+class Check:
+    function: str
+    cases: int
+    max_error: float
+    tolerance: float
+    passed: bool
+    note: str = ""
+
+
+@dataclass
+class Report:
+    directory: str
+    real: str
+    checks: List[Check] = field(default_factory=list)
+
+    @property
+    def passed(self):
+        return all(c.passed for c in self.checks)
+
+    def table(self):
+        lines = [f"validation of {self.directory} ({self.real})",
+                 f"{'function':<34} {'cases':>6} {'max error':>11} {'tolerance':>10}  result",
+                 "-" * 78]
+        for c in self.checks:
+            lines.append(f"{c.function:<34} {c.cases:>6} {c.max_error:>11.3g} {c.tolerance:>10.3g}  "
+                         f"{'ok' if c.passed else 'FAIL'}{'  ' + c.note if c.note else ''}")
+        lines.append(f"{sum(c.passed for c in self.checks)} passed, "
+                     f"{sum(not c.passed for c in self.checks)} failed")
+        return "\n".join(lines)
+
+
+class Generated:
+    """A generated directory loaded through cffi, with numpy-friendly calls."""
+
+    def __init__(self, directory, spec, build_dir=None):
+        self.spec = spec
+        module = build(directory, emit.render("cffi/PREFIX_cdef.h.j2", spec), build_dir)
+        self.ffi, self.lib = module.ffi, module.lib
+        self.real = spec.real
+        self.ctype = spec.real
+        self.p = spec.prefix
+
+    def array(self, values, n=None):
+        values = list(np.asarray(values, dtype=float).ravel())
+        return self.ffi.new(f"{self.ctype}[{n or len(values)}]", values)
+
+    def call(self, name, ee, *args):
+        return getattr(self.lib, f"{self.p}_{name}_{ee}")(*args)
+
+    def fk(self, ee, q):
+        pose = self.ffi.new(f"{self.ctype}[16]")
+        status = self.call("fk", ee, self.array(q), pose)
+        return status, np.array(list(pose)).reshape(4, 4, order="F")
+
+    def jacobian(self, ee, q):
+        jac = self.ffi.new(f"{self.ctype}[{6 * self.spec.nq}]")
+        status = self.call("jacobian", ee, self.array(q), jac)
+        return status, np.array(list(jac)).reshape(6, self.spec.nq, order="F")
+
+    def options(self):
+        opts = self.ffi.new(f"{self.p}_ik_options_t *")
+        getattr(self.lib, f"{self.p}_ik_options_default")(opts)
+        return opts
+
+    def ik(self, ee, target, seed, options=None):
+        out = self.ffi.new(f"{self.ctype}[{self.spec.nq}]")
+        result = self.ffi.new(f"{self.p}_ik_result_t *")
+        status = self.call("ik", ee, self.array(target.ravel(order="F")), self.array(seed),
+                           options if options is not None else self.ffi.NULL, out, result)
+        return status, np.array(list(out)), result
+
+
+def sample_states(spec, rng, count):
+    lower = np.array([-math.inf if v is None else v for v in spec.lower])
+    upper = np.array([math.inf if v is None else v for v in spec.upper])
+    lo = np.where(np.isfinite(lower), lower, -math.pi)
+    hi = np.where(np.isfinite(upper), upper, math.pi)
+    states = [lo + rng.random(spec.nq) * (hi - lo) for _ in range(count)]
+    degenerate = [np.zeros(spec.nq), np.full(spec.nq, math.pi / 2), np.full(spec.nq, -math.pi / 2),
+                  np.full(spec.nq, math.pi), np.clip(np.zeros(spec.nq), lo, hi), lo.copy(),
+                  hi.copy()]
+    return states, degenerate
+
+
+def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=0,
+                       build_dir=None):
+    """Build ``directory`` and compare it with its model; returns a :class:`Report`."""
+    manifest = read_manifest(directory)
+    if robot is None:
+        robot = load_robot(manifest["model"])
+    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
+                         manifest["model"])
+    if spec.model_hash != manifest["model_hash"]:
+        raise ValidationError(f"{directory}: the generated code is stale: it was generated from a "
+                              f"different model (hash {manifest['model_hash'][:12]}, the model "
+                              f"now hashes to {spec.model_hash[:12]}); regenerate it")
+    generated = Generated(directory, spec, build_dir)
+    report = Report(directory, spec.real)
+    rng = np.random.default_rng(seed)
+    states, degenerate = sample_states(spec, rng, samples)
+    tolerance = TOLERANCE[spec.real]
+    for ee in spec.endeffectors:
+        _check_fk_and_jacobian(report, generated, robot, spec, ee, states + degenerate, tolerance)
+        _check_ik(report, generated, robot, spec, ee, rng, ik_samples)
+        _check_bad_input(report, generated, spec, ee)
+    return report
+
+
+def _set(robot, spec, q):
+    robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
+
+
+def _check_fk_and_jacobian(report, generated, robot, spec, ee, states, tolerance):
+    columns = [robot.actuated_names.index(n) for n in spec.actuated_names]
+    fk_error = jac_error = 0.0
+    statuses = set()
+    for q in states:
+        if spec.real == "float":
+            q = q.astype(np.float32).astype(float)   # compare at the inputs C really sees
+        _set(robot, spec, q)
+        status, pose = generated.fk(ee.ident, q)
+        statuses.add(status)
+        reference = forward_kinematics(robot, ee.frame)
+        fk_error = max(fk_error, _relative(pose, reference))
+        status, jac = generated.jacobian(ee.ident, q)
+        statuses.add(status)
+        reference = robot.jacobian(ee.frame)[:, columns]
+        jac_error = max(jac_error, _relative(jac, reference))
+    ok = statuses == {0}
+    report.checks.append(Check(f"{spec.prefix}_fk_{ee.ident}", len(states), fk_error, tolerance,
+                               ok and fk_error <= tolerance))
+    report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
+                               tolerance, ok and jac_error <= tolerance))
+
+
+def _relative(actual, reference):
+    """Absolute error for entries up to 1, relative beyond."""
+    scale = np.maximum(1.0, np.abs(reference))
+    return float(np.max(np.abs(actual - reference) / scale))
+
+
+def _check_ik(report, generated, robot, spec, ee, rng, count):
+    options = dict(spec.defaults)
+    full = not ee.position_only_default
+    solver = NewtonSolver(robot, ee.frame, orientation=full,
+                          options={k: options[k] for k in NewtonSolver.default_options
+                                   if k in options})
+    states, _ = sample_states(spec, rng, count)
+    seed = np.zeros(spec.nq)
+    converged = false_claims = 0
+    iteration_mismatch = 0
+    state_error = 0.0
+    tol_p, tol_o = options["tolerance_position"], options["tolerance_orientation"]
+    for q in states:
+        _set(robot, spec, q)
+        target = forward_kinematics(robot, ee.frame)
+        status, q_out, result = generated.ik(ee.ident, target, seed)
+        ok = status == 0
+        converged += ok
+        _set(robot, spec, q_out)
+        pose = forward_kinematics(robot, ee.frame)
+        position = np.linalg.norm(pose[:3, 3] - target[:3, 3])
+        orientation = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
+                                     .as_rotvec()) if full else 0.0
+        slack = 10.0 if spec.real == "float" else 1.0 + 1e-6
+        if ok and (position > slack * tol_p or orientation > slack * tol_o):
+            false_claims += 1
+        if not _within_limits(spec, q_out, np.float32 if spec.real == "float" else float):
+            false_claims += 1
+        if spec.real == "double":
+            local_seed = seed[list(ee.indices)]
+            reference = solver.solve(target if full else target[:3, 3], local_seed)
+            if reference.iterations != result.iterations or reference.converged != ok:
+                iteration_mismatch += 1
+            state_error = max(state_error, float(np.max(np.abs(
+                q_out[list(ee.indices)] - np.array(list(reference.q.values()))))))
+    rate = converged / count
+    note = f"{100 * rate:.1f}% converged, {false_claims} false claims"
+    if spec.real == "double":
+        note += f", {iteration_mismatch} iteration mismatches vs Python"
+    tolerance = IK_STATE_TOLERANCE[spec.real]
+    passed = false_claims == 0 and (tolerance is None or (state_error <= tolerance and
+                                                          iteration_mismatch == 0))
+    report.checks.append(Check(f"{spec.prefix}_ik_{ee.ident}", count, state_error,
+                               tolerance if tolerance is not None else math.nan, passed, note))
+
+
+def _within_limits(spec, q, real):
+    """Within the limits as the generated code stores them (rounded to its precision)."""
+    for value, lower, upper in zip(q, spec.lower, spec.upper):
+        if (lower is not None and value < float(real(lower))) or \
+                (upper is not None and value > float(real(upper))):
+            return False
+    return True
+
+
+def _check_bad_input(report, generated, spec, ee):
+    ffi, nq = generated.ffi, spec.nq
+    nan_q = generated.array([math.nan] * nq)
+    good_q = generated.array([0.0] * nq)
+    pose = ffi.new(f"{generated.ctype}[16]")
+    expect = [
+        (generated.call("fk", ee.ident, ffi.NULL, pose), 1),
+        (generated.call("fk", ee.ident, good_q, ffi.NULL), 1),
+        (generated.call("fk", ee.ident, nan_q, pose), 2),
+        (generated.call("jacobian", ee.ident, nan_q,
+                        ffi.new(f"{generated.ctype}[{6 * nq}]")), 2),
+    ]
+    target = generated.array(np.eye(4).ravel())
+    out = ffi.new(f"{generated.ctype}[{nq}]")
+    expect.append((generated.call("ik", ee.ident, target, ffi.NULL, ffi.NULL, out, ffi.NULL), 1))
+    expect.append((generated.call("ik", ee.ident, generated.array([math.inf] * 16), good_q,
+                                  ffi.NULL, out, ffi.NULL), 2))
+    options = generated.options()
+    options.max_iterations = -1
+    expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL), 6))
+    options = generated.options()
+    options.tolerance_position = math.nan
+    expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL), 2))
+    wrong = sum(status != code for status, code in expect)
+    report.checks.append(Check(f"{spec.prefix}_* bad input statuses", len(expect), float(wrong),
+                               0.0, wrong == 0))
