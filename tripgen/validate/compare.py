@@ -101,9 +101,10 @@ def sample_states(spec, rng, count):
     lo = np.where(np.isfinite(lower), lower, -math.pi)
     hi = np.where(np.isfinite(upper), upper, math.pi)
     states = [lo + rng.random(spec.nq) * (hi - lo) for _ in range(count)]
-    degenerate = [np.zeros(spec.nq), np.full(spec.nq, math.pi / 2), np.full(spec.nq, -math.pi / 2),
-                  np.full(spec.nq, math.pi), np.clip(np.zeros(spec.nq), lo, hi), lo.copy(),
-                  hi.copy()]
+    # degenerate states, clamped into the limits: a mechanism's mappings may not exist outside
+    degenerate = [np.clip(q, lo, hi) for q in
+                  (np.zeros(spec.nq), np.full(spec.nq, math.pi / 2), np.full(spec.nq, -math.pi / 2),
+                   np.full(spec.nq, math.pi), lo.copy(), hi.copy())]
     return states, degenerate
 
 
