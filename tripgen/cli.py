@@ -6,6 +6,7 @@ traceback.
 """
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
@@ -95,6 +96,24 @@ def _run_validation(directory, model=None, samples=200):
     return EXIT_OK if report.passed else EXIT_STALE
 
 
+def _glue(args):
+    from importlib import resources
+    if args.what == "deps":
+        # every file of tripgen that shapes its output: a build regenerates when one changes
+        import tripgen
+        roots = [os.path.dirname(tripgen.__file__), str(resources.files("tripgen.templates"))]
+        paths = set()
+        for root in roots:
+            for folder, _, names in os.walk(root):
+                paths.update(os.path.join(folder, n) for n in names
+                             if n.endswith((".py", ".j2", ".urdf")))
+        print("\n".join(sorted(paths)))
+    else:
+        name = {"cmake": "tripgen.cmake", "make": "tripgen.mk"}[args.what]
+        print(resources.files("tripgen.templates").joinpath("glue", name))
+    return EXIT_OK
+
+
 def _add_generation_arguments(parser):
     parser.add_argument("model", help="a .urdf file, path/to/file.py:attribute or "
                                       "package.module:attribute")
@@ -131,6 +150,10 @@ def build_parser():
                                           "DIR/tripgen.json)")
     validate.add_argument("--samples", type=int, default=200, help="random states per function")
     validate.set_defaults(run=_validate)
+    glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, or "
+                                         "(deps) the files a build should depend on")
+    glue.add_argument("what", choices=("cmake", "make", "deps"))
+    glue.set_defaults(run=_glue)
     return parser
 
 

@@ -1,0 +1,25 @@
+# A firmware-style project whose build regenerates its robot's kinematics with tripgen.
+#   cmake -S examples/firmware-cmake -B build/firmware && cmake --build build/firmware
+#   build/firmware/arm_firmware
+cmake_minimum_required(VERSION 3.16)
+project(arm_firmware C)
+
+set(ARM_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/../../tripgen/robots/ur5.urdf CACHE FILEPATH
+    "the robot model tripgen generates the kinematics of")
+set(ARM_REAL float CACHE STRING "float or double")
+
+if(NOT TRIPGEN_EXECUTABLE)
+  find_program(TRIPGEN_EXECUTABLE tripgen REQUIRED)
+endif()
+execute_process(COMMAND ${TRIPGEN_EXECUTABLE} glue cmake OUTPUT_VARIABLE TRIPGEN_CMAKE
+                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+include(${TRIPGEN_CMAKE})
+
+tripgen_generate(arm_kinematics MODEL ${ARM_MODEL} NAME arm
+                 OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/arm REAL ${ARM_REAL}
+                 ENDEFFECTORS tool0)
+
+add_executable(arm_firmware main.c)
+set_property(TARGET arm_firmware PROPERTY C_STANDARD 99)
+target_compile_options(arm_firmware PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
+target_link_libraries(arm_firmware PRIVATE arm_kinematics)

@@ -1,0 +1,78 @@
+"""Build glue and packaging: CMake and Make projects regenerate through tripgen; the wheel works
+outside the source tree."""
+import glob
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TRIPGEN = os.path.join(os.path.dirname(sys.executable), "tripgen")
+UR5 = os.path.join(ROOT, "tripgen", "robots", "ur5.urdf")
+
+
+def run(command, **kwargs):
+    result = subprocess.run(command, capture_output=True, text=True, **kwargs)
+    assert result.returncode == 0, f"{command} failed:\n{result.stdout}\n{result.stderr}"
+    return result.stdout + result.stderr
+
+
+def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_path):
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake is not installed (apt-get install cmake)")
+    model = tmp_path / "arm.urdf"
+    shutil.copy(UR5, model)
+    build = tmp_path / "build"
+    run(["cmake", "-S", os.path.join(ROOT, "examples", "firmware-cmake"), "-B", str(build),
+         f"-DTRIPGEN_EXECUTABLE={TRIPGEN}", f"-DARM_MODEL={model}"])
+    first = run(["cmake", "--build", str(build)])
+    assert "tripgen: generating arm" in first
+    output = run([str(build / "arm_firmware")])
+    assert "ik status 0" in output
+    again = run(["cmake", "--build", str(build)])
+    assert "tripgen: generating" not in again
+    model.write_text(model.read_text().replace('xyz="0 0 0.0823"', 'xyz="0 0 0.2"'))
+    third = run(["cmake", "--build", str(build)])
+    assert "tripgen: generating arm" in third
+    assert run([str(build / "arm_firmware")]) != output
+
+
+def test_make_fragment_builds_and_regenerates(tmp_path):
+    model = tmp_path / "arm.urdf"
+    shutil.copy(UR5, model)
+    (tmp_path / "main.c").write_text(
+        '#include "arm.h"\nint main(void) { arm_real_t q[ARM_NQ] = {0}, pose[16];\n'
+        'return arm_fk_tool0(q, pose); }\n')
+    glue = run([TRIPGEN, "glue", "make"]).strip()
+    (tmp_path / "Makefile").write_text(
+        f"TRIPGEN := {TRIPGEN}\ninclude {glue}\n"
+        f"$(eval $(call tripgen_generate,arm,arm.urdf,gen/arm,--endeffector tool0,arm.urdf))\n"
+        "app: main.c $(arm_SOURCES)\n"
+        "\t$(CC) -std=c99 -I$(arm_INCLUDE) main.c $(arm_SOURCES) -lm -o $@\n")
+    first = run(["make", "app"], cwd=tmp_path)
+    assert "generate arm.urdf" in first
+    run([str(tmp_path / "app")])
+    assert "generate" not in run(["make", "app"], cwd=tmp_path)
+    os.utime(model, None)
+    model.write_text(model.read_text() + "\n")
+    assert "generate arm.urdf" in run(["make", "app"], cwd=tmp_path)
+
+
+def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
+    dist = tmp_path / "dist"
+    run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-w", str(dist),
+         ROOT])
+    wheel = glob.glob(str(dist / "tripgen-*.whl"))[0]
+    listing = run([sys.executable, "-m", "zipfile", "-l", wheel])
+    assert "tripgen/templates/c/PREFIX.c.j2" in listing and "tripgen/robots/ur5.urdf" in listing
+    venv = tmp_path / "venv"
+    run([sys.executable, "-m", "venv", str(venv)])
+    run([str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", wheel])
+    work = tmp_path / "elsewhere"
+    work.mkdir()
+    run([str(venv / "bin" / "tripgen"), "generate", "tripgen.robots:panda", "--name", "arm",
+         "--out", "out", "--real", "float"], cwd=work)
+    run(["gcc", "-std=c99", "-c", "out/arm.c", "-o", "arm.o"], cwd=work)
+    assert os.path.exists(work / "out" / "arm_kernels.c")
