@@ -1,0 +1,166 @@
+"""Generated C: IK success rate and time per solve, timed in a C loop; FK and Jacobian time.
+
+Run: python benchmarks/ik_c.py [--n 1000] [--out benchmarks/ik_c.md]
+
+For each arm (UR5-like, Panda-like) and precision, N random reachable full-pose targets (FK of
+uniform random states inside the limits, fixed seed) are solved from one fixed seed configuration
+(all zeros) with the default options.  The C program times every call with CLOCK_MONOTONIC;
+Python then checks each answer with its own model: a solve counts as a success only if its status
+is OK and the pose really is within 1e-6 m / 1e-6 rad (double; float: within the float defaults).
+Figures are printed, not asserted.
+"""
+import argparse
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+import casadi
+from tripgen import forward_kinematics
+from tripgen.codegen.api import generate
+from tripgen.codegen.write import write_files
+from tripgen.robots import panda, ur5
+from tripgen.utility import Rotation
+
+HARNESS = r"""
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "{p}.h"
+
+static double now(void) {{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}}
+
+int main(int argc, char **argv) {{
+    FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");
+    int n = atoi(argv[3]), k, i, status;
+    {p}_real_t target[16], seed[{P}_NQ] = {{0}}, q[{P}_NQ], pose[16], jac[6 * {P}_NQ];
+    {p}_ik_result_t result;
+    double t0, t1, fk_time, jac_time;
+    (void)argc;
+    for (k = 0; k < n; ++k) {{
+        double buffer[16];
+        if (fread(buffer, sizeof(double), 16, in) != 16) return 2;
+        for (i = 0; i < 16; ++i) target[i] = ({p}_real_t)buffer[i];
+        t0 = now();
+        status = {p}_ik_{ee}(target, seed, NULL, q, &result);
+        t1 = now();
+        {{
+            double record[3 + {P}_NQ];
+            record[0] = status; record[1] = t1 - t0; record[2] = result.iterations;
+            for (i = 0; i < {P}_NQ; ++i) record[3 + i] = (double)q[i];
+            fwrite(record, sizeof(double), 3 + {P}_NQ, out);
+        }}
+    }}
+    t0 = now();
+    for (k = 0; k < 100000; ++k) {{ q[0] = ({p}_real_t)(k % 7); {p}_fk_{ee}(q, pose); }}
+    fk_time = (now() - t0) / 100000;
+    t0 = now();
+    for (k = 0; k < 100000; ++k) {{ q[0] = ({p}_real_t)(k % 7); {p}_jacobian_{ee}(q, jac); }}
+    jac_time = (now() - t0) / 100000;
+    fwrite(&fk_time, sizeof(double), 1, out);
+    fwrite(&jac_time, sizeof(double), 1, out);
+    fclose(out);
+    return pose[0] > 1e30 || jac[0] > 1e30;
+}}
+"""
+
+CASES = [(ur5, "ur5", "tool0"), (panda, "panda", "panda_hand_tcp")]
+
+
+def sample_targets(build, ee, n, rng):
+    robot = build()
+    names = robot.actuated_names
+    targets = []
+    for _ in range(n):
+        state = {}
+        for name in names:
+            lo, hi = robot.actuated_limits[name]
+            state[name] = rng.uniform(max(lo, -math.pi), min(hi, math.pi)) \
+                if math.isinf(lo) or math.isinf(hi) else rng.uniform(lo, hi)
+        robot.set_actuated_state(state)
+        targets.append(forward_kinematics(robot, ee))
+    return targets
+
+
+def run_case(build, prefix, ee, real, n, workdir):
+    name = prefix + ("f" if real == "float" else "")
+    out = os.path.join(workdir, name)
+    write_files(generate(build(), name, [ee], real), out)
+    harness = os.path.join(workdir, f"{name}_bench.c")
+    with open(harness, "w") as handle:
+        handle.write(HARNESS.format(p=name, P=name.upper(), ee=ee))
+    exe = os.path.join(workdir, f"{name}_bench")
+    subprocess.run(["gcc", "-std=c99", "-O2", "-I", out, harness, os.path.join(out, f"{name}.c"),
+                    os.path.join(out, f"{name}_kernels.c"), "-lm", "-o", exe], check=True)
+    rng = np.random.default_rng(2026)
+    targets = sample_targets(build, ee, n, rng)
+    target_file = os.path.join(workdir, f"{name}_targets.bin")
+    np.array([t.ravel(order="F") for t in targets]).tofile(target_file)
+    result_file = os.path.join(workdir, f"{name}_results.bin")
+    subprocess.run([exe, target_file, result_file, str(n)], check=True)
+    robot = build()
+    nq = len(robot.actuated_names)
+    raw = np.fromfile(result_file)
+    records = raw[:-2].reshape(n, 3 + nq)
+    fk_time, jac_time = raw[-2:]
+    limits = np.array([robot.actuated_limits[k] for k in robot.actuated_names])
+    tol = 1e-6 if real == "double" else 1e-4
+    success = false_claims = outside = 0
+    for target, record in zip(targets, records):
+        q = record[3:]
+        robot.set_actuated_state(dict(zip(robot.actuated_names, q)))
+        pose = forward_kinematics(robot, ee)
+        p_err = np.linalg.norm(pose[:3, 3] - target[:3, 3])
+        o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T).as_rotvec())
+        reached = p_err < tol and o_err < tol
+        slack = 1e-6 if real == "float" else 0.0
+        if np.any(q < limits[:, 0] - slack) or np.any(q > limits[:, 1] + slack):
+            outside += 1
+        if record[0] == 0:
+            success += reached
+            false_claims += not reached
+    times = records[:, 1] * 1e6
+    return {"robot": prefix, "real": real, "n": n, "success": 100.0 * success / n,
+            "false": false_claims, "outside": outside, "median": float(np.median(times)),
+            "p95": float(np.percentile(times, 95)), "max": float(np.max(times)),
+            "iterations": float(np.median(records[:, 2])), "fk": fk_time * 1e9,
+            "jacobian": jac_time * 1e9}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--n", type=int, default=1000)
+    parser.add_argument("--out", help="also write the table to this Markdown file")
+    args = parser.parse_args()
+    lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "
+             f"python {platform.python_version()}, casadi {casadi.__version__}", "",
+             "| robot | real | targets | success % | false OK | outside limits | median µs | "
+             "p95 µs | max µs | median iterations | FK ns | Jacobian ns |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as workdir:
+        for build, prefix, ee in CASES:
+            for real in ("double", "float"):
+                r = run_case(build, prefix, ee, real, args.n, workdir)
+                lines.append(f"| {r['robot']} | {r['real']} | {r['n']} | {r['success']:.1f} | "
+                             f"{r['false']} | {r['outside']} | {r['median']:.1f} | "
+                             f"{r['p95']:.1f} | {r['max']:.0f} | {r['iterations']:.0f} | "
+                             f"{r['fk']:.0f} | {r['jacobian']:.0f} |")
+                print(lines[-1], file=sys.stderr)
+    text = "\n".join(lines)
+    print(text)
+    if args.out:
+        with open(args.out, "w") as handle:
+            handle.write(text + "\n")
+
+
+if __name__ == "__main__":
+    main()
