@@ -12,7 +12,7 @@ from tripgen.cli import main
 from tripgen.codegen import write
 from tripgen.codegen.api import generate
 from tripgen.codegen.naming import NamingError, c_comment, c_identifier, c_string, check_prefix
-from tripgen.robots import examples, geometric_excavator, panda, triped_leg, ur5
+from tripgen.robots import examples, geometric_excavator, panda, ur5
 from tripgen.validate.compare import validate_directory
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -107,7 +107,8 @@ int main(void) {
                                 forward_kinematics(franka, "panda_hand_tcp")[2, 3]], atol=1e-14)
 
 
-@pytest.mark.parametrize("folder", ["ur5", "ur5_float", "panda", "excavator"])
+@pytest.mark.parametrize("folder", ["ur5", "ur5_float", "panda", "excavator", "excavator_closure",
+                                    "triped_leg", "triped_leg_float", "triped"])
 def test_validation_of_examples_passes(folder, tmp_path):
     report = validate_directory(os.path.join(GENERATED, folder), samples=60, ik_samples=30,
                                 build_dir=str(tmp_path))
@@ -149,11 +150,9 @@ def test_hostile_names_generate_compilable_code(tmp_path):
     assert '"a\\"b\\\\c_rz"' in files["evil.c"]
 
 
-def test_unknown_endeffector_closure_groups_and_untraceable_mappings_are_model_errors():
+def test_unknown_endeffector_and_untraceable_mappings_are_model_errors():
     with pytest.raises(ModelError, match="'hand' is not an end effector"):
         generate(ur5(), "ur5", ["hand"])
-    with pytest.raises(ModelError, match="closure equations; generating C for them"):
-        generate(triped_leg(), "leg")
     joint = Transformation("j", {"rz": 0}, ["rz"])
     group = KinematicGroup("g", [joint, Transformation("t", {"tx": 1}, parent=joint)], {"a": 0.0},
                            lambda s, t=None: {"j": {"rz": math.atan(s["a"])}},

@@ -295,7 +295,7 @@ def test_continuous_joint_angles_stay_wrapped(rng):
 def test_triped_leg_lands_on_target_for_same_sign_swings(rng):
     robot = triped_leg()
     solver = NewtonSolver(robot, "A_LL_Joint_FCS")
-    for swings in [(0.3, 0.35), (-0.3, -0.25), (0.4, 0.1), (-0.1, -0.4)]:
+    for swings in [(0.3, 0.33), (-0.3, -0.25), (0.34, 0.1), (-0.1, -0.34)]:
         state = {"swing_left": swings[0], "swing_right": swings[1], "extend_joint_ry": 0.4}
         target = fk_at(triped_leg, state, "A_LL_Joint_FCS")[:3, 3]
         result = solver.solve_actuated(target)

@@ -19,52 +19,108 @@ def default_endeffectors(robot):
     return robot.leaf_frames
 
 
+def _kernel_specs(function_set, functions):
+    """Densify, collect and describe a ``{kind: Function}`` set."""
+    specs = []
+    for kind, function in function_set.items():
+        function = _dense(function)
+        functions.append(function)
+        specs.append(ir.KernelSpec(kind, function.name(), function.sz_arg(), function.sz_res(),
+                                   function.sz_iw(), function.sz_w()))
+    return tuple(specs)
+
+
 def build_spec(robot, name, endeffectors=None, real="double", model=""):
     """The IR and the casadi Functions of the kernels."""
     if real not in REALS:
         raise ModelError(f"real type must be 'float' or 'double', got {real!r}")
     endeffectors = list(endeffectors or default_endeffectors(robot))
-    frames = []
-    for ee in endeffectors:
-        frames.append(robot.resolve_endeffector(ee))
+    frames = [robot.resolve_endeffector(ee) for ee in endeffectors]
     if len(set(endeffectors)) != len(endeffectors):
         raise ModelError(f"end effectors {endeffectors} are given more than once")
-    names = Names(name, endeffectors)
     kernels = KernelSet(robot, endeffectors)
+    names = Names(name, endeffectors, [g.get_name() for g in kernels.groups
+                                       if g.kind in ("closure", "mapped")])
     if not kernels.names:
         raise ModelError(f"no actuated coordinate moves the end effectors {endeffectors}; "
                          f"there is nothing to generate")
     limits = robot.actuated_limits
-    functions, ee_specs = [], []
+    actuated = robot.get_actuated_state()
+    virtual = robot.get_virtual_state()
+    functions = []
+    group_specs, vc_offsets, offset = [], {}, 0
+    for g in kernels.groups:
+        if g.kind not in ("closure", "mapped"):
+            continue
+        kernel_name = lambda kind, g=g: names.group_kernel(kind, g.get_name())  # noqa: E731
+        if g.kind == "closure":
+            fset = kernels.closure_functions(g, kernel_name)
+            vc_offsets[g.get_name()] = offset
+        else:
+            fset = kernels.mapping_functions(g, kernel_name)
+        group_specs.append(ir.GroupSpec(
+            name=g.get_name(), ident=names.groups[g.get_name()], kind=g.kind,
+            q_index=tuple(kernels.names.index(n) for n in g.actuated_names),
+            v_index=tuple(kernels.virtual_keys.index(vk) for vk in g.virtual_keys),
+            vc_start=offset if g.kind == "closure" else -1,
+            actuated_names=tuple(g.actuated_names),
+            virtual_names=tuple(f"{t}.{k}" for t, k in g.virtual_keys),
+            initial_a=tuple(float(actuated[n]) for n in g.actuated_names),
+            initial_v=tuple(float(virtual[t][k]) for t, k in g.virtual_keys),
+            tolerance=_closure_tolerance(g, real), max_iterations=_closure_iterations(g),
+            mode_v=_mode_size(fset.get("mode_v")), mode_a=_mode_size(fset.get("mode_a")),
+            kernels=_kernel_specs(fset, functions)))
+        if g.kind == "closure":
+            offset += len(g.virtual_keys)
+    ee_specs = []
     for ee, frame in zip(endeffectors, frames):
         fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
         problem = kernels.problems[ee]
         box_lo, box_hi = sampling_box(problem.lower, problem.upper)
         seeds = tuple(tuple(float(v) for v in box_lo + halton(k, len(problem.names))
                             * (box_hi - box_lo)) for k in range(1, ir.MAX_RESTARTS + 1))
-        specs = []
-        for kind, function in fset.items():
-            function = _dense(function)
-            functions.append(function)
-            specs.append(ir.KernelSpec(kind, function.name(), function.sz_arg(),
-                                       function.sz_res(), function.sz_iw(), function.sz_w()))
+        closures = tuple(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index))
+                         for g, start, a_index in kernels.closure_layout(ee))
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
             position_only_default=len(problem.names) < 6, has_project="project" in fset,
-            restart_seeds=seeds, kernels=tuple(specs)))
+            restart_seeds=seeds, kernels=_kernel_specs(fset, functions),
+            nvc=int(problem.vc.numel()), closures=closures,
+            initial_vc=tuple(float(v) for v in problem.initial_vc()),
+            initial_q=tuple(float(actuated[n]) for n in problem.names)))
+    robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model, nq=len(kernels.names),
-        nv=len(robot.virtual_keys), actuated_names=tuple(kernels.names),
+        nv=len(kernels.virtual_keys), actuated_names=tuple(kernels.names),
         lower=tuple(None if math.isinf(limits[n][0]) else float(limits[n][0])
                     for n in kernels.names),
         upper=tuple(ir.bound(limits[n][1]) for n in kernels.names),
         endeffectors=tuple(ee_specs),
         defaults=tuple(ir.DEFAULTS[real].items()),
+        virtual_names=tuple(f"{t}.{k}" for t, k in kernels.virtual_keys),
+        nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
+        initial_v=tuple(float(virtual[t][k]) for t, k in kernels.virtual_keys),
+        groups=tuple(group_specs), robot_kernels=robot_kernels,
         tripgen_version=__version__, casadi_version=casadi.__version__,
         files=tuple(sorted(names.files.items())))
     digest = ir.model_hash(spec.to_json(), [f.serialize() for f in functions])
     return replace(spec, model_hash=digest), functions
+
+
+def _mode_size(function):
+    return 0 if function is None else int(function.numel_out(0))
+
+
+def _closure_tolerance(group, real):
+    if group.kind != "closure":
+        return 0.0
+    tolerance = group.closure.tolerance
+    return max(tolerance, ir.FLOAT_CLOSURE_TOLERANCE) if real == "float" else tolerance
+
+
+def _closure_iterations(group):
+    return group.closure.max_iterations if group.kind == "closure" else 0
 
 
 def _dense(function):

@@ -12,11 +12,13 @@ MAX_RESTARTS = 32
 DEFAULTS = {
     "double": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
                "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
-               "stall_ratio": 0.01},
+               "stall_ratio": 0.01, "max_halvings": 8},
     "float": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 2e-5,
               "tolerance_orientation": 2e-5, "damping": 1e-4, "stall_iterations": 10,
-              "stall_ratio": 0.01},
+              "stall_ratio": 0.01, "max_halvings": 8},
 }
+# closure solves in float stop at this residual norm at the latest (rounding floor)
+FLOAT_CLOSURE_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -30,6 +32,37 @@ class KernelSpec:
 
 
 @dataclass(frozen=True)
+class ClosureUse:
+    """A closure group on an end effector's chain, in that end effector's local vectors."""
+    group: str                     # the group's C identifier
+    vc_start: int                  # its first virtual coordinate in the end effector's vc
+    a_index: Tuple[int, ...]       # its actuated coordinates in the end effector's q
+
+
+@dataclass(frozen=True)
+class GroupSpec:
+    """A closure-equation or mapped group: its own C mappings."""
+    name: str
+    ident: str
+    kind: str                      # "closure" or "mapped"
+    q_index: Tuple[int, ...]       # its actuated coordinates in q
+    v_index: Tuple[int, ...]       # its virtual coordinates in v
+    vc_start: int                  # closure groups: first coordinate in the robot's vc
+    actuated_names: Tuple[str, ...]
+    virtual_names: Tuple[str, ...]
+    initial_a: Tuple[float, ...]
+    initial_v: Tuple[float, ...]
+    tolerance: float               # closure groups: |g| at a solution
+    max_iterations: int            # closure groups: Gauss-Newton bound per solve
+    mode_v: int                    # closure groups: size of the assembly-mode signature (0: none)
+    mode_a: int
+    kernels: Tuple[KernelSpec, ...]
+
+    def kernel(self, kind):
+        return next(k for k in self.kernels if k.kind == kind)
+
+
+@dataclass(frozen=True)
 class EndEffectorSpec:
     name: str                      # model name
     ident: str                     # C identifier
@@ -40,6 +73,10 @@ class EndEffectorSpec:
     has_project: bool
     restart_seeds: Tuple[Tuple[float, ...], ...]    # MAX_RESTARTS rows, one per restart
     kernels: Tuple[KernelSpec, ...]
+    nvc: int = 0                   # virtual coordinates of its closure groups
+    closures: Tuple[ClosureUse, ...] = ()
+    initial_vc: Tuple[float, ...] = ()
+    initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -58,12 +95,25 @@ class GenSpec:
     upper: Tuple[Optional[float], ...]   # None: unbounded (INFINITY)
     endeffectors: Tuple[EndEffectorSpec, ...]
     defaults: Tuple[Tuple[str, float], ...]
+    virtual_names: Tuple[str, ...] = ()
+    nvc: int = 0
+    initial_q: Tuple[float, ...] = ()
+    initial_v: Tuple[float, ...] = ()
+    groups: Tuple[GroupSpec, ...] = ()
+    robot_kernels: Tuple[KernelSpec, ...] = ()
     max_iterations: int = MAX_ITERATIONS
     max_restarts: int = MAX_RESTARTS
     tripgen_version: str = ""
     casadi_version: str = ""
     model_hash: str = ""
     files: Tuple[Tuple[str, str], ...] = field(default_factory=tuple)
+
+    def robot_kernel(self, kind):
+        return next(k for k in self.robot_kernels if k.kind == kind)
+
+    @property
+    def closure_groups(self):
+        return tuple(g for g in self.groups if g.kind == "closure")
 
     def to_json(self):
         return json.dumps(asdict(self), sort_keys=True, separators=(",", ":"))

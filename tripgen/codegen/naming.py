@@ -92,10 +92,11 @@ def c_comment(text):
 class Names:
     """All C names of one generated robot."""
 
-    def __init__(self, prefix, endeffectors):
+    def __init__(self, prefix, endeffectors, groups=()):
         self.prefix = check_prefix(prefix)
         self.macro = prefix.upper()
         self.endeffectors = unique_identifiers(endeffectors)
+        self.groups = unique_identifiers(groups)
 
     def symbol(self, suffix):
         return f"{self.prefix}_{suffix}"
@@ -103,6 +104,13 @@ class Names:
     def kernel(self, kind, ee):
         """Name of a casadi-generated kernel, e.g. ``p_k_fk_tool0``."""
         return f"{self.prefix}_k_{kind}_{self.endeffectors[ee]}"
+
+    def group_kernel(self, kind, group):
+        """Name of a group's kernel, e.g. ``p_kg_clstep_v_closed_chain``."""
+        return f"{self.prefix}_kg_{kind}_{self.groups[group]}"
+
+    def robot_kernel(self, kind):
+        return f"{self.prefix}_kr_{kind}"
 
     @property
     def files(self):

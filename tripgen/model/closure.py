@@ -6,14 +6,16 @@ started from a warm start.
 
 Branch rule: a mechanism keeps its assembly mode.  A solve starts from the warm start (a group
 passes its current state; the first solve starts from the values the virtual chain and
-``actuated_state`` were built with) and accepts a solution only where the Jacobian of ``g`` with
-respect to the unknowns has the same determinant sign as at the warm start (where it is square):
-switching modes means passing through a singularity, which a real mechanism cannot do without
+``actuated_state`` were built with) and accepts a solution only in the warm start's assembly mode:
+the same sign of ``det(∂g/∂unknowns)`` where that Jacobian is square, or, with more equations than
+unknowns, the same signs of each unknown's dominant entry of it (see ``_assembly_mode``).
+Switching modes means passing through a singularity, which a real mechanism cannot do without
 disassembly.  If the direct solve fails or lands in another mode and the other side's previous
 state is known, the change is followed in 2, 4, then 8 equal sub-steps (continuation).  No solution
 within the iteration bound raises :class:`tripgen.errors.ClosureError`: the state is one the
 mechanism cannot take from where it is.
 """
+import math
 import warnings
 
 import casadi
@@ -22,38 +24,45 @@ import numpy as np
 from ..errors import ClosureError, ModelError
 
 
-def gauss_newton(residual_and_jacobian, x0, tolerance, max_iterations):
+def gauss_newton(norm, step, x0, tolerance, max_iterations):
     """Damped Gauss–Newton (Levenberg–Marquardt) on ``r(x) = 0`` from ``x0``.
 
-    Returns ``(x, residual_norm, iterations)``.  The damping grows when a step does not reduce the
-    residual and shrinks when it does, so the iteration is bounded and never divides by zero.  Once
-    the residual is within ``tolerance`` up to two more steps polish it (Newton converges
-    quadratically there), so the solution is accurate to rounding, not just to the tolerance.
+    ``norm(x)`` is ``|r(x)|``; ``step(x, damping)`` the damped step's candidate (see
+    :func:`damped_gauss_newton_step`).  Returns ``(x, residual_norm, iterations)``.  The damping
+    grows when a step does not reduce the residual and shrinks when it does, so the iteration is
+    bounded and never divides by zero.  Once the residual is within ``tolerance`` up to two more
+    steps polish it (Newton converges quadratically there), so the solution is accurate to
+    rounding, not just to the tolerance.  The generated C runs the same loop on the same kernels.
     """
     x = np.array(x0, dtype=float)
-    r, jac = residual_and_jacobian(x)
-    norm = float(np.linalg.norm(r))
+    value = norm(x)
     damping = 1e-9
     polish = 2
     for iteration in range(1, max_iterations + 1):
-        if norm <= tolerance:
-            if polish == 0 or norm == 0.0:
-                return x, norm, iteration - 1
+        if value <= tolerance:
+            if polish == 0 or value == 0.0:
+                return x, value, iteration - 1
             polish -= 1
-        jtj = jac.T @ jac
-        scale = max(1.0, float(np.max(np.abs(np.diag(jtj)))) if jtj.size else 1.0)
-        step = np.linalg.solve(jtj + damping * scale * np.eye(x.size), jac.T @ r)
-        candidate = x - step
-        r_new, jac_new = residual_and_jacobian(candidate)
-        norm_new = float(np.linalg.norm(r_new))
-        if np.isfinite(norm_new) and norm_new < norm:
-            x, r, jac, norm = candidate, r_new, jac_new, norm_new
+        candidate = step(x, damping)
+        value_new = norm(candidate)
+        if math.isfinite(value_new) and value_new < value:
+            x, value = candidate, value_new
             damping = max(damping * 0.1, 1e-12)
-        elif norm <= tolerance:
-            return x, norm, iteration
+        elif value <= tolerance:
+            return x, value, iteration
         else:
             damping = min(damping * 100.0, 1e12)
-    return x, norm, max_iterations
+    return x, value, max_iterations
+
+
+def damped_gauss_newton_step(g, x, damping):
+    """SX candidate ``x − (JᵀJ + damping·s·I)⁻¹ Jᵀ g`` with ``J = ∂g/∂x`` and
+    ``s = max(1, max diag JᵀJ)`` (so the damping is relative to the problem's scale)."""
+    jac = casadi.jacobian(g, x)
+    jtj = casadi.mtimes(jac.T, jac)
+    scale = casadi.fmax(1.0, casadi.mmax(casadi.fabs(casadi.diag(jtj))))
+    return x - casadi.solve(jtj + damping * scale * casadi.SX.eye(x.numel()),
+                            casadi.mtimes(jac.T, g))
 
 
 class ClosureEquation:
@@ -73,7 +82,7 @@ class ClosureEquation:
         self.residual = residual
         self.tolerance = float(tolerance)
         self.max_iterations = int(max_iterations)
-        self._functions = None
+        self.kernels = None
         self._owner = "closure equation"
 
     def __deepcopy__(self, memo):  # immutable once bound: robots built from one group share it
@@ -109,33 +118,36 @@ class ClosureEquation:
         bound.virtual_keys, bound.actuated_names = list(virtual_keys), list(actuated_names)
         bound.symbols = (v, a)
         bound.expression = g
-        bound._functions = {
-            "virtual": casadi.Function("closure_v", [v, a], [g, casadi.jacobian(g, v)]),
-            "actuated": casadi.Function("closure_a", [a, v], [g, casadi.jacobian(g, a)]),
-            "derivatives": casadi.Function("closure_d", [v, a],
-                                           [casadi.jacobian(g, v), casadi.jacobian(g, a)]),
-        }
+        damping = casadi.SX.sym("damping")
+        bound.kernels = {}
+        for unknown, x, fixed, x0, f0 in (("virtual", v, a, initial[0], initial[1]),
+                                          ("actuated", a, v, initial[1], initial[0])):
+            mode = _assembly_mode(g, x, fixed, x0, f0)
+            bound.kernels[unknown] = {
+                "norm": casadi.Function(f"norm_{unknown}", [x, fixed], [casadi.norm_2(g)]),
+                "step": casadi.Function(f"step_{unknown}", [x, fixed, damping],
+                                        [damped_gauss_newton_step(g, x, damping)]),
+                "mode": None if mode is None else
+                casadi.Function(f"mode_{unknown}", [x, fixed], [mode]),
+            }
+        bound._derivatives = casadi.Function("closure_d", [v, a], [casadi.jacobian(g, v),
+                                                                  casadi.jacobian(g, a)])
         return bound
 
     def _mode(self, unknown, x, fixed):
-        """Sign of det(∂g/∂unknown) (None where ∂g/∂unknown is not square)."""
-        _, jac = self._functions[unknown](x, fixed)
-        jac = np.array(jac, dtype=float)
-        if jac.shape[0] != jac.shape[1]:
-            return None
-        return np.sign(np.linalg.det(jac))
+        """The assembly-mode signs at ``(x, fixed)`` (None where the mode is not defined)."""
+        mode = self.kernels[unknown]["mode"]
+        return None if mode is None else np.sign(np.array(mode(x, fixed), dtype=float).ravel())
 
     def _newton(self, unknown, warm, fixed, mode):
-        func = self._functions[unknown]
-
-        def residual_and_jacobian(x):
-            r, j = func(x, fixed)
-            return np.array(r, dtype=float).ravel(), np.array(j, dtype=float)
-
-        x, norm, _ = gauss_newton(residual_and_jacobian, warm, self.tolerance, self.max_iterations)
-        ok = norm <= self.tolerance and np.all(np.isfinite(x)) and \
-            (mode is None or mode == 0 or self._mode(unknown, x, fixed) == mode)
-        return (x if ok else None), norm
+        kernels = self.kernels[unknown]
+        x, value, _ = gauss_newton(lambda x: float(kernels["norm"](x, fixed)),
+                                   lambda x, d: np.array(kernels["step"](x, fixed, d),
+                                                         dtype=float).ravel(),
+                                   warm, self.tolerance, self.max_iterations)
+        ok = value <= self.tolerance and np.all(np.isfinite(x)) and \
+            (mode is None or _same_mode(mode, self._mode(unknown, x, fixed)))
+        return (x if ok else None), value
 
     def _solve(self, unknown, warm, fixed, previous_fixed, what):
         warm, fixed = np.asarray(warm, dtype=float), np.asarray(fixed, dtype=float)
@@ -170,9 +182,31 @@ class ClosureEquation:
 
     def virtual_derivative(self, virtual_vector, actuated_vector):
         """``d virtual / d actuated`` at a solution, by the implicit function theorem."""
-        g_v, g_a = self._functions["derivatives"](virtual_vector, actuated_vector)
+        g_v, g_a = self._derivatives(virtual_vector, actuated_vector)
         g_v, g_a = np.array(g_v, dtype=float), np.array(g_a, dtype=float)
         return -np.linalg.lstsq(g_v, g_a, rcond=None)[0]
+
+
+def _assembly_mode(g, x, fixed, x0, f0):
+    """SX whose signs identify the assembly mode when solving ``g = 0`` for ``x``.
+
+    Square systems: ``det(∂g/∂x)``, whose sign changes only through a singularity.  More equations
+    than unknowns: for each unknown, the entry of ``∂g/∂x`` of largest magnitude at the initial
+    state (each unknown's own branch, e.g. each lever of a two-rod linkage).  Fewer: None.
+    """
+    jac = casadi.jacobian(g, x)
+    rows, cols = jac.shape
+    if rows == cols:
+        return casadi.det(jac)
+    if rows < cols:
+        return None
+    at_start = np.array(casadi.Function("j0", [x, fixed], [jac])(x0, f0), dtype=float)
+    return casadi.vertcat(*[jac[int(np.argmax(np.abs(at_start[:, j]))), j] for j in range(cols)])
+
+
+def _same_mode(expected, found):
+    """True unless an entry whose expected sign is known has changed sign."""
+    return bool(np.all((expected == 0) | (found == expected)))
 
 
 def _as_list(value):

@@ -15,6 +15,10 @@ EXAMPLES = [
     ("tripgen.robots:panda", "panda", "double", "panda"),
     ("tripgen.robots:panda", "pandaf", "float", "panda_float"),
     ("tripgen.robots:geometric_excavator", "excavator", "double", "excavator"),
+    ("tripgen.robots:closure_excavator", "excavator_closure", "double", "excavator_closure"),
+    ("tripgen.robots:triped_leg", "leg", "double", "triped_leg"),
+    ("tripgen.robots:triped_leg", "legf", "float", "triped_leg_float"),
+    ("tripgen.robots:triped", "triped", "double", "triped"),
 ]
 
 

@@ -25,7 +25,7 @@ from ..utility import (get_translation, hom_rotation, hom_translation_matrix,
                        x_axis_rotation_matrix, y_axis_rotation_matrix, z_axis_rotation_matrix)
 
 RADIUS = 0.11
-SWING_LIMITS = (-0.45, 0.45)   # the closure solves from the initial state throughout
+SWING_LIMITS = (-0.35, 0.35)   # inside: the closure solves, and no lever passes a dead point
 EXTEND_LIMITS = (-0.2, 1.2)
 CLOSURE_RULES = ("cardan", "trip")
 

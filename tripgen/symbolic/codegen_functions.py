@@ -1,63 +1,152 @@
 """The casadi Functions that become C kernels, for a set of end effectors of one robot.
 
-All FK and Jacobian kernels take the full actuated vector ``q`` (the union of the end effectors'
-coordinates, model order); each end effector's IK kernels (step, residual, project) work on its own
-coordinates, which the generated IK loop gathers from and scatters back into ``q``.
+* per end effector: ``fk`` and ``jacobian`` of the full actuated vector ``q`` (the union of the end
+  effectors' coordinates, model order) — plus, where its chain holds closure-equation groups, the
+  virtual coordinates ``vc`` of those groups, which the C solves first; and the IK kernels
+  ``step``, ``residual`` (and ``project``) on its own coordinates, which the generated loop gathers
+  from and scatters back into ``q``;
+* per closure group and direction: ``norm``, ``step`` and ``mode`` of its Gauss–Newton solve (the
+  same Functions the Python model iterates);
+* per mapped group: its traced mappings ``a2v`` and ``v2a``;
+* for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``)
+  and ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0).
 """
+import warnings
+
 import casadi
 
-from ..errors import ModelError
+from ..errors import NotTraceableError
 from .ik import IKFunctions
-from .kinematics import geometric_jacobian, symbols
+from .kinematics import group_virtual_of_actuated, symbols
 
 
 class KernelSet:
-    """Per end effector: its IKFunctions, its coordinate indices into ``q`` and its kernels."""
+    """Per end effector: its IKFunctions and coordinate indices; the generated groups."""
 
     def __init__(self, robot, endeffectors):
         self.robot = robot
-        self.problems = {}
-        for ee in endeffectors:
-            problem = IKFunctions(robot, ee, "actuated")
-            if problem.closure_groups:
-                groups = [g.get_name() for g, _ in problem.closure_groups]
-                raise ModelError(f"end effector {ee!r}: groups {groups} are defined by closure "
-                                 f"equations; generating C for them is not supported yet")
-            self.problems[ee] = problem
+        self.problems = {ee: IKFunctions(robot, ee, "actuated") for ee in endeffectors}
         moving = set()
         for problem in self.problems.values():
             moving.update(problem.names)
         self.names = [n for n in robot.actuated_names if n in moving]
         self.q = symbols(self.names)
+        groups = set()
+        for problem in self.problems.values():
+            groups.update(id(g) for g in problem.groups)
+        self.groups = [g for g in robot.groups if id(g) in groups]
+        self.closure_groups = [g for g in self.groups if g.kind == "closure"]
+        self.mapped_groups = [g for g in self.groups if g.kind == "mapped"]
+        self.virtual_keys = [vk for g in self.groups for vk in g.virtual_keys]
 
     def indices(self, ee):
         return [self.names.index(n) for n in self.problems[ee].names]
 
+    def closure_layout(self, ee):
+        """``[(group, vc start, [indices of its actuated coordinates in the ee's q])]``."""
+        return [(g, sl.start, a_index) for g, sl, a_index in self.problems[ee].closure_functions]
+
     def functions(self, ee, kernel_name):
         """``{kind: casadi.Function}`` for one end effector, named ``kernel_name(kind)``."""
         problem = self.problems[ee]
-        local = casadi.vertcat(*[self.q[i] for i in self.indices(ee)]) if problem.names \
-            else casadi.SX(0, 1)
-        pose = casadi.substitute(problem.pose_expression, problem.q, local)
-        jac = geometric_jacobian(pose, self.q)
+        index = self.indices(ee)
+        local = casadi.vertcat(*[self.q[i] for i in index])
         vc = problem.vc
+        pose = casadi.substitute(problem.pose_expression, problem.q, local)
+        local_jac = casadi.substitute(problem.jacobian_expression, problem.q, local)
+        zero = casadi.SX.zeros(6, 1)
+        jac = casadi.horzcat(*[local_jac[:, index.index(i)] if i in index else zero
+                               for i in range(len(self.names))])
+        inputs = [self.q, vc] if problem.closure_groups else [self.q]
         target, weights = casadi.SX.sym("target", 4, 4), casadi.SX.sym("weights", 6)
         n = len(problem.names)
         lower, upper, damping = casadi.SX.sym("lower", n), casadi.SX.sym("upper", n), \
             casadi.SX.sym("damping")
         q_e = problem.q
         q_new, residuals = problem.step(q_e, vc, target, weights, lower, upper, damping)
+        local_in = [q_e, vc] if problem.closure_groups else [q_e]
         result = {
-            "fk": casadi.Function(kernel_name("fk"), [self.q], [pose]),
-            "jacobian": casadi.Function(kernel_name("jacobian"), [self.q], [jac]),
+            "fk": casadi.Function(kernel_name("fk"), inputs, [pose]),
+            "jacobian": casadi.Function(kernel_name("jacobian"), inputs, [jac]),
             "step": casadi.Function(kernel_name("step"),
-                                    [q_e, casadi.vec(target), weights, lower, upper, damping],
-                                    [q_new, residuals]),
+                                    local_in + [casadi.vec(target), weights, lower, upper,
+                                                damping], [q_new, residuals]),
             "residual": casadi.Function(kernel_name("residual"),
-                                        [q_e, casadi.vec(target), weights],
+                                        local_in + [casadi.vec(target), weights],
                                         [problem.residual(q_e, vc, target, weights)]),
         }
         if problem.wrapped or problem.quaternions:
             result["project"] = casadi.Function(kernel_name("project"), [q_e],
                                                 [problem.project(q_e)])
         return result
+
+    def closure_functions(self, group, kernel_name):
+        """The Gauss–Newton kernels of one closure group, both directions."""
+        result = {}
+        for direction, short in (("virtual", "v"), ("actuated", "a")):
+            for kind, function in group.closure.kernels[direction].items():
+                if function is not None:
+                    result[f"{kind}_{short}"] = _renamed(function, kernel_name(f"cl{kind}_{short}"))
+        return result
+
+    def mapping_functions(self, group, kernel_name):
+        """The traced mappings of one mapped group: ``a2v`` and ``v2a``."""
+        a = symbols([f"{group.get_name()}.{n}" for n in group.actuated_names])
+        a2v = casadi.vertcat(*group_virtual_of_actuated(
+            group, {n: a[i] for i, n in enumerate(group.actuated_names)}))
+        v = symbols([f"{t}.{k}" for t, k in group.virtual_keys])
+        state = {}
+        for i, (t, k) in enumerate(group.virtual_keys):
+            state.setdefault(t, {})[k] = v[i]
+        v2a_mapping = group.mappings[1]
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                result = v2a_mapping(state) if group._v2a_args is None else \
+                    v2a_mapping(state, group._v2a_args)
+                v2a = casadi.vertcat(*[casadi.SX(result[n]) for n in group.actuated_names])
+        except Exception as exc:
+            raise NotTraceableError(
+                f"KinematicGroup {group.get_name()!r}: its virtual_to_actuated mapping cannot be "
+                f"evaluated on casadi symbols ({type(exc).__name__}: {exc}); write it with numpy "
+                f"ufuncs or casadi functions, or declare the group with a ClosureEquation") from exc
+        return {"a2v": casadi.Function(kernel_name("a2v"), [a], [a2v]),
+                "v2a": casadi.Function(kernel_name("v2a"), [v], [v2a])}
+
+    def robot_functions(self, kernel_name):
+        """``virtual(q, vc)`` → all generated virtual coordinates; ``actuated(v)`` → ``q``
+        (open, mimic-free and mapped groups; closure groups' entries 0)."""
+        a_of = {n: self.q[i] for i, n in enumerate(self.names)}
+        vc_names = [f"{t}.{k}" for g in self.closure_groups for t, k in g.virtual_keys]
+        vc = symbols(vc_names)
+        values, offset = [], 0
+        for g in self.groups:
+            if g.kind == "closure":
+                values += [vc[offset + i] for i in range(len(g.virtual_keys))]
+                offset += len(g.virtual_keys)
+            else:
+                values += group_virtual_of_actuated(g, a_of)
+        v = symbols([f"{t}.{k}" for t, k in self.virtual_keys])
+        v_of = {vk: v[i] for i, vk in enumerate(self.virtual_keys)}
+        q_values = {n: casadi.SX(0.0) for n in self.names}
+        for g in self.groups:
+            if g.kind == "open":
+                for vk, name in g.actuated_of_virtual_key.items():
+                    q_values[name] = v_of[vk]
+            elif g.kind == "mapped":
+                v2a = self.mapping_functions(g, lambda kind: kind)["v2a"]
+                q_g = v2a(casadi.vertcat(*[v_of[vk] for vk in g.virtual_keys]))
+                for i, name in enumerate(g.actuated_names):
+                    q_values[name] = q_g[i]
+        return {"virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
+                                           [casadi.vertcat(*values)]),
+                "actuated": casadi.Function(kernel_name("actuated"), [v],
+                                            [casadi.vertcat(*[q_values[n] for n in self.names])])}
+
+
+def _renamed(function, name):
+    inputs = function.sx_in()
+    return casadi.Function(name, inputs, function.call(inputs))
+
+
+__all__ = ["KernelSet"]

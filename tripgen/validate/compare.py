@@ -4,6 +4,7 @@
 and degenerate ones (zeros, ±π/2, π, the limits), IK against the Python reference solver (the same
 algorithm: in double the same iterations and the same answer), and the status codes of bad input.
 """
+import copy
 import math
 from dataclasses import dataclass, field
 from typing import List
@@ -12,6 +13,7 @@ import numpy as np
 
 from ..codegen import emit
 from ..codegen.api import build_spec
+from ..errors import ClosureError
 from ..loading import load_robot
 from ..model import forward_kinematics
 from ..solvers import NewtonSolver
@@ -82,6 +84,18 @@ class Generated:
         status = self.call("jacobian", ee, self.array(q), jac)
         return status, np.array(list(jac)).reshape(6, self.spec.nq, order="F")
 
+    def actuated_to_virtual(self, q, v_warm=None):
+        out = self.ffi.new(f"{self.ctype}[{self.spec.nv}]")
+        warm = self.ffi.NULL if v_warm is None else self.array(v_warm)
+        status = getattr(self.lib, f"{self.p}_actuated_to_virtual")(self.array(q), warm, out)
+        return status, np.array(list(out))
+
+    def virtual_to_actuated(self, v, q_warm=None):
+        out = self.ffi.new(f"{self.ctype}[{self.spec.nq}]")
+        warm = self.ffi.NULL if q_warm is None else self.array(q_warm)
+        status = getattr(self.lib, f"{self.p}_virtual_to_actuated")(self.array(v), warm, out)
+        return status, np.array(list(out))
+
     def options(self):
         opts = self.ffi.new(f"{self.p}_ik_options_t *")
         getattr(self.lib, f"{self.p}_ik_options_default")(opts)
@@ -110,7 +124,11 @@ def sample_states(spec, rng, count):
 
 def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=0,
                        build_dir=None):
-    """Build ``directory`` and compare it with its model; returns a :class:`Report`."""
+    """Build ``directory`` and compare it with its model; returns a :class:`Report`.
+
+    The reference for every sample is a fresh copy of the model in the state it was generated in,
+    which is where the generated closure solves start from too.
+    """
     manifest = read_manifest(directory)
     if robot is None:
         robot = load_robot(manifest["model"])
@@ -125,38 +143,47 @@ def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=
     rng = np.random.default_rng(seed)
     states, degenerate = sample_states(spec, rng, samples)
     tolerance = TOLERANCE[spec.real]
+    pristine = copy.deepcopy(robot)
     for ee in spec.endeffectors:
-        _check_fk_and_jacobian(report, generated, robot, spec, ee, states + degenerate, tolerance)
-        _check_ik(report, generated, robot, spec, ee, rng, ik_samples)
+        _check_fk_and_jacobian(report, generated, pristine, spec, ee, states + degenerate,
+                               tolerance)
+        _check_ik(report, generated, pristine, spec, ee, rng, ik_samples)
         _check_bad_input(report, generated, spec, ee)
+    _check_mappings(report, generated, pristine, spec, states, tolerance)
     return report
 
 
-def _set(robot, spec, q):
-    robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
+def _fresh(pristine, spec, q):
+    """A copy of the model at the generation state, moved to ``q``; None if it cannot close."""
+    robot = copy.deepcopy(pristine)
+    try:
+        robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
+    except ClosureError:
+        return None
+    return robot
 
 
-def _check_fk_and_jacobian(report, generated, robot, spec, ee, states, tolerance):
-    columns = [robot.actuated_names.index(n) for n in spec.actuated_names]
+def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolerance):
+    columns = [pristine.actuated_names.index(n) for n in spec.actuated_names]
     fk_error = jac_error = 0.0
-    statuses = set()
+    wrong_status = 0
     for q in states:
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)   # compare at the inputs C really sees
-        _set(robot, spec, q)
+        robot = _fresh(pristine, spec, q)
         status, pose = generated.fk(ee.ident, q)
-        statuses.add(status)
-        reference = forward_kinematics(robot, ee.frame)
-        fk_error = max(fk_error, _relative(pose, reference))
-        status, jac = generated.jacobian(ee.ident, q)
-        statuses.add(status)
-        reference = robot.jacobian(ee.frame)[:, columns]
-        jac_error = max(jac_error, _relative(jac, reference))
-    ok = statuses == {0}
+        status_j, jac = generated.jacobian(ee.ident, q)
+        if robot is None:           # the mechanism cannot take q: C must say so
+            wrong_status += (status != 5) + (status_j != 5)
+            continue
+        wrong_status += (status != 0) + (status_j != 0)
+        fk_error = max(fk_error, _relative(pose, forward_kinematics(robot, ee.frame)))
+        jac_error = max(jac_error, _relative(jac, robot.jacobian(ee.frame)[:, columns]))
+    note = f"{wrong_status} wrong statuses" if wrong_status else ""
     report.checks.append(Check(f"{spec.prefix}_fk_{ee.ident}", len(states), fk_error, tolerance,
-                               ok and fk_error <= tolerance))
+                               not wrong_status and fk_error <= tolerance, note))
     report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
-                               tolerance, ok and jac_error <= tolerance))
+                               tolerance, not wrong_status and jac_error <= tolerance, note))
 
 
 def _relative(actual, reference):
@@ -165,32 +192,72 @@ def _relative(actual, reference):
     return float(np.max(np.abs(actual - reference) / scale))
 
 
-def _check_ik(report, generated, robot, spec, ee, rng, count):
+def _check_mappings(report, generated, pristine, spec, states, tolerance):
+    """actuated_to_virtual and virtual_to_actuated against the model, and a→v→a round trips."""
+    error = round_trip = 0.0
+    wrong = cases = 0
+    for q in states:
+        if spec.real == "float":
+            q = q.astype(np.float32).astype(float)
+        robot = _fresh(pristine, spec, q)
+        status, v = generated.actuated_to_virtual(q)
+        cases += 1
+        if robot is None:
+            wrong += status != 5
+            continue
+        if status != 0:
+            wrong += 1
+            continue
+        state = robot.get_virtual_state()
+        reference = np.array([state[t][k] for t, k in (n.rsplit(".", 1)
+                                                       for n in spec.virtual_names)])
+        error = max(error, _relative(v, reference))
+        status, back = generated.virtual_to_actuated(v)
+        wrong += status != 0
+        if status == 0:
+            round_trip = max(round_trip, float(np.max(np.abs(back - q))))
+    tolerance_v = 1e-9 if spec.real == "double" else 1e-4
+    report.checks.append(Check(f"{spec.prefix}_actuated_to_virtual", cases, error, tolerance_v,
+                               wrong == 0 and error <= tolerance_v,
+                               f"{wrong} wrong statuses" if wrong else ""))
+    report.checks.append(Check(f"{spec.prefix}_virtual_to_actuated (a->v->a)", cases, round_trip,
+                               tolerance_v, wrong == 0 and round_trip <= tolerance_v))
+
+
+def _check_ik(report, generated, pristine, spec, ee, rng, count):
     options = dict(spec.defaults)
     full = not ee.position_only_default
-    solver = NewtonSolver(robot, ee.frame, orientation=full,
+    solver = NewtonSolver(copy.deepcopy(pristine), ee.frame, orientation=full,
                           options={k: options[k] for k in NewtonSolver.default_options
                                    if k in options})
-    states, _ = sample_states(spec, rng, count)
+    states, _ = sample_states(spec, rng, 3 * count)
     seed = np.zeros(spec.nq)
-    converged = false_claims = 0
+    converged = false_claims = tried = 0
     iteration_mismatch = 0
     state_error = 0.0
     tol_p, tol_o = options["tolerance_position"], options["tolerance_orientation"]
     for q in states:
-        _set(robot, spec, q)
+        robot = _fresh(pristine, spec, q)
+        if robot is None:           # not a state of the mechanism: no target from it
+            continue
+        tried += 1
+        if tried > count:
+            break
         target = forward_kinematics(robot, ee.frame)
         status, q_out, result = generated.ik(ee.ident, target, seed)
         ok = status == 0
         converged += ok
-        _set(robot, spec, q_out)
-        pose = forward_kinematics(robot, ee.frame)
-        position = np.linalg.norm(pose[:3, 3] - target[:3, 3])
-        orientation = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
-                                     .as_rotvec()) if full else 0.0
-        slack = 10.0 if spec.real == "float" else 1.0 + 1e-6
-        if ok and (position > slack * tol_p or orientation > slack * tol_o):
-            false_claims += 1
+        check = _fresh(pristine, spec, q_out)
+        if check is None:
+            false_claims += ok
+        else:
+            pose = forward_kinematics(check, ee.frame)
+            position = np.linalg.norm(pose[:3, 3] - target[:3, 3])
+            orientation = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
+                                         .as_rotvec()) if full else 0.0
+            slack = 10.0 if spec.real == "float" else 1.0 + 1e-6
+            if ok and (position > slack * tol_p or orientation > slack * tol_o):
+                false_claims += 1
         if not _within_limits(spec, q_out, np.float32 if spec.real == "float" else float):
             false_claims += 1
         if spec.real == "double":
@@ -200,13 +267,14 @@ def _check_ik(report, generated, robot, spec, ee, rng, count):
                 iteration_mismatch += 1
             state_error = max(state_error, float(np.max(np.abs(
                 q_out[list(ee.indices)] - np.array(list(reference.q.values()))))))
-    rate = converged / count
+    count = min(tried, count)
+    rate = converged / max(count, 1)
     note = f"{100 * rate:.1f}% converged, {false_claims} false claims"
     if spec.real == "double":
         note += f", {iteration_mismatch} iteration mismatches vs Python"
     tolerance = IK_STATE_TOLERANCE[spec.real]
-    passed = false_claims == 0 and (tolerance is None or (state_error <= tolerance and
-                                                          iteration_mismatch == 0))
+    passed = count > 0 and false_claims == 0 and \
+        (tolerance is None or (state_error <= tolerance and iteration_mismatch == 0))
     report.checks.append(Check(f"{spec.prefix}_ik_{ee.ident}", count, state_error,
                                tolerance if tolerance is not None else math.nan, passed, note))
 

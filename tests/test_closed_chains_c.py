@@ -1,0 +1,121 @@
+"""Closed chains in generated C: mappings, round trips, failures as statuses, IK that lands."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+from tripgen import forward_kinematics
+from tripgen.codegen.api import build_spec
+from tripgen.robots import closure_excavator, triped, triped_leg
+from tripgen.robots.excavator import L_1, L_2
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+NO_CLOSURE, NOT_CONVERGED = 5, 3
+
+
+def load(folder, build, name, real, tmp_path):
+    from tripgen.validate.compare import Generated
+    spec, _ = build_spec(build(), name, None, real)
+    return Generated(os.path.join(ROOT, "generated", folder), spec, str(tmp_path))
+
+
+@pytest.fixture(scope="module")
+def leg(tmp_path_factory):
+    return load("triped_leg", triped_leg, "leg", "double", tmp_path_factory.mktemp("leg"))
+
+
+@pytest.fixture(scope="module")
+def leg_float(tmp_path_factory):
+    return load("triped_leg_float", triped_leg, "legf", "float", tmp_path_factory.mktemp("legf"))
+
+
+@pytest.mark.parametrize("swings", [(0.3, 0.2), (-0.3, -0.25), (0.25, -0.3), (-0.3, 0.3), (0.0, 0.33)])
+def test_leg_round_trips_same_and_opposite_sign_swings(leg, leg_float, swings):
+    q = np.array([*swings, 0.4])
+    reference = triped_leg()
+    reference.set_actuated_state(dict(zip(reference.actuated_names, q)))
+    gimbal = reference.get_virtual_state()["gimbal_joint"]
+    for generated, tolerance in ((leg, 1e-9), (leg_float, 2e-4)):
+        status, v = generated.actuated_to_virtual(q)
+        assert status == 0
+        np.testing.assert_allclose(v[:3], [gimbal["rx"], gimbal["ry"], gimbal["rz"]], atol=tolerance)
+        status, back = generated.virtual_to_actuated(v)
+        assert status == 0
+        np.testing.assert_allclose(back, q, atol=tolerance)
+        # the group's own mappings, with and without a warm start
+        a = generated.array(swings)
+        v_group = generated.ffi.new(f"{generated.ctype}[3]")
+        assert getattr(generated.lib, f"{generated.p}_closed_chain_actuated_to_virtual")(
+            a, generated.ffi.NULL, v_group) == 0
+        np.testing.assert_allclose(list(v_group), v[:3], atol=tolerance)
+        a_out = generated.ffi.new(f"{generated.ctype}[2]")
+        assert getattr(generated.lib, f"{generated.p}_closed_chain_virtual_to_actuated")(
+            v_group, a, a_out) == 0
+        np.testing.assert_allclose(list(a_out), swings, atol=tolerance)
+
+
+def test_unreachable_states_are_statuses_not_garbage(leg, tmp_path):
+    # swings the rods cannot reach
+    status, pose = leg.fk("a_ll_joint_fcs", [1.2, -1.2, 0.0])
+    assert status == NO_CLOSURE
+    status, _ = leg.actuated_to_virtual([1.2, -1.2, 0.0])
+    assert status == NO_CLOSURE
+    status, _ = leg.jacobian("a_ll_joint_fcs", [1.2, -1.2, 0.0])
+    assert status == NO_CLOSURE
+    # a gimbal the mechanism cannot take (rz must be 0 for this Cardan gimbal)
+    status, _ = leg.virtual_to_actuated([0.05, -0.3, 0.2, 0.0])
+    assert status == NO_CLOSURE
+    # a cylinder longer than the triangle allows
+    excavator = load("excavator_closure", closure_excavator, "excavator_closure", "double", tmp_path)
+    status, _ = excavator.fk("link_2", [L_1 + L_2 + 0.2, 1.2])
+    assert status == NO_CLOSURE
+    status, _ = excavator.fk("link_2", [1.0, 1.2])
+    assert status == 0
+
+
+def test_leg_ik_lands_on_targets_and_reports_misses(leg):
+    rng = np.random.default_rng(5)
+    robot = triped_leg()
+    lower, upper = np.array(list(leg.lib.leg_actuated_lower)), np.array(list(leg.lib.leg_actuated_upper))
+    landed = 0
+    for _ in range(100):
+        q = lower + rng.random(3) * (upper - lower)
+        reference = triped_leg()
+        reference.set_actuated_state(dict(zip(robot.actuated_names, q)))
+        target = forward_kinematics(reference, "A_LL_Joint_FCS")
+        status, q_out, result = leg.ik("a_ll_joint_fcs", target, np.zeros(3))
+        check = triped_leg()
+        check.set_actuated_state(dict(zip(robot.actuated_names, q_out)))
+        miss = np.linalg.norm(forward_kinematics(check, "A_LL_Joint_FCS")[:3, 3] - target[:3, 3])
+        assert np.all(q_out >= lower) and np.all(q_out <= upper)
+        if status == 0:
+            assert miss < 1e-8
+            landed += 1
+        else:
+            assert status == NOT_CONVERGED and miss > 1e-9
+    assert landed >= 99
+    # far out of reach: not converged, best pose, still a state of the mechanism
+    far = np.eye(4)
+    far[:3, 3] = [3.0, 0.0, 0.0]
+    status, q_out, result = leg.ik("a_ll_joint_fcs", far, np.zeros(3))
+    assert status == NOT_CONVERGED and math.isfinite(result.position_error)
+    assert leg.fk("a_ll_joint_fcs", q_out)[0] == 0
+
+
+def test_full_triped_feet_move_independently(tmp_path):
+    generated = load("triped", triped, "triped", "double", tmp_path)
+    robot = triped()
+    assert generated.spec.nq == 9
+    q = np.array([0.1, -0.2, 0.3, -0.25, 0.2, 0.5, 0.3, 0.3, -0.1])
+    robot.set_actuated_state(dict(zip(robot.actuated_names, q)))
+    for leg_number in range(3):
+        status, pose = generated.fk(f"leg_{leg_number}_a_ll_joint_fcs", q)
+        assert status == 0
+        np.testing.assert_allclose(pose, forward_kinematics(robot, f"leg_{leg_number}_A_LL_Joint_FCS"),
+                                   atol=1e-12)
+    target = forward_kinematics(robot, "leg_1_A_LL_Joint_FCS")
+    seed = np.zeros(9)
+    status, q_out, _ = generated.ik("leg_1_a_ll_joint_fcs", target, seed)
+    assert status == 0
+    np.testing.assert_array_equal(q_out[[0, 1, 2, 6, 7, 8]], 0.0)   # other legs keep the seed
