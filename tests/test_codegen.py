@@ -204,3 +204,61 @@ def test_cli_generate_check_and_errors(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "is a file" in err and "'nowhere' is not an end effector" in err
     assert "Traceback" not in err
+
+
+def test_mapping_outside_its_domain_is_no_closure_not_nan(tmp_path):
+    from tripgen.validate.compare import Generated
+    from tripgen.codegen.api import build_spec
+    spec, _ = build_spec(geometric_excavator(), "excavator")
+    generated = Generated(os.path.join(GENERATED, "excavator"), spec, str(tmp_path))
+    status, _ = generated.fk("link_2", [5.0, 1.0])      # the triangle of a_1 = 5 cannot close
+    assert status == 5
+    assert generated.jacobian("link_2", [5.0, 1.0])[0] == 5
+    assert generated.fk("link_2", [1.0, 1.2])[0] == 0
+
+
+def test_names_that_would_clash_with_the_api_are_renamed(tmp_path):
+    j = Transformation("j", {"rz": 0}, ["rz"])
+    tips = [Transformation(n, {"tx": 1}, parent=j) for n in ("tool0", "step_tool0", "options_default",
+                                                              "***", "+++")]
+    files = generate(Robot([j, *tips]), "c")
+    header = files["c.h"]
+    for ident in ("tool0", "ee_step_tool0", "ee_options_default", "ee", "ee_2"):
+        assert f"int c_fk_{ident}(" in header
+    compile_objects(write_tree(files, str(tmp_path / "c")), "c", str(tmp_path))
+
+
+def test_output_does_not_depend_on_how_the_model_path_is_spelled(tmp_path, monkeypatch):
+    urdf = os.path.join(ROOT, "tripgen", "robots", "ur5.urdf")
+    monkeypatch.chdir(os.path.join(ROOT, "tripgen"))
+    assert main(["generate", urdf, "--name", "ur5", "--out", str(tmp_path / "a")]) == 0
+    assert main(["generate", os.path.join("robots", "ur5.urdf"), "--name", "ur5",
+                 "--out", str(tmp_path / "a2")]) == 0
+    for name in ("ur5.h", "ur5.c", "ur5_kernels.c", "ur5_kernels.h", "tripgen.json"):
+        assert (tmp_path / "a" / name).read_text() == (tmp_path / "a2" / name).read_text()
+    assert validate_directory(str(tmp_path / "a"), samples=5, ik_samples=3).passed
+
+
+def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):
+    out = str(tmp_path / "gen")
+    assert main(["generate", "tripgen.robots:ur5", "--name", "old", "--out", out]) == 0
+    assert main(["check", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 1
+    assert "old.c" in capsys.readouterr().out
+    assert main(["generate", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 0
+    assert sorted(os.listdir(out)) == ["new.c", "new.h", "new_kernels.c", "new_kernels.h",
+                                       "tripgen.json"]
+
+
+def test_more_usage_errors(tmp_path, capsys):
+    out = str(tmp_path / "x")
+    assert main(["generate", "tripgen.robots:ur5", "--name", "ur5", "--out", out,
+                 "--endeffector", "tool0", "wrist_3_link"]) == 0
+    assert main(["generate", "tripgen.robots:ur5", "--name", "ur5", "--out", ""]) == 2
+    assert main(["generate", "tripgen.robots:ur5", "--name", "my__arm", "--out", out]) == 2
+    assert main(["validate", out, "--samples", "0"]) == 2
+    afile = tmp_path / "f"
+    afile.write_text("x")
+    assert main(["check", "tripgen.robots:ur5", "--name", "ur5", "--out", str(afile)]) == 2
+    (tmp_path / "x" / "tripgen.json").write_text("[]")
+    assert main(["validate", out]) == 3
+    assert "not a tripgen manifest" in capsys.readouterr().err

@@ -16,7 +16,7 @@ from .codegen.api import generate
 from .codegen.naming import NamingError, check_prefix
 from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
-from .loading import load_robot
+from .loading import load_robot, reference_from
 from .model import forward_kinematics
 
 EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
@@ -56,17 +56,30 @@ def _info(args):
     return EXIT_OK
 
 
+class UsageError(TripgenError):
+    """A command-line argument is wrong."""
+
+
 def _render(args):
     check_prefix(args.name)        # a bad --name is a usage error, before the model is loaded
+    if not args.out:
+        raise UsageError("--out must name a directory")
+    endeffectors = args.endeffector or None
+    if endeffectors and len(set(endeffectors)) != len(endeffectors):
+        raise UsageError(f"--endeffector names {endeffectors} more than once")
     robot = load_robot(args.model)
-    return generate(robot, args.name, args.endeffector, args.real, args.model)
+    return generate(robot, args.name, endeffectors, args.real, args.model,
+                    reference_from(args.model, args.out))
 
 
 def _generate(args):
     files = _render(args)
     changed = write_files(files, args.out)
-    print(f"tripgen: {args.out}: {len(changed)} of {len(files)} files written"
-          + (f" ({', '.join(changed)})" if changed else ", all up to date"))
+    written = [f for f in changed if f in files]
+    removed = [f for f in changed if f not in files]
+    print(f"tripgen: {args.out}: {len(written)} of {len(files)} files written"
+          + (f" ({', '.join(written)})" if written else ", all up to date")
+          + (f"; removed {', '.join(removed)} of an earlier generation" if removed else ""))
     if args.validate:
         return _run_validation(args.out)
     return EXIT_OK
@@ -85,6 +98,8 @@ def _check(args):
 
 
 def _validate(args):
+    if args.samples < 1:
+        raise UsageError(f"--samples must be at least 1, got {args.samples}")
     return _run_validation(args.directory, args.model, args.samples)
 
 
@@ -119,8 +134,8 @@ def _add_generation_arguments(parser):
                                       "package.module:attribute")
     parser.add_argument("--name", required=True, help="C prefix <p>: a lower-case C identifier")
     parser.add_argument("--out", required=True, help="output directory")
-    parser.add_argument("--endeffector", action="append", metavar="EE",
-                        help="an end effector to generate (repeatable); default: every leaf frame")
+    parser.add_argument("--endeffector", action="extend", nargs="+", metavar="EE",
+                        help="end effectors to generate (repeatable); default: every leaf frame")
     parser.add_argument("--real", choices=("float", "double"), default="double",
                         help="the C floating-point type (default double)")
 
@@ -161,11 +176,17 @@ def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (NamingError, OutputError) as exc:
+    except (NamingError, OutputError, UsageError) as exc:
         print(f"tripgen: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except TripgenError as exc:
         print(f"tripgen: error: {exc}", file=sys.stderr)
+        return EXIT_MODEL
+    except Exception as exc:  # a bug in tripgen: one line, not a traceback (TRIPGEN_DEBUG=1 shows it)
+        if os.environ.get("TRIPGEN_DEBUG"):
+            raise
+        print(f"tripgen: internal error: {type(exc).__name__}: {exc} (please report it; "
+              f"TRIPGEN_DEBUG=1 shows the traceback)", file=sys.stderr)
         return EXIT_MODEL
 
 

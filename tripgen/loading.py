@@ -9,6 +9,31 @@ from .model import Robot
 from .urdf import from_urdf
 
 
+def reference_from(spec, out_dir):
+    """How ``tripgen.json`` in ``out_dir`` refers to the model: file models relative to that
+    directory (so the record does not depend on where the checkout lives), others as given."""
+    target, sep, attribute = spec.rpartition(":")
+    if spec.lower().endswith(".urdf"):
+        return _relative(spec, out_dir)
+    if sep and target.endswith(".py"):
+        return f"{_relative(target, out_dir)}:{attribute}"
+    return spec
+
+
+def resolve_reference(reference, directory):
+    """The MODEL argument that ``reference`` (from ``directory``'s tripgen.json) stands for."""
+    target, sep, attribute = reference.rpartition(":")
+    if reference.lower().endswith(".urdf"):
+        return os.path.normpath(os.path.join(directory, reference))
+    if sep and target.endswith(".py"):
+        return f"{os.path.normpath(os.path.join(directory, target))}:{attribute}"
+    return reference
+
+
+def _relative(path, out_dir):
+    return os.path.relpath(os.path.abspath(path), os.path.abspath(out_dir)).replace(os.sep, "/")
+
+
 def load_robot(spec):
     """The Robot that ``spec`` names; ModelError (naming the spec) if it names none."""
     if not isinstance(spec, str) or not spec:
@@ -26,7 +51,7 @@ def load_robot(spec):
         raise ModelError(f"model {spec!r}: {target!r} has no attribute {attribute!r}")
     value = getattr(module, attribute)
     if callable(value) and not isinstance(value, Robot):
-        value = value()
+        value = _run(value, spec)
     if not isinstance(value, Robot):
         raise ModelError(f"model {spec!r}: {attribute!r} is a {type(value).__name__}, not a Robot "
                          f"or a function returning one")

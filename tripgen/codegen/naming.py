@@ -2,12 +2,15 @@
 
 Rules (documented for users in the README):
 
-* ``--name`` (the prefix ``<p>``) must already be a lower-case C identifier: ``[a-z_][a-z0-9_]*``,
-  at most 32 characters, not a C keyword or reserved name; anything else is a usage error.
-* An end-effector name becomes ``<ee>`` by lower-casing it, turning every run of characters other
-  than ``[a-z0-9]`` into one ``_``, stripping leading/trailing ``_`` and prefixing ``ee_`` if it
-  would start with a digit, be empty or be a C keyword.  Names that collide after this get ``_2``,
-  ``_3``, … in model order.
+* ``--name`` (the prefix ``<p>``) must already be a lower-case C identifier that starts with a
+  letter, has no ``__`` and does not end in ``_`` (``[a-z][a-z0-9_]*``), at most 32 characters, not
+  a C keyword or reserved name; anything else is a usage error.
+* An end-effector (or group) name becomes ``<ee>`` by lower-casing it, turning every run of
+  characters other than ``[a-z0-9]`` into one ``_`` and stripping leading/trailing ``_``; ``ee_``
+  (groups: ``g_``) is prefixed if it would be empty, start with a digit, be a C keyword, or make an
+  API name ambiguous (``step_*`` and ``options_default`` for end effectors, names starting with
+  ``fk``, ``jacobian``, ``ik``, ``check`` or ``actuated``/``virtual`` for groups).  Names that
+  collide after this get ``_2``, ``_3``, … in model order.
 * Model names that reach C text as strings are escaped as C string literals; in comments, ``*/``
   and non-printable characters are neutralised, so no model name can end a comment or a string.
 """
@@ -21,7 +24,9 @@ long register restrict return short signed sizeof static struct switch typedef u
 volatile while _Bool _Complex _Imaginary _Alignas _Alignof _Atomic _Generic _Noreturn
 _Static_assert _Thread_local bool true false asm fortran main errno assert
 """.split())
-PREFIX_PATTERN = re.compile(r"[a-z_][a-z0-9_]*\Z")
+PREFIX_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
+RESERVED_EE = re.compile(r"(step(_.*)?|options_default)\Z")
+RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual)(_.*)?\Z")
 MAX_PREFIX = 32
 
 
@@ -31,9 +36,9 @@ class NamingError(TripgenError):
 
 def check_prefix(name):
     """Validate ``--name``; returns it unchanged."""
-    if not isinstance(name, str) or not PREFIX_PATTERN.match(name):
-        raise NamingError(f"--name {name!r} is not a lower-case C identifier "
-                          f"([a-z_][a-z0-9_]*), e.g. 'my_arm'")
+    if not isinstance(name, str) or not PREFIX_PATTERN.match(name) or "__" in name:
+        raise NamingError(f"--name {name!r} is not a lower-case C identifier that starts with a "
+                          f"letter and has no '__' ([a-z][a-z0-9_]*), e.g. 'my_arm'")
     if len(name) > MAX_PREFIX:
         raise NamingError(f"--name {name!r} is longer than {MAX_PREFIX} characters")
     if name in C_KEYWORDS or name.startswith("__") or name.startswith("casadi"):
@@ -43,19 +48,21 @@ def check_prefix(name):
     return name
 
 
-def c_identifier(name):
+def c_identifier(name, marker="ee", reserved=RESERVED_EE):
     """The lower-case C identifier of a model name (before de-duplication)."""
     ident = re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
-    if not ident or ident[0].isdigit() or ident in C_KEYWORDS:
-        ident = "ee_" + ident
+    if not ident:
+        return marker
+    if ident[0].isdigit() or ident in C_KEYWORDS or reserved.match(ident):
+        ident = f"{marker}_{ident}"
     return ident
 
 
-def unique_identifiers(names):
+def unique_identifiers(names, marker="ee", reserved=RESERVED_EE):
     """``{model name: C identifier}``, de-duplicated with ``_2``, ``_3`` … in the given order."""
     result, used = {}, set()
     for name in names:
-        base = c_identifier(name)
+        base = c_identifier(name, marker, reserved)
         ident, n = base, 1
         while ident in used:
             n += 1
@@ -96,7 +103,7 @@ class Names:
         self.prefix = check_prefix(prefix)
         self.macro = prefix.upper()
         self.endeffectors = unique_identifiers(endeffectors)
-        self.groups = unique_identifiers(groups)
+        self.groups = unique_identifiers(groups, "g", RESERVED_GROUP)
 
     def symbol(self, suffix):
         return f"{self.prefix}_{suffix}"

@@ -1,11 +1,14 @@
 """The only code that writes generated files: atomic, and only what changed.
 
 Every file is rendered before the first byte is written.  All changed files are first written to
-temporary files in the output directory; only then are they renamed over the old ones, and if a
-rename fails the files already replaced are restored from backups, so the directory holds either
-the old generation or the new one, never a mix.  A new output directory is staged complete in a
-sibling temporary directory and renamed into place.
+temporary files in the output directory; only then are they renamed over the old ones, one atomic
+rename each, and if a rename fails the files already replaced are restored from backups, so an
+error leaves the old generation.  (A process killed between two renames can still leave a mix:
+``tripgen check`` then reports it.)  A new output directory is staged complete in a sibling
+temporary directory and renamed into place.  Files an earlier generation wrote that this one does
+not (listed in its ``tripgen.json``) are removed.
 """
+import json
 import os
 import shutil
 import tempfile
@@ -17,9 +20,24 @@ class OutputError(TripgenError):
     """The output directory cannot be written."""
 
 
+def obsolete_files(files, out_dir):
+    """Files an earlier generation into ``out_dir`` wrote (its tripgen.json lists them) that this
+    one does not: a firmware build compiles every .c in the folder, so they must go."""
+    try:
+        with open(os.path.join(out_dir, "tripgen.json"), encoding="utf-8") as handle:
+            previous = json.load(handle).get("files", [])
+    except (OSError, ValueError, AttributeError):
+        return []
+    return sorted(f for f in previous if isinstance(f, str) and f not in files and
+                  os.path.basename(f) == f and os.path.isfile(os.path.join(out_dir, f)))
+
+
 def stale_files(files, out_dir):
-    """Relative paths of ``files`` whose content on disk differs (or that are missing)."""
-    stale = []
+    """Relative paths of ``files`` whose content on disk differs (or that are missing), and of
+    files of an earlier generation that would be removed."""
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
+        raise OutputError(f"output directory {out_dir} is a file")
+    stale = obsolete_files(files, out_dir)
     for relative, text in sorted(files.items()):
         path = os.path.join(out_dir, relative)
         try:
@@ -39,21 +57,25 @@ def write_files(files, out_dir):
     out_dir = os.path.abspath(out_dir)
     if os.path.exists(out_dir) and not os.path.isdir(out_dir):
         raise OutputError(f"output directory {out_dir} is a file")
-    changed = stale_files(files, out_dir) if os.path.isdir(out_dir) else sorted(files)
-    if not changed:
+    obsolete = obsolete_files(files, out_dir) if os.path.isdir(out_dir) else []
+    changed = [f for f in stale_files(files, out_dir) if f in files] \
+        if os.path.isdir(out_dir) else sorted(files)
+    if not changed and not obsolete:
         return []
     try:
         if not os.path.isdir(out_dir):
             _write_new_directory(files, out_dir)
         else:
             _replace_files(out_dir, {relative: files[relative] for relative in changed})
+            for relative in obsolete:
+                os.unlink(os.path.join(out_dir, relative))
     except PermissionError as exc:
         raise OutputError(f"output directory {out_dir} is not writable "
                           f"({exc.filename}: {exc.strerror})") from None
     except OSError as exc:
         raise OutputError(f"cannot write into {out_dir}: {exc.strerror} "
                           f"({exc.filename})") from None
-    return changed
+    return changed + obsolete
 
 
 def _write_new_directory(files, out_dir):

@@ -16,16 +16,24 @@ class ValidationError(TripgenError):
     """A generated directory cannot be built or loaded."""
 
 
+MANIFEST_KEYS = {"name": str, "model": str, "real": str, "endeffectors": list, "model_hash": str}
+
+
 def read_manifest(directory):
     path = os.path.join(directory, "tripgen.json")
     try:
         with open(path, encoding="utf-8") as handle:
-            return json.load(handle)
+            manifest = json.load(handle)
     except FileNotFoundError:
         raise ValidationError(f"{directory}: no tripgen.json; is this a directory tripgen "
                               f"generated?") from None
     except (OSError, ValueError) as exc:
         raise ValidationError(f"{path}: cannot be read: {exc}") from None
+    if not isinstance(manifest, dict) or any(not isinstance(manifest.get(k), t)
+                                             for k, t in MANIFEST_KEYS.items()):
+        raise ValidationError(f"{path}: not a tripgen manifest (it needs "
+                              f"{', '.join(MANIFEST_KEYS)})")
+    return manifest
 
 
 def build(directory, cdef, build_dir=None):
@@ -41,14 +49,16 @@ def build(directory, cdef, build_dir=None):
             raise ValidationError(f"{directory}: {os.path.basename(source)} is missing")
     build_dir = build_dir or tempfile.mkdtemp(prefix=f"tripgen_{prefix}_")
     module_name = f"_tripgen_validate_{prefix}_{manifest['model_hash'][:12]}_{manifest['real']}"
-    ffi = cffi.FFI()
-    ffi.cdef(cdef)
-    ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
-                   include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
     try:
+        ffi = cffi.FFI()
+        ffi.cdef(cdef)
+        ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
+                       include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
         library = ffi.compile(tmpdir=build_dir, verbose=False)
     except Exception as exc:   # a compiler failure: name the directory, keep the message short
-        raise ValidationError(f"{directory}: the generated C does not build: {exc}") from exc
+        raise ValidationError(f"{directory}: the generated C does not build: "
+                              f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+                              ) from exc
     spec = importlib.util.spec_from_file_location(module_name, library)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -6,6 +6,7 @@ algorithm: in double the same iterations and the same answer), and the status co
 """
 import copy
 import math
+import tempfile
 from dataclasses import dataclass, field
 from typing import List
 
@@ -14,7 +15,7 @@ import numpy as np
 from ..codegen import emit
 from ..codegen.api import build_spec
 from ..errors import ClosureError
-from ..loading import load_robot
+from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from ..solvers import NewtonSolver
 from ..utility import Rotation
@@ -131,13 +132,20 @@ def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=
     """
     manifest = read_manifest(directory)
     if robot is None:
-        robot = load_robot(manifest["model"])
+        robot = load_robot(resolve_reference(manifest["model"], directory))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     if spec.model_hash != manifest["model_hash"]:
         raise ValidationError(f"{directory}: the generated code is stale: it was generated from a "
                               f"different model (hash {manifest['model_hash'][:12]}, the model "
                               f"now hashes to {spec.model_hash[:12]}); regenerate it")
+    if build_dir is None:
+        with tempfile.TemporaryDirectory(prefix=f"tripgen_{spec.prefix}_") as scratch:
+            return _validate(directory, robot, spec, samples, ik_samples, seed, scratch)
+    return _validate(directory, robot, spec, samples, ik_samples, seed, build_dir)
+
+
+def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir):
     generated = Generated(directory, spec, build_dir)
     report = Report(directory, spec.real)
     rng = np.random.default_rng(seed)
