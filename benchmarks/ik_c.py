@@ -2,9 +2,10 @@
 
 Run: python benchmarks/ik_c.py [--n 1000] [--out benchmarks/ik_c.md]
 
-For each arm (UR5-like, Panda-like) and precision, N random reachable full-pose targets (FK of
-uniform random states inside the limits, fixed seed) are solved from one fixed seed configuration
-(all zeros) with the default options.  The C program times every call with CLOCK_MONOTONIC;
+For each robot and precision, N random reachable targets (FK of uniform random states inside the
+limits, fixed seed) are solved from one fixed seed configuration (all zeros) with the default
+options (options NULL): full pose for the 6- and 7-DOF arms, position only for the TriPed leg and
+the excavators, whose feet have fewer than 6 coordinates.  The C program times every call with CLOCK_MONOTONIC;
 Python then checks each answer with its own model: a solve counts as a success only if its status
 is OK and the pose really is within 1e-6 m / 1e-6 rad (double; float: within the float defaults).
 Figures are printed, not asserted.
@@ -23,7 +24,8 @@ import casadi
 from tripgen import forward_kinematics
 from tripgen.codegen.api import generate
 from tripgen.codegen.write import write_files
-from tripgen.robots import panda, ur5
+from tripgen.codegen.naming import c_identifier
+from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 from tripgen.utility import Rotation
 
 HARNESS = r"""
@@ -60,12 +62,16 @@ int main(int argc, char **argv) {{
             fwrite(record, sizeof(double), 3 + {P}_NQ, out);
         }}
     }}
-    t0 = now();
-    for (k = 0; k < 100000; ++k) {{ q[0] = ({p}_real_t)(k % 7); {p}_fk_{ee}(q, pose); }}
-    fk_time = (now() - t0) / 100000;
-    t0 = now();
-    for (k = 0; k < 100000; ++k) {{ q[0] = ({p}_real_t)(k % 7); {p}_jacobian_{ee}(q, jac); }}
-    jac_time = (now() - t0) / 100000;
+    {{
+        /* states near the last solution: reachable, so closed chains time a real solve */
+        {p}_real_t q0 = q[0];
+        t0 = now();
+        for (k = 0; k < 100000; ++k) {{ q[0] = q0 + ({p}_real_t)(k % 7) * ({p}_real_t)1e-3; {p}_fk_{ee}(q, pose); }}
+        fk_time = (now() - t0) / 100000;
+        t0 = now();
+        for (k = 0; k < 100000; ++k) {{ q[0] = q0 + ({p}_real_t)(k % 7) * ({p}_real_t)1e-3; {p}_jacobian_{ee}(q, jac); }}
+        jac_time = (now() - t0) / 100000;
+    }}
     fwrite(&fk_time, sizeof(double), 1, out);
     fwrite(&jac_time, sizeof(double), 1, out);
     fclose(out);
@@ -73,14 +79,16 @@ int main(int argc, char **argv) {{
 }}
 """
 
-CASES = [(ur5, "ur5", "tool0"), (panda, "panda", "panda_hand_tcp")]
+CASES = [(ur5, "ur5", "tool0", True), (panda, "panda", "panda_hand_tcp", True),
+         (triped_leg, "leg", "A_LL_Joint_FCS", False), (geometric_excavator, "exc", "link_2", False),
+         (closure_excavator, "excc", "link_2", False)]
 
 
 def sample_targets(build, ee, n, rng):
-    robot = build()
-    names = robot.actuated_names
+    names = build().actuated_names
     targets = []
     for _ in range(n):
+        robot = build()     # a fresh model: closure solves start where the C's do
         state = {}
         for name in names:
             lo, hi = robot.actuated_limits[name]
@@ -91,13 +99,13 @@ def sample_targets(build, ee, n, rng):
     return targets
 
 
-def run_case(build, prefix, ee, real, n, workdir):
+def run_case(build, prefix, ee, full, real, n, workdir):
     name = prefix + ("f" if real == "float" else "")
     out = os.path.join(workdir, name)
     write_files(generate(build(), name, [ee], real), out)
     harness = os.path.join(workdir, f"{name}_bench.c")
     with open(harness, "w") as handle:
-        handle.write(HARNESS.format(p=name, P=name.upper(), ee=ee))
+        handle.write(HARNESS.format(p=name, P=name.upper(), ee=c_identifier(ee)))
     exe = os.path.join(workdir, f"{name}_bench")
     subprocess.run(["gcc", "-std=c99", "-O2", "-I", out, harness, os.path.join(out, f"{name}.c"),
                     os.path.join(out, f"{name}_kernels.c"), "-lm", "-o", exe], check=True)
@@ -121,7 +129,7 @@ def run_case(build, prefix, ee, real, n, workdir):
         pose = forward_kinematics(robot, ee)
         p_err = np.linalg.norm(pose[:3, 3] - target[:3, 3])
         o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T).as_rotvec())
-        reached = p_err < tol and o_err < tol
+        reached = p_err < tol and (o_err < tol or not full)
         slack = 1e-6 if real == "float" else 0.0
         if np.any(q < limits[:, 0] - slack) or np.any(q > limits[:, 1] + slack):
             outside += 1
@@ -129,7 +137,7 @@ def run_case(build, prefix, ee, real, n, workdir):
             success += reached
             false_claims += not reached
     times = records[:, 1] * 1e6
-    return {"robot": prefix, "real": real, "n": n, "success": 100.0 * success / n,
+    return {"robot": prefix, "real": real, "kind": "pose" if full else "position", "n": n, "success": 100.0 * success / n,
             "false": false_claims, "outside": outside, "median": float(np.median(times)),
             "p95": float(np.percentile(times, 95)), "max": float(np.max(times)),
             "iterations": float(np.median(records[:, 2])), "fk": fk_time * 1e9,
@@ -143,14 +151,15 @@ def main():
     args = parser.parse_args()
     lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "
              f"python {platform.python_version()}, casadi {casadi.__version__}", "",
-             "| robot | real | targets | success % | false OK | outside limits | median µs | "
-             "p95 µs | max µs | median iterations | FK ns | Jacobian ns |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| robot | target | real | targets | success % | false OK | outside limits | "
+             "median µs | p95 µs | max µs | median iterations | FK ns | Jacobian ns |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as workdir:
-        for build, prefix, ee in CASES:
+        for build, prefix, ee, full in CASES:
             for real in ("double", "float"):
-                r = run_case(build, prefix, ee, real, args.n, workdir)
-                lines.append(f"| {r['robot']} | {r['real']} | {r['n']} | {r['success']:.1f} | "
+                r = run_case(build, prefix, ee, full, real, args.n, workdir)
+                lines.append(f"| {r['robot']} | {r['kind']} | {r['real']} | {r['n']} | "
+                             f"{r['success']:.1f} | "
                              f"{r['false']} | {r['outside']} | {r['median']:.1f} | "
                              f"{r['p95']:.1f} | {r['max']:.0f} | {r['iterations']:.0f} | "
                              f"{r['fk']:.0f} | {r['jacobian']:.0f} |")
