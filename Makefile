@@ -5,7 +5,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean generate check-generated
+.PHONY: demo test venv clean generate check-generated firmware budget
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +28,14 @@ generate: $(STAMP)
 
 check-generated: $(STAMP)
 	$(BIN)/python -m tripgen.robots.examples generated --check
+
+# the generated C on the host (ASan/UBSan, valgrind) and on Cortex-M4F/M7 under qemu
+firmware: $(STAMP)
+	$(BIN)/python firmware_tests/build.py all
+
+# code size, stack and instructions per call on the M4F and M7 -> firmware_tests/BUDGET.md
+budget: $(STAMP)
+	cd firmware_tests && ../$(BIN)/python budget.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -1,0 +1,163 @@
+"""Build and run the firmware tests of the generated example robots.
+
+    python firmware_tests/build.py host      # gcc, -fsanitize=address,undefined
+    python firmware_tests/build.py valgrind  # gcc, under valgrind memcheck
+    python firmware_tests/build.py m4f       # Cortex-M4F (float robots) under qemu mps2-an386
+    python firmware_tests/build.py m7        # Cortex-M7 (double robots) under qemu mps2-an500
+    python firmware_tests/build.py all
+
+Each run prints the harness's output, which ends with "N passed, N failed"; the exit status is
+non-zero if a test failed or a tool is missing.  Missing tools are named with the package that
+provides them.  Everything is built in --build (default build/firmware), never in the source tree.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+GENERATED = os.path.join(ROOT, "generated")
+
+# generated folder -> prefix
+HOST_ROBOTS = {"ur5": "ur5", "ur5_float": "ur5f", "panda": "panda", "panda_float": "pandaf",
+               "excavator": "excavator", "excavator_closure": "excavator_closure",
+               "triped_leg": "leg", "triped_leg_float": "legf", "triped": "triped"}
+TARGETS = {
+    # two different robots linked into one image per target
+    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf"}, "machine": "mps2-an386",
+            "flags": ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]},
+    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure"},
+           "machine": "mps2-an500",
+           "flags": ["-mcpu=cortex-m7", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv5-d16"]},
+}
+TOOLS = {"gcc": "gcc", "valgrind": "valgrind", "arm-none-eabi-gcc": "gcc-arm-none-eabi",
+         "qemu-system-arm": "qemu-system-arm"}
+WARNINGS = ["-std=c99", "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror"]
+
+
+class MissingTool(RuntimeError):
+    pass
+
+
+def require(*tools):
+    missing = [t for t in tools if shutil.which(t) is None]
+    if missing:
+        packages = " ".join(sorted({TOOLS[t] for t in missing}))
+        raise MissingTool(f"missing {', '.join(missing)}: install with `apt-get install {packages}`"
+                          f" (libnewlib-arm-none-eabi too for the Cortex-M runs)")
+
+
+def prepare(build, robots):
+    """Write each robot's vectors and test source into build/<folder>; returns the C sources."""
+    from tripgen.validate.vectors import test_sources
+    sources = []
+    for folder, prefix in robots.items():
+        out = os.path.join(build, folder)
+        os.makedirs(out, exist_ok=True)
+        for name, text in test_sources(os.path.join(GENERATED, folder)).items():
+            with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
+                handle.write(text)
+        sources += [os.path.join(out, f"{prefix}_test.c"),
+                    os.path.join(GENERATED, folder, f"{prefix}.c"),
+                    os.path.join(GENERATED, folder, f"{prefix}_kernels.c")]
+    return sources
+
+
+def includes(build, robots):
+    flags = ["-I", HERE]
+    for folder in robots:
+        flags += ["-I", os.path.join(GENERATED, folder), "-I", os.path.join(build, folder)]
+    return flags
+
+
+def robots_macro(robots):
+    return "-DROBOTS=" + " ".join(f"X({prefix})" for prefix in robots.values())
+
+
+def run(command, timeout=600):
+    print("$ " + " ".join(command), flush=True)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+    output = result.stdout + result.stderr
+    return result.returncode, output
+
+
+def host(build, sanitize=True):
+    require("gcc", *([] if sanitize else ["valgrind"]))
+    build = os.path.join(build, "host" if sanitize else "valgrind")
+    sources = prepare(build, HOST_ROBOTS)
+    exe = os.path.join(build, "tests")
+    flags = ["-O1", "-g"] + (["-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+                              "-fno-omit-frame-pointer"] if sanitize else [])
+    code, output = run(["gcc", *WARNINGS, *flags, *includes(build, HOST_ROBOTS),
+                        robots_macro(HOST_ROBOTS), os.path.join(HERE, "main.c"),
+                        os.path.join(HERE, "harness.c"), *sources, "-lm", "-o", exe])
+    if code:
+        return code, output
+    command = [exe] if sanitize else ["valgrind", "--error-exitcode=99", "--leak-check=full",
+                                      "--track-origins=yes", "-q", exe]
+    return run(command)
+
+
+def cross_compile(build, target, robots, main_sources, extra_flags=(), name="tests"):
+    require("arm-none-eabi-gcc")
+    spec = TARGETS[target]
+    exe = os.path.join(build, f"{name}.elf")
+    command = ["arm-none-eabi-gcc", *WARNINGS, "-Os", *spec["flags"], "-ffunction-sections",
+               "-fdata-sections", "-DHARNESS_SEMIHOSTING", *extra_flags,
+               *includes(build, robots), *main_sources, os.path.join(HERE, "startup.c"),
+               os.path.join(HERE, "harness.c"), "-nostartfiles", "--specs=nano.specs",
+               "-T", os.path.join(HERE, "cortex-m.ld"), "-Wl,--gc-sections", "-lm", "-lc",
+               "-o", exe]
+    code, output = run(command)
+    return code, output, exe
+
+
+def qemu(target, elf, icount=False):
+    require("qemu-system-arm")
+    command = ["qemu-system-arm", "-M", TARGETS[target]["machine"], "-nographic",
+               "-semihosting-config", "enable=on,target=native", "-kernel", elf]
+    if icount:
+        command[1:1] = ["-icount", "shift=0"]
+    return run(["timeout", "120", *command])
+
+
+def cortex(build, target):
+    require("arm-none-eabi-gcc", "qemu-system-arm")
+    build = os.path.join(build, target)
+    robots = TARGETS[target]["robots"]
+    sources = prepare(build, robots)
+    code, output, elf = cross_compile(build, target, robots,
+                                      [robots_macro(robots), os.path.join(HERE, "main.c"),
+                                       *sources])
+    if code:
+        return code, output
+    return qemu(target, elf)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("what", choices=["host", "valgrind", "m4f", "m7", "all"])
+    parser.add_argument("--build", default=os.path.join(ROOT, "build", "firmware"))
+    args = parser.parse_args(argv)
+    steps = ["host", "valgrind", "m4f", "m7"] if args.what == "all" else [args.what]
+    status = 0
+    for step in steps:
+        try:
+            if step in ("host", "valgrind"):
+                code, output = host(args.build, sanitize=step == "host")
+            else:
+                code, output = cortex(args.build, step)
+        except MissingTool as exc:
+            print(f"{step}: {exc}")
+            status = status or 2
+            continue
+        print(output, end="" if output.endswith("\n") else "\n")
+        print(f"{step}: {'ok' if code == 0 else f'FAILED (exit {code})'}")
+        status = status or code
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

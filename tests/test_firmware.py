@@ -1,0 +1,84 @@
+"""Firmware tests: the generated C of the example robots against the Python model's vectors, on
+the host under sanitizers and valgrind, and on Cortex-M4F (float) and M7 (double) under qemu.
+
+Without the tools the tests are skipped with the install command; with CI=true a missing tool is
+a failure.
+"""
+import importlib.util
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_spec = importlib.util.spec_from_file_location("firmware_build",
+                                               os.path.join(ROOT, "firmware_tests", "build.py"))
+firmware = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(firmware)
+
+
+def need(*tools):
+    missing = [t for t in tools if shutil.which(t) is None]
+    if missing:
+        message = (f"missing {', '.join(missing)}: apt-get install "
+                   f"{' '.join(sorted({firmware.TOOLS[t] for t in missing}))} "
+                   f"libnewlib-arm-none-eabi")
+        if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+            pytest.fail(message)
+        pytest.skip(message)
+
+
+def summary(output):
+    match = re.search(r"^(\d+) passed, (\d+) failed$", output, re.M)
+    assert match, output[-2000:]
+    return int(match.group(1)), int(match.group(2))
+
+
+@pytest.mark.parametrize("sanitize", [True, False], ids=["asan-ubsan", "valgrind"])
+def test_host(sanitize, tmp_path):
+    need("gcc", *([] if sanitize else ["valgrind"]))
+    code, output = firmware.host(str(tmp_path), sanitize=sanitize)
+    passed, failed = summary(output)
+    assert code == 0 and failed == 0 and passed > 500, output[-3000:]
+    assert "ERROR SUMMARY" not in output and "runtime error" not in output
+
+
+@pytest.mark.parametrize("target", ["m4f", "m7"])
+def test_cortex_m_under_qemu(target, tmp_path):
+    need("arm-none-eabi-gcc", "qemu-system-arm")
+    code, output = firmware.cortex(str(tmp_path), target)
+    passed, failed = summary(output)
+    assert code == 0 and failed == 0 and passed > 100, output[-3000:]
+    for prefix in firmware.TARGETS[target]["robots"].values():   # several robots, one image
+        assert f"{prefix} (" in output
+
+
+def test_a_failing_check_fails_the_qemu_run(tmp_path):
+    need("arm-none-eabi-gcc", "qemu-system-arm")
+    main = tmp_path / "fail.c"
+    main.write_text('#include "harness.h"\nint main(void) { harness_check(0, "deliberate");\n'
+                    '  return harness_finish(); }\n')
+    code, output, elf = firmware.cross_compile(str(tmp_path), "m4f", {}, [str(main)], name="fail")
+    assert code == 0, output
+    code, output = firmware.qemu("m4f", elf)
+    assert code != 0 and "0 passed, 1 failed" in output and "FAIL deliberate" in output
+
+
+def test_budget_report_is_current(tmp_path):
+    """The committed firmware_tests/BUDGET.md lists every function the budget measures."""
+    need("arm-none-eabi-gcc", "qemu-system-arm")
+    out = tmp_path / "BUDGET.md"
+    result = subprocess.run([sys.executable, os.path.join(ROOT, "firmware_tests", "budget.py"),
+                             "--build", str(tmp_path), "--out", str(out)], capture_output=True,
+                            text=True, cwd=os.path.join(ROOT, "firmware_tests"))
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    text = out.read_text()
+    assert "Float images pull in no double-precision runtime." in text
+    rows = [line for line in text.splitlines() if line.startswith("| m")]
+    assert len(rows) == 24 and all(line.split("|")[6].strip() == "0" for line in rows)
+    committed = open(os.path.join(ROOT, "firmware_tests", "BUDGET.md")).read()
+    functions = lambda t: [line.split("|")[2] for line in t.splitlines() if line.startswith("| m")]  # noqa: E731
+    assert functions(committed) == functions(text)

@@ -1,0 +1,77 @@
+"""Reference vectors for the firmware tests: what the Python model says the generated C returns.
+
+``test_sources(directory)`` renders, for a generated directory, ``<p>_vectors.h`` (inputs in the
+generated precision, expected outputs in double) and ``<p>_test.c`` (a test function that runs
+every generated function against them and on bad input), from templates in ``templates/tests``.
+"""
+import copy
+
+import numpy as np
+
+from ..codegen import emit
+from ..codegen.api import build_spec
+from ..errors import ClosureError
+from ..loading import load_robot, resolve_reference
+from ..model import forward_kinematics
+from .build import read_manifest
+from .compare import sample_states
+
+STATES, IK_TARGETS = 6, 4
+TOLERANCE = {"double": 1e-9, "float": 1e-4}
+
+
+def _fresh(pristine, spec, q):
+    robot = copy.deepcopy(pristine)
+    try:
+        robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
+    except ClosureError:
+        return None
+    return robot
+
+
+def reference_vectors(directory, seed=7):
+    """The spec and ``{name: data}`` the vector template needs."""
+    manifest = read_manifest(directory)
+    robot = load_robot(resolve_reference(manifest["model"], directory))
+    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
+                         manifest["model"])
+    pristine = copy.deepcopy(robot)
+    rng = np.random.default_rng(seed)
+    random_states, degenerate = sample_states(spec, rng, 4 * STATES)
+    states, robots = [], []
+    for q in degenerate[:1] + random_states:
+        if spec.real == "float":
+            q = q.astype(np.float32).astype(float)
+        model = _fresh(pristine, spec, q)
+        if model is not None:
+            states.append(q)
+            robots.append(model)
+        if len(states) == STATES:
+            break
+    columns = [robot.actuated_names.index(n) for n in spec.actuated_names]
+    endeffectors = []
+    for ee in spec.endeffectors:
+        poses = [forward_kinematics(m, ee.frame).ravel(order="F") for m in robots]
+        jacobians = [m.jacobian(ee.frame)[:, columns].ravel(order="F") for m in robots]
+        targets = [forward_kinematics(m, ee.frame).ravel(order="F")
+                   for m in robots[1:IK_TARGETS + 1]]
+        endeffectors.append({"ident": ee.ident, "poses": poses, "jacobians": jacobians,
+                             "targets": targets, "full": not ee.position_only_default})
+    virtual = []
+    for m in robots:
+        state = m.get_virtual_state()
+        virtual.append([state[t][k] for t, k in (n.rsplit(".", 1) for n in spec.virtual_names)])
+    data = {"states": states, "endeffectors": endeffectors, "virtual": virtual,
+            "tolerance": TOLERANCE[spec.real],
+            "far": [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 50.0, 50.0, 50.0, 1.0],
+            "beyond": [(u if u is not None else 1.0) + 1.0 for u in spec.upper]}
+    return spec, data
+
+
+def test_sources(directory):
+    """``{file name: text}``: the vectors header, the test source and the budget source of a
+    generated directory."""
+    spec, data = reference_vectors(directory)
+    return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data)
+            for kind in ("vectors.h", "test.c", "budget.c")}
+
