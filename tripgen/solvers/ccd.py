@@ -17,8 +17,9 @@ result to actuated coordinates and refines it with the Newton solver in actuated
 it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``.
 
 Options: ``max_iterations`` (sweeps per attempt, 200), ``max_restarts`` (attempts after the first,
-from deterministic Halton points of the limits box, 10), ``precision`` (an attempt has stalled when a
-sweep changes the coordinates by less than this in total, 1e-12), ``stepsize`` (fraction of each closed-form step, 1.0),
+from deterministic Halton points of the limits box, 5), ``precision`` (an attempt has stalled when a
+sweep changes the coordinates by less than this in total, 1e-12, or ``stall_sweeps`` sweeps in a row
+do not cut the error by 1 %, 20), ``stepsize`` (fraction of each closed-form step, 1.0),
 ``orientation_weight`` (m², scales the orientation terms against the position terms, 1.0),
 ``tolerance_position`` (1e-9 m), ``tolerance_orientation`` (1e-9 rad).
 """
@@ -38,8 +39,8 @@ class CCDSolver(Solver):
     """Cyclic coordinate descent with closed-form joint updates and limits."""
 
     name = "ccd"
-    default_options = {"max_iterations": 200, "max_restarts": 10, "precision": 1e-12,
-                       "stepsize": 1.0,
+    default_options = {"max_iterations": 200, "max_restarts": 5, "precision": 1e-12,
+                       "stall_sweeps": 20, "stepsize": 1.0,
                        "orientation_weight": 1.0, "tolerance_position": 1e-9,
                        "tolerance_orientation": 1e-9}
 
@@ -110,17 +111,25 @@ class CCDSolver(Solver):
         for attempt in range(int(opts["max_restarts"]) + 1):
             start = seed if attempt == 0 else box_lo + halton(attempt, seed.size) * (box_hi - box_lo)
             q = NewtonSolver._project(functions, np.clip(start, functions.lower, functions.upper))
+            stall_best, stall_count = math.inf, 0
             for _ in range(int(opts["max_iterations"])):
                 sweeps += 1
                 change = 0.0
+                # joints nearer the base do not move the frames before the ones already updated,
+                # so one forward pass gives every parent frame; the end effector follows each
+                # update by the same rigid motion
+                parents = self._prefixes(chain, q, index)
+                pose = parents[-1]
                 for position, trafo in reversed(joints):
                     for key in trafo.state_variables:
                         if key in ("qx", "qy", "qz"):
                             continue
-                        change += self._update(chain, position, trafo, key, q, index, functions,
-                                               target, w_position, w_orientation)
+                        moved, pose = self._update(parents[position], trafo, key, q, index,
+                                                   functions, pose, target, w_position,
+                                                   w_orientation)
+                        change += moved
                 q = NewtonSolver._project(functions, q)
-                pose = self._pose(chain, q, index)
+                pose = self._prefixes(chain, q, index)[-1]
                 p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
                 o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
                                        .as_rotvec()) if w_orientation else 0.0
@@ -131,6 +140,14 @@ class CCDSolver(Solver):
                     return q, sweeps, attempt
                 if change < opts["precision"]:
                     break
+                # CCD creeps near a solution it cannot reach: give up after stall_sweeps sweeps
+                # that do not cut the error by 1 %
+                if score < 0.99 * stall_best:
+                    stall_best, stall_count = score, 0
+                else:
+                    stall_count += 1
+                    if stall_count >= opts["stall_sweeps"]:
+                        break
         return best[1], sweeps, attempt
 
     @staticmethod
@@ -138,31 +155,30 @@ class CCDSolver(Solver):
         return {k: q[index[f"{trafo.get_name()}.{k}"]] for k in trafo.state_variables
                 if f"{trafo.get_name()}.{k}" in index}
 
-    def _pose(self, chain, q, index, upto=None):
-        pose = np.eye(4)
-        for i, trafo in enumerate(chain):
-            if i == upto:
-                break
-            pose = pose @ (trafo.matrix_with(self._values(trafo, q, index))
-                           if trafo.state_variables else trafo.get_transformation_matrix())
-        return pose
+    def _prefixes(self, chain, q, index):
+        """Pose of the frame before each chain element, then the end effector's pose."""
+        poses = [np.eye(4)]
+        for trafo in chain:
+            poses.append(poses[-1] @ (trafo.matrix_with(self._values(trafo, q, index))
+                                      if trafo.state_variables
+                                      else trafo.get_transformation_matrix()))
+        return poses
 
-    def _update(self, chain, position, trafo, key, q, index, functions, target, wp, wo):
+    def _update(self, parent, trafo, key, q, index, functions, pose, target, wp, wo):
+        """Set one coordinate to its closed-form optimum; returns (|change|, new end pose)."""
         name = f"{trafo.get_name()}.{key}"
         i = index[name]
-        parent = self._pose(chain, q, index, upto=position)
         values = self._values(trafo, q, index)
         constants = trafo.constants
         translation = np.array([constants.get(k, values.get(k, 0.0)) for k in ("tx", "ty", "tz")])
         origin = parent[:3, :3] @ translation + parent[:3, 3]
-        pose = self._pose(chain, q, index)
         step = self.options["stepsize"]
         old = q[i]
+        if key == "qw":
+            return self._update_ball(trafo, q, index, parent, origin, pose, target, wp, wo)
         if key in ("tx", "ty", "tz"):
             axis = parent[:3, :3][:, "xyz".index(key[1])]
             delta = step * float(axis @ (target[:3, 3] - pose[:3, 3])) if wp else 0.0
-        elif key == "qw":
-            return self._update_ball(trafo, q, index, parent, origin, pose, target, wp, wo)
         else:
             axis = self._rotation_axis(trafo, key, values, parent)
             a = b = 0.0
@@ -177,7 +193,14 @@ class CCDSolver(Solver):
                     b += wo * axis @ np.cross(r, d)
             delta = step * math.atan2(b, a) if (a or b) else 0.0
         q[i] = min(max(old + delta, functions.lower[i]), functions.upper[i])
-        return abs(q[i] - old)
+        moved = q[i] - old
+        motion = np.eye(4)
+        if key in ("tx", "ty", "tz"):
+            motion[:3, 3] = moved * axis
+        else:
+            turn = _axis_rotation(axis, moved)
+            motion[:3, :3], motion[:3, 3] = turn, origin - turn @ origin
+        return abs(moved), motion @ pose
 
     @staticmethod
     def _rotation_axis(trafo, key, values, parent):
@@ -213,7 +236,15 @@ class CCDSolver(Solver):
         for k, value in zip(keys, new):
             change += abs(q[index[k]] - value)
             q[index[k]] = value
-        return change
+        motion = np.eye(4)
+        motion[:3, :3], motion[:3, 3] = turn, origin - turn @ origin
+        return change, motion @ pose
+
+
+def _axis_rotation(axis, angle):
+    """Rodrigues: rotation by ``angle`` about the unit vector ``axis``."""
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
 
 
 def _virtual_name(functions, actuated_name):
