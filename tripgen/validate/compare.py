@@ -161,7 +161,7 @@ def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir):
     return report
 
 
-def _fresh(pristine, spec, q):
+def fresh_robot(pristine, spec, q):
     """A copy of the model at the generation state, moved to ``q``; None if it cannot close."""
     robot = copy.deepcopy(pristine)
     try:
@@ -178,7 +178,7 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
     for q in states:
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)   # compare at the inputs C really sees
-        robot = _fresh(pristine, spec, q)
+        robot = fresh_robot(pristine, spec, q)
         status, pose = generated.fk(ee.ident, q)
         status_j, jac = generated.jacobian(ee.ident, q)
         if robot is None:           # the mechanism cannot take q: C must say so
@@ -207,7 +207,7 @@ def _check_mappings(report, generated, pristine, spec, states, tolerance):
     for q in states:
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)
-        robot = _fresh(pristine, spec, q)
+        robot = fresh_robot(pristine, spec, q)
         status, v = generated.actuated_to_virtual(q)
         cases += 1
         if robot is None:
@@ -245,7 +245,7 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
     state_error = 0.0
     tol_p, tol_o = options["tolerance_position"], options["tolerance_orientation"]
     for q in states:
-        robot = _fresh(pristine, spec, q)
+        robot = fresh_robot(pristine, spec, q)
         if robot is None:           # not a state of the mechanism: no target from it
             continue
         tried += 1
@@ -255,7 +255,7 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
         status, q_out, result = generated.ik(ee.ident, target, seed)
         ok = status == 0
         converged += ok
-        check = _fresh(pristine, spec, q_out)
+        check = fresh_robot(pristine, spec, q_out)
         if check is None:
             false_claims += ok
         else:

@@ -10,23 +10,13 @@ import numpy as np
 
 from ..codegen import emit
 from ..codegen.api import build_spec
-from ..errors import ClosureError
 from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from .build import read_manifest
-from .compare import sample_states
+from .compare import fresh_robot, sample_states
 
 STATES, IK_TARGETS = 6, 4
 TOLERANCE = {"double": 1e-9, "float": 1e-4}
-
-
-def _fresh(pristine, spec, q):
-    robot = copy.deepcopy(pristine)
-    try:
-        robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
-    except ClosureError:
-        return None
-    return robot
 
 
 def reference_vectors(directory, seed=7):
@@ -42,7 +32,7 @@ def reference_vectors(directory, seed=7):
     for q in degenerate[:1] + random_states:
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)
-        model = _fresh(pristine, spec, q)
+        model = fresh_robot(pristine, spec, q)
         if model is not None:
             states.append(q)
             robots.append(model)
