@@ -107,7 +107,6 @@ def run(name, solver, states, targets):
 
 def row(r):
     m, t, n = r["misses"], r["times"] * 1e3, r["n"]
-    finite = m[np.isfinite(m)]
     stat = (lambda f, a: f"{f(a):.3g}" if a.size else "n/a")   # noqa: E731
     return (f"| {r['name']} | {n} | {100.0 * np.mean(m < 1e-6):.1f} | "
             f"{100.0 * np.mean(m < 1e-3):.1f} | {stat(np.median, m)} | "

@@ -1,6 +1,6 @@
 """The honest outcome of an inverse-kinematics solve."""
 from dataclasses import dataclass, field
-from typing import Dict, List
+from typing import Dict
 
 import numpy as np
 
