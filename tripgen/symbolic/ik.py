@@ -95,7 +95,7 @@ class IKFunctions:
         wrapped: indices of unbounded revolute coordinates (kept in (−π, π]).
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
-        fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;  error(q, vc, target) -> 6×1;
+        fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
         step(q, vc, target, weights, lower, upper, damping_min) -> (q_new, residuals at q);
         residual(q, vc, target, weights) -> (position error, orientation error, weighted norm);
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
@@ -216,7 +216,6 @@ class IKFunctions:
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
-        self.error = casadi.Function("error", [q, vc, target], [error])
         res = residuals(error, weights)
         self.step = casadi.Function(
             "ik_step", [q, vc, target, weights, lower, upper, damping_min],
