@@ -5,7 +5,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean generate check-generated firmware budget
+.PHONY: demo test venv clean generate check-generated firmware budget bench bench-smoke
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,3 +39,23 @@ budget: $(STAMP)
 
 clean:
 	rm -rf $(VENV) build *.egg-info
+
+# tripgen beside TriP 1.0.4, ikpy and Pinocchio -> benchmarks/RESULTS.md and benchmarks/ik_times.png,
+# in a separate venv (the peers never enter tripgen's own dependencies; trip-kinematics pins an
+# old numpy, hence --no-deps plus the two packages it really imports)
+BENCH_VENV ?= .venv-bench
+BENCH_SETUP = $(PYTHON) -m venv $(BENCH_VENV) \
+	&& $(BENCH_VENV)/bin/python -m pip install --quiet --upgrade pip \
+	&& $(BENCH_VENV)/bin/python -m pip install --quiet -e '.[bench]' \
+	&& $(BENCH_VENV)/bin/python -m pip install --quiet --no-deps trip-kinematics==1.0.4 \
+	&& $(BENCH_VENV)/bin/python -m pip install --quiet importlib_metadata defusedxml
+
+bench:
+	$(BENCH_SETUP)
+	$(BENCH_VENV)/bin/python benchmarks/peers.py --out benchmarks/RESULTS.md --plot benchmarks/ik_times.png
+
+# the same with tiny counts, into a temporary folder (figures meaningless; for CI)
+bench-smoke:
+	$(BENCH_SETUP)
+	out=$$(mktemp -d) && $(BENCH_VENV)/bin/python benchmarks/peers.py --smoke --n 20 --fk-calls 200 \
+		--out $$out/RESULTS.md --plot $$out/ik_times.png && echo "smoke results in $$out"
