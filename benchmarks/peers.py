@@ -908,7 +908,8 @@ IK_REASONS = {
     "Pinocchio DLS (Python loop)": "an iteration of that loop is two C++ calls and a small "
                                    "linear solve; an iteration of tripgen's Python solvers is "
                                    "casadi Function calls from Python (their call overhead "
-                                   "is tens of µs each) plus their limit, stall and restart bookkeeping",
+                                   "is tens of µs each) plus limit, stall and restart "
+                                   "bookkeeping",
     "TriP SimpleInvKin": "TriP's solver is one IPOPT solve of the position error alone, without "
                          "bounds (it never sees the joint limits), restarts or residual checks",
     "ikpy": "ikpy's scipy least_squares evaluates its numpy FK directly",
