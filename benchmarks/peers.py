@@ -40,7 +40,8 @@ Method.
 * IK: per-solve time (``perf_counter`` around the solve call; the C loop times each call in C).
   Pinocchio has no generic IK: the benchmark runs the standard damped least-squares loop on
   Pinocchio's kernels (see ``pinocchio_dls``), with the same iteration budget, stall test and
-  restart count as tripgen's Newton solver (restarts from seeded uniform random states).
+  restart count as tripgen's Newton solver (restarts from uniform random states drawn from a
+  stream of their own, not the targets').
   ikpy runs its default ``inverse_kinematics`` (scipy ``least_squares``, bounds from the URDF).
 * Generation: ``tripgen.codegen.api.generate`` per example of ``tripgen/robots/examples.py``
   (median of 3 runs on a freshly loaded model) and the bytes / lines of what it generates.
@@ -512,7 +513,7 @@ def verify_models(name, peers, states, log_notes):
                        np.abs(jac - jac_reference[:, columns]).max())
             if status or status_j or diff > AGREEMENT:
                 raise SystemExit(f"{name}: generated C disagrees with tripgen's model by {diff:g}")
-            agreement["tripgen C"] = max(agreement.get("tripgen C", 0.0), diff)
+            agreement[CFFI] = max(agreement.get(CFFI, 0.0), diff)
         if "pinocchio" in peers:
             arm = peers["pinocchio"]
             qp = arm.q(q)
@@ -746,7 +747,8 @@ def ik_rows(name, kind, peers, targets, trip_targets, counts):
         arm = peers["pinocchio"]
         n = min(counts["n"], len(targets))
         log(f"  {name} {kind}: Pinocchio DLS on {n} targets")
-        rng = np.random.default_rng(counts["seed"])
+        # its own stream: restarts drawn from the targets' stream would land on target states
+        rng = np.random.default_rng([counts["seed"], 2])
         q0 = np.clip(arm.q(seed), arm.lower, arm.upper)
 
         def solve(goal):
@@ -1026,10 +1028,10 @@ def main(argv=None):
     parser.add_argument("--n-slow", type=int,
                         help="targets for tripgen's CCD and SimpleInvKin (default N; smoke 3)")
     parser.add_argument("--n-ccd-pose", type=int,
-                        help="targets for tripgen's CCD on full pose (default 10; smoke 1)")
-    parser.add_argument("--n-trip", type=int, help="targets for TriP's SimpleInvKin (default 200;"
-                                                   " smoke 3)")
-    parser.add_argument("--n-trip-ccd", type=int, help="targets for TriP's CCD (default 20; "
+                        help="targets for tripgen's CCD on full pose (default 20; smoke 1)")
+    parser.add_argument("--n-trip", type=int, help="targets for TriP's SimpleInvKin (default N; "
+                                                   "smoke 3)")
+    parser.add_argument("--n-trip-ccd", type=int, help="targets for TriP's CCD (default 50; "
                                                        "smoke 1)")
     parser.add_argument("--fk-calls", type=int,
                         help="FK/Jacobian calls per Python measurement (default 2000; smoke 200)")
@@ -1044,9 +1046,9 @@ def main(argv=None):
     small = args.smoke
     counts = {"n": args.n or (20 if small else 1000), "seed": args.seed}
     counts["slow"] = args.n_slow or (3 if small else counts["n"])
-    counts["ccd_pose"] = args.n_ccd_pose or (1 if small else 10)
-    counts["trip"] = args.n_trip or (3 if small else 200)
-    counts["trip_ccd"] = args.n_trip_ccd or (1 if small else 20)
+    counts["ccd_pose"] = args.n_ccd_pose or (1 if small else 20)
+    counts["trip"] = args.n_trip or (3 if small else counts["n"])
+    counts["trip_ccd"] = args.n_trip_ccd or (1 if small else 50)
     fk_calls = args.fk_calls or (200 if small else 2000)
     tools = [t.strip() for t in args.tools.split(",") if t.strip()]
     robots = [r.strip() for r in args.robots.split(",") if r.strip()]
