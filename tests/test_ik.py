@@ -213,6 +213,7 @@ def test_newton_cold_starts(build, ee, full, count, rate):
     (CCDSolver, triped_leg, "A_LL_Joint_FCS", False, 0.95),
     (SimpleInvKinSolver, ur5, "tool0", True, 0.8),
     (SimpleInvKinSolver, triped_leg, "A_LL_Joint_FCS", False, 0.95),
+    (SimpleInvKinSolver, closure_excavator, "link_2", False, 0.5),
 ])
 def test_trip_solvers_cold_starts_are_honest(solver_class, build, ee, full, rate):
     rng = np.random.default_rng(11)

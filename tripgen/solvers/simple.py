@@ -68,7 +68,10 @@ class SimpleInvKinSolver(Solver):
         x = np.array(solution["x"], dtype=float).ravel()
         iterations = int(solver.stats().get("iter_count", 0))
         q = NewtonSolver._project(functions, np.clip(x[:n], functions.lower, functions.upper))
-        vc = functions.solve_closures(q, x[n:]) if functions.closure_groups else x[n:]
+        # IPOPT may close the chain in another assembly mode; the mechanism's own configuration at
+        # q is the one reached from its current state, and that is what the result must describe
+        vc = functions.solve_closures(q, functions.initial_vc(), functions.initial_q()) \
+            if functions.closure_groups else x[n:]
         if vc is None:   # IPOPT stopped where the mechanism cannot close: fall back to the seed
             return self.make_result(functions, q0, vc0, target, weights, iterations, 0,
                                     "not_converged", bool(functions.quaternions))
