@@ -7,8 +7,8 @@ manual's).  Two equations do not fix three gimbal angles, so the model needs a r
 
 * ``closure_rule="cardan"`` (default): the gimbal is a Cardan joint, ``rz = 0``; the three
   equations are solved by tripgen's Gauss–Newton from the warm start (``ClosureEquation``), which
-  C can be generated for.  It reproduces TriP wherever TriP's solution has ``rz = 0`` (every state
-  with ``swing_left = swing_right = 0``).
+  C can be generated for.  It reproduces TriP where both swings are 0; elsewhere TriP's arbitrary
+  pick on the one-dimensional solution set puts the foot 4 cm away (median; up to 0.5 m).
 * ``closure_rule="trip"``: TriP 1.0.4's own choice, the point IPOPT reaches from the gimbal at zero
   on the least-squares closure; reproduces TriP's numbers exactly but is Python only.
 
