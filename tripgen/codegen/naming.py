@@ -105,9 +105,6 @@ class Names:
         self.endeffectors = unique_identifiers(endeffectors)
         self.groups = unique_identifiers(groups, "g", RESERVED_GROUP)
 
-    def symbol(self, suffix):
-        return f"{self.prefix}_{suffix}"
-
     def kernel(self, kind, ee):
         """Name of a casadi-generated kernel, e.g. ``p_k_fk_tool0``."""
         return f"{self.prefix}_k_{kind}_{self.endeffectors[ee]}"

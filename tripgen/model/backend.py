@@ -34,10 +34,3 @@ def matrix(rows):
         return casadi.vertcat(*[casadi.horzcat(*row) for row in rows])
     return np.array(rows, dtype=float)
 
-
-def matmul(a, b):
-    """Matrix product that accepts numpy arrays and casadi matrices in any mix."""
-    if is_symbolic(a, b):
-        return casadi.mtimes(casadi.SX(a) if not is_symbolic(a) else a,
-                             casadi.SX(b) if not is_symbolic(b) else b)
-    return a @ b

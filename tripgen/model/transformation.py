@@ -18,7 +18,6 @@ The matrix is ``[[R, t], [0, 0, 0, 1]]``.
 """
 import math
 
-import numpy as np
 
 from ..errors import ModelError, ModelKeyError
 from . import backend
@@ -207,7 +206,3 @@ def array_find(arr, obj):
         return list(arr).index(obj)
     except ValueError:
         return -1
-
-
-def identity_matrix():
-    return np.eye(4)
