@@ -344,7 +344,7 @@ def test_trip_api_solve_actuated_and_virtual():
         NewtonSolver(robot, "A_LL_Joint_FCS").solve_actuated([1, 2])
     with pytest.raises(ModelError, match="NaN or infinity"):
         NewtonSolver(robot, "A_LL_Joint_FCS").solve_actuated([1, np.nan, 2])
-    with pytest.raises(ModelError, match="not a rotation"):
+    with pytest.raises(ModelError, match="not a rigid transform"):
         NewtonSolver(robot, "A_LL_Joint_FCS", orientation=True).solve_actuated(np.ones((4, 4)))
     with pytest.raises(ModelError, match="unknown option 'step'"):
         NewtonSolver(robot, "A_LL_Joint_FCS", options={"step": 1})

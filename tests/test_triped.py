@@ -49,7 +49,8 @@ def test_cardan_leg_closes_the_rods_and_keeps_rz_zero(rng):
         assert abs(g["rz"]) < 1e-12
 
 
-@pytest.mark.parametrize("swings", [(0.3, 0.4), (-0.35, -0.2), (0.4, -0.3), (-0.1, 0.5), (0.0, 0.45)])
+@pytest.mark.parametrize("swings", [(0.3, 0.34), (-0.35, -0.2), (0.34, -0.3), (-0.1, 0.33),
+                                    (0.0, 0.35)])
 def test_round_trip_same_and_opposite_sign_swings(swings):
     # TriP's reverse mapping forces swing_left * swing_right <= 0; same-sign states must work here
     robot = triped_leg()
@@ -59,6 +60,16 @@ def test_round_trip_same_and_opposite_sign_swings(swings):
     other.set_virtual_state(virtual)
     np.testing.assert_allclose([other.get_actuated_state()[n] for n in NAMES], [*swings, 0.3],
                                atol=1e-10)
+
+
+def test_a_gimbal_state_whose_swings_are_beyond_the_limits_is_a_closure_error():
+    # the gimbal state of swings (0.4, -0.3) closes the chain, but only with a swing beyond the
+    # ±0.35 limits: a closure solve accepts only solutions inside the limits
+    robot = triped_leg()
+    robot.set_actuated_state(dict(zip(NAMES, [0.4, -0.3, 0.3])))
+    virtual = robot.get_virtual_state()
+    with pytest.raises(ClosureError, match="inside the limits"):
+        triped_leg().set_virtual_state(virtual)
 
 
 def test_unreachable_virtual_gimbal_is_a_closure_error():

@@ -11,9 +11,12 @@ the same sign of ``det(∂g/∂unknowns)`` where that Jacobian is square, or, wi
 unknowns, the same signs of each unknown's dominant entry of it (see ``_assembly_mode``).
 Switching modes means passing through a singularity, which a real mechanism cannot do without
 disassembly.  If the direct solve fails or lands in another mode and the other side's previous
-state is known, the change is followed in 2, 4, then 8 equal sub-steps (continuation).  No solution
-within the iteration bound raises :class:`tripgen.errors.ClosureError`: the state is one the
-mechanism cannot take from where it is.
+state is known, the change is followed in 2, 4, then 8 equal sub-steps (continuation).  A solution
+outside the group's limits (beyond a slack of ``LIMIT_SLACK``, within which it is clamped) is no
+solution: a warm start only chooses among solutions inside the limits.  Where the warm start finds
+none, the solve starts again from the state the group was built in and follows the change from
+there (the same fallback as a solve without a warm start).  No solution within the iteration bound
+raises :class:`tripgen.errors.ClosureError`: the state is one the mechanism cannot take.
 """
 import math
 import warnings
@@ -21,6 +24,7 @@ import warnings
 import casadi
 import numpy as np
 
+from ..constants import LIMIT_SLACK
 from ..errors import ClosureError, ModelError
 
 
@@ -84,6 +88,8 @@ class ClosureEquation:
         self.max_iterations = int(max_iterations)
         self.kernels = None
         self._owner = "closure equation"
+        self.initial = None
+        self.bounds = {}
 
     def __deepcopy__(self, memo):  # immutable once bound: robots built from one group share it
         return self
@@ -116,6 +122,11 @@ class ClosureEquation:
                              f"initial state; write it with casadi or tripgen.utility functions "
                              f"(math functions turn casadi symbols into NaN)")
         bound.virtual_keys, bound.actuated_names = list(virtual_keys), list(actuated_names)
+        bound.initial = {"virtual": np.array(initial[0], dtype=float),
+                         "actuated": np.array(initial[1], dtype=float)}
+        bound.bounds = {side: (np.full(len(initial[i]), -math.inf),
+                               np.full(len(initial[i]), math.inf))
+                        for i, side in enumerate(("virtual", "actuated"))}
         bound.symbols = (v, a)
         bound.expression = g
         damping = casadi.SX.sym("damping")
@@ -134,6 +145,21 @@ class ClosureEquation:
                                                                   casadi.jacobian(g, a)])
         return bound
 
+    def set_bounds(self, virtual_bounds, actuated_bounds):
+        """The group's limits, ``(lower, upper)`` vectors for each side: solutions outside them
+        are not solutions."""
+        self.bounds = {"virtual": tuple(np.array(b, dtype=float) for b in virtual_bounds),
+                       "actuated": tuple(np.array(b, dtype=float) for b in actuated_bounds)}
+
+    def _within_bounds(self, unknown, x):
+        """``x`` clamped into the limits if it is inside them up to the slack, else None."""
+        lower, upper = self.bounds[unknown]
+        slack = LIMIT_SLACK["double"]
+        if np.any(x < lower - slack * (1.0 + np.abs(lower))) or \
+                np.any(x > upper + slack * (1.0 + np.abs(upper))):
+            return None
+        return np.clip(x, lower, upper)
+
     def _mode(self, unknown, x, fixed):
         """The assembly-mode signs at ``(x, fixed)`` (None where the mode is not defined)."""
         mode = self.kernels[unknown]["mode"]
@@ -147,11 +173,11 @@ class ClosureEquation:
                                    warm, self.tolerance, self.max_iterations)
         ok = value <= self.tolerance and np.all(np.isfinite(x)) and \
             (mode is None or _same_mode(mode, self._mode(unknown, x, fixed)))
-        return (x if ok else None), value
+        return (self._within_bounds(unknown, x) if ok else None), value
 
-    def _solve(self, unknown, warm, fixed, previous_fixed, what):
-        warm, fixed = np.asarray(warm, dtype=float), np.asarray(fixed, dtype=float)
-        start = fixed if previous_fixed is None else np.asarray(previous_fixed, dtype=float)
+    def _follow(self, unknown, warm, fixed, previous_fixed):
+        """Solve from ``warm``, then by continuation from ``previous_fixed`` (if given)."""
+        start = fixed if previous_fixed is None else previous_fixed
         mode = self._mode(unknown, warm, start)
         x, norm = self._newton(unknown, warm, fixed, mode)
         if x is None and previous_fixed is not None:
@@ -163,9 +189,21 @@ class ClosureEquation:
                         break
                 if x is not None:
                     break
+        return x, norm
+
+    def _solve(self, unknown, warm, fixed, previous_fixed, what):
+        warm, fixed = np.asarray(warm, dtype=float), np.asarray(fixed, dtype=float)
+        previous_fixed = None if previous_fixed is None else \
+            np.asarray(previous_fixed, dtype=float)
+        x, norm = self._follow(unknown, warm, fixed, previous_fixed)
+        initial_x = self.initial[unknown]
+        initial_fixed = self.initial["actuated" if unknown == "virtual" else "virtual"]
+        if x is None and not (np.array_equal(warm, initial_x) and previous_fixed is not None
+                              and np.array_equal(previous_fixed, initial_fixed)):
+            x, norm = self._follow(unknown, initial_x, fixed, initial_fixed)
         if x is None:
-            raise ClosureError(f"{self._owner}: the closure equation has no solution in the "
-                               f"mechanism's assembly mode near the warm start for {what} "
+            raise ClosureError(f"{self._owner}: the closure equation has no solution inside the "
+                               f"limits in the mechanism's assembly mode for {what} "
                                f"(residual {norm:.3g}): the mechanism cannot take this state")
         return x
 

@@ -116,6 +116,10 @@ class KinematicGroup:
         self._init_mappings(owner, actuated_state, actuated_to_virtual, virtual_to_actuated,
                             closure)
         self._actuated_limits = check_limits(actuated_limits, list(self._actuated_state), owner)
+        if self._closure is not None:
+            virtual_limits = [self._trafo(t).limits[k] for t, k in self._virtual_keys]
+            actuated_limits = [self._actuated_limits[n] for n in self._actuated_state]
+            self._closure.set_bounds(tuple(zip(*virtual_limits)), tuple(zip(*actuated_limits)))
 
     # --- construction ---------------------------------------------------------------------------
     def _init_mappings(self, owner, actuated_state, a2v, v2a, closure):

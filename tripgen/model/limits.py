@@ -43,6 +43,9 @@ def check_limits(limits, allowed_keys, owner):
         if lower > upper:
             raise ModelError(f"{owner}: lower limit of {key!r} ({lower}) is above its upper "
                              f"limit ({upper})")
+        if lower == math.inf or upper == -math.inf:
+            raise ModelError(f"{owner}: limits of {key!r} ({lower}, {upper}) leave it no value "
+                             f"(a lower limit of +inf or an upper limit of -inf)")
         result[key] = (lower, upper)
     return result
 

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 
+from ..constants import MAX_WEIGHT
 from ..errors import ModelError
 from ..model import Robot
 from ..symbolic.ik import IKFunctions
@@ -49,6 +50,9 @@ class Solver:
                     not math.isfinite(value) or value < 0:
                 raise ModelError(f"{type(self).__name__}: option {key!r} must be a non-negative "
                                  f"finite number, got {value!r}")
+            if key == "damping" and value > MAX_WEIGHT:
+                raise ModelError(f"{type(self).__name__}: option 'damping' must be at most "
+                                 f"{MAX_WEIGHT:g}, got {value!r}")
             defaults[key] = type(defaults[key])(value)
         return defaults
 

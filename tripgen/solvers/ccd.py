@@ -32,7 +32,7 @@ from ..errors import ModelError
 from ..utility import Rotation
 from .base import Solver
 from .newton import NewtonSolver
-from .targets import halton, parse_seed, parse_target, sampling_box
+from .targets import box_point, halton, parse_seed, parse_target, sampling_box
 
 
 class CCDSolver(Solver):
@@ -109,7 +109,7 @@ class CCDSolver(Solver):
         box_lo, box_hi = sampling_box(functions.lower, functions.upper)
         best, sweeps = (math.inf, None), 0
         for attempt in range(int(opts["max_restarts"]) + 1):
-            start = seed if attempt == 0 else box_lo + halton(attempt, seed.size) * (box_hi - box_lo)
+            start = seed if attempt == 0 else box_point(box_lo, box_hi, halton(attempt, seed.size))
             q = NewtonSolver._project(functions, np.clip(start, functions.lower, functions.upper))
             stall_best, stall_count = math.inf, 0
             for _ in range(int(opts["max_iterations"])):

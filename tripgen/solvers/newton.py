@@ -19,8 +19,10 @@ import math
 
 import numpy as np
 
+from ..constants import IK_DEFAULTS
+from ..errors import ModelError
 from .base import Solver
-from .targets import halton, sampling_box
+from .targets import box_point, halton, sampling_box
 
 
 class NewtonSolver(Solver):
@@ -33,9 +35,7 @@ class NewtonSolver(Solver):
     """
 
     name = "newton"
-    default_options = {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
-                       "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
-                       "stall_ratio": 0.01, "max_halvings": 8}
+    default_options = dict(IK_DEFAULTS["double"])   # the generated C's defaults, in double
 
     def _solve(self, functions, target, weights, seed):
         opts = self.options
@@ -45,13 +45,14 @@ class NewtonSolver(Solver):
         vc_start, q_start = functions.initial_vc(), functions.initial_q()
         max_iterations = int(opts["max_iterations"])
         best = None          # (weighted error, q, vc)
+        overflow = False     # the weighted error of a state the mechanism takes was not finite
         iterations = restarts = 0
         for attempt in range(int(opts["max_restarts"]) + 1):
             if attempt == 0:
                 q = np.clip(seed, lower, upper)
             else:
                 restarts += 1
-                q = box_lo + halton(attempt, q.size) * (box_hi - box_lo)
+                q = box_point(box_lo, box_hi, halton(attempt, q.size))
             q = self._project(functions, q)
             vc = functions.solve_closures(q, vc_start, q_start)
             if vc is None:
@@ -61,6 +62,10 @@ class NewtonSolver(Solver):
                 q_new, res = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
                 position, orientation, weighted = np.array(res, dtype=float).ravel()
                 if not math.isfinite(weighted):
+                    # an overflow, unless a mapping is outside its domain (the pose is NaN then)
+                    overflow = overflow or (iteration == 0 and (
+                        not functions.mapped or
+                        bool(np.all(np.isfinite(np.array(functions.fk(q, vc), dtype=float))))))
                     break
                 if best is None or weighted < best[0]:
                     best = (weighted, q.copy(), vc.copy())
@@ -77,9 +82,14 @@ class NewtonSolver(Solver):
                     break
                 iterations += 1
                 q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
+                if not np.all(np.isfinite(q_new)):
+                    break
                 q, vc = self._close(functions, q, q_new, vc)
                 if q is None:
                     break
+        if best is None and overflow:
+            raise ModelError(f"{self.owner}: the weighted error overflows (target or weights too "
+                             f"large for floating point)")
         if best is None:
             return self.make_result(functions, np.clip(seed, lower, upper), vc_start, target,
                                     weights, iterations, restarts, "unreachable_seed",

@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 
+from ..constants import MAX_WEIGHT, RIGID_TOLERANCE, SAMPLING_BOUND
 from ..errors import ModelError
 
 FULL_POSE = (1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
@@ -36,12 +37,23 @@ def parse_target(target, orientation, owner):
     if not np.all(np.isfinite(pose)):
         raise ModelError(f"{owner}: the target contains NaN or infinity")
     if has_orientation:
-        rotation = pose[:3, :3]
-        if not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-6) or \
-                np.linalg.det(rotation) < 0 or not np.allclose(pose[3], [0, 0, 0, 1]):
-            raise ModelError(f"{owner}: the target's upper-left 3x3 block is not a rotation "
-                             f"(or its last row is not 0 0 0 1)")
+        problem = rigid_problem(pose, RIGID_TOLERANCE["double"])
+        if problem:
+            raise ModelError(f"{owner}: the target is not a rigid transform: {problem}")
     return pose, has_orientation
+
+
+def rigid_problem(pose, tolerance):
+    """Why the 4×4 ``pose`` is not a rigid transform to ``tolerance`` (the rule the generated C
+    applies: RᵀR = I and det R = 1 entry by entry, last row 0 0 0 1), or None if it is one."""
+    rotation = pose[:3, :3]
+    if np.max(np.abs(pose[3] - [0.0, 0.0, 0.0, 1.0])) > tolerance:
+        return f"its last row is {pose[3].tolist()}, not 0 0 0 1"
+    if np.max(np.abs(rotation.T @ rotation - np.eye(3))) > tolerance:
+        return f"its rotation block is not orthonormal (|RᵀR - I| > {tolerance:g})"
+    if abs(np.linalg.det(rotation) - 1.0) > tolerance:
+        return "its rotation block is a reflection (determinant -1)"
+    return None
 
 
 def parse_weights(weights, orientation, owner):
@@ -53,9 +65,10 @@ def parse_weights(weights, orientation, owner):
     except (TypeError, ValueError):
         raise ModelError(f"{owner}: weights must be six numbers (vx vy vz wx wy wz), got "
                          f"{weights!r}") from None
-    if not np.all(np.isfinite(array)) or np.any(array < 0) or not np.any(array > 0):
-        raise ModelError(f"{owner}: weights must be finite, non-negative and not all zero, got "
-                         f"{array.tolist()}")
+    if not np.all(np.isfinite(array)) or np.any(array < 0) or not np.any(array > 0) or \
+            np.any(array > MAX_WEIGHT):
+        raise ModelError(f"{owner}: weights must be finite, non-negative, at most {MAX_WEIGHT:g} "
+                         f"and not all zero, got {array.tolist()}")
     return array
 
 
@@ -99,7 +112,16 @@ def halton(index, dimensions):
 
 
 def sampling_box(lower, upper):
-    """Finite box for restart seeds: the limits, with [-π, π] where unbounded."""
-    lo = np.where(np.isfinite(lower), lower, -math.pi)
-    hi = np.where(np.isfinite(upper), upper, math.pi)
-    return lo, np.maximum(hi, lo)
+    """Finite box for restart seeds: the limits, with [-π, π] where unbounded.  A bound beyond
+    ±SAMPLING_BOUND (URDF files write ±1e16 for "no limit") counts as unbounded here."""
+    lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
+    lo = np.where(np.abs(lower) <= SAMPLING_BOUND, lower, -math.pi)
+    hi = np.where(np.abs(upper) <= SAMPLING_BOUND, upper, math.pi)
+    lo = np.minimum(np.maximum(lo, lower), upper)
+    hi = np.maximum(np.minimum(hi, upper), lo)
+    return lo, hi
+
+
+def box_point(lo, hi, unit):
+    """The point of the box [lo, hi] at ``unit`` ∈ [0, 1)^n."""
+    return lo + unit * (hi - lo)

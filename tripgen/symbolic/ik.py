@@ -29,15 +29,34 @@ from . import kinematics
 
 
 def rotation_vector(rotation):
-    """Axis-angle vector (3×1 SX) of a 3×3 SX rotation; exact for angles in [0, π)."""
+    """Axis-angle vector (3×1 SX) of a 3×3 SX rotation, exact for every angle in [0, π].
+
+    Up to π/2 the axis comes from the skew part ``sin θ · n``.  Beyond, that part vanishes again
+    towards π (where ``sin θ ≈ 0`` would read as ``θ ≈ 0``: a half turn would look like no error),
+    so the axis comes from the symmetric part ``(R + Rᵀ)/2 − cos θ·I = (1 − cos θ)·n nᵀ``, pivoting
+    on its largest diagonal entry; the skew part only picks the sign.
+    """
     v = 0.5 * casadi.vertcat(rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0],
                              rotation[1, 0] - rotation[0, 1])
     s = casadi.norm_2(v)
     c = 0.5 * (rotation[0, 0] + rotation[1, 1] + rotation[2, 2] - 1.0)
     angle = casadi.atan2(s, c)
     # near 0 the factor angle/sin(angle) tends to 1; the guard keeps 0/0 out of the expression
-    factor = casadi.if_else(s > 1e-12, angle / casadi.fmax(s, 1e-12), 1.0)
-    return factor * v
+    small = casadi.if_else(s > 1e-12, angle / casadi.fmax(s, 1e-12), 1.0) * v
+    one_minus_c = casadi.fmax(1.0 - c, 1.0)          # this branch is used only where c <= 0
+    squares = [(rotation[i, i] - c) / one_minus_c for i in range(3)]   # n_i², ≥ 1/3 at the pivot
+    candidates = []
+    for k in range(3):
+        pivot = casadi.sqrt(casadi.fmax(squares[k], 1e-6))
+        sign = casadi.if_else(v[k] < 0, -1.0, 1.0)
+        axis = [0.5 * (rotation[j, k] + rotation[k, j]) / (one_minus_c * pivot) if j != k
+                else pivot for j in range(3)]
+        axis = casadi.vertcat(*axis)
+        candidates.append(sign * axis / casadi.norm_2(axis))
+    largest = casadi.if_else(
+        casadi.logic_and(squares[0] >= squares[1], squares[0] >= squares[2]), candidates[0],
+        casadi.if_else(squares[1] >= squares[2], candidates[1], candidates[2]))
+    return casadi.if_else(c > 0, small, angle * largest)
 
 
 def pose_error(pose, target):
@@ -108,6 +127,8 @@ class IKFunctions:
         self.robot, self.coordinates = robot, coordinates
         self.endeffector = robot.resolve_endeffector(endeffector)
         groups = self.groups = self._groups_on_chain()
+        # a mapping or closure on the chain: a NaN pose means the mechanism cannot take q
+        self.mapped = any(g.kind in ("closure", "mapped") for g in groups)
         if coordinates == "virtual":
             self._build_virtual(groups)
         else:

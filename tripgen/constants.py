@@ -1,0 +1,33 @@
+"""Numbers the Python reference and the generated C share: one place for each.
+
+The generated C receives them through the IR; the Python solvers and model read them here.
+"""
+
+# defaults of the damped Newton IK (NewtonSolver and <p>_ik_options_default), per real type
+IK_DEFAULTS = {
+    "double": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
+               "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
+               "stall_ratio": 0.01, "max_halvings": 8},
+    "float": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 2e-5,
+              "tolerance_orientation": 2e-5, "damping": 1e-4, "stall_iterations": 10,
+              "stall_ratio": 0.01, "max_halvings": 8},
+}
+
+# a target pose is rigid when |RᵀR − I| and |det R − 1| are at most this (each entry), and its
+# last row is 0 0 0 1 to the same tolerance; float targets carry about 1e-6 of rounding
+RIGID_TOLERANCE = {"double": 1e-6, "float": 1e-4}
+
+# IK weights and the damping floor above this are option errors: |W·e|² must not overflow
+MAX_WEIGHT = 1e6
+
+# a closure solution this far outside a limit (relative to 1 + |limit|) is clamped onto it;
+# farther out it is no solution
+LIMIT_SLACK = {"double": 1e-9, "float": 1e-5}
+
+# the finite range of each C real type: model values outside it cannot be emitted
+REAL_MAX = {"double": 1.7976931348623157e308, "float": 3.4028234663852886e38}
+REAL_MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.1754943508222875e-38}
+
+# restart seeds sample the limits box; a bound beyond this (e.g. ±1e16 for "unbounded") samples
+# like no bound, [-π, π]
+SAMPLING_BOUND = 1e3
