@@ -7,10 +7,11 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
+from ..constants import LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE
 from ..errors import ModelError
-from ..solvers.targets import halton, sampling_box
+from ..solvers.targets import box_point, halton, sampling_box
 from ..symbolic.codegen_functions import KernelSet
-from . import emit, ir
+from . import emit, fit, ir
 from .naming import Names
 
 REALS = ("float", "double")
@@ -39,9 +40,16 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
     frames = [robot.resolve_endeffector(ee) for ee in endeffectors]
     if len(set(endeffectors)) != len(endeffectors):
         raise ModelError(f"end effectors {endeffectors} are given more than once")
+    fit.check_names(endeffectors, "end effector")
+    fit.check_model_values(robot, real)
     kernels = KernelSet(robot, endeffectors)
     names = Names(name, endeffectors, [g.get_name() for g in kernels.groups
                                        if g.kind in ("closure", "mapped")])
+    fit.check_names(kernels.names, "actuated coordinate")
+    fit.check_names([f"{t}.{k}" for t, k in kernels.virtual_keys], "virtual coordinate")
+    fit.check_names([g.get_name() for g in kernels.groups], "group")
+    fit.check_names(frames, "frame")
+    fit.check_identifiers(names.api_identifiers())
     if not kernels.names:
         raise ModelError(f"no actuated coordinate moves the end effectors {endeffectors}; "
                          f"there is nothing to generate")
@@ -70,7 +78,11 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             initial_v=tuple(float(virtual[t][k]) for t, k in g.virtual_keys),
             tolerance=_closure_tolerance(g, real), max_iterations=_closure_iterations(g),
             mode_v=_mode_size(fset.get("mode_v")), mode_a=_mode_size(fset.get("mode_a")),
-            kernels=_kernel_specs(fset, functions)))
+            kernels=_kernel_specs(fset, functions),
+            a_lower=tuple(ir.bound(g.actuated_limits[n][0]) for n in g.actuated_names),
+            a_upper=tuple(ir.bound(g.actuated_limits[n][1]) for n in g.actuated_names),
+            v_lower=tuple(ir.bound(robot.virtual_limits[vk][0]) for vk in g.virtual_keys),
+            v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys)))
         if g.kind == "closure":
             offset += len(g.virtual_keys)
     ee_specs = []
@@ -78,8 +90,9 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
         problem = kernels.problems[ee]
         box_lo, box_hi = sampling_box(problem.lower, problem.upper)
-        seeds = tuple(tuple(float(v) for v in box_lo + halton(k, len(problem.names))
-                            * (box_hi - box_lo)) for k in range(1, ir.MAX_RESTARTS + 1))
+        seeds = tuple(tuple(float(v) for v in box_point(box_lo, box_hi,
+                                                         halton(k, len(problem.names))))
+                      for k in range(1, ir.MAX_RESTARTS + 1))
         closures = tuple(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index))
                          for g, start, a_index in kernels.closure_layout(ee))
         ee_specs.append(ir.EndEffectorSpec(
@@ -89,7 +102,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             restart_seeds=seeds, kernels=_kernel_specs(fset, functions),
             nvc=int(problem.vc.numel()), closures=closures,
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
-            initial_q=tuple(float(actuated[n]) for n in problem.names)))
+            initial_q=tuple(float(actuated[n]) for n in problem.names),
+            mapped=problem.mapped))
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model_label(model),
@@ -104,6 +118,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
         initial_v=tuple(float(virtual[t][k]) for t, k in kernels.virtual_keys),
         groups=tuple(group_specs), robot_kernels=robot_kernels,
+        rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
+        limit_slack=LIMIT_SLACK[real],
         tripgen_version=__version__, casadi_version=casadi.__version__,
         files=tuple(sorted(names.files.items())))
     # the hash names what is generated, not how the model was spelled on the command line
@@ -156,12 +172,14 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
     files = dict(spec.files)
     source, header = emit.casadi_sources(functions, spec.prefix, real,
                                          files["kernels"][:-2])
+    fit.check_kernel_literals(source, real, f"{files['kernels']} (from the model's mappings or "
+                                            f"closure equations)")
     banner = (f"/* {files['kernels']}: kernels of {spec.prefix}.h, generated by tripgen "
               f"{spec.tripgen_version}. Model hash {spec.model_hash}. Do not edit. */\n"
               # a firmware-wide -Dcasadi_real or CASADI_CODEGEN_PREFIX must not change this file
               f"#undef CASADI_CODEGEN_PREFIX\n#undef casadi_real\n#define casadi_real {real}\n"
               f"#undef casadi_int\n#define casadi_int int\n")
-    return {
+    output = {
         files["header"]: emit.render("c/PREFIX.h.j2", spec),
         files["source"]: emit.render("c/PREFIX.c.j2", spec),
         files["kernels"]: banner + source,
@@ -175,6 +193,8 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
                                     "casadi": spec.casadi_version}, indent=2,
                                    sort_keys=True) + "\n",
     }
+    fit.check_lines(output)
+    return output
 
 
 __all__ = ["generate", "build_spec"]

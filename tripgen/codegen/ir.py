@@ -5,18 +5,12 @@ import math
 from dataclasses import asdict, dataclass, field
 from typing import Optional, Tuple
 
+from ..constants import IK_DEFAULTS as DEFAULTS  # noqa: F401  (api reads ir.DEFAULTS)
+
 # generation-time bounds: the worst-case work of one IK call is fixed when the code is generated
 MAX_ITERATIONS = 1000
 MAX_RESTARTS = 32
 
-DEFAULTS = {
-    "double": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 1e-9,
-               "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
-               "stall_ratio": 0.01, "max_halvings": 8},
-    "float": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 2e-5,
-              "tolerance_orientation": 2e-5, "damping": 1e-4, "stall_iterations": 10,
-              "stall_ratio": 0.01, "max_halvings": 8},
-}
 # closure solves in float stop at this residual norm at the latest (rounding floor)
 FLOAT_CLOSURE_TOLERANCE = 1e-6
 
@@ -57,6 +51,10 @@ class GroupSpec:
     mode_v: int                    # closure groups: size of the assembly-mode signature (0: none)
     mode_a: int
     kernels: Tuple[KernelSpec, ...]
+    a_lower: Tuple[Optional[float], ...] = ()   # limits of each side (None: unbounded)
+    a_upper: Tuple[Optional[float], ...] = ()
+    v_lower: Tuple[Optional[float], ...] = ()
+    v_upper: Tuple[Optional[float], ...] = ()
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -77,6 +75,7 @@ class EndEffectorSpec:
     closures: Tuple[ClosureUse, ...] = ()
     initial_vc: Tuple[float, ...] = ()
     initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
+    mapped: bool = False           # a mapping or closure on its chain (NaN means: cannot close)
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -103,6 +102,9 @@ class GenSpec:
     robot_kernels: Tuple[KernelSpec, ...] = ()
     max_iterations: int = MAX_ITERATIONS
     max_restarts: int = MAX_RESTARTS
+    rigid_tolerance: float = 0.0
+    max_weight: float = 0.0
+    limit_slack: float = 0.0
     tripgen_version: str = ""
     casadi_version: str = ""
     model_hash: str = ""

@@ -24,6 +24,12 @@ long register restrict return short signed sizeof static struct switch typedef u
 volatile while _Bool _Complex _Imaginary _Alignas _Alignof _Atomic _Generic _Noreturn
 _Static_assert _Thread_local bool true false asm fortran main errno assert
 """.split())
+# <p>.h must not shadow a header of the C standard library on an include path
+STANDARD_HEADERS = frozenset("""
+assert complex ctype errno fenv float inttypes iso646 limits locale math setjmp signal stdalign
+stdarg stdatomic stdbool stddef stdint stdio stdlib stdnoreturn string tgmath threads time uchar
+wchar wctype
+""".split())
 PREFIX_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
 RESERVED_EE = re.compile(r"(step(_.*)?|options_default)\Z")
 RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual)(_.*)?\Z")
@@ -43,6 +49,9 @@ def check_prefix(name):
         raise NamingError(f"--name {name!r} is longer than {MAX_PREFIX} characters")
     if name in C_KEYWORDS or name.startswith("__") or name.startswith("casadi"):
         raise NamingError(f"--name {name!r} is a C keyword or a reserved name")
+    if name in STANDARD_HEADERS:
+        raise NamingError(f"--name {name!r} would write {name}.h, which shadows the C standard "
+                          f"header <{name}.h>; choose another name")
     if name.endswith("_"):
         raise NamingError(f"--name {name!r} must not end with '_' (symbols are <name>_...)")
     return name
@@ -115,6 +124,15 @@ class Names:
 
     def robot_kernel(self, kind):
         return f"{self.prefix}_kr_{kind}"
+
+    def api_identifiers(self):
+        """The external C names of the API, for the check of C99's significant characters."""
+        p = self.prefix
+        names = [f"{p}_{kind}_{ident}" for ident in self.endeffectors.values()
+                 for kind in ("fk", "jacobian", "ik", "ik_step")]
+        names += [f"{p}_{ident}_{way}" for ident in self.groups.values()
+                  for way in ("actuated_to_virtual", "virtual_to_actuated")]
+        return names
 
     @property
     def files(self):
