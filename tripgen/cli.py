@@ -16,10 +16,12 @@ from .codegen.api import generate
 from .codegen.naming import NamingError, check_prefix
 from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
+from .validate.build import BuildError
 from .loading import load_robot, reference_from
 from .model import forward_kinematics
 
 EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
+EXIT_INTERRUPTED, EXIT_BROKEN_PIPE = 130, 141   # 128 + SIGINT / SIGPIPE, as a shell reports them
 
 
 class _Parser(argparse.ArgumentParser):
@@ -172,22 +174,44 @@ def build_parser():
     return parser
 
 
+def one_line(text):
+    """An error message on one line: line breaks of a multi-line message become ' | '."""
+    return " | ".join(part.strip() for part in str(text).splitlines() if part.strip())
+
+
+def _fail(message, code):
+    print(f"tripgen: {one_line(message)}", file=sys.stderr)
+    return code
+
+
 def main(argv=None):
-    args = build_parser().parse_args(argv)
     try:
-        return args.run(args)
+        args = build_parser().parse_args(argv)
+        code = args.run(args)
+        sys.stdout.flush()    # a closed pipe shows here, not as a message at exit
+        return code
+    except KeyboardInterrupt:
+        return _fail("interrupted", EXIT_INTERRUPTED)
+    except BrokenPipeError:
+        # the reader went away (tripgen info | head): no traceback, no message into the pipe
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except OSError:
+            pass
+        return EXIT_BROKEN_PIPE
     except (NamingError, OutputError, UsageError) as exc:
-        print(f"tripgen: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+        return _fail(f"error: {exc}", EXIT_USAGE)
+    except BuildError as exc:   # generated C that does not build or is stale fails validation
+        return _fail(f"error: {exc}", EXIT_STALE)
     except TripgenError as exc:
-        print(f"tripgen: error: {exc}", file=sys.stderr)
-        return EXIT_MODEL
+        return _fail(f"error: {exc}", EXIT_MODEL)
+    except RecursionError as exc:
+        return _fail(f"error: the model is nested too deeply for Python ({exc})", EXIT_MODEL)
     except Exception as exc:  # a bug in tripgen: one line, not a traceback (TRIPGEN_DEBUG=1 shows it)
         if os.environ.get("TRIPGEN_DEBUG"):
             raise
-        print(f"tripgen: internal error: {type(exc).__name__}: {exc} (please report it; "
-              f"TRIPGEN_DEBUG=1 shows the traceback)", file=sys.stderr)
-        return EXIT_MODEL
+        return _fail(f"internal error: {type(exc).__name__}: {exc} (please report it; "
+                     f"TRIPGEN_DEBUG=1 shows the traceback)", EXIT_MODEL)
 
 
 if __name__ == "__main__":

@@ -20,14 +20,27 @@ def reference_from(spec, out_dir):
     return spec
 
 
-def resolve_reference(reference, directory):
-    """The MODEL argument that ``reference`` (from ``directory``'s tripgen.json) stands for."""
+def resolve_reference(reference, directory, project=None):
+    """The MODEL argument that ``reference`` (from ``directory``'s tripgen.json) stands for.
+
+    A recorded file model is used only if it resolves inside ``project`` (default: the current
+    working directory, the project a build or CI runs ``tripgen validate`` from): a manifest
+    must not make tripgen run code from elsewhere.  Module references name installed code and are
+    used as recorded.  Otherwise ModelError, asking for ``--model``.
+    """
     target, sep, attribute = reference.rpartition(":")
     if reference.lower().endswith(".urdf"):
-        return os.path.normpath(os.path.join(directory, reference))
-    if sep and target.endswith(".py"):
-        return f"{os.path.normpath(os.path.join(directory, target))}:{attribute}"
-    return reference
+        path = os.path.normpath(os.path.join(directory, reference))
+    elif sep and target.endswith(".py"):
+        path = os.path.normpath(os.path.join(directory, target))
+    else:
+        return reference
+    root = os.path.realpath(project or os.getcwd())
+    real = os.path.realpath(path)
+    if os.path.commonpath([root, real]) != root:
+        raise ModelError(f"{directory}/tripgen.json names the model {reference!r}, which resolves "
+                         f"to {real}, outside the project {root}; give the model with --model")
+    return path if reference.lower().endswith(".urdf") else f"{path}:{attribute}"
 
 
 def _relative(path, out_dir):
@@ -77,5 +90,9 @@ def _run(action, spec):
         raise
     except ModuleNotFoundError as exc:
         raise ModelError(f"model {spec!r}: cannot import {exc.name!r}") from exc
-    except Exception as exc:  # the user's model file failed: report it as the model's error
+    except SystemExit as exc:   # sys.exit(0) in a model must never pass for a successful run
+        raise ModelError(f"model {spec!r}: loading it called sys.exit({exc.code!r})") from None
+    except KeyboardInterrupt:
+        raise
+    except BaseException as exc:  # the user's model file failed: report it as the model's error
         raise ModelError(f"model {spec!r}: loading it raised {type(exc).__name__}: {exc}") from exc

@@ -21,6 +21,7 @@ Errors are :class:`tripgen.errors.URDFError` naming the file, line, element and 
 """
 import math
 import os
+import re
 import xml.parsers.expat
 
 import numpy as np
@@ -31,6 +32,9 @@ from .model.transformation import Transformation
 from .utility import matrix_to_euler_xyz
 
 MOVABLE = ("revolute", "continuous", "prismatic")
+# a number as XML Schema's xs:double writes it (what URDF means): no '_' digit separators, no
+# hexadecimal, no 'nan' — Python's float() accepts all of those
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|INF|infinity)\Z")
 UNSUPPORTED = ("floating", "planar")
 
 
@@ -95,11 +99,10 @@ class _Reader:
         if len(parts) != 3:
             raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
                             f"{attribute}={text!r} must be three numbers")
-        try:
-            values = [float(p) for p in parts]
-        except ValueError:
+        if not all(NUMBER.fullmatch(p) for p in parts):
             raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
-                            f"{attribute}={text!r} is not numeric") from None
+                            f"{attribute}={text!r} is not numeric")
+        values = [float(p) for p in parts]
         if not all(math.isfinite(v) for v in values):
             raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
                             f"{attribute}={text!r} must be finite")
@@ -108,16 +111,11 @@ class _Reader:
     def number(self, element, attribute, owner, default=None):
         if attribute not in element.attrib:
             return default
-        text = element.attrib[attribute]
-        try:
-            value = float(text)
-        except ValueError:
+        text = element.attrib[attribute].strip()
+        if not NUMBER.fullmatch(text):
             raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
-                            f"{attribute}={text!r} is not a number") from None
-        if math.isnan(value):
-            raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
-                            f"{attribute} is NaN")
-        return value
+                            f"{attribute}={element.attrib[attribute]!r} is not a number")
+        return float(text)
 
 
 def _rpy_matrix(roll, pitch, yaw):
@@ -232,7 +230,8 @@ class _Builder(_Reader):
             order.append(link)
             for joint, child in reversed(self.children.get(link, [])):
                 stack.append(child)
-        unreached = [n for n in self.links if n not in order]
+        reached = set(order)
+        unreached = [n for n in self.links if n not in reached]
         if unreached:
             joint = self.child_joint[unreached[0]]
             self.fail(joint, f"links {unreached} form a cycle not connected to the root "
@@ -300,6 +299,10 @@ class _Builder(_Reader):
             return -math.inf, math.inf
         lower = self.number(limit, "lower", joint, -math.inf)
         upper = self.number(limit, "upper", joint, math.inf)
+        if lower == math.inf or upper == -math.inf:
+            raise URDFError(self.path, limit.line, f"{self.describe(joint)} <limit>",
+                            f"lower={lower} / upper={upper}: a lower limit of +inf or an upper "
+                            f"limit of -inf leaves the joint no value")
         if lower > upper:
             raise URDFError(self.path, limit.line, f"{self.describe(joint)} <limit>",
                             f"lower={lower} is greater than upper={upper}")

@@ -36,7 +36,7 @@ class Robot:
             if not isinstance(item, (Transformation, KinematicGroup)):
                 raise ModelError(f"Robot: {item!r} is neither a Transformation nor a "
                                  f"KinematicGroup")
-        items = copy.deepcopy(list(kinematic_chain))
+        items = _copy_items(list(kinematic_chain))
         self._groups = self._collect_groups(items)
         self._build_tree()
         self._check_actuated_names()
@@ -105,15 +105,12 @@ class Robot:
             owner = None if pf is None else id(self._frames[pf][1])
             children.setdefault(owner, []).append(group)
         order, seen = [], set()
-
-        def visit(group):
+        stack = list(reversed(children[None]))   # depth-first, iteratively: trees may be deep
+        while stack:
+            group = stack.pop()
             seen.add(id(group))
             order.append(group)
-            for child in children.get(id(group), []):
-                visit(child)
-
-        for root in children[None]:
-            visit(root)
+            stack.extend(reversed(children.get(id(group), [])))
         unreached = [g.get_name() for g in self._groups if id(g) not in seen]
         if unreached:
             raise ModelError(f"Robot: the parents of {unreached} form a cycle; every chain must "
@@ -192,11 +189,12 @@ class Robot:
 
     def get_endeffectors(self):
         """Every frame (transformation name) and every group name, in model order."""
-        result = []
+        result, seen = [], set()
         for group in self._groups:
-            result.extend(t.get_name() for t in group.get_virtual_chain())
-            if group.get_name() not in result:
-                result.append(group.get_name())
+            for name in [t.get_name() for t in group.get_virtual_chain()] + [group.get_name()]:
+                if name not in seen:
+                    seen.add(name)
+                    result.append(name)
         return result
 
     def get_groups(self):
@@ -332,6 +330,33 @@ def forward_kinematics(robot, endeffector):
     for trafo in robot.chain_to(endeffector):
         pose = pose @ trafo.get_transformation_matrix()
     return pose
+
+
+def _copy_items(items):
+    """Deep copies of ``items`` sharing one memo, copied parents first: copying a child first
+    would copy its whole ancestry recursively, which overflows Python's stack on deep chains."""
+    depth = {}
+
+    def parent_of(obj):
+        head = obj.get_virtual_chain()[0] if isinstance(obj, KinematicGroup) else obj
+        return head.parent
+
+    def depth_of(obj):
+        path, on_path = [], set()
+        while obj is not None and id(obj) not in depth and id(obj) not in on_path:
+            path.append(obj)
+            on_path.add(id(obj))
+            obj = parent_of(obj)
+        known = depth.get(id(obj), -1) if obj is not None else -1   # a cycle counts from -1
+        for member in reversed(path):
+            known += 1
+            depth[id(member)] = known
+        return depth[id(path[0])] if path else known
+
+    memo = {}
+    for item in sorted(items, key=depth_of):
+        copy.deepcopy(item, memo)
+    return [memo[id(item)] for item in items]
 
 
 def _as_dict(state, what):

@@ -3,6 +3,7 @@
 The extension is compiled in a temporary directory (or one the caller names), never in the
 generated directory or the source tree, and loaded from there.
 """
+import contextlib
 import importlib.util
 import json
 import os
@@ -14,6 +15,23 @@ from ..errors import TripgenError
 
 class ValidationError(TripgenError):
     """A generated directory cannot be built or loaded."""
+
+
+@contextlib.contextmanager
+def _captured_stderr(stream):
+    """Send what the compiler writes to file descriptor 2 into ``stream`` for the block."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        os.dup2(stream.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+class BuildError(ValidationError):
+    """The generated C of a directory does not compile: validation fails (exit 1)."""
 
 
 MANIFEST_KEYS = {"name": str, "model": str, "real": str, "endeffectors": list, "model_hash": str}
@@ -49,16 +67,19 @@ def build(directory, cdef, build_dir=None):
             raise ValidationError(f"{directory}: {os.path.basename(source)} is missing")
     build_dir = build_dir or tempfile.mkdtemp(prefix=f"tripgen_{prefix}_")
     module_name = f"_tripgen_validate_{prefix}_{manifest['model_hash'][:12]}_{manifest['real']}"
-    try:
-        ffi = cffi.FFI()
-        ffi.cdef(cdef)
-        ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
-                       include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
-        library = ffi.compile(tmpdir=build_dir, verbose=False)
-    except Exception as exc:   # a compiler failure: name the directory, keep the message short
-        raise ValidationError(f"{directory}: the generated C does not build: "
-                              f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
-                              ) from exc
+    with tempfile.TemporaryFile(mode="w+") as compiler_output:
+        try:
+            ffi = cffi.FFI()
+            ffi.cdef(cdef)
+            ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
+                           include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
+            with _captured_stderr(compiler_output):
+                library = ffi.compile(tmpdir=build_dir, verbose=False)
+        except Exception as exc:   # a compiler failure: name the directory and the first error
+            compiler_output.seek(0)
+            errors = [line.strip() for line in compiler_output if "error" in line]
+            detail = errors[0] if errors else (str(exc).splitlines() or [""])[0]
+            raise BuildError(f"{directory}: the generated C does not build: {detail}") from None
     spec = importlib.util.spec_from_file_location(module_name, library)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -19,7 +19,7 @@ from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from ..solvers import NewtonSolver
 from ..utility import Rotation
-from .build import ValidationError, build, read_manifest
+from .build import BuildError, ValidationError, build, read_manifest
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
 IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
@@ -136,7 +136,7 @@ def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     if spec.model_hash != manifest["model_hash"]:
-        raise ValidationError(f"{directory}: the generated code is stale: it was generated from a "
+        raise BuildError(f"{directory}: the generated code is stale: it was generated from a "
                               f"different model (hash {manifest['model_hash'][:12]}, the model "
                               f"now hashes to {spec.model_hash[:12]}); regenerate it")
     if build_dir is None:
