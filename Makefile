@@ -5,7 +5,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean generate check-generated firmware budget bench bench-smoke
+.PHONY: demo test venv clean generate check-generated firmware fuzz budget bench bench-smoke
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,10 @@ check-generated: $(STAMP)
 # the generated C on the host (ASan/UBSan, valgrind) and on Cortex-M4F/M7 under qemu
 firmware: $(STAMP)
 	$(BIN)/python firmware_tests/build.py all
+
+# the fuzzing harness, longer than the test suite runs it
+fuzz: $(STAMP)
+	$(BIN)/python firmware_tests/build.py fuzz --calls 2000000
 
 # code size, stack and instructions per call on the M4F and M7 -> firmware_tests/BUDGET.md
 budget: $(STAMP)

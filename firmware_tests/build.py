@@ -4,7 +4,8 @@
     python firmware_tests/build.py valgrind  # gcc, under valgrind memcheck
     python firmware_tests/build.py m4f       # Cortex-M4F (float robots) under qemu mps2-an386
     python firmware_tests/build.py m7        # Cortex-M7 (double robots) under qemu mps2-an500
-    python firmware_tests/build.py all
+    python firmware_tests/build.py fuzz [--calls N] [--seed S]   # random and hostile inputs, ASan/UBSan
+    python firmware_tests/build.py all       # host, valgrind, m4f, m7 and fuzz
 
 Each run prints the harness's output, which ends with "N passed, N failed"; the exit status is
 non-zero if a test failed or a tool is missing.  Missing tools are named with the package that
@@ -65,10 +66,10 @@ def prepare(build, robots):
     return sources
 
 
-def includes(build, robots):
+def includes(build, robots, generated=GENERATED):
     flags = ["-I", HERE]
     for folder in robots:
-        flags += ["-I", os.path.join(GENERATED, folder), "-I", os.path.join(build, folder)]
+        flags += ["-I", os.path.join(generated, folder), "-I", os.path.join(build, folder)]
     return flags
 
 
@@ -136,17 +137,54 @@ def cortex(build, target):
     return qemu(target, elf)
 
 
+FUZZ_CALLS = 100000   # per robot; CI runs this many, `make fuzz` more
+
+
+def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED):
+    """The fuzzing harness of the example robots (default: all; their folders in ``generated``)
+    under ASan/UBSan (see fuzz.h)."""
+    from tripgen.validate.vectors import fuzz_source
+    require("gcc")
+    build = os.path.join(build, "fuzz")
+    robots = {f: HOST_ROBOTS[f] for f in (robots or HOST_ROBOTS)}
+    sources = []
+    for folder, prefix in robots.items():
+        out = os.path.join(build, folder)
+        os.makedirs(out, exist_ok=True)
+        name, text = fuzz_source(os.path.join(GENERATED, folder))
+        with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
+            handle.write(text)
+        sources += [os.path.join(out, name), os.path.join(generated, folder, f"{prefix}.c"),
+                    os.path.join(generated, folder, f"{prefix}_kernels.c")]
+    exe = os.path.join(build, "fuzz")
+    code, output = run(["gcc", *WARNINGS, "-O1", "-g", "-fsanitize=address,undefined",
+                        "-fno-sanitize-recover=all", "-fno-omit-frame-pointer",
+                        *includes(build, robots, generated), robots_macro(robots),
+                        os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
+                        *sources, "-lm", "-o", exe])
+    if code:
+        return code, output
+    return run([exe, str(calls), str(seed)], timeout=3600)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("what", choices=["host", "valgrind", "m4f", "m7", "all"])
+    parser.add_argument("what", choices=["host", "valgrind", "m4f", "m7", "fuzz", "all"])
     parser.add_argument("--build", default=os.path.join(ROOT, "build", "firmware"))
+    parser.add_argument("--calls", type=int, default=FUZZ_CALLS,
+                        help="fuzz: generated-function calls per robot")
+    parser.add_argument("--seed", type=int, default=1, help="fuzz: the random seed")
+    parser.add_argument("--robot", action="append", choices=sorted(HOST_ROBOTS),
+                        help="fuzz: only this example (repeatable)")
     args = parser.parse_args(argv)
-    steps = ["host", "valgrind", "m4f", "m7"] if args.what == "all" else [args.what]
+    steps = ["host", "valgrind", "m4f", "m7", "fuzz"] if args.what == "all" else [args.what]
     status = 0
     for step in steps:
         try:
             if step in ("host", "valgrind"):
                 code, output = host(args.build, sanitize=step == "host")
+            elif step == "fuzz":
+                code, output = fuzz(args.build, args.calls, args.seed, args.robot)
             else:
                 code, output = cortex(args.build, step)
         except MissingTool as exc:

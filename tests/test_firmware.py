@@ -56,6 +56,41 @@ def test_cortex_m_under_qemu(target, tmp_path):
         assert f"{prefix} (" in output
 
 
+FUZZ_ROW = re.compile(r"^(\S+) +(\d+) calls +(\d+) OK +(\d+) false OK +(\d+) outside limits +"
+                      r"(\d+) unexpected status +(\d+) alias mismatches$", re.M)
+
+
+def fuzz_rows(output):
+    return {m.group(1): [int(g) for g in m.groups()[1:]] for m in FUZZ_ROW.finditer(output)}
+
+
+def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
+    need("gcc")
+    code, output = firmware.fuzz(str(tmp_path), calls=firmware.FUZZ_CALLS)
+    rows = fuzz_rows(output)
+    print(output[-3000:])
+    assert set(rows) == set(firmware.HOST_ROBOTS.values()) | {"all"}, output[-3000:]
+    for robot, (calls, ok, false_ok, outside, bad_status, aliasing) in rows.items():
+        assert calls >= firmware.FUZZ_CALLS and ok > calls // 4, (robot, output[-3000:])
+        assert (false_ok, outside, bad_status, aliasing) == (0, 0, 0, 0), (robot, output[-3000:])
+    assert code == 0 and "fuzz passed" in output and "runtime error" not in output
+
+
+def test_fuzz_harness_catches_an_ik_that_claims_success(tmp_path):
+    """The harness can fail: an IK whose every answer is OK is caught by the FK check."""
+    need("gcc")
+    broken = tmp_path / "generated" / "ur5"
+    shutil.copytree(os.path.join(firmware.GENERATED, "ur5"), broken)
+    source = (broken / "ur5.c").read_text()
+    lie = "status = converged ? UR5_OK : UR5_ERR_NOT_CONVERGED;"
+    assert lie in source
+    (broken / "ur5.c").write_text(source.replace(lie, "status = UR5_OK;"))
+    code, output = firmware.fuzz(str(tmp_path / "build"), calls=3000, robots=["ur5"],
+                                 generated=str(tmp_path / "generated"))
+    assert code != 0 and "fuzz FAILED" in output
+    assert fuzz_rows(output)["ur5"][2] > 0, output[-3000:]
+
+
 def test_a_failing_check_fails_the_qemu_run(tmp_path):
     need("arm-none-eabi-gcc", "qemu-system-arm")
     main = tmp_path / "fail.c"

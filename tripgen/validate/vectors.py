@@ -65,3 +65,13 @@ def test_sources(directory):
     return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data)
             for kind in ("vectors.h", "test.c", "budget.c")}
 
+
+
+def fuzz_source(directory):
+    """``(file name, text)`` of the fuzzing harness of a generated directory (see
+    ``firmware_tests/fuzz.h``)."""
+    manifest = read_manifest(directory)
+    robot = load_robot(resolve_reference(manifest["model"], directory))
+    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
+                         manifest["model"])
+    return f"{spec.prefix}_fuzz.c", emit.render("tests/PREFIX_fuzz.c.j2", spec)
