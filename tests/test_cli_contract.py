@@ -56,6 +56,13 @@ def test_a_misbehaving_model_gives_one_line_and_its_exit_code(tmp_path, body, co
     assert not (tmp_path / "out").exists()
 
 
+def test_a_model_that_loops_is_stopped_by_the_timeout(tmp_path):
+    model = tmp_path / "loops.py"
+    model.write_text("while True:\n    pass\n")
+    result = tripgen("info", f"{model}:robot", env={"TRIPGEN_MODEL_TIMEOUT": "1"})
+    assert result.returncode == 3 and "did not finish within 1 s" in one_line_error(result)
+
+
 def test_ctrl_c_exits_130_with_one_line(tmp_path):
     model = tmp_path / "slow.py"
     model.write_text("import time\nprint('loading', flush=True)\ntime.sleep(60)\n")
@@ -69,16 +76,17 @@ def test_ctrl_c_exits_130_with_one_line(tmp_path):
 
 
 def test_a_closed_pipe_is_quiet(tmp_path):
-    result = subprocess.run(f"{sys.executable} -m tripgen info tripgen.robots:triped | head -1",
-                            shell=True, capture_output=True, text=True, cwd=ROOT)
-    assert result.stdout.startswith("model tripgen.robots:triped")
-    assert result.stderr == ""
+    # far more output than a pipe holds, so the writer always meets the closed pipe
+    model = chain_urdf(tmp_path / "long.urdf", 1500, "revolute")
+    result = subprocess.run(f"{sys.executable} -m tripgen info {model} | head -1", shell=True,
+                            capture_output=True, text=True, cwd=ROOT)
+    assert result.stdout.startswith("model ") and result.stderr == ""
 
 
 # --- validate ----------------------------------------------------------------------------------
 def test_validate_runs_no_recorded_model_from_outside_the_project(tmp_path):
     project, outside = tmp_path / "project", tmp_path / "elsewhere"
-    project.mkdir()
+    (project / ".git").mkdir(parents=True)       # the folder's project is its git work tree
     outside.mkdir()
     marker = tmp_path / "payload-ran"
     (outside / "payload.py").write_text(f"open({str(marker)!r}, 'w').close()\n"
@@ -87,11 +95,21 @@ def test_validate_runs_no_recorded_model_from_outside_the_project(tmp_path):
     assert tripgen("generate", f"{outside / 'payload.py'}:robot", "--name", "arm", "--out",
                    str(out), cwd=project).returncode == 0
     marker.unlink()
-    result = tripgen("validate", "gen", cwd=project)
-    assert result.returncode == 3 and "outside the project" in one_line_error(result)
-    assert not marker.exists()
-    # given on the command line, the model is the user's choice
-    assert "--model" in result.stderr
+    for cwd in (project, tmp_path, "/"):      # wherever validate runs from
+        result = tripgen("validate", str(out), cwd=cwd)
+        assert result.returncode == 3 and "outside the project" in one_line_error(result)
+        assert "--model" in result.stderr and not marker.exists()
+
+
+def test_validate_uses_a_recorded_model_inside_the_project(tmp_path):
+    project = tmp_path / "project"
+    (project / "models").mkdir(parents=True)
+    (project / "pyproject.toml").write_text("")
+    (project / "models" / "arm.urdf").write_text(urdf_path("ur5").read_text())
+    assert tripgen("generate", "models/arm.urdf", "--name", "arm", "--out", "gen/arm",
+                   cwd=project).returncode == 0
+    result = tripgen("validate", str(project / "gen" / "arm"), "--samples", "3", cwd=tmp_path)
+    assert result.returncode == 0, result.stdout + result.stderr
 
 
 def test_validate_of_c_that_does_not_build_exits_1(tmp_path):
@@ -101,7 +119,7 @@ def test_validate_of_c_that_does_not_build_exits_1(tmp_path):
     assert tripgen("generate", str(model), "--name", "arm", "--out", str(out)).returncode == 0
     with open(out / "arm.c", "a") as handle:
         handle.write("\nthis is not C;\n")
-    result = tripgen("validate", str(out), cwd=tmp_path)
+    result = tripgen("validate", str(out), "--model", str(model), cwd=tmp_path)
     assert result.returncode == 1 and "does not build" in one_line_error(result)
 
 
@@ -127,6 +145,13 @@ def test_names_beyond_c99_limits_are_refused(tmp_path):
     result = tripgen("generate", str(urdf(tmp_path, link="l" * 5000)), "--name", "arm", "--out",
                      str(tmp_path / "out"))
     assert result.returncode == 3 and "5000 characters" in one_line_error(result)
+
+
+def test_environment_settings_that_are_not_numbers_are_usage_errors(tmp_path):
+    for variable in ("TRIPGEN_MODEL_TIMEOUT", "TRIPGEN_LOCK_TIMEOUT"):
+        result = tripgen("generate", str(urdf(tmp_path)), "--name", "arm", "--out",
+                         str(tmp_path / "out"), env={variable: "soon"})
+        assert result.returncode == 2 and variable in one_line_error(result)
 
 
 @pytest.mark.parametrize("limit,words", [('lower="inf" upper="inf"', "leaves the joint no value"),
@@ -177,19 +202,19 @@ def test_a_python_model_listed_leaf_first_loads(tmp_path):
 
 # --- concurrent and interrupted generation -------------------------------------------------------
 def test_two_generations_into_one_folder_take_turns(tmp_path):
-    out = tmp_path / "gen"
-    model = str(urdf_path("ur5"))
-    runs = [subprocess.Popen([sys.executable, "-m", "tripgen", "generate", model, "--name", "arm",
-                              "--out", str(out), *(["--real", "float"] if i else [])],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-            for i in range(2)]
-    results = [r.communicate(timeout=300) for r in runs]
-    assert [r.returncode for r in runs] == [0, 0], results
-    real = "float" if "float" in (out / "tripgen.json").read_text() else "double"
-    check = tripgen("check", model, "--name", "arm", "--out", str(out),
-                    *(["--real", "float"] if real == "float" else []))
-    assert check.returncode == 0, check.stdout          # one whole generation, not a mix
-    assert sorted(os.listdir(tmp_path)) == ["gen"]
+    model = str(urdf(tmp_path))
+    for round in range(6):        # without the lock, a mix showed in about 1 of 100 rounds
+        out = tmp_path / f"gen{round}"
+        runs = [subprocess.Popen([sys.executable, "-m", "tripgen", "generate", model, "--name",
+                                  "arm", "--out", str(out), *(["--real", "float"] if i else [])],
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                for i in range(2)]
+        results = [r.communicate(timeout=300) for r in runs]
+        assert [r.returncode for r in runs] == [0, 0], results
+        real = "float" if '"float"' in (out / "tripgen.json").read_text() else "double"
+        check = tripgen("check", model, "--name", "arm", "--out", str(out), "--real", real)
+        assert check.returncode == 0, check.stdout      # one whole generation, not a mix
+    assert sorted(os.listdir(tmp_path)) == sorted(["r.urdf"] + [f"gen{i}" for i in range(6)])
 
 
 def test_a_held_lock_makes_generation_wait_then_fail_with_exit_2(tmp_path):

@@ -13,6 +13,7 @@ from tripgen.codegen import write
 from tripgen.codegen.api import generate
 from tripgen.codegen.naming import NamingError, c_comment, c_identifier, c_string, check_prefix
 from tripgen.robots import examples, geometric_excavator, panda, ur5
+from tripgen.loading import load_robot
 from tripgen.validate.compare import validate_directory
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -236,7 +237,9 @@ def test_output_does_not_depend_on_how_the_model_path_is_spelled(tmp_path, monke
                  "--out", str(tmp_path / "a2")]) == 0
     for name in ("ur5.h", "ur5.c", "ur5_kernels.c", "ur5_kernels.h", "tripgen.json"):
         assert (tmp_path / "a" / name).read_text() == (tmp_path / "a2" / name).read_text()
-    assert validate_directory(str(tmp_path / "a"), samples=5, ik_samples=3).passed
+    # the recorded model lies outside tmp_path's (missing) project: validate is given it
+    assert validate_directory(str(tmp_path / "a"), robot=load_robot(urdf), samples=5,
+                              ik_samples=3).passed
 
 
 def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):

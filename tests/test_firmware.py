@@ -76,19 +76,39 @@ def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
     assert code == 0 and "fuzz passed" in output and "runtime error" not in output
 
 
-def test_fuzz_harness_catches_an_ik_that_claims_success(tmp_path):
-    """The harness can fail: an IK whose every answer is OK is caught by the FK check."""
+# each mutation reintroduces a bug of the kind the harness exists for; the harness must see it
+MUTATIONS = {
+    "false OK": ("ur5", "ur5.c", [("status = converged ? UR5_OK : UR5_ERR_NOT_CONVERGED;",
+                                    "status = UR5_OK;")], 2),
+    "outside limits": ("triped_leg", "leg.c", [("lo - 1e-09 *", "lo - 1e300 *"),
+                                                ("hi + 1e-09 *", "hi + 1e300 *"),
+                                                ("if (x[i] < lo || x[i] > hi) {",
+                                                 "if (x[i] != x[i]) {")], 3),
+    "unexpected status": ("ur5", "ur5.c", [("return UR5_ERR_NOT_RIGID;", "return UR5_ERR_OPTIONS;")],
+                          4),
+    "alias mismatch": ("ur5", "ur5.c", [
+        ("    ur5_copy(target, t, 16);   /* q_out may alias target */\n", ""),
+        ("    ur5_gather_tool0(q_out, q, lower, upper);\n",
+         "    ur5_gather_tool0(q_out, q, lower, upper);\n    ur5_copy(target, t, 16);\n")], 5),
+}
+
+
+@pytest.mark.parametrize("kind", sorted(MUTATIONS))
+def test_fuzz_harness_catches_each_kind_of_bug(tmp_path, kind):
+    """The harness can fail: every counter it reports sees the bug it counts."""
     need("gcc")
-    broken = tmp_path / "generated" / "ur5"
-    shutil.copytree(os.path.join(firmware.GENERATED, "ur5"), broken)
-    source = (broken / "ur5.c").read_text()
-    lie = "status = converged ? UR5_OK : UR5_ERR_NOT_CONVERGED;"
-    assert lie in source
-    (broken / "ur5.c").write_text(source.replace(lie, "status = UR5_OK;"))
-    code, output = firmware.fuzz(str(tmp_path / "build"), calls=3000, robots=["ur5"],
+    folder, name, replacements, column = MUTATIONS[kind]
+    broken = tmp_path / "generated" / folder
+    shutil.copytree(os.path.join(firmware.GENERATED, folder), broken)
+    source = (broken / name).read_text()
+    for old, new in replacements:
+        assert old in source, old
+        source = source.replace(old, new)
+    (broken / name).write_text(source)
+    code, output = firmware.fuzz(str(tmp_path / "build"), calls=6000, robots=[folder],
                                  generated=str(tmp_path / "generated"))
     assert code != 0 and "fuzz FAILED" in output
-    assert fuzz_rows(output)["ur5"][2] > 0, output[-3000:]
+    assert fuzz_rows(output)[firmware.HOST_ROBOTS[folder]][column] > 0, output[-3000:]
 
 
 def test_a_failing_check_fails_the_qemu_run(tmp_path):

@@ -9,14 +9,15 @@ import pytest
 
 from tripgen import NewtonSolver, forward_kinematics
 from tripgen.codegen.api import build_spec
-from tripgen.constants import RIGID_TOLERANCE
+from tripgen.constants import RIGID_TOLERANCE, Status
 from tripgen.errors import ClosureError, ModelError
 from tripgen.robots import triped_leg, ur5
 from tripgen.symbolic.ik import rotation_vector
 from tripgen.utility import Rotation
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-OK, NONFINITE, NOT_CONVERGED, NO_CLOSURE, OPTIONS, NOT_RIGID = 0, 2, 3, 5, 6, 7
+OK, NONFINITE, OPTIONS, NOT_RIGID = (Status.OK, Status.ERR_NONFINITE, Status.ERR_OPTIONS,
+                                     Status.ERR_NOT_RIGID)
 HALF_TURN_Z = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
@@ -123,6 +124,10 @@ def test_c_ik_rejects_targets_that_are_not_rigid(arms):
             residuals = arm.ffi.new(f"{arm.ctype}[3]")
             assert arm.call("ik_step", "tool0", arm.array(q), arm.array(target.ravel(order="F")),
                             arm.ffi.NULL, next_q, residuals) == NOT_RIGID
+        # any non-finite option is ERR_NONFINITE, whatever else is wrong
+        options = arm.options()
+        options.damping = math.nan
+        assert arm.ik("tool0", not_rigid(pose)[0], q, options)[0] == NONFINITE
         # rounding far below the tolerance is still rigid
         nearly = pose.copy()
         nearly[:3, :3] *= 1 + 0.1 * RIGID_TOLERANCE[arm.real]
@@ -151,7 +156,7 @@ def test_c_overflow_is_nonfinite_or_options(arms):
         far[0, 3] = 1e155 if real == "double" else 1e20
         assert arm.ik("tool0", far, q)[0] == NONFINITE
         status, pose = arm.fk("tool0", [1e300 if real == "double" else 1e38] * 6)
-        assert status in (OK, NONFINITE)      # revolute joints: any finite angle has a pose
+        assert status == OK and np.all(np.isfinite(pose))   # any finite angle has a pose
 
 
 def test_python_overflow_is_an_error_naming_it():

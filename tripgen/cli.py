@@ -18,6 +18,7 @@ from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
 from .validate.build import BuildError
 from .loading import load_robot, reference_from
+from .settings import SettingError
 from .model import forward_kinematics
 
 EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
@@ -83,7 +84,7 @@ def _generate(args):
           + (f" ({', '.join(written)})" if written else ", all up to date")
           + (f"; removed {', '.join(removed)} of an earlier generation" if removed else ""))
     if args.validate:
-        return _run_validation(args.out)
+        return _run_validation(args.out, args.model)
     return EXIT_OK
 
 
@@ -199,7 +200,7 @@ def main(argv=None):
         except OSError:
             pass
         return EXIT_BROKEN_PIPE
-    except (NamingError, OutputError, UsageError) as exc:
+    except (NamingError, OutputError, UsageError, SettingError) as exc:
         return _fail(f"error: {exc}", EXIT_USAGE)
     except BuildError as exc:   # generated C that does not build or is stale fails validation
         return _fail(f"error: {exc}", EXIT_STALE)

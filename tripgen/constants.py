@@ -2,6 +2,7 @@
 
 The generated C receives them through the IR; the Python solvers and model read them here.
 """
+from enum import IntEnum
 
 # defaults of the damped Newton IK (NewtonSolver and <p>_ik_options_default), per real type
 IK_DEFAULTS = {
@@ -31,3 +32,27 @@ REAL_MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.175494350822287
 # restart seeds sample the limits box; a bound beyond this (e.g. ±1e16 for "unbounded") samples
 # like no bound, [-π, π]
 SAMPLING_BOUND = 1e3
+
+
+class Status(IntEnum):
+    """The status codes every generated C function returns (``<P>_OK``, ``<P>_ERR_*``)."""
+    OK = 0
+    ERR_NULL = 1
+    ERR_NONFINITE = 2
+    ERR_NOT_CONVERGED = 3
+    ERR_LIMITS = 4
+    ERR_NO_CLOSURE = 5
+    ERR_OPTIONS = 6
+    ERR_NOT_RIGID = 7
+
+
+STATUS_MEANINGS = {
+    Status.OK: "success",
+    Status.ERR_NULL: "a required pointer is NULL",
+    Status.ERR_NONFINITE: "NaN or infinity in an input, or a result that overflows",
+    Status.ERR_NOT_CONVERGED: "IK: best state found is in q_out",
+    Status.ERR_LIMITS: "a state is outside the limits",
+    Status.ERR_NO_CLOSURE: "a closed chain cannot close",
+    Status.ERR_OPTIONS: "an IK option is out of range",
+    Status.ERR_NOT_RIGID: "an IK target is not a rigid transform",
+}

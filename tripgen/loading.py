@@ -1,10 +1,20 @@
 """Resolve a MODEL argument to a Robot: a ``.urdf`` file, ``path/to/file.py:attribute`` or
-``package.module:attribute`` naming a Robot or a function returning one."""
+``package.module:attribute`` naming a Robot or a function returning one.
+
+Loading a model runs the user's code: whatever it raises (``SystemExit`` and ``GeneratorExit``
+included) becomes a ModelError naming the model, and it must finish within
+``TRIPGEN_MODEL_TIMEOUT`` seconds (default 600; 0 for no limit), so a model that loops does not
+hang a build.  Ctrl-C (KeyboardInterrupt) passes through.
+"""
+import contextlib
 import importlib
 import importlib.util
 import os
+import signal
+import threading
 
 from .errors import ModelError
+from .settings import seconds_from_environment
 from .model import Robot
 from .urdf import from_urdf
 
@@ -20,13 +30,36 @@ def reference_from(spec, out_dir):
     return spec
 
 
-def resolve_reference(reference, directory, project=None):
+PROJECT_MARKERS = ("pyproject.toml", "setup.py", "CMakeLists.txt", "Makefile")
+
+
+def project_of(directory):
+    """The project a generated folder belongs to: the nearest folder above it (itself included)
+    that is a git work tree (holds ``.git``), else the nearest that holds one of
+    ``PROJECT_MARKERS``; None if there is neither."""
+    folder = os.path.realpath(directory)
+    candidates = []
+    while True:
+        candidates.append(folder)
+        parent = os.path.dirname(folder)
+        if parent == folder:
+            break
+        folder = parent
+    for test in (lambda f: os.path.exists(os.path.join(f, ".git")),
+                 lambda f: any(os.path.isfile(os.path.join(f, m)) for m in PROJECT_MARKERS)):
+        found = next((f for f in candidates if test(f)), None)
+        if found:
+            return found
+    return None
+
+
+def resolve_reference(reference, directory):
     """The MODEL argument that ``reference`` (from ``directory``'s tripgen.json) stands for.
 
-    A recorded file model is used only if it resolves inside ``project`` (default: the current
-    working directory, the project a build or CI runs ``tripgen validate`` from): a manifest
-    must not make tripgen run code from elsewhere.  Module references name installed code and are
-    used as recorded.  Otherwise ModelError, asking for ``--model``.
+    A recorded file model is used only if it resolves inside the folder's project
+    (:func:`project_of`): a manifest must not make tripgen run code from elsewhere.  Module
+    references name installed code and are used as recorded.  Otherwise ModelError, asking for
+    ``--model``.
     """
     target, sep, attribute = reference.rpartition(":")
     if reference.lower().endswith(".urdf"):
@@ -35,11 +68,14 @@ def resolve_reference(reference, directory, project=None):
         path = os.path.normpath(os.path.join(directory, target))
     else:
         return reference
-    root = os.path.realpath(project or os.getcwd())
+    root = project_of(directory)
     real = os.path.realpath(path)
-    if os.path.commonpath([root, real]) != root:
-        raise ModelError(f"{directory}/tripgen.json names the model {reference!r}, which resolves "
-                         f"to {real}, outside the project {root}; give the model with --model")
+    if root is None or os.path.commonpath([root, real]) != root:
+        where = f"outside the project {root}" if root else \
+            "and the folder belongs to no project (no .git, pyproject.toml, setup.py, " \
+            "CMakeLists.txt or Makefile above it)"
+        raise ModelError(f"{directory}/tripgen.json names the model {reference!r} ({real}), "
+                         f"{where}; give the model with --model")
     return path if reference.lower().endswith(".urdf") else f"{path}:{attribute}"
 
 
@@ -47,8 +83,40 @@ def _relative(path, out_dir):
     return os.path.relpath(os.path.abspath(path), os.path.abspath(out_dir)).replace(os.sep, "/")
 
 
+class _ModelTimeout(BaseException):
+    """Raised into a model's code when it runs longer than TRIPGEN_MODEL_TIMEOUT."""
+
+
+@contextlib.contextmanager
+def _time_limit(spec):
+    seconds = seconds_from_environment("TRIPGEN_MODEL_TIMEOUT", 600)
+    if seconds <= 0 or not hasattr(signal, "setitimer") or \
+            threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expire(signum, frame):
+        raise _ModelTimeout()
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    except _ModelTimeout:
+        raise ModelError(f"model {spec!r}: loading it did not finish within {seconds:g} s "
+                         f"(TRIPGEN_MODEL_TIMEOUT)") from None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
 def load_robot(spec):
     """The Robot that ``spec`` names; ModelError (naming the spec) if it names none."""
+    with _time_limit(spec):
+        return _load_robot(spec)
+
+
+def _load_robot(spec):
     if not isinstance(spec, str) or not spec:
         raise ModelError(f"model {spec!r}: expected a .urdf file or module:attribute")
     if spec.lower().endswith(".urdf"):
@@ -92,7 +160,7 @@ def _run(action, spec):
         raise ModelError(f"model {spec!r}: cannot import {exc.name!r}") from exc
     except SystemExit as exc:   # sys.exit(0) in a model must never pass for a successful run
         raise ModelError(f"model {spec!r}: loading it called sys.exit({exc.code!r})") from None
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, _ModelTimeout):
         raise
     except BaseException as exc:  # the user's model file failed: report it as the model's error
         raise ModelError(f"model {spec!r}: loading it raised {type(exc).__name__}: {exc}") from exc

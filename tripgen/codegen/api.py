@@ -7,7 +7,7 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
-from ..constants import LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE
+from ..constants import LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, STATUS_MEANINGS, Status
 from ..errors import ModelError
 from ..solvers.targets import box_point, halton, sampling_box
 from ..symbolic.codegen_functions import KernelSet
@@ -82,7 +82,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             a_lower=tuple(ir.bound(g.actuated_limits[n][0]) for n in g.actuated_names),
             a_upper=tuple(ir.bound(g.actuated_limits[n][1]) for n in g.actuated_names),
             v_lower=tuple(ir.bound(robot.virtual_limits[vk][0]) for vk in g.virtual_keys),
-            v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys)))
+            v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys),
+            fallback_a=_fallback(g, "actuated"), fallback_v=_fallback(g, "virtual")))
         if g.kind == "closure":
             offset += len(g.virtual_keys)
     ee_specs = []
@@ -118,6 +119,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
         initial_v=tuple(float(virtual[t][k]) for t, k in kernels.virtual_keys),
         groups=tuple(group_specs), robot_kernels=robot_kernels,
+        statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
         limit_slack=LIMIT_SLACK[real],
         tripgen_version=__version__, casadi_version=casadi.__version__,
@@ -138,6 +140,11 @@ def model_label(model):
     if sep and target.endswith(".py"):
         return f"{os.path.basename(target)}:{attribute}"
     return model
+
+
+def _fallback(group, side):
+    return () if group.kind != "closure" else \
+        tuple(float(v) for v in group.closure.initial[side])
 
 
 def _mode_size(function):

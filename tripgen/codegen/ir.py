@@ -55,6 +55,8 @@ class GroupSpec:
     a_upper: Tuple[Optional[float], ...] = ()
     v_lower: Tuple[Optional[float], ...] = ()
     v_upper: Tuple[Optional[float], ...] = ()
+    fallback_a: Tuple[float, ...] = ()  # closure groups: the state the group was built in
+    fallback_v: Tuple[float, ...] = ()
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -102,6 +104,7 @@ class GenSpec:
     robot_kernels: Tuple[KernelSpec, ...] = ()
     max_iterations: int = MAX_ITERATIONS
     max_restarts: int = MAX_RESTARTS
+    statuses: Tuple[Tuple[str, int, str], ...] = ()   # (name, code, meaning) of every status
     rigid_tolerance: float = 0.0
     max_weight: float = 0.0
     limit_slack: float = 0.0

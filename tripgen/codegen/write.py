@@ -28,6 +28,7 @@ except ImportError:     # not POSIX: no lock (concurrent runs are then the calle
     fcntl = None
 
 from ..errors import TripgenError
+from ..settings import seconds_from_environment
 
 
 class OutputError(TripgenError):
@@ -56,7 +57,7 @@ def output_lock(out_dir):
     if fcntl is None or not os.path.isdir(parent):
         yield
         return
-    timeout = float(os.environ.get("TRIPGEN_LOCK_TIMEOUT", "300"))
+    timeout = seconds_from_environment("TRIPGEN_LOCK_TIMEOUT", 300)
     handle = os.open(parent, os.O_RDONLY)
     try:
         deadline = time.monotonic() + timeout

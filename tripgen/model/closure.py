@@ -151,14 +151,18 @@ class ClosureEquation:
         self.bounds = {"virtual": tuple(np.array(b, dtype=float) for b in virtual_bounds),
                        "actuated": tuple(np.array(b, dtype=float) for b in actuated_bounds)}
 
-    def _within_bounds(self, unknown, x):
-        """``x`` clamped into the limits if it is inside them up to the slack, else None."""
+    def _within_bounds(self, unknown, x, fixed):
+        """``x`` clamped into the limits if it is inside them up to the slack and still closes
+        the chain there, else None."""
         lower, upper = self.bounds[unknown]
         slack = LIMIT_SLACK["double"]
         if np.any(x < lower - slack * (1.0 + np.abs(lower))) or \
                 np.any(x > upper + slack * (1.0 + np.abs(upper))):
             return None
-        return np.clip(x, lower, upper)
+        if np.all((x >= lower) & (x <= upper)):
+            return x
+        x = np.clip(x, lower, upper)
+        return x if float(self.kernels[unknown]["norm"](x, fixed)) <= self.tolerance else None
 
     def _mode(self, unknown, x, fixed):
         """The assembly-mode signs at ``(x, fixed)`` (None where the mode is not defined)."""
@@ -173,7 +177,7 @@ class ClosureEquation:
                                    warm, self.tolerance, self.max_iterations)
         ok = value <= self.tolerance and np.all(np.isfinite(x)) and \
             (mode is None or _same_mode(mode, self._mode(unknown, x, fixed)))
-        return (self._within_bounds(unknown, x) if ok else None), value
+        return (self._within_bounds(unknown, x, fixed) if ok else None), value
 
     def _follow(self, unknown, warm, fixed, previous_fixed):
         """Solve from ``warm``, then by continuation from ``previous_fixed`` (if given)."""

@@ -62,10 +62,10 @@ class NewtonSolver(Solver):
                 q_new, res = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
                 position, orientation, weighted = np.array(res, dtype=float).ravel()
                 if not math.isfinite(weighted):
-                    # an overflow, unless a mapping is outside its domain (the pose is NaN then)
+                    # an overflow, unless a mapping is outside its domain (its value is NaN)
                     overflow = overflow or (iteration == 0 and (
-                        not functions.mapped or
-                        bool(np.all(np.isfinite(np.array(functions.fk(q, vc), dtype=float))))))
+                        not functions.mapped or bool(np.all(np.isfinite(
+                            np.array(functions.virtual_of(q, vc), dtype=float))))))
                     break
                 if best is None or weighted < best[0]:
                     best = (weighted, q.copy(), vc.copy())

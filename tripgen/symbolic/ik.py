@@ -34,7 +34,7 @@ def rotation_vector(rotation):
     Up to π/2 the axis comes from the skew part ``sin θ · n``.  Beyond, that part vanishes again
     towards π (where ``sin θ ≈ 0`` would read as ``θ ≈ 0``: a half turn would look like no error),
     so the axis comes from the symmetric part ``(R + Rᵀ)/2 − cos θ·I = (1 − cos θ)·n nᵀ``, pivoting
-    on its largest diagonal entry; the skew part only picks the sign.
+    on its largest diagonal entry; the skew part only picks the sign (either is right at π).
     """
     v = 0.5 * casadi.vertcat(rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0],
                              rotation[1, 0] - rotation[0, 1])
@@ -43,20 +43,18 @@ def rotation_vector(rotation):
     angle = casadi.atan2(s, c)
     # near 0 the factor angle/sin(angle) tends to 1; the guard keeps 0/0 out of the expression
     small = casadi.if_else(s > 1e-12, angle / casadi.fmax(s, 1e-12), 1.0) * v
-    one_minus_c = casadi.fmax(1.0 - c, 1.0)          # this branch is used only where c <= 0
-    squares = [(rotation[i, i] - c) / one_minus_c for i in range(3)]   # n_i², ≥ 1/3 at the pivot
-    candidates = []
-    for k in range(3):
-        pivot = casadi.sqrt(casadi.fmax(squares[k], 1e-6))
-        sign = casadi.if_else(v[k] < 0, -1.0, 1.0)
-        axis = [0.5 * (rotation[j, k] + rotation[k, j]) / (one_minus_c * pivot) if j != k
-                else pivot for j in range(3)]
-        axis = casadi.vertcat(*axis)
-        candidates.append(sign * axis / casadi.norm_2(axis))
-    largest = casadi.if_else(
-        casadi.logic_and(squares[0] >= squares[1], squares[0] >= squares[2]), candidates[0],
-        casadi.if_else(squares[1] >= squares[2], candidates[1], candidates[2]))
-    return casadi.if_else(c > 0, small, angle * largest)
+    # B = (R + Rᵀ)/2 − c·I = (1 − c)·n nᵀ: its column k is (1 − c)·n_k·n, and B_kk = (1 − c)·n_k²,
+    # so n = B[:, k] / sqrt((1 − c)·B_kk) for the pivot k of largest B_kk (≥ (1 − c)/3)
+    b = [[0.5 * (rotation[i, j] + rotation[j, i]) - (c if i == j else 0.0) for j in range(3)]
+         for i in range(3)]
+    first = casadi.logic_and(b[0][0] >= b[1][1], b[0][0] >= b[2][2])
+    second = b[1][1] >= b[2][2]
+    column = [casadi.if_else(first, b[i][0], casadi.if_else(second, b[i][1], b[i][2]))
+              for i in range(3)]
+    pivot = casadi.if_else(first, b[0][0], casadi.if_else(second, b[1][1], b[2][2]))
+    axis = casadi.vertcat(*column) / casadi.sqrt(casadi.fmax((1.0 - c) * pivot, 1e-12))
+    axis = casadi.if_else(casadi.dot(v, axis) < 0, -axis, axis)   # the skew part's side
+    return casadi.if_else(c > 0, small, angle * axis)
 
 
 def pose_error(pose, target):

@@ -1,0 +1,22 @@
+"""Settings tripgen reads from the environment (TRIPGEN_MODEL_TIMEOUT, TRIPGEN_LOCK_TIMEOUT)."""
+import os
+
+from .errors import TripgenError
+
+
+class SettingError(TripgenError):
+    """An environment variable tripgen reads has a value it cannot use (a usage error)."""
+
+
+def seconds_from_environment(name, default):
+    """A non-negative number of seconds from the environment variable ``name``."""
+    text = os.environ.get(name, "").strip()
+    if not text:
+        return float(default)
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not value >= 0:
+        raise SettingError(f"{name}={text!r} must be a number of seconds (0 or more)")
+    return value
