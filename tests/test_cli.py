@@ -38,7 +38,7 @@ def test_info_on_urdf_and_python_file(capsys, tmp_path):
     ("tripgen.robots:nothing", "has no attribute 'nothing'"),
     ("no_such_package.mod:robot", "cannot import 'no_such_package'"),
     ("tripgen.robots:EXAMPLES", "is a dict, not a Robot"),
-    ("just_a_name", "expected a .urdf file"),
+    ("just_a_name", "expected a .urdf or .dh.json file"),
 ])
 def test_model_errors_exit_3_with_one_line(capsys, spec, message):
     code, out, err = run(capsys, "info", spec)

@@ -130,7 +130,8 @@ def test_values_that_do_not_fit_the_real_type_are_refused(tmp_path, origin, real
     result = tripgen("generate", str(urdf(tmp_path, origin=origin)), "--name", "arm", "--out",
                      str(tmp_path / "out"), "--real", real)
     line = one_line_error(result)
-    assert result.returncode == 3 and "j1_origin" in line and f"C type {real}" in line
+    assert result.returncode == 3 and "r.urdf:1: <joint name='j1'> <origin>" in line
+    assert f"C type {real}" in line
     assert not (tmp_path / "out").exists()
 
 

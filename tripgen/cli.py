@@ -23,6 +23,7 @@ from .model import forward_kinematics
 
 EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
 EXIT_INTERRUPTED, EXIT_BROKEN_PIPE = 130, 141   # 128 + SIGINT / SIGPIPE, as a shell reports them
+MANY_LEAVES = 6   # more leaf end effectors than this by default: say so
 
 
 class _Parser(argparse.ArgumentParser):
@@ -54,7 +55,7 @@ def describe(robot, title):
 
 
 def _info(args):
-    robot = load_robot(args.model)
+    robot = load_robot(args.model, args.model_args)
     print(describe(robot, f"model {args.model}"))
     return EXIT_OK
 
@@ -70,9 +71,13 @@ def _render(args):
     endeffectors = args.endeffector or None
     if endeffectors and len(set(endeffectors)) != len(endeffectors):
         raise UsageError(f"--endeffector names {endeffectors} more than once")
-    robot = load_robot(args.model)
+    robot = load_robot(args.model, args.model_args)
+    if endeffectors is None and len(robot.leaf_frames) > MANY_LEAVES:
+        print(f"tripgen: note: generating all {len(robot.leaf_frames)} leaf frames as end "
+              f"effectors ({', '.join(robot.leaf_frames)}); pick fewer with --endeffector EE ...",
+              file=sys.stderr)
     return generate(robot, args.name, endeffectors, args.real, args.model,
-                    reference_from(args.model, args.out))
+                    reference_from(args.model, args.out), model_args=args.model_args)
 
 
 def _generate(args):
@@ -84,7 +89,7 @@ def _generate(args):
           + (f" ({', '.join(written)})" if written else ", all up to date")
           + (f"; removed {', '.join(removed)} of an earlier generation" if removed else ""))
     if args.validate:
-        return _run_validation(args.out, args.model)
+        return _run_validation(args.out, args.model, model_args=args.model_args)
     return EXIT_OK
 
 
@@ -103,12 +108,16 @@ def _check(args):
 def _validate(args):
     if args.samples < 1:
         raise UsageError(f"--samples must be at least 1, got {args.samples}")
-    return _run_validation(args.directory, args.model, args.samples)
+    model_args = None
+    if args.model and args.model.lower().endswith(".xacro"):   # the arguments it was generated with
+        from .validate.build import read_manifest
+        model_args = read_manifest(args.directory).get("model_args")
+    return _run_validation(args.directory, args.model, args.samples, model_args)
 
 
-def _run_validation(directory, model=None, samples=200):
+def _run_validation(directory, model=None, samples=200, model_args=None):
     from .validate.compare import validate_directory
-    robot = load_robot(model) if model else None
+    robot = load_robot(model, model_args) if model else None
     report = validate_directory(directory, robot=robot, samples=samples)
     print(report.table())
     return EXIT_OK if report.passed else EXIT_STALE
@@ -132,9 +141,18 @@ def _glue(args):
     return EXIT_OK
 
 
+MODEL_HELP = ("a .urdf, .urdf.xacro or .dh.json file, path/to/file.py:attribute or "
+              "package.module:attribute")
+
+
+def _add_model_arguments(parser):
+    parser.add_argument("model", help=MODEL_HELP)
+    parser.add_argument("model_args", nargs="*", metavar="NAME:=VALUE",
+                        help="arguments of a .xacro model")
+
+
 def _add_generation_arguments(parser):
-    parser.add_argument("model", help="a .urdf file, path/to/file.py:attribute or "
-                                      "package.module:attribute")
+    _add_model_arguments(parser)
     parser.add_argument("--name", required=True, help="C prefix <p>: a lower-case C identifier")
     parser.add_argument("--out", required=True, help="output directory")
     parser.add_argument("--endeffector", action="extend", nargs="+", metavar="EE",
@@ -149,8 +167,7 @@ def build_parser():
     parser.add_argument("--version", action="version", version=f"tripgen {__version__}")
     verbs = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
     info = verbs.add_parser("info", help="print joints, limits, end effectors and sizes")
-    info.add_argument("model", help="a .urdf file, path/to/file.py:attribute or "
-                                    "package.module:attribute")
+    _add_model_arguments(info)
     info.set_defaults(run=_info)
     gen = verbs.add_parser("generate", help="generate C for a model (atomic, only what changed)")
     _add_generation_arguments(gen)

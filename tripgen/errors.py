@@ -41,3 +41,12 @@ class URDFError(ModelError):
         where = f"{path}:{line}" if line else f"{path}"
         super().__init__(f"{where}: {element}: {message}")
         self.path, self.line, self.element = path, line, element
+
+
+class DHError(ModelError):
+    """A Denavit–Hartenberg table is malformed."""
+
+    def __init__(self, where, row, message):
+        at = f"{where}: joints[{row}]" if row is not None else f"{where}"
+        super().__init__(f"{at}: {message}")
+        self.where, self.row = where, row

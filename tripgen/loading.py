@@ -16,14 +16,19 @@ import threading
 from .errors import ModelError
 from .settings import seconds_from_environment
 from .model import Robot
+from .constants import MODEL_FILE_SUFFIXES
+from .dh import from_dh
 from .urdf import from_urdf
+
+FILE_SUFFIXES = MODEL_FILE_SUFFIXES
+DH_SUFFIXES = tuple(s for s in FILE_SUFFIXES if s.startswith(".dh."))
 
 
 def reference_from(spec, out_dir):
     """How ``tripgen.json`` in ``out_dir`` refers to the model: file models relative to that
     directory (so the record does not depend on where the checkout lives), others as given."""
     target, sep, attribute = spec.rpartition(":")
-    if spec.lower().endswith(".urdf"):
+    if spec.lower().endswith(FILE_SUFFIXES):
         return _relative(spec, out_dir)
     if sep and target.endswith(".py"):
         return f"{_relative(target, out_dir)}:{attribute}"
@@ -62,7 +67,7 @@ def resolve_reference(reference, directory):
     ``--model``.
     """
     target, sep, attribute = reference.rpartition(":")
-    if reference.lower().endswith(".urdf"):
+    if reference.lower().endswith(FILE_SUFFIXES):
         path = os.path.normpath(os.path.join(directory, reference))
     elif sep and target.endswith(".py"):
         path = os.path.normpath(os.path.join(directory, target))
@@ -76,7 +81,7 @@ def resolve_reference(reference, directory):
             "CMakeLists.txt or Makefile above it)"
         raise ModelError(f"{directory}/tripgen.json names the model {reference!r} ({real}), "
                          f"{where}; give the model with --model")
-    return path if reference.lower().endswith(".urdf") else f"{path}:{attribute}"
+    return path if reference.lower().endswith(FILE_SUFFIXES) else f"{path}:{attribute}"
 
 
 def _relative(path, out_dir):
@@ -110,22 +115,42 @@ def _time_limit(spec):
         signal.signal(signal.SIGALRM, previous)
 
 
-def load_robot(spec):
-    """The Robot that ``spec`` names; ModelError (naming the spec) if it names none."""
+def parse_model_args(words):
+    """``{name: value}`` of xacro arguments written ``name:=value``; ModelError for others."""
+    args = {}
+    for word in words or ():
+        name, sep, value = str(word).partition(":=")
+        if not sep or not name:
+            raise ModelError(f"model argument {word!r} is not name:=value")
+        args[name] = value
+    return args
+
+
+def load_robot(spec, args=None):
+    """The Robot that ``spec`` names (``args``: ``name:=value`` words or ``{name: value}`` for a
+    .xacro model); ModelError (naming the spec) if it names none."""
+    args = args if isinstance(args, dict) else parse_model_args(args)
+    if args and not str(spec).lower().endswith(".xacro"):
+        raise ModelError(f"model {spec!r}: arguments {sorted(args)} are for .xacro models")
     with _time_limit(spec):
-        return _load_robot(spec)
+        return _load_robot(spec, args)
 
 
-def _load_robot(spec):
+def _load_robot(spec, args):
     if not isinstance(spec, str) or not spec:
-        raise ModelError(f"model {spec!r}: expected a .urdf file or module:attribute")
-    if spec.lower().endswith(".urdf"):
+        raise ModelError(f"model {spec!r}: expected a .urdf or .dh.json file or module:attribute")
+    if spec.lower().endswith((".urdf", ".xacro")):
         if not os.path.isfile(spec):
             raise ModelError(f"model {spec!r}: no such URDF file")
-        return Robot(from_urdf(spec))
+        return Robot(from_urdf(spec, args))
+    if spec.lower().endswith(DH_SUFFIXES):
+        if not os.path.isfile(spec):
+            raise ModelError(f"model {spec!r}: no such DH table file")
+        return Robot(from_dh(spec))
     target, sep, attribute = spec.rpartition(":")
     if not sep or not target or not attribute:
-        raise ModelError(f"model {spec!r}: expected a .urdf file, path/to/file.py:attribute or "
+        raise ModelError(f"model {spec!r}: expected a .urdf or .dh.json file, "
+                         f"path/to/file.py:attribute or "
                          f"package.module:attribute")
     module = _load_module(target, spec)
     if not hasattr(module, attribute):

@@ -4,12 +4,18 @@
 
 * the root link is a static identity Transformation named after it;
 * a fixed joint is a static Transformation named after its child link;
-* a revolute, continuous or prismatic joint is an OpenKinematicGroup named after the joint whose
-  one actuated coordinate carries the joint's name.  Its chain is ``<joint>_origin`` (the joint's
-  ``<origin>``) and then the child link's frame.  For an axis other than +x, +y or +z the chain
-  rotates the axis onto z: ``<joint>_origin`` (origin·A), ``<joint>_motion`` (the motion about or
-  along z) and the child link ``Aᵀ``, where ``A`` maps z onto the axis;
+* a revolute, continuous or prismatic joint is an OpenKinematicGroup whose one actuated
+  coordinate carries the joint's name.  Its chain is an internal frame for the joint's
+  ``<origin>`` and then the child link's frame.  For an axis other than +x, +y or +z the chain
+  rotates the axis onto z: the origin frame (origin·A), an internal motion frame (the motion about
+  or along z) and the child link ``Aᵀ``, where ``A`` maps z onto the axis;
 * a ``<mimic>`` joint is a MimicGroup following its master joint (mimics of mimics are composed).
+
+Links and joints are separate namespaces in URDF (a joint may share its link's name), so only
+links name frames.  Groups and internal frames get names no link has (``<joint>``, else
+``<joint>_joint``; ``<joint>_origin``, ``<joint>_motion``; a number appended while a name is
+taken), are marked ``internal`` and carry a ``source`` naming the file, line and element, which
+every later error uses instead of the internal name.
 
 Every link is a frame under its own name.  Actuated coordinates come in the kinematic tree's
 depth-first order, children in file order.  URDF's ``rpy`` is ``Rz(yaw)·Ry(pitch)·Rx(roll)``; it
@@ -19,6 +25,8 @@ default 0, which would freeze the joint); continuous joints are unbounded.
 
 Errors are :class:`tripgen.errors.URDFError` naming the file, line, element and name.
 """
+import contextlib
+import io
 import math
 import os
 import re
@@ -149,21 +157,52 @@ def _values(rotation, translation):
     return {k: float(v) for k, v in values.items()}
 
 
-def from_urdf(path):
+def from_urdf(path, args=None):
     """Read a URDF file into a list of Transformations and groups for ``Robot(...)``.
+
+    A ``.xacro`` file (``robot.urdf.xacro``) is expanded first with the ``xacro`` package (the
+    optional extra ``tripgen[xacro]``), ``args`` giving its ``xacro:arg`` values as
+    ``{name: value}``; line numbers in errors then count in the expanded text.
 
     Raises URDFError (a ValueError) naming the file, line, element and name for malformed XML,
     missing or duplicate links and joints, several roots, cycles, floating or planar joints,
     non-numeric or wrong-length attributes, a zero axis and ``lower > upper``.
     """
     path = os.fspath(path)
+    if path.lower().endswith(".xacro"):
+        text, label = expand_xacro(path, args or {}), f"{path} (expanded by xacro)"
+    else:
+        if args:
+            raise URDFError(path, None, "file", f"arguments {sorted(args)} are for .xacro files; "
+                                                f"this is plain URDF")
+        try:
+            with open(path, "rb") as handle:
+                text = handle.read()
+        except OSError as exc:
+            raise URDFError(path, None, "file", f"cannot be read: {exc.strerror}") from None
+        label = path
+    root = _parse_xml(text, label)
+    return _Builder(label, root).build()
+
+
+def expand_xacro(path, args):
+    """The URDF text of the xacro file ``path`` with ``xacro:arg`` values ``args``."""
     try:
-        with open(path, "rb") as handle:
-            text = handle.read()
-    except OSError as exc:
-        raise URDFError(path, None, "file", f"cannot be read: {exc.strerror}") from None
-    root = _parse_xml(text, path)
-    return _Builder(path, root).build()
+        import xacro
+    except ImportError:
+        raise URDFError(path, None, "file", "xacro models need the xacro package: pip install "
+                                            "'tripgen[xacro]' (or pip install xacro)") from None
+    if not os.path.isfile(path):
+        raise URDFError(path, None, "file", "cannot be read: No such file or directory")
+    chatter = io.StringIO()     # xacro writes its warnings to stderr; errors raise
+    try:
+        with contextlib.redirect_stderr(chatter), contextlib.redirect_stdout(chatter):
+            document = xacro.process_file(path, mappings={str(k): str(v)
+                                                          for k, v in args.items()})
+    except Exception as exc:    # XacroException, XML errors, a missing include: the file's fault
+        message = " ".join(str(exc).split()) or type(exc).__name__
+        raise URDFError(path, None, "xacro", message) from None
+    return document.toprettyxml(indent="  ").encode("utf-8")
 
 
 class _Builder(_Reader):
@@ -184,7 +223,23 @@ class _Builder(_Reader):
         self.joints, self.child_joint, self.children = {}, {}, {}
         for joint in root.findall("joint"):
             self._read_joint(joint)
+        self.taken = set(self.links)     # names of frames and groups so far: every link's first
 
+    def fresh(self, *candidates):
+        """The first candidate name no link, frame or group has yet (numbered if all are)."""
+        for name in candidates:
+            if name not in self.taken:
+                break
+        else:
+            base, n = candidates[-1], 2
+            while f"{base}_{n}" in self.taken:
+                n += 1
+            name = f"{base}_{n}"
+        self.taken.add(name)
+        return name
+
+    def where(self, element, suffix=""):
+        return f"{self.path}:{element.line}: {self.describe(element)}{suffix}"
     def _read_joint(self, joint):
         name = self.name(joint)
         if name in self.joints:
@@ -215,13 +270,27 @@ class _Builder(_Reader):
         self.child_joint[ends["child"]] = joint
         self.children.setdefault(ends["parent"], []).append((joint, ends["child"]))
 
+    def cycle_through(self, link):
+        """The joints of the cycle that following parents from ``link`` runs into."""
+        seen, order = {}, []
+        while link not in seen:
+            seen[link] = len(order)
+            joint = self.child_joint[link]
+            order.append(joint)
+            link = joint.find("parent").attrib["link"]
+        cycle = order[seen[link]:]
+        return cycle, ", ".join(self.describe(j) for j in cycle)
+
     def build(self):
         roots = [n for n in self.links if n not in self.child_joint]
         if len(roots) != 1:
             if not roots:
-                self.fail(self.root, "has no root link: the joints form a cycle")
+                cycle, names = self.cycle_through(next(iter(self.links)))
+                self.fail(cycle[0], f"the joints {names} form a cycle: a URDF robot has one "
+                                    f"root link and is a tree")
             self.fail(self.root, f"has several root links {roots}; a URDF robot is one tree")
         objects = [Transformation(roots[0], {})]
+        objects[0].source = self.where(self.links[roots[0]])
         frame_of = {roots[0]: objects[0]}
         order = []
         stack = [roots[0]]
@@ -233,16 +302,17 @@ class _Builder(_Reader):
         reached = set(order)
         unreached = [n for n in self.links if n not in reached]
         if unreached:
-            joint = self.child_joint[unreached[0]]
-            self.fail(joint, f"links {unreached} form a cycle not connected to the root "
-                             f"{roots[0]!r}")
-        try:
-            for link in order[1:]:
-                objects.append(self._joint_object(self.child_joint[link], link, frame_of))
-        except ModelError as exc:
-            if isinstance(exc, URDFError):
+            cycle, names = self.cycle_through(unreached[0])
+            self.fail(cycle[0], f"the joints {names} form a cycle not connected to the root link "
+                                f"{roots[0]!r}")
+        for link in order[1:]:
+            joint = self.child_joint[link]
+            try:
+                objects.append(self._joint_object(joint, link, frame_of))
+            except URDFError:
                 raise
-            raise URDFError(self.path, None, "model", str(exc)) from None
+            except ModelError as exc:   # the model's own check, in the joint's words
+                raise URDFError(self.path, joint.line, self.describe(joint), str(exc)) from None
         return objects
 
     def _joint_object(self, joint, child, frame_of):
@@ -253,42 +323,57 @@ class _Builder(_Reader):
         xyz = self.vector(origin, "xyz", (0, 0, 0), joint)
         rpy = self.vector(origin, "rpy", (0, 0, 0), joint)
         rotation = _rpy_matrix(*rpy)
+        origin_source = f"{self.path}:{(origin or joint).line}: {self.describe(joint)} <origin>"
         if kind == "fixed":
             frame_of[child] = Transformation(child, _values(rotation, xyz), parent=parent)
+            frame_of[child].source = origin_source
             return frame_of[child]
-        axis = np.array(self.vector(joint.find("axis"), "xyz", (1, 0, 0), joint), dtype=float)
+        axis_element = joint.find("axis")
+        axis = np.array(self.vector(axis_element, "xyz", (1, 0, 0), joint), dtype=float)
         norm = np.linalg.norm(axis)
         if norm < 1e-12:
-            self.fail(joint.find("axis") or joint, "axis has zero length")
+            raise URDFError(self.path, axis_element.line, f"{self.describe(joint)} <axis>",
+                            f"xyz={axis_element.attrib['xyz']!r} has zero length")
         axis = axis / norm
         lower, upper = self._limits(joint, kind)
         chain = self._motion_chain(name, child, kind, axis, rotation, xyz, parent, (lower, upper))
+        chain[0].source = origin_source
+        for t in chain[1:]:
+            t.source = self.where(joint)
         frame_of[child] = chain[-1]
+        group_name = self.fresh(name, f"{name}_joint")
         mimic = joint.find("mimic")
         if mimic is not None:
             master, multiplier, offset = self._resolve_mimic(joint)
-            return MimicGroup(name, chain, master, multiplier, offset, parent=parent)
-        motion = next(t for t in chain if t.state_variables)
-        return OpenKinematicGroup(name, chain, parent=parent,
-                                  actuated_names={(motion.get_name(),
-                                                   motion.state_variables[0]): name},
-                                  actuated_limits={name: (lower, upper)})
+            group = MimicGroup(group_name, chain, master, multiplier, offset, parent=parent)
+        else:
+            motion = next(t for t in chain if t.state_variables)
+            group = OpenKinematicGroup(group_name, chain, parent=parent,
+                                       actuated_names={(motion.get_name(),
+                                                        motion.state_variables[0]): name},
+                                       actuated_limits={name: (lower, upper)})
+        group.source, group.internal = self.where(joint), True
+        return group
 
     def _motion_chain(self, name, child, kind, axis, rotation, xyz, parent, limits):
         prefix = "t" if kind == "prismatic" else "r"
         basis = [i for i in range(3) if axis[i] == 1.0]
         if basis:
             key = prefix + "xyz"[basis[0]]
-            origin = Transformation(f"{name}_origin", _values(rotation, xyz), parent=parent)
+            origin = Transformation(self.fresh(f"{name}_origin"), _values(rotation, xyz),
+                                    parent=parent)
             motion = Transformation(child, {key: 0.0}, [key], parent=origin,
                                     limits={key: limits})
+            origin.internal = True
             return [origin, motion]
         align = _align_z_to(axis)
         key = prefix + "z"
-        origin = Transformation(f"{name}_origin", _values(rotation @ align, xyz), parent=parent)
-        motion = Transformation(f"{name}_motion", {key: 0.0}, [key], parent=origin,
+        origin = Transformation(self.fresh(f"{name}_origin"), _values(rotation @ align, xyz),
+                                parent=parent)
+        motion = Transformation(self.fresh(f"{name}_motion"), {key: 0.0}, [key], parent=origin,
                                 limits={key: limits})
         back = Transformation(child, _values(align.T, (0.0, 0.0, 0.0)), parent=motion)
+        origin.internal = motion.internal = True
         return [origin, motion, back]
 
     def _limits(self, joint, kind):

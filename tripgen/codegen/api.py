@@ -7,7 +7,7 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
-from ..constants import LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, STATUS_MEANINGS, Status
+from ..constants import MODEL_FILE_SUFFIXES, LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, STATUS_MEANINGS, Status
 from ..errors import ModelError
 from ..solvers.targets import box_point, halton, sampling_box
 from ..symbolic.codegen_functions import KernelSet
@@ -135,7 +135,7 @@ def model_label(model):
     if not model:
         return ""
     target, sep, attribute = model.rpartition(":")
-    if model.lower().endswith(".urdf"):
+    if model.lower().endswith(MODEL_FILE_SUFFIXES):
         return os.path.basename(model)
     if sep and target.endswith(".py"):
         return f"{os.path.basename(target)}:{attribute}"
@@ -169,7 +169,8 @@ def _dense(function):
     return casadi.Function(function.name(), inputs, outputs)
 
 
-def generate(robot, name, endeffectors=None, real="double", model="", model_reference=None):
+def generate(robot, name, endeffectors=None, real="double", model="", model_reference=None,
+             model_args=()):
     """``{relative path: text}`` of the generated C for ``robot`` under the prefix ``name``.
 
     ``model`` is how the model was named; ``model_reference`` how ``tripgen validate`` finds it
@@ -193,6 +194,7 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
         files["kernels_header"]: banner + header,
         "tripgen.json": json.dumps({"name": spec.prefix,
                                     "model": model if model_reference is None else model_reference,
+                                    **({"model_args": list(model_args)} if model_args else {}),
                                     "real": real, "files": sorted(files.values()),
                                     "endeffectors": [e.name for e in spec.endeffectors],
                                     "model_hash": spec.model_hash,

@@ -34,9 +34,9 @@ def _check(value, real, what):
 def check_model_values(robot, real):
     """Every number of the model that reaches the C: constants, states and limits."""
     for group in robot.groups:
-        gname = f"group {group.get_name()!r}"
+        gname = group.source or f"group {group.get_name()!r}"
         for t in group.get_virtual_chain():
-            tname = f"Transformation {t.get_name()!r}"
+            tname = t.describe()
             for key, value in t.constants.items():
                 _check(value, real, f"{tname}: value {key}")
             for key, value in t.get_state().items():

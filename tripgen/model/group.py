@@ -86,6 +86,9 @@ class KinematicGroup:
 
     kind = "mapped"
 
+    source = None      # set by importers (see Transformation.source)
+    internal = False   # a group an importer made for a joint: users name its frames instead
+
     def __init__(self, name, virtual_chain, actuated_state=None, actuated_to_virtual=None,
                  virtual_to_actuated=None, act_to_virt_args=None, virt_to_act_args=None,
                  parent=None, actuated_limits=None, closure=None):

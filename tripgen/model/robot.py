@@ -8,6 +8,7 @@ Model order — the order of ``get_actuated_state()``, of the virtual coordinate
 ``q`` arrays — is depth-first over the tree of groups, roots and children in the order given.
 """
 import copy
+import difflib
 
 import numpy as np
 
@@ -255,14 +256,33 @@ class Robot:
         return self._parent_frame[self.resolve_endeffector(frame)]
 
     def resolve_endeffector(self, endeffector):
-        """The frame an end-effector name denotes; raises KeyError naming the choices."""
+        """The frame an end-effector name denotes; raises KeyError naming the choices (the
+        frames users name: an importer's internal frames are left out) and the closest one."""
         if isinstance(endeffector, str):
             if endeffector in self._frames:
                 return endeffector
             if endeffector in self._aliases:
                 return self._aliases[endeffector]
-        raise ModelKeyError(f"Robot: {endeffector!r} is not an end effector; choose one of "
-                            f"{self.get_endeffectors()}")
+        choices = self.named_endeffectors
+        close = difflib.get_close_matches(str(endeffector), choices, n=1, cutoff=0.5)
+        hint = f"did you mean {close[0]!r}? " if close else ""
+        raise ModelKeyError(f"Robot: {endeffector!r} is not an end effector; {hint}the end "
+                            f"effectors are {choices}")
+
+    @property
+    def named_endeffectors(self):
+        """The end effectors users name: every frame and group name but an importer's internal
+        ones (a URDF robot's are its link names)."""
+        result, seen = [], set()
+        for group in self._groups:
+            names = [t.get_name() for t in group.get_virtual_chain() if not t.internal]
+            if not group.internal:
+                names.append(group.get_name())
+            for name in names:
+                if name not in seen:
+                    seen.add(name)
+                    result.append(name)
+        return result
 
     def chain_to(self, endeffector):
         """The Transformations from the base to ``endeffector``, in order."""

@@ -80,6 +80,12 @@ class Transformation:
             quaternions!" when both conventions are mixed; a state variable not in ``values``.
     """
 
+    # Where the object came from, e.g. "arm.urdf:12: <joint name='j1'> <origin>": set by importers,
+    # used by error messages in place of the internal name.  An internal frame is part of a joint
+    # (its origin, its motion), not a frame a user names as an end effector.
+    source = None
+    internal = False
+
     def __init__(self, name, values, state_variables=None, parent=None, limits=None):
         if not isinstance(name, str) or not name:
             raise ModelError(f"Transformation name must be a non-empty string, got {name!r}")
@@ -164,6 +170,10 @@ class Transformation:
     @property
     def name(self):
         return self._name
+
+    def describe(self):
+        """How errors name this Transformation: its source if an importer set one."""
+        return self.source or f"Transformation {self._name!r}"
 
     @property
     def state_variables(self):

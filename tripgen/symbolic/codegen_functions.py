@@ -34,6 +34,9 @@ class KernelSet:
         groups = set()
         for problem in self.problems.values():
             groups.update(id(g) for g in problem.groups)
+        # the group of every coordinate in q, also where only a mimic of it moves an end effector
+        # (its virtual coordinates are what virtual_to_actuated reads it back from)
+        groups.update(id(g) for g in robot.groups if moving.intersection(g.actuated_names))
         self.groups = [g for g in robot.groups if id(g) in groups]
         self.closure_groups = [g for g in self.groups if g.kind == "closure"]
         self.mapped_groups = [g for g in self.groups if g.kind == "mapped"]

@@ -132,7 +132,8 @@ def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=
     """
     manifest = read_manifest(directory)
     if robot is None:
-        robot = load_robot(resolve_reference(manifest["model"], directory))
+        robot = load_robot(resolve_reference(manifest["model"], directory),
+                       manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     if spec.model_hash != manifest["model_hash"]:

@@ -22,7 +22,8 @@ TOLERANCE = {"double": 1e-9, "float": 1e-4}
 def reference_vectors(directory, seed=7):
     """The spec and ``{name: data}`` the vector template needs."""
     manifest = read_manifest(directory)
-    robot = load_robot(resolve_reference(manifest["model"], directory))
+    robot = load_robot(resolve_reference(manifest["model"], directory),
+                       manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     pristine = copy.deepcopy(robot)
@@ -71,7 +72,8 @@ def fuzz_source(directory):
     """``(file name, text)`` of the fuzzing harness of a generated directory (see
     ``firmware_tests/fuzz.h``)."""
     manifest = read_manifest(directory)
-    robot = load_robot(resolve_reference(manifest["model"], directory))
+    robot = load_robot(resolve_reference(manifest["model"], directory),
+                       manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     return f"{spec.prefix}_fuzz.c", emit.render("tests/PREFIX_fuzz.c.j2", spec)
