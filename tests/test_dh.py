@@ -136,3 +136,20 @@ def test_a_dh_file_is_a_cli_model_that_generates_and_validates(tmp_path):
     (tmp_path / "bad.dh.json").write_text("{not json")
     result = tripgen("info", str(tmp_path / "bad.dh.json"))
     assert result.returncode == 3 and "malformed JSON" in result.stderr
+
+
+def test_a_yaml_table_reads_like_the_json_one(tmp_path):
+    import yaml   # the test extra installs PyYAML
+    model = tmp_path / "scara.dh.yaml"
+    model.write_text(yaml.safe_dump({"convention": "modified", "angle_unit": "deg",
+                                     "joints": SCARA}))
+    from_yaml = Robot(from_dh(model))
+    from_json = Robot(from_dh({"convention": "modified", "angle_unit": "deg", "joints": SCARA}))
+    q = dict(zip(from_json.actuated_names, [0.3, -0.2, 0.1, 0.5]))
+    from_yaml.set_actuated_state(q)
+    from_json.set_actuated_state(q)
+    np.testing.assert_array_equal(forward_kinematics(from_yaml, "link4"),
+                                  forward_kinematics(from_json, "link4"))
+    (tmp_path / "bad.dh.yaml").write_text("joints: [a: 1\n")
+    with pytest.raises(DHError, match="malformed YAML"):
+        from_dh(tmp_path / "bad.dh.yaml")

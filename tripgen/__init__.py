@@ -5,6 +5,7 @@ from .model import (ClosureEquation, KinematicGroup, MimicGroup, ModelWarning, O
                     Robot, Transformation, array_find, forward_kinematics)
 from .solvers import CCDSolver, IKResult, IKSolution, NewtonSolver, SimpleInvKinSolver
 from .dh import from_dh
+from .mjcf import from_mjcf
 from .urdf import from_urdf
 from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
                       hom_translation_matrix, identity_transformation, quat_rotation_matrix,
@@ -16,7 +17,7 @@ __all__ = [
     "CCDSolver", "IKResult", "IKSolution", "NewtonSolver", "SimpleInvKinSolver", "ClosureEquation", "ClosureError", "KinematicGroup", "MimicGroup", "ModelError",
     "ModelWarning", "NotTraceableError", "OpenKinematicGroup", "Robot", "Rotation",
     "Transformation", "TripgenError", "URDFError", "array_find", "forward_kinematics",
-    "from_dh", "from_urdf", "get_rotation", "get_translation", "hom_rotation", "hom_translation_matrix",
+    "from_dh", "from_mjcf", "from_urdf", "get_rotation", "get_translation", "hom_rotation", "hom_translation_matrix",
     "identity_transformation", "quat_rotation_matrix", "utility", "x_axis_rotation_matrix",
     "y_axis_rotation_matrix", "z_axis_rotation_matrix",
 ]

@@ -4,8 +4,8 @@ The generated C receives them through the IR; the Python solvers and model read 
 """
 from enum import IntEnum
 
-# MODEL arguments that are data files (by suffix): URDF and Denavit-Hartenberg tables
-MODEL_FILE_SUFFIXES = (".urdf", ".xacro", ".dh.json", ".dh.yaml", ".dh.yml")
+# MODEL arguments that are data files (by suffix): URDF, xacro, MuJoCo XML and DH tables
+MODEL_FILE_SUFFIXES = (".urdf", ".xacro", ".xml", ".dh.json", ".dh.yaml", ".dh.yml")
 
 # defaults of the damped Newton IK (NewtonSolver and <p>_ik_options_default), per real type
 IK_DEFAULTS = {

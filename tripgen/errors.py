@@ -50,3 +50,12 @@ class DHError(ModelError):
         at = f"{where}: joints[{row}]" if row is not None else f"{where}"
         super().__init__(f"{at}: {message}")
         self.where, self.row = where, row
+
+
+class MJCFError(ModelError):
+    """A MuJoCo (MJCF) file is malformed or uses something tripgen cannot model."""
+
+    def __init__(self, path, line, element, message):
+        where = f"{path}:{line}" if line else f"{path}"
+        super().__init__(f"{where}: {element}: {message}")
+        self.path, self.line, self.element = path, line, element

@@ -18,6 +18,7 @@ from .settings import seconds_from_environment
 from .model import Robot
 from .constants import MODEL_FILE_SUFFIXES
 from .dh import from_dh
+from .mjcf import from_mjcf
 from .urdf import from_urdf
 
 FILE_SUFFIXES = MODEL_FILE_SUFFIXES
@@ -143,6 +144,10 @@ def _load_robot(spec, args):
         if not os.path.isfile(spec):
             raise ModelError(f"model {spec!r}: no such URDF file")
         return Robot(from_urdf(spec, args))
+    if spec.lower().endswith(".xml"):
+        if not os.path.isfile(spec):
+            raise ModelError(f"model {spec!r}: no such MuJoCo (MJCF) file")
+        return Robot(from_mjcf(spec))
     if spec.lower().endswith(DH_SUFFIXES):
         if not os.path.isfile(spec):
             raise ModelError(f"model {spec!r}: no such DH table file")

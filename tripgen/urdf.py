@@ -30,7 +30,6 @@ import io
 import math
 import os
 import re
-import xml.parsers.expat
 
 import numpy as np
 
@@ -38,6 +37,7 @@ from .errors import ModelError, URDFError
 from .model.group import MimicGroup, OpenKinematicGroup
 from .model.transformation import Transformation
 from .utility import matrix_to_euler_xyz
+from .xmltree import parse_xml
 
 MOVABLE = ("revolute", "continuous", "prismatic")
 # a number as XML Schema's xs:double writes it (what URDF means): no '_' digit separators, no
@@ -46,39 +46,8 @@ NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|INF|infini
 UNSUPPORTED = ("floating", "planar")
 
 
-class _Element:
-    __slots__ = ("tag", "attrib", "children", "line")
-
-    def __init__(self, tag, attrib, line):
-        self.tag, self.attrib, self.children, self.line = tag, attrib, [], line
-
-    def find(self, tag):
-        for child in self.children:
-            if child.tag == tag:
-                return child
-        return None
-
-    def findall(self, tag):
-        return [c for c in self.children if c.tag == tag]
-
-
 def _parse_xml(text, path):
-    """Parse XML into _Elements that remember their line (ElementTree's C parser does not)."""
-    parser = xml.parsers.expat.ParserCreate()
-    stack, root = [], []
-
-    def start(tag, attrib):
-        element = _Element(tag, attrib, parser.CurrentLineNumber)
-        (stack[-1].children if stack else root).append(element)
-        stack.append(element)
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = lambda tag: stack.pop()
-    try:
-        parser.Parse(text, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise URDFError(path, exc.lineno, "XML", f"malformed XML: {exc}") from None
-    return root[0]
+    return parse_xml(text, path, URDFError)
 
 
 class _Reader:

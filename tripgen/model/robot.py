@@ -60,6 +60,7 @@ class Robot:
         for item in items:
             if isinstance(item, Transformation) and id(item) not in owner_of:
                 group = OpenKinematicGroup(item.get_name(), [item])
+                group.internal = item.internal      # an importer's internal frame stays internal
                 owner_of[id(item)] = group
                 groups.append(group)
         self._owner_of = owner_of
