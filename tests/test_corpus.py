@@ -3,9 +3,11 @@ after their links, a mimic of a mimic with multipliers and offsets, continuous j
 negative axes, a deep column of fixed links with a wide fan of sensors, many leaves, xacro macros
 in an included file, MJCF default classes and an include.  Every one imports, generates and
 validates; the MuJoCo one also matches the mujoco package."""
+import math
 import os
 import subprocess
 import sys
+import xml.etree.ElementTree as ElementTree
 
 import mujoco
 import numpy as np
@@ -32,8 +34,6 @@ def test_corpus_model_imports_generates_and_validates(name, tmp_path):
     path = os.path.join(CORPUS, name)
     robot = load_robot(path, args)
     assert len(robot.actuated_names) == coordinates and len(robot.leaf_frames) == leaves
-    assert not any(n.endswith(("_origin", "_motion")) and n not in ("index_proximal_origin",)
-                   for n in robot.named_endeffectors)
     result = subprocess.run([sys.executable, "-m", "tripgen", "generate", path, *args, "--name",
                              "robot", "--out", str(tmp_path / "gen"), "--endeffector",
                              *endeffectors, "--validate"], capture_output=True, text=True)
@@ -52,7 +52,7 @@ def test_the_hands_mimic_of_a_mimic_composes():
     assert angle == pytest.approx(middle + distal)     # R about -y by θ has R[0, 2] = -sin θ
 
 
-def test_the_mujoco_corpus_model_matches_mujoco():
+def test_the_mujoco_corpus_model_matches_mujoco_at_every_body_and_site():
     path = os.path.join(CORPUS, "gripper_arm.xml")
     robot = load_robot(path)
     model = mujoco.MjModel.from_xml_path(path)
@@ -66,7 +66,82 @@ def test_the_mujoco_corpus_model_matches_mujoco():
             data.qpos[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT,
                                                           n)]] = value
         mujoco.mj_kinematics(model, data)
-        site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "tcp")
-        pose = forward_kinematics(robot, "tcp")
-        np.testing.assert_allclose(pose[:3, 3], data.site_xpos[site], atol=1e-12)
-        np.testing.assert_allclose(pose[:3, :3], data.site_xmat[site].reshape(3, 3), atol=1e-12)
+        for kind, count, positions, matrices in (
+                (mujoco.mjtObj.mjOBJ_BODY, model.nbody, data.xpos, data.xmat),
+                (mujoco.mjtObj.mjOBJ_SITE, model.nsite, data.site_xpos, data.site_xmat)):
+            for i in range(1 if kind == mujoco.mjtObj.mjOBJ_BODY else 0, count):
+                pose = forward_kinematics(robot, mujoco.mj_id2name(model, kind, i))
+                np.testing.assert_allclose(pose[:3, 3], positions[i], atol=1e-12)
+                np.testing.assert_allclose(pose[:3, :3], matrices[i].reshape(3, 3), atol=1e-12)
+
+
+def rpy_matrix(roll, pitch, yaw):
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                              math.cos(yaw), math.sin(yaw))
+    return (np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+            @ np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+            @ np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]]))
+
+
+def urdf_link_poses(path, q):
+    """Every link's pose by URDF's own definition (origin, then the joint's motion about or
+    along its axis; mimics followed), written apart from tripgen's importer."""
+    root = ElementTree.parse(path).getroot()
+    joints = {j.get("name"): j for j in root.iter("joint")}
+
+    def value(name):
+        mimic = joints[name].find("mimic")
+        if mimic is None:
+            return q.get(name, 0.0)
+        return float(mimic.get("multiplier", 1)) * value(mimic.get("joint")) + \
+            float(mimic.get("offset", 0))
+
+    child_joint = {j.find("child").get("link"): j for j in joints.values()}
+    poses = {}
+
+    def pose(link):
+        if link not in poses:
+            joint = child_joint.get(link)
+            if joint is None:
+                poses[link] = np.eye(4)
+            else:
+                origin = joint.find("origin")
+                local = np.eye(4)
+                if origin is not None:
+                    local[:3, :3] = rpy_matrix(*map(float, origin.get("rpy", "0 0 0").split()))
+                    local[:3, 3] = list(map(float, origin.get("xyz", "0 0 0").split()))
+                motion = np.eye(4)
+                kind = joint.get("type")
+                if kind != "fixed":
+                    axis_element = joint.find("axis")
+                    axis = np.array(list(map(float, (axis_element.get("xyz") if axis_element
+                                                     is not None else "1 0 0").split())))
+                    axis /= np.linalg.norm(axis)
+                    amount = value(joint.get("name"))
+                    if kind == "prismatic":
+                        motion[:3, 3] = axis * amount
+                    else:
+                        k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]],
+                                      [-axis[1], axis[0], 0]])
+                        motion[:3, :3] = np.eye(3) + math.sin(amount) * k + \
+                            (1 - math.cos(amount)) * k @ k
+                poses[link] = pose(joint.find("parent").get("link")) @ local @ motion
+        return poses[link]
+
+    return {link.get("name"): pose(link.get("name")) for link in root.iter("link")}
+
+
+@pytest.mark.parametrize("name", ["quadruped.urdf", "hand.urdf", "deep_tree.urdf"])
+def test_corpus_urdf_links_match_urdfs_own_definition(name):
+    path = os.path.join(CORPUS, name)
+    robot = load_robot(path)
+    links = [link.get("name") for link in ElementTree.parse(path).getroot().iter("link")]
+    assert sorted(robot.named_endeffectors) == sorted(links)   # links only: nothing internal
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        q = {n: rng.uniform(*np.clip(robot.actuated_limits[n], -2, 2))
+             for n in robot.actuated_names}
+        robot.set_actuated_state(q)
+        for link, pose in urdf_link_poses(path, q).items():
+            np.testing.assert_allclose(forward_kinematics(robot, link), pose, atol=1e-12,
+                                       err_msg=link)

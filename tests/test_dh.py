@@ -85,7 +85,7 @@ def test_fk_equals_the_closed_form(rows, convention, unit):
 
 def test_names_limits_units_and_frames():
     robot = Robot(from_dh({"convention": "modified", "angle_unit": "deg", "joints": SCARA,
-                           "tool": {"xyz": [0, 0, 0.05], "rpy": [0, 0, math.pi / 2]}}))
+                           "tool": {"xyz": [0, 0, 0.05], "rpy": [0, 0, 90]}}))   # degrees
     assert robot.actuated_names == ["joint1", "joint2", "joint3", "joint4"]
     assert robot.named_endeffectors == ["base", "link1", "link2", "link3", "link4", "tool"]
     lower, upper = robot.actuated_limits["joint1"]
@@ -153,3 +153,37 @@ def test_a_yaml_table_reads_like_the_json_one(tmp_path):
     (tmp_path / "bad.dh.yaml").write_text("joints: [a: 1\n")
     with pytest.raises(DHError, match="malformed YAML"):
         from_dh(tmp_path / "bad.dh.yaml")
+
+
+def test_the_ur5_zero_pose_is_its_published_flange_position():
+    # Universal Robots' DH parameters put the UR5 flange at (-0.81725, -0.19145, -0.005491) m
+    # at zero joint angles: an anchor that does not depend on how the test reads the table
+    rows = [dict(row) for row in UR5]
+    rows[1].pop("offset")
+    robot = Robot(from_dh(rows))
+    np.testing.assert_allclose(forward_kinematics(robot, "link6")[:3, 3],
+                               [-0.81725, -0.19145, -0.005491], atol=1e-6)
+
+
+def test_base_offset_fixed_rows_and_prismatic_rows_without_d():
+    rows = [{"a": 0.1, "alpha": 0.5, "d": 0.2, "type": "fixed", "theta": 0.3},
+            {"a": 0.0, "alpha": 0.0, "type": "prismatic", "lower": 0, "upper": 1}]
+    base = {"xyz": [1, 2, 3], "rpy": [0, 0, 90]}
+    robot = Robot(from_dh({"joints": rows, "base": base, "angle_unit": "deg"}))
+    assert robot.actuated_names == ["joint2"]
+    robot.set_actuated_state({"joint2": 0.4})
+    scale = math.pi / 180
+    place = np.eye(4)
+    place[:3, 3] = [1, 2, 3]
+    expected = place @ rz(90 * scale) @ closed_form(rows, [0.0, 0.4], "standard", scale)
+    np.testing.assert_allclose(forward_kinematics(robot, "link2"), expected, atol=1e-12)
+
+
+def test_user_names_never_clash_with_internal_ones():
+    rows = [{"a": 0, "alpha": 0, "d": 0.1, "link": "joint1_offset"},
+            {"a": 0.2, "alpha": 0, "d": 0, "name": "link2", "link": "base_offset_2"}]
+    robot = Robot(from_dh({"joints": rows, "tool": {"xyz": [0, 0, 0.1]}}))
+    assert robot.actuated_names == ["joint1", "link2"]
+    assert robot.named_endeffectors == ["base", "joint1_offset", "base_offset_2", "tool"]
+    with pytest.raises(DHError, match=r"joints\[0\]: link='tool' is already the name of another"):
+        from_dh({"joints": [{"a": 0, "alpha": 0, "d": 0, "link": "tool"}], "tool": {}})

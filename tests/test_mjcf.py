@@ -93,10 +93,45 @@ def mujoco_poses(path, q_of):
     return poses
 
 
+# a scene file and a robot in a sub-folder, as MuJoCo Menagerie lays them out: two <worldbody>
+# and <compiler> elements, an include at an included file's root (found beside the includer),
+# a slide with ref, a joint inside a <frame>, a site by fromto, a default orientation the element
+# overrides, a mixed-case Euler sequence
+SCENE = """<mujoco model="scene">
+  <include file="robot/robot.xml"/>
+  <compiler eulerseq="xYz"/>
+  <worldbody><body name="table" pos="1 0 0" euler="10 20 30"><geom size="0.1"/></body></worldbody>
+</mujoco>
+"""
+ROBOT = """<mujoco model="robot">
+  <compiler angle="degree"/>
+  <include file="robot_defaults.xml"/>
+  <worldbody>
+    <body name="carriage" pos="0 0 0.2" euler="5 10 15">
+      <geom size="0.05"/><joint name="rail" type="slide" axis="1 0.5 0" ref="0.1" range="-1 1"/>
+      <body name="head" pos="0.1 0 0">
+        <geom size="0.05"/>
+        <frame pos="0 0.1 0" euler="0 0 90"><joint name="pan" axis="0 1 0" pos="0.02 0 0"/></frame>
+        <site name="beam" type="capsule" size="0.01" fromto="0 0 0 0.2 0.1 0.3"/>
+        <site name="marker" class="marked" euler="30 0 0"/>
+        <site name="default_marker" class="marked"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+ROBOT_DEFAULTS = """<mujoco><default><default class="marked"><site quat="0 1 0 0" pos="0 0 0.1"/>
+</default></default></mujoco>
+"""
+
+
 @pytest.mark.parametrize("files", [{"model.xml": AWKWARD},
-                                   {"model.xml": MAIN, "defaults.xml": DEFAULTS}])
+                                   {"model.xml": MAIN, "defaults.xml": DEFAULTS},
+                                   {"model.xml": SCENE, "robot/robot.xml": ROBOT,
+                                    "robot/robot_defaults.xml": ROBOT_DEFAULTS}])
 def test_fk_equals_mujoco(tmp_path, files):
     for name, text in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         write(tmp_path, text, name)
     path = tmp_path / "model.xml"
     robot = Robot(from_mjcf(path))
@@ -138,6 +173,11 @@ BODY = '<worldbody><body name="b">{}</body></worldbody>'
     ('<joint/>', "<joint>: has no name"),
     ('<site name="s" quat="1 0 0 0" euler="0 0 1"/>', "has several orientations"),
     ('<body name="b"/>', "<body name='b'>: the name 'b' names another body"),
+    ('<bdy name="c"/>', "<bdy name='c'>: <bdy> is not an element tripgen reads"),
+    ('<composite type="grid" count="2 2 1"/>', "<composite> is not an element tripgen reads"),
+    ('<site name=""/>', "<site name=''>: has an empty name"),
+    ('<joint name=""/>', "<joint name=''>: has no name"),
+    ('<frame><joint name="j" type="free"/></frame>', "<joint name='j'>: a free joint"),
 ])
 def test_errors_name_the_file_line_and_element(tmp_path, inner, message):
     path = write(tmp_path, f"<mujoco>\n{BODY.format(inner)}\n</mujoco>")
@@ -146,13 +186,32 @@ def test_errors_name_the_file_line_and_element(tmp_path, inner, message):
     assert str(info.value).startswith(f"{path}:2: ")
 
 
+def test_autolimits_false_needs_limited(tmp_path):
+    path = write(tmp_path, '<mujoco>\n<compiler autolimits="false"/><worldbody><body name="b">'
+                           '<joint name="j" range="0 1"/></body></worldbody></mujoco>')
+    with pytest.raises(MJCFError, match="has a range but no limited attribute"):
+        from_mjcf(path)
+
+
+def test_deeply_nested_bodies_load(tmp_path):
+    depth = 600
+    bodies = "".join(f'<body name="b{i}" pos="0 0 0.01"><joint name="j{i}"/>' for i in range(depth))
+    robot = Robot(from_mjcf(write(tmp_path, f"<mujoco><worldbody>{bodies}{'</body>' * depth}"
+                                            f"</worldbody></mujoco>")))
+    assert len(robot.actuated_names) == depth and robot.leaf_frames == [f"b{depth - 1}"]
+
+
 def test_file_errors(tmp_path):
     with pytest.raises(MJCFError, match="has no <worldbody>"):
         from_mjcf(write(tmp_path, "<mujoco/>"))
     with pytest.raises(MJCFError, match="root element of an MJCF file must be <mujoco>"):
         from_mjcf(write(tmp_path, "<robot/>"))
-    with pytest.raises(MJCFError, match=r"missing\.xml: file: cannot be read"):
-        from_mjcf(write(tmp_path, '<mujoco><include file="missing.xml"/><worldbody/></mujoco>'))
+    path = write(tmp_path, '<mujoco>\n<include file="missing.xml"/><worldbody/></mujoco>')
+    with pytest.raises(MJCFError, match=r"model\.xml:2: <include file='missing.xml'>: no such"):
+        from_mjcf(path)
+    write(tmp_path, "<robot/>", "robot.urdf")
+    with pytest.raises(MJCFError, match="is not an MJCF file"):
+        from_mjcf(write(tmp_path, '<mujoco><include file="robot.urdf"/><worldbody/></mujoco>'))
     with pytest.raises(MJCFError, match="malformed XML"):
         from_mjcf(write(tmp_path, "<mujoco><worldbody></mujoco>"))
 

@@ -66,6 +66,16 @@ def test_xacro_errors_are_one_line_naming_the_file(tmp_path):
                    '<link name="${nope}"/></robot>')
     with pytest.raises(URDFError, match=r"bad\.urdf\.xacro: xacro: name 'nope' is not defined"):
         from_urdf(bad)
+    # an error in the expanded URDF names the file and the element, not a line it never had
+    wrong = tmp_path / "wrong.urdf.xacro"
+    wrong.write_text('<robot name="w" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                     '<xacro:property name="n" value="j"/><link name="a"/><link name="b"/>'
+                     '<joint name="${n}" type="revolute"><parent link="a"/><child link="b"/>'
+                     '<axis xyz="0 0 0"/></joint></robot>')
+    with pytest.raises(URDFError) as info:
+        from_urdf(wrong)
+    assert str(info.value) == (f"{wrong}: <joint name='j'> <axis>: xyz='0 0 0' has zero "
+                               f"length")
     result = tripgen("info", str(bad))
     assert result.returncode == 3 and len(result.stderr.strip().splitlines()) == 1
     with pytest.raises(URDFError, match="are for .xacro files"):
@@ -91,5 +101,10 @@ def test_cli_arguments_generate_validate_and_are_recorded(dual, tmp_path):
     assert tripgen("check", str(dual), "--name", "dual", "--out", str(out)).returncode == 1
     result = tripgen("validate", str(out), "--samples", "3")      # the recorded arguments
     assert result.returncode == 0, result.stdout + result.stderr
-    result = tripgen("info", str(dual), "reach=0.45")
-    assert result.returncode == 3 and "is not name:=value" in result.stderr
+    assert tripgen("check", str(dual), "--name", "dual", "--out", str(out),
+                   "reach:=0.45").returncode == 0            # arguments after the options too
+    for words in (["reach=0.45"], ["reach:=1:=2"]):
+        result = tripgen("info", str(dual), *words)
+        assert result.returncode == 2 and "is not name:=value" in result.stderr
+    result = tripgen("info", str(tmp_path / "gen" / "tripgen.json"), "reach:=1")
+    assert result.returncode == 2

@@ -17,7 +17,7 @@ from .codegen.naming import NamingError, check_prefix
 from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
 from .validate.build import BuildError
-from .loading import load_robot, reference_from
+from .loading import ModelArgumentError, load_robot, reference_from
 from .settings import SettingError
 from .model import forward_kinematics
 
@@ -133,7 +133,7 @@ def _glue(args):
         for root in roots:
             for folder, _, names in os.walk(root):
                 paths.update(os.path.join(folder, n) for n in names
-                             if n.endswith((".py", ".j2", ".urdf")))
+                             if n.endswith((".py", ".j2", ".urdf", ".cmake", ".mk")))
         print("\n".join(sorted(paths)))
     else:
         name = {"cmake": "tripgen.cmake", "make": "tripgen.mk"}[args.what]
@@ -204,7 +204,13 @@ def _fail(message, code):
 
 def main(argv=None):
     try:
-        args = build_parser().parse_args(argv)
+        parser = build_parser()
+        args, extra = parser.parse_known_args(argv)
+        # a .xacro model's name:=value arguments may also follow the options
+        for word in extra:
+            if ":=" not in word or not hasattr(args, "model_args"):
+                parser.error(f"unrecognized arguments: {' '.join(extra)}")
+            args.model_args.append(word)
         code = args.run(args)
         sys.stdout.flush()    # a closed pipe shows here, not as a message at exit
         return code
@@ -217,7 +223,7 @@ def main(argv=None):
         except OSError:
             pass
         return EXIT_BROKEN_PIPE
-    except (NamingError, OutputError, UsageError, SettingError) as exc:
+    except (NamingError, OutputError, UsageError, SettingError, ModelArgumentError) as exc:
         return _fail(f"error: {exc}", EXIT_USAGE)
     except BuildError as exc:   # generated C that does not build or is stale fails validation
         return _fail(f"error: {exc}", EXIT_STALE)

@@ -12,11 +12,12 @@ A row is a dict: ``a``, ``alpha``, ``d`` (required), ``theta`` (default 0), ``ty
 row's ``θ = q + offset``, a prismatic row's ``d = q + offset``, where ``q`` is the joint
 coordinate; the other of ``theta``/``d`` is the row's constant), ``lower``/``upper`` (limits of
 ``q``; missing means unbounded), ``name`` (the actuated coordinate, default ``joint<i>``) and
-``link`` (the frame after the row, default ``link<i>``).  The base frame is ``base``; an optional
-``tool`` transform ``{"xyz": [x, y, z], "rpy": [r, p, y]}`` (URDF's rpy) adds a frame ``tool``
-after the last row, and ``base`` one before the first (``base_offset`` frame, then the rows).
-``angle_unit`` is ``"rad"`` (default) or ``"deg"`` for ``alpha``, ``theta``, revolute offsets and
-revolute limits.
+``link`` (the frame after the row, default ``link<i>``); joint and frame names are separate
+namespaces.  The base frame is ``base``; an optional ``tool`` transform ``{"xyz": [x, y, z],
+"rpy": [r, p, y]}`` (URDF's rpy) adds a frame ``tool`` after the last row, and ``base`` one before
+the first (``base_offset`` frame, then the rows).  ``angle_unit`` is ``"rad"`` (default) or
+``"deg"`` for ``alpha``, ``theta``, revolute offsets and limits and the ``rpy`` of ``tool`` and
+``base``.
 
 The file format the CLI reads (a MODEL ending in ``.dh.json``, ``.dh.yaml`` or ``.dh.yml``; YAML
 needs PyYAML) is the same as a mapping::
@@ -103,7 +104,8 @@ def _read(path):
 class _Builder:
     def __init__(self, where, convention, scale):
         self.where, self.convention, self.scale = where, convention, scale
-        self.taken = {"base"}
+        self.taken = {"base"}         # frame names: the user's, reserved before internal ones
+        self.joints = set()           # actuated coordinate names (their own namespace)
 
     def fail(self, row, message):
         raise DHError(self.where, row, message)
@@ -119,13 +121,15 @@ class _Builder:
             self.fail(row, f"{key}={value!r} must be a finite number")
         return float(value) * (self.scale if angle else 1.0)
 
-    def name(self, row, values, key, default):
+    def name(self, row, values, key, default, names):
+        """A user's name for a frame (``names`` is ``self.taken``) or a joint (``self.joints``)."""
         name = values.get(key, default)
         if not isinstance(name, str) or not name:
             self.fail(row, f"{key}={name!r} must be a non-empty string")
-        if name in self.taken:
-            self.fail(row, f"{key}={name!r} is already the name of another frame or joint")
-        self.taken.add(name)
+        if name in names:
+            self.fail(row, f"{key}={name!r} is already the name of another "
+                           f"{'frame' if names is self.taken else 'joint'}")
+        names.add(name)
         return name
 
     def internal(self, base):
@@ -136,6 +140,19 @@ class _Builder:
         return name
 
     def build(self, rows, base, tool):
+        if base is not None:
+            self.taken.add("base_offset")
+        if tool is not None:
+            self.taken.add("tool")
+        links, joints = [], []
+        for i, values in enumerate(rows):      # every user name first: internal ones avoid them
+            if not isinstance(values, dict):
+                self.fail(i, f"must be a mapping of {sorted(ROW_KEYS)}, got {values!r}")
+            unknown = sorted(set(values) - ROW_KEYS)
+            if unknown:
+                self.fail(i, f"unknown keys {unknown}; a row has {sorted(ROW_KEYS)}")
+            links.append(self.name(i, values, "link", f"link{i + 1}", self.taken))
+            joints.append(self.name(i, values, "name", f"joint{i + 1}", self.joints))
         root = Transformation("base", {})
         root.source = f"{self.where}: base"
         objects, parent = [root], root
@@ -143,13 +160,8 @@ class _Builder:
             parent = self.frame("base_offset", base, parent, "base")
             objects.append(parent)
         for i, values in enumerate(rows):
-            if not isinstance(values, dict):
-                self.fail(i, f"must be a mapping of {sorted(ROW_KEYS)}, got {values!r}")
-            unknown = sorted(set(values) - ROW_KEYS)
-            if unknown:
-                self.fail(i, f"unknown keys {unknown}; a row has {sorted(ROW_KEYS)}")
             try:
-                group = self.row(i, values, parent)
+                group = self.row(i, values, parent, joints[i], links[i])
             except DHError:
                 raise
             except ModelError as exc:
@@ -157,15 +169,14 @@ class _Builder:
             objects.append(group)
             parent = group.get_virtual_chain()[-1]
         if tool is not None:
-            objects.append(self.frame(self.name(len(rows), {}, "tool", "tool"), tool, parent,
-                                      "tool"))
+            objects.append(self.frame("tool", tool, parent, "tool"))
         return objects
 
     def frame(self, name, transform, parent, what):
         if not isinstance(transform, dict) or set(transform) - {"xyz", "rpy"}:
             raise DHError(self.where, None, f"{what} must be {{'xyz': [x, y, z], 'rpy': [r, p, y]}}")
         xyz = self.triple(transform, "xyz", what)
-        rpy = self.triple(transform, "rpy", what)
+        rpy = [a * self.scale for a in self.triple(transform, "rpy", what)]
         rotation = _rz(rpy[2]) @ _ry(rpy[1]) @ _rx(rpy[0])
         rx, ry, rz = matrix_to_euler_xyz(rotation)
         frame = Transformation(name, {"tx": xyz[0], "ty": xyz[1], "tz": xyz[2],
@@ -182,7 +193,7 @@ class _Builder:
             raise DHError(self.where, None, f"{what} {key}={value!r} must be three finite numbers")
         return [float(v) for v in value]
 
-    def row(self, i, values, parent):
+    def row(self, i, values, parent, joint, link):
         kind = values.get("type", "revolute")
         if kind not in KINDS:
             self.fail(i, f"type={kind!r} is not one of {KINDS}")
@@ -194,8 +205,6 @@ class _Builder:
         offset = self.number(i, values, "offset", default=0.0, angle=revolute)
         if kind == "fixed" and offset:
             self.fail(i, "a fixed row has no coordinate to offset; put it into theta or d")
-        joint = self.name(i, values, "name", f"joint{i + 1}")
-        link = self.name(i, values, "link", f"link{i + 1}")
         lower = self.number(i, values, "lower", default=-math.inf, angle=revolute)
         upper = self.number(i, values, "upper", default=math.inf, angle=revolute)
         if lower > upper:

@@ -13,7 +13,7 @@ import os
 import signal
 import threading
 
-from .errors import ModelError
+from .errors import ModelError, TripgenError
 from .settings import seconds_from_environment
 from .model import Robot
 from .constants import MODEL_FILE_SUFFIXES
@@ -116,13 +116,18 @@ def _time_limit(spec):
         signal.signal(signal.SIGALRM, previous)
 
 
+class ModelArgumentError(TripgenError):
+    """A model argument (``name:=value``) is malformed or given to a model that takes none: a
+    usage error."""
+
+
 def parse_model_args(words):
-    """``{name: value}`` of xacro arguments written ``name:=value``; ModelError for others."""
+    """``{name: value}`` of xacro arguments written ``name:=value``."""
     args = {}
     for word in words or ():
         name, sep, value = str(word).partition(":=")
-        if not sep or not name:
-            raise ModelError(f"model argument {word!r} is not name:=value")
+        if not sep or not name or ":=" in value:
+            raise ModelArgumentError(f"model argument {word!r} is not name:=value")
         args[name] = value
     return args
 
@@ -132,7 +137,8 @@ def load_robot(spec, args=None):
     .xacro model); ModelError (naming the spec) if it names none."""
     args = args if isinstance(args, dict) else parse_model_args(args)
     if args and not str(spec).lower().endswith(".xacro"):
-        raise ModelError(f"model {spec!r}: arguments {sorted(args)} are for .xacro models")
+        raise ModelArgumentError(f"model {spec!r}: arguments {sorted(args)} are for .xacro "
+                                 f"models")
     with _time_limit(spec):
         return _load_robot(spec, args)
 

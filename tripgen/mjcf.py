@@ -4,7 +4,9 @@ What is read, with MuJoCo's meaning:
 
 * ``<worldbody>`` is the base frame ``world``; every ``<body>`` is a frame under its name (an
   unnamed one gets an internal name), every ``<site>`` a fixed frame under its name — both are
-  end effectors.  ``<frame>`` elements compose their pose into their children.
+  end effectors (a site's ``fromto`` poses it between the ends, z pointing from "to" to
+  "from", as MuJoCo does).  ``<frame>`` elements compose their pose into their children, joints
+  included.  Several ``<worldbody>`` and ``<compiler>`` elements are merged.
 * Poses: ``pos`` and one of ``quat`` (w x y z, normalised), ``axisangle``, ``euler`` (by
   ``<compiler eulerseq>``: a lower-case axis turns with the frame, an upper-case one stays fixed),
   ``xyaxes`` (y orthogonalised) and ``zaxis`` (the shortest turn of z onto it).
@@ -16,10 +18,13 @@ What is read, with MuJoCo's meaning:
   the joint names.  ``free`` and ``ball`` joints (and ``<freejoint>``) are rejected: a floating
   base is not a mechanism tripgen models, and ball joints are not read yet — write them as three
   hinges.
-* ``<default>`` classes (nested, ``class=`` and ``childclass=``) for joints and sites, and
-  ``<include file>`` (relative to the main file's folder), spliced in place.
+* ``<default>`` classes (nested, ``class=`` and ``childclass=``) for joints and sites (an
+  element's own orientation replaces its default's), and ``<include file>`` (looked up beside
+  the including file, then beside the main file), spliced in place.
 
-Everything else (geoms, actuators, sensors, inertia) does not change kinematics and is ignored.
+Geoms, lights, cameras, inertia and everything outside ``<worldbody>`` (actuators, sensors) do
+not change kinematics and are ignored; elements that make bodies (``composite``, ``flexcomp``,
+``replicate``, ``attach``) and unknown elements in a body are errors.
 Errors are :class:`tripgen.errors.MJCFError` naming the file, line and element.
 """
 import math
@@ -35,6 +40,9 @@ from .utility import matrix_to_euler_xyz
 from .xmltree import parse_xml
 
 ORIENTATIONS = ("quat", "axisangle", "euler", "xyaxes", "zaxis")
+# elements of a body that do not change its kinematics
+# (composite, flexcomp, replicate and attach make bodies: they are errors, not ignored)
+IGNORED = frozenset({"geom", "inertial", "light", "camera", "plugin"})
 DEFAULTED = ("joint", "site")
 
 
@@ -59,30 +67,54 @@ def _load(path, shown):
 
 
 class _Includes:
-    """Replace every ``<include file=…>`` by the children of that file's root, recursively."""
+    """Replace every ``<include file=…>`` by the children of that file's root, recursively (a
+    path is looked up beside the including file, then beside the main file, as MuJoCo does)."""
 
     def __init__(self, folder):
-        self.folder, self.active = folder, []
+        self.folder = folder
 
-    def splice(self, element):
-        children = []
-        for child in element.children:
-            if child.tag != "include":
-                children.append(self.splice(child))
-                continue
-            name = child.attrib.get("file")
-            if not name:
-                raise MJCFError(child.path, child.line, "<include>", "has no file attribute")
-            path = os.path.normpath(os.path.join(self.folder, name))
-            if path in self.active:
-                raise MJCFError(child.path, child.line, f"<include file={name!r}>",
-                                "includes itself")
-            self.active.append(path)
-            included = _load(path, path)
-            children.extend(self.splice(c) for c in included.children)
-            self.active.pop()
-        element.children = children
-        return element
+    def splice(self, root):
+        stack = [(root, ())]
+        while stack:
+            element, active = stack.pop()
+            children = []
+            for child in element.children:
+                if child.tag != "include":
+                    children.append(child)
+                    stack.append((child, active))
+                    continue
+                included, path = self.load(child, active)
+                # the included file's children take the include's place; their own includes too
+                pending = [(node, active + (path,)) for node in included.children]
+                while pending:
+                    node, chain = pending.pop(0)
+                    if node.tag == "include":
+                        inner, inner_path = self.load(node, chain)
+                        pending[0:0] = [(n, chain + (inner_path,)) for n in inner.children]
+                        continue
+                    children.append(node)
+                    stack.append((node, chain))
+            element.children = children
+        return root
+
+    def load(self, child, active):
+        name = child.attrib.get("file")
+        if not name:
+            raise MJCFError(child.path, child.line, "<include>", "has no file attribute")
+        candidates = [os.path.join(os.path.dirname(os.path.abspath(child.path)), name),
+                      os.path.join(self.folder, name)]
+        path = next((os.path.normpath(c) for c in candidates if os.path.isfile(c)), None)
+        where = f"<include file={name!r}>"
+        if path is None:
+            raise MJCFError(child.path, child.line, where, "no such file beside this file or "
+                                                           "the main file")
+        if path in active:
+            raise MJCFError(child.path, child.line, where, "includes itself")
+        included = _load(path, path)
+        if included.tag != "mujoco":
+            raise MJCFError(child.path, child.line, where, f"{path} is not an MJCF file (its "
+                                                           f"root is <{included.tag}>)")
+        return included, path
 
 
 def _describe(element):
@@ -93,8 +125,9 @@ def _describe(element):
 class _Builder:
     def __init__(self, path, root):
         self.path, self.root = path, root
-        compiler = root.find("compiler")
-        attrib = compiler.attrib if compiler is not None else {}
+        compilers = root.findall("compiler")
+        compiler = compilers[-1] if compilers else root
+        attrib = {k: v for c in compilers for k, v in c.attrib.items()}
         angle = attrib.get("angle", "degree")
         if angle not in ("degree", "radian"):
             self.fail(compiler, f"angle={angle!r} is not 'degree' or 'radian'")
@@ -102,7 +135,10 @@ class _Builder:
         self.eulerseq = attrib.get("eulerseq", "xyz")
         if len(self.eulerseq) != 3 or any(c not in "xyzXYZ" for c in self.eulerseq):
             self.fail(compiler, f"eulerseq={self.eulerseq!r} is not three of x, y, z, X, Y, Z")
-        self.autolimits = attrib.get("autolimits", "true") == "true"
+        autolimits = attrib.get("autolimits", "true")
+        if autolimits not in ("true", "false"):
+            self.fail(compiler, f"autolimits={autolimits!r} is not true or false")
+        self.autolimits = autolimits == "true"
         self.defaults = {}
         for default in root.findall("default"):
             self.read_defaults(default, "main", {})
@@ -146,7 +182,11 @@ class _Builder:
             if name == "main":
                 return dict(element.attrib)
             self.fail(element, f"class={name!r} is not a <default> class of this file")
-        return {**self.defaults[name].get(element.tag, {}), **element.attrib}
+        inherited = dict(self.defaults[name].get(element.tag, {}))
+        if any(k in element.attrib for k in ORIENTATIONS + ("fromto",)):
+            for key in ORIENTATIONS + ("fromto",):    # the element's own orientation wins
+                inherited.pop(key, None)
+        return {**inherited, **element.attrib}
 
     # --- numbers and poses -------------------------------------------------------------------
     def numbers(self, element, attrib, key, count, default=None):
@@ -213,6 +253,8 @@ class _Builder:
     def name(self, element, default):
         """A body's or site's frame name (reserved already) and whether it is internal."""
         name = element.attrib.get("name")
+        if name == "":
+            self.fail(element, "has an empty name")
         return (self.fresh(default), True) if name is None else (name, False)
 
     def fresh(self, base):
@@ -233,47 +275,85 @@ class _Builder:
         return t
 
     def build(self):
-        world = self.root.find("worldbody")
-        if world is None:
+        worlds = self.root.findall("worldbody")
+        if not worlds:
             raise MJCFError(self.path, self.root.line, "<mujoco>", "has no <worldbody>")
         base = Transformation("world", {})
-        base.source = f"{world.path}:{world.line}: <worldbody>"
+        base.source = f"{worlds[0].path}:{worlds[0].line}: <worldbody>"
         self.objects.append(base)
-        self.children(world, base, np.eye(4), "main")
+        # depth first with an explicit stack (models may nest deeply); several <worldbody>
+        # elements (a scene file and an included robot) are one world, as in MuJoCo
+        stack = [(child, base, np.eye(4), "main", False) for world in reversed(worlds)
+                 for child in reversed(world.children)]
+        while stack:
+            stack.extend(reversed(self.element(*stack.pop())))
         return self.objects
 
-    def children(self, element, parent, offset, childclass):
-        """Bodies, sites and frames below ``element``, posed by ``offset`` from ``parent``."""
-        for child in element.children:
-            if child.tag == "body":
-                self.body(child, parent, offset, childclass)
-            elif child.tag == "site":
-                attrib = self.attributes(child, childclass)
-                name, internal = self.name(child, "site")
-                self.frame(name, offset @ self.pose(child, attrib), parent, child, internal)
-            elif child.tag == "frame":
-                self.children(child, parent, offset @ self.pose(child, child.attrib),
-                              child.attrib.get("childclass", childclass))
-            elif child.tag in ("freejoint",) or (child.tag == "joint" and element.tag != "body"):
-                self.fail(child, "a free joint floats the body: tripgen models mechanisms fixed "
-                                 "to the world; remove it or fix the base")
+    def element(self, element, parent, offset, childclass, in_body):
+        """Model one element below a body (or the world); returns the children still to visit
+        as ``(element, parent frame, offset from it, childclass, in a body)``."""
+        tag = element.tag
+        if tag == "body":
+            return self.body(element, parent, offset, childclass)
+        if tag == "site":
+            attrib = self.attributes(element, childclass)
+            name, internal = self.name(element, "site")
+            self.frame(name, offset @ self.site_pose(element, attrib), parent, element, internal)
+            return []
+        if tag == "frame":
+            pose = offset @ self.pose(element, element.attrib)
+            inner = element.attrib.get("childclass", childclass)
+            # a body has read the joints of its frames already
+            return [(c, parent, pose, inner, in_body) for c in element.children
+                    if not (in_body and c.tag in ("joint", "freejoint"))]
+        if tag in ("joint", "freejoint"):
+            if tag == "freejoint" or element.attrib.get("type") == "free":
+                self.fail(element, "a free joint floats the body: tripgen models mechanisms "
+                                   "fixed to the world; remove it or fix the base")
+            self.fail(element, "a joint belongs in a <body>")
+        if tag in IGNORED:
+            return []
+        self.fail(element, f"<{tag}> is not an element tripgen reads in a body "
+                           f"(bodies, joints, sites, frames; {', '.join(sorted(IGNORED))} are "
+                           f"ignored)")
+
+    def site_pose(self, element, attrib):
+        if "fromto" not in attrib:
+            return self.pose(element, attrib)
+        ends = self.numbers(element, attrib, "fromto", 6)
+        start, stop = np.array(ends[:3]), np.array(ends[3:])
+        pose = np.eye(4)          # as MuJoCo: centred between the ends, z from "to" to "from"
+        pose[:3, :3] = _align_z_to(self.unit(element, "fromto", start - stop))
+        pose[:3, 3] = 0.5 * (start + stop)
+        return pose
 
     def body(self, element, parent, offset, childclass):
         childclass = element.attrib.get("childclass", childclass)
         name, internal = self.name(element, "body")
         pose = offset @ self.pose(element, element.attrib)
-        joints = [c for c in element.children if c.tag in ("joint", "freejoint")]
+        # the body's joints, also those inside its <frame> elements (posed by them)
+        joints, pending = [], [(c, np.eye(4), childclass) for c in element.children]
+        while pending:
+            child, frame_pose, joint_class = pending.pop(0)
+            if child.tag in ("joint", "freejoint"):
+                joints.append((child, frame_pose, joint_class))
+            elif child.tag == "frame":
+                inner = frame_pose @ self.pose(child, child.attrib)
+                pending[0:0] = [(c, inner, child.attrib.get("childclass", joint_class))
+                                for c in child.children if c.tag in ("joint", "freejoint",
+                                                                     "frame")]
         if not joints:
             frame = self.frame(name, pose, parent, element, internal)
         else:
             frame = self.frame(self.fresh(f"{name}_pose"), pose, parent, element, True)
-            for k, joint in enumerate(joints):
+            for k, (joint, frame_pose, joint_class) in enumerate(joints):
                 last = k == len(joints) - 1
-                frame = self.joint(joint, self.attributes(joint, childclass), frame,
-                                   name if last else None, internal)
-        self.children(element, frame, np.eye(4), childclass)
+                frame = self.joint(joint, self.attributes(joint, joint_class), frame,
+                                   name if last else None, internal, frame_pose)
+        return [(c, frame, np.eye(4), childclass, True) for c in element.children
+                if c.tag not in ("joint", "freejoint")]
 
-    def joint(self, element, attrib, parent, body_name, body_internal):
+    def joint(self, element, attrib, parent, body_name, body_internal, frame_pose):
         kind = "free" if element.tag == "freejoint" else attrib.get("type", "hinge")
         if kind == "free":
             self.fail(element, "a free joint floats the body: tripgen models mechanisms fixed "
@@ -283,13 +363,15 @@ class _Builder:
         if kind not in ("hinge", "slide"):
             self.fail(element, f"type={kind!r} is not a MuJoCo joint type")
         name = element.attrib.get("name")
-        if name is None:
+        if not name:
             self.fail(element, "has no name; tripgen names the actuated coordinate after it")
         if name in self.joint_names:
             self.fail(element, f"the joint name {name!r} is used twice")
         self.joint_names.add(name)
         axis = self.unit(element, "axis", self.numbers(element, attrib, "axis", 3, (0, 0, 1)))
         position = np.array(self.numbers(element, attrib, "pos", 3, (0, 0, 0)))
+        axis = frame_pose[:3, :3] @ axis                     # a joint in a <frame>: its pose
+        position = frame_pose[:3, :3] @ position + frame_pose[:3, 3]
         hinge = kind == "hinge"
         scale = self.angle if hinge else 1.0
         ref = self.numbers(element, attrib, "ref", 1, (0.0,))[0] * scale
@@ -297,7 +379,10 @@ class _Builder:
         if limited not in ("true", "false", "auto"):
             self.fail(element, f"limited={limited!r} is not true, false or auto")
         bounds = (-math.inf, math.inf)
-        if limited == "true" or (limited == "auto" and self.autolimits and "range" in attrib):
+        if limited == "auto" and not self.autolimits and "range" in attrib:
+            self.fail(element, "has a range but no limited attribute, which MuJoCo rejects "
+                               "with autolimits='false'")
+        if limited == "true" or (limited == "auto" and "range" in attrib):
             if "range" not in attrib:
                 self.fail(element, "limited='true' needs a range")
             lower, upper = (v * scale for v in self.numbers(element, attrib, "range", 2))

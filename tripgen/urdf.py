@@ -131,7 +131,8 @@ def from_urdf(path, args=None):
 
     A ``.xacro`` file (``robot.urdf.xacro``) is expanded first with the ``xacro`` package (the
     optional extra ``tripgen[xacro]``), ``args`` giving its ``xacro:arg`` values as
-    ``{name: value}``; line numbers in errors then count in the expanded text.
+    ``{name: value}``; errors then name the file and the element, without a line (the expanded
+    text's lines are not the file's).
 
     Raises URDFError (a ValueError) naming the file, line, element and name for malformed XML,
     missing or duplicate links and joints, several roots, cycles, floating or planar joints,
@@ -139,7 +140,7 @@ def from_urdf(path, args=None):
     """
     path = os.fspath(path)
     if path.lower().endswith(".xacro"):
-        text, label = expand_xacro(path, args or {}), f"{path} (expanded by xacro)"
+        text, label = expand_xacro(path, args or {}), path
     else:
         if args:
             raise URDFError(path, None, "file", f"arguments {sorted(args)} are for .xacro files; "
@@ -151,7 +152,17 @@ def from_urdf(path, args=None):
             raise URDFError(path, None, "file", f"cannot be read: {exc.strerror}") from None
         label = path
     root = _parse_xml(text, label)
+    if path.lower().endswith(".xacro"):
+        _forget_lines(root)     # lines of the expanded text, which the user never sees
     return _Builder(label, root).build()
+
+
+def _forget_lines(root):
+    stack = [root]
+    while stack:
+        element = stack.pop()
+        element.line = None
+        stack.extend(element.children)
 
 
 def expand_xacro(path, args):
@@ -208,7 +219,10 @@ class _Builder(_Reader):
         return name
 
     def where(self, element, suffix=""):
-        return f"{self.path}:{element.line}: {self.describe(element)}{suffix}"
+        return f"{self.at(element)}: {self.describe(element)}{suffix}"
+
+    def at(self, element):
+        return f"{self.path}:{element.line}" if element.line else self.path
     def _read_joint(self, joint):
         name = self.name(joint)
         if name in self.joints:
@@ -292,7 +306,7 @@ class _Builder(_Reader):
         xyz = self.vector(origin, "xyz", (0, 0, 0), joint)
         rpy = self.vector(origin, "rpy", (0, 0, 0), joint)
         rotation = _rpy_matrix(*rpy)
-        origin_source = f"{self.path}:{(origin or joint).line}: {self.describe(joint)} <origin>"
+        origin_source = f"{self.at(origin or joint)}: {self.describe(joint)} <origin>"
         if kind == "fixed":
             frame_of[child] = Transformation(child, _values(rotation, xyz), parent=parent)
             frame_of[child].source = origin_source

@@ -4,11 +4,14 @@
 #                   OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 #   include(${TRIPGEN_CMAKE})
 #   tripgen_generate(<target> MODEL <model> NAME <prefix> OUT <dir>
-#                    [REAL float|double] [ENDEFFECTORS <ee>...] [DEPENDS <file>...])
+#                    [REAL float|double] [ENDEFFECTORS <ee>...] [ARGS <name:=value>...]
+#                    [DEPENDS <file>...])
 #
 # defines the static library <target> of the generated C (include directory <dir>).  The code is
-# regenerated when the model file (a .urdf, or the .py of path/to/file.py:attribute), a DEPENDS
-# file or tripgen itself changes; tripgen rewrites only files whose content changes.
+# regenerated when the model file (a .urdf, .xacro, .xml or .dh.json/.dh.yaml file, or the .py of
+# path/to/file.py:attribute), a DEPENDS file (list the files a model includes here) or tripgen
+# itself changes; tripgen rewrites only files whose content changes.  ARGS are a .xacro model's
+# arguments.
 cmake_minimum_required(VERSION 3.16)
 
 if(NOT TRIPGEN_EXECUTABLE)
@@ -19,7 +22,7 @@ execute_process(COMMAND ${TRIPGEN_EXECUTABLE} glue deps OUTPUT_VARIABLE _tripgen
 string(REPLACE "\n" ";" TRIPGEN_DEPENDS "${_tripgen_deps}")
 
 function(tripgen_generate target)
-  cmake_parse_arguments(TG "" "MODEL;NAME;OUT;REAL" "ENDEFFECTORS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(TG "" "MODEL;NAME;OUT;REAL" "ENDEFFECTORS;DEPENDS;ARGS" ${ARGN})
   foreach(required MODEL NAME OUT)
     if(NOT TG_${required})
       message(FATAL_ERROR "tripgen_generate(${target}): ${required} is required")
@@ -29,7 +32,7 @@ function(tripgen_generate target)
     set(TG_REAL double)
   endif()
   set(model_files ${TG_DEPENDS})
-  if(TG_MODEL MATCHES "\\.urdf$")
+  if(TG_MODEL MATCHES "\\.(urdf|xacro|xml|dh\\.json|dh\\.yaml|dh\\.yml)$")
     list(APPEND model_files ${TG_MODEL})
   elseif(TG_MODEL MATCHES "^(.*\\.py):[^:]+$")
     list(APPEND model_files ${CMAKE_MATCH_1})
@@ -43,7 +46,7 @@ function(tripgen_generate target)
   add_custom_command(
     OUTPUT ${stamp}
     BYPRODUCTS ${sources} ${TG_OUT}/${TG_NAME}.h ${TG_OUT}/${TG_NAME}_kernels.h
-    COMMAND ${TRIPGEN_EXECUTABLE} generate ${TG_MODEL} --name ${TG_NAME} --out ${TG_OUT}
+    COMMAND ${TRIPGEN_EXECUTABLE} generate ${TG_MODEL} ${TG_ARGS} --name ${TG_NAME} --out ${TG_OUT}
             --real ${TG_REAL} ${ee_args}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
     DEPENDS ${model_files} ${TRIPGEN_DEPENDS}
