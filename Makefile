@@ -19,8 +19,9 @@ demo: $(STAMP)
 	$(BIN)/tripgen info tripgen/robots/ur5.urdf
 	$(BIN)/tripgen generate tripgen/robots/ur5.urdf --name ur5 --out build/demo/ur5 --validate
 
+# one worker per core: the firmware, fuzz and validation tests are independent compiles
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto
 
 # regenerate the committed C of the example robots / fail if it is stale
 generate: $(STAMP)
