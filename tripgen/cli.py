@@ -1,7 +1,8 @@
 """The ``tripgen`` command line.
 
 Exit codes: 0 success, 1 stale (check) or failed validation, 2 usage error (a bad ``--name`` or an
-output directory that cannot be written included), 3 model error.  Errors are one line on stderr, never a
+output directory that cannot be written included), 3 model error, 130 interrupted (Ctrl-C), 141
+the reader of the output went away.  Errors are one line on stderr, never a
 traceback.
 """
 import argparse
@@ -141,8 +142,8 @@ def _glue(args):
     return EXIT_OK
 
 
-MODEL_HELP = ("a .urdf, .urdf.xacro or .dh.json file, path/to/file.py:attribute or "
-              "package.module:attribute")
+MODEL_HELP = ("a .urdf, .urdf.xacro, MuJoCo .xml or .dh.json file, path/to/file.py:attribute "
+              "or package.module:attribute")
 
 
 def _add_model_arguments(parser):
