@@ -36,6 +36,7 @@ TARGETS = {
 TOOLS = {"gcc": "gcc", "valgrind": "valgrind", "arm-none-eabi-gcc": "gcc-arm-none-eabi",
          "qemu-system-arm": "qemu-system-arm"}
 WARNINGS = ["-std=c99", "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror"]
+SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer"]
 
 
 class MissingTool(RuntimeError):
@@ -89,8 +90,7 @@ def host(build, sanitize=True):
     build = os.path.join(build, "host" if sanitize else "valgrind")
     sources = prepare(build, HOST_ROBOTS)
     exe = os.path.join(build, "tests")
-    flags = ["-O1", "-g"] + (["-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                              "-fno-omit-frame-pointer"] if sanitize else [])
+    flags = ["-O1", "-g"] + (SANITIZE if sanitize else [])
     code, output = run(["gcc", *WARNINGS, *flags, *includes(build, HOST_ROBOTS),
                         robots_macro(HOST_ROBOTS), os.path.join(HERE, "main.c"),
                         os.path.join(HERE, "harness.c"), *sources, "-lm", "-o", exe])
@@ -157,8 +157,7 @@ def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED):
         sources += [os.path.join(out, name), os.path.join(generated, folder, f"{prefix}.c"),
                     os.path.join(generated, folder, f"{prefix}_kernels.c")]
     exe = os.path.join(build, "fuzz")
-    code, output = run(["gcc", *WARNINGS, "-O1", "-g", "-fsanitize=address,undefined",
-                        "-fno-sanitize-recover=all", "-fno-omit-frame-pointer",
+    code, output = run(["gcc", *WARNINGS, "-O1", "-g", *SANITIZE,
                         *includes(build, robots, generated), robots_macro(robots),
                         os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
                         *sources, "-lm", "-o", exe])

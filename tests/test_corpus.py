@@ -16,6 +16,8 @@ import pytest
 from tripgen import forward_kinematics
 from tripgen.loading import load_robot
 
+from conftest import rot_x, rot_y, rot_z
+
 CORPUS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
 
 # file, its arguments, the end effectors to generate, what the model must have
@@ -76,11 +78,7 @@ def test_the_mujoco_corpus_model_matches_mujoco_at_every_body_and_site():
 
 
 def rpy_matrix(roll, pitch, yaw):
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
-    return (np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-            @ np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-            @ np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]]))
+    return rot_z(yaw) @ rot_y(pitch) @ rot_x(roll)
 
 
 def urdf_link_poses(path, q):

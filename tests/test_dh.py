@@ -10,27 +10,23 @@ import pytest
 from tripgen import Robot, forward_kinematics, from_dh
 from tripgen.errors import DHError
 
+from conftest import hom, rot_x, rot_z
+
 
 def rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+    return hom(rot_x(a))
 
 
 def rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+    return hom(rot_z(a))
 
 
 def tx(a):
-    t = np.eye(4)
-    t[0, 3] = a
-    return t
+    return hom(translation=(a, 0, 0))
 
 
 def tz(d):
-    t = np.eye(4)
-    t[2, 3] = d
-    return t
+    return hom(translation=(0, 0, d))
 
 
 def closed_form(rows, q, convention, scale=1.0):

@@ -34,12 +34,10 @@ import math
 import numbers
 import os
 
-import numpy as np
-
 from .errors import DHError, ModelError
+from .frames import rpy_matrix, transformation_values
 from .model.group import OpenKinematicGroup
 from .model.transformation import Transformation
-from .utility import matrix_to_euler_xyz
 
 CONVENTIONS = ("standard", "modified")
 KINDS = ("revolute", "prismatic", "fixed")
@@ -177,11 +175,7 @@ class _Builder:
             raise DHError(self.where, None, f"{what} must be {{'xyz': [x, y, z], 'rpy': [r, p, y]}}")
         xyz = self.triple(transform, "xyz", what)
         rpy = [a * self.scale for a in self.triple(transform, "rpy", what)]
-        rotation = _rz(rpy[2]) @ _ry(rpy[1]) @ _rx(rpy[0])
-        rx, ry, rz = matrix_to_euler_xyz(rotation)
-        frame = Transformation(name, {"tx": xyz[0], "ty": xyz[1], "tz": xyz[2],
-                                      "rx": float(rx), "ry": float(ry), "rz": float(rz)},
-                               parent=parent)
+        frame = Transformation(name, transformation_values(rpy_matrix(*rpy), xyz), parent=parent)
         frame.source = f"{self.where}: {what}"
         return frame
 
@@ -242,18 +236,3 @@ class _Builder:
                                        actuated_limits={joint: (lower, upper)})
         group.source, group.internal = source, True
         return group
-
-
-def _rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
-def _ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
-def _rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])

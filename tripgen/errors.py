@@ -34,13 +34,17 @@ class NotTraceableError(ModelError):
     """A group's mappings cannot be evaluated on casadi symbols, so no symbolic form exists."""
 
 
-class URDFError(ModelError):
-    """A URDF file is malformed or uses something tripgen cannot model."""
+class FileModelError(ModelError):
+    """A model file is malformed: the message names ``path:line: element``."""
 
     def __init__(self, path, line, element, message):
         where = f"{path}:{line}" if line else f"{path}"
         super().__init__(f"{where}: {element}: {message}")
         self.path, self.line, self.element = path, line, element
+
+
+class URDFError(FileModelError):
+    """A URDF file is malformed or uses something tripgen cannot model."""
 
 
 class DHError(ModelError):
@@ -52,10 +56,5 @@ class DHError(ModelError):
         self.where, self.row = where, row
 
 
-class MJCFError(ModelError):
+class MJCFError(FileModelError):
     """A MuJoCo (MJCF) file is malformed or uses something tripgen cannot model."""
-
-    def __init__(self, path, line, element, message):
-        where = f"{path}:{line}" if line else f"{path}"
-        super().__init__(f"{where}: {element}: {message}")
-        self.path, self.line, self.element = path, line, element

@@ -21,15 +21,14 @@ from .dh import from_dh
 from .mjcf import from_mjcf
 from .urdf import from_urdf
 
-FILE_SUFFIXES = MODEL_FILE_SUFFIXES
-DH_SUFFIXES = tuple(s for s in FILE_SUFFIXES if s.startswith(".dh."))
+DH_SUFFIXES = tuple(s for s in MODEL_FILE_SUFFIXES if s.startswith(".dh."))
 
 
 def reference_from(spec, out_dir):
     """How ``tripgen.json`` in ``out_dir`` refers to the model: file models relative to that
     directory (so the record does not depend on where the checkout lives), others as given."""
     target, sep, attribute = spec.rpartition(":")
-    if spec.lower().endswith(FILE_SUFFIXES):
+    if spec.lower().endswith(MODEL_FILE_SUFFIXES):
         return _relative(spec, out_dir)
     if sep and target.endswith(".py"):
         return f"{_relative(target, out_dir)}:{attribute}"
@@ -68,7 +67,7 @@ def resolve_reference(reference, directory):
     ``--model``.
     """
     target, sep, attribute = reference.rpartition(":")
-    if reference.lower().endswith(FILE_SUFFIXES):
+    if reference.lower().endswith(MODEL_FILE_SUFFIXES):
         path = os.path.normpath(os.path.join(directory, reference))
     elif sep and target.endswith(".py"):
         path = os.path.normpath(os.path.join(directory, target))
@@ -82,7 +81,7 @@ def resolve_reference(reference, directory):
             "CMakeLists.txt or Makefile above it)"
         raise ModelError(f"{directory}/tripgen.json names the model {reference!r} ({real}), "
                          f"{where}; give the model with --model")
-    return path if reference.lower().endswith(FILE_SUFFIXES) else f"{path}:{attribute}"
+    return path if reference.lower().endswith(MODEL_FILE_SUFFIXES) else f"{path}:{attribute}"
 
 
 def _relative(path, out_dir):

@@ -33,10 +33,11 @@ import os
 import numpy as np
 
 from .errors import MJCFError, ModelError
+from .frames import align_z_to, axis_rotation, transformation_values
 from .model.group import OpenKinematicGroup
 from .model.transformation import Transformation
 from .urdf import NUMBER
-from .utility import matrix_to_euler_xyz
+from .utility import quat_rotation_matrix
 from .xmltree import parse_xml
 
 ORIENTATIONS = ("quat", "axisangle", "euler", "xyaxes", "zaxis")
@@ -219,18 +220,15 @@ class _Builder:
             norm = math.sqrt(w * w + x * x + y * y + z * z)
             if norm < 1e-12:
                 self.fail(element, f"quat={attrib[key]!r} has no direction")
-            w, x, y, z = w / norm, x / norm, y / norm, z / norm
-            return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                             [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+            return np.asarray(quat_rotation_matrix(w, x, y, z), dtype=float)
         if key == "axisangle":
             values = self.numbers(element, attrib, key, 4)
-            return _axis_rotation(self.unit(element, key, values[:3]), values[3] * self.angle)
+            return axis_rotation(self.unit(element, key, values[:3]), values[3] * self.angle)
         if key == "euler":
             angles = [a * self.angle for a in self.numbers(element, attrib, key, 3)]
             rotation = np.eye(3)
             for axis, angle in zip(self.eulerseq, angles):
-                turn = _axis_rotation(np.eye(3)["xyz".index(axis.lower())], angle)
+                turn = axis_rotation(np.eye(3)["xyz".index(axis.lower())], angle)
                 rotation = rotation @ turn if axis.islower() else turn @ rotation
             return rotation
         if key == "xyaxes":
@@ -240,7 +238,7 @@ class _Builder:
             y = self.unit(element, key, y)
             return np.column_stack([x, y, np.cross(x, y)])
         z = self.unit(element, key, self.numbers(element, attrib, key, 3))
-        return _align_z_to(z)
+        return align_z_to(z)
 
     def unit(self, element, key, vector):
         vector = np.asarray(vector, dtype=float)
@@ -265,10 +263,7 @@ class _Builder:
         return name
 
     def frame(self, name, pose, parent, element, internal=False, keep=True):
-        rx, ry, rz = matrix_to_euler_xyz(pose[:3, :3])
-        t = Transformation(name, {"tx": float(pose[0, 3]), "ty": float(pose[1, 3]),
-                                  "tz": float(pose[2, 3]), "rx": float(rx), "ry": float(ry),
-                                  "rz": float(rz)}, parent=parent)
+        t = Transformation(name, transformation_values(pose[:3, :3], pose[:3, 3]), parent=parent)
         t.source, t.internal = f"{element.path}:{element.line}: {_describe(element)}", internal
         if keep:
             self.objects.append(t)
@@ -323,7 +318,7 @@ class _Builder:
         ends = self.numbers(element, attrib, "fromto", 6)
         start, stop = np.array(ends[:3]), np.array(ends[3:])
         pose = np.eye(4)          # as MuJoCo: centred between the ends, z from "to" to "from"
-        pose[:3, :3] = _align_z_to(self.unit(element, "fromto", start - stop))
+        pose[:3, :3] = align_z_to(self.unit(element, "fromto", start - stop))
         pose[:3, 3] = 0.5 * (start + stop)
         return pose
 
@@ -392,12 +387,12 @@ class _Builder:
         # the motion about (or along) z after turning z onto the axis at the joint's position:
         # pre = Trans(pos)·A·(−ref), motion, post = Aᵀ·Trans(−pos)
         align = np.eye(4)
-        align[:3, :3] = _align_z_to(axis)
+        align[:3, :3] = align_z_to(axis)
         at, back = np.eye(4), np.eye(4)
         at[:3, 3], back[:3, 3] = position, -position
         undo_ref = np.eye(4)
         if hinge:
-            undo_ref[:3, :3] = _axis_rotation(np.array([0.0, 0.0, 1.0]), -ref)
+            undo_ref[:3, :3] = axis_rotation(np.array([0.0, 0.0, 1.0]), -ref)
         else:
             undo_ref[2, 3] = -ref
         key = "rz" if hinge else "tz"
@@ -425,21 +420,3 @@ def _inverse(pose):
     out[:3, :3] = pose[:3, :3].T
     out[:3, 3] = -pose[:3, :3].T @ pose[:3, 3]
     return out
-
-
-def _axis_rotation(axis, angle):
-    axis = np.asarray(axis, dtype=float)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
-
-
-def _align_z_to(axis):
-    """The shortest rotation that turns z onto the unit ``axis`` (MuJoCo's zaxis rule)."""
-    z = np.array([0.0, 0.0, 1.0])
-    c = float(axis @ z)
-    if c > 1 - 1e-15:
-        return np.eye(3)
-    if c < -1 + 1e-15:
-        return np.diag([1.0, -1.0, -1.0])
-    v = np.cross(z, axis)
-    return _axis_rotation(v / np.linalg.norm(v), math.atan2(np.linalg.norm(v), c))

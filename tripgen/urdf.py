@@ -34,9 +34,9 @@ import re
 import numpy as np
 
 from .errors import ModelError, URDFError
+from .frames import align_z_to, rpy_matrix, transformation_values
 from .model.group import MimicGroup, OpenKinematicGroup
 from .model.transformation import Transformation
-from .utility import matrix_to_euler_xyz
 from .xmltree import parse_xml
 
 MOVABLE = ("revolute", "continuous", "prismatic")
@@ -93,37 +93,6 @@ class _Reader:
             raise URDFError(self.path, element.line, f"{self.describe(owner)} <{element.tag}>",
                             f"{attribute}={element.attrib[attribute]!r} is not a number")
         return float(text)
-
-
-def _rpy_matrix(roll, pitch, yaw):
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
-
-
-def _align_z_to(axis):
-    """A rotation A with A·z = axis (unit).  Exact for ±z."""
-    z = np.array([0.0, 0.0, 1.0])
-    c = float(axis @ z)
-    if c > 1 - 1e-15:
-        return np.eye(3)
-    if c < -1 + 1e-15:
-        return np.diag([1.0, -1.0, -1.0])   # rotation by π about x
-    v = np.cross(z, axis)
-    s = np.linalg.norm(v)
-    k = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / s
-    angle = math.atan2(s, c)
-    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
-
-
-def _values(rotation, translation):
-    rx, ry, rz = matrix_to_euler_xyz(rotation)
-    values = {"tx": translation[0], "ty": translation[1], "tz": translation[2],
-              "rx": rx, "ry": ry, "rz": rz}
-    return {k: float(v) for k, v in values.items()}
 
 
 def from_urdf(path, args=None):
@@ -305,10 +274,10 @@ class _Builder(_Reader):
         origin = joint.find("origin")
         xyz = self.vector(origin, "xyz", (0, 0, 0), joint)
         rpy = self.vector(origin, "rpy", (0, 0, 0), joint)
-        rotation = _rpy_matrix(*rpy)
+        rotation = rpy_matrix(*rpy)
         origin_source = f"{self.at(origin or joint)}: {self.describe(joint)} <origin>"
         if kind == "fixed":
-            frame_of[child] = Transformation(child, _values(rotation, xyz), parent=parent)
+            frame_of[child] = Transformation(child, transformation_values(rotation, xyz), parent=parent)
             frame_of[child].source = origin_source
             return frame_of[child]
         axis_element = joint.find("axis")
@@ -343,19 +312,19 @@ class _Builder(_Reader):
         basis = [i for i in range(3) if axis[i] == 1.0]
         if basis:
             key = prefix + "xyz"[basis[0]]
-            origin = Transformation(self.fresh(f"{name}_origin"), _values(rotation, xyz),
+            origin = Transformation(self.fresh(f"{name}_origin"), transformation_values(rotation, xyz),
                                     parent=parent)
             motion = Transformation(child, {key: 0.0}, [key], parent=origin,
                                     limits={key: limits})
             origin.internal = True
             return [origin, motion]
-        align = _align_z_to(axis)
+        align = align_z_to(axis)
         key = prefix + "z"
-        origin = Transformation(self.fresh(f"{name}_origin"), _values(rotation @ align, xyz),
+        origin = Transformation(self.fresh(f"{name}_origin"), transformation_values(rotation @ align, xyz),
                                 parent=parent)
         motion = Transformation(self.fresh(f"{name}_motion"), {key: 0.0}, [key], parent=origin,
                                 limits={key: limits})
-        back = Transformation(child, _values(align.T, (0.0, 0.0, 0.0)), parent=motion)
+        back = Transformation(child, transformation_values(align.T, (0.0, 0.0, 0.0)), parent=motion)
         origin.internal = motion.internal = True
         return [origin, motion, back]
 

@@ -7,7 +7,8 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
-from ..constants import MODEL_FILE_SUFFIXES, LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, STATUS_MEANINGS, Status
+from ..constants import (IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT, MODEL_FILE_SUFFIXES,
+                         RIGID_TOLERANCE, STATUS_MEANINGS, Status)
 from ..errors import ModelError
 from ..solvers.targets import box_point, halton, sampling_box
 from ..symbolic.codegen_functions import KernelSet
@@ -114,7 +115,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
                     for n in kernels.names),
         upper=tuple(ir.bound(limits[n][1]) for n in kernels.names),
         endeffectors=tuple(ee_specs),
-        defaults=tuple(ir.DEFAULTS[real].items()),
+        defaults=tuple(IK_DEFAULTS[real].items()),
         virtual_names=tuple(f"{t}.{k}" for t, k in kernels.virtual_keys),
         nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
         initial_v=tuple(float(virtual[t][k]) for t, k in kernels.virtual_keys),

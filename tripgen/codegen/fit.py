@@ -56,10 +56,7 @@ def check_kernel_literals(text, real, where):
     """Constants casadi wrote into the kernels (closure equations, mappings) must fit too."""
     for match in _LITERAL.finditer(text):
         value = float(match.group(1) + (match.group(2) or ""))
-        if not fits(value, real) and math.isfinite(value):
-            raise ModelError(f"{where}: the model's constant {match.group(0)} does not fit the C "
-                             f"type {real}; use --real double or change the model")
-        if math.isinf(value):
+        if math.isinf(value) or not fits(value, real):
             raise ModelError(f"{where}: the model's constant {match.group(0)} does not fit the C "
                              f"type {real}; use --real double or change the model")
 

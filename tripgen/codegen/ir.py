@@ -5,8 +5,6 @@ import math
 from dataclasses import asdict, dataclass, field
 from typing import Optional, Tuple
 
-from ..constants import IK_DEFAULTS as DEFAULTS  # noqa: F401  (api reads ir.DEFAULTS)
-
 # generation-time bounds: the worst-case work of one IK call is fixed when the code is generated
 MAX_ITERATIONS = 1000
 MAX_RESTARTS = 32

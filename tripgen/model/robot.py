@@ -191,9 +191,17 @@ class Robot:
 
     def get_endeffectors(self):
         """Every frame (transformation name) and every group name, in model order."""
+        return self._endeffector_names(internal=True)
+
+    def _endeffector_names(self, internal):
+        """Frame and group names in model order, once each; an importer's internal ones only
+        if ``internal``."""
         result, seen = [], set()
         for group in self._groups:
-            for name in [t.get_name() for t in group.get_virtual_chain()] + [group.get_name()]:
+            names = [t.get_name() for t in group.get_virtual_chain() if internal or not t.internal]
+            if internal or not group.internal:
+                names.append(group.get_name())
+            for name in names:
                 if name not in seen:
                     seen.add(name)
                     result.append(name)
@@ -274,16 +282,7 @@ class Robot:
     def named_endeffectors(self):
         """The end effectors users name: every frame and group name but an importer's internal
         ones (a URDF robot's are its link names)."""
-        result, seen = [], set()
-        for group in self._groups:
-            names = [t.get_name() for t in group.get_virtual_chain() if not t.internal]
-            if not group.internal:
-                names.append(group.get_name())
-            for name in names:
-                if name not in seen:
-                    seen.add(name)
-                    result.append(name)
-        return result
+        return self._endeffector_names(internal=False)
 
     def chain_to(self, endeffector):
         """The Transformations from the base to ``endeffector``, in order."""

@@ -29,6 +29,7 @@ import math
 import numpy as np
 
 from ..errors import ModelError
+from ..frames import axis_rotation
 from ..utility import Rotation
 from .base import Solver
 from .newton import NewtonSolver
@@ -198,7 +199,7 @@ class CCDSolver(Solver):
         if key in ("tx", "ty", "tz"):
             motion[:3, 3] = moved * axis
         else:
-            turn = _axis_rotation(axis, moved)
+            turn = axis_rotation(axis, moved)
             motion[:3, :3], motion[:3, 3] = turn, origin - turn @ origin
         return abs(moved), motion @ pose
 
@@ -239,12 +240,6 @@ class CCDSolver(Solver):
         motion = np.eye(4)
         motion[:3, :3], motion[:3, 3] = turn, origin - turn @ origin
         return change, motion @ pose
-
-
-def _axis_rotation(axis, angle):
-    """Rodrigues: rotation by ``angle`` about the unit vector ``axis``."""
-    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * k + (1.0 - math.cos(angle)) * (k @ k)
 
 
 def _virtual_name(functions, actuated_name):

@@ -19,7 +19,7 @@ from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from ..solvers import NewtonSolver
 from ..utility import Rotation
-from .build import BuildError, ValidationError, build, read_manifest
+from .build import BuildError, build, read_manifest
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
 IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
