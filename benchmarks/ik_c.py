@@ -24,7 +24,7 @@ import casadi
 from tripgen import forward_kinematics
 from tripgen.codegen.api import generate
 from tripgen.codegen.write import write_files
-from tripgen.codegen.naming import c_identifier
+from tripgen.codegen.naming import c_identifier, c_sources
 from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 from tripgen.utility import Rotation
 
@@ -107,8 +107,9 @@ def run_case(build, prefix, ee, full, real, n, workdir):
     with open(harness, "w") as handle:
         handle.write(HARNESS.format(p=name, P=name.upper(), ee=c_identifier(ee)))
     exe = os.path.join(workdir, f"{name}_bench")
-    subprocess.run(["gcc", "-std=c99", "-O2", "-I", out, harness, os.path.join(out, f"{name}.c"),
-                    os.path.join(out, f"{name}_kernels.c"), "-lm", "-o", exe], check=True)
+    subprocess.run(["gcc", "-std=c99", "-O2", "-I", out, harness,
+                    *[os.path.join(out, f) for f in c_sources(name)], "-lm", "-o", exe],
+                   check=True)
     rng = np.random.default_rng(2026)
     targets = sample_targets(build, ee, n, rng)
     target_file = os.path.join(workdir, f"{name}_targets.bin")

@@ -66,6 +66,7 @@ import numpy as np
 from tripgen import CCDSolver, NewtonSolver, SimpleInvKinSolver, forward_kinematics
 from tripgen.codegen.api import build_spec, generate
 from tripgen.codegen.write import write_files
+from tripgen.codegen.naming import c_sources
 from tripgen.loading import load_robot
 from tripgen.robots import panda, triped_leg, ur5, urdf_path
 from tripgen.robots.examples import EXAMPLES
@@ -312,9 +313,8 @@ class GeneratedRobot:
             handle.write(HARNESS.format(p=prefix, P=prefix.upper(), ee=self.ident))
         self.exe = os.path.join(workdir, f"{prefix}_bench")
         subprocess.run(["gcc", "-std=c99", "-O2", "-I", self.out, source,
-                        os.path.join(self.out, f"{prefix}.c"),
-                        os.path.join(self.out, f"{prefix}_kernels.c"), "-lm", "-o", self.exe],
-                       check=True)
+                        *[os.path.join(self.out, f) for f in c_sources(prefix)], "-lm", "-o",
+                        self.exe], check=True)
         self.cffi = Generated(self.out, self.spec, os.path.join(workdir, f"{prefix}_cffi"))
 
     def ik(self, targets, position_only):

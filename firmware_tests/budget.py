@@ -52,8 +52,8 @@ def measure(target, build):
     rows = []
     # stack and instructions: one image running everything
     sources = [os.path.join(build, folder, f"{p}_budget.c") for folder, p in robots.items()]
-    generated = [os.path.join(firmware.GENERATED, folder, f"{p}{suffix}.c")
-                 for folder, p in robots.items() for suffix in ("", "_kernels")]
+    generated = [source for folder, p in robots.items()
+                 for source in firmware.robot_sources(firmware.GENERATED, folder, p)]
     code, output, elf = firmware.cross_compile(build, target, robots,
                                                [firmware.robots_macro(robots), *common, *sources,
                                                 *generated], name="budget")
@@ -70,7 +70,7 @@ def measure(target, build):
     for folder, p in robots.items():
         single = {folder: p}
         budget_c = os.path.join(build, folder, f"{p}_budget.c")
-        own = [os.path.join(firmware.GENERATED, folder, f"{p}{s}.c") for s in ("", "_kernels")]
+        own = firmware.robot_sources(firmware.GENERATED, folder, p)
         sizes, symbols = {}, {}
         names = function_names(budget_c)
         for index in range(-1, len(names)):

@@ -61,10 +61,14 @@ def prepare(build, robots):
         for name, text in test_sources(os.path.join(GENERATED, folder)).items():
             with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
                 handle.write(text)
-        sources += [os.path.join(out, f"{prefix}_test.c"),
-                    os.path.join(GENERATED, folder, f"{prefix}.c"),
-                    os.path.join(GENERATED, folder, f"{prefix}_kernels.c")]
+        sources += [os.path.join(out, f"{prefix}_test.c"), *robot_sources(GENERATED, folder, prefix)]
     return sources
+
+
+def robot_sources(generated, folder, prefix):
+    """The .c files of one generated folder."""
+    from tripgen.codegen.naming import c_sources
+    return [os.path.join(generated, folder, name) for name in c_sources(prefix)]
 
 
 def includes(build, robots, generated=GENERATED):
@@ -154,8 +158,7 @@ def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED):
         name, text = fuzz_source(os.path.join(GENERATED, folder))
         with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
             handle.write(text)
-        sources += [os.path.join(out, name), os.path.join(generated, folder, f"{prefix}.c"),
-                    os.path.join(generated, folder, f"{prefix}_kernels.c")]
+        sources += [os.path.join(out, name), *robot_sources(generated, folder, prefix)]
     exe = os.path.join(build, "fuzz")
     code, output = run(["gcc", *WARNINGS, "-O1", "-g", *SANITIZE,
                         *includes(build, robots, generated), robots_macro(robots),

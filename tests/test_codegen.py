@@ -11,7 +11,8 @@ from tripgen import KinematicGroup, ModelError, Robot, Transformation
 from tripgen.cli import main
 from tripgen.codegen import write
 from tripgen.codegen.api import generate
-from tripgen.codegen.naming import NamingError, c_comment, c_identifier, c_string, check_prefix
+from tripgen.codegen.naming import (NamingError, c_comment, c_identifier, c_sources, c_string,
+                                    check_prefix)
 from tripgen.robots import examples, geometric_excavator, panda, ur5
 from tripgen.loading import load_robot
 from tripgen.validate.compare import validate_directory
@@ -38,7 +39,8 @@ def write_tree(files, directory):
 
 def compile_objects(directory, prefix, out_dir):
     objects = []
-    for source, extra in ((f"{prefix}.c", []), (f"{prefix}_kernels.c", ["-Wno-unused-parameter"])):
+    for source in c_sources(prefix):
+        extra = ["-Wno-unused-parameter"] if source.endswith("_kernels.c") else []
         obj = os.path.join(out_dir, source.replace(".c", ".o"))
         run(["gcc", *STRICT, *extra, "-O2", "-c", os.path.join(directory, source), "-o", obj])
         objects.append(obj)
@@ -70,7 +72,8 @@ def test_examples_compile_strictly_and_float_has_no_double_runtime(folder, prefi
     if prefix.endswith("f"):
         assert not undefined & DOUBLE_RUNTIME, undefined & DOUBLE_RUNTIME
         assert not any(s.startswith("__aeabi_d") for s in undefined)
-        assert "sinf" in undefined or "cosf" in undefined
+        # float libm, where gcc may merge a joint's sin and cos into one sincos call
+        assert undefined & {"sinf", "cosf", "sincosf"}
     symbols = [line.split()[2] for line in
                run(["nm", "-g", "--defined-only", *objects]).stdout.splitlines()
                if len(line.split()) == 3]
@@ -249,7 +252,8 @@ def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):
     assert "old.c" in capsys.readouterr().out
     assert main(["generate", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 0
     assert sorted(os.listdir(out)) == ["new.c", "new.h", "new_kernels.c", "new_kernels.h",
-                                       "tripgen.json"]
+                                       "new_rt.h", "new_rt_closure.c", "new_rt_config.h",
+                                       "new_rt_ik.c", "new_rt_util.c", "tripgen.json"]
 
 
 def test_more_usage_errors(tmp_path, capsys):

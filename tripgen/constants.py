@@ -24,6 +24,13 @@ RIGID_TOLERANCE = {"double": 1e-6, "float": 1e-4}
 # IK weights and the damping floor above this are option errors: |W·e|² must not overflow
 MAX_WEIGHT = 1e6
 
+# the closure solve's damped Gauss-Newton (ClosureEquation and the C runtime's tgrt_closure.c):
+# damping starts at "start", shrinks by "down" (not below "min") after a step that lowers |g|,
+# grows by "up" (not above "max") after one that does not; "polish" more steps once |g| is
+# within the tolerance; a failed solve follows the change in 2, 4 ... up to "max_pieces" steps
+CLOSURE_SOLVE = {"damping_start": 1e-9, "damping_down": 0.1, "damping_min": 1e-12,
+                 "damping_up": 100.0, "damping_max": 1e12, "polish": 2, "max_pieces": 8}
+
 # a closure solution this far outside a limit (relative to 1 + |limit|) is clamped onto it;
 # farther out it is no solution
 LIMIT_SLACK = {"double": 1e-9, "float": 1e-5}

@@ -7,13 +7,14 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
-from ..constants import (IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT, MODEL_FILE_SUFFIXES,
-                         RIGID_TOLERANCE, STATUS_MEANINGS, Status)
+from ..constants import (CLOSURE_SOLVE, IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT,
+                         MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, SAMPLING_BOUND, STATUS_MEANINGS,
+                         Status)
 from ..errors import ModelError
-from ..solvers.targets import box_point, halton, sampling_box
 from ..symbolic.codegen_functions import KernelSet
 from . import emit, fit, ir
-from .naming import Names
+from .naming import Names, c_sources
+from .runtime import runtime_files
 
 REALS = ("float", "double")
 
@@ -27,6 +28,9 @@ def _kernel_specs(function_set, functions):
     specs = []
     for kind, function in function_set.items():
         function = _dense(function)
+        # the runtime hands a kernel pointer arrays of exactly its inputs and outputs
+        assert function.sz_arg() == function.n_in() and \
+            function.sz_res() == function.n_out(), function.name()
         functions.append(function)
         specs.append(ir.KernelSpec(kind, function.name(), function.sz_arg(), function.sz_res(),
                                    function.sz_iw(), function.sz_w()))
@@ -58,7 +62,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
     actuated = robot.get_actuated_state()
     virtual = robot.get_virtual_state()
     functions = []
-    group_specs, vc_offsets, offset = [], {}, 0
+    group_specs, vc_offsets, offset, number = [], {}, 0, 0
     for g in kernels.groups:
         if g.kind not in ("closure", "mapped"):
             continue
@@ -84,24 +88,23 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             a_upper=tuple(ir.bound(g.actuated_limits[n][1]) for n in g.actuated_names),
             v_lower=tuple(ir.bound(robot.virtual_limits[vk][0]) for vk in g.virtual_keys),
             v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys),
-            fallback_a=_fallback(g, "actuated"), fallback_v=_fallback(g, "virtual")))
+            fallback_a=_fallback(g, "actuated"), fallback_v=_fallback(g, "virtual"),
+            number=number if g.kind == "closure" else -1))
         if g.kind == "closure":
             offset += len(g.virtual_keys)
+            number += 1
     ee_specs = []
     for ee, frame in zip(endeffectors, frames):
         fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
         problem = kernels.problems[ee]
-        box_lo, box_hi = sampling_box(problem.lower, problem.upper)
-        seeds = tuple(tuple(float(v) for v in box_point(box_lo, box_hi,
-                                                         halton(k, len(problem.names))))
-                      for k in range(1, ir.MAX_RESTARTS + 1))
-        closures = tuple(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index))
+        closures = tuple(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index),
+                                       vc_offsets[g.get_name()])
                          for g, start, a_index in kernels.closure_layout(ee))
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
             position_only_default=len(problem.names) < 6, has_project="project" in fset,
-            restart_seeds=seeds, kernels=_kernel_specs(fset, functions),
+            kernels=_kernel_specs(fset, functions),
             nvc=int(problem.vc.numel()), closures=closures,
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
             initial_q=tuple(float(actuated[n]) for n in problem.names),
@@ -122,12 +125,27 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         groups=tuple(group_specs), robot_kernels=robot_kernels,
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
-        limit_slack=LIMIT_SLACK[real],
+        limit_slack=LIMIT_SLACK[real], sampling_bound=SAMPLING_BOUND,
+        closure_solve=tuple(CLOSURE_SOLVE.items()),
+        runtime=_runtime_bounds(ee_specs, group_specs, len(kernels.names), functions),
+        runtime_files=tuple(c_sources(names.prefix)),
         tripgen_version=__version__, casadi_version=casadi.__version__,
         files=tuple(sorted(names.files.items())))
     # the hash names what is generated, not how the model was spelled on the command line
     digest = ir.model_hash(replace(spec, model="").to_json(), [f.serialize() for f in functions])
     return replace(spec, model_hash=digest), functions
+
+
+def _runtime_bounds(ee_specs, group_specs, nq, functions):
+    """The runtime's array bounds for this robot (its arrays live on the stack)."""
+    closures = [g for g in group_specs if g.kind == "closure"]
+    return (("MAX_N", max(len(e.indices) for e in ee_specs)), ("MAX_NQ", nq),
+            ("MAX_VC", max(e.nvc for e in ee_specs)),
+            ("MAX_CLOSURE", max([max(len(g.q_index), len(g.v_index)) for g in closures],
+                                default=0)),
+            ("MAX_MODE", max([max(g.mode_v, g.mode_a) for g in closures], default=0)),
+            ("MAX_W", max(f.sz_w() for f in functions)),
+            ("MAX_IW", max(f.sz_iw() for f in functions)))
 
 
 def model_label(model):
@@ -188,7 +206,11 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
               # a firmware-wide -Dcasadi_real or CASADI_CODEGEN_PREFIX must not change this file
               f"#undef CASADI_CODEGEN_PREFIX\n#undef casadi_real\n#define casadi_real {real}\n"
               f"#undef casadi_int\n#define casadi_int int\n")
+    runtime_banner = (f"/* Part of the C runtime of tripgen {spec.tripgen_version}, copied for "
+                      f"{spec.prefix}.h with its prefix. Do not edit. */\n")
     output = {
+        **runtime_files(spec.prefix, runtime_banner),
+        files["runtime_config"]: emit.render("c/PREFIX_rt_config.h.j2", spec),
         files["header"]: emit.render("c/PREFIX.h.j2", spec),
         files["source"]: emit.render("c/PREFIX.c.j2", spec),
         files["kernels"]: banner + source,

@@ -29,6 +29,7 @@ class ClosureUse:
     group: str                     # the group's C identifier
     vc_start: int                  # its first virtual coordinate in the end effector's vc
     a_index: Tuple[int, ...]       # its actuated coordinates in the end effector's q
+    robot_vc_start: int = 0        # its first virtual coordinate in the robot's vc
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,7 @@ class GroupSpec:
     v_upper: Tuple[Optional[float], ...] = ()
     fallback_a: Tuple[float, ...] = ()  # closure groups: the state the group was built in
     fallback_v: Tuple[float, ...] = ()
+    number: int = -1               # closure groups: position among the robot's closure groups
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -69,7 +71,6 @@ class EndEffectorSpec:
     coordinate_names: Tuple[str, ...]
     position_only_default: bool    # fewer than 6 coordinates: options NULL means position only
     has_project: bool
-    restart_seeds: Tuple[Tuple[float, ...], ...]    # MAX_RESTARTS rows, one per restart
     kernels: Tuple[KernelSpec, ...]
     nvc: int = 0                   # virtual coordinates of its closure groups
     closures: Tuple[ClosureUse, ...] = ()
@@ -106,6 +107,10 @@ class GenSpec:
     rigid_tolerance: float = 0.0
     max_weight: float = 0.0
     limit_slack: float = 0.0
+    sampling_bound: float = 0.0
+    closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve
+    runtime: Tuple[Tuple[str, int], ...] = ()   # the runtime's array bounds (MAX_N, MAX_W, ...)
+    runtime_files: Tuple[str, ...] = ()          # the runtime's files in the folder
     tripgen_version: str = ""
     casadi_version: str = ""
     model_hash: str = ""

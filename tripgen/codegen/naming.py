@@ -129,12 +129,33 @@ class Names:
         """The external C names of the API, for the check of C99's significant characters."""
         p = self.prefix
         names = [f"{p}_{kind}_{ident}" for ident in self.endeffectors.values()
-                 for kind in ("fk", "jacobian", "ik", "ik_step")]
+                 for kind in ("fk", "jacobian", "ik", "ik_step", "track_fk", "track_jacobian",
+                              "track_ik")]
         names += [f"{p}_{ident}_{way}" for ident in self.groups.values()
                   for way in ("actuated_to_virtual", "virtual_to_actuated")]
         return names
 
     @property
     def files(self):
-        return {"header": f"{self.prefix}.h", "source": f"{self.prefix}.c",
-                "kernels": f"{self.prefix}_kernels.c", "kernels_header": f"{self.prefix}_kernels.h"}
+        p = self.prefix
+        files = {"header": f"{p}.h", "source": f"{p}.c",
+                 "kernels": f"{p}_kernels.c", "kernels_header": f"{p}_kernels.h",
+                 "runtime_config": f"{p}_rt_config.h"}
+        for name in RUNTIME_FILES:
+            files[f"runtime:{name}"] = runtime_file_name(name, p)
+        return files
+
+
+# the hand-written C runtime (templates/runtime/), copied into every folder under the robot's
+# prefix: "tgrt" becomes "<p>_rt" in its file names and identifiers, "TGRT_" becomes "<P>_RT_"
+RUNTIME_FILES = ("tgrt.h", "tgrt_util.c", "tgrt_closure.c", "tgrt_ik.c")
+
+
+def runtime_file_name(name, prefix):
+    return f"{prefix}_rt{name[len('tgrt'):]}"
+
+
+def c_sources(prefix):
+    """The .c files of a generated folder: every one is its own compilation unit."""
+    return [f"{prefix}.c", f"{prefix}_kernels.c"] + [
+        runtime_file_name(n, prefix) for n in RUNTIME_FILES if n.endswith(".c")]

@@ -24,7 +24,7 @@ import warnings
 import casadi
 import numpy as np
 
-from ..constants import LIMIT_SLACK
+from ..constants import CLOSURE_SOLVE, LIMIT_SLACK
 from ..errors import ClosureError, ModelError
 
 
@@ -40,8 +40,8 @@ def gauss_newton(norm, step, x0, tolerance, max_iterations):
     """
     x = np.array(x0, dtype=float)
     value = norm(x)
-    damping = 1e-9
-    polish = 2
+    damping = CLOSURE_SOLVE["damping_start"]
+    polish = CLOSURE_SOLVE["polish"]
     for iteration in range(1, max_iterations + 1):
         if value <= tolerance:
             if polish == 0 or value == 0.0:
@@ -51,11 +51,11 @@ def gauss_newton(norm, step, x0, tolerance, max_iterations):
         value_new = norm(candidate)
         if math.isfinite(value_new) and value_new < value:
             x, value = candidate, value_new
-            damping = max(damping * 0.1, 1e-12)
+            damping = max(damping * CLOSURE_SOLVE["damping_down"], CLOSURE_SOLVE["damping_min"])
         elif value <= tolerance:
             return x, value, iteration
         else:
-            damping = min(damping * 100.0, 1e12)
+            damping = min(damping * CLOSURE_SOLVE["damping_up"], CLOSURE_SOLVE["damping_max"])
     return x, value, max_iterations
 
 
@@ -185,7 +185,8 @@ class ClosureEquation:
         mode = self._mode(unknown, warm, start)
         x, norm = self._newton(unknown, warm, fixed, mode)
         if x is None and previous_fixed is not None:
-            for pieces in (2, 4, 8):
+            pieces = 2
+            while pieces <= CLOSURE_SOLVE["max_pieces"]:
                 x = warm
                 for k in range(1, pieces + 1):
                     x, norm = self._newton(unknown, x, start + (fixed - start) * k / pieces, mode)
@@ -193,6 +194,7 @@ class ClosureEquation:
                         break
                 if x is not None:
                     break
+                pieces *= 2
         return x, norm
 
     def _solve(self, unknown, warm, fixed, previous_fixed, what):

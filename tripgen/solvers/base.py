@@ -8,6 +8,7 @@ from ..constants import MAX_WEIGHT
 from ..errors import ModelError
 from ..model import Robot
 from ..symbolic.ik import IKFunctions
+from . import dls
 from .result import IKResult, IKSolution, active_limits
 from .targets import parse_seed, parse_target, parse_weights
 
@@ -132,7 +133,7 @@ class Solver:
         """Evaluate the state honestly and package it."""
         q = np.asarray(q, dtype=float)
         position_error, orientation_error, _ = (
-            float(v) for v in np.array(functions.residual(q, vc, target, weights)).ravel())
+            float(v) for v in dls.residual(functions, q, vc, target, weights))
         tol_p, tol_o = self.tolerances()
         converged = status != "unreachable_seed" and position_error <= tol_p and \
             orientation_error <= tol_o

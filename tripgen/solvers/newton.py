@@ -1,7 +1,7 @@
 """The damped least-squares (Levenberg–Marquardt) IK solver: the algorithm the generated C runs.
 
-Each step is ``IKFunctions.step`` (see ``tripgen.symbolic.ik``); this module is the loop around it,
-which the C template reproduces:
+Each step is ``tripgen.solvers.dls.step`` on the kernels of ``IKFunctions``; this module is the loop
+around it, which the C runtime (``tgrt_ik.c``) runs the same:
 
 1. Attempt 0 starts from the seed clamped into the limits; attempt ``k ≥ 1`` from point ``k`` of a
    Halton sequence over the limits box (``[-π, π]`` where unbounded) — deterministic restarts.
@@ -21,6 +21,7 @@ import numpy as np
 
 from ..constants import IK_DEFAULTS
 from ..errors import ModelError
+from . import dls
 from .base import Solver
 from .targets import box_point, halton, sampling_box
 
@@ -59,8 +60,9 @@ class NewtonSolver(Solver):
                 continue
             stall_best, stall_count = math.inf, 0
             for iteration in range(max_iterations + 1):
-                q_new, res = functions.step(q, vc, target, weights, lower, upper, opts["damping"])
-                position, orientation, weighted = np.array(res, dtype=float).ravel()
+                q_new, res = dls.step(functions, q, vc, target, weights, lower, upper,
+                                      opts["damping"])
+                position, orientation, weighted = res
                 if not math.isfinite(weighted):
                     # an overflow, unless a mapping is outside its domain (its value is NaN)
                     overflow = overflow or (iteration == 0 and (

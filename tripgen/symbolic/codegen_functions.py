@@ -1,10 +1,9 @@
 """The casadi Functions that become C kernels, for a set of end effectors of one robot.
 
-* per end effector: ``fk`` and ``jacobian`` of the full actuated vector ``q`` (the union of the end
-  effectors' coordinates, model order) — plus, where its chain holds closure-equation groups, the
-  virtual coordinates ``vc`` of those groups, which the C solves first; and the IK kernels
-  ``step``, ``residual`` (and ``project``) on its own coordinates, which the generated loop gathers
-  from and scatters back into ``q``;
+* per end effector, on its own coordinates (which the C runtime gathers from the robot's ``q``)
+  and, where its chain holds closure-equation groups, the virtual coordinates ``vc`` of those
+  groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n), ``terms`` (the
+  pose error of a target and the Jacobian: what a Newton step needs) and ``project``;
 * per closure group and direction: ``norm``, ``step`` and ``mode`` of its Gauss–Newton solve (the
   same Functions the Python model iterates);
 * per mapped group: its traced mappings ``a2v`` and ``v2a``;
@@ -50,33 +49,21 @@ class KernelSet:
         return [(g, sl.start, a_index) for g, sl, a_index in self.problems[ee].closure_functions]
 
     def functions(self, ee, kernel_name):
-        """``{kind: casadi.Function}`` for one end effector, named ``kernel_name(kind)``."""
+        """``{kind: casadi.Function}`` for one end effector, named ``kernel_name(kind)``, all on
+        its own coordinates (the C runtime gathers them from q and scatters the Jacobian's
+        columns back): ``fk``, ``jacobian`` (6×n geometric), ``terms`` (pose error of a target
+        and the Jacobian, what one Newton step needs) and, where a coordinate wraps or a
+        quaternion is normalised, ``project``."""
         problem = self.problems[ee]
-        index = self.indices(ee)
-        local = casadi.vertcat(*[self.q[i] for i in index])
-        vc = problem.vc
-        pose = casadi.substitute(problem.pose_expression, problem.q, local)
-        local_jac = casadi.substitute(problem.jacobian_expression, problem.q, local)
-        zero = casadi.SX.zeros(6, 1)
-        jac = casadi.horzcat(*[local_jac[:, index.index(i)] if i in index else zero
-                               for i in range(len(self.names))])
-        inputs = [self.q, vc] if problem.closure_groups else [self.q]
-        target, weights = casadi.SX.sym("target", 4, 4), casadi.SX.sym("weights", 6)
-        n = len(problem.names)
-        lower, upper, damping = casadi.SX.sym("lower", n), casadi.SX.sym("upper", n), \
-            casadi.SX.sym("damping")
-        q_e = problem.q
-        q_new, residuals = problem.step(q_e, vc, target, weights, lower, upper, damping)
+        q_e, vc = problem.q, problem.vc
         local_in = [q_e, vc] if problem.closure_groups else [q_e]
+        target = problem.target
         result = {
-            "fk": casadi.Function(kernel_name("fk"), inputs, [pose]),
-            "jacobian": casadi.Function(kernel_name("jacobian"), inputs, [jac]),
-            "step": casadi.Function(kernel_name("step"),
-                                    local_in + [casadi.vec(target), weights, lower, upper,
-                                                damping], [q_new, residuals]),
-            "residual": casadi.Function(kernel_name("residual"),
-                                        local_in + [casadi.vec(target), weights],
-                                        [problem.residual(q_e, vc, target, weights)]),
+            "fk": _function(kernel_name("fk"), local_in, [problem.pose_expression]),
+            "jacobian": _function(kernel_name("jacobian"), local_in,
+                                  [problem.jacobian_expression]),
+            "terms": _function(kernel_name("terms"), local_in + [casadi.vec(target)],
+                               [problem.error_expression, problem.jacobian_expression]),
         }
         if problem.wrapped or problem.quaternions:
             result["project"] = casadi.Function(kernel_name("project"), [q_e],
@@ -145,6 +132,12 @@ class KernelSet:
                                            [casadi.vertcat(*values)]),
                 "actuated": casadi.Function(kernel_name("actuated"), [v],
                                             [casadi.vertcat(*[q_values[n] for n in self.names])])}
+
+
+def _function(name, inputs, outputs):
+    """A kernel with common subexpressions shared across its outputs (one sin/cos per joint
+    for the pose and the Jacobian alike)."""
+    return casadi.Function(name, inputs, outputs, {"cse": True})
 
 
 def _renamed(function, name):

@@ -1,8 +1,9 @@
 """The inverse-kinematics problem of one end effector as casadi Functions.
 
-The damped Newton step built here is the single source of the IK algorithm: the Python reference
-solver (``tripgen.solvers.newton``) evaluates these Functions, and the C generator emits the same
-expressions, so Python and C take the same steps.
+The kernels built here -- forward kinematics, the geometric Jacobian and the pose error of a
+target -- are what the Python reference solver (``tripgen.solvers.newton``) evaluates and what the
+C generator emits, so Python and C see the same numbers; the step's small linear algebra on them
+runs in ``tripgen.solvers.dls`` and, the same, in the C runtime.
 
 Coordinates ``q`` are the actuated coordinates that move the end effector (or, for
 ``coordinates='virtual'``, the virtual ones).  Groups defined by a closure equation contribute
@@ -10,13 +11,7 @@ extra inputs ``vc``: their virtual coordinates, which the caller keeps solved
 (``g(vc, q) = 0``); the Jacobian then follows the implicit-function theorem,
 ``d vc / d q = -(∂g/∂vc)⁻¹ ∂g/∂q``.
 
-The step (weighted Levenberg–Marquardt with error-dependent damping, after Sugihara 2011):
-
-    e = W · err(pose(q), target)           err = (p_target - p, rotvec(R_target · Rᵀ))
-    J = W · jacobian(q), with the columns of coordinates at a limit that the descent direction
-        Jᵀe pushes further out set to zero (they stay where they are this step)
-    λ = ½ eᵀe + λ_min
-    Δq = (JᵀJ + λ I)⁻¹ Jᵀ e,   q_new = clamp(q + Δq, lower, upper)
+The step itself is described in ``tripgen.solvers.dls``.
 """
 import math
 
@@ -64,15 +59,6 @@ def pose_error(pose, target):
     return casadi.vertcat(position, rotation_vector(rotation))
 
 
-def residuals(error, weights):
-    """SX column (position error m, orientation error rad, weighted error norm): the norms over
-    the axes whose weight is non-zero, and ``|W·err|``."""
-    active = [casadi.if_else(weights[i] > 0, 1.0, 0.0) for i in range(6)]
-    position = casadi.sqrt(sum(active[i] * error[i] ** 2 for i in range(3)))
-    orientation = casadi.sqrt(sum(active[i] * error[i] ** 2 for i in range(3, 6)))
-    return casadi.vertcat(position, orientation, casadi.norm_2(weights * error))
-
-
 def project(q, wrapped, quaternions):
     """Wrap unbounded angles into [−π, π) and normalise quaternion joints (SX)."""
     out = [q[i] for i in range(q.numel())]
@@ -86,23 +72,6 @@ def project(q, wrapped, quaternions):
     return casadi.vertcat(*out) if out else casadi.SX(0, 1)
 
 
-def damped_step(q, jac, error, weights, lower, upper, damping_min):
-    """One weighted, damped, limit-aware Newton step (pure SX expression); see module doc."""
-    n = q.numel()
-    e = weights * error
-    j = casadi.mtimes(casadi.diag(weights), jac)
-    descent = casadi.mtimes(j.T, e)
-    free = []
-    for i in range(n):
-        stuck = casadi.logic_or(casadi.logic_and(q[i] <= lower[i], descent[i] < 0),
-                                casadi.logic_and(q[i] >= upper[i], descent[i] > 0))
-        free.append(casadi.if_else(stuck, 0.0, 1.0))
-    j = casadi.mtimes(j, casadi.diag(casadi.vertcat(*free)))
-    damping = 0.5 * casadi.dot(e, e) + damping_min
-    step = casadi.solve(casadi.mtimes(j.T, j) + damping * casadi.SX.eye(n), casadi.mtimes(j.T, e))
-    return casadi.fmin(casadi.fmax(q + step, lower), upper)
-
-
 class IKFunctions:
     """Everything the IK of one end effector needs, as casadi Functions and plain data.
 
@@ -113,8 +82,7 @@ class IKFunctions:
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
-        step(q, vc, target, weights, lower, upper, damping_min) -> (q_new, residuals at q);
-        residual(q, vc, target, weights) -> (position error, orientation error, weighted norm);
+        terms(q, vc, target) -> (pose error (6), jacobian);  error(q, vc, target) -> pose error;
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
     """
 
@@ -221,25 +189,25 @@ class IKFunctions:
     # --- the Functions -------------------------------------------------------------------------
     def _build_functions(self):
         q, vc = self.q, self.vc
-        pose = kinematics.pose_of_virtual(self.robot, self.endeffector, self.virtual)
-        jac = kinematics.geometric_jacobian(pose, q)
+        pose, jac_virtual = kinematics.pose_and_jacobian(self.robot, self.endeffector,
+                                                         self.virtual)
+        # the chain rule through the groups: d virtual / d q is sparse (open coordinates are
+        # entries of q, mimics multiples of them), so this costs what the mappings cost
+        jac = casadi.mtimes(jac_virtual, casadi.jacobian(self.virtual, q))
         if self.closure_groups:
-            jac = jac + casadi.mtimes(kinematics.geometric_jacobian(pose, vc),
+            jac = jac + casadi.mtimes(casadi.mtimes(jac_virtual, casadi.jacobian(self.virtual, vc)),
                                       self._closure_derivative())
         target = casadi.SX.sym("target", 4, 4)
-        weights = casadi.SX.sym("weights", 6)
-        lower, upper = casadi.SX.sym("lower", q.numel()), casadi.SX.sym("upper", q.numel())
-        damping_min = casadi.SX.sym("damping_min")
         error = pose_error(pose, target)
         self.pose_expression, self.jacobian_expression = pose, jac
+        self.error_expression, self.target = error, target
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
-        res = residuals(error, weights)
-        self.step = casadi.Function(
-            "ik_step", [q, vc, target, weights, lower, upper, damping_min],
-            [damped_step(q, jac, error, weights, lower, upper, damping_min), res])
-        self.residual = casadi.Function("residual", [q, vc, target, weights], [res])
+        # what one Newton step needs: the pose error and the Jacobian (the step's small linear
+        # algebra runs on them in tripgen.solvers.dls and in the C runtime)
+        self.terms = casadi.Function("ik_terms", [q, vc, target], [error, jac])
+        self.error = casadi.Function("error", [q, vc, target], [error])
         self.project = casadi.Function("project", [q], [project(q, self.wrapped,
                                                                 self.quaternions)])
         self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])

@@ -99,9 +99,113 @@ def _traced_mapping(group):
     return function
 
 
+def _column(matrix, i):
+    return [matrix[r, i] for r in range(3)]
+
+
+def _rotate(rotation, axis):
+    """``rotation · axis`` for a 3×3 SX/numpy rotation and a 3-list axis, skipping zero entries
+    (a joint about a frame's own axis costs nothing here)."""
+    out = []
+    for r in range(3):
+        terms = [rotation[r, k] * axis[k] for k in range(3)
+                 if not (isinstance(axis[k], float) and axis[k] == 0.0)]
+        out.append(sum(terms[1:], terms[0]) if terms else 0.0)
+    return out
+
+
+def _cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _number_or_sx(value):
+    """A constant SX as a float (so that zero entries of an axis are skipped), else the SX."""
+    value = casadi.SX(value)
+    return float(value) if value.is_constant() else value
+
+
+def _local_motions(trafo, values):
+    """``{key: (linear, angular)}``: how each state variable of ``trafo`` moves the frame, as
+    3-lists in the coordinates of the frame before it; angular motions turn about the point
+    ``t`` (the transformation's translation).  Euler angles ``R = Rx·Ry·Rz`` turn about
+    ``e_x``, ``Rx·e_y`` and ``Rx·Ry·e_z``; a quaternion's keys by the axial vector of
+    ``(dR/dk)·Rᵀ``."""
+    from ..model.transformation import EULER_KEYS, QUATERNION_KEYS, TRANSLATION_KEYS
+    params = {**trafo.constants, **values}
+    motions = {}
+    zero = [0.0, 0.0, 0.0]
+    for i, key in enumerate(TRANSLATION_KEYS):
+        if key in values:
+            motions[key] = ([1.0 if j == i else 0.0 for j in range(3)], zero)
+    if any(k in values for k in EULER_KEYS):
+        rx, ry = params.get("rx", 0.0), params.get("ry", 0.0)
+        sx, cx = casadi.sin(rx), casadi.cos(rx)
+        sy, cy = casadi.sin(ry), casadi.cos(ry)
+        axes = {"rx": [1.0, 0.0, 0.0], "ry": [0.0, cx, sx], "rz": [sy, -sx * cy, cx * cy]}
+        for key in EULER_KEYS:
+            if key in values:
+                motions[key] = (zero, [_number_or_sx(a) for a in axes[key]])
+    if any(k in values for k in QUATERNION_KEYS):
+        m = trafo.matrix_with(values)
+        rotation = m[0:3, 0:3]
+        for key in QUATERNION_KEYS:
+            if key in values:
+                symbol = values[key]
+                d_rot = casadi.reshape(casadi.jacobian(casadi.vec(rotation), symbol), 3, 3)
+                s = casadi.mtimes(d_rot, rotation.T)
+                motions[key] = (zero, [0.5 * (s[2, 1] - s[1, 2]), 0.5 * (s[0, 2] - s[2, 0]),
+                                       0.5 * (s[1, 0] - s[0, 1])])
+    return motions
+
+
+def pose_and_jacobian(robot, endeffector, v):
+    """4×4 SX pose of ``endeffector`` and its 6×len(v) geometric Jacobian w.r.t. the virtual
+    coordinates ``v`` (``virtual_keys`` order; entries may be expressions): rows linear velocity,
+    then angular velocity, both in the base frame.
+
+    Built in the geometric form, from the chain's own subexpressions: a coordinate that turns a
+    frame about the (base-frame) axis ``a`` through the point ``o`` gives the column
+    ``(a × (p − o), a)``, one that slides it along ``a`` gives ``(a, 0)`` — so the Jacobian costs a
+    cross product per joint on top of the forward kinematics, not the derivative of the pose.
+    """
+    frame = robot.resolve_endeffector(endeffector)
+    index = {vk: i for i, vk in enumerate(robot.virtual_keys)}
+    pose, static = None, np.eye(4)
+    motions = []     # (column, linear or None, axis, origin) in the base frame
+    for trafo in robot.chain_to(frame):
+        if not trafo.state_variables:
+            static = static @ trafo.get_transformation_matrix()
+            continue
+        values = {k: v[index[(trafo.get_name(), k)]] for k in trafo.state_variables}
+        before = casadi.SX(static) if pose is None else casadi.mtimes(pose, casadi.SX(static))
+        m = trafo.matrix_with(values)
+        rotation = before[0:3, 0:3]
+        # the point the rotations of this transformation turn about: before · t
+        origin = casadi.mtimes(before, m[:, 3])[0:3]
+        for key, (linear, angular) in _local_motions(trafo, values).items():
+            column = index[(trafo.get_name(), key)]
+            motions.append((column, _rotate(rotation, linear), _rotate(rotation, angular),
+                            [origin[r] for r in range(3)]))
+        pose, static = casadi.mtimes(before, m), np.eye(4)
+    pose = casadi.SX(static) if pose is None else casadi.mtimes(pose, casadi.SX(static))
+    position = [pose[r, 3] for r in range(3)]
+    jac = casadi.SX(6, v.numel())
+    for column, linear, angular, origin in motions:
+        if any(not (isinstance(a, float) and a == 0.0) for a in angular):
+            lever = [position[r] - origin[r] for r in range(3)]
+            turn = _cross(angular, lever)
+            linear = [linear[r] + turn[r] for r in range(3)]
+        for r in range(3):
+            jac[r, column] = jac[r, column] + linear[r]
+            jac[3 + r, column] = jac[3 + r, column] + angular[r]
+    return pose, jac
+
+
 def geometric_jacobian(pose, x):
-    """6×N SX Jacobian of a 4×4 pose w.r.t. ``x``: rows linear velocity, then angular velocity,
-    both in the base frame.  The angular part is the axial vector of ``(dR/dx_k) Rᵀ``."""
+    """6×N SX Jacobian of a 4×4 pose w.r.t. ``x`` by differentiating the pose (the slow, general
+    form, kept as the independent check of :func:`pose_and_jacobian`): rows linear velocity,
+    then angular velocity, both in the base frame; the angular part is the axial vector of
+    ``(dR/dx_k) Rᵀ``."""
     position = pose[0:3, 3]
     rotation = pose[0:3, 0:3]
     linear = casadi.jacobian(position, x)
@@ -121,8 +225,7 @@ def virtual_functions(robot, endeffector):
 
     def build():
         v = robot.virtual_symbols
-        pose = pose_of_virtual(robot, frame, v)
-        jac = geometric_jacobian(pose, v)
+        pose, jac = pose_and_jacobian(robot, frame, v)
         return (casadi.Function("pose", [v], [pose]), casadi.Function("jacobian", [v], [jac]))
 
     return cached(robot, ("virtual", frame), build)

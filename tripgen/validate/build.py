@@ -58,10 +58,12 @@ def build(directory, cdef, build_dir=None):
     """Compile ``directory``'s C files with cffi; returns the loaded module (``.lib``, ``.ffi``)."""
     import cffi
 
+    from ..codegen.naming import c_sources
+
     manifest = read_manifest(directory)
     prefix = manifest["name"]
     directory = os.path.abspath(directory)
-    sources = [os.path.join(directory, f) for f in (f"{prefix}.c", f"{prefix}_kernels.c")]
+    sources = [os.path.join(directory, f) for f in c_sources(prefix)]
     for source in sources:
         if not os.path.isfile(source):
             raise ValidationError(f"{directory}: {os.path.basename(source)} is missing")

@@ -1,0 +1,133 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for excavator_closure.h with its prefix. Do not edit. */
+/* excavator_closure_rt.h: the tripgen C runtime -- the iterative algorithms of generated robots, written once.
+ *
+ * The damped Newton IK loop (limits, stall test, deterministic restarts) and the closure
+ * Gauss-Newton solve (assembly mode, limits, continuation, fallback) run here on the kernels of
+ * a robot, which a generated folder hands over in const descriptors. Every generated folder
+ * carries its own copy of these files with the prefix tgrt renamed to the robot's (<p>_rt), so
+ * several robots link into one image. No dynamic memory, no globals that change, no stdio; every
+ * array lives on the stack, sized by the robot's maxima in excavator_closure_rt_config.h.
+ *
+ * The Python reference (tripgen.solvers.newton, tripgen.model.closure) runs the same algorithm;
+ * its constants come from the same place (tripgen.constants) through excavator_closure_rt_config.h.
+ */
+#ifndef EXCAVATOR_CLOSURE_RT_H
+#define EXCAVATOR_CLOSURE_RT_H
+
+#include "excavator_closure_rt_config.h"
+
+/* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
+typedef int (*excavator_closure_rt_eval_t)(const excavator_closure_rt_real_t **arg, excavator_closure_rt_real_t **res, int *iw, excavator_closure_rt_real_t *w,
+                           int mem);
+
+/* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
+typedef struct {
+    excavator_closure_rt_eval_t norm;                /* (x, fixed) -> |g| */
+    excavator_closure_rt_eval_t step;                /* (x, fixed, damping) -> the damped Gauss-Newton step's x */
+    excavator_closure_rt_eval_t mode;                /* (x, fixed) -> assembly-mode signature[nm]; 0 if nm == 0 */
+    int nx, nf, nm;                  /* sizes of x, fixed and the signature */
+    const excavator_closure_rt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
+    const excavator_closure_rt_real_t *upper;
+    const excavator_closure_rt_real_t *fallback_x;   /* the state the group was built in: x ... */
+    const excavator_closure_rt_real_t *fallback_f;   /* ... and fixed */
+    int group;                       /* its number among the robot's closure groups */
+    excavator_closure_rt_real_t tolerance;           /* |g| at a solution */
+    int max_iterations;              /* Gauss-Newton bound of one solve */
+} excavator_closure_rt_closure_t;
+
+/* A closure group on a chain: its virtual side, solved for the chain's coordinates. */
+typedef struct {
+    const excavator_closure_rt_closure_t *virtual_side;
+    int vc_start;                    /* its first coordinate in the chain's vc */
+    int robot_vc_start;              /* ... and in the robot's (the tracking state's) vc */
+    const int *a_index;              /* its actuated coordinates in the chain's q */
+} excavator_closure_rt_closure_use_t;
+
+/* One end effector: the coordinates that move it and its kernels. */
+typedef struct {
+    int n;                           /* coordinates solved (at most EXCAVATOR_CLOSURE_RT_MAX_N) */
+    int nq;                          /* the robot's q (at most EXCAVATOR_CLOSURE_RT_MAX_NQ) */
+    const int *index;                /* n: their positions in the robot's q */
+    const excavator_closure_rt_real_t *q_lower;      /* nq: the robot's limits */
+    const excavator_closure_rt_real_t *q_upper;
+    excavator_closure_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
+    excavator_closure_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    excavator_closure_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    excavator_closure_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+    int nvc;                         /* closure coordinates on the chain (0: none) */
+    int n_closures;
+    const excavator_closure_rt_closure_use_t *closures;
+    const excavator_closure_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
+    const excavator_closure_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
+     * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
+    int (*mappings_defined)(const excavator_closure_rt_real_t *q_full);
+} excavator_closure_rt_chain_t;
+
+/* IK settings: the public options' fields, checked by excavator_closure_rt_ik_check. */
+typedef struct {
+    int max_iterations;
+    int max_restarts;
+    excavator_closure_rt_real_t tolerance_position;
+    excavator_closure_rt_real_t tolerance_orientation;
+    excavator_closure_rt_real_t weights[6];
+    excavator_closure_rt_real_t damping;
+    int stall_iterations;
+    excavator_closure_rt_real_t stall_ratio;
+    int max_halvings;
+} excavator_closure_rt_ik_settings_t;
+
+typedef struct {
+    int status;
+    int iterations;
+    int restarts;
+    excavator_closure_rt_real_t position_error;
+    excavator_closure_rt_real_t orientation_error;
+    unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
+} excavator_closure_rt_ik_report_t;
+
+/* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
+ * and per closure group whether it has been solved (else it starts from the generation state).
+ * Each call warm-starts from it and records what it solved. */
+typedef struct {
+    excavator_closure_rt_real_t *q;
+    excavator_closure_rt_real_t *vc;
+    int *solved;
+} excavator_closure_rt_track_t;
+
+/* Evaluate a kernel with work arrays of the robot's largest kernel (EXCAVATOR_CLOSURE_RT_MAX_W, EXCAVATOR_CLOSURE_RT_MAX_IW). */
+void excavator_closure_rt_call(excavator_closure_rt_eval_t kernel, const excavator_closure_rt_real_t **arg, excavator_closure_rt_real_t **res);
+void excavator_closure_rt_copy(const excavator_closure_rt_real_t *from, excavator_closure_rt_real_t *to, int n);
+excavator_closure_rt_real_t excavator_closure_rt_abs(excavator_closure_rt_real_t x);
+
+/* EXCAVATOR_CLOSURE_RT_OK or the status of the first option out of range (iteration counts are capped). */
+int excavator_closure_rt_ik_check(excavator_closure_rt_ik_settings_t *settings);
+/* 1 if the column-major 4x4 t is a rigid transform to EXCAVATOR_CLOSURE_RT_RIGID_TOLERANCE. */
+int excavator_closure_rt_is_rigid(const excavator_closure_rt_real_t t[16]);
+int excavator_closure_rt_all_finite(const excavator_closure_rt_real_t *x, int n);
+
+/* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
+ * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
+int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
+            excavator_closure_rt_real_t pose[16]);
+int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
+                  excavator_closure_rt_real_t *jac);
+/* One damped Newton step from q (settings checked); residuals at q. */
+int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t target[16],
+                 const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_real_t *q_next,
+                 excavator_closure_rt_real_t residuals[3]);
+/* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
+int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t *q_seed,
+            const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *q_out,
+            excavator_closure_rt_ik_report_t *report);
+
+/* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
+ * assembly mode; where that fails, again from the group's build state. EXCAVATOR_CLOSURE_RT_OK or
+ * EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE; out may alias the inputs. */
+int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *closure, const excavator_closure_rt_real_t *fixed,
+                       const excavator_closure_rt_real_t *warm, const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out);
+
+/* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
+excavator_closure_rt_real_t excavator_closure_rt_halton(int index, int dimension);
+
+#endif /* EXCAVATOR_CLOSURE_RT_H */

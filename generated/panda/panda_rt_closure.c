@@ -1,0 +1,165 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for panda.h with its prefix. Do not edit. */
+/* panda_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
+ * mode, inside the limits, with continuation and a fallback to the group's build state.
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+#include <math.h>
+
+#include "panda_rt.h"
+
+#define PANDA_RT_CX (PANDA_RT_MAX_CLOSURE > 0 ? PANDA_RT_MAX_CLOSURE : 1)
+#define PANDA_RT_CM (PANDA_RT_MAX_MODE > 0 ? PANDA_RT_MAX_MODE : 1)
+
+static panda_rt_real_t panda_rt_sign(panda_rt_real_t x)
+{
+    return x > PANDA_RT_R(0.0) ? PANDA_RT_R(1.0) : (x < PANDA_RT_R(0.0) ? PANDA_RT_R(-1.0) : PANDA_RT_R(0.0));
+}
+
+static int panda_rt_same(const panda_rt_real_t *a, const panda_rt_real_t *b, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (a[i] != b[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static panda_rt_real_t panda_rt_norm(const panda_rt_closure_t *c, const panda_rt_real_t *x,
+                             const panda_rt_real_t *fixed)
+{
+    const panda_rt_real_t *arg[2];
+    panda_rt_real_t *res[1], value;
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = &value;
+    panda_rt_call(c->norm, arg, res);
+    return value;
+}
+
+static void panda_rt_mode(const panda_rt_closure_t *c, const panda_rt_real_t *x, const panda_rt_real_t *fixed,
+                      panda_rt_real_t *signature)
+{
+    const panda_rt_real_t *arg[2];
+    panda_rt_real_t *res[1];
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = signature;
+    panda_rt_call(c->mode, arg, res);
+}
+
+/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+static int panda_rt_gauss_newton(const panda_rt_closure_t *c, const panda_rt_real_t *fixed,
+                             const panda_rt_real_t *warm, const panda_rt_real_t *mode, panda_rt_real_t *x)
+{
+    panda_rt_real_t value, value_new, damping = PANDA_RT_CLOSURE_DAMPING_START, candidate[PANDA_RT_CX];
+    const panda_rt_real_t *arg[3];
+    panda_rt_real_t *res[1];
+    int iteration, polish = PANDA_RT_CLOSURE_POLISH, i, clamped;
+    panda_rt_copy(warm, x, c->nx);
+    value = panda_rt_norm(c, x, fixed);
+    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+        if (value <= c->tolerance) {
+            if (polish == 0 || value == PANDA_RT_R(0.0)) {
+                break;
+            }
+            --polish;
+        }
+        arg[0] = x;
+        arg[1] = fixed;
+        arg[2] = &damping;
+        res[0] = candidate;
+        panda_rt_call(c->step, arg, res);
+        value_new = panda_rt_norm(c, candidate, fixed);
+        if (isfinite(value_new) && value_new < value) {
+            panda_rt_copy(candidate, x, c->nx);
+            value = value_new;
+            damping = damping * PANDA_RT_CLOSURE_DAMPING_DOWN > PANDA_RT_CLOSURE_DAMPING_MIN
+                ? damping * PANDA_RT_CLOSURE_DAMPING_DOWN : PANDA_RT_CLOSURE_DAMPING_MIN;
+        } else if (value <= c->tolerance) {
+            break;
+        } else {
+            damping = damping * PANDA_RT_CLOSURE_DAMPING_UP < PANDA_RT_CLOSURE_DAMPING_MAX
+                ? damping * PANDA_RT_CLOSURE_DAMPING_UP : PANDA_RT_CLOSURE_DAMPING_MAX;
+        }
+    }
+    if (!(value <= c->tolerance) || !panda_rt_all_finite(x, c->nx)) {
+        return 0;
+    }
+    if (c->nm > 0) {
+        panda_rt_real_t found[PANDA_RT_CM];
+        panda_rt_mode(c, x, fixed, found);
+        for (i = 0; i < c->nm; ++i) {
+            if (mode[i] != PANDA_RT_R(0.0) && panda_rt_sign(found[i]) != mode[i]) {
+                return 0;
+            }
+        }
+    }
+    clamped = 0;
+    for (i = 0; i < c->nx; ++i) {
+        panda_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] < lo - PANDA_RT_LIMIT_SLACK * (PANDA_RT_R(1.0) + panda_rt_abs(lo)) ||
+            x[i] > hi + PANDA_RT_LIMIT_SLACK * (PANDA_RT_R(1.0) + panda_rt_abs(hi))) {
+            return 0;
+        }
+        if (x[i] < lo || x[i] > hi) {
+            x[i] = x[i] < lo ? lo : hi;
+            clamped = 1;
+        }
+    }
+    if (clamped) {
+        return panda_rt_norm(c, x, fixed) <= c->tolerance;
+    }
+    return 1;
+}
+
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
+ * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
+                       const panda_rt_real_t *previous, panda_rt_real_t *x)
+{
+    panda_rt_real_t start[PANDA_RT_CX], partial[PANDA_RT_CX], y[PANDA_RT_CX], mode[PANDA_RT_CM];
+    int ok, pieces, k, i;
+    for (i = 0; i < c->nf; ++i) {
+        start[i] = previous != 0 ? previous[i] : fixed[i];
+    }
+    mode[0] = PANDA_RT_R(0.0);
+    if (c->nm > 0) {
+        panda_rt_mode(c, warm, start, mode);
+        for (i = 0; i < c->nm; ++i) {
+            mode[i] = panda_rt_sign(mode[i]);
+        }
+    }
+    ok = panda_rt_gauss_newton(c, fixed, warm, mode, x);
+    for (pieces = 2; !ok && previous != 0 && pieces <= PANDA_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+        panda_rt_copy(warm, x, c->nx);
+        for (k = 1; k <= pieces; ++k) {
+            for (i = 0; i < c->nf; ++i) {
+                partial[i] = start[i] + (fixed[i] - start[i]) * (panda_rt_real_t)k / (panda_rt_real_t)pieces;
+            }
+            ok = panda_rt_gauss_newton(c, partial, x, mode, y);
+            if (!ok) {
+                break;
+            }
+            panda_rt_copy(y, x, c->nx);
+        }
+    }
+    return ok;
+}
+
+int panda_rt_closure_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
+                       const panda_rt_real_t *previous, panda_rt_real_t *out)
+{
+    panda_rt_real_t x[PANDA_RT_CX];
+    int ok = panda_rt_follow(c, fixed, warm, previous, x);
+    if (!ok && !(panda_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
+                 panda_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = panda_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+    }
+    if (!ok) {
+        return PANDA_RT_ERR_NO_CLOSURE;
+    }
+    panda_rt_copy(x, out, c->nx);
+    return PANDA_RT_OK;
+}

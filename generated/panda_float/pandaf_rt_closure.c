@@ -1,0 +1,165 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for pandaf.h with its prefix. Do not edit. */
+/* pandaf_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
+ * mode, inside the limits, with continuation and a fallback to the group's build state.
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+#include <math.h>
+
+#include "pandaf_rt.h"
+
+#define PANDAF_RT_CX (PANDAF_RT_MAX_CLOSURE > 0 ? PANDAF_RT_MAX_CLOSURE : 1)
+#define PANDAF_RT_CM (PANDAF_RT_MAX_MODE > 0 ? PANDAF_RT_MAX_MODE : 1)
+
+static pandaf_rt_real_t pandaf_rt_sign(pandaf_rt_real_t x)
+{
+    return x > PANDAF_RT_R(0.0) ? PANDAF_RT_R(1.0) : (x < PANDAF_RT_R(0.0) ? PANDAF_RT_R(-1.0) : PANDAF_RT_R(0.0));
+}
+
+static int pandaf_rt_same(const pandaf_rt_real_t *a, const pandaf_rt_real_t *b, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (a[i] != b[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static pandaf_rt_real_t pandaf_rt_norm(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *x,
+                             const pandaf_rt_real_t *fixed)
+{
+    const pandaf_rt_real_t *arg[2];
+    pandaf_rt_real_t *res[1], value;
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = &value;
+    pandaf_rt_call(c->norm, arg, res);
+    return value;
+}
+
+static void pandaf_rt_mode(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *x, const pandaf_rt_real_t *fixed,
+                      pandaf_rt_real_t *signature)
+{
+    const pandaf_rt_real_t *arg[2];
+    pandaf_rt_real_t *res[1];
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = signature;
+    pandaf_rt_call(c->mode, arg, res);
+}
+
+/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+static int pandaf_rt_gauss_newton(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed,
+                             const pandaf_rt_real_t *warm, const pandaf_rt_real_t *mode, pandaf_rt_real_t *x)
+{
+    pandaf_rt_real_t value, value_new, damping = PANDAF_RT_CLOSURE_DAMPING_START, candidate[PANDAF_RT_CX];
+    const pandaf_rt_real_t *arg[3];
+    pandaf_rt_real_t *res[1];
+    int iteration, polish = PANDAF_RT_CLOSURE_POLISH, i, clamped;
+    pandaf_rt_copy(warm, x, c->nx);
+    value = pandaf_rt_norm(c, x, fixed);
+    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+        if (value <= c->tolerance) {
+            if (polish == 0 || value == PANDAF_RT_R(0.0)) {
+                break;
+            }
+            --polish;
+        }
+        arg[0] = x;
+        arg[1] = fixed;
+        arg[2] = &damping;
+        res[0] = candidate;
+        pandaf_rt_call(c->step, arg, res);
+        value_new = pandaf_rt_norm(c, candidate, fixed);
+        if (isfinite(value_new) && value_new < value) {
+            pandaf_rt_copy(candidate, x, c->nx);
+            value = value_new;
+            damping = damping * PANDAF_RT_CLOSURE_DAMPING_DOWN > PANDAF_RT_CLOSURE_DAMPING_MIN
+                ? damping * PANDAF_RT_CLOSURE_DAMPING_DOWN : PANDAF_RT_CLOSURE_DAMPING_MIN;
+        } else if (value <= c->tolerance) {
+            break;
+        } else {
+            damping = damping * PANDAF_RT_CLOSURE_DAMPING_UP < PANDAF_RT_CLOSURE_DAMPING_MAX
+                ? damping * PANDAF_RT_CLOSURE_DAMPING_UP : PANDAF_RT_CLOSURE_DAMPING_MAX;
+        }
+    }
+    if (!(value <= c->tolerance) || !pandaf_rt_all_finite(x, c->nx)) {
+        return 0;
+    }
+    if (c->nm > 0) {
+        pandaf_rt_real_t found[PANDAF_RT_CM];
+        pandaf_rt_mode(c, x, fixed, found);
+        for (i = 0; i < c->nm; ++i) {
+            if (mode[i] != PANDAF_RT_R(0.0) && pandaf_rt_sign(found[i]) != mode[i]) {
+                return 0;
+            }
+        }
+    }
+    clamped = 0;
+    for (i = 0; i < c->nx; ++i) {
+        pandaf_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] < lo - PANDAF_RT_LIMIT_SLACK * (PANDAF_RT_R(1.0) + pandaf_rt_abs(lo)) ||
+            x[i] > hi + PANDAF_RT_LIMIT_SLACK * (PANDAF_RT_R(1.0) + pandaf_rt_abs(hi))) {
+            return 0;
+        }
+        if (x[i] < lo || x[i] > hi) {
+            x[i] = x[i] < lo ? lo : hi;
+            clamped = 1;
+        }
+    }
+    if (clamped) {
+        return pandaf_rt_norm(c, x, fixed) <= c->tolerance;
+    }
+    return 1;
+}
+
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
+ * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
+                       const pandaf_rt_real_t *previous, pandaf_rt_real_t *x)
+{
+    pandaf_rt_real_t start[PANDAF_RT_CX], partial[PANDAF_RT_CX], y[PANDAF_RT_CX], mode[PANDAF_RT_CM];
+    int ok, pieces, k, i;
+    for (i = 0; i < c->nf; ++i) {
+        start[i] = previous != 0 ? previous[i] : fixed[i];
+    }
+    mode[0] = PANDAF_RT_R(0.0);
+    if (c->nm > 0) {
+        pandaf_rt_mode(c, warm, start, mode);
+        for (i = 0; i < c->nm; ++i) {
+            mode[i] = pandaf_rt_sign(mode[i]);
+        }
+    }
+    ok = pandaf_rt_gauss_newton(c, fixed, warm, mode, x);
+    for (pieces = 2; !ok && previous != 0 && pieces <= PANDAF_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+        pandaf_rt_copy(warm, x, c->nx);
+        for (k = 1; k <= pieces; ++k) {
+            for (i = 0; i < c->nf; ++i) {
+                partial[i] = start[i] + (fixed[i] - start[i]) * (pandaf_rt_real_t)k / (pandaf_rt_real_t)pieces;
+            }
+            ok = pandaf_rt_gauss_newton(c, partial, x, mode, y);
+            if (!ok) {
+                break;
+            }
+            pandaf_rt_copy(y, x, c->nx);
+        }
+    }
+    return ok;
+}
+
+int pandaf_rt_closure_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
+                       const pandaf_rt_real_t *previous, pandaf_rt_real_t *out)
+{
+    pandaf_rt_real_t x[PANDAF_RT_CX];
+    int ok = pandaf_rt_follow(c, fixed, warm, previous, x);
+    if (!ok && !(pandaf_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
+                 pandaf_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = pandaf_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+    }
+    if (!ok) {
+        return PANDAF_RT_ERR_NO_CLOSURE;
+    }
+    pandaf_rt_copy(x, out, c->nx);
+    return PANDAF_RT_OK;
+}

@@ -1,0 +1,165 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for triped.h with its prefix. Do not edit. */
+/* triped_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
+ * mode, inside the limits, with continuation and a fallback to the group's build state.
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+#include <math.h>
+
+#include "triped_rt.h"
+
+#define TRIPED_RT_CX (TRIPED_RT_MAX_CLOSURE > 0 ? TRIPED_RT_MAX_CLOSURE : 1)
+#define TRIPED_RT_CM (TRIPED_RT_MAX_MODE > 0 ? TRIPED_RT_MAX_MODE : 1)
+
+static triped_rt_real_t triped_rt_sign(triped_rt_real_t x)
+{
+    return x > TRIPED_RT_R(0.0) ? TRIPED_RT_R(1.0) : (x < TRIPED_RT_R(0.0) ? TRIPED_RT_R(-1.0) : TRIPED_RT_R(0.0));
+}
+
+static int triped_rt_same(const triped_rt_real_t *a, const triped_rt_real_t *b, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (a[i] != b[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static triped_rt_real_t triped_rt_norm(const triped_rt_closure_t *c, const triped_rt_real_t *x,
+                             const triped_rt_real_t *fixed)
+{
+    const triped_rt_real_t *arg[2];
+    triped_rt_real_t *res[1], value;
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = &value;
+    triped_rt_call(c->norm, arg, res);
+    return value;
+}
+
+static void triped_rt_mode(const triped_rt_closure_t *c, const triped_rt_real_t *x, const triped_rt_real_t *fixed,
+                      triped_rt_real_t *signature)
+{
+    const triped_rt_real_t *arg[2];
+    triped_rt_real_t *res[1];
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = signature;
+    triped_rt_call(c->mode, arg, res);
+}
+
+/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+static int triped_rt_gauss_newton(const triped_rt_closure_t *c, const triped_rt_real_t *fixed,
+                             const triped_rt_real_t *warm, const triped_rt_real_t *mode, triped_rt_real_t *x)
+{
+    triped_rt_real_t value, value_new, damping = TRIPED_RT_CLOSURE_DAMPING_START, candidate[TRIPED_RT_CX];
+    const triped_rt_real_t *arg[3];
+    triped_rt_real_t *res[1];
+    int iteration, polish = TRIPED_RT_CLOSURE_POLISH, i, clamped;
+    triped_rt_copy(warm, x, c->nx);
+    value = triped_rt_norm(c, x, fixed);
+    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+        if (value <= c->tolerance) {
+            if (polish == 0 || value == TRIPED_RT_R(0.0)) {
+                break;
+            }
+            --polish;
+        }
+        arg[0] = x;
+        arg[1] = fixed;
+        arg[2] = &damping;
+        res[0] = candidate;
+        triped_rt_call(c->step, arg, res);
+        value_new = triped_rt_norm(c, candidate, fixed);
+        if (isfinite(value_new) && value_new < value) {
+            triped_rt_copy(candidate, x, c->nx);
+            value = value_new;
+            damping = damping * TRIPED_RT_CLOSURE_DAMPING_DOWN > TRIPED_RT_CLOSURE_DAMPING_MIN
+                ? damping * TRIPED_RT_CLOSURE_DAMPING_DOWN : TRIPED_RT_CLOSURE_DAMPING_MIN;
+        } else if (value <= c->tolerance) {
+            break;
+        } else {
+            damping = damping * TRIPED_RT_CLOSURE_DAMPING_UP < TRIPED_RT_CLOSURE_DAMPING_MAX
+                ? damping * TRIPED_RT_CLOSURE_DAMPING_UP : TRIPED_RT_CLOSURE_DAMPING_MAX;
+        }
+    }
+    if (!(value <= c->tolerance) || !triped_rt_all_finite(x, c->nx)) {
+        return 0;
+    }
+    if (c->nm > 0) {
+        triped_rt_real_t found[TRIPED_RT_CM];
+        triped_rt_mode(c, x, fixed, found);
+        for (i = 0; i < c->nm; ++i) {
+            if (mode[i] != TRIPED_RT_R(0.0) && triped_rt_sign(found[i]) != mode[i]) {
+                return 0;
+            }
+        }
+    }
+    clamped = 0;
+    for (i = 0; i < c->nx; ++i) {
+        triped_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] < lo - TRIPED_RT_LIMIT_SLACK * (TRIPED_RT_R(1.0) + triped_rt_abs(lo)) ||
+            x[i] > hi + TRIPED_RT_LIMIT_SLACK * (TRIPED_RT_R(1.0) + triped_rt_abs(hi))) {
+            return 0;
+        }
+        if (x[i] < lo || x[i] > hi) {
+            x[i] = x[i] < lo ? lo : hi;
+            clamped = 1;
+        }
+    }
+    if (clamped) {
+        return triped_rt_norm(c, x, fixed) <= c->tolerance;
+    }
+    return 1;
+}
+
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
+ * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+static int triped_rt_follow(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
+                       const triped_rt_real_t *previous, triped_rt_real_t *x)
+{
+    triped_rt_real_t start[TRIPED_RT_CX], partial[TRIPED_RT_CX], y[TRIPED_RT_CX], mode[TRIPED_RT_CM];
+    int ok, pieces, k, i;
+    for (i = 0; i < c->nf; ++i) {
+        start[i] = previous != 0 ? previous[i] : fixed[i];
+    }
+    mode[0] = TRIPED_RT_R(0.0);
+    if (c->nm > 0) {
+        triped_rt_mode(c, warm, start, mode);
+        for (i = 0; i < c->nm; ++i) {
+            mode[i] = triped_rt_sign(mode[i]);
+        }
+    }
+    ok = triped_rt_gauss_newton(c, fixed, warm, mode, x);
+    for (pieces = 2; !ok && previous != 0 && pieces <= TRIPED_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+        triped_rt_copy(warm, x, c->nx);
+        for (k = 1; k <= pieces; ++k) {
+            for (i = 0; i < c->nf; ++i) {
+                partial[i] = start[i] + (fixed[i] - start[i]) * (triped_rt_real_t)k / (triped_rt_real_t)pieces;
+            }
+            ok = triped_rt_gauss_newton(c, partial, x, mode, y);
+            if (!ok) {
+                break;
+            }
+            triped_rt_copy(y, x, c->nx);
+        }
+    }
+    return ok;
+}
+
+int triped_rt_closure_solve(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
+                       const triped_rt_real_t *previous, triped_rt_real_t *out)
+{
+    triped_rt_real_t x[TRIPED_RT_CX];
+    int ok = triped_rt_follow(c, fixed, warm, previous, x);
+    if (!ok && !(triped_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
+                 triped_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = triped_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+    }
+    if (!ok) {
+        return TRIPED_RT_ERR_NO_CLOSURE;
+    }
+    triped_rt_copy(x, out, c->nx);
+    return TRIPED_RT_OK;
+}

@@ -1,0 +1,116 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for triped.h with its prefix. Do not edit. */
+/* triped_rt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds. */
+#include <math.h>
+
+#include "triped_rt.h"
+
+void triped_rt_call(triped_rt_eval_t kernel, const triped_rt_real_t **arg, triped_rt_real_t **res)
+{
+    int iw[TRIPED_RT_MAX_IW > 0 ? TRIPED_RT_MAX_IW : 1];
+    triped_rt_real_t w[TRIPED_RT_MAX_W > 0 ? TRIPED_RT_MAX_W : 1];
+    (void)kernel(arg, res, iw, w, 0);
+}
+
+int triped_rt_all_finite(const triped_rt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+void triped_rt_copy(const triped_rt_real_t *from, triped_rt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+triped_rt_real_t triped_rt_abs(triped_rt_real_t x)
+{
+    return x < TRIPED_RT_R(0.0) ? -x : x;
+}
+
+int triped_rt_is_rigid(const triped_rt_real_t t[16])
+{
+    int i, j, k;
+    triped_rt_real_t dot, det;
+    for (i = 0; i < 3; ++i) {
+        if (triped_rt_abs(t[4 * i + 3]) > TRIPED_RT_RIGID_TOLERANCE) {
+            return 0;
+        }
+    }
+    if (triped_rt_abs(t[15] - TRIPED_RT_R(1.0)) > TRIPED_RT_RIGID_TOLERANCE) {
+        return 0;
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = i; j < 3; ++j) {
+            dot = i == j ? TRIPED_RT_R(-1.0) : TRIPED_RT_R(0.0);
+            for (k = 0; k < 3; ++k) {
+                dot += t[4 * i + k] * t[4 * j + k];
+            }
+            if (!(triped_rt_abs(dot) <= TRIPED_RT_RIGID_TOLERANCE)) {
+                return 0;
+            }
+        }
+    }
+    det = t[0] * (t[5] * t[10] - t[9] * t[6]) - t[4] * (t[1] * t[10] - t[9] * t[2])
+        + t[8] * (t[1] * t[6] - t[5] * t[2]);
+    return triped_rt_abs(det - TRIPED_RT_R(1.0)) <= TRIPED_RT_RIGID_TOLERANCE;
+}
+
+int triped_rt_ik_check(triped_rt_ik_settings_t *o)
+{
+    int i, any = 0;
+    if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
+        !isfinite(o->damping) || !isfinite(o->stall_ratio) || !triped_rt_all_finite(o->weights, 6)) {
+        return TRIPED_RT_ERR_NONFINITE;
+    }
+    if (o->max_iterations < 0 || o->max_restarts < 0 || o->stall_iterations < 1 ||
+        o->max_halvings < 0 || o->max_halvings > 30 ||
+        o->tolerance_position < TRIPED_RT_R(0.0) || o->tolerance_orientation < TRIPED_RT_R(0.0) ||
+        o->damping < TRIPED_RT_R(0.0) || o->damping > TRIPED_RT_MAX_WEIGHT ||
+        o->stall_ratio < TRIPED_RT_R(0.0) || o->stall_ratio >= TRIPED_RT_R(1.0)) {
+        return TRIPED_RT_ERR_OPTIONS;
+    }
+    for (i = 0; i < 6; ++i) {
+        if (o->weights[i] < TRIPED_RT_R(0.0) || o->weights[i] > TRIPED_RT_MAX_WEIGHT) {
+            return TRIPED_RT_ERR_OPTIONS;
+        }
+        if (o->weights[i] > TRIPED_RT_R(0.0)) {
+            any = 1;
+        }
+    }
+    if (!any) {
+        return TRIPED_RT_ERR_OPTIONS;
+    }
+    if (o->max_iterations > TRIPED_RT_MAX_ITERATIONS) {
+        o->max_iterations = TRIPED_RT_MAX_ITERATIONS;
+    }
+    if (o->max_restarts > TRIPED_RT_MAX_RESTARTS) {
+        o->max_restarts = TRIPED_RT_MAX_RESTARTS;
+    }
+    return TRIPED_RT_OK;
+}
+
+/* The first primes: Halton bases, one per coordinate (cycling beyond 20 coordinates, as the
+ * Python reference does). */
+static const int triped_rt_primes[20] = {
+    2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71
+};
+
+triped_rt_real_t triped_rt_halton(int index, int dimension)
+{
+    int base = triped_rt_primes[dimension % 20];
+    triped_rt_real_t f = TRIPED_RT_R(1.0), r = TRIPED_RT_R(0.0);
+    while (index > 0) {
+        f /= (triped_rt_real_t)base;
+        r += f * (triped_rt_real_t)(index % base);
+        index /= base;
+    }
+    return r;
+}

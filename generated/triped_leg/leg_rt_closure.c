@@ -1,0 +1,165 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for leg.h with its prefix. Do not edit. */
+/* leg_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
+ * mode, inside the limits, with continuation and a fallback to the group's build state.
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+#include <math.h>
+
+#include "leg_rt.h"
+
+#define LEG_RT_CX (LEG_RT_MAX_CLOSURE > 0 ? LEG_RT_MAX_CLOSURE : 1)
+#define LEG_RT_CM (LEG_RT_MAX_MODE > 0 ? LEG_RT_MAX_MODE : 1)
+
+static leg_rt_real_t leg_rt_sign(leg_rt_real_t x)
+{
+    return x > LEG_RT_R(0.0) ? LEG_RT_R(1.0) : (x < LEG_RT_R(0.0) ? LEG_RT_R(-1.0) : LEG_RT_R(0.0));
+}
+
+static int leg_rt_same(const leg_rt_real_t *a, const leg_rt_real_t *b, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (a[i] != b[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static leg_rt_real_t leg_rt_norm(const leg_rt_closure_t *c, const leg_rt_real_t *x,
+                             const leg_rt_real_t *fixed)
+{
+    const leg_rt_real_t *arg[2];
+    leg_rt_real_t *res[1], value;
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = &value;
+    leg_rt_call(c->norm, arg, res);
+    return value;
+}
+
+static void leg_rt_mode(const leg_rt_closure_t *c, const leg_rt_real_t *x, const leg_rt_real_t *fixed,
+                      leg_rt_real_t *signature)
+{
+    const leg_rt_real_t *arg[2];
+    leg_rt_real_t *res[1];
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = signature;
+    leg_rt_call(c->mode, arg, res);
+}
+
+/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+static int leg_rt_gauss_newton(const leg_rt_closure_t *c, const leg_rt_real_t *fixed,
+                             const leg_rt_real_t *warm, const leg_rt_real_t *mode, leg_rt_real_t *x)
+{
+    leg_rt_real_t value, value_new, damping = LEG_RT_CLOSURE_DAMPING_START, candidate[LEG_RT_CX];
+    const leg_rt_real_t *arg[3];
+    leg_rt_real_t *res[1];
+    int iteration, polish = LEG_RT_CLOSURE_POLISH, i, clamped;
+    leg_rt_copy(warm, x, c->nx);
+    value = leg_rt_norm(c, x, fixed);
+    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+        if (value <= c->tolerance) {
+            if (polish == 0 || value == LEG_RT_R(0.0)) {
+                break;
+            }
+            --polish;
+        }
+        arg[0] = x;
+        arg[1] = fixed;
+        arg[2] = &damping;
+        res[0] = candidate;
+        leg_rt_call(c->step, arg, res);
+        value_new = leg_rt_norm(c, candidate, fixed);
+        if (isfinite(value_new) && value_new < value) {
+            leg_rt_copy(candidate, x, c->nx);
+            value = value_new;
+            damping = damping * LEG_RT_CLOSURE_DAMPING_DOWN > LEG_RT_CLOSURE_DAMPING_MIN
+                ? damping * LEG_RT_CLOSURE_DAMPING_DOWN : LEG_RT_CLOSURE_DAMPING_MIN;
+        } else if (value <= c->tolerance) {
+            break;
+        } else {
+            damping = damping * LEG_RT_CLOSURE_DAMPING_UP < LEG_RT_CLOSURE_DAMPING_MAX
+                ? damping * LEG_RT_CLOSURE_DAMPING_UP : LEG_RT_CLOSURE_DAMPING_MAX;
+        }
+    }
+    if (!(value <= c->tolerance) || !leg_rt_all_finite(x, c->nx)) {
+        return 0;
+    }
+    if (c->nm > 0) {
+        leg_rt_real_t found[LEG_RT_CM];
+        leg_rt_mode(c, x, fixed, found);
+        for (i = 0; i < c->nm; ++i) {
+            if (mode[i] != LEG_RT_R(0.0) && leg_rt_sign(found[i]) != mode[i]) {
+                return 0;
+            }
+        }
+    }
+    clamped = 0;
+    for (i = 0; i < c->nx; ++i) {
+        leg_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] < lo - LEG_RT_LIMIT_SLACK * (LEG_RT_R(1.0) + leg_rt_abs(lo)) ||
+            x[i] > hi + LEG_RT_LIMIT_SLACK * (LEG_RT_R(1.0) + leg_rt_abs(hi))) {
+            return 0;
+        }
+        if (x[i] < lo || x[i] > hi) {
+            x[i] = x[i] < lo ? lo : hi;
+            clamped = 1;
+        }
+    }
+    if (clamped) {
+        return leg_rt_norm(c, x, fixed) <= c->tolerance;
+    }
+    return 1;
+}
+
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
+ * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+static int leg_rt_follow(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
+                       const leg_rt_real_t *previous, leg_rt_real_t *x)
+{
+    leg_rt_real_t start[LEG_RT_CX], partial[LEG_RT_CX], y[LEG_RT_CX], mode[LEG_RT_CM];
+    int ok, pieces, k, i;
+    for (i = 0; i < c->nf; ++i) {
+        start[i] = previous != 0 ? previous[i] : fixed[i];
+    }
+    mode[0] = LEG_RT_R(0.0);
+    if (c->nm > 0) {
+        leg_rt_mode(c, warm, start, mode);
+        for (i = 0; i < c->nm; ++i) {
+            mode[i] = leg_rt_sign(mode[i]);
+        }
+    }
+    ok = leg_rt_gauss_newton(c, fixed, warm, mode, x);
+    for (pieces = 2; !ok && previous != 0 && pieces <= LEG_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+        leg_rt_copy(warm, x, c->nx);
+        for (k = 1; k <= pieces; ++k) {
+            for (i = 0; i < c->nf; ++i) {
+                partial[i] = start[i] + (fixed[i] - start[i]) * (leg_rt_real_t)k / (leg_rt_real_t)pieces;
+            }
+            ok = leg_rt_gauss_newton(c, partial, x, mode, y);
+            if (!ok) {
+                break;
+            }
+            leg_rt_copy(y, x, c->nx);
+        }
+    }
+    return ok;
+}
+
+int leg_rt_closure_solve(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
+                       const leg_rt_real_t *previous, leg_rt_real_t *out)
+{
+    leg_rt_real_t x[LEG_RT_CX];
+    int ok = leg_rt_follow(c, fixed, warm, previous, x);
+    if (!ok && !(leg_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
+                 leg_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = leg_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+    }
+    if (!ok) {
+        return LEG_RT_ERR_NO_CLOSURE;
+    }
+    leg_rt_copy(x, out, c->nx);
+    return LEG_RT_OK;
+}

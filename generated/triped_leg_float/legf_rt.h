@@ -1,0 +1,133 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for legf.h with its prefix. Do not edit. */
+/* legf_rt.h: the tripgen C runtime -- the iterative algorithms of generated robots, written once.
+ *
+ * The damped Newton IK loop (limits, stall test, deterministic restarts) and the closure
+ * Gauss-Newton solve (assembly mode, limits, continuation, fallback) run here on the kernels of
+ * a robot, which a generated folder hands over in const descriptors. Every generated folder
+ * carries its own copy of these files with the prefix tgrt renamed to the robot's (<p>_rt), so
+ * several robots link into one image. No dynamic memory, no globals that change, no stdio; every
+ * array lives on the stack, sized by the robot's maxima in legf_rt_config.h.
+ *
+ * The Python reference (tripgen.solvers.newton, tripgen.model.closure) runs the same algorithm;
+ * its constants come from the same place (tripgen.constants) through legf_rt_config.h.
+ */
+#ifndef LEGF_RT_H
+#define LEGF_RT_H
+
+#include "legf_rt_config.h"
+
+/* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
+typedef int (*legf_rt_eval_t)(const legf_rt_real_t **arg, legf_rt_real_t **res, int *iw, legf_rt_real_t *w,
+                           int mem);
+
+/* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
+typedef struct {
+    legf_rt_eval_t norm;                /* (x, fixed) -> |g| */
+    legf_rt_eval_t step;                /* (x, fixed, damping) -> the damped Gauss-Newton step's x */
+    legf_rt_eval_t mode;                /* (x, fixed) -> assembly-mode signature[nm]; 0 if nm == 0 */
+    int nx, nf, nm;                  /* sizes of x, fixed and the signature */
+    const legf_rt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
+    const legf_rt_real_t *upper;
+    const legf_rt_real_t *fallback_x;   /* the state the group was built in: x ... */
+    const legf_rt_real_t *fallback_f;   /* ... and fixed */
+    int group;                       /* its number among the robot's closure groups */
+    legf_rt_real_t tolerance;           /* |g| at a solution */
+    int max_iterations;              /* Gauss-Newton bound of one solve */
+} legf_rt_closure_t;
+
+/* A closure group on a chain: its virtual side, solved for the chain's coordinates. */
+typedef struct {
+    const legf_rt_closure_t *virtual_side;
+    int vc_start;                    /* its first coordinate in the chain's vc */
+    int robot_vc_start;              /* ... and in the robot's (the tracking state's) vc */
+    const int *a_index;              /* its actuated coordinates in the chain's q */
+} legf_rt_closure_use_t;
+
+/* One end effector: the coordinates that move it and its kernels. */
+typedef struct {
+    int n;                           /* coordinates solved (at most LEGF_RT_MAX_N) */
+    int nq;                          /* the robot's q (at most LEGF_RT_MAX_NQ) */
+    const int *index;                /* n: their positions in the robot's q */
+    const legf_rt_real_t *q_lower;      /* nq: the robot's limits */
+    const legf_rt_real_t *q_upper;
+    legf_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
+    legf_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    legf_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    legf_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+    int nvc;                         /* closure coordinates on the chain (0: none) */
+    int n_closures;
+    const legf_rt_closure_use_t *closures;
+    const legf_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
+    const legf_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
+     * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
+    int (*mappings_defined)(const legf_rt_real_t *q_full);
+} legf_rt_chain_t;
+
+/* IK settings: the public options' fields, checked by legf_rt_ik_check. */
+typedef struct {
+    int max_iterations;
+    int max_restarts;
+    legf_rt_real_t tolerance_position;
+    legf_rt_real_t tolerance_orientation;
+    legf_rt_real_t weights[6];
+    legf_rt_real_t damping;
+    int stall_iterations;
+    legf_rt_real_t stall_ratio;
+    int max_halvings;
+} legf_rt_ik_settings_t;
+
+typedef struct {
+    int status;
+    int iterations;
+    int restarts;
+    legf_rt_real_t position_error;
+    legf_rt_real_t orientation_error;
+    unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
+} legf_rt_ik_report_t;
+
+/* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
+ * and per closure group whether it has been solved (else it starts from the generation state).
+ * Each call warm-starts from it and records what it solved. */
+typedef struct {
+    legf_rt_real_t *q;
+    legf_rt_real_t *vc;
+    int *solved;
+} legf_rt_track_t;
+
+/* Evaluate a kernel with work arrays of the robot's largest kernel (LEGF_RT_MAX_W, LEGF_RT_MAX_IW). */
+void legf_rt_call(legf_rt_eval_t kernel, const legf_rt_real_t **arg, legf_rt_real_t **res);
+void legf_rt_copy(const legf_rt_real_t *from, legf_rt_real_t *to, int n);
+legf_rt_real_t legf_rt_abs(legf_rt_real_t x);
+
+/* LEGF_RT_OK or the status of the first option out of range (iteration counts are capped). */
+int legf_rt_ik_check(legf_rt_ik_settings_t *settings);
+/* 1 if the column-major 4x4 t is a rigid transform to LEGF_RT_RIGID_TOLERANCE. */
+int legf_rt_is_rigid(const legf_rt_real_t t[16]);
+int legf_rt_all_finite(const legf_rt_real_t *x, int n);
+
+/* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
+ * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
+int legf_rt_fk(const legf_rt_chain_t *chain, const legf_rt_real_t *q, legf_rt_track_t *track,
+            legf_rt_real_t pose[16]);
+int legf_rt_jacobian(const legf_rt_chain_t *chain, const legf_rt_real_t *q, legf_rt_track_t *track,
+                  legf_rt_real_t *jac);
+/* One damped Newton step from q (settings checked); residuals at q. */
+int legf_rt_ik_step(const legf_rt_chain_t *chain, const legf_rt_real_t *q, const legf_rt_real_t target[16],
+                 const legf_rt_ik_settings_t *settings, legf_rt_real_t *q_next,
+                 legf_rt_real_t residuals[3]);
+/* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
+int legf_rt_ik(const legf_rt_chain_t *chain, const legf_rt_real_t target[16], const legf_rt_real_t *q_seed,
+            const legf_rt_ik_settings_t *settings, legf_rt_track_t *track, legf_rt_real_t *q_out,
+            legf_rt_ik_report_t *report);
+
+/* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
+ * assembly mode; where that fails, again from the group's build state. LEGF_RT_OK or
+ * LEGF_RT_ERR_NO_CLOSURE; out may alias the inputs. */
+int legf_rt_closure_solve(const legf_rt_closure_t *closure, const legf_rt_real_t *fixed,
+                       const legf_rt_real_t *warm, const legf_rt_real_t *previous, legf_rt_real_t *out);
+
+/* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
+legf_rt_real_t legf_rt_halton(int index, int dimension);
+
+#endif /* LEGF_RT_H */

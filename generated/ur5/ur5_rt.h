@@ -1,0 +1,133 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
+/* ur5_rt.h: the tripgen C runtime -- the iterative algorithms of generated robots, written once.
+ *
+ * The damped Newton IK loop (limits, stall test, deterministic restarts) and the closure
+ * Gauss-Newton solve (assembly mode, limits, continuation, fallback) run here on the kernels of
+ * a robot, which a generated folder hands over in const descriptors. Every generated folder
+ * carries its own copy of these files with the prefix tgrt renamed to the robot's (<p>_rt), so
+ * several robots link into one image. No dynamic memory, no globals that change, no stdio; every
+ * array lives on the stack, sized by the robot's maxima in ur5_rt_config.h.
+ *
+ * The Python reference (tripgen.solvers.newton, tripgen.model.closure) runs the same algorithm;
+ * its constants come from the same place (tripgen.constants) through ur5_rt_config.h.
+ */
+#ifndef UR5_RT_H
+#define UR5_RT_H
+
+#include "ur5_rt_config.h"
+
+/* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
+typedef int (*ur5_rt_eval_t)(const ur5_rt_real_t **arg, ur5_rt_real_t **res, int *iw, ur5_rt_real_t *w,
+                           int mem);
+
+/* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
+typedef struct {
+    ur5_rt_eval_t norm;                /* (x, fixed) -> |g| */
+    ur5_rt_eval_t step;                /* (x, fixed, damping) -> the damped Gauss-Newton step's x */
+    ur5_rt_eval_t mode;                /* (x, fixed) -> assembly-mode signature[nm]; 0 if nm == 0 */
+    int nx, nf, nm;                  /* sizes of x, fixed and the signature */
+    const ur5_rt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
+    const ur5_rt_real_t *upper;
+    const ur5_rt_real_t *fallback_x;   /* the state the group was built in: x ... */
+    const ur5_rt_real_t *fallback_f;   /* ... and fixed */
+    int group;                       /* its number among the robot's closure groups */
+    ur5_rt_real_t tolerance;           /* |g| at a solution */
+    int max_iterations;              /* Gauss-Newton bound of one solve */
+} ur5_rt_closure_t;
+
+/* A closure group on a chain: its virtual side, solved for the chain's coordinates. */
+typedef struct {
+    const ur5_rt_closure_t *virtual_side;
+    int vc_start;                    /* its first coordinate in the chain's vc */
+    int robot_vc_start;              /* ... and in the robot's (the tracking state's) vc */
+    const int *a_index;              /* its actuated coordinates in the chain's q */
+} ur5_rt_closure_use_t;
+
+/* One end effector: the coordinates that move it and its kernels. */
+typedef struct {
+    int n;                           /* coordinates solved (at most UR5_RT_MAX_N) */
+    int nq;                          /* the robot's q (at most UR5_RT_MAX_NQ) */
+    const int *index;                /* n: their positions in the robot's q */
+    const ur5_rt_real_t *q_lower;      /* nq: the robot's limits */
+    const ur5_rt_real_t *q_upper;
+    ur5_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
+    ur5_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    ur5_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    ur5_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+    int nvc;                         /* closure coordinates on the chain (0: none) */
+    int n_closures;
+    const ur5_rt_closure_use_t *closures;
+    const ur5_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
+    const ur5_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
+     * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
+    int (*mappings_defined)(const ur5_rt_real_t *q_full);
+} ur5_rt_chain_t;
+
+/* IK settings: the public options' fields, checked by ur5_rt_ik_check. */
+typedef struct {
+    int max_iterations;
+    int max_restarts;
+    ur5_rt_real_t tolerance_position;
+    ur5_rt_real_t tolerance_orientation;
+    ur5_rt_real_t weights[6];
+    ur5_rt_real_t damping;
+    int stall_iterations;
+    ur5_rt_real_t stall_ratio;
+    int max_halvings;
+} ur5_rt_ik_settings_t;
+
+typedef struct {
+    int status;
+    int iterations;
+    int restarts;
+    ur5_rt_real_t position_error;
+    ur5_rt_real_t orientation_error;
+    unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
+} ur5_rt_ik_report_t;
+
+/* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
+ * and per closure group whether it has been solved (else it starts from the generation state).
+ * Each call warm-starts from it and records what it solved. */
+typedef struct {
+    ur5_rt_real_t *q;
+    ur5_rt_real_t *vc;
+    int *solved;
+} ur5_rt_track_t;
+
+/* Evaluate a kernel with work arrays of the robot's largest kernel (UR5_RT_MAX_W, UR5_RT_MAX_IW). */
+void ur5_rt_call(ur5_rt_eval_t kernel, const ur5_rt_real_t **arg, ur5_rt_real_t **res);
+void ur5_rt_copy(const ur5_rt_real_t *from, ur5_rt_real_t *to, int n);
+ur5_rt_real_t ur5_rt_abs(ur5_rt_real_t x);
+
+/* UR5_RT_OK or the status of the first option out of range (iteration counts are capped). */
+int ur5_rt_ik_check(ur5_rt_ik_settings_t *settings);
+/* 1 if the column-major 4x4 t is a rigid transform to UR5_RT_RIGID_TOLERANCE. */
+int ur5_rt_is_rigid(const ur5_rt_real_t t[16]);
+int ur5_rt_all_finite(const ur5_rt_real_t *x, int n);
+
+/* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
+ * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
+int ur5_rt_fk(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+            ur5_rt_real_t pose[16]);
+int ur5_rt_jacobian(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+                  ur5_rt_real_t *jac);
+/* One damped Newton step from q (settings checked); residuals at q. */
+int ur5_rt_ik_step(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, const ur5_rt_real_t target[16],
+                 const ur5_rt_ik_settings_t *settings, ur5_rt_real_t *q_next,
+                 ur5_rt_real_t residuals[3]);
+/* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
+int ur5_rt_ik(const ur5_rt_chain_t *chain, const ur5_rt_real_t target[16], const ur5_rt_real_t *q_seed,
+            const ur5_rt_ik_settings_t *settings, ur5_rt_track_t *track, ur5_rt_real_t *q_out,
+            ur5_rt_ik_report_t *report);
+
+/* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
+ * assembly mode; where that fails, again from the group's build state. UR5_RT_OK or
+ * UR5_RT_ERR_NO_CLOSURE; out may alias the inputs. */
+int ur5_rt_closure_solve(const ur5_rt_closure_t *closure, const ur5_rt_real_t *fixed,
+                       const ur5_rt_real_t *warm, const ur5_rt_real_t *previous, ur5_rt_real_t *out);
+
+/* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
+ur5_rt_real_t ur5_rt_halton(int index, int dimension);
+
+#endif /* UR5_RT_H */

@@ -1,0 +1,165 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
+/* ur5_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
+ * mode, inside the limits, with continuation and a fallback to the group's build state.
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+#include <math.h>
+
+#include "ur5_rt.h"
+
+#define UR5_RT_CX (UR5_RT_MAX_CLOSURE > 0 ? UR5_RT_MAX_CLOSURE : 1)
+#define UR5_RT_CM (UR5_RT_MAX_MODE > 0 ? UR5_RT_MAX_MODE : 1)
+
+static ur5_rt_real_t ur5_rt_sign(ur5_rt_real_t x)
+{
+    return x > UR5_RT_R(0.0) ? UR5_RT_R(1.0) : (x < UR5_RT_R(0.0) ? UR5_RT_R(-1.0) : UR5_RT_R(0.0));
+}
+
+static int ur5_rt_same(const ur5_rt_real_t *a, const ur5_rt_real_t *b, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (a[i] != b[i]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static ur5_rt_real_t ur5_rt_norm(const ur5_rt_closure_t *c, const ur5_rt_real_t *x,
+                             const ur5_rt_real_t *fixed)
+{
+    const ur5_rt_real_t *arg[2];
+    ur5_rt_real_t *res[1], value;
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = &value;
+    ur5_rt_call(c->norm, arg, res);
+    return value;
+}
+
+static void ur5_rt_mode(const ur5_rt_closure_t *c, const ur5_rt_real_t *x, const ur5_rt_real_t *fixed,
+                      ur5_rt_real_t *signature)
+{
+    const ur5_rt_real_t *arg[2];
+    ur5_rt_real_t *res[1];
+    arg[0] = x;
+    arg[1] = fixed;
+    res[0] = signature;
+    ur5_rt_call(c->mode, arg, res);
+}
+
+/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed,
+                             const ur5_rt_real_t *warm, const ur5_rt_real_t *mode, ur5_rt_real_t *x)
+{
+    ur5_rt_real_t value, value_new, damping = UR5_RT_CLOSURE_DAMPING_START, candidate[UR5_RT_CX];
+    const ur5_rt_real_t *arg[3];
+    ur5_rt_real_t *res[1];
+    int iteration, polish = UR5_RT_CLOSURE_POLISH, i, clamped;
+    ur5_rt_copy(warm, x, c->nx);
+    value = ur5_rt_norm(c, x, fixed);
+    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+        if (value <= c->tolerance) {
+            if (polish == 0 || value == UR5_RT_R(0.0)) {
+                break;
+            }
+            --polish;
+        }
+        arg[0] = x;
+        arg[1] = fixed;
+        arg[2] = &damping;
+        res[0] = candidate;
+        ur5_rt_call(c->step, arg, res);
+        value_new = ur5_rt_norm(c, candidate, fixed);
+        if (isfinite(value_new) && value_new < value) {
+            ur5_rt_copy(candidate, x, c->nx);
+            value = value_new;
+            damping = damping * UR5_RT_CLOSURE_DAMPING_DOWN > UR5_RT_CLOSURE_DAMPING_MIN
+                ? damping * UR5_RT_CLOSURE_DAMPING_DOWN : UR5_RT_CLOSURE_DAMPING_MIN;
+        } else if (value <= c->tolerance) {
+            break;
+        } else {
+            damping = damping * UR5_RT_CLOSURE_DAMPING_UP < UR5_RT_CLOSURE_DAMPING_MAX
+                ? damping * UR5_RT_CLOSURE_DAMPING_UP : UR5_RT_CLOSURE_DAMPING_MAX;
+        }
+    }
+    if (!(value <= c->tolerance) || !ur5_rt_all_finite(x, c->nx)) {
+        return 0;
+    }
+    if (c->nm > 0) {
+        ur5_rt_real_t found[UR5_RT_CM];
+        ur5_rt_mode(c, x, fixed, found);
+        for (i = 0; i < c->nm; ++i) {
+            if (mode[i] != UR5_RT_R(0.0) && ur5_rt_sign(found[i]) != mode[i]) {
+                return 0;
+            }
+        }
+    }
+    clamped = 0;
+    for (i = 0; i < c->nx; ++i) {
+        ur5_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] < lo - UR5_RT_LIMIT_SLACK * (UR5_RT_R(1.0) + ur5_rt_abs(lo)) ||
+            x[i] > hi + UR5_RT_LIMIT_SLACK * (UR5_RT_R(1.0) + ur5_rt_abs(hi))) {
+            return 0;
+        }
+        if (x[i] < lo || x[i] > hi) {
+            x[i] = x[i] < lo ? lo : hi;
+            clamped = 1;
+        }
+    }
+    if (clamped) {
+        return ur5_rt_norm(c, x, fixed) <= c->tolerance;
+    }
+    return 1;
+}
+
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
+ * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
+                       const ur5_rt_real_t *previous, ur5_rt_real_t *x)
+{
+    ur5_rt_real_t start[UR5_RT_CX], partial[UR5_RT_CX], y[UR5_RT_CX], mode[UR5_RT_CM];
+    int ok, pieces, k, i;
+    for (i = 0; i < c->nf; ++i) {
+        start[i] = previous != 0 ? previous[i] : fixed[i];
+    }
+    mode[0] = UR5_RT_R(0.0);
+    if (c->nm > 0) {
+        ur5_rt_mode(c, warm, start, mode);
+        for (i = 0; i < c->nm; ++i) {
+            mode[i] = ur5_rt_sign(mode[i]);
+        }
+    }
+    ok = ur5_rt_gauss_newton(c, fixed, warm, mode, x);
+    for (pieces = 2; !ok && previous != 0 && pieces <= UR5_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+        ur5_rt_copy(warm, x, c->nx);
+        for (k = 1; k <= pieces; ++k) {
+            for (i = 0; i < c->nf; ++i) {
+                partial[i] = start[i] + (fixed[i] - start[i]) * (ur5_rt_real_t)k / (ur5_rt_real_t)pieces;
+            }
+            ok = ur5_rt_gauss_newton(c, partial, x, mode, y);
+            if (!ok) {
+                break;
+            }
+            ur5_rt_copy(y, x, c->nx);
+        }
+    }
+    return ok;
+}
+
+int ur5_rt_closure_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
+                       const ur5_rt_real_t *previous, ur5_rt_real_t *out)
+{
+    ur5_rt_real_t x[UR5_RT_CX];
+    int ok = ur5_rt_follow(c, fixed, warm, previous, x);
+    if (!ok && !(ur5_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
+                 ur5_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = ur5_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+    }
+    if (!ok) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    ur5_rt_copy(x, out, c->nx);
+    return UR5_RT_OK;
+}

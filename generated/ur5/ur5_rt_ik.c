@@ -1,0 +1,562 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
+/* ur5_rt_ik.c: forward kinematics, Jacobians and the damped Newton IK of one chain.
+ *
+ * The step (weighted Levenberg-Marquardt with error-dependent damping, after Sugihara 2011),
+ * with e = W err and J~ = W J, the columns of coordinates at a limit that J~^T e pushes further
+ * out set to zero, and lambda = e^T e / 2 + damping:
+ *     dq = J~^T (J~ J~^T + lambda I)^-1 e     (m x m, m = rows of non-zero weight), or
+ *     dq = (J~^T J~ + lambda I)^-1 J~^T e     (n x n) where fewer coordinates than rows,
+ * the same step either way; its cost grows linearly with the coordinates. q_next is
+ * q + dq clamped into the limits. tripgen.solvers.dls runs the same step in Python. */
+#include <math.h>
+
+#include "ur5_rt.h"
+
+#define UR5_RT_N (UR5_RT_MAX_N > 0 ? UR5_RT_MAX_N : 1)
+#define UR5_RT_VC (UR5_RT_MAX_VC > 0 ? UR5_RT_MAX_VC : 1)
+#define UR5_RT_NQ (UR5_RT_MAX_NQ > 0 ? UR5_RT_MAX_NQ : 1)
+#define UR5_RT_PI UR5_RT_R(3.14159265358979323846)
+
+/* ---- the chain's coordinates and closures ------------------------------------------------- */
+
+static void ur5_rt_gather(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, ur5_rt_real_t *local)
+{
+    int i;
+    for (i = 0; i < c->n; ++i) {
+        local[i] = q[c->index[i]];
+    }
+}
+
+/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
+ * q_previous (chain-local vectors); each group instead from the tracking state where that has
+ * it, and from the generation state where neither is given. */
+static int ur5_rt_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc_warm,
+                         const ur5_rt_real_t *q_previous, const ur5_rt_track_t *track,
+                         ur5_rt_real_t *vc)
+{
+    int u, i;
+    for (u = 0; u < c->n_closures; ++u) {
+        const ur5_rt_closure_use_t *use = &c->closures[u];
+        const ur5_rt_closure_t *side = use->virtual_side;
+        ur5_rt_real_t a[UR5_RT_VC + UR5_RT_N], previous[UR5_RT_VC + UR5_RT_N];
+        const ur5_rt_real_t *warm;
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+        }
+        if (vc_warm != 0) {
+            warm = vc_warm + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = q_previous[use->a_index[i]];
+            }
+        } else if (track != 0 && track->solved[side->group]) {
+            warm = track->vc + use->robot_vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->q[c->index[use->a_index[i]]];
+            }
+        } else {
+            warm = c->initial_vc + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = c->initial_q[use->a_index[i]];
+            }
+        }
+        if (ur5_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != UR5_RT_OK) {
+            return UR5_RT_ERR_NO_CLOSURE;
+        }
+    }
+    return UR5_RT_OK;
+}
+
+/* Record the chain's solved closures in the tracking state. */
+static void ur5_rt_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                        ur5_rt_track_t *track)
+{
+    int u, i;
+    if (track == 0) {
+        return;
+    }
+    for (u = 0; u < c->n_closures; ++u) {
+        const ur5_rt_closure_use_t *use = &c->closures[u];
+        const ur5_rt_closure_t *side = use->virtual_side;
+        for (i = 0; i < side->nf; ++i) {
+            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+        }
+        ur5_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        track->solved[side->group] = 1;
+    }
+}
+
+/* The status of a non-finite result at the robot's q: outside a mapping's domain, or an
+ * overflow of the real type. */
+static int ur5_rt_nonfinite(const ur5_rt_chain_t *c, const ur5_rt_real_t *q)
+{
+    if (c->mappings_defined != 0 && !c->mappings_defined(q)) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    return UR5_RT_ERR_NONFINITE;
+}
+
+static void ur5_rt_kernel(ur5_rt_eval_t kernel, const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
+                        const ur5_rt_real_t *vc, const ur5_rt_real_t *target, ur5_rt_real_t *out0,
+                        ur5_rt_real_t *out1)
+{
+    const ur5_rt_real_t *arg[3];
+    ur5_rt_real_t *res[2];
+    int k = 0;
+    arg[k++] = q;
+    if (c->nvc > 0) {
+        arg[k++] = vc;
+    }
+    arg[k] = target;
+    res[0] = out0;
+    res[1] = out1;
+    ur5_rt_call(kernel, arg, res);
+}
+
+/* ---- forward kinematics and Jacobians ----------------------------------------------------- */
+
+int ur5_rt_fk(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+            ur5_rt_real_t pose[16])
+{
+    ur5_rt_real_t local[UR5_RT_N], vc[UR5_RT_VC], out[16];
+    if (q == 0 || pose == 0) {
+        return UR5_RT_ERR_NULL;
+    }
+    if (!ur5_rt_all_finite(q, c->nq)) {
+        return UR5_RT_ERR_NONFINITE;
+    }
+    ur5_rt_gather(c, q, local);
+    if (ur5_rt_closures(c, local, 0, 0, track, vc) != UR5_RT_OK) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    ur5_rt_kernel(c->fk, c, local, vc, 0, out, 0);
+    if (!ur5_rt_all_finite(out, 16)) {
+        return ur5_rt_nonfinite(c, q);
+    }
+    ur5_rt_record(c, local, vc, track);
+    ur5_rt_copy(out, pose, 16);
+    return UR5_RT_OK;
+}
+
+int ur5_rt_jacobian(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+                  ur5_rt_real_t *jac)
+{
+    ur5_rt_real_t local[UR5_RT_N], vc[UR5_RT_VC], out[6 * UR5_RT_N];
+    int i, r;
+    if (q == 0 || jac == 0) {
+        return UR5_RT_ERR_NULL;
+    }
+    if (!ur5_rt_all_finite(q, c->nq)) {
+        return UR5_RT_ERR_NONFINITE;
+    }
+    ur5_rt_gather(c, q, local);
+    if (ur5_rt_closures(c, local, 0, 0, track, vc) != UR5_RT_OK) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    ur5_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
+    if (!ur5_rt_all_finite(out, 6 * c->n)) {
+        return ur5_rt_nonfinite(c, q);
+    }
+    ur5_rt_record(c, local, vc, track);
+    /* q may alias jac: it is read above, jac written only here */
+    for (i = 0; i < 6 * c->nq; ++i) {
+        jac[i] = UR5_RT_R(0.0);
+    }
+    for (i = 0; i < c->n; ++i) {
+        for (r = 0; r < 6; ++r) {
+            jac[6 * c->index[i] + r] = out[6 * i + r];
+        }
+    }
+    return UR5_RT_OK;
+}
+
+/* ---- the step -------------------------------------------------------------------------------- */
+
+/* (position error, orientation error) over the axes of non-zero weight, and |W err|. */
+static void ur5_rt_residuals(const ur5_rt_real_t err[6], const ur5_rt_real_t w[6], ur5_rt_real_t res[3])
+{
+    ur5_rt_real_t p = UR5_RT_R(0.0), o = UR5_RT_R(0.0), e = UR5_RT_R(0.0);
+    int i;
+    for (i = 0; i < 3; ++i) {
+        if (w[i] > UR5_RT_R(0.0)) {
+            p += err[i] * err[i];
+        }
+        if (w[3 + i] > UR5_RT_R(0.0)) {
+            o += err[3 + i] * err[3 + i];
+        }
+    }
+    for (i = 0; i < 6; ++i) {
+        e += (w[i] * err[i]) * (w[i] * err[i]);
+    }
+    res[0] = UR5_RT_SQRT(p);
+    res[1] = UR5_RT_SQRT(o);
+    res[2] = UR5_RT_SQRT(e);
+}
+
+/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
+ * by its Cholesky factor); 0 if a is not numerically positive definite. */
+static int ur5_rt_cholesky_solve(ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
+{
+    int i, j, l;
+    for (j = 0; j < k; ++j) {
+        ur5_rt_real_t d = a[j * k + j];
+        for (l = 0; l < j; ++l) {
+            d -= a[j * k + l] * a[j * k + l];
+        }
+        if (!(d > UR5_RT_R(0.0)) || !isfinite(d)) {
+            return 0;
+        }
+        d = UR5_RT_SQRT(d);
+        a[j * k + j] = d;
+        for (i = j + 1; i < k; ++i) {
+            ur5_rt_real_t s = a[i * k + j];
+            for (l = 0; l < j; ++l) {
+                s -= a[i * k + l] * a[j * k + l];
+            }
+            a[i * k + j] = s / d;
+        }
+    }
+    for (i = 0; i < k; ++i) {
+        ur5_rt_real_t s = b[i];
+        for (l = 0; l < i; ++l) {
+            s -= a[i * k + l] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    for (i = k - 1; i >= 0; --i) {
+        ur5_rt_real_t s = b[i];
+        for (l = i + 1; l < k; ++l) {
+            s -= a[l * k + i] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    return 1;
+}
+
+/* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
+ * (column-major); see the top of this file. */
+static void ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6],
+                          const ur5_rt_real_t *jac, const ur5_rt_real_t w[6],
+                          const ur5_rt_real_t *lower, const ur5_rt_real_t *upper,
+                          ur5_rt_real_t damping_min, ur5_rt_real_t *q_next)
+{
+    ur5_rt_real_t e[6], lambda = UR5_RT_R(0.0), step[UR5_RT_N], movable[UR5_RT_N] = {UR5_RT_R(0.0)};
+    ur5_rt_real_t a[(6 > UR5_RT_N ? 6 : UR5_RT_N) * (6 > UR5_RT_N ? 6 : UR5_RT_N)];
+    ur5_rt_real_t b[6 > UR5_RT_N ? 6 : UR5_RT_N];
+    int rows[6], m = 0, i, j, r, k;
+    for (r = 0; r < 6; ++r) {
+        e[r] = w[r] * err[r];
+        if (w[r] > UR5_RT_R(0.0)) {
+            rows[m++] = r;
+        }
+    }
+    for (r = 0; r < 6; ++r) {
+        lambda += e[r] * e[r];
+    }
+    lambda = UR5_RT_R(0.5) * lambda + damping_min;
+    for (i = 0; i < n; ++i) {
+        ur5_rt_real_t descent = UR5_RT_R(0.0);
+        for (r = 0; r < 6; ++r) {
+            descent += w[r] * jac[6 * i + r] * e[r];
+        }
+        movable[i] = ((q[i] <= lower[i] && descent < UR5_RT_R(0.0)) ||
+                   (q[i] >= upper[i] && descent > UR5_RT_R(0.0))) ? UR5_RT_R(0.0) : UR5_RT_R(1.0);
+        step[i] = UR5_RT_R(0.0);
+    }
+    if (n >= m) {
+        k = m;
+        for (i = 0; i < m; ++i) {
+            for (j = 0; j <= i; ++j) {
+                ur5_rt_real_t s = UR5_RT_R(0.0);
+                ur5_rt_real_t wi = w[rows[i]], wj = w[rows[j]];
+                for (r = 0; r < n; ++r) {
+                    s += movable[r] * (wi * jac[6 * r + rows[i]]) * (wj * jac[6 * r + rows[j]]);
+                }
+                a[i * k + j] = a[j * k + i] = s + (i == j ? lambda : UR5_RT_R(0.0));
+            }
+            b[i] = e[rows[i]];
+        }
+        if (ur5_rt_cholesky_solve(a, b, k)) {
+            for (r = 0; r < n; ++r) {
+                ur5_rt_real_t s = UR5_RT_R(0.0);
+                for (i = 0; i < m; ++i) {
+                    s += (w[rows[i]] * jac[6 * r + rows[i]]) * b[i];
+                }
+                step[r] = movable[r] * s;
+            }
+        }
+    } else {
+        k = n;
+        for (i = 0; i < n; ++i) {
+            for (j = 0; j <= i; ++j) {
+                ur5_rt_real_t s = UR5_RT_R(0.0);
+                for (r = 0; r < m; ++r) {
+                    ur5_rt_real_t wr = w[rows[r]];
+                    s += (wr * jac[6 * i + rows[r]]) * (wr * jac[6 * j + rows[r]]);
+                }
+                a[i * k + j] = a[j * k + i] = movable[i] * movable[j] * s +
+                                              (i == j ? lambda : UR5_RT_R(0.0));
+            }
+            b[i] = UR5_RT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                b[i] += (w[rows[r]] * jac[6 * i + rows[r]]) * e[rows[r]];
+            }
+            b[i] *= movable[i];
+        }
+        if (ur5_rt_cholesky_solve(a, b, k)) {
+            for (i = 0; i < n; ++i) {
+                step[i] = b[i];
+            }
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        ur5_rt_real_t x = q[i] + step[i];
+        q_next[i] = x < lower[i] ? lower[i] : (x > upper[i] ? upper[i] : x);
+    }
+}
+
+static void ur5_rt_project(const ur5_rt_chain_t *c, ur5_rt_real_t *q)
+{
+    ur5_rt_real_t projected[UR5_RT_N];
+    const ur5_rt_real_t *arg[1];
+    ur5_rt_real_t *res[1];
+    if (c->project == 0) {
+        return;
+    }
+    arg[0] = q;
+    res[0] = projected;
+    ur5_rt_call(c->project, arg, res);
+    ur5_rt_copy(projected, q, c->n);
+}
+
+/* The chain's limits (local). */
+static void ur5_rt_limits(const ur5_rt_chain_t *c, ur5_rt_real_t *lower, ur5_rt_real_t *upper)
+{
+    int i;
+    for (i = 0; i < c->n; ++i) {
+        lower[i] = c->q_lower[c->index[i]];
+        upper[i] = c->q_upper[c->index[i]];
+    }
+}
+
+/* One step at the chain-local q with solved closures vc: q_next and the residuals at q. */
+static void ur5_rt_step_at(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                         const ur5_rt_real_t target[16], const ur5_rt_ik_settings_t *s,
+                         const ur5_rt_real_t *lower, const ur5_rt_real_t *upper,
+                         ur5_rt_real_t *q_next, ur5_rt_real_t residuals[3])
+{
+    ur5_rt_real_t err[6], jac[6 * UR5_RT_N];
+    ur5_rt_kernel(c->terms, c, q, vc, target, err, jac);
+    ur5_rt_residuals(err, s->weights, residuals);
+    ur5_rt_dls_step(c->n, q, err, jac, s->weights, lower, upper, s->damping, q_next);
+}
+
+static int ur5_rt_ik_inputs(const ur5_rt_real_t *target, const ur5_rt_real_t *q, int nq,
+                          ur5_rt_ik_settings_t *s)
+{
+    int status;
+    if (!ur5_rt_all_finite(target, 16) || !ur5_rt_all_finite(q, nq)) {
+        return UR5_RT_ERR_NONFINITE;
+    }
+    status = ur5_rt_ik_check(s);
+    if (status != UR5_RT_OK) {
+        return status;
+    }
+    return ur5_rt_is_rigid(target) ? UR5_RT_OK : UR5_RT_ERR_NOT_RIGID;
+}
+
+int ur5_rt_ik_step(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t target[16],
+                 const ur5_rt_ik_settings_t *settings, ur5_rt_real_t *q_next,
+                 ur5_rt_real_t residuals[3])
+{
+    ur5_rt_ik_settings_t s;
+    ur5_rt_real_t local[UR5_RT_N], next[UR5_RT_N], lower[UR5_RT_N], upper[UR5_RT_N], vc[UR5_RT_VC];
+    ur5_rt_real_t t[16], res[3];
+    int i, status;
+    if (q == 0 || target == 0 || q_next == 0 || residuals == 0) {
+        return UR5_RT_ERR_NULL;
+    }
+    s = *settings;
+    status = ur5_rt_ik_inputs(target, q, c->nq, &s);
+    if (status != UR5_RT_OK) {
+        return status;
+    }
+    ur5_rt_copy(target, t, 16);   /* the outputs may alias the inputs */
+    ur5_rt_gather(c, q, local);
+    ur5_rt_limits(c, lower, upper);
+    if (ur5_rt_closures(c, local, 0, 0, 0, vc) != UR5_RT_OK) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    ur5_rt_step_at(c, local, vc, t, &s, lower, upper, next, res);
+    ur5_rt_project(c, next);
+    if (!ur5_rt_all_finite(res, 3) || !ur5_rt_all_finite(next, c->n)) {
+        return ur5_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
+    }
+    for (i = 0; i < c->nq; ++i) {
+        q_next[i] = q[i];
+    }
+    for (i = 0; i < c->n; ++i) {
+        q_next[c->index[i]] = next[i];
+    }
+    ur5_rt_copy(res, residuals, 3);
+    return UR5_RT_OK;
+}
+
+/* ---- the IK loop ----------------------------------------------------------------------------- */
+
+static void ur5_rt_report_error(ur5_rt_ik_report_t *report, int status)
+{
+    report->status = status;
+    report->iterations = 0;
+    report->restarts = 0;
+    report->position_error = UR5_RT_HUGE;
+    report->orientation_error = UR5_RT_HUGE;
+    report->active_limits = 0UL;
+}
+
+/* Restart seed 'attempt' (>= 1): the Halton point of the limits box, [-pi, pi] where a bound is
+ * missing or beyond UR5_RT_SAMPLING_BOUND (as tripgen.solvers.targets.sampling_box). */
+static void ur5_rt_restart_seed(int n, int attempt, const ur5_rt_real_t *lower,
+                              const ur5_rt_real_t *upper, ur5_rt_real_t *q)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        ur5_rt_real_t lo = ur5_rt_abs(lower[i]) <= UR5_RT_SAMPLING_BOUND ? lower[i] : -UR5_RT_PI;
+        ur5_rt_real_t hi = ur5_rt_abs(upper[i]) <= UR5_RT_SAMPLING_BOUND ? upper[i] : UR5_RT_PI;
+        lo = lo > lower[i] ? lo : lower[i];
+        lo = lo < upper[i] ? lo : upper[i];
+        hi = hi < upper[i] ? hi : upper[i];
+        hi = hi > lo ? hi : lo;
+        q[i] = lo + ur5_rt_halton(attempt, i) * (hi - lo);
+    }
+}
+
+int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_real_t target[16], const ur5_rt_real_t *q_seed,
+            const ur5_rt_ik_settings_t *settings, ur5_rt_track_t *track, ur5_rt_real_t *q_out,
+            ur5_rt_ik_report_t *report)
+{
+    ur5_rt_ik_settings_t o;
+    ur5_rt_real_t q[UR5_RT_N], next[UR5_RT_N], best[UR5_RT_N], lower[UR5_RT_N], upper[UR5_RT_N];
+    ur5_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
+    ur5_rt_real_t vc[UR5_RT_VC], vc_next[UR5_RT_VC], best_vc[UR5_RT_VC];
+    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
+    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    if (target == 0 || q_seed == 0 || q_out == 0) {
+        ur5_rt_report_error(report, UR5_RT_ERR_NULL);
+        return UR5_RT_ERR_NULL;
+    }
+    o = *settings;
+    status = ur5_rt_ik_inputs(target, q_seed, c->nq, &o);
+    if (status != UR5_RT_OK) {
+        ur5_rt_report_error(report, status);
+        return status;
+    }
+    ur5_rt_copy(target, t, 16);   /* q_out may alias target */
+    for (i = 0; i < c->nq; ++i) {
+        ur5_rt_real_t x = q_seed[i], lo = c->q_lower[i], hi = c->q_upper[i];
+        q_out[i] = x < lo ? lo : (x > hi ? hi : x);
+    }
+    ur5_rt_gather(c, q_out, q);
+    ur5_rt_limits(c, lower, upper);
+    ur5_rt_copy(q, best, c->n);
+    best_residuals[0] = best_residuals[1] = best_residuals[2] = UR5_RT_HUGE;
+    residuals[0] = residuals[1] = residuals[2] = UR5_RT_HUGE;
+    for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
+        if (attempt > 0) {
+            ++restarts;
+            ur5_rt_restart_seed(c->n, attempt, lower, upper, q);
+        }
+        ur5_rt_project(c, q);
+        /* the first attempt starts from the tracking state where there is one */
+        if (ur5_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != UR5_RT_OK) {
+            continue;
+        }
+        stall_best = UR5_RT_HUGE;
+        stall_count = 0;
+        for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
+            ur5_rt_step_at(c, q, vc, t, &o, lower, upper, next, residuals);
+            if (!isfinite(residuals[2])) {
+                /* an overflow if the mechanism takes q, else outside a mapping's domain */
+                if (iteration == 0 && !overflow) {
+                    ur5_rt_real_t full[UR5_RT_NQ];
+                    ur5_rt_copy(q_out, full, c->nq);
+                    for (i = 0; i < c->n; ++i) {
+                        full[c->index[i]] = q[i];
+                    }
+                    overflow = ur5_rt_nonfinite(c, full) == UR5_RT_ERR_NONFINITE;
+                }
+                break;
+            }
+            if (!have_best || residuals[2] < best_residuals[2]) {
+                have_best = 1;
+                ur5_rt_copy(q, best, c->n);
+                ur5_rt_copy(vc, best_vc, c->nvc);
+                ur5_rt_copy(residuals, best_residuals, 3);
+            }
+            if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
+                converged = 1;
+                break;
+            }
+            if (residuals[2] < (UR5_RT_R(1.0) - o.stall_ratio) * stall_best) {
+                stall_best = residuals[2];
+                stall_count = 0;
+            } else if (++stall_count >= o.stall_iterations) {
+                break;
+            }
+            if (iteration == o.max_iterations) {
+                break;
+            }
+            ++iterations;
+            ur5_rt_project(c, next);
+            if (!ur5_rt_all_finite(next, c->n)) {
+                break;
+            }
+            if (c->nvc > 0) {
+                /* the mechanism must close at the new state: halve the step until it does */
+                closed = 0;
+                for (halving = 0; halving <= o.max_halvings; ++halving) {
+                    if (ur5_rt_closures(c, next, vc, q, 0, vc_next) == UR5_RT_OK) {
+                        closed = 1;
+                        break;
+                    }
+                    for (i = 0; i < c->n; ++i) {
+                        next[i] = UR5_RT_R(0.5) * (q[i] + next[i]);
+                    }
+                }
+                if (!closed) {
+                    break;
+                }
+                ur5_rt_copy(vc_next, vc, c->nvc);
+            }
+            ur5_rt_copy(next, q, c->n);
+        }
+    }
+    if (!have_best) {
+        /* the weighted error overflows, or no seed the mechanism can take: q_out holds the
+         * clamped seed */
+        status = overflow ? UR5_RT_ERR_NONFINITE : UR5_RT_ERR_NO_CLOSURE;
+        ur5_rt_report_error(report, status);
+        return status;
+    }
+    if (converged) {
+        ur5_rt_copy(q, best, c->n);
+        ur5_rt_copy(vc, best_vc, c->nvc);
+        ur5_rt_copy(residuals, best_residuals, 3);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q_out[c->index[i]] = best[i];
+    }
+    ur5_rt_record(c, best, best_vc, track);
+    status = converged ? UR5_RT_OK : UR5_RT_ERR_NOT_CONVERGED;
+    report->status = status;
+    report->iterations = iterations;
+    report->restarts = restarts;
+    report->position_error = best_residuals[0];
+    report->orientation_error = best_residuals[1];
+    report->active_limits = 0UL;
+    for (i = 0; i < c->nq && i < 32; ++i) {
+        if (q_out[i] <= c->q_lower[i] || q_out[i] >= c->q_upper[i]) {
+            report->active_limits |= 1UL << i;
+        }
+    }
+    return status;
+}

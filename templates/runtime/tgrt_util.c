@@ -1,0 +1,115 @@
+/* tgrt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds. */
+#include <math.h>
+
+#include "tgrt.h"
+
+void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res)
+{
+    int iw[TGRT_MAX_IW > 0 ? TGRT_MAX_IW : 1];
+    tgrt_real_t w[TGRT_MAX_W > 0 ? TGRT_MAX_W : 1];
+    (void)kernel(arg, res, iw, w, 0);
+}
+
+int tgrt_all_finite(const tgrt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+tgrt_real_t tgrt_abs(tgrt_real_t x)
+{
+    return x < TGRT_R(0.0) ? -x : x;
+}
+
+int tgrt_is_rigid(const tgrt_real_t t[16])
+{
+    int i, j, k;
+    tgrt_real_t dot, det;
+    for (i = 0; i < 3; ++i) {
+        if (tgrt_abs(t[4 * i + 3]) > TGRT_RIGID_TOLERANCE) {
+            return 0;
+        }
+    }
+    if (tgrt_abs(t[15] - TGRT_R(1.0)) > TGRT_RIGID_TOLERANCE) {
+        return 0;
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = i; j < 3; ++j) {
+            dot = i == j ? TGRT_R(-1.0) : TGRT_R(0.0);
+            for (k = 0; k < 3; ++k) {
+                dot += t[4 * i + k] * t[4 * j + k];
+            }
+            if (!(tgrt_abs(dot) <= TGRT_RIGID_TOLERANCE)) {
+                return 0;
+            }
+        }
+    }
+    det = t[0] * (t[5] * t[10] - t[9] * t[6]) - t[4] * (t[1] * t[10] - t[9] * t[2])
+        + t[8] * (t[1] * t[6] - t[5] * t[2]);
+    return tgrt_abs(det - TGRT_R(1.0)) <= TGRT_RIGID_TOLERANCE;
+}
+
+int tgrt_ik_check(tgrt_ik_settings_t *o)
+{
+    int i, any = 0;
+    if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
+        !isfinite(o->damping) || !isfinite(o->stall_ratio) || !tgrt_all_finite(o->weights, 6)) {
+        return TGRT_ERR_NONFINITE;
+    }
+    if (o->max_iterations < 0 || o->max_restarts < 0 || o->stall_iterations < 1 ||
+        o->max_halvings < 0 || o->max_halvings > 30 ||
+        o->tolerance_position < TGRT_R(0.0) || o->tolerance_orientation < TGRT_R(0.0) ||
+        o->damping < TGRT_R(0.0) || o->damping > TGRT_MAX_WEIGHT ||
+        o->stall_ratio < TGRT_R(0.0) || o->stall_ratio >= TGRT_R(1.0)) {
+        return TGRT_ERR_OPTIONS;
+    }
+    for (i = 0; i < 6; ++i) {
+        if (o->weights[i] < TGRT_R(0.0) || o->weights[i] > TGRT_MAX_WEIGHT) {
+            return TGRT_ERR_OPTIONS;
+        }
+        if (o->weights[i] > TGRT_R(0.0)) {
+            any = 1;
+        }
+    }
+    if (!any) {
+        return TGRT_ERR_OPTIONS;
+    }
+    if (o->max_iterations > TGRT_MAX_ITERATIONS) {
+        o->max_iterations = TGRT_MAX_ITERATIONS;
+    }
+    if (o->max_restarts > TGRT_MAX_RESTARTS) {
+        o->max_restarts = TGRT_MAX_RESTARTS;
+    }
+    return TGRT_OK;
+}
+
+/* The first primes: Halton bases, one per coordinate (cycling beyond 20 coordinates, as the
+ * Python reference does). */
+static const int tgrt_primes[20] = {
+    2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71
+};
+
+tgrt_real_t tgrt_halton(int index, int dimension)
+{
+    int base = tgrt_primes[dimension % 20];
+    tgrt_real_t f = TGRT_R(1.0), r = TGRT_R(0.0);
+    while (index > 0) {
+        f /= (tgrt_real_t)base;
+        r += f * (tgrt_real_t)(index % base);
+        index /= base;
+    }
+    return r;
+}
