@@ -2,6 +2,7 @@
 exit code, never a traceback; generation that refuses what would not compile; safe concurrent
 and interrupted runs."""
 import fcntl
+import math
 import os
 import signal
 import subprocess
@@ -166,12 +167,21 @@ def test_limits_that_are_not_limits_are_refused(tmp_path, limit, words):
 
 
 def test_huge_limits_give_finite_restart_seeds(tmp_path):
+    # restarts sample [-pi, pi] where a limit is beyond SAMPLING_BOUND, in Python and in the C
+    # runtime alike: the generated IK takes the Python solver's iterations, restarts included
     from tripgen import Robot, from_urdf
-    from tripgen.codegen.api import build_spec
-    robot = Robot(from_urdf(urdf(tmp_path, limit='lower="-1e308" upper="1e308"')))
-    spec, _ = build_spec(robot, "arm")
-    seeds = [v for row in spec.endeffectors[0].restart_seeds for v in row]
-    assert all(-3.15 < v < 3.15 for v in seeds) and len(set(seeds)) > 10
+    from tripgen.codegen.api import generate
+    from tripgen.codegen.write import write_files
+    from tripgen.solvers.targets import halton, sampling_box
+    from tripgen.validate.compare import validate_directory
+    lo, hi = sampling_box([-1e308], [1e308])
+    assert lo[0] == -math.pi and hi[0] == math.pi
+    assert all(-math.pi <= lo + halton(k, 1) * (hi - lo) <= math.pi for k in range(1, 33))
+    robot = Robot(from_urdf(urdf(tmp_path, limit='lower="-1e16" upper="1e16"')))
+    write_files(generate(robot, "arm"), str(tmp_path / "arm"))
+    report = validate_directory(str(tmp_path / "arm"), robot=robot, samples=5, ik_samples=20,
+                                build_dir=str(tmp_path / "build"))
+    assert report.passed, report.table()
 
 
 # --- scale ----------------------------------------------------------------------------------------

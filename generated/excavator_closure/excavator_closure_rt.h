@@ -4,7 +4,7 @@
  * The damped Newton IK loop (limits, stall test, deterministic restarts) and the closure
  * Gauss-Newton solve (assembly mode, limits, continuation, fallback) run here on the kernels of
  * a robot, which a generated folder hands over in const descriptors. Every generated folder
- * carries its own copy of these files with the prefix tgrt renamed to the robot's (<p>_rt), so
+ * carries its own copy of these files, their prefix renamed to the robot's (<p>_rt), so
  * several robots link into one image. No dynamic memory, no globals that change, no stdio; every
  * array lives on the stack, sized by the robot's maxima in excavator_closure_rt_config.h.
  *

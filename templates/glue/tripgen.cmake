@@ -41,11 +41,13 @@ function(tripgen_generate target)
   foreach(ee IN LISTS TG_ENDEFFECTORS)
     list(APPEND ee_args --endeffector ${ee})
   endforeach()
-  set(sources ${TG_OUT}/${TG_NAME}.c ${TG_OUT}/${TG_NAME}_kernels.c)
+  set(sources ${TG_OUT}/${TG_NAME}.c ${TG_OUT}/${TG_NAME}_kernels.c ${TG_OUT}/${TG_NAME}_rt_util.c
+              ${TG_OUT}/${TG_NAME}_rt_closure.c ${TG_OUT}/${TG_NAME}_rt_ik.c)
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${target}.tripgen-stamp)
   add_custom_command(
     OUTPUT ${stamp}
     BYPRODUCTS ${sources} ${TG_OUT}/${TG_NAME}.h ${TG_OUT}/${TG_NAME}_kernels.h
+               ${TG_OUT}/${TG_NAME}_rt.h ${TG_OUT}/${TG_NAME}_rt_config.h
     COMMAND ${TRIPGEN_EXECUTABLE} generate ${TG_MODEL} ${TG_ARGS} --name ${TG_NAME} --out ${TG_OUT}
             --real ${TG_REAL} ${ee_args}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}

@@ -1,0 +1,256 @@
+/* The runtime's own tests, on hand-made kernels: a planar two-link arm (links 1 and 0.5, both
+ * joints about z) and the closure x^2 = a. Prints one line per failed check; exit 1 if any. */
+#include <math.h>
+#include <stdio.h>
+
+#include "tgrt.h"
+
+static int failures = 0;
+
+static void check(int ok, const char *what)
+{
+    if (!ok) {
+        printf("FAIL %s\n", what);
+        ++failures;
+    }
+}
+
+/* ---- the arm's kernels (casadi's calling convention) ------------------------------------- */
+
+static void arm_pose(const double *q, double *pose)
+{
+    double c1 = cos(q[0]), s1 = sin(q[0]), c12 = cos(q[0] + q[1]), s12 = sin(q[0] + q[1]);
+    int i;
+    for (i = 0; i < 16; ++i) {
+        pose[i] = 0.0;
+    }
+    pose[0] = c12; pose[1] = s12; pose[4] = -s12; pose[5] = c12; pose[10] = 1.0; pose[15] = 1.0;
+    pose[12] = c1 + 0.5 * c12;
+    pose[13] = s1 + 0.5 * s12;
+}
+
+static void arm_jac(const double *q, double *jac)
+{
+    double s1 = sin(q[0]), c1 = cos(q[0]), s12 = sin(q[0] + q[1]), c12 = cos(q[0] + q[1]);
+    int i;
+    for (i = 0; i < 12; ++i) {
+        jac[i] = 0.0;
+    }
+    jac[0] = -s1 - 0.5 * s12; jac[1] = c1 + 0.5 * c12; jac[5] = 1.0;
+    jac[6] = -0.5 * s12; jac[7] = 0.5 * c12; jac[11] = 1.0;
+}
+
+static int arm_fk(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    (void)iw; (void)w; (void)mem;
+    arm_pose(arg[0], res[0]);
+    return 0;
+}
+
+static int arm_jacobian(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    (void)iw; (void)w; (void)mem;
+    arm_jac(arg[0], res[0]);
+    return 0;
+}
+
+/* error = (p_target - p, rotation vector of R_target R^T), for targets turned about z */
+static int arm_terms(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    double pose[16];
+    const double *t = arg[1];
+    (void)iw; (void)w; (void)mem;
+    arm_pose(arg[0], pose);
+    res[0][0] = t[12] - pose[12];
+    res[0][1] = t[13] - pose[13];
+    res[0][2] = t[14] - pose[14];
+    res[0][3] = 0.0;
+    res[0][4] = 0.0;
+    res[0][5] = atan2(t[1] * pose[0] - t[0] * pose[1], t[0] * pose[0] + t[1] * pose[1]);
+    arm_jac(arg[0], res[1]);
+    return 0;
+}
+
+static const int arm_index[2] = { 0, 1 };
+static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
+static const double arm_upper[2] = { 3.0, 3.0 };
+static const tgrt_chain_t arm = {
+    2, 2, arm_index, arm_lower, arm_upper, arm_fk, arm_jacobian, arm_terms, 0,
+    0, 0, 0, 0, 0, 0
+};
+
+static void target_at(double x, double y, double angle, double *t)
+{
+    int i;
+    for (i = 0; i < 16; ++i) {
+        t[i] = 0.0;
+    }
+    t[0] = cos(angle); t[1] = sin(angle); t[4] = -sin(angle); t[5] = cos(angle);
+    t[10] = 1.0; t[15] = 1.0; t[12] = x; t[13] = y;
+}
+
+static void settings_default(tgrt_ik_settings_t *s, int position_only)
+{
+    int i;
+    s->max_iterations = 100;
+    s->max_restarts = 20;
+    s->tolerance_position = 1e-10;
+    s->tolerance_orientation = 1e-10;
+    for (i = 0; i < 6; ++i) {
+        s->weights[i] = (position_only && i >= 3) ? 0.0 : 1.0;
+    }
+    s->damping = 1e-9;
+    s->stall_iterations = 10;
+    s->stall_ratio = 0.01;
+    s->max_halvings = 8;
+}
+
+static void test_arm_ik(void)
+{
+    double q_true[2] = { 0.4, 1.1 }, pose[16], target[16], seed[2] = { 0.0, 0.5 }, q[2];
+    tgrt_ik_settings_t s;
+    tgrt_ik_report_t r;
+    arm_pose(q_true, pose);
+    settings_default(&s, 1);
+    check(tgrt_ik(&arm, pose, seed, &s, 0, q, &r) == TGRT_OK, "position IK converges");
+    check(fabs(q[0] - 0.4) < 1e-8 && fabs(q[1] - 1.1) < 1e-8, "position IK finds the elbow-up q");
+    check(r.position_error <= 1e-10 && r.orientation_error == 0.0, "position IK residuals");
+    settings_default(&s, 0);
+    check(tgrt_ik(&arm, pose, seed, &s, 0, q, &r) == TGRT_OK, "full-pose IK converges");
+    check(r.orientation_error <= 1e-10, "full-pose orientation residual");
+    /* out of reach: the best state, stretched towards the target, inside the limits */
+    target_at(2.0, 0.0, 0.0, target);
+    settings_default(&s, 1);
+    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_CONVERGED,
+          "unreachable target is not converged");
+    check(fabs(r.position_error - 0.5) < 1e-3, "closest pose of an unreachable target");
+    check(q[1] >= arm_lower[1] && q[1] <= arm_upper[1], "q_out inside the limits");
+    check((r.active_limits & 2UL) != 0, "the elbow is reported at its limit");
+    check(r.restarts == 20, "an unreachable target uses every restart");
+}
+
+static void test_arm_errors(void)
+{
+    double target[16], seed[2] = { 0.0, 0.5 }, q[2], next[2], res[3];
+    tgrt_ik_settings_t s;
+    tgrt_ik_report_t r;
+    target_at(1.0, 0.5, 0.0, target);
+    settings_default(&s, 1);
+    check(tgrt_ik(&arm, 0, seed, &s, 0, q, &r) == TGRT_ERR_NULL, "NULL target");
+    s.weights[0] = -1.0;
+    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_OPTIONS, "negative weight");
+    s.weights[0] = NAN;
+    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "NaN weight");
+    settings_default(&s, 1);
+    target[0] = 1.1;
+    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_RIGID, "not rigid");
+    check(tgrt_ik_step(&arm, seed, target, &s, next, res) == TGRT_ERR_NOT_RIGID,
+          "step: not rigid");
+    target[0] = 1.0;
+    seed[0] = INFINITY;
+    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "infinite seed");
+    check(r.position_error == HUGE_VAL && r.iterations == 0, "error report");
+}
+
+/* the m x m (rows of non-zero weight) and n x n forms of the step are the same step */
+static void test_step_forms_agree(void)
+{
+    double target[16], q[2] = { 0.3, 0.9 }, dual[2], primal[2], res[3];
+    tgrt_ik_settings_t s;
+    target_at(0.8, 0.9, 0.0, target);
+    settings_default(&s, 1);
+    s.weights[2] = 0.0;   /* m = 2 = n: J W J^T */
+    check(tgrt_ik_step(&arm, q, target, &s, dual, res) == TGRT_OK, "dual step");
+    s.weights[2] = 1.0;   /* m = 3 > n: J^T W J */
+    check(tgrt_ik_step(&arm, q, target, &s, primal, res) == TGRT_OK, "primal step");
+    check(fabs(dual[0] - primal[0]) < 1e-12 && fabs(dual[1] - primal[1]) < 1e-12,
+          "both forms of the step agree");
+    check(fabs(res[2] - sqrt(pow(0.8 - (cos(0.3) + 0.5 * cos(1.2)), 2) +
+                             pow(0.9 - (sin(0.3) + 0.5 * sin(1.2)), 2))) < 1e-12,
+          "residuals of the step");
+}
+
+static void test_jacobian_scatter(void)
+{
+    double q[2] = { 0.2, 0.7 }, jac[12], expected[12];
+    check(tgrt_jacobian(&arm, q, 0, jac) == TGRT_OK, "jacobian");
+    arm_jac(q, expected);
+    check(fabs(jac[0] - expected[0]) < 1e-15 && fabs(jac[11] - expected[11]) < 1e-15,
+          "jacobian columns");
+}
+
+/* ---- the closure x^2 = a, x >= 0 ----------------------------------------------------------- */
+
+static int sq_norm(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    (void)iw; (void)w; (void)mem;
+    res[0][0] = fabs(arg[0][0] * arg[0][0] - arg[1][0]);
+    return 0;
+}
+
+static int sq_step(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    double x = arg[0][0], g = x * x - arg[1][0], j = 2.0 * x, d = *arg[2];
+    (void)iw; (void)w; (void)mem;
+    res[0][0] = x - j * g / (j * j + d * (j * j > 1.0 ? j * j : 1.0));
+    return 0;
+}
+
+static int sq_mode(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    (void)iw; (void)w; (void)mem;
+    res[0][0] = arg[0][0];
+    return 0;
+}
+
+static const double sq_lower[1] = { 0.0 }, sq_upper[1] = { 10.0 };
+static const double sq_fallback_x[1] = { 1.0 }, sq_fallback_f[1] = { 1.0 };
+static const tgrt_closure_t square = {
+    sq_norm, sq_step, sq_mode, 1, 1, 1, sq_lower, sq_upper, sq_fallback_x, sq_fallback_f, 0,
+    1e-12, 60
+};
+
+static void test_closure(void)
+{
+    double a = 4.0, warm = 1.5, x = 0.0, previous = 2.25, minus = -1.0;
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_OK, "closure solves");
+    check(fabs(x - 2.0) < 1e-12, "closure solution");
+    /* a warm start in the other assembly mode (outside the limits) falls back to the build
+     * state's mode */
+    check(tgrt_closure_solve(&square, &a, &minus, 0, &x) == TGRT_OK, "closure falls back");
+    check(fabs(x - 2.0) < 1e-12, "fallback solution");
+    a = -1.0;
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_ERR_NO_CLOSURE,
+          "no closure");
+    /* continuation: a large change from previous is followed in sub-steps */
+    a = 81.0;
+    warm = 1.0;
+    previous = 1.0;
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_OK && fabs(x - 9.0) < 1e-12,
+          "closure follows a large change");
+    /* out aliasing the input */
+    x = 16.0;
+    check(tgrt_closure_solve(&square, &x, &warm, 0, &x) == TGRT_OK && fabs(x - 4.0) < 1e-12,
+          "closure output may alias its input");
+}
+
+static void test_halton(void)
+{
+    check(tgrt_halton(1, 0) == 0.5 && tgrt_halton(2, 0) == 0.25 && tgrt_halton(3, 0) == 0.75,
+          "halton base 2");
+    check(fabs(tgrt_halton(1, 1) - 1.0 / 3.0) < 1e-16 && fabs(tgrt_halton(5, 1) - 7.0 / 9.0) < 1e-15,
+          "halton base 3");
+    check(tgrt_halton(1, 20) == 0.5, "halton bases cycle after 20 coordinates");
+}
+
+int main(void)
+{
+    test_arm_ik();
+    test_arm_errors();
+    test_step_forms_agree();
+    test_jacobian_scatter();
+    test_closure();
+    test_halton();
+    printf("%s\n", failures ? "runtime tests FAILED" : "runtime tests passed");
+    return failures ? 1 : 0;
+}

@@ -1,0 +1,48 @@
+"""The hand-written C runtime on its own: its C tests on hand-made kernels (sanitizers on), the
+test configuration against tripgen.constants, and the prefix renaming of the copies."""
+import os
+import re
+import subprocess
+
+from tripgen.codegen.naming import RUNTIME_FILES
+from tripgen.codegen.runtime import renamed, runtime_source
+from tripgen.constants import CLOSURE_SOLVE, LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, \
+    SAMPLING_BOUND, Status
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RUNTIME = os.path.join(ROOT, "templates", "runtime")
+TESTS = os.path.join(ROOT, "tests", "runtime")
+
+
+def test_runtime_c_tests_pass_under_sanitizers(tmp_path):
+    exe = str(tmp_path / "test_runtime")
+    sources = [os.path.join(RUNTIME, n) for n in RUNTIME_FILES if n.endswith(".c")]
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wshadow",
+                    "-Wdouble-promotion", "-Werror", "-O1", "-g", "-fsanitize=address,undefined",
+                    "-fno-sanitize-recover=all", "-I", TESTS, "-I", RUNTIME,
+                    os.path.join(TESTS, "test_runtime.c"), *sources, "-lm", "-o", exe],
+                   check=True)
+    result = subprocess.run([exe], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "runtime tests passed" in result.stdout
+
+
+def test_the_test_configuration_has_the_constants_of_tripgen():
+    text = open(os.path.join(TESTS, "tgrt_config.h")).read()
+    defined = dict(re.findall(r"#define TGRT_(\w+) (\S+)", text))
+    for status in Status:
+        assert int(defined[status.name]) == int(status)
+    assert float(defined["RIGID_TOLERANCE"]) == RIGID_TOLERANCE["double"]
+    assert float(defined["MAX_WEIGHT"]) == MAX_WEIGHT
+    assert float(defined["LIMIT_SLACK"]) == LIMIT_SLACK["double"]
+    assert float(defined["SAMPLING_BOUND"]) == SAMPLING_BOUND
+    for name, value in CLOSURE_SOLVE.items():
+        assert float(defined[f"CLOSURE_{name.upper()}"]) == value
+
+
+def test_copies_rename_every_runtime_identifier():
+    for name in RUNTIME_FILES:
+        text = renamed(runtime_source(name), "arm")
+        assert not re.search(r"\btgrt|TGRT_", text), name
+        assert "arm_rt_" in text or "ARM_RT_" in text
+    assert '#include "arm_rt_config.h"' in renamed(runtime_source("tgrt.h"), "arm")
