@@ -14,6 +14,8 @@
 #ifndef EXCAVATOR_RT_H
 #define EXCAVATOR_RT_H
 
+#include <math.h>
+
 #include "excavator_rt_config.h"
 
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
@@ -48,10 +50,11 @@ typedef struct {
     int n;                           /* coordinates solved (at most EXCAVATOR_RT_MAX_N) */
     int nq;                          /* the robot's q (at most EXCAVATOR_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
+    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const excavator_rt_real_t *q_lower;      /* nq: the robot's limits */
     const excavator_rt_real_t *q_upper;
     excavator_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    excavator_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    excavator_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
     excavator_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
     excavator_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -97,14 +100,36 @@ typedef struct {
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (EXCAVATOR_RT_MAX_W, EXCAVATOR_RT_MAX_IW). */
 void excavator_rt_call(excavator_rt_eval_t kernel, const excavator_rt_real_t **arg, excavator_rt_real_t **res);
-void excavator_rt_copy(const excavator_rt_real_t *from, excavator_rt_real_t *to, int n);
-excavator_rt_real_t excavator_rt_abs(excavator_rt_real_t x);
+
+/* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
+static inline void excavator_rt_copy(const excavator_rt_real_t *from, excavator_rt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+static inline excavator_rt_real_t excavator_rt_abs(excavator_rt_real_t x)
+{
+    return x < EXCAVATOR_RT_R(0.0) ? -x : x;
+}
+
+static inline int excavator_rt_all_finite(const excavator_rt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* EXCAVATOR_RT_OK or the status of the first option out of range (iteration counts are capped). */
 int excavator_rt_ik_check(excavator_rt_ik_settings_t *settings);
 /* 1 if the column-major 4x4 t is a rigid transform to EXCAVATOR_RT_RIGID_TOLERANCE. */
 int excavator_rt_is_rigid(const excavator_rt_real_t t[16]);
-int excavator_rt_all_finite(const excavator_rt_real_t *x, int n);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */

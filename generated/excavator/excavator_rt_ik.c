@@ -117,53 +117,60 @@ static void excavator_rt_kernel(excavator_rt_eval_t kernel, const excavator_rt_c
 int excavator_rt_fk(const excavator_rt_chain_t *c, const excavator_rt_real_t *q, excavator_rt_track_t *track,
             excavator_rt_real_t pose[16])
 {
-    excavator_rt_real_t local[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC], out[16];
+    excavator_rt_real_t local[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC];
     if (q == 0 || pose == 0) {
         return EXCAVATOR_RT_ERR_NULL;
     }
     if (!excavator_rt_all_finite(q, c->nq)) {
         return EXCAVATOR_RT_ERR_NONFINITE;
     }
-    excavator_rt_gather(c, q, local);
-    if (excavator_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_RT_OK) {
+    excavator_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
+    if (c->nvc > 0 && excavator_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_RT_OK) {
         return EXCAVATOR_RT_ERR_NO_CLOSURE;
     }
-    excavator_rt_kernel(c->fk, c, local, vc, 0, out, 0);
-    if (!excavator_rt_all_finite(out, 16)) {
+    excavator_rt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    /* on an open chain the rotation is a product of rotations (finite): only the translation
+     * can overflow; a mapping outside its domain may leave NaN anywhere */
+    if (!(c->mappings_defined == 0 ? excavator_rt_all_finite(pose + 12, 3) : excavator_rt_all_finite(pose, 16))) {
         return excavator_rt_nonfinite(c, q);
     }
     excavator_rt_record(c, local, vc, track);
-    excavator_rt_copy(out, pose, 16);
     return EXCAVATOR_RT_OK;
 }
 
 int excavator_rt_jacobian(const excavator_rt_chain_t *c, const excavator_rt_real_t *q, excavator_rt_track_t *track,
                   excavator_rt_real_t *jac)
 {
-    excavator_rt_real_t local[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC], out[6 * EXCAVATOR_RT_N];
-    int i, r;
+    excavator_rt_real_t local[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC], scattered[6 * EXCAVATOR_RT_N];
+    excavator_rt_real_t *out = c->contiguous ? jac : scattered;
+    int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return EXCAVATOR_RT_ERR_NULL;
     }
     if (!excavator_rt_all_finite(q, c->nq)) {
         return EXCAVATOR_RT_ERR_NONFINITE;
     }
-    excavator_rt_gather(c, q, local);
-    if (excavator_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_RT_OK) {
+    excavator_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
+    if (c->nvc > 0 && excavator_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_RT_OK) {
         return EXCAVATOR_RT_ERR_NO_CLOSURE;
     }
     excavator_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
-    if (!excavator_rt_all_finite(out, 6 * c->n)) {
+    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    for (i = 0; i < c->n && finite; ++i) {
+        finite = excavator_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+    }
+    if (!finite) {
         return excavator_rt_nonfinite(c, q);
     }
     excavator_rt_record(c, local, vc, track);
-    /* q may alias jac: it is read above, jac written only here */
-    for (i = 0; i < 6 * c->nq; ++i) {
-        jac[i] = EXCAVATOR_RT_R(0.0);
-    }
-    for (i = 0; i < c->n; ++i) {
-        for (r = 0; r < 6; ++r) {
-            jac[6 * c->index[i] + r] = out[6 * i + r];
+    if (!c->contiguous) {
+        for (i = 0; i < 6 * c->nq; ++i) {
+            jac[i] = EXCAVATOR_RT_R(0.0);
+        }
+        for (i = 0; i < c->n; ++i) {
+            for (r = 0; r < 6; ++r) {
+                jac[6 * c->index[i] + r] = scattered[6 * i + r];
+            }
         }
     }
     return EXCAVATOR_RT_OK;
@@ -233,74 +240,91 @@ static int excavator_rt_cholesky_solve(excavator_rt_real_t *a, excavator_rt_real
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
- * (column-major); see the top of this file. */
+ * (column-major); see the top of this file. Only the rows of non-zero weight take part. */
 static void excavator_rt_dls_step(int n, const excavator_rt_real_t *q, const excavator_rt_real_t err[6],
                           const excavator_rt_real_t *jac, const excavator_rt_real_t w[6],
                           const excavator_rt_real_t *lower, const excavator_rt_real_t *upper,
                           excavator_rt_real_t damping_min, excavator_rt_real_t *q_next)
 {
-    excavator_rt_real_t e[6], lambda = EXCAVATOR_RT_R(0.0), step[EXCAVATOR_RT_N], movable[EXCAVATOR_RT_N] = {EXCAVATOR_RT_R(0.0)};
+    excavator_rt_real_t e[6], jw[6 * EXCAVATOR_RT_N], step[EXCAVATOR_RT_N], lambda = EXCAVATOR_RT_R(0.0);
     excavator_rt_real_t a[(6 > EXCAVATOR_RT_N ? 6 : EXCAVATOR_RT_N) * (6 > EXCAVATOR_RT_N ? 6 : EXCAVATOR_RT_N)];
     excavator_rt_real_t b[6 > EXCAVATOR_RT_N ? 6 : EXCAVATOR_RT_N];
-    int rows[6], m = 0, i, j, r, k;
+    int m = 0, i, j, r, k;
+    /* the weighted active rows: e (m) and J~ (m x n, row-major) */
     for (r = 0; r < 6; ++r) {
-        e[r] = w[r] * err[r];
         if (w[r] > EXCAVATOR_RT_R(0.0)) {
-            rows[m++] = r;
+            e[m] = w[r] * err[r];
+            for (i = 0; i < n; ++i) {
+                jw[m * n + i] = w[r] * jac[6 * i + r];
+            }
+            ++m;
         }
     }
-    for (r = 0; r < 6; ++r) {
+    /* a coordinate at a limit that the descent direction J~^T e pushes further out stays */
+    for (i = 0; i < n; ++i) {
+        step[i] = EXCAVATOR_RT_R(0.0);
+        if (q[i] <= lower[i] || q[i] >= upper[i]) {
+            excavator_rt_real_t descent = EXCAVATOR_RT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                descent += jw[r * n + i] * e[r];
+            }
+            if ((q[i] <= lower[i] && descent < EXCAVATOR_RT_R(0.0)) ||
+                (q[i] >= upper[i] && descent > EXCAVATOR_RT_R(0.0))) {
+                for (r = 0; r < m; ++r) {
+                    jw[r * n + i] = EXCAVATOR_RT_R(0.0);
+                }
+            }
+        }
+    }
+    for (r = 0; r < m; ++r) {
         lambda += e[r] * e[r];
     }
     lambda = EXCAVATOR_RT_R(0.5) * lambda + damping_min;
-    for (i = 0; i < n; ++i) {
-        excavator_rt_real_t descent = EXCAVATOR_RT_R(0.0);
-        for (r = 0; r < 6; ++r) {
-            descent += w[r] * jac[6 * i + r] * e[r];
-        }
-        movable[i] = ((q[i] <= lower[i] && descent < EXCAVATOR_RT_R(0.0)) ||
-                   (q[i] >= upper[i] && descent > EXCAVATOR_RT_R(0.0))) ? EXCAVATOR_RT_R(0.0) : EXCAVATOR_RT_R(1.0);
-        step[i] = EXCAVATOR_RT_R(0.0);
-    }
     if (n >= m) {
+        /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
         k = m;
         for (i = 0; i < m; ++i) {
             for (j = 0; j <= i; ++j) {
                 excavator_rt_real_t s = EXCAVATOR_RT_R(0.0);
-                excavator_rt_real_t wi = w[rows[i]], wj = w[rows[j]];
                 for (r = 0; r < n; ++r) {
-                    s += movable[r] * (wi * jac[6 * r + rows[i]]) * (wj * jac[6 * r + rows[j]]);
+                    s += jw[i * n + r] * jw[j * n + r];
                 }
-                a[i * k + j] = a[j * k + i] = s + (i == j ? lambda : EXCAVATOR_RT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
-            b[i] = e[rows[i]];
+            b[i] = e[i];
         }
         if (excavator_rt_cholesky_solve(a, b, k)) {
-            for (r = 0; r < n; ++r) {
-                excavator_rt_real_t s = EXCAVATOR_RT_R(0.0);
-                for (i = 0; i < m; ++i) {
-                    s += (w[rows[i]] * jac[6 * r + rows[i]]) * b[i];
+            /* step[i] = sum over r of jw[r][i] b[r], r ascending, a row at a time */
+            for (r = 0; r < m; ++r) {
+                const excavator_rt_real_t *row = jw + r * n, br = b[r];
+                for (i = 0; i < n; ++i) {
+                    step[i] += row[i] * br;
                 }
-                step[r] = movable[r] * s;
             }
         }
     } else {
+        /* (J~^T J~ + lambda I) dq = J~^T e */
         k = n;
         for (i = 0; i < n; ++i) {
             for (j = 0; j <= i; ++j) {
                 excavator_rt_real_t s = EXCAVATOR_RT_R(0.0);
                 for (r = 0; r < m; ++r) {
-                    excavator_rt_real_t wr = w[rows[r]];
-                    s += (wr * jac[6 * i + rows[r]]) * (wr * jac[6 * j + rows[r]]);
+                    s += jw[r * n + i] * jw[r * n + j];
                 }
-                a[i * k + j] = a[j * k + i] = movable[i] * movable[j] * s +
-                                              (i == j ? lambda : EXCAVATOR_RT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
             b[i] = EXCAVATOR_RT_R(0.0);
             for (r = 0; r < m; ++r) {
-                b[i] += (w[rows[r]] * jac[6 * i + rows[r]]) * e[rows[r]];
+                b[i] += jw[r * n + i] * e[r];
             }
-            b[i] *= movable[i];
         }
         if (excavator_rt_cholesky_solve(a, b, k)) {
             for (i = 0; i < n; ++i) {
@@ -338,16 +362,25 @@ static void excavator_rt_limits(const excavator_rt_chain_t *c, excavator_rt_real
     }
 }
 
-/* One step at the chain-local q with solved closures vc: q_next and the residuals at q. */
-static void excavator_rt_step_at(const excavator_rt_chain_t *c, const excavator_rt_real_t *q, const excavator_rt_real_t *vc,
-                         const excavator_rt_real_t target[16], const excavator_rt_ik_settings_t *s,
-                         const excavator_rt_real_t *lower, const excavator_rt_real_t *upper,
-                         excavator_rt_real_t *q_next, excavator_rt_real_t residuals[3])
+/* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
+ * and the residuals there. With no weight on orientation only the position is needed: the
+ * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+static void excavator_rt_terms(const excavator_rt_chain_t *c, const excavator_rt_real_t *q, const excavator_rt_real_t *vc,
+                       const excavator_rt_real_t target[16], const excavator_rt_real_t w[6], excavator_rt_real_t err[6],
+                       excavator_rt_real_t *jac, excavator_rt_real_t residuals[3])
 {
-    excavator_rt_real_t err[6], jac[6 * EXCAVATOR_RT_N];
-    excavator_rt_kernel(c->terms, c, q, vc, target, err, jac);
-    excavator_rt_residuals(err, s->weights, residuals);
-    excavator_rt_dls_step(c->n, q, err, jac, s->weights, lower, upper, s->damping, q_next);
+    if (w[3] > EXCAVATOR_RT_R(0.0) || w[4] > EXCAVATOR_RT_R(0.0) || w[5] > EXCAVATOR_RT_R(0.0)) {
+        excavator_rt_kernel(c->terms, c, q, vc, target, err, jac);
+    } else {
+        excavator_rt_real_t p[3];
+        int r;
+        excavator_rt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        for (r = 0; r < 3; ++r) {
+            err[r] = target[12 + r] - p[r];
+            err[3 + r] = EXCAVATOR_RT_R(0.0);
+        }
+    }
+    excavator_rt_residuals(err, w, residuals);
 }
 
 static int excavator_rt_ik_inputs(const excavator_rt_real_t *target, const excavator_rt_real_t *q, int nq,
@@ -386,7 +419,11 @@ int excavator_rt_ik_step(const excavator_rt_chain_t *c, const excavator_rt_real_
     if (excavator_rt_closures(c, local, 0, 0, 0, vc) != EXCAVATOR_RT_OK) {
         return EXCAVATOR_RT_ERR_NO_CLOSURE;
     }
-    excavator_rt_step_at(c, local, vc, t, &s, lower, upper, next, res);
+    {
+        excavator_rt_real_t err[6], jac[6 * EXCAVATOR_RT_N];
+        excavator_rt_terms(c, local, vc, t, s.weights, err, jac, res);
+        excavator_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
+    }
     excavator_rt_project(c, next);
     if (!excavator_rt_all_finite(res, 3) || !excavator_rt_all_finite(next, c->n)) {
         return excavator_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
@@ -437,7 +474,7 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_real_t tar
     excavator_rt_ik_settings_t o;
     excavator_rt_real_t q[EXCAVATOR_RT_N], next[EXCAVATOR_RT_N], best[EXCAVATOR_RT_N], lower[EXCAVATOR_RT_N], upper[EXCAVATOR_RT_N];
     excavator_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
-    excavator_rt_real_t vc[EXCAVATOR_RT_VC], vc_next[EXCAVATOR_RT_VC], best_vc[EXCAVATOR_RT_VC];
+    excavator_rt_real_t vc[EXCAVATOR_RT_VC], vc_next[EXCAVATOR_RT_VC], best_vc[EXCAVATOR_RT_VC], err[6], jac[6 * EXCAVATOR_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
     int have_best = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
@@ -473,7 +510,7 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_real_t tar
         stall_best = EXCAVATOR_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            excavator_rt_step_at(c, q, vc, t, &o, lower, upper, next, residuals);
+            excavator_rt_terms(c, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -506,6 +543,7 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_real_t tar
                 break;
             }
             ++iterations;
+            excavator_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             excavator_rt_project(c, next);
             if (!excavator_rt_all_finite(next, c->n)) {
                 break;

@@ -11,30 +11,6 @@ void excavator_rt_call(excavator_rt_eval_t kernel, const excavator_rt_real_t **a
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int excavator_rt_all_finite(const excavator_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void excavator_rt_copy(const excavator_rt_real_t *from, excavator_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-excavator_rt_real_t excavator_rt_abs(excavator_rt_real_t x)
-{
-    return x < EXCAVATOR_RT_R(0.0) ? -x : x;
-}
-
 int excavator_rt_is_rigid(const excavator_rt_real_t t[16])
 {
     int i, j, k;

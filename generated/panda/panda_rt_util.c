@@ -11,30 +11,6 @@ void panda_rt_call(panda_rt_eval_t kernel, const panda_rt_real_t **arg, panda_rt
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int panda_rt_all_finite(const panda_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void panda_rt_copy(const panda_rt_real_t *from, panda_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-panda_rt_real_t panda_rt_abs(panda_rt_real_t x)
-{
-    return x < PANDA_RT_R(0.0) ? -x : x;
-}
-
 int panda_rt_is_rigid(const panda_rt_real_t t[16])
 {
     int i, j, k;

@@ -14,6 +14,8 @@
 #ifndef PANDAF_RT_H
 #define PANDAF_RT_H
 
+#include <math.h>
+
 #include "pandaf_rt_config.h"
 
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
@@ -48,10 +50,11 @@ typedef struct {
     int n;                           /* coordinates solved (at most PANDAF_RT_MAX_N) */
     int nq;                          /* the robot's q (at most PANDAF_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
+    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const pandaf_rt_real_t *q_lower;      /* nq: the robot's limits */
     const pandaf_rt_real_t *q_upper;
     pandaf_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    pandaf_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    pandaf_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
     pandaf_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
     pandaf_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -97,14 +100,36 @@ typedef struct {
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (PANDAF_RT_MAX_W, PANDAF_RT_MAX_IW). */
 void pandaf_rt_call(pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, pandaf_rt_real_t **res);
-void pandaf_rt_copy(const pandaf_rt_real_t *from, pandaf_rt_real_t *to, int n);
-pandaf_rt_real_t pandaf_rt_abs(pandaf_rt_real_t x);
+
+/* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
+static inline void pandaf_rt_copy(const pandaf_rt_real_t *from, pandaf_rt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+static inline pandaf_rt_real_t pandaf_rt_abs(pandaf_rt_real_t x)
+{
+    return x < PANDAF_RT_R(0.0) ? -x : x;
+}
+
+static inline int pandaf_rt_all_finite(const pandaf_rt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* PANDAF_RT_OK or the status of the first option out of range (iteration counts are capped). */
 int pandaf_rt_ik_check(pandaf_rt_ik_settings_t *settings);
 /* 1 if the column-major 4x4 t is a rigid transform to PANDAF_RT_RIGID_TOLERANCE. */
 int pandaf_rt_is_rigid(const pandaf_rt_real_t t[16]);
-int pandaf_rt_all_finite(const pandaf_rt_real_t *x, int n);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */

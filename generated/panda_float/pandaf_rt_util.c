@@ -11,30 +11,6 @@ void pandaf_rt_call(pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, panda
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int pandaf_rt_all_finite(const pandaf_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void pandaf_rt_copy(const pandaf_rt_real_t *from, pandaf_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-pandaf_rt_real_t pandaf_rt_abs(pandaf_rt_real_t x)
-{
-    return x < PANDAF_RT_R(0.0) ? -x : x;
-}
-
 int pandaf_rt_is_rigid(const pandaf_rt_real_t t[16])
 {
     int i, j, k;

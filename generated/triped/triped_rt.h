@@ -14,6 +14,8 @@
 #ifndef TRIPED_RT_H
 #define TRIPED_RT_H
 
+#include <math.h>
+
 #include "triped_rt_config.h"
 
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
@@ -48,10 +50,11 @@ typedef struct {
     int n;                           /* coordinates solved (at most TRIPED_RT_MAX_N) */
     int nq;                          /* the robot's q (at most TRIPED_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
+    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const triped_rt_real_t *q_lower;      /* nq: the robot's limits */
     const triped_rt_real_t *q_upper;
     triped_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    triped_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    triped_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
     triped_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
     triped_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -97,14 +100,36 @@ typedef struct {
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TRIPED_RT_MAX_W, TRIPED_RT_MAX_IW). */
 void triped_rt_call(triped_rt_eval_t kernel, const triped_rt_real_t **arg, triped_rt_real_t **res);
-void triped_rt_copy(const triped_rt_real_t *from, triped_rt_real_t *to, int n);
-triped_rt_real_t triped_rt_abs(triped_rt_real_t x);
+
+/* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
+static inline void triped_rt_copy(const triped_rt_real_t *from, triped_rt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+static inline triped_rt_real_t triped_rt_abs(triped_rt_real_t x)
+{
+    return x < TRIPED_RT_R(0.0) ? -x : x;
+}
+
+static inline int triped_rt_all_finite(const triped_rt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* TRIPED_RT_OK or the status of the first option out of range (iteration counts are capped). */
 int triped_rt_ik_check(triped_rt_ik_settings_t *settings);
 /* 1 if the column-major 4x4 t is a rigid transform to TRIPED_RT_RIGID_TOLERANCE. */
 int triped_rt_is_rigid(const triped_rt_real_t t[16]);
-int triped_rt_all_finite(const triped_rt_real_t *x, int n);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */

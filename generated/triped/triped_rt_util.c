@@ -11,30 +11,6 @@ void triped_rt_call(triped_rt_eval_t kernel, const triped_rt_real_t **arg, tripe
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int triped_rt_all_finite(const triped_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void triped_rt_copy(const triped_rt_real_t *from, triped_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-triped_rt_real_t triped_rt_abs(triped_rt_real_t x)
-{
-    return x < TRIPED_RT_R(0.0) ? -x : x;
-}
-
 int triped_rt_is_rigid(const triped_rt_real_t t[16])
 {
     int i, j, k;

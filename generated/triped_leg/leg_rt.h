@@ -14,6 +14,8 @@
 #ifndef LEG_RT_H
 #define LEG_RT_H
 
+#include <math.h>
+
 #include "leg_rt_config.h"
 
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
@@ -48,10 +50,11 @@ typedef struct {
     int n;                           /* coordinates solved (at most LEG_RT_MAX_N) */
     int nq;                          /* the robot's q (at most LEG_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
+    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const leg_rt_real_t *q_lower;      /* nq: the robot's limits */
     const leg_rt_real_t *q_upper;
     leg_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    leg_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    leg_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
     leg_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
     leg_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -97,14 +100,36 @@ typedef struct {
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (LEG_RT_MAX_W, LEG_RT_MAX_IW). */
 void leg_rt_call(leg_rt_eval_t kernel, const leg_rt_real_t **arg, leg_rt_real_t **res);
-void leg_rt_copy(const leg_rt_real_t *from, leg_rt_real_t *to, int n);
-leg_rt_real_t leg_rt_abs(leg_rt_real_t x);
+
+/* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
+static inline void leg_rt_copy(const leg_rt_real_t *from, leg_rt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+static inline leg_rt_real_t leg_rt_abs(leg_rt_real_t x)
+{
+    return x < LEG_RT_R(0.0) ? -x : x;
+}
+
+static inline int leg_rt_all_finite(const leg_rt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* LEG_RT_OK or the status of the first option out of range (iteration counts are capped). */
 int leg_rt_ik_check(leg_rt_ik_settings_t *settings);
 /* 1 if the column-major 4x4 t is a rigid transform to LEG_RT_RIGID_TOLERANCE. */
 int leg_rt_is_rigid(const leg_rt_real_t t[16]);
-int leg_rt_all_finite(const leg_rt_real_t *x, int n);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */

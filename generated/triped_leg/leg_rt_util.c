@@ -11,30 +11,6 @@ void leg_rt_call(leg_rt_eval_t kernel, const leg_rt_real_t **arg, leg_rt_real_t 
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int leg_rt_all_finite(const leg_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void leg_rt_copy(const leg_rt_real_t *from, leg_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-leg_rt_real_t leg_rt_abs(leg_rt_real_t x)
-{
-    return x < LEG_RT_R(0.0) ? -x : x;
-}
-
 int leg_rt_is_rigid(const leg_rt_real_t t[16])
 {
     int i, j, k;

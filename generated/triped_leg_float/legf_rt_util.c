@@ -11,30 +11,6 @@ void legf_rt_call(legf_rt_eval_t kernel, const legf_rt_real_t **arg, legf_rt_rea
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int legf_rt_all_finite(const legf_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void legf_rt_copy(const legf_rt_real_t *from, legf_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-legf_rt_real_t legf_rt_abs(legf_rt_real_t x)
-{
-    return x < LEGF_RT_R(0.0) ? -x : x;
-}
-
 int legf_rt_is_rigid(const legf_rt_real_t t[16])
 {
     int i, j, k;

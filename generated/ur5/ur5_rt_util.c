@@ -11,30 +11,6 @@ void ur5_rt_call(ur5_rt_eval_t kernel, const ur5_rt_real_t **arg, ur5_rt_real_t 
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int ur5_rt_all_finite(const ur5_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void ur5_rt_copy(const ur5_rt_real_t *from, ur5_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-ur5_rt_real_t ur5_rt_abs(ur5_rt_real_t x)
-{
-    return x < UR5_RT_R(0.0) ? -x : x;
-}
-
 int ur5_rt_is_rigid(const ur5_rt_real_t t[16])
 {
     int i, j, k;

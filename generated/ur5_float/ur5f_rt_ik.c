@@ -117,53 +117,60 @@ static void ur5f_rt_kernel(ur5f_rt_eval_t kernel, const ur5f_rt_chain_t *c, cons
 int ur5f_rt_fk(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, ur5f_rt_track_t *track,
             ur5f_rt_real_t pose[16])
 {
-    ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC], out[16];
+    ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC];
     if (q == 0 || pose == 0) {
         return UR5F_RT_ERR_NULL;
     }
     if (!ur5f_rt_all_finite(q, c->nq)) {
         return UR5F_RT_ERR_NONFINITE;
     }
-    ur5f_rt_gather(c, q, local);
-    if (ur5f_rt_closures(c, local, 0, 0, track, vc) != UR5F_RT_OK) {
+    ur5f_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
+    if (c->nvc > 0 && ur5f_rt_closures(c, local, 0, 0, track, vc) != UR5F_RT_OK) {
         return UR5F_RT_ERR_NO_CLOSURE;
     }
-    ur5f_rt_kernel(c->fk, c, local, vc, 0, out, 0);
-    if (!ur5f_rt_all_finite(out, 16)) {
+    ur5f_rt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    /* on an open chain the rotation is a product of rotations (finite): only the translation
+     * can overflow; a mapping outside its domain may leave NaN anywhere */
+    if (!(c->mappings_defined == 0 ? ur5f_rt_all_finite(pose + 12, 3) : ur5f_rt_all_finite(pose, 16))) {
         return ur5f_rt_nonfinite(c, q);
     }
     ur5f_rt_record(c, local, vc, track);
-    ur5f_rt_copy(out, pose, 16);
     return UR5F_RT_OK;
 }
 
 int ur5f_rt_jacobian(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, ur5f_rt_track_t *track,
                   ur5f_rt_real_t *jac)
 {
-    ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC], out[6 * UR5F_RT_N];
-    int i, r;
+    ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC], scattered[6 * UR5F_RT_N];
+    ur5f_rt_real_t *out = c->contiguous ? jac : scattered;
+    int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return UR5F_RT_ERR_NULL;
     }
     if (!ur5f_rt_all_finite(q, c->nq)) {
         return UR5F_RT_ERR_NONFINITE;
     }
-    ur5f_rt_gather(c, q, local);
-    if (ur5f_rt_closures(c, local, 0, 0, track, vc) != UR5F_RT_OK) {
+    ur5f_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
+    if (c->nvc > 0 && ur5f_rt_closures(c, local, 0, 0, track, vc) != UR5F_RT_OK) {
         return UR5F_RT_ERR_NO_CLOSURE;
     }
     ur5f_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
-    if (!ur5f_rt_all_finite(out, 6 * c->n)) {
+    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    for (i = 0; i < c->n && finite; ++i) {
+        finite = ur5f_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+    }
+    if (!finite) {
         return ur5f_rt_nonfinite(c, q);
     }
     ur5f_rt_record(c, local, vc, track);
-    /* q may alias jac: it is read above, jac written only here */
-    for (i = 0; i < 6 * c->nq; ++i) {
-        jac[i] = UR5F_RT_R(0.0);
-    }
-    for (i = 0; i < c->n; ++i) {
-        for (r = 0; r < 6; ++r) {
-            jac[6 * c->index[i] + r] = out[6 * i + r];
+    if (!c->contiguous) {
+        for (i = 0; i < 6 * c->nq; ++i) {
+            jac[i] = UR5F_RT_R(0.0);
+        }
+        for (i = 0; i < c->n; ++i) {
+            for (r = 0; r < 6; ++r) {
+                jac[6 * c->index[i] + r] = scattered[6 * i + r];
+            }
         }
     }
     return UR5F_RT_OK;
@@ -233,74 +240,91 @@ static int ur5f_rt_cholesky_solve(ur5f_rt_real_t *a, ur5f_rt_real_t *b, int k)
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
- * (column-major); see the top of this file. */
+ * (column-major); see the top of this file. Only the rows of non-zero weight take part. */
 static void ur5f_rt_dls_step(int n, const ur5f_rt_real_t *q, const ur5f_rt_real_t err[6],
                           const ur5f_rt_real_t *jac, const ur5f_rt_real_t w[6],
                           const ur5f_rt_real_t *lower, const ur5f_rt_real_t *upper,
                           ur5f_rt_real_t damping_min, ur5f_rt_real_t *q_next)
 {
-    ur5f_rt_real_t e[6], lambda = UR5F_RT_R(0.0), step[UR5F_RT_N], movable[UR5F_RT_N] = {UR5F_RT_R(0.0)};
+    ur5f_rt_real_t e[6], jw[6 * UR5F_RT_N], step[UR5F_RT_N], lambda = UR5F_RT_R(0.0);
     ur5f_rt_real_t a[(6 > UR5F_RT_N ? 6 : UR5F_RT_N) * (6 > UR5F_RT_N ? 6 : UR5F_RT_N)];
     ur5f_rt_real_t b[6 > UR5F_RT_N ? 6 : UR5F_RT_N];
-    int rows[6], m = 0, i, j, r, k;
+    int m = 0, i, j, r, k;
+    /* the weighted active rows: e (m) and J~ (m x n, row-major) */
     for (r = 0; r < 6; ++r) {
-        e[r] = w[r] * err[r];
         if (w[r] > UR5F_RT_R(0.0)) {
-            rows[m++] = r;
+            e[m] = w[r] * err[r];
+            for (i = 0; i < n; ++i) {
+                jw[m * n + i] = w[r] * jac[6 * i + r];
+            }
+            ++m;
         }
     }
-    for (r = 0; r < 6; ++r) {
+    /* a coordinate at a limit that the descent direction J~^T e pushes further out stays */
+    for (i = 0; i < n; ++i) {
+        step[i] = UR5F_RT_R(0.0);
+        if (q[i] <= lower[i] || q[i] >= upper[i]) {
+            ur5f_rt_real_t descent = UR5F_RT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                descent += jw[r * n + i] * e[r];
+            }
+            if ((q[i] <= lower[i] && descent < UR5F_RT_R(0.0)) ||
+                (q[i] >= upper[i] && descent > UR5F_RT_R(0.0))) {
+                for (r = 0; r < m; ++r) {
+                    jw[r * n + i] = UR5F_RT_R(0.0);
+                }
+            }
+        }
+    }
+    for (r = 0; r < m; ++r) {
         lambda += e[r] * e[r];
     }
     lambda = UR5F_RT_R(0.5) * lambda + damping_min;
-    for (i = 0; i < n; ++i) {
-        ur5f_rt_real_t descent = UR5F_RT_R(0.0);
-        for (r = 0; r < 6; ++r) {
-            descent += w[r] * jac[6 * i + r] * e[r];
-        }
-        movable[i] = ((q[i] <= lower[i] && descent < UR5F_RT_R(0.0)) ||
-                   (q[i] >= upper[i] && descent > UR5F_RT_R(0.0))) ? UR5F_RT_R(0.0) : UR5F_RT_R(1.0);
-        step[i] = UR5F_RT_R(0.0);
-    }
     if (n >= m) {
+        /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
         k = m;
         for (i = 0; i < m; ++i) {
             for (j = 0; j <= i; ++j) {
                 ur5f_rt_real_t s = UR5F_RT_R(0.0);
-                ur5f_rt_real_t wi = w[rows[i]], wj = w[rows[j]];
                 for (r = 0; r < n; ++r) {
-                    s += movable[r] * (wi * jac[6 * r + rows[i]]) * (wj * jac[6 * r + rows[j]]);
+                    s += jw[i * n + r] * jw[j * n + r];
                 }
-                a[i * k + j] = a[j * k + i] = s + (i == j ? lambda : UR5F_RT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
-            b[i] = e[rows[i]];
+            b[i] = e[i];
         }
         if (ur5f_rt_cholesky_solve(a, b, k)) {
-            for (r = 0; r < n; ++r) {
-                ur5f_rt_real_t s = UR5F_RT_R(0.0);
-                for (i = 0; i < m; ++i) {
-                    s += (w[rows[i]] * jac[6 * r + rows[i]]) * b[i];
+            /* step[i] = sum over r of jw[r][i] b[r], r ascending, a row at a time */
+            for (r = 0; r < m; ++r) {
+                const ur5f_rt_real_t *row = jw + r * n, br = b[r];
+                for (i = 0; i < n; ++i) {
+                    step[i] += row[i] * br;
                 }
-                step[r] = movable[r] * s;
             }
         }
     } else {
+        /* (J~^T J~ + lambda I) dq = J~^T e */
         k = n;
         for (i = 0; i < n; ++i) {
             for (j = 0; j <= i; ++j) {
                 ur5f_rt_real_t s = UR5F_RT_R(0.0);
                 for (r = 0; r < m; ++r) {
-                    ur5f_rt_real_t wr = w[rows[r]];
-                    s += (wr * jac[6 * i + rows[r]]) * (wr * jac[6 * j + rows[r]]);
+                    s += jw[r * n + i] * jw[r * n + j];
                 }
-                a[i * k + j] = a[j * k + i] = movable[i] * movable[j] * s +
-                                              (i == j ? lambda : UR5F_RT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
             b[i] = UR5F_RT_R(0.0);
             for (r = 0; r < m; ++r) {
-                b[i] += (w[rows[r]] * jac[6 * i + rows[r]]) * e[rows[r]];
+                b[i] += jw[r * n + i] * e[r];
             }
-            b[i] *= movable[i];
         }
         if (ur5f_rt_cholesky_solve(a, b, k)) {
             for (i = 0; i < n; ++i) {
@@ -338,16 +362,25 @@ static void ur5f_rt_limits(const ur5f_rt_chain_t *c, ur5f_rt_real_t *lower, ur5f
     }
 }
 
-/* One step at the chain-local q with solved closures vc: q_next and the residuals at q. */
-static void ur5f_rt_step_at(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, const ur5f_rt_real_t *vc,
-                         const ur5f_rt_real_t target[16], const ur5f_rt_ik_settings_t *s,
-                         const ur5f_rt_real_t *lower, const ur5f_rt_real_t *upper,
-                         ur5f_rt_real_t *q_next, ur5f_rt_real_t residuals[3])
+/* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
+ * and the residuals there. With no weight on orientation only the position is needed: the
+ * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+static void ur5f_rt_terms(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, const ur5f_rt_real_t *vc,
+                       const ur5f_rt_real_t target[16], const ur5f_rt_real_t w[6], ur5f_rt_real_t err[6],
+                       ur5f_rt_real_t *jac, ur5f_rt_real_t residuals[3])
 {
-    ur5f_rt_real_t err[6], jac[6 * UR5F_RT_N];
-    ur5f_rt_kernel(c->terms, c, q, vc, target, err, jac);
-    ur5f_rt_residuals(err, s->weights, residuals);
-    ur5f_rt_dls_step(c->n, q, err, jac, s->weights, lower, upper, s->damping, q_next);
+    if (w[3] > UR5F_RT_R(0.0) || w[4] > UR5F_RT_R(0.0) || w[5] > UR5F_RT_R(0.0)) {
+        ur5f_rt_kernel(c->terms, c, q, vc, target, err, jac);
+    } else {
+        ur5f_rt_real_t p[3];
+        int r;
+        ur5f_rt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        for (r = 0; r < 3; ++r) {
+            err[r] = target[12 + r] - p[r];
+            err[3 + r] = UR5F_RT_R(0.0);
+        }
+    }
+    ur5f_rt_residuals(err, w, residuals);
 }
 
 static int ur5f_rt_ik_inputs(const ur5f_rt_real_t *target, const ur5f_rt_real_t *q, int nq,
@@ -386,7 +419,11 @@ int ur5f_rt_ik_step(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, const ur5
     if (ur5f_rt_closures(c, local, 0, 0, 0, vc) != UR5F_RT_OK) {
         return UR5F_RT_ERR_NO_CLOSURE;
     }
-    ur5f_rt_step_at(c, local, vc, t, &s, lower, upper, next, res);
+    {
+        ur5f_rt_real_t err[6], jac[6 * UR5F_RT_N];
+        ur5f_rt_terms(c, local, vc, t, s.weights, err, jac, res);
+        ur5f_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
+    }
     ur5f_rt_project(c, next);
     if (!ur5f_rt_all_finite(res, 3) || !ur5f_rt_all_finite(next, c->n)) {
         return ur5f_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
@@ -437,7 +474,7 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_real_t target[16], const 
     ur5f_rt_ik_settings_t o;
     ur5f_rt_real_t q[UR5F_RT_N], next[UR5F_RT_N], best[UR5F_RT_N], lower[UR5F_RT_N], upper[UR5F_RT_N];
     ur5f_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
-    ur5f_rt_real_t vc[UR5F_RT_VC], vc_next[UR5F_RT_VC], best_vc[UR5F_RT_VC];
+    ur5f_rt_real_t vc[UR5F_RT_VC], vc_next[UR5F_RT_VC], best_vc[UR5F_RT_VC], err[6], jac[6 * UR5F_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
     int have_best = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
@@ -473,7 +510,7 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_real_t target[16], const 
         stall_best = UR5F_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            ur5f_rt_step_at(c, q, vc, t, &o, lower, upper, next, residuals);
+            ur5f_rt_terms(c, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -506,6 +543,7 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_real_t target[16], const 
                 break;
             }
             ++iterations;
+            ur5f_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             ur5f_rt_project(c, next);
             if (!ur5f_rt_all_finite(next, c->n)) {
                 break;

@@ -11,30 +11,6 @@ void ur5f_rt_call(ur5f_rt_eval_t kernel, const ur5f_rt_real_t **arg, ur5f_rt_rea
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int ur5f_rt_all_finite(const ur5f_rt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void ur5f_rt_copy(const ur5f_rt_real_t *from, ur5f_rt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-ur5f_rt_real_t ur5f_rt_abs(ur5f_rt_real_t x)
-{
-    return x < UR5F_RT_R(0.0) ? -x : x;
-}
-
 int ur5f_rt_is_rigid(const ur5f_rt_real_t t[16])
 {
     int i, j, k;

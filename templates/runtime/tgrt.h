@@ -13,6 +13,8 @@
 #ifndef TGRT_H
 #define TGRT_H
 
+#include <math.h>
+
 #include "tgrt_config.h"
 
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
@@ -47,10 +49,11 @@ typedef struct {
     int n;                           /* coordinates solved (at most TGRT_MAX_N) */
     int nq;                          /* the robot's q (at most TGRT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
+    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;
     tgrt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n] */
+    tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
     tgrt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
     tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -96,14 +99,36 @@ typedef struct {
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TGRT_MAX_W, TGRT_MAX_IW). */
 void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res);
-void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n);
-tgrt_real_t tgrt_abs(tgrt_real_t x);
+
+/* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
+static inline void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        to[i] = from[i];
+    }
+}
+
+static inline tgrt_real_t tgrt_abs(tgrt_real_t x)
+{
+    return x < TGRT_R(0.0) ? -x : x;
+}
+
+static inline int tgrt_all_finite(const tgrt_real_t *x, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(x[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
 
 /* TGRT_OK or the status of the first option out of range (iteration counts are capped). */
 int tgrt_ik_check(tgrt_ik_settings_t *settings);
 /* 1 if the column-major 4x4 t is a rigid transform to TGRT_RIGID_TOLERANCE. */
 int tgrt_is_rigid(const tgrt_real_t t[16]);
-int tgrt_all_finite(const tgrt_real_t *x, int n);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */

@@ -116,53 +116,60 @@ static void tgrt_kernel(tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_re
 int tgrt_fk(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
             tgrt_real_t pose[16])
 {
-    tgrt_real_t local[TGRT_N], vc[TGRT_VC], out[16];
+    tgrt_real_t local[TGRT_N], vc[TGRT_VC];
     if (q == 0 || pose == 0) {
         return TGRT_ERR_NULL;
     }
     if (!tgrt_all_finite(q, c->nq)) {
         return TGRT_ERR_NONFINITE;
     }
-    tgrt_gather(c, q, local);
-    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    tgrt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
+    if (c->nvc > 0 && tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(c->fk, c, local, vc, 0, out, 0);
-    if (!tgrt_all_finite(out, 16)) {
+    tgrt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    /* on an open chain the rotation is a product of rotations (finite): only the translation
+     * can overflow; a mapping outside its domain may leave NaN anywhere */
+    if (!(c->mappings_defined == 0 ? tgrt_all_finite(pose + 12, 3) : tgrt_all_finite(pose, 16))) {
         return tgrt_nonfinite(c, q);
     }
     tgrt_record(c, local, vc, track);
-    tgrt_copy(out, pose, 16);
     return TGRT_OK;
 }
 
 int tgrt_jacobian(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
                   tgrt_real_t *jac)
 {
-    tgrt_real_t local[TGRT_N], vc[TGRT_VC], out[6 * TGRT_N];
-    int i, r;
+    tgrt_real_t local[TGRT_N], vc[TGRT_VC], scattered[6 * TGRT_N];
+    tgrt_real_t *out = c->contiguous ? jac : scattered;
+    int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return TGRT_ERR_NULL;
     }
     if (!tgrt_all_finite(q, c->nq)) {
         return TGRT_ERR_NONFINITE;
     }
-    tgrt_gather(c, q, local);
-    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    tgrt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
+    if (c->nvc > 0 && tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_kernel(c->jacobian, c, local, vc, 0, out, 0);
-    if (!tgrt_all_finite(out, 6 * c->n)) {
+    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    for (i = 0; i < c->n && finite; ++i) {
+        finite = tgrt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+    }
+    if (!finite) {
         return tgrt_nonfinite(c, q);
     }
     tgrt_record(c, local, vc, track);
-    /* q may alias jac: it is read above, jac written only here */
-    for (i = 0; i < 6 * c->nq; ++i) {
-        jac[i] = TGRT_R(0.0);
-    }
-    for (i = 0; i < c->n; ++i) {
-        for (r = 0; r < 6; ++r) {
-            jac[6 * c->index[i] + r] = out[6 * i + r];
+    if (!c->contiguous) {
+        for (i = 0; i < 6 * c->nq; ++i) {
+            jac[i] = TGRT_R(0.0);
+        }
+        for (i = 0; i < c->n; ++i) {
+            for (r = 0; r < 6; ++r) {
+                jac[6 * c->index[i] + r] = scattered[6 * i + r];
+            }
         }
     }
     return TGRT_OK;
@@ -232,74 +239,91 @@ static int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
- * (column-major); see the top of this file. */
+ * (column-major); see the top of this file. Only the rows of non-zero weight take part. */
 static void tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
                           const tgrt_real_t *jac, const tgrt_real_t w[6],
                           const tgrt_real_t *lower, const tgrt_real_t *upper,
                           tgrt_real_t damping_min, tgrt_real_t *q_next)
 {
-    tgrt_real_t e[6], lambda = TGRT_R(0.0), step[TGRT_N], movable[TGRT_N] = {TGRT_R(0.0)};
+    tgrt_real_t e[6], jw[6 * TGRT_N], step[TGRT_N], lambda = TGRT_R(0.0);
     tgrt_real_t a[(6 > TGRT_N ? 6 : TGRT_N) * (6 > TGRT_N ? 6 : TGRT_N)];
     tgrt_real_t b[6 > TGRT_N ? 6 : TGRT_N];
-    int rows[6], m = 0, i, j, r, k;
+    int m = 0, i, j, r, k;
+    /* the weighted active rows: e (m) and J~ (m x n, row-major) */
     for (r = 0; r < 6; ++r) {
-        e[r] = w[r] * err[r];
         if (w[r] > TGRT_R(0.0)) {
-            rows[m++] = r;
+            e[m] = w[r] * err[r];
+            for (i = 0; i < n; ++i) {
+                jw[m * n + i] = w[r] * jac[6 * i + r];
+            }
+            ++m;
         }
     }
-    for (r = 0; r < 6; ++r) {
+    /* a coordinate at a limit that the descent direction J~^T e pushes further out stays */
+    for (i = 0; i < n; ++i) {
+        step[i] = TGRT_R(0.0);
+        if (q[i] <= lower[i] || q[i] >= upper[i]) {
+            tgrt_real_t descent = TGRT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                descent += jw[r * n + i] * e[r];
+            }
+            if ((q[i] <= lower[i] && descent < TGRT_R(0.0)) ||
+                (q[i] >= upper[i] && descent > TGRT_R(0.0))) {
+                for (r = 0; r < m; ++r) {
+                    jw[r * n + i] = TGRT_R(0.0);
+                }
+            }
+        }
+    }
+    for (r = 0; r < m; ++r) {
         lambda += e[r] * e[r];
     }
     lambda = TGRT_R(0.5) * lambda + damping_min;
-    for (i = 0; i < n; ++i) {
-        tgrt_real_t descent = TGRT_R(0.0);
-        for (r = 0; r < 6; ++r) {
-            descent += w[r] * jac[6 * i + r] * e[r];
-        }
-        movable[i] = ((q[i] <= lower[i] && descent < TGRT_R(0.0)) ||
-                   (q[i] >= upper[i] && descent > TGRT_R(0.0))) ? TGRT_R(0.0) : TGRT_R(1.0);
-        step[i] = TGRT_R(0.0);
-    }
     if (n >= m) {
+        /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
         k = m;
         for (i = 0; i < m; ++i) {
             for (j = 0; j <= i; ++j) {
                 tgrt_real_t s = TGRT_R(0.0);
-                tgrt_real_t wi = w[rows[i]], wj = w[rows[j]];
                 for (r = 0; r < n; ++r) {
-                    s += movable[r] * (wi * jac[6 * r + rows[i]]) * (wj * jac[6 * r + rows[j]]);
+                    s += jw[i * n + r] * jw[j * n + r];
                 }
-                a[i * k + j] = a[j * k + i] = s + (i == j ? lambda : TGRT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
-            b[i] = e[rows[i]];
+            b[i] = e[i];
         }
         if (tgrt_cholesky_solve(a, b, k)) {
-            for (r = 0; r < n; ++r) {
-                tgrt_real_t s = TGRT_R(0.0);
-                for (i = 0; i < m; ++i) {
-                    s += (w[rows[i]] * jac[6 * r + rows[i]]) * b[i];
+            /* step[i] = sum over r of jw[r][i] b[r], r ascending, a row at a time */
+            for (r = 0; r < m; ++r) {
+                const tgrt_real_t *row = jw + r * n, br = b[r];
+                for (i = 0; i < n; ++i) {
+                    step[i] += row[i] * br;
                 }
-                step[r] = movable[r] * s;
             }
         }
     } else {
+        /* (J~^T J~ + lambda I) dq = J~^T e */
         k = n;
         for (i = 0; i < n; ++i) {
             for (j = 0; j <= i; ++j) {
                 tgrt_real_t s = TGRT_R(0.0);
                 for (r = 0; r < m; ++r) {
-                    tgrt_real_t wr = w[rows[r]];
-                    s += (wr * jac[6 * i + rows[r]]) * (wr * jac[6 * j + rows[r]]);
+                    s += jw[r * n + i] * jw[r * n + j];
                 }
-                a[i * k + j] = a[j * k + i] = movable[i] * movable[j] * s +
-                                              (i == j ? lambda : TGRT_R(0.0));
+                if (i == j) {
+                    s += lambda;
+                }
+                a[i * k + j] = s;
+                a[j * k + i] = s;
             }
             b[i] = TGRT_R(0.0);
             for (r = 0; r < m; ++r) {
-                b[i] += (w[rows[r]] * jac[6 * i + rows[r]]) * e[rows[r]];
+                b[i] += jw[r * n + i] * e[r];
             }
-            b[i] *= movable[i];
         }
         if (tgrt_cholesky_solve(a, b, k)) {
             for (i = 0; i < n; ++i) {
@@ -337,16 +361,25 @@ static void tgrt_limits(const tgrt_chain_t *c, tgrt_real_t *lower, tgrt_real_t *
     }
 }
 
-/* One step at the chain-local q with solved closures vc: q_next and the residuals at q. */
-static void tgrt_step_at(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
-                         const tgrt_real_t target[16], const tgrt_ik_settings_t *s,
-                         const tgrt_real_t *lower, const tgrt_real_t *upper,
-                         tgrt_real_t *q_next, tgrt_real_t residuals[3])
+/* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
+ * and the residuals there. With no weight on orientation only the position is needed: the
+ * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+static void tgrt_terms(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
+                       const tgrt_real_t target[16], const tgrt_real_t w[6], tgrt_real_t err[6],
+                       tgrt_real_t *jac, tgrt_real_t residuals[3])
 {
-    tgrt_real_t err[6], jac[6 * TGRT_N];
-    tgrt_kernel(c->terms, c, q, vc, target, err, jac);
-    tgrt_residuals(err, s->weights, residuals);
-    tgrt_dls_step(c->n, q, err, jac, s->weights, lower, upper, s->damping, q_next);
+    if (w[3] > TGRT_R(0.0) || w[4] > TGRT_R(0.0) || w[5] > TGRT_R(0.0)) {
+        tgrt_kernel(c->terms, c, q, vc, target, err, jac);
+    } else {
+        tgrt_real_t p[3];
+        int r;
+        tgrt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        for (r = 0; r < 3; ++r) {
+            err[r] = target[12 + r] - p[r];
+            err[3 + r] = TGRT_R(0.0);
+        }
+    }
+    tgrt_residuals(err, w, residuals);
 }
 
 static int tgrt_ik_inputs(const tgrt_real_t *target, const tgrt_real_t *q, int nq,
@@ -385,7 +418,11 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t 
     if (tgrt_closures(c, local, 0, 0, 0, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_step_at(c, local, vc, t, &s, lower, upper, next, res);
+    {
+        tgrt_real_t err[6], jac[6 * TGRT_N];
+        tgrt_terms(c, local, vc, t, s.weights, err, jac, res);
+        tgrt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
+    }
     tgrt_project(c, next);
     if (!tgrt_all_finite(res, 3) || !tgrt_all_finite(next, c->n)) {
         return tgrt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
@@ -436,7 +473,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
     tgrt_ik_settings_t o;
     tgrt_real_t q[TGRT_N], next[TGRT_N], best[TGRT_N], lower[TGRT_N], upper[TGRT_N];
     tgrt_real_t residuals[3], best_residuals[3], stall_best, t[16];
-    tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC];
+    tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC], err[6], jac[6 * TGRT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
     int have_best = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
@@ -472,7 +509,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
         stall_best = TGRT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            tgrt_step_at(c, q, vc, t, &o, lower, upper, next, residuals);
+            tgrt_terms(c, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -505,6 +542,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
                 break;
             }
             ++iterations;
+            tgrt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             tgrt_project(c, next);
             if (!tgrt_all_finite(next, c->n)) {
                 break;

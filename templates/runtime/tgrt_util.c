@@ -10,30 +10,6 @@ void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res)
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int tgrt_all_finite(const tgrt_real_t *x, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
-    }
-}
-
-tgrt_real_t tgrt_abs(tgrt_real_t x)
-{
-    return x < TGRT_R(0.0) ? -x : x;
-}
-
 int tgrt_is_rigid(const tgrt_real_t t[16])
 {
     int i, j, k;

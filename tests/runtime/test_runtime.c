@@ -49,8 +49,15 @@ static int arm_fk(const double **arg, double **res, int *iw, double *w, int mem)
 
 static int arm_jacobian(const double **arg, double **res, int *iw, double *w, int mem)
 {
+    double pose[16];
     (void)iw; (void)w; (void)mem;
     arm_jac(arg[0], res[0]);
+    if (res[1] != 0) {
+        arm_pose(arg[0], pose);
+        res[1][0] = pose[12];
+        res[1][1] = pose[13];
+        res[1][2] = pose[14];
+    }
     return 0;
 }
 
@@ -75,7 +82,7 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, arm_lower, arm_upper, arm_fk, arm_jacobian, arm_terms, 0,
+    2, 2, arm_index, 1, arm_lower, arm_upper, arm_fk, arm_jacobian, arm_terms, 0,
     0, 0, 0, 0, 0, 0
 };
 

@@ -108,7 +108,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             nvc=int(problem.vc.numel()), closures=closures,
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
             initial_q=tuple(float(actuated[n]) for n in problem.names),
-            mapped=problem.mapped))
+            mapped=problem.mapped,
+            contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names)))))
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model_label(model),

@@ -77,6 +77,7 @@ class EndEffectorSpec:
     initial_vc: Tuple[float, ...] = ()
     initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
     mapped: bool = False           # a mapping or closure on its chain (NaN means: cannot close)
+    contiguous: bool = False       # its coordinates are all of q, in order
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)

@@ -1,76 +1,147 @@
-"""The damped Newton step of the IK, in numpy: the step the C runtime (``tgrt_ik.c``) takes.
+"""The damped Newton step of the IK: the step the C runtime (``tgrt_ik.c``) takes, operation for
+operation in the same order, so the Python reference and the generated C (in double) take the
+same iterates to the last bit.
 
 Weighted Levenberg–Marquardt with error-dependent damping (after Sugihara 2011):
 
     e = W · err(pose(q), target)            err = (p_target − p, rotvec(R_target · Rᵀ))
-    J̃ = W · J(q), the columns of coordinates at a limit that the descent direction J̃ᵀe pushes
-        further out set to zero (they stay where they are this step)
+    J̃ = W · J(q) over the m rows of non-zero weight (3 for position only), the columns of
+        coordinates at a limit that the descent direction J̃ᵀe pushes further out set to zero
+        (they stay where they are this step)
     λ = ½ eᵀe + λ_min
-    Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ e   over the m rows of non-zero weight (3 for position only), or the
-         same step as (J̃ᵀJ̃ + λ I)⁻¹ J̃ᵀ e where fewer coordinates than rows: a k×k system,
-         k = min(m, n), so a step costs what the Jacobian costs, linear in the coordinates
+    Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ e  (an m×m system), or the same step as (J̃ᵀJ̃ + λ I)⁻¹ J̃ᵀ e where
+         fewer coordinates than rows: a k×k Cholesky solve, k = min(m, n), so a step costs what
+         the Jacobian costs, linear in the coordinates
     q_next = clamp(q + Δq, lower, upper)
 
 A system that is not numerically positive definite (λ_min = 0 at an exact singularity) gives no
-step.
+step.  With no weight on orientation the orientation error is not needed and counts as 0.
 """
+import math
+
 import numpy as np
 
 
 def residuals(error, weights):
     """(position error, orientation error) over the axes of non-zero weight, and ``|W·err|``."""
-    active = weights > 0
-    return np.array([np.sqrt(np.sum(np.where(active[:3], error[:3] ** 2, 0.0))),
-                     np.sqrt(np.sum(np.where(active[3:], error[3:] ** 2, 0.0))),
-                     np.sqrt(np.sum((weights * error) ** 2))])
+    p = o = e = 0.0
+    for i in range(3):
+        if weights[i] > 0:
+            p += error[i] * error[i]
+        if weights[3 + i] > 0:
+            o += error[3 + i] * error[3 + i]
+    for i in range(6):
+        e += (weights[i] * error[i]) * (weights[i] * error[i])
+    return math.sqrt(p), math.sqrt(o), math.sqrt(e)
 
 
-def cholesky_solve(a, b):
-    """``x`` with ``a x = b`` for symmetric ``a``, or None if ``a`` is not positive definite."""
-    try:
-        factor = np.linalg.cholesky(a)
-    except np.linalg.LinAlgError:
-        return None
-    if not np.all(np.isfinite(factor)):
-        return None
-    y = np.linalg.solve(factor, b)
-    return np.linalg.solve(factor.T, y)
+def cholesky_solve(a, b, k):
+    """Solve ``a x = b`` in place (lists; ``a`` row-major k×k, overwritten by its factor);
+    False if ``a`` is not numerically positive definite."""
+    for j in range(k):
+        d = a[j * k + j]
+        for l in range(j):
+            d -= a[j * k + l] * a[j * k + l]
+        if not d > 0.0 or not math.isfinite(d):
+            return False
+        d = math.sqrt(d)
+        a[j * k + j] = d
+        for i in range(j + 1, k):
+            s = a[i * k + j]
+            for l in range(j):
+                s -= a[i * k + l] * a[j * k + l]
+            a[i * k + j] = s / d
+    for i in range(k):
+        s = b[i]
+        for l in range(i):
+            s -= a[i * k + l] * b[l]
+        b[i] = s / a[i * k + i]
+    for i in range(k - 1, -1, -1):
+        s = b[i]
+        for l in range(i + 1, k):
+            s -= a[l * k + i] * b[l]
+        b[i] = s / a[i * k + i]
+    return True
 
 
 def damped_step(q, error, jac, weights, lower, upper, damping_min):
-    """``q_next`` of one step from the 6-vector ``error`` and the 6×n ``jac`` (see above)."""
-    e = weights * error
-    j = weights[:, None] * jac
-    descent = j.T @ e
-    stuck = ((q <= lower) & (descent < 0)) | ((q >= upper) & (descent > 0))
-    j = j * np.where(stuck, 0.0, 1.0)[None, :]
-    rows = weights > 0
-    j_a, e_a = j[rows], e[rows]
-    damping = 0.5 * float(e @ e) + damping_min
-    m, n = j_a.shape
-    step = np.zeros(n)
+    """``q_next`` (numpy) of one step from the 6-vector ``error`` and the 6×n ``jac``."""
+    q = [float(v) for v in q]
+    n = len(q)
+    lower, upper = [float(v) for v in lower], [float(v) for v in upper]
+    e, jw = [], []
+    for r in range(6):
+        if weights[r] > 0:
+            e.append(float(weights[r]) * float(error[r]))
+            jw.append([float(weights[r]) * float(jac[r, i]) for i in range(n)])
+    m = len(e)
+    for i in range(n):
+        if q[i] <= lower[i] or q[i] >= upper[i]:
+            descent = 0.0
+            for r in range(m):
+                descent += jw[r][i] * e[r]
+            if (q[i] <= lower[i] and descent < 0.0) or (q[i] >= upper[i] and descent > 0.0):
+                for r in range(m):
+                    jw[r][i] = 0.0
+    damping = 0.0
+    for r in range(m):
+        damping += e[r] * e[r]
+    damping = 0.5 * damping + float(damping_min)
+    step = [0.0] * n
     if n >= m:
-        y = cholesky_solve(j_a @ j_a.T + damping * np.eye(m), e_a)
-        if y is not None:
-            step = j_a.T @ y
+        k, a, b = m, [0.0] * (m * m), list(e)
+        for i in range(m):
+            for j in range(i + 1):
+                s = 0.0
+                for r in range(n):
+                    s += jw[i][r] * jw[j][r]
+                if i == j:
+                    s += damping
+                a[i * k + j] = a[j * k + i] = s
+        if cholesky_solve(a, b, k):
+            for i in range(n):
+                s = 0.0
+                for r in range(m):
+                    s += jw[r][i] * b[r]
+                step[i] = s
     else:
-        y = cholesky_solve(j_a.T @ j_a + damping * np.eye(n), j_a.T @ e_a)
-        if y is not None:
-            step = y
-    return np.minimum(np.maximum(q + step, lower), upper)
+        k, a, b = n, [0.0] * (n * n), [0.0] * n
+        for i in range(n):
+            for j in range(i + 1):
+                s = 0.0
+                for r in range(m):
+                    s += jw[r][i] * jw[r][j]
+                if i == j:
+                    s += damping
+                a[i * k + j] = a[j * k + i] = s
+            for r in range(m):
+                b[i] += jw[r][i] * e[r]
+        if cholesky_solve(a, b, k):
+            step = b
+    out = []
+    for i in range(n):
+        x = q[i] + step[i]
+        out.append(lower[i] if x < lower[i] else (upper[i] if x > upper[i] else x))
+    return np.array(out)
+
+
+def _error(functions, q, vc, target, weights):
+    """The pose error the step sees: orientation rows 0 when no orientation weight is set."""
+    error, jac = (np.array(v, dtype=float) for v in functions.terms(q, vc, target))
+    error = error.ravel()
+    if not (weights[3] > 0 or weights[4] > 0 or weights[5] > 0):
+        error[3:] = 0.0
+    return error, jac
 
 
 def step(functions, q, vc, target, weights, lower, upper, damping_min):
     """One step of ``functions`` (an IKFunctions): ``(q_next, residuals at q)``."""
-    error, jac = (np.array(v, dtype=float) for v in functions.terms(q, vc, target))
-    error = error.ravel()
+    error, jac = _error(functions, q, vc, target, weights)
     with np.errstate(all="ignore"):   # an overflow shows as a non-finite residual
-        return damped_step(np.asarray(q, dtype=float), error, jac, weights, lower, upper,
-                           damping_min), residuals(error, weights)
+        return damped_step(q, error, jac, weights, lower, upper, damping_min), \
+            residuals(error, weights)
 
 
 def residual(functions, q, vc, target, weights):
     """(position error, orientation error, weighted error norm) at ``q``."""
-    error = np.array(functions.error(q, vc, target), dtype=float).ravel()
-    with np.errstate(all="ignore"):
-        return residuals(error, np.asarray(weights, dtype=float))
+    return residuals(_error(functions, q, vc, target, weights)[0], weights)

@@ -51,7 +51,8 @@ class KernelSet:
     def functions(self, ee, kernel_name):
         """``{kind: casadi.Function}`` for one end effector, named ``kernel_name(kind)``, all on
         its own coordinates (the C runtime gathers them from q and scatters the Jacobian's
-        columns back): ``fk``, ``jacobian`` (6×n geometric), ``terms`` (pose error of a target
+        columns back): ``fk``, ``jacobian`` (6×n geometric, and the position, which a
+        position-only Newton step needs with it), ``terms`` (pose error of a target
         and the Jacobian, what one Newton step needs) and, where a coordinate wraps or a
         quaternion is normalised, ``project``."""
         problem = self.problems[ee]
@@ -61,7 +62,8 @@ class KernelSet:
         result = {
             "fk": _function(kernel_name("fk"), local_in, [problem.pose_expression]),
             "jacobian": _function(kernel_name("jacobian"), local_in,
-                                  [problem.jacobian_expression]),
+                                  [problem.jacobian_expression,
+                                   problem.pose_expression[0:3, 3]]),
             "terms": _function(kernel_name("terms"), local_in + [casadi.vec(target)],
                                [problem.error_expression, problem.jacobian_expression]),
         }
