@@ -78,18 +78,17 @@ def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
 
 # each mutation reintroduces a bug of the kind the harness exists for; the harness must see it
 MUTATIONS = {
-    "false OK": ("ur5", "ur5.c", [("status = converged ? UR5_OK : UR5_ERR_NOT_CONVERGED;",
-                                    "status = UR5_OK;")], 2),
-    "outside limits": ("triped_leg", "leg.c", [("lo - 1e-09 *", "lo - 1e300 *"),
-                                                ("hi + 1e-09 *", "hi + 1e300 *"),
-                                                ("if (x[i] < lo || x[i] > hi) {",
-                                                 "if (x[i] != x[i]) {")], 3),
-    "unexpected status": ("ur5", "ur5.c", [("return UR5_ERR_NOT_RIGID;", "return UR5_ERR_OPTIONS;")],
-                          4),
-    "alias mismatch": ("ur5", "ur5.c", [
-        ("    ur5_copy(target, t, 16);   /* q_out may alias target */\n", ""),
-        ("    ur5_gather_tool0(q_out, q, lower, upper);\n",
-         "    ur5_gather_tool0(q_out, q, lower, upper);\n    ur5_copy(target, t, 16);\n")], 5),
+    "false OK": ("ur5", "ur5_rt_ik.c", [("status = converged ? UR5_RT_OK : UR5_RT_ERR_NOT_CONVERGED;",
+                                         "status = UR5_RT_OK;")], 2),
+    "outside limits": ("triped_leg", "leg_rt_closure.c", [
+        ("lo - LEG_RT_LIMIT_SLACK *", "lo - 1e300 *"), ("hi + LEG_RT_LIMIT_SLACK *", "hi + 1e300 *"),
+        ("if (x[i] < lo || x[i] > hi) {", "if (x[i] != x[i]) {")], 3),
+    "unexpected status": ("ur5", "ur5_rt_ik.c", [("? UR5_RT_OK : UR5_RT_ERR_NOT_RIGID;",
+                                                  "? UR5_RT_OK : UR5_RT_ERR_OPTIONS;")], 4),
+    "alias mismatch": ("ur5", "ur5_rt_ik.c", [
+        ("    ur5_rt_copy(target, t, 16);   /* q_out may alias target */\n", ""),
+        ("    ur5_rt_gather(c, q_out, q);\n",
+         "    ur5_rt_gather(c, q_out, q);\n    ur5_rt_copy(target, t, 16);\n")], 5),
 }
 
 
