@@ -27,6 +27,20 @@ def test_runtime_c_tests_pass_under_sanitizers(tmp_path):
     assert "runtime tests passed" in result.stdout
 
 
+def test_float_sine_and_cosine_are_accurate(tmp_path):
+    # the runtime's float sin/cos (tgrt_math.c), built as a float robot builds it
+    config = open(os.path.join(TESTS, "tgrt_config.h")).read()
+    config = config.replace("typedef double tgrt_real_t;", "typedef float tgrt_real_t;")
+    config = config.replace("#define TGRT_FAST_TRIG 0", "#define TGRT_FAST_TRIG 1")
+    (tmp_path / "tgrt_config.h").write_text(config)
+    exe = str(tmp_path / "test_trig")
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2",
+                    "-I", str(tmp_path), "-I", RUNTIME, os.path.join(TESTS, "test_trig.c"),
+                    os.path.join(RUNTIME, "tgrt_math.c"), "-lm", "-o", exe], check=True)
+    result = subprocess.run([exe], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout
+
+
 def test_the_test_configuration_has_the_constants_of_tripgen():
     text = open(os.path.join(TESTS, "tgrt_config.h")).read()
     defined = dict(re.findall(r"#define TGRT_(\w+) (\S+)", text))

@@ -163,3 +163,63 @@ int excavator_rt_closure_solve(const excavator_rt_closure_t *c, const excavator_
     excavator_rt_copy(x, out, c->nx);
     return EXCAVATOR_RT_OK;
 }
+
+/* ---- the closures of a chain ---------------------------------------------------------------- */
+
+/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
+ * q_previous (chain-local vectors); each group instead from the tracking state where that has
+ * it, and from the generation state where neither is given. */
+int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_rt_real_t *q,
+                        const excavator_rt_real_t *vc_warm, const excavator_rt_real_t *q_previous,
+                        const excavator_rt_track_t *track, excavator_rt_real_t *vc)
+{
+    int u, i;
+    for (u = 0; u < c->n_closures; ++u) {
+        const excavator_rt_closure_use_t *use = &c->closures[u];
+        const excavator_rt_closure_t *side = use->virtual_side;
+        excavator_rt_real_t a[EXCAVATOR_RT_VC + EXCAVATOR_RT_N], previous[EXCAVATOR_RT_VC + EXCAVATOR_RT_N];
+        const excavator_rt_real_t *warm;
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+        }
+        if (vc_warm != 0) {
+            warm = vc_warm + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = q_previous[use->a_index[i]];
+            }
+        } else if (track != 0 && track->solved[side->group]) {
+            warm = track->vc + use->robot_vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->q[c->index[use->a_index[i]]];
+            }
+        } else {
+            warm = c->initial_vc + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = c->initial_q[use->a_index[i]];
+            }
+        }
+        if (excavator_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != EXCAVATOR_RT_OK) {
+            return EXCAVATOR_RT_ERR_NO_CLOSURE;
+        }
+    }
+    return EXCAVATOR_RT_OK;
+}
+
+/* Record the chain's solved closures in the tracking state. */
+void excavator_rt_chain_record(const excavator_rt_chain_t *c, const excavator_rt_real_t *q, const excavator_rt_real_t *vc,
+                       excavator_rt_track_t *track)
+{
+    int u, i;
+    if (track == 0) {
+        return;
+    }
+    for (u = 0; u < c->n_closures; ++u) {
+        const excavator_rt_closure_use_t *use = &c->closures[u];
+        const excavator_rt_closure_t *side = use->virtual_side;
+        for (i = 0; i < side->nf; ++i) {
+            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+        }
+        excavator_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        track->solved[side->group] = 1;
+    }
+}

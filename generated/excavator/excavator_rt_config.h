@@ -12,6 +12,7 @@ typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_R(x) x
 #define EXCAVATOR_RT_SQRT sqrt
 #define EXCAVATOR_RT_HUGE HUGE_VAL
+#define EXCAVATOR_RT_FAST_TRIG 0
 
 #define EXCAVATOR_RT_MAX_N 2
 #define EXCAVATOR_RT_MAX_NQ 2

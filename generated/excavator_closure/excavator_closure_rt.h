@@ -18,6 +18,11 @@
 
 #include "excavator_closure_rt_config.h"
 
+/* array bounds of the solvers' stack arrays (at least 1: C has no empty arrays) */
+#define EXCAVATOR_CLOSURE_RT_N (EXCAVATOR_CLOSURE_RT_MAX_N > 0 ? EXCAVATOR_CLOSURE_RT_MAX_N : 1)
+#define EXCAVATOR_CLOSURE_RT_VC (EXCAVATOR_CLOSURE_RT_MAX_VC > 0 ? EXCAVATOR_CLOSURE_RT_MAX_VC : 1)
+#define EXCAVATOR_CLOSURE_RT_NQ (EXCAVATOR_CLOSURE_RT_MAX_NQ > 0 ? EXCAVATOR_CLOSURE_RT_MAX_NQ : 1)
+
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
 typedef int (*excavator_closure_rt_eval_t)(const excavator_closure_rt_real_t **arg, excavator_closure_rt_real_t **res, int *iw, excavator_closure_rt_real_t *w,
                            int mem);
@@ -45,27 +50,41 @@ typedef struct {
     const int *a_index;              /* its actuated coordinates in the chain's q */
 } excavator_closure_rt_closure_use_t;
 
-/* One end effector: the coordinates that move it and its kernels. */
-typedef struct {
+typedef struct excavator_closure_rt_chain excavator_closure_rt_chain_t;
+typedef struct excavator_closure_rt_track excavator_closure_rt_track_t;
+
+/* One end effector: the coordinates that move it and, on a closed chain, its closures. Its
+ * kernels are passed with each call (so an image that calls only FK links only FK's kernel). */
+struct excavator_closure_rt_chain {
     int n;                           /* coordinates solved (at most EXCAVATOR_CLOSURE_RT_MAX_N) */
     int nq;                          /* the robot's q (at most EXCAVATOR_CLOSURE_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const excavator_closure_rt_real_t *q_lower;      /* nq: the robot's limits */
     const excavator_closure_rt_real_t *q_upper;
-    excavator_closure_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    excavator_closure_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
-    excavator_closure_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
-    excavator_closure_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int n_closures;
     const excavator_closure_rt_closure_use_t *closures;
     const excavator_closure_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const excavator_closure_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* closed chains: excavator_closure_rt_chain_closures and excavator_closure_rt_chain_record (excavator_closure_rt_closure.c); 0 on open
+     * chains, which then link no closure code */
+    int (*solve_closures)(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q,
+                          const excavator_closure_rt_real_t *vc_warm, const excavator_closure_rt_real_t *q_previous,
+                          const excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *vc);
+    void (*record)(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc,
+                   excavator_closure_rt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const excavator_closure_rt_real_t *q_full);
-} excavator_closure_rt_chain_t;
+};
+
+/* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
+typedef struct {
+    excavator_closure_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    excavator_closure_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
+    excavator_closure_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+} excavator_closure_rt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by excavator_closure_rt_ik_check. */
 typedef struct {
@@ -92,11 +111,11 @@ typedef struct {
 /* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
  * and per closure group whether it has been solved (else it starts from the generation state).
  * Each call warm-starts from it and records what it solved. */
-typedef struct {
+struct excavator_closure_rt_track {
     excavator_closure_rt_real_t *q;
     excavator_closure_rt_real_t *vc;
     int *solved;
-} excavator_closure_rt_track_t;
+};
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (EXCAVATOR_CLOSURE_RT_MAX_W, EXCAVATOR_CLOSURE_RT_MAX_IW). */
 void excavator_closure_rt_call(excavator_closure_rt_eval_t kernel, const excavator_closure_rt_real_t **arg, excavator_closure_rt_real_t **res);
@@ -133,18 +152,30 @@ int excavator_closure_rt_is_rigid(const excavator_closure_rt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
-int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
-            excavator_closure_rt_real_t pose[16]);
-int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
-                  excavator_closure_rt_real_t *jac);
+int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *chain, excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t *q,
+            excavator_closure_rt_track_t *track, excavator_closure_rt_real_t pose[16]);
+int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *chain, excavator_closure_rt_eval_t jacobian, const excavator_closure_rt_real_t *q,
+                  excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *jac);
 /* One damped Newton step from q (settings checked); residuals at q. */
-int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t target[16],
+int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_ik_kernels_t *kernels,
+                 const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t target[16],
                  const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_real_t *q_next,
                  excavator_closure_rt_real_t residuals[3]);
 /* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
-int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t *q_seed,
+int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_ik_kernels_t *kernels,
+            const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t *q_seed,
             const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *q_out,
             excavator_closure_rt_ik_report_t *report);
+
+/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
+ * solution at q_previous; each group instead from the tracking state where that has it, and
+ * from the generation state where neither is given. */
+int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q,
+                        const excavator_closure_rt_real_t *vc_warm, const excavator_closure_rt_real_t *q_previous,
+                        const excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *vc);
+/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+void excavator_closure_rt_chain_record(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc,
+                       excavator_closure_rt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. EXCAVATOR_CLOSURE_RT_OK or
@@ -154,5 +185,12 @@ int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *clo
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 excavator_closure_rt_real_t excavator_closure_rt_halton(int index, int dimension);
+
+#if EXCAVATOR_CLOSURE_RT_FAST_TRIG
+/* sin and cos of float kernels (excavator_closure_rt_math.c) */
+float excavator_closure_rt_sin(float x);
+float excavator_closure_rt_cos(float x);
+void excavator_closure_rt_sincos(float x, float *s, float *c);
+#endif
 
 #endif /* EXCAVATOR_CLOSURE_RT_H */

@@ -12,9 +12,6 @@
 
 #include "excavator_closure_rt.h"
 
-#define EXCAVATOR_CLOSURE_RT_N (EXCAVATOR_CLOSURE_RT_MAX_N > 0 ? EXCAVATOR_CLOSURE_RT_MAX_N : 1)
-#define EXCAVATOR_CLOSURE_RT_VC (EXCAVATOR_CLOSURE_RT_MAX_VC > 0 ? EXCAVATOR_CLOSURE_RT_MAX_VC : 1)
-#define EXCAVATOR_CLOSURE_RT_NQ (EXCAVATOR_CLOSURE_RT_MAX_NQ > 0 ? EXCAVATOR_CLOSURE_RT_MAX_NQ : 1)
 #define EXCAVATOR_CLOSURE_RT_PI EXCAVATOR_CLOSURE_RT_R(3.14159265358979323846)
 
 /* ---- the chain's coordinates and closures ------------------------------------------------- */
@@ -27,61 +24,20 @@ static void excavator_closure_rt_gather(const excavator_closure_rt_chain_t *c, c
     }
 }
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* the chain's closure solve and record, where it has closures */
 static int excavator_closure_rt_closures(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc_warm,
                          const excavator_closure_rt_real_t *q_previous, const excavator_closure_rt_track_t *track,
                          excavator_closure_rt_real_t *vc)
 {
-    int u, i;
-    for (u = 0; u < c->n_closures; ++u) {
-        const excavator_closure_rt_closure_use_t *use = &c->closures[u];
-        const excavator_closure_rt_closure_t *side = use->virtual_side;
-        excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N], previous[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N];
-        const excavator_closure_rt_real_t *warm;
-        for (i = 0; i < side->nf; ++i) {
-            a[i] = q[use->a_index[i]];
-        }
-        if (vc_warm != 0) {
-            warm = vc_warm + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = q_previous[use->a_index[i]];
-            }
-        } else if (track != 0 && track->solved[side->group]) {
-            warm = track->vc + use->robot_vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
-        } else {
-            warm = c->initial_vc + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = c->initial_q[use->a_index[i]];
-            }
-        }
-        if (excavator_closure_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != EXCAVATOR_CLOSURE_RT_OK) {
-            return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
-        }
-    }
-    return EXCAVATOR_CLOSURE_RT_OK;
+    return c->solve_closures == 0 ? EXCAVATOR_CLOSURE_RT_OK
+                                  : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
-/* Record the chain's solved closures in the tracking state. */
 static void excavator_closure_rt_record(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc,
                         excavator_closure_rt_track_t *track)
 {
-    int u, i;
-    if (track == 0) {
-        return;
-    }
-    for (u = 0; u < c->n_closures; ++u) {
-        const excavator_closure_rt_closure_use_t *use = &c->closures[u];
-        const excavator_closure_rt_closure_t *side = use->virtual_side;
-        for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
-        }
-        excavator_closure_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+    if (c->record != 0) {
+        c->record(c, q, vc, track);
     }
 }
 
@@ -114,7 +70,7 @@ static void excavator_closure_rt_kernel(excavator_closure_rt_eval_t kernel, cons
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
+int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
             excavator_closure_rt_real_t pose[16])
 {
     excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC];
@@ -125,10 +81,10 @@ int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, const excavat
         return EXCAVATOR_CLOSURE_RT_ERR_NONFINITE;
     }
     excavator_closure_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (c->nvc > 0 && excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
+    if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
-    excavator_closure_rt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    excavator_closure_rt_kernel(fk, c, local, vc, 0, pose, 0);
     /* on an open chain the rotation is a product of rotations (finite): only the translation
      * can overflow; a mapping outside its domain may leave NaN anywhere */
     if (!(c->mappings_defined == 0 ? excavator_closure_rt_all_finite(pose + 12, 3) : excavator_closure_rt_all_finite(pose, 16))) {
@@ -138,8 +94,8 @@ int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, const excavat
     return EXCAVATOR_CLOSURE_RT_OK;
 }
 
-int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
-                  excavator_closure_rt_real_t *jac)
+int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t jacobian, const excavator_closure_rt_real_t *q,
+                  excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *jac)
 {
     excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC], scattered[6 * EXCAVATOR_CLOSURE_RT_N];
     excavator_closure_rt_real_t *out = c->contiguous ? jac : scattered;
@@ -151,10 +107,10 @@ int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, const e
         return EXCAVATOR_CLOSURE_RT_ERR_NONFINITE;
     }
     excavator_closure_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (c->nvc > 0 && excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
+    if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
-    excavator_closure_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
+    excavator_closure_rt_kernel(jacobian, c, local, vc, 0, out, 0);
     /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
         finite = excavator_closure_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
@@ -338,17 +294,17 @@ static void excavator_closure_rt_dls_step(int n, const excavator_closure_rt_real
     }
 }
 
-static void excavator_closure_rt_project(const excavator_closure_rt_chain_t *c, excavator_closure_rt_real_t *q)
+static void excavator_closure_rt_project(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_ik_kernels_t *kernels, excavator_closure_rt_real_t *q)
 {
     excavator_closure_rt_real_t projected[EXCAVATOR_CLOSURE_RT_N];
     const excavator_closure_rt_real_t *arg[1];
     excavator_closure_rt_real_t *res[1];
-    if (c->project == 0) {
+    if (kernels->project == 0) {
         return;
     }
     arg[0] = q;
     res[0] = projected;
-    excavator_closure_rt_call(c->project, arg, res);
+    excavator_closure_rt_call(kernels->project, arg, res);
     excavator_closure_rt_copy(projected, q, c->n);
 }
 
@@ -365,16 +321,17 @@ static void excavator_closure_rt_limits(const excavator_closure_rt_chain_t *c, e
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
  * and the residuals there. With no weight on orientation only the position is needed: the
  * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
-static void excavator_closure_rt_terms(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc,
+static void excavator_closure_rt_terms(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_ik_kernels_t *kernels, const excavator_closure_rt_real_t *q,
+                       const excavator_closure_rt_real_t *vc,
                        const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t w[6], excavator_closure_rt_real_t err[6],
                        excavator_closure_rt_real_t *jac, excavator_closure_rt_real_t residuals[3])
 {
     if (w[3] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[4] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[5] > EXCAVATOR_CLOSURE_RT_R(0.0)) {
-        excavator_closure_rt_kernel(c->terms, c, q, vc, target, err, jac);
+        excavator_closure_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
     } else {
         excavator_closure_rt_real_t p[3];
         int r;
-        excavator_closure_rt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        excavator_closure_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
             err[r] = target[12 + r] - p[r];
             err[3 + r] = EXCAVATOR_CLOSURE_RT_R(0.0);
@@ -397,7 +354,8 @@ static int excavator_closure_rt_ik_inputs(const excavator_closure_rt_real_t *tar
     return excavator_closure_rt_is_rigid(target) ? EXCAVATOR_CLOSURE_RT_OK : EXCAVATOR_CLOSURE_RT_ERR_NOT_RIGID;
 }
 
-int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t target[16],
+int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_ik_kernels_t *kernels, const excavator_closure_rt_real_t *q,
+                 const excavator_closure_rt_real_t target[16],
                  const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_real_t *q_next,
                  excavator_closure_rt_real_t residuals[3])
 {
@@ -421,10 +379,10 @@ int excavator_closure_rt_ik_step(const excavator_closure_rt_chain_t *c, const ex
     }
     {
         excavator_closure_rt_real_t err[6], jac[6 * EXCAVATOR_CLOSURE_RT_N];
-        excavator_closure_rt_terms(c, local, vc, t, s.weights, err, jac, res);
+        excavator_closure_rt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
         excavator_closure_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
     }
-    excavator_closure_rt_project(c, next);
+    excavator_closure_rt_project(c, kernels, next);
     if (!excavator_closure_rt_all_finite(res, 3) || !excavator_closure_rt_all_finite(next, c->n)) {
         return excavator_closure_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
     }
@@ -467,7 +425,8 @@ static void excavator_closure_rt_restart_seed(int n, int attempt, const excavato
     }
 }
 
-int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t *q_seed,
+int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_ik_kernels_t *kernels, const excavator_closure_rt_real_t target[16],
+            const excavator_closure_rt_real_t *q_seed,
             const excavator_closure_rt_ik_settings_t *settings, excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *q_out,
             excavator_closure_rt_ik_report_t *report)
 {
@@ -502,7 +461,7 @@ int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavat
             ++restarts;
             excavator_closure_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
-        excavator_closure_rt_project(c, q);
+        excavator_closure_rt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
         if (excavator_closure_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != EXCAVATOR_CLOSURE_RT_OK) {
             continue;
@@ -510,7 +469,7 @@ int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavat
         stall_best = EXCAVATOR_CLOSURE_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            excavator_closure_rt_terms(c, q, vc, t, o.weights, err, jac, residuals);
+            excavator_closure_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -544,7 +503,7 @@ int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavat
             }
             ++iterations;
             excavator_closure_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
-            excavator_closure_rt_project(c, next);
+            excavator_closure_rt_project(c, kernels, next);
             if (!excavator_closure_rt_all_finite(next, c->n)) {
                 break;
             }

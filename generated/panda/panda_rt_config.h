@@ -12,6 +12,7 @@ typedef panda_real_t panda_rt_real_t;
 #define PANDA_RT_R(x) x
 #define PANDA_RT_SQRT sqrt
 #define PANDA_RT_HUGE HUGE_VAL
+#define PANDA_RT_FAST_TRIG 0
 
 #define PANDA_RT_MAX_N 7
 #define PANDA_RT_MAX_NQ 7

@@ -12,9 +12,6 @@
 
 #include "panda_rt.h"
 
-#define PANDA_RT_N (PANDA_RT_MAX_N > 0 ? PANDA_RT_MAX_N : 1)
-#define PANDA_RT_VC (PANDA_RT_MAX_VC > 0 ? PANDA_RT_MAX_VC : 1)
-#define PANDA_RT_NQ (PANDA_RT_MAX_NQ > 0 ? PANDA_RT_MAX_NQ : 1)
 #define PANDA_RT_PI PANDA_RT_R(3.14159265358979323846)
 
 /* ---- the chain's coordinates and closures ------------------------------------------------- */
@@ -27,61 +24,20 @@ static void panda_rt_gather(const panda_rt_chain_t *c, const panda_rt_real_t *q,
     }
 }
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* the chain's closure solve and record, where it has closures */
 static int panda_rt_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t *vc_warm,
                          const panda_rt_real_t *q_previous, const panda_rt_track_t *track,
                          panda_rt_real_t *vc)
 {
-    int u, i;
-    for (u = 0; u < c->n_closures; ++u) {
-        const panda_rt_closure_use_t *use = &c->closures[u];
-        const panda_rt_closure_t *side = use->virtual_side;
-        panda_rt_real_t a[PANDA_RT_VC + PANDA_RT_N], previous[PANDA_RT_VC + PANDA_RT_N];
-        const panda_rt_real_t *warm;
-        for (i = 0; i < side->nf; ++i) {
-            a[i] = q[use->a_index[i]];
-        }
-        if (vc_warm != 0) {
-            warm = vc_warm + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = q_previous[use->a_index[i]];
-            }
-        } else if (track != 0 && track->solved[side->group]) {
-            warm = track->vc + use->robot_vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
-        } else {
-            warm = c->initial_vc + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = c->initial_q[use->a_index[i]];
-            }
-        }
-        if (panda_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != PANDA_RT_OK) {
-            return PANDA_RT_ERR_NO_CLOSURE;
-        }
-    }
-    return PANDA_RT_OK;
+    return c->solve_closures == 0 ? PANDA_RT_OK
+                                  : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
-/* Record the chain's solved closures in the tracking state. */
 static void panda_rt_record(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t *vc,
                         panda_rt_track_t *track)
 {
-    int u, i;
-    if (track == 0) {
-        return;
-    }
-    for (u = 0; u < c->n_closures; ++u) {
-        const panda_rt_closure_use_t *use = &c->closures[u];
-        const panda_rt_closure_t *side = use->virtual_side;
-        for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
-        }
-        panda_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+    if (c->record != 0) {
+        c->record(c, q, vc, track);
     }
 }
 
@@ -114,7 +70,7 @@ static void panda_rt_kernel(panda_rt_eval_t kernel, const panda_rt_chain_t *c, c
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int panda_rt_fk(const panda_rt_chain_t *c, const panda_rt_real_t *q, panda_rt_track_t *track,
+int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q, panda_rt_track_t *track,
             panda_rt_real_t pose[16])
 {
     panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC];
@@ -125,10 +81,10 @@ int panda_rt_fk(const panda_rt_chain_t *c, const panda_rt_real_t *q, panda_rt_tr
         return PANDA_RT_ERR_NONFINITE;
     }
     panda_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (c->nvc > 0 && panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
+    if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
-    panda_rt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    panda_rt_kernel(fk, c, local, vc, 0, pose, 0);
     /* on an open chain the rotation is a product of rotations (finite): only the translation
      * can overflow; a mapping outside its domain may leave NaN anywhere */
     if (!(c->mappings_defined == 0 ? panda_rt_all_finite(pose + 12, 3) : panda_rt_all_finite(pose, 16))) {
@@ -138,8 +94,8 @@ int panda_rt_fk(const panda_rt_chain_t *c, const panda_rt_real_t *q, panda_rt_tr
     return PANDA_RT_OK;
 }
 
-int panda_rt_jacobian(const panda_rt_chain_t *c, const panda_rt_real_t *q, panda_rt_track_t *track,
-                  panda_rt_real_t *jac)
+int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
+                  panda_rt_track_t *track, panda_rt_real_t *jac)
 {
     panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC], scattered[6 * PANDA_RT_N];
     panda_rt_real_t *out = c->contiguous ? jac : scattered;
@@ -151,10 +107,10 @@ int panda_rt_jacobian(const panda_rt_chain_t *c, const panda_rt_real_t *q, panda
         return PANDA_RT_ERR_NONFINITE;
     }
     panda_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (c->nvc > 0 && panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
+    if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
-    panda_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
+    panda_rt_kernel(jacobian, c, local, vc, 0, out, 0);
     /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
         finite = panda_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
@@ -338,17 +294,17 @@ static void panda_rt_dls_step(int n, const panda_rt_real_t *q, const panda_rt_re
     }
 }
 
-static void panda_rt_project(const panda_rt_chain_t *c, panda_rt_real_t *q)
+static void panda_rt_project(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels, panda_rt_real_t *q)
 {
     panda_rt_real_t projected[PANDA_RT_N];
     const panda_rt_real_t *arg[1];
     panda_rt_real_t *res[1];
-    if (c->project == 0) {
+    if (kernels->project == 0) {
         return;
     }
     arg[0] = q;
     res[0] = projected;
-    panda_rt_call(c->project, arg, res);
+    panda_rt_call(kernels->project, arg, res);
     panda_rt_copy(projected, q, c->n);
 }
 
@@ -365,16 +321,17 @@ static void panda_rt_limits(const panda_rt_chain_t *c, panda_rt_real_t *lower, p
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
  * and the residuals there. With no weight on orientation only the position is needed: the
  * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
-static void panda_rt_terms(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t *vc,
+static void panda_rt_terms(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels, const panda_rt_real_t *q,
+                       const panda_rt_real_t *vc,
                        const panda_rt_real_t target[16], const panda_rt_real_t w[6], panda_rt_real_t err[6],
                        panda_rt_real_t *jac, panda_rt_real_t residuals[3])
 {
     if (w[3] > PANDA_RT_R(0.0) || w[4] > PANDA_RT_R(0.0) || w[5] > PANDA_RT_R(0.0)) {
-        panda_rt_kernel(c->terms, c, q, vc, target, err, jac);
+        panda_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
     } else {
         panda_rt_real_t p[3];
         int r;
-        panda_rt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        panda_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
             err[r] = target[12 + r] - p[r];
             err[3 + r] = PANDA_RT_R(0.0);
@@ -397,7 +354,8 @@ static int panda_rt_ik_inputs(const panda_rt_real_t *target, const panda_rt_real
     return panda_rt_is_rigid(target) ? PANDA_RT_OK : PANDA_RT_ERR_NOT_RIGID;
 }
 
-int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t target[16],
+int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels, const panda_rt_real_t *q,
+                 const panda_rt_real_t target[16],
                  const panda_rt_ik_settings_t *settings, panda_rt_real_t *q_next,
                  panda_rt_real_t residuals[3])
 {
@@ -421,10 +379,10 @@ int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_real_t *q, const 
     }
     {
         panda_rt_real_t err[6], jac[6 * PANDA_RT_N];
-        panda_rt_terms(c, local, vc, t, s.weights, err, jac, res);
+        panda_rt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
         panda_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
     }
-    panda_rt_project(c, next);
+    panda_rt_project(c, kernels, next);
     if (!panda_rt_all_finite(res, 3) || !panda_rt_all_finite(next, c->n)) {
         return panda_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
     }
@@ -467,7 +425,8 @@ static void panda_rt_restart_seed(int n, int attempt, const panda_rt_real_t *low
     }
 }
 
-int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_real_t target[16], const panda_rt_real_t *q_seed,
+int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels, const panda_rt_real_t target[16],
+            const panda_rt_real_t *q_seed,
             const panda_rt_ik_settings_t *settings, panda_rt_track_t *track, panda_rt_real_t *q_out,
             panda_rt_ik_report_t *report)
 {
@@ -502,7 +461,7 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_real_t target[16], con
             ++restarts;
             panda_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
-        panda_rt_project(c, q);
+        panda_rt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
         if (panda_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != PANDA_RT_OK) {
             continue;
@@ -510,7 +469,7 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_real_t target[16], con
         stall_best = PANDA_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            panda_rt_terms(c, q, vc, t, o.weights, err, jac, residuals);
+            panda_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -544,7 +503,7 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_real_t target[16], con
             }
             ++iterations;
             panda_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
-            panda_rt_project(c, next);
+            panda_rt_project(c, kernels, next);
             if (!panda_rt_all_finite(next, c->n)) {
                 break;
             }

@@ -18,6 +18,11 @@
 
 #include "pandaf_rt_config.h"
 
+/* array bounds of the solvers' stack arrays (at least 1: C has no empty arrays) */
+#define PANDAF_RT_N (PANDAF_RT_MAX_N > 0 ? PANDAF_RT_MAX_N : 1)
+#define PANDAF_RT_VC (PANDAF_RT_MAX_VC > 0 ? PANDAF_RT_MAX_VC : 1)
+#define PANDAF_RT_NQ (PANDAF_RT_MAX_NQ > 0 ? PANDAF_RT_MAX_NQ : 1)
+
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
 typedef int (*pandaf_rt_eval_t)(const pandaf_rt_real_t **arg, pandaf_rt_real_t **res, int *iw, pandaf_rt_real_t *w,
                            int mem);
@@ -45,27 +50,41 @@ typedef struct {
     const int *a_index;              /* its actuated coordinates in the chain's q */
 } pandaf_rt_closure_use_t;
 
-/* One end effector: the coordinates that move it and its kernels. */
-typedef struct {
+typedef struct pandaf_rt_chain pandaf_rt_chain_t;
+typedef struct pandaf_rt_track pandaf_rt_track_t;
+
+/* One end effector: the coordinates that move it and, on a closed chain, its closures. Its
+ * kernels are passed with each call (so an image that calls only FK links only FK's kernel). */
+struct pandaf_rt_chain {
     int n;                           /* coordinates solved (at most PANDAF_RT_MAX_N) */
     int nq;                          /* the robot's q (at most PANDAF_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const pandaf_rt_real_t *q_lower;      /* nq: the robot's limits */
     const pandaf_rt_real_t *q_upper;
-    pandaf_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    pandaf_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
-    pandaf_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
-    pandaf_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int n_closures;
     const pandaf_rt_closure_use_t *closures;
     const pandaf_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const pandaf_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* closed chains: pandaf_rt_chain_closures and pandaf_rt_chain_record (pandaf_rt_closure.c); 0 on open
+     * chains, which then link no closure code */
+    int (*solve_closures)(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q,
+                          const pandaf_rt_real_t *vc_warm, const pandaf_rt_real_t *q_previous,
+                          const pandaf_rt_track_t *track, pandaf_rt_real_t *vc);
+    void (*record)(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
+                   pandaf_rt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const pandaf_rt_real_t *q_full);
-} pandaf_rt_chain_t;
+};
+
+/* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
+typedef struct {
+    pandaf_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    pandaf_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
+    pandaf_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+} pandaf_rt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by pandaf_rt_ik_check. */
 typedef struct {
@@ -92,11 +111,11 @@ typedef struct {
 /* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
  * and per closure group whether it has been solved (else it starts from the generation state).
  * Each call warm-starts from it and records what it solved. */
-typedef struct {
+struct pandaf_rt_track {
     pandaf_rt_real_t *q;
     pandaf_rt_real_t *vc;
     int *solved;
-} pandaf_rt_track_t;
+};
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (PANDAF_RT_MAX_W, PANDAF_RT_MAX_IW). */
 void pandaf_rt_call(pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, pandaf_rt_real_t **res);
@@ -133,18 +152,30 @@ int pandaf_rt_is_rigid(const pandaf_rt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
-int pandaf_rt_fk(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
-            pandaf_rt_real_t pose[16]);
-int pandaf_rt_jacobian(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
-                  pandaf_rt_real_t *jac);
+int pandaf_rt_fk(const pandaf_rt_chain_t *chain, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q,
+            pandaf_rt_track_t *track, pandaf_rt_real_t pose[16]);
+int pandaf_rt_jacobian(const pandaf_rt_chain_t *chain, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                  pandaf_rt_track_t *track, pandaf_rt_real_t *jac);
 /* One damped Newton step from q (settings checked); residuals at q. */
-int pandaf_rt_ik_step(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, const pandaf_rt_real_t target[16],
+int pandaf_rt_ik_step(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels_t *kernels,
+                 const pandaf_rt_real_t *q, const pandaf_rt_real_t target[16],
                  const pandaf_rt_ik_settings_t *settings, pandaf_rt_real_t *q_next,
                  pandaf_rt_real_t residuals[3]);
 /* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
-int pandaf_rt_ik(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t target[16], const pandaf_rt_real_t *q_seed,
+int pandaf_rt_ik(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels_t *kernels,
+            const pandaf_rt_real_t target[16], const pandaf_rt_real_t *q_seed,
             const pandaf_rt_ik_settings_t *settings, pandaf_rt_track_t *track, pandaf_rt_real_t *q_out,
             pandaf_rt_ik_report_t *report);
+
+/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
+ * solution at q_previous; each group instead from the tracking state where that has it, and
+ * from the generation state where neither is given. */
+int pandaf_rt_chain_closures(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q,
+                        const pandaf_rt_real_t *vc_warm, const pandaf_rt_real_t *q_previous,
+                        const pandaf_rt_track_t *track, pandaf_rt_real_t *vc);
+/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+void pandaf_rt_chain_record(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
+                       pandaf_rt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. PANDAF_RT_OK or
@@ -154,5 +185,12 @@ int pandaf_rt_closure_solve(const pandaf_rt_closure_t *closure, const pandaf_rt_
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 pandaf_rt_real_t pandaf_rt_halton(int index, int dimension);
+
+#if PANDAF_RT_FAST_TRIG
+/* sin and cos of float kernels (pandaf_rt_math.c) */
+float pandaf_rt_sin(float x);
+float pandaf_rt_cos(float x);
+void pandaf_rt_sincos(float x, float *s, float *c);
+#endif
 
 #endif /* PANDAF_RT_H */

@@ -12,9 +12,6 @@
 
 #include "pandaf_rt.h"
 
-#define PANDAF_RT_N (PANDAF_RT_MAX_N > 0 ? PANDAF_RT_MAX_N : 1)
-#define PANDAF_RT_VC (PANDAF_RT_MAX_VC > 0 ? PANDAF_RT_MAX_VC : 1)
-#define PANDAF_RT_NQ (PANDAF_RT_MAX_NQ > 0 ? PANDAF_RT_MAX_NQ : 1)
 #define PANDAF_RT_PI PANDAF_RT_R(3.14159265358979323846)
 
 /* ---- the chain's coordinates and closures ------------------------------------------------- */
@@ -27,61 +24,20 @@ static void pandaf_rt_gather(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
     }
 }
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* the chain's closure solve and record, where it has closures */
 static int pandaf_rt_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc_warm,
                          const pandaf_rt_real_t *q_previous, const pandaf_rt_track_t *track,
                          pandaf_rt_real_t *vc)
 {
-    int u, i;
-    for (u = 0; u < c->n_closures; ++u) {
-        const pandaf_rt_closure_use_t *use = &c->closures[u];
-        const pandaf_rt_closure_t *side = use->virtual_side;
-        pandaf_rt_real_t a[PANDAF_RT_VC + PANDAF_RT_N], previous[PANDAF_RT_VC + PANDAF_RT_N];
-        const pandaf_rt_real_t *warm;
-        for (i = 0; i < side->nf; ++i) {
-            a[i] = q[use->a_index[i]];
-        }
-        if (vc_warm != 0) {
-            warm = vc_warm + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = q_previous[use->a_index[i]];
-            }
-        } else if (track != 0 && track->solved[side->group]) {
-            warm = track->vc + use->robot_vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
-        } else {
-            warm = c->initial_vc + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = c->initial_q[use->a_index[i]];
-            }
-        }
-        if (pandaf_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != PANDAF_RT_OK) {
-            return PANDAF_RT_ERR_NO_CLOSURE;
-        }
-    }
-    return PANDAF_RT_OK;
+    return c->solve_closures == 0 ? PANDAF_RT_OK
+                                  : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
-/* Record the chain's solved closures in the tracking state. */
 static void pandaf_rt_record(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
                         pandaf_rt_track_t *track)
 {
-    int u, i;
-    if (track == 0) {
-        return;
-    }
-    for (u = 0; u < c->n_closures; ++u) {
-        const pandaf_rt_closure_use_t *use = &c->closures[u];
-        const pandaf_rt_closure_t *side = use->virtual_side;
-        for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
-        }
-        pandaf_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+    if (c->record != 0) {
+        c->record(c, q, vc, track);
     }
 }
 
@@ -114,7 +70,7 @@ static void pandaf_rt_kernel(pandaf_rt_eval_t kernel, const pandaf_rt_chain_t *c
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int pandaf_rt_fk(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
+int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
             pandaf_rt_real_t pose[16])
 {
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC];
@@ -125,10 +81,10 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, pandaf_r
         return PANDAF_RT_ERR_NONFINITE;
     }
     pandaf_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (c->nvc > 0 && pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
+    if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
-    pandaf_rt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    pandaf_rt_kernel(fk, c, local, vc, 0, pose, 0);
     /* on an open chain the rotation is a product of rotations (finite): only the translation
      * can overflow; a mapping outside its domain may leave NaN anywhere */
     if (!(c->mappings_defined == 0 ? pandaf_rt_all_finite(pose + 12, 3) : pandaf_rt_all_finite(pose, 16))) {
@@ -138,8 +94,8 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, pandaf_r
     return PANDAF_RT_OK;
 }
 
-int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
-                  pandaf_rt_real_t *jac)
+int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                  pandaf_rt_track_t *track, pandaf_rt_real_t *jac)
 {
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], scattered[6 * PANDAF_RT_N];
     pandaf_rt_real_t *out = c->contiguous ? jac : scattered;
@@ -151,10 +107,10 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, pa
         return PANDAF_RT_ERR_NONFINITE;
     }
     pandaf_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (c->nvc > 0 && pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
+    if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
-    pandaf_rt_kernel(c->jacobian, c, local, vc, 0, out, 0);
+    pandaf_rt_kernel(jacobian, c, local, vc, 0, out, 0);
     /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
         finite = pandaf_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
@@ -338,17 +294,17 @@ static void pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pandaf_rt
     }
 }
 
-static void pandaf_rt_project(const pandaf_rt_chain_t *c, pandaf_rt_real_t *q)
+static void pandaf_rt_project(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, pandaf_rt_real_t *q)
 {
     pandaf_rt_real_t projected[PANDAF_RT_N];
     const pandaf_rt_real_t *arg[1];
     pandaf_rt_real_t *res[1];
-    if (c->project == 0) {
+    if (kernels->project == 0) {
         return;
     }
     arg[0] = q;
     res[0] = projected;
-    pandaf_rt_call(c->project, arg, res);
+    pandaf_rt_call(kernels->project, arg, res);
     pandaf_rt_copy(projected, q, c->n);
 }
 
@@ -365,16 +321,17 @@ static void pandaf_rt_limits(const pandaf_rt_chain_t *c, pandaf_rt_real_t *lower
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
  * and the residuals there. With no weight on orientation only the position is needed: the
  * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
-static void pandaf_rt_terms(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
+static void pandaf_rt_terms(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, const pandaf_rt_real_t *q,
+                       const pandaf_rt_real_t *vc,
                        const pandaf_rt_real_t target[16], const pandaf_rt_real_t w[6], pandaf_rt_real_t err[6],
                        pandaf_rt_real_t *jac, pandaf_rt_real_t residuals[3])
 {
     if (w[3] > PANDAF_RT_R(0.0) || w[4] > PANDAF_RT_R(0.0) || w[5] > PANDAF_RT_R(0.0)) {
-        pandaf_rt_kernel(c->terms, c, q, vc, target, err, jac);
+        pandaf_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
     } else {
         pandaf_rt_real_t p[3];
         int r;
-        pandaf_rt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        pandaf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
             err[r] = target[12 + r] - p[r];
             err[3 + r] = PANDAF_RT_R(0.0);
@@ -397,7 +354,8 @@ static int pandaf_rt_ik_inputs(const pandaf_rt_real_t *target, const pandaf_rt_r
     return pandaf_rt_is_rigid(target) ? PANDAF_RT_OK : PANDAF_RT_ERR_NOT_RIGID;
 }
 
-int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t target[16],
+int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, const pandaf_rt_real_t *q,
+                 const pandaf_rt_real_t target[16],
                  const pandaf_rt_ik_settings_t *settings, pandaf_rt_real_t *q_next,
                  pandaf_rt_real_t residuals[3])
 {
@@ -421,10 +379,10 @@ int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, con
     }
     {
         pandaf_rt_real_t err[6], jac[6 * PANDAF_RT_N];
-        pandaf_rt_terms(c, local, vc, t, s.weights, err, jac, res);
+        pandaf_rt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
         pandaf_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
     }
-    pandaf_rt_project(c, next);
+    pandaf_rt_project(c, kernels, next);
     if (!pandaf_rt_all_finite(res, 3) || !pandaf_rt_all_finite(next, c->n)) {
         return pandaf_rt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
     }
@@ -467,7 +425,8 @@ static void pandaf_rt_restart_seed(int n, int attempt, const pandaf_rt_real_t *l
     }
 }
 
-int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_real_t target[16], const pandaf_rt_real_t *q_seed,
+int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, const pandaf_rt_real_t target[16],
+            const pandaf_rt_real_t *q_seed,
             const pandaf_rt_ik_settings_t *settings, pandaf_rt_track_t *track, pandaf_rt_real_t *q_out,
             pandaf_rt_ik_report_t *report)
 {
@@ -502,7 +461,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_real_t target[16], 
             ++restarts;
             pandaf_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
-        pandaf_rt_project(c, q);
+        pandaf_rt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
         if (pandaf_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != PANDAF_RT_OK) {
             continue;
@@ -510,7 +469,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_real_t target[16], 
         stall_best = PANDAF_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            pandaf_rt_terms(c, q, vc, t, o.weights, err, jac, residuals);
+            pandaf_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -544,7 +503,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_real_t target[16], 
             }
             ++iterations;
             pandaf_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
-            pandaf_rt_project(c, next);
+            pandaf_rt_project(c, kernels, next);
             if (!pandaf_rt_all_finite(next, c->n)) {
                 break;
             }

@@ -18,6 +18,11 @@
 
 #include "triped_rt_config.h"
 
+/* array bounds of the solvers' stack arrays (at least 1: C has no empty arrays) */
+#define TRIPED_RT_N (TRIPED_RT_MAX_N > 0 ? TRIPED_RT_MAX_N : 1)
+#define TRIPED_RT_VC (TRIPED_RT_MAX_VC > 0 ? TRIPED_RT_MAX_VC : 1)
+#define TRIPED_RT_NQ (TRIPED_RT_MAX_NQ > 0 ? TRIPED_RT_MAX_NQ : 1)
+
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
 typedef int (*triped_rt_eval_t)(const triped_rt_real_t **arg, triped_rt_real_t **res, int *iw, triped_rt_real_t *w,
                            int mem);
@@ -45,27 +50,41 @@ typedef struct {
     const int *a_index;              /* its actuated coordinates in the chain's q */
 } triped_rt_closure_use_t;
 
-/* One end effector: the coordinates that move it and its kernels. */
-typedef struct {
+typedef struct triped_rt_chain triped_rt_chain_t;
+typedef struct triped_rt_track triped_rt_track_t;
+
+/* One end effector: the coordinates that move it and, on a closed chain, its closures. Its
+ * kernels are passed with each call (so an image that calls only FK links only FK's kernel). */
+struct triped_rt_chain {
     int n;                           /* coordinates solved (at most TRIPED_RT_MAX_N) */
     int nq;                          /* the robot's q (at most TRIPED_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const triped_rt_real_t *q_lower;      /* nq: the robot's limits */
     const triped_rt_real_t *q_upper;
-    triped_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    triped_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
-    triped_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
-    triped_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int n_closures;
     const triped_rt_closure_use_t *closures;
     const triped_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const triped_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* closed chains: triped_rt_chain_closures and triped_rt_chain_record (triped_rt_closure.c); 0 on open
+     * chains, which then link no closure code */
+    int (*solve_closures)(const triped_rt_chain_t *chain, const triped_rt_real_t *q,
+                          const triped_rt_real_t *vc_warm, const triped_rt_real_t *q_previous,
+                          const triped_rt_track_t *track, triped_rt_real_t *vc);
+    void (*record)(const triped_rt_chain_t *chain, const triped_rt_real_t *q, const triped_rt_real_t *vc,
+                   triped_rt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const triped_rt_real_t *q_full);
-} triped_rt_chain_t;
+};
+
+/* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
+typedef struct {
+    triped_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    triped_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
+    triped_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+} triped_rt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by triped_rt_ik_check. */
 typedef struct {
@@ -92,11 +111,11 @@ typedef struct {
 /* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
  * and per closure group whether it has been solved (else it starts from the generation state).
  * Each call warm-starts from it and records what it solved. */
-typedef struct {
+struct triped_rt_track {
     triped_rt_real_t *q;
     triped_rt_real_t *vc;
     int *solved;
-} triped_rt_track_t;
+};
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TRIPED_RT_MAX_W, TRIPED_RT_MAX_IW). */
 void triped_rt_call(triped_rt_eval_t kernel, const triped_rt_real_t **arg, triped_rt_real_t **res);
@@ -133,18 +152,30 @@ int triped_rt_is_rigid(const triped_rt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
-int triped_rt_fk(const triped_rt_chain_t *chain, const triped_rt_real_t *q, triped_rt_track_t *track,
-            triped_rt_real_t pose[16]);
-int triped_rt_jacobian(const triped_rt_chain_t *chain, const triped_rt_real_t *q, triped_rt_track_t *track,
-                  triped_rt_real_t *jac);
+int triped_rt_fk(const triped_rt_chain_t *chain, triped_rt_eval_t fk, const triped_rt_real_t *q,
+            triped_rt_track_t *track, triped_rt_real_t pose[16]);
+int triped_rt_jacobian(const triped_rt_chain_t *chain, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
+                  triped_rt_track_t *track, triped_rt_real_t *jac);
 /* One damped Newton step from q (settings checked); residuals at q. */
-int triped_rt_ik_step(const triped_rt_chain_t *chain, const triped_rt_real_t *q, const triped_rt_real_t target[16],
+int triped_rt_ik_step(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_t *kernels,
+                 const triped_rt_real_t *q, const triped_rt_real_t target[16],
                  const triped_rt_ik_settings_t *settings, triped_rt_real_t *q_next,
                  triped_rt_real_t residuals[3]);
 /* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
-int triped_rt_ik(const triped_rt_chain_t *chain, const triped_rt_real_t target[16], const triped_rt_real_t *q_seed,
+int triped_rt_ik(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_t *kernels,
+            const triped_rt_real_t target[16], const triped_rt_real_t *q_seed,
             const triped_rt_ik_settings_t *settings, triped_rt_track_t *track, triped_rt_real_t *q_out,
             triped_rt_ik_report_t *report);
+
+/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
+ * solution at q_previous; each group instead from the tracking state where that has it, and
+ * from the generation state where neither is given. */
+int triped_rt_chain_closures(const triped_rt_chain_t *chain, const triped_rt_real_t *q,
+                        const triped_rt_real_t *vc_warm, const triped_rt_real_t *q_previous,
+                        const triped_rt_track_t *track, triped_rt_real_t *vc);
+/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+void triped_rt_chain_record(const triped_rt_chain_t *chain, const triped_rt_real_t *q, const triped_rt_real_t *vc,
+                       triped_rt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. TRIPED_RT_OK or
@@ -154,5 +185,12 @@ int triped_rt_closure_solve(const triped_rt_closure_t *closure, const triped_rt_
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 triped_rt_real_t triped_rt_halton(int index, int dimension);
+
+#if TRIPED_RT_FAST_TRIG
+/* sin and cos of float kernels (triped_rt_math.c) */
+float triped_rt_sin(float x);
+float triped_rt_cos(float x);
+void triped_rt_sincos(float x, float *s, float *c);
+#endif
 
 #endif /* TRIPED_RT_H */

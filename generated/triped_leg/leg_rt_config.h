@@ -12,6 +12,7 @@ typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_R(x) x
 #define LEG_RT_SQRT sqrt
 #define LEG_RT_HUGE HUGE_VAL
+#define LEG_RT_FAST_TRIG 0
 
 #define LEG_RT_MAX_N 3
 #define LEG_RT_MAX_NQ 3

@@ -18,6 +18,11 @@
 
 #include "ur5_rt_config.h"
 
+/* array bounds of the solvers' stack arrays (at least 1: C has no empty arrays) */
+#define UR5_RT_N (UR5_RT_MAX_N > 0 ? UR5_RT_MAX_N : 1)
+#define UR5_RT_VC (UR5_RT_MAX_VC > 0 ? UR5_RT_MAX_VC : 1)
+#define UR5_RT_NQ (UR5_RT_MAX_NQ > 0 ? UR5_RT_MAX_NQ : 1)
+
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
 typedef int (*ur5_rt_eval_t)(const ur5_rt_real_t **arg, ur5_rt_real_t **res, int *iw, ur5_rt_real_t *w,
                            int mem);
@@ -45,27 +50,41 @@ typedef struct {
     const int *a_index;              /* its actuated coordinates in the chain's q */
 } ur5_rt_closure_use_t;
 
-/* One end effector: the coordinates that move it and its kernels. */
-typedef struct {
+typedef struct ur5_rt_chain ur5_rt_chain_t;
+typedef struct ur5_rt_track ur5_rt_track_t;
+
+/* One end effector: the coordinates that move it and, on a closed chain, its closures. Its
+ * kernels are passed with each call (so an image that calls only FK links only FK's kernel). */
+struct ur5_rt_chain {
     int n;                           /* coordinates solved (at most UR5_RT_MAX_N) */
     int nq;                          /* the robot's q (at most UR5_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const ur5_rt_real_t *q_lower;      /* nq: the robot's limits */
     const ur5_rt_real_t *q_upper;
-    ur5_rt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    ur5_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
-    ur5_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
-    ur5_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int n_closures;
     const ur5_rt_closure_use_t *closures;
     const ur5_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const ur5_rt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* closed chains: ur5_rt_chain_closures and ur5_rt_chain_record (ur5_rt_closure.c); 0 on open
+     * chains, which then link no closure code */
+    int (*solve_closures)(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q,
+                          const ur5_rt_real_t *vc_warm, const ur5_rt_real_t *q_previous,
+                          const ur5_rt_track_t *track, ur5_rt_real_t *vc);
+    void (*record)(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                   ur5_rt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const ur5_rt_real_t *q_full);
-} ur5_rt_chain_t;
+};
+
+/* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
+typedef struct {
+    ur5_rt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    ur5_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
+    ur5_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+} ur5_rt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by ur5_rt_ik_check. */
 typedef struct {
@@ -92,11 +111,11 @@ typedef struct {
 /* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
  * and per closure group whether it has been solved (else it starts from the generation state).
  * Each call warm-starts from it and records what it solved. */
-typedef struct {
+struct ur5_rt_track {
     ur5_rt_real_t *q;
     ur5_rt_real_t *vc;
     int *solved;
-} ur5_rt_track_t;
+};
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (UR5_RT_MAX_W, UR5_RT_MAX_IW). */
 void ur5_rt_call(ur5_rt_eval_t kernel, const ur5_rt_real_t **arg, ur5_rt_real_t **res);
@@ -133,18 +152,30 @@ int ur5_rt_is_rigid(const ur5_rt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
-int ur5_rt_fk(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, ur5_rt_track_t *track,
-            ur5_rt_real_t pose[16]);
-int ur5_rt_jacobian(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, ur5_rt_track_t *track,
-                  ur5_rt_real_t *jac);
+int ur5_rt_fk(const ur5_rt_chain_t *chain, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
+            ur5_rt_track_t *track, ur5_rt_real_t pose[16]);
+int ur5_rt_jacobian(const ur5_rt_chain_t *chain, ur5_rt_eval_t jacobian, const ur5_rt_real_t *q,
+                  ur5_rt_track_t *track, ur5_rt_real_t *jac);
 /* One damped Newton step from q (settings checked); residuals at q. */
-int ur5_rt_ik_step(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, const ur5_rt_real_t target[16],
+int ur5_rt_ik_step(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernels,
+                 const ur5_rt_real_t *q, const ur5_rt_real_t target[16],
                  const ur5_rt_ik_settings_t *settings, ur5_rt_real_t *q_next,
                  ur5_rt_real_t residuals[3]);
 /* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
-int ur5_rt_ik(const ur5_rt_chain_t *chain, const ur5_rt_real_t target[16], const ur5_rt_real_t *q_seed,
+int ur5_rt_ik(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernels,
+            const ur5_rt_real_t target[16], const ur5_rt_real_t *q_seed,
             const ur5_rt_ik_settings_t *settings, ur5_rt_track_t *track, ur5_rt_real_t *q_out,
             ur5_rt_ik_report_t *report);
+
+/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
+ * solution at q_previous; each group instead from the tracking state where that has it, and
+ * from the generation state where neither is given. */
+int ur5_rt_chain_closures(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q,
+                        const ur5_rt_real_t *vc_warm, const ur5_rt_real_t *q_previous,
+                        const ur5_rt_track_t *track, ur5_rt_real_t *vc);
+/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+void ur5_rt_chain_record(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                       ur5_rt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. UR5_RT_OK or
@@ -154,5 +185,12 @@ int ur5_rt_closure_solve(const ur5_rt_closure_t *closure, const ur5_rt_real_t *f
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 ur5_rt_real_t ur5_rt_halton(int index, int dimension);
+
+#if UR5_RT_FAST_TRIG
+/* sin and cos of float kernels (ur5_rt_math.c) */
+float ur5_rt_sin(float x);
+float ur5_rt_cos(float x);
+void ur5_rt_sincos(float x, float *s, float *c);
+#endif
 
 #endif /* UR5_RT_H */

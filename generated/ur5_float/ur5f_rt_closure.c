@@ -163,3 +163,63 @@ int ur5f_rt_closure_solve(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixe
     ur5f_rt_copy(x, out, c->nx);
     return UR5F_RT_OK;
 }
+
+/* ---- the closures of a chain ---------------------------------------------------------------- */
+
+/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
+ * q_previous (chain-local vectors); each group instead from the tracking state where that has
+ * it, and from the generation state where neither is given. */
+int ur5f_rt_chain_closures(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q,
+                        const ur5f_rt_real_t *vc_warm, const ur5f_rt_real_t *q_previous,
+                        const ur5f_rt_track_t *track, ur5f_rt_real_t *vc)
+{
+    int u, i;
+    for (u = 0; u < c->n_closures; ++u) {
+        const ur5f_rt_closure_use_t *use = &c->closures[u];
+        const ur5f_rt_closure_t *side = use->virtual_side;
+        ur5f_rt_real_t a[UR5F_RT_VC + UR5F_RT_N], previous[UR5F_RT_VC + UR5F_RT_N];
+        const ur5f_rt_real_t *warm;
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+        }
+        if (vc_warm != 0) {
+            warm = vc_warm + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = q_previous[use->a_index[i]];
+            }
+        } else if (track != 0 && track->solved[side->group]) {
+            warm = track->vc + use->robot_vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->q[c->index[use->a_index[i]]];
+            }
+        } else {
+            warm = c->initial_vc + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = c->initial_q[use->a_index[i]];
+            }
+        }
+        if (ur5f_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != UR5F_RT_OK) {
+            return UR5F_RT_ERR_NO_CLOSURE;
+        }
+    }
+    return UR5F_RT_OK;
+}
+
+/* Record the chain's solved closures in the tracking state. */
+void ur5f_rt_chain_record(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, const ur5f_rt_real_t *vc,
+                       ur5f_rt_track_t *track)
+{
+    int u, i;
+    if (track == 0) {
+        return;
+    }
+    for (u = 0; u < c->n_closures; ++u) {
+        const ur5f_rt_closure_use_t *use = &c->closures[u];
+        const ur5f_rt_closure_t *side = use->virtual_side;
+        for (i = 0; i < side->nf; ++i) {
+            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+        }
+        ur5f_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        track->solved[side->group] = 1;
+    }
+}

@@ -17,6 +17,11 @@
 
 #include "tgrt_config.h"
 
+/* array bounds of the solvers' stack arrays (at least 1: C has no empty arrays) */
+#define TGRT_N (TGRT_MAX_N > 0 ? TGRT_MAX_N : 1)
+#define TGRT_VC (TGRT_MAX_VC > 0 ? TGRT_MAX_VC : 1)
+#define TGRT_NQ (TGRT_MAX_NQ > 0 ? TGRT_MAX_NQ : 1)
+
 /* A casadi-generated kernel: arg/res pointer arrays, integer and real work. */
 typedef int (*tgrt_eval_t)(const tgrt_real_t **arg, tgrt_real_t **res, int *iw, tgrt_real_t *w,
                            int mem);
@@ -44,27 +49,41 @@ typedef struct {
     const int *a_index;              /* its actuated coordinates in the chain's q */
 } tgrt_closure_use_t;
 
-/* One end effector: the coordinates that move it and its kernels. */
-typedef struct {
+typedef struct tgrt_chain tgrt_chain_t;
+typedef struct tgrt_track tgrt_track_t;
+
+/* One end effector: the coordinates that move it and, on a closed chain, its closures. Its
+ * kernels are passed with each call (so an image that calls only FK links only FK's kernel). */
+struct tgrt_chain {
     int n;                           /* coordinates solved (at most TGRT_MAX_N) */
     int nq;                          /* the robot's q (at most TGRT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;
-    tgrt_eval_t fk;                  /* (q[n] [, vc]) -> pose[16] */
-    tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
-    tgrt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
-    tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int n_closures;
     const tgrt_closure_use_t *closures;
     const tgrt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const tgrt_real_t *initial_q;    /* n: ... at these coordinates */
+    /* closed chains: tgrt_chain_closures and tgrt_chain_record (tgrt_closure.c); 0 on open
+     * chains, which then link no closure code */
+    int (*solve_closures)(const tgrt_chain_t *chain, const tgrt_real_t *q,
+                          const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
+                          const tgrt_track_t *track, tgrt_real_t *vc);
+    void (*record)(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
+                   tgrt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const tgrt_real_t *q_full);
-} tgrt_chain_t;
+};
+
+/* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
+typedef struct {
+    tgrt_eval_t terms;               /* (q[n] [, vc], target[16]) -> error[6], jac[6 n] */
+    tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], position[3] */
+    tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+} tgrt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by tgrt_ik_check. */
 typedef struct {
@@ -91,11 +110,11 @@ typedef struct {
 /* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
  * and per closure group whether it has been solved (else it starts from the generation state).
  * Each call warm-starts from it and records what it solved. */
-typedef struct {
+struct tgrt_track {
     tgrt_real_t *q;
     tgrt_real_t *vc;
     int *solved;
-} tgrt_track_t;
+};
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TGRT_MAX_W, TGRT_MAX_IW). */
 void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res);
@@ -132,18 +151,30 @@ int tgrt_is_rigid(const tgrt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
  * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
-int tgrt_fk(const tgrt_chain_t *chain, const tgrt_real_t *q, tgrt_track_t *track,
-            tgrt_real_t pose[16]);
-int tgrt_jacobian(const tgrt_chain_t *chain, const tgrt_real_t *q, tgrt_track_t *track,
-                  tgrt_real_t *jac);
+int tgrt_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, const tgrt_real_t *q,
+            tgrt_track_t *track, tgrt_real_t pose[16]);
+int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                  tgrt_track_t *track, tgrt_real_t *jac);
 /* One damped Newton step from q (settings checked); residuals at q. */
-int tgrt_ik_step(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t target[16],
+int tgrt_ik_step(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
+                 const tgrt_real_t *q, const tgrt_real_t target[16],
                  const tgrt_ik_settings_t *settings, tgrt_real_t *q_next,
                  tgrt_real_t residuals[3]);
 /* The IK loop; q_out is the robot's q (its other coordinates: the clamped seed). */
-int tgrt_ik(const tgrt_chain_t *chain, const tgrt_real_t target[16], const tgrt_real_t *q_seed,
+int tgrt_ik(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
+            const tgrt_real_t target[16], const tgrt_real_t *q_seed,
             const tgrt_ik_settings_t *settings, tgrt_track_t *track, tgrt_real_t *q_out,
             tgrt_ik_report_t *report);
+
+/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
+ * solution at q_previous; each group instead from the tracking state where that has it, and
+ * from the generation state where neither is given. */
+int tgrt_chain_closures(const tgrt_chain_t *chain, const tgrt_real_t *q,
+                        const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
+                        const tgrt_track_t *track, tgrt_real_t *vc);
+/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+void tgrt_chain_record(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
+                       tgrt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. TGRT_OK or
@@ -153,5 +184,12 @@ int tgrt_closure_solve(const tgrt_closure_t *closure, const tgrt_real_t *fixed,
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 tgrt_real_t tgrt_halton(int index, int dimension);
+
+#if TGRT_FAST_TRIG
+/* sin and cos of float kernels (tgrt_math.c) */
+float tgrt_sin(float x);
+float tgrt_cos(float x);
+void tgrt_sincos(float x, float *s, float *c);
+#endif
 
 #endif /* TGRT_H */

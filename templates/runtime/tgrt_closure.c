@@ -162,3 +162,63 @@ int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     tgrt_copy(x, out, c->nx);
     return TGRT_OK;
 }
+
+/* ---- the closures of a chain ---------------------------------------------------------------- */
+
+/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
+ * q_previous (chain-local vectors); each group instead from the tracking state where that has
+ * it, and from the generation state where neither is given. */
+int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
+                        const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
+                        const tgrt_track_t *track, tgrt_real_t *vc)
+{
+    int u, i;
+    for (u = 0; u < c->n_closures; ++u) {
+        const tgrt_closure_use_t *use = &c->closures[u];
+        const tgrt_closure_t *side = use->virtual_side;
+        tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
+        const tgrt_real_t *warm;
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+        }
+        if (vc_warm != 0) {
+            warm = vc_warm + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = q_previous[use->a_index[i]];
+            }
+        } else if (track != 0 && track->solved[side->group]) {
+            warm = track->vc + use->robot_vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->q[c->index[use->a_index[i]]];
+            }
+        } else {
+            warm = c->initial_vc + use->vc_start;
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = c->initial_q[use->a_index[i]];
+            }
+        }
+        if (tgrt_closure_solve(side, a, warm, previous, vc + use->vc_start) != TGRT_OK) {
+            return TGRT_ERR_NO_CLOSURE;
+        }
+    }
+    return TGRT_OK;
+}
+
+/* Record the chain's solved closures in the tracking state. */
+void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
+                       tgrt_track_t *track)
+{
+    int u, i;
+    if (track == 0) {
+        return;
+    }
+    for (u = 0; u < c->n_closures; ++u) {
+        const tgrt_closure_use_t *use = &c->closures[u];
+        const tgrt_closure_t *side = use->virtual_side;
+        for (i = 0; i < side->nf; ++i) {
+            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+        }
+        tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        track->solved[side->group] = 1;
+    }
+}

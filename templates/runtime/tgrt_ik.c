@@ -11,9 +11,6 @@
 
 #include "tgrt.h"
 
-#define TGRT_N (TGRT_MAX_N > 0 ? TGRT_MAX_N : 1)
-#define TGRT_VC (TGRT_MAX_VC > 0 ? TGRT_MAX_VC : 1)
-#define TGRT_NQ (TGRT_MAX_NQ > 0 ? TGRT_MAX_NQ : 1)
 #define TGRT_PI TGRT_R(3.14159265358979323846)
 
 /* ---- the chain's coordinates and closures ------------------------------------------------- */
@@ -26,61 +23,20 @@ static void tgrt_gather(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_real_t
     }
 }
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* the chain's closure solve and record, where it has closures */
 static int tgrt_closures(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc_warm,
                          const tgrt_real_t *q_previous, const tgrt_track_t *track,
                          tgrt_real_t *vc)
 {
-    int u, i;
-    for (u = 0; u < c->n_closures; ++u) {
-        const tgrt_closure_use_t *use = &c->closures[u];
-        const tgrt_closure_t *side = use->virtual_side;
-        tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
-        const tgrt_real_t *warm;
-        for (i = 0; i < side->nf; ++i) {
-            a[i] = q[use->a_index[i]];
-        }
-        if (vc_warm != 0) {
-            warm = vc_warm + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = q_previous[use->a_index[i]];
-            }
-        } else if (track != 0 && track->solved[side->group]) {
-            warm = track->vc + use->robot_vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
-        } else {
-            warm = c->initial_vc + use->vc_start;
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = c->initial_q[use->a_index[i]];
-            }
-        }
-        if (tgrt_closure_solve(side, a, warm, previous, vc + use->vc_start) != TGRT_OK) {
-            return TGRT_ERR_NO_CLOSURE;
-        }
-    }
-    return TGRT_OK;
+    return c->solve_closures == 0 ? TGRT_OK
+                                  : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
-/* Record the chain's solved closures in the tracking state. */
 static void tgrt_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
                         tgrt_track_t *track)
 {
-    int u, i;
-    if (track == 0) {
-        return;
-    }
-    for (u = 0; u < c->n_closures; ++u) {
-        const tgrt_closure_use_t *use = &c->closures[u];
-        const tgrt_closure_t *side = use->virtual_side;
-        for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
-        }
-        tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+    if (c->record != 0) {
+        c->record(c, q, vc, track);
     }
 }
 
@@ -113,7 +69,7 @@ static void tgrt_kernel(tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_re
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int tgrt_fk(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
+int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_track_t *track,
             tgrt_real_t pose[16])
 {
     tgrt_real_t local[TGRT_N], vc[TGRT_VC];
@@ -124,10 +80,10 @@ int tgrt_fk(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
         return TGRT_ERR_NONFINITE;
     }
     tgrt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (c->nvc > 0 && tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(c->fk, c, local, vc, 0, pose, 0);
+    tgrt_kernel(fk, c, local, vc, 0, pose, 0);
     /* on an open chain the rotation is a product of rotations (finite): only the translation
      * can overflow; a mapping outside its domain may leave NaN anywhere */
     if (!(c->mappings_defined == 0 ? tgrt_all_finite(pose + 12, 3) : tgrt_all_finite(pose, 16))) {
@@ -137,8 +93,8 @@ int tgrt_fk(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
     return TGRT_OK;
 }
 
-int tgrt_jacobian(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *track,
-                  tgrt_real_t *jac)
+int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                  tgrt_track_t *track, tgrt_real_t *jac)
 {
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], scattered[6 * TGRT_N];
     tgrt_real_t *out = c->contiguous ? jac : scattered;
@@ -150,10 +106,10 @@ int tgrt_jacobian(const tgrt_chain_t *c, const tgrt_real_t *q, tgrt_track_t *tra
         return TGRT_ERR_NONFINITE;
     }
     tgrt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (c->nvc > 0 && tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(c->jacobian, c, local, vc, 0, out, 0);
+    tgrt_kernel(jacobian, c, local, vc, 0, out, 0);
     /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
         finite = tgrt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
@@ -337,17 +293,17 @@ static void tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
     }
 }
 
-static void tgrt_project(const tgrt_chain_t *c, tgrt_real_t *q)
+static void tgrt_project(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, tgrt_real_t *q)
 {
     tgrt_real_t projected[TGRT_N];
     const tgrt_real_t *arg[1];
     tgrt_real_t *res[1];
-    if (c->project == 0) {
+    if (kernels->project == 0) {
         return;
     }
     arg[0] = q;
     res[0] = projected;
-    tgrt_call(c->project, arg, res);
+    tgrt_call(kernels->project, arg, res);
     tgrt_copy(projected, q, c->n);
 }
 
@@ -364,16 +320,17 @@ static void tgrt_limits(const tgrt_chain_t *c, tgrt_real_t *lower, tgrt_real_t *
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
  * and the residuals there. With no weight on orientation only the position is needed: the
  * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
-static void tgrt_terms(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
+static void tgrt_terms(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_real_t *q,
+                       const tgrt_real_t *vc,
                        const tgrt_real_t target[16], const tgrt_real_t w[6], tgrt_real_t err[6],
                        tgrt_real_t *jac, tgrt_real_t residuals[3])
 {
     if (w[3] > TGRT_R(0.0) || w[4] > TGRT_R(0.0) || w[5] > TGRT_R(0.0)) {
-        tgrt_kernel(c->terms, c, q, vc, target, err, jac);
+        tgrt_kernel(kernels->terms, c, q, vc, target, err, jac);
     } else {
         tgrt_real_t p[3];
         int r;
-        tgrt_kernel(c->jacobian, c, q, vc, 0, jac, p);
+        tgrt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
             err[r] = target[12 + r] - p[r];
             err[3 + r] = TGRT_R(0.0);
@@ -396,7 +353,8 @@ static int tgrt_ik_inputs(const tgrt_real_t *target, const tgrt_real_t *q, int n
     return tgrt_is_rigid(target) ? TGRT_OK : TGRT_ERR_NOT_RIGID;
 }
 
-int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t target[16],
+int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_real_t *q,
+                 const tgrt_real_t target[16],
                  const tgrt_ik_settings_t *settings, tgrt_real_t *q_next,
                  tgrt_real_t residuals[3])
 {
@@ -420,10 +378,10 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t 
     }
     {
         tgrt_real_t err[6], jac[6 * TGRT_N];
-        tgrt_terms(c, local, vc, t, s.weights, err, jac, res);
+        tgrt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
         tgrt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
     }
-    tgrt_project(c, next);
+    tgrt_project(c, kernels, next);
     if (!tgrt_all_finite(res, 3) || !tgrt_all_finite(next, c->n)) {
         return tgrt_nonfinite(c, q);   /* outside a mapping's domain, or an overflow */
     }
@@ -466,7 +424,8 @@ static void tgrt_restart_seed(int n, int attempt, const tgrt_real_t *lower,
     }
 }
 
-int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real_t *q_seed,
+int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_real_t target[16],
+            const tgrt_real_t *q_seed,
             const tgrt_ik_settings_t *settings, tgrt_track_t *track, tgrt_real_t *q_out,
             tgrt_ik_report_t *report)
 {
@@ -501,7 +460,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
             ++restarts;
             tgrt_restart_seed(c->n, attempt, lower, upper, q);
         }
-        tgrt_project(c, q);
+        tgrt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
         if (tgrt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != TGRT_OK) {
             continue;
@@ -509,7 +468,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
         stall_best = TGRT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            tgrt_terms(c, q, vc, t, o.weights, err, jac, residuals);
+            tgrt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
             if (!isfinite(residuals[2])) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
                 if (iteration == 0 && !overflow) {
@@ -543,7 +502,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_real_t target[16], const tgrt_real
             }
             ++iterations;
             tgrt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
-            tgrt_project(c, next);
+            tgrt_project(c, kernels, next);
             if (!tgrt_all_finite(next, c->n)) {
                 break;
             }

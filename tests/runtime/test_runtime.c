@@ -82,9 +82,9 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, 1, arm_lower, arm_upper, arm_fk, arm_jacobian, arm_terms, 0,
-    0, 0, 0, 0, 0, 0
+    2, 2, arm_index, 1, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0
 };
+static const tgrt_ik_kernels_t arm_kernels = { arm_terms, arm_jacobian, 0 };
 
 static void target_at(double x, double y, double angle, double *t)
 {
@@ -119,16 +119,16 @@ static void test_arm_ik(void)
     tgrt_ik_report_t r;
     arm_pose(q_true, pose);
     settings_default(&s, 1);
-    check(tgrt_ik(&arm, pose, seed, &s, 0, q, &r) == TGRT_OK, "position IK converges");
+    check(tgrt_ik(&arm, &arm_kernels, pose, seed, &s, 0, q, &r) == TGRT_OK, "position IK converges");
     check(fabs(q[0] - 0.4) < 1e-8 && fabs(q[1] - 1.1) < 1e-8, "position IK finds the elbow-up q");
     check(r.position_error <= 1e-10 && r.orientation_error == 0.0, "position IK residuals");
     settings_default(&s, 0);
-    check(tgrt_ik(&arm, pose, seed, &s, 0, q, &r) == TGRT_OK, "full-pose IK converges");
+    check(tgrt_ik(&arm, &arm_kernels, pose, seed, &s, 0, q, &r) == TGRT_OK, "full-pose IK converges");
     check(r.orientation_error <= 1e-10, "full-pose orientation residual");
     /* out of reach: the best state, stretched towards the target, inside the limits */
     target_at(2.0, 0.0, 0.0, target);
     settings_default(&s, 1);
-    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_CONVERGED,
+    check(tgrt_ik(&arm, &arm_kernels, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_CONVERGED,
           "unreachable target is not converged");
     check(fabs(r.position_error - 0.5) < 1e-3, "closest pose of an unreachable target");
     check(q[1] >= arm_lower[1] && q[1] <= arm_upper[1], "q_out inside the limits");
@@ -143,19 +143,19 @@ static void test_arm_errors(void)
     tgrt_ik_report_t r;
     target_at(1.0, 0.5, 0.0, target);
     settings_default(&s, 1);
-    check(tgrt_ik(&arm, 0, seed, &s, 0, q, &r) == TGRT_ERR_NULL, "NULL target");
+    check(tgrt_ik(&arm, &arm_kernels, 0, seed, &s, 0, q, &r) == TGRT_ERR_NULL, "NULL target");
     s.weights[0] = -1.0;
-    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_OPTIONS, "negative weight");
+    check(tgrt_ik(&arm, &arm_kernels, target, seed, &s, 0, q, &r) == TGRT_ERR_OPTIONS, "negative weight");
     s.weights[0] = NAN;
-    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "NaN weight");
+    check(tgrt_ik(&arm, &arm_kernels, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "NaN weight");
     settings_default(&s, 1);
     target[0] = 1.1;
-    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_RIGID, "not rigid");
-    check(tgrt_ik_step(&arm, seed, target, &s, next, res) == TGRT_ERR_NOT_RIGID,
+    check(tgrt_ik(&arm, &arm_kernels, target, seed, &s, 0, q, &r) == TGRT_ERR_NOT_RIGID, "not rigid");
+    check(tgrt_ik_step(&arm, &arm_kernels, seed, target, &s, next, res) == TGRT_ERR_NOT_RIGID,
           "step: not rigid");
     target[0] = 1.0;
     seed[0] = INFINITY;
-    check(tgrt_ik(&arm, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "infinite seed");
+    check(tgrt_ik(&arm, &arm_kernels, target, seed, &s, 0, q, &r) == TGRT_ERR_NONFINITE, "infinite seed");
     check(r.position_error == HUGE_VAL && r.iterations == 0, "error report");
 }
 
@@ -167,9 +167,9 @@ static void test_step_forms_agree(void)
     target_at(0.8, 0.9, 0.0, target);
     settings_default(&s, 1);
     s.weights[2] = 0.0;   /* m = 2 = n: J W J^T */
-    check(tgrt_ik_step(&arm, q, target, &s, dual, res) == TGRT_OK, "dual step");
+    check(tgrt_ik_step(&arm, &arm_kernels, q, target, &s, dual, res) == TGRT_OK, "dual step");
     s.weights[2] = 1.0;   /* m = 3 > n: J^T W J */
-    check(tgrt_ik_step(&arm, q, target, &s, primal, res) == TGRT_OK, "primal step");
+    check(tgrt_ik_step(&arm, &arm_kernels, q, target, &s, primal, res) == TGRT_OK, "primal step");
     check(fabs(dual[0] - primal[0]) < 1e-12 && fabs(dual[1] - primal[1]) < 1e-12,
           "both forms of the step agree");
     check(fabs(res[2] - sqrt(pow(0.8 - (cos(0.3) + 0.5 * cos(1.2)), 2) +
@@ -179,8 +179,16 @@ static void test_step_forms_agree(void)
 
 static void test_jacobian_scatter(void)
 {
-    double q[2] = { 0.2, 0.7 }, jac[12], expected[12];
-    check(tgrt_jacobian(&arm, q, 0, jac) == TGRT_OK, "jacobian");
+    double q[2] = { 0.2, 0.7 }, jac[12], expected[12], pose[16], reference[16];
+    check(tgrt_fk(&arm, arm_fk, q, 0, pose) == TGRT_OK, "fk");
+    arm_pose(q, reference);
+    check(pose[12] == reference[12] && pose[13] == reference[13], "fk pose");
+    q[1] = NAN;
+    check(tgrt_fk(&arm, arm_fk, q, 0, pose) == TGRT_ERR_NONFINITE, "fk of NaN");
+    q[1] = HUGE_VAL;
+    check(tgrt_jacobian(&arm, arm_jacobian, q, 0, jac) == TGRT_ERR_NONFINITE, "jacobian of inf");
+    q[1] = 0.7;
+    check(tgrt_jacobian(&arm, arm_jacobian, q, 0, jac) == TGRT_OK, "jacobian");
     arm_jac(q, expected);
     check(fabs(jac[0] - expected[0]) < 1e-15 && fabs(jac[11] - expected[11]) < 1e-15,
           "jacobian columns");

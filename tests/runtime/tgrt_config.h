@@ -9,6 +9,7 @@ typedef double tgrt_real_t;
 #define TGRT_R(x) x
 #define TGRT_SQRT sqrt
 #define TGRT_HUGE HUGE_VAL
+#define TGRT_FAST_TRIG 0
 
 #define TGRT_MAX_N 4
 #define TGRT_MAX_NQ 4

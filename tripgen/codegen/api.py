@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import re
 from dataclasses import replace
 
 import casadi
@@ -207,6 +208,13 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
               # a firmware-wide -Dcasadi_real or CASADI_CODEGEN_PREFIX must not change this file
               f"#undef CASADI_CODEGEN_PREFIX\n#undef casadi_real\n#define casadi_real {real}\n"
               f"#undef casadi_int\n#define casadi_int int\n")
+    if real == "float":
+        # the runtime's float sine and cosine (tgrt_math.c) in place of libm's
+        source = emit.share_sincos(re.sub(r"\b(sin|cos)f\(", rf"{spec.prefix}_rt_\1(", source),
+                                   spec.prefix)
+        banner += (f"float {spec.prefix}_rt_sin(float x);\n"
+                   f"float {spec.prefix}_rt_cos(float x);\n"
+                   f"void {spec.prefix}_rt_sincos(float x, float *s, float *c);\n")
     runtime_banner = (f"/* Part of the C runtime of tripgen {spec.tripgen_version}, copied for "
                       f"{spec.prefix}.h with its prefix. Do not edit. */\n")
     output = {

@@ -37,6 +37,45 @@ def floatify(code):
     return _TOKENS.sub(replace, code)
 
 
+_TRIG_CALL = re.compile(r"^(\s*)(a\d+)=(\w+)_rt_(sin|cos)\((a\d+)\);$")
+_ASSIGNMENT = re.compile(r"^\s*(a\d+)=")
+
+
+def share_sincos(source, prefix):
+    """Float kernels: where casadi computes both sin(x) and cos(x) of one variable (every
+    revolute joint), one ``<p>_rt_sincos`` call gives both (one argument reduction).  The first
+    of the two calls becomes the sincos call, which parks the other value in a temporary that
+    the second call's line reads; an assignment to the argument in between ends the pairing."""
+    lines = source.split("\n")
+    pairs, starts, open_calls = [], [], {}   # open_calls: argument -> (line, kind)
+    for index, line in enumerate(lines):
+        if line.startswith("static int casadi_f"):
+            starts.append(index)
+            open_calls = {}
+        match = _TRIG_CALL.match(line)
+        if match and match.group(3) == prefix:
+            kind, argument = match.group(4), match.group(5)
+            first = open_calls.pop(argument, None)
+            if first is not None and first[1] != kind:
+                pairs.append((first[0], index))
+            else:
+                open_calls[argument] = (index, kind)
+        assigned = _ASSIGNMENT.match(line)
+        if assigned:
+            open_calls.pop(assigned.group(1), None)
+    declarations = {}
+    for number, (first, second) in enumerate(pairs):
+        indent, target, _, kind, argument = _TRIG_CALL.match(lines[first]).groups()
+        temporary = f"tg_{number}"
+        sin_out, cos_out = (target, temporary) if kind == "sin" else (temporary, target)
+        lines[first] = f"{indent}{prefix}_rt_sincos({argument}, &{sin_out}, &{cos_out});"
+        lines[second] = f"{indent}{_TRIG_CALL.match(lines[second]).group(2)}={temporary};"
+        declarations.setdefault(max(s for s in starts if s < first), []).append(temporary)
+    for start, names in sorted(declarations.items(), reverse=True):
+        lines.insert(start + 1, "  casadi_real " + ", ".join(names) + ";")
+    return "\n".join(lines)
+
+
 def casadi_sources(functions, prefix, real, stem):
     """``(source, header)`` text of casadi's code for ``functions`` (deterministic)."""
     options = {"with_header": True, "casadi_real": real, "casadi_int": "int",
