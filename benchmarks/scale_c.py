@@ -84,6 +84,76 @@ def chain_urdf(joints, path):
         handle.write("".join(parts))
 
 
+def humanoid_urdf(path):
+    """A 32-joint humanoid with 16 leaves, shaped like published ones: 2 waist, 2 neck, 7 per
+    arm and a thumb joint, 6 per leg; leaf frames for cameras, IMUs, a lidar, finger tips, soles
+    and toes.  Odd axes and offsets come from a fixed random stream."""
+    rng = np.random.default_rng(32)
+    parts, joints = ['<robot name="humanoid"><link name="pelvis"/>'], [0]
+
+    def joint(name, parent, axis="0 0 1", kind="revolute", xyz=None):
+        xyz = xyz if xyz is not None else " ".join(f"{v:.4f}" for v in rng.uniform(-0.1, 0.1, 3))
+        rpy = " ".join(f"{v:.4f}" for v in rng.uniform(-0.3, 0.3, 3))
+        limit = '<limit lower="-2" upper="2" effort="1" velocity="1"/>' if kind == "revolute" else ""
+        parts.append(f'<link name="{name}_link"/><joint name="{name}" type="{kind}">'
+                     f'<parent link="{parent}"/><child link="{name}_link"/>'
+                     f'<origin xyz="{xyz}" rpy="{rpy}"/><axis xyz="{axis}"/>{limit}</joint>')
+        joints[0] += kind == "revolute"
+        return f"{name}_link"
+
+    def chain(parent, names, axes):
+        for name, axis in zip(names, axes):
+            parent = joint(name, parent, axis)
+        return parent
+
+    def leaf(name, parent):
+        joint(name, parent, kind="fixed")
+
+    torso = chain("pelvis", ["waist_yaw", "waist_pitch"], ["0 0 1", "0 1 0"])
+    head = chain(torso, ["neck_yaw", "neck_pitch"], ["0 0 1", "0 -1 0"])
+    for name in ("camera_left", "camera_right", "head_imu"):
+        leaf(name, head)
+    for side in ("left", "right"):
+        hand = chain(torso, [f"{side}_shoulder_pitch", f"{side}_shoulder_roll",
+                             f"{side}_shoulder_yaw", f"{side}_elbow", f"{side}_wrist_yaw",
+                             f"{side}_wrist_pitch", f"{side}_wrist_roll"],
+                     ["0 1 0", "1 0 0", "0 0 1", "0 1 0", "0 0 -1", "0 1 0", "1 0 0"])
+        leaf(f"{side}_tcp", hand)
+        leaf(f"{side}_index_tip", hand)
+        leaf(f"{side}_thumb_tip", joint(f"{side}_thumb", hand, "0.6 0.8 0"))
+        foot = chain("pelvis", [f"{side}_hip_yaw", f"{side}_hip_roll", f"{side}_hip_pitch",
+                                f"{side}_knee", f"{side}_ankle_pitch", f"{side}_ankle_roll"],
+                     ["0 0 1", "1 0 0", "0 1 0", "0 1 0", "0 1 0", "-1 0 0"])
+        leaf(f"{side}_sole", foot)
+        leaf(f"{side}_toe", foot)
+    for name in ("pelvis_imu", "lidar", "chest_camera"):
+        leaf(name, torso if name != "pelvis_imu" else "pelvis")
+    parts.append("</robot>")
+    with open(path, "w") as handle:
+        handle.write("".join(parts))
+    return joints[0]
+
+
+def measure_humanoid(work, arm, real):
+    urdf = os.path.join(work, "humanoid.urdf")
+    revolute = humanoid_urdf(urdf)
+    start = time.perf_counter()
+    robot = Robot(from_urdf(urdf))
+    files = generate(robot, "hum", real=real)
+    seconds = time.perf_counter() - start
+    folder = os.path.join(work, f"hum_{real}")
+    write_files(files, folder)
+    leaves = len(robot.leaf_frames)
+    row = {"name": f"humanoid ({revolute} joints, {leaves} leaves), {real}", "generate s": seconds,
+           "lines": lines_of(folder), "text": text_bytes(folder, work, "gcc", []),
+           "compile s": compile_seconds(folder, work)}
+    if arm:
+        row["m4 text"] = text_bytes(folder, work, "arm-none-eabi-gcc",
+                                    ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard",
+                                     "-mfpu=fpv4-sp-d16", "-ffunction-sections"])
+    return row
+
+
 def rpy_matrix(r, p, y):
     cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), \
         math.sin(y)
@@ -480,16 +550,16 @@ def ratio(a, b):
     return f"{a / b:.2f}×" if b else "n/a"
 
 
-def report(rows, shipped, times, note, arm):
+def report(rows, shipped, humanoid, times, note, arm):
     out = ["# The generated C as the robot grows", "",
            f"Regenerate with `python benchmarks/scale_c.py --out benchmarks/SCALE.md` (method: its "
            f"docstring). tripgen {tripgen.__version__}, casadi {casadi.__version__}, "
            f"{platform.platform()}, {run(['gcc', '--version']).stdout.splitlines()[0]}.", "",
-           "## Size and build time, one end effector", "",
+           "## Size and build time (one end effector, double; the humanoid: every leaf)", "",
            "| chain | lines | -Os text (x86-64) | " + ("-Os text (Cortex-M4F) | " if arm else "")
            + "gcc -O2 compile s | generate s |",
            "|---|---:|---:|" + ("---:|" if arm else "") + "---:|---:|"]
-    for r in rows + shipped:
+    for r in rows + shipped + humanoid:
         out.append(f"| {r['name']} | {r['lines']:,} | {r['text']:,} | "
                    + (f"{r['m4 text']:,} | " if arm else "")
                    + f"{r['compile s']:.1f} | " + (f"{r['generate s']:.1f} |" if 'generate s' in r
@@ -557,9 +627,10 @@ def main(argv=None):
             print(f"chain {n}: measured", file=sys.stderr)
         shipped = [] if args.no_shipped else [measure_shipped(f, p, e, work, arm)
                                               for f, p, e in SHIPPED]
+        humanoid = [measure_humanoid(work, arm, real) for real in ("double", "float")]
         times, note = (None, "--no-pinocchio") if args.no_pinocchio else \
             pinocchio_times([r for r in rows if r["n"] <= 24], work)
-        text = report(rows, shipped, times, note, arm)
+        text = report(rows, shipped, humanoid, times, note, arm)
     finally:
         if not args.keep:
             shutil.rmtree(work, ignore_errors=True)

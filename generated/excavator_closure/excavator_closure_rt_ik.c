@@ -319,21 +319,25 @@ static void excavator_closure_rt_limits(const excavator_closure_rt_chain_t *c, e
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void excavator_closure_rt_terms(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_ik_kernels_t *kernels, const excavator_closure_rt_real_t *q,
-                       const excavator_closure_rt_real_t *vc,
-                       const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t w[6], excavator_closure_rt_real_t err[6],
-                       excavator_closure_rt_real_t *jac, excavator_closure_rt_real_t residuals[3])
+                       const excavator_closure_rt_real_t *vc, const excavator_closure_rt_real_t target[16], const excavator_closure_rt_real_t w[6],
+                       excavator_closure_rt_real_t err[6], excavator_closure_rt_real_t *jac, excavator_closure_rt_real_t residuals[3])
 {
+    excavator_closure_rt_real_t pose[16];
+    excavator_closure_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[4] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[5] > EXCAVATOR_CLOSURE_RT_R(0.0)) {
-        excavator_closure_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const excavator_closure_rt_real_t *arg[2];
+        excavator_closure_rt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        excavator_closure_rt_call(kernels->pose_error, arg, res);
     } else {
-        excavator_closure_rt_real_t p[3];
         int r;
-        excavator_closure_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = EXCAVATOR_CLOSURE_RT_R(0.0);
         }
     }

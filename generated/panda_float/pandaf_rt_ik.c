@@ -319,21 +319,25 @@ static void pandaf_rt_limits(const pandaf_rt_chain_t *c, pandaf_rt_real_t *lower
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void pandaf_rt_terms(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, const pandaf_rt_real_t *q,
-                       const pandaf_rt_real_t *vc,
-                       const pandaf_rt_real_t target[16], const pandaf_rt_real_t w[6], pandaf_rt_real_t err[6],
-                       pandaf_rt_real_t *jac, pandaf_rt_real_t residuals[3])
+                       const pandaf_rt_real_t *vc, const pandaf_rt_real_t target[16], const pandaf_rt_real_t w[6],
+                       pandaf_rt_real_t err[6], pandaf_rt_real_t *jac, pandaf_rt_real_t residuals[3])
 {
+    pandaf_rt_real_t pose[16];
+    pandaf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > PANDAF_RT_R(0.0) || w[4] > PANDAF_RT_R(0.0) || w[5] > PANDAF_RT_R(0.0)) {
-        pandaf_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const pandaf_rt_real_t *arg[2];
+        pandaf_rt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        pandaf_rt_call(kernels->pose_error, arg, res);
     } else {
-        pandaf_rt_real_t p[3];
         int r;
-        pandaf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = PANDAF_RT_R(0.0);
         }
     }

@@ -19,7 +19,7 @@ typedef triped_real_t triped_rt_real_t;
 #define TRIPED_RT_MAX_VC 3
 #define TRIPED_RT_MAX_CLOSURE 3
 #define TRIPED_RT_MAX_MODE 2
-#define TRIPED_RT_MAX_W 76
+#define TRIPED_RT_MAX_W 82
 #define TRIPED_RT_MAX_IW 0
 
 #define TRIPED_RT_OK TRIPED_OK

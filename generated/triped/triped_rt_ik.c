@@ -319,21 +319,25 @@ static void triped_rt_limits(const triped_rt_chain_t *c, triped_rt_real_t *lower
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void triped_rt_terms(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kernels, const triped_rt_real_t *q,
-                       const triped_rt_real_t *vc,
-                       const triped_rt_real_t target[16], const triped_rt_real_t w[6], triped_rt_real_t err[6],
-                       triped_rt_real_t *jac, triped_rt_real_t residuals[3])
+                       const triped_rt_real_t *vc, const triped_rt_real_t target[16], const triped_rt_real_t w[6],
+                       triped_rt_real_t err[6], triped_rt_real_t *jac, triped_rt_real_t residuals[3])
 {
+    triped_rt_real_t pose[16];
+    triped_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > TRIPED_RT_R(0.0) || w[4] > TRIPED_RT_R(0.0) || w[5] > TRIPED_RT_R(0.0)) {
-        triped_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const triped_rt_real_t *arg[2];
+        triped_rt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        triped_rt_call(kernels->pose_error, arg, res);
     } else {
-        triped_rt_real_t p[3];
         int r;
-        triped_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = TRIPED_RT_R(0.0);
         }
     }

@@ -19,7 +19,7 @@ typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_MAX_VC 3
 #define LEG_RT_MAX_CLOSURE 3
 #define LEG_RT_MAX_MODE 2
-#define LEG_RT_MAX_W 70
+#define LEG_RT_MAX_W 76
 #define LEG_RT_MAX_IW 0
 
 #define LEG_RT_OK LEG_OK

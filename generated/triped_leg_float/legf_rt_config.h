@@ -19,7 +19,7 @@ typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_MAX_VC 3
 #define LEGF_RT_MAX_CLOSURE 3
 #define LEGF_RT_MAX_MODE 2
-#define LEGF_RT_MAX_W 70
+#define LEGF_RT_MAX_W 76
 #define LEGF_RT_MAX_IW 0
 
 #define LEGF_RT_OK LEGF_OK

@@ -319,21 +319,25 @@ static void legf_rt_limits(const legf_rt_chain_t *c, legf_rt_real_t *lower, legf
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void legf_rt_terms(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, const legf_rt_real_t *q,
-                       const legf_rt_real_t *vc,
-                       const legf_rt_real_t target[16], const legf_rt_real_t w[6], legf_rt_real_t err[6],
-                       legf_rt_real_t *jac, legf_rt_real_t residuals[3])
+                       const legf_rt_real_t *vc, const legf_rt_real_t target[16], const legf_rt_real_t w[6],
+                       legf_rt_real_t err[6], legf_rt_real_t *jac, legf_rt_real_t residuals[3])
 {
+    legf_rt_real_t pose[16];
+    legf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > LEGF_RT_R(0.0) || w[4] > LEGF_RT_R(0.0) || w[5] > LEGF_RT_R(0.0)) {
-        legf_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const legf_rt_real_t *arg[2];
+        legf_rt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        legf_rt_call(kernels->pose_error, arg, res);
     } else {
-        legf_rt_real_t p[3];
         int r;
-        legf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = LEGF_RT_R(0.0);
         }
     }

@@ -319,21 +319,25 @@ static void ur5_rt_limits(const ur5_rt_chain_t *c, ur5_rt_real_t *lower, ur5_rt_
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void ur5_rt_terms(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const ur5_rt_real_t *q,
-                       const ur5_rt_real_t *vc,
-                       const ur5_rt_real_t target[16], const ur5_rt_real_t w[6], ur5_rt_real_t err[6],
-                       ur5_rt_real_t *jac, ur5_rt_real_t residuals[3])
+                       const ur5_rt_real_t *vc, const ur5_rt_real_t target[16], const ur5_rt_real_t w[6],
+                       ur5_rt_real_t err[6], ur5_rt_real_t *jac, ur5_rt_real_t residuals[3])
 {
+    ur5_rt_real_t pose[16];
+    ur5_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > UR5_RT_R(0.0) || w[4] > UR5_RT_R(0.0) || w[5] > UR5_RT_R(0.0)) {
-        ur5_rt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const ur5_rt_real_t *arg[2];
+        ur5_rt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        ur5_rt_call(kernels->pose_error, arg, res);
     } else {
-        ur5_rt_real_t p[3];
         int r;
-        ur5_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = UR5_RT_R(0.0);
         }
     }

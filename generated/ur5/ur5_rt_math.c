@@ -4,9 +4,12 @@
  * A float build's kernels call these instead of sinf/cosf: the reduction x = k pi/2 + r
  * (|r| <= pi/4) in three float parts of pi/2 (Cody and Waite; k P1 and k P2 are exact for
  * |k| < 2048), then the Taylor polynomials of sin and cos on [-pi/4, pi/4] to r^9 and r^10,
- * whose truncation error (below 2e-9) is far under float's rounding. Beyond |x| = 3000 the
- * reduction would lose bits and libm's sinf/cosf take over. About a fifth of newlib's sinf
- * cost per call on a Cortex-M4F. A double build uses libm and does not call these. */
+ * whose truncation error (below 2e-9) is far under float's rounding. Beyond |x| = 3000 that
+ * reduction would lose bits: there x 2/pi mod 4 is computed exactly enough in integers from
+ * a 64-bit window of the bits of 2/pi (Payne and Hanek), so every finite float has its sine
+ * to float accuracy without libm's large reduction tables. About half of newlib's sinf cost
+ * per call on a Cortex-M4F, a tenth of its code. A double build uses libm and does not call
+ * these. */
 #include <math.h>
 
 #include "ur5_rt.h"
@@ -15,43 +18,111 @@
 
 #define UR5_RT_TRIG_LIMIT 3000.0f
 
-/* sin(x + shift pi/2): x = k pi/2 + r, then sin or cos of r by the quadrant k + shift */
+/* the hot path inlined, the rare large reduction not, also at -Os */
+#if defined(__GNUC__)
+#define UR5_RT_HOT static inline __attribute__((always_inline))
+#define UR5_RT_COLD static __attribute__((noinline))
+#else
+#define UR5_RT_HOT static inline
+#define UR5_RT_COLD static
+#endif
+
+/* the bits of 2/pi after the binary point, most significant first */
+static const unsigned long ur5_rt_two_over_pi[8] = {
+    0xA2F9836EUL, 0x4E441529UL, 0xFC2757D1UL, 0xF534DDC0UL,
+    0xDB629599UL, 0x3C439041UL, 0xFE5163ABUL, 0xDEBBC561UL
+};
+
+/* bits s .. s + 63 of 2/pi (bit 1 is the first after the point; bits before it are 0) */
+static unsigned long long ur5_rt_window(int s)
+{
+    unsigned long long hi;
+    int j, o;
+    if (s < 1) {
+        hi = ((unsigned long long)ur5_rt_two_over_pi[0] << 32) | ur5_rt_two_over_pi[1];
+        return 1 - s >= 64 ? 0ULL : hi >> (1 - s);
+    }
+    j = (s - 1) / 32;
+    o = (s - 1) % 32;
+    hi = ((unsigned long long)ur5_rt_two_over_pi[j] << 32) | ur5_rt_two_over_pi[j + 1];
+    return o == 0 ? hi : (hi << o) | (ur5_rt_two_over_pi[j + 2] >> (32 - o));
+}
+
+/* x = k pi/2 + r with |r| <= pi/4 for large |x|: r, and k in *quadrant; x finite */
+UR5_RT_COLD float ur5_rt_reduce_large(float x, int *quadrant)
+{
+    union {
+        float f;
+        unsigned int u;
+    } bits;
+    unsigned long long product, fraction;
+    unsigned long mantissa;
+    int exponent, q;
+    float r;
+    /* |x| = mantissa 2^exponent; x 2/pi mod 4 = mantissa (bits from exponent - 1) 2^-62,
+     * whose low 64 bits hold the quadrant (top two) and the fraction of a quadrant */
+    bits.f = x;
+    exponent = (int)((bits.u >> 23) & 0xFFu) - 150;
+    mantissa = (bits.u & 0x7FFFFFu) | 0x800000u;
+    product = (unsigned long long)mantissa * ur5_rt_window(exponent - 1);
+    q = (int)(product >> 62);
+    fraction = product << 2;
+    if (fraction >= 0x8000000000000000ULL) {   /* past half a quadrant: from the next one */
+        ++q;
+        r = -(float)(0ULL - fraction) * 8.5153040e-20f;   /* 2^-64 pi/2 */
+    } else {
+        r = (float)fraction * 8.5153040e-20f;
+    }
+    if (x < 0.0f) {
+        q = -q;
+        r = -r;
+    }
+    *quadrant = q;
+    return r;
+}
+
+/* x = k pi/2 + r with |r| <= pi/4: r, and k (its low two bits: k mod 4) in *quadrant */
+UR5_RT_HOT float ur5_rt_reduce(float x, int *quadrant)
+{
+    float k;
+    if (!(x <= UR5_RT_TRIG_LIMIT && x >= -UR5_RT_TRIG_LIMIT)) {
+        return ur5_rt_reduce_large(x, quadrant);
+    }
+    k = (float)(int)(x * 0.636619772f + (x >= 0.0f ? 0.5f : -0.5f));
+    *quadrant = (int)k;
+    return ((x - k * 1.5703125f) - k * 4.837512969970703e-4f) - k * 7.549790126404332e-8f;
+}
+
+/* sin r and cos r on [-pi/4, pi/4] */
+UR5_RT_HOT float ur5_rt_sin_poly(float r, float r2)
+{
+    return r + r * r2 * (-1.6666667e-1f + r2 * (8.3333333e-3f + r2 * (-1.9841270e-4f
+                                                                     + r2 * 2.7557319e-6f)));
+}
+
+UR5_RT_HOT float ur5_rt_cos_poly(float r2)
+{
+    return 1.0f + r2 * (-0.5f + r2 * (4.1666667e-2f + r2 * (-1.3888889e-3f
+                                                          + r2 * (2.4801587e-5f
+                                                                  + r2 * -2.7557319e-7f))));
+}
+
+/* sin(x + shift pi/2): sin or cos of the reduced r by the quadrant k + shift */
 static float ur5_rt_trig(float x, int shift)
 {
-    float k = (float)(int)(x * 0.636619772f + (x >= 0.0f ? 0.5f : -0.5f));
-    int quadrant = (int)k + shift;   /* its low two bits are the quadrant mod 4 */
-    float r = ((x - k * 1.5703125f) - k * 4.837512969970703e-4f) - k * 7.549790126404332e-8f;
-    float r2 = r * r, y;
-    if (quadrant & 1) {
-        y = 1.0f + r2 * (-0.5f + r2 * (4.1666667e-2f + r2 * (-1.3888889e-3f
-                                                           + r2 * (2.4801587e-5f
-                                                                   + r2 * -2.7557319e-7f))));
-    } else {
-        y = r + r * r2 * (-1.6666667e-1f + r2 * (8.3333333e-3f + r2 * (-1.9841270e-4f
-                                                                      + r2 * 2.7557319e-6f)));
-    }
+    int quadrant;
+    float r = ur5_rt_reduce(x, &quadrant), r2 = r * r, y;
+    quadrant += shift;   /* its low two bits are the quadrant mod 4 */
+    y = (quadrant & 1) ? ur5_rt_cos_poly(r2) : ur5_rt_sin_poly(r, r2);
     return (quadrant & 2) ? -y : y;
 }
 
 /* sin and cos of one x, one reduction for both: the kernels' call where both are needed */
 void ur5_rt_sincos(float x, float *s, float *c)
 {
-    float k, r, r2, sin_r, cos_r;
     int quadrant;
-    if (!(x <= UR5_RT_TRIG_LIMIT && x >= -UR5_RT_TRIG_LIMIT)) {
-        *s = sinf(x);
-        *c = cosf(x);
-        return;
-    }
-    k = (float)(int)(x * 0.636619772f + (x >= 0.0f ? 0.5f : -0.5f));
-    quadrant = (int)k;
-    r = ((x - k * 1.5703125f) - k * 4.837512969970703e-4f) - k * 7.549790126404332e-8f;
-    r2 = r * r;
-    sin_r = r + r * r2 * (-1.6666667e-1f + r2 * (8.3333333e-3f + r2 * (-1.9841270e-4f
-                                                                      + r2 * 2.7557319e-6f)));
-    cos_r = 1.0f + r2 * (-0.5f + r2 * (4.1666667e-2f + r2 * (-1.3888889e-3f
-                                                           + r2 * (2.4801587e-5f
-                                                                   + r2 * -2.7557319e-7f))));
+    float r = ur5_rt_reduce(x, &quadrant), r2 = r * r;
+    float sin_r = ur5_rt_sin_poly(r, r2), cos_r = ur5_rt_cos_poly(r2);
     switch (quadrant & 3) {
     case 0:
         *s = sin_r;
@@ -74,12 +145,12 @@ void ur5_rt_sincos(float x, float *s, float *c)
 
 float ur5_rt_sin(float x)
 {
-    return x <= UR5_RT_TRIG_LIMIT && x >= -UR5_RT_TRIG_LIMIT ? ur5_rt_trig(x, 0) : sinf(x);
+    return ur5_rt_trig(x, 0);
 }
 
 float ur5_rt_cos(float x)
 {
-    return x <= UR5_RT_TRIG_LIMIT && x >= -UR5_RT_TRIG_LIMIT ? ur5_rt_trig(x, 1) : cosf(x);
+    return ur5_rt_trig(x, 1);
 }
 
 #else

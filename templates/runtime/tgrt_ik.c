@@ -318,21 +318,25 @@ static void tgrt_limits(const tgrt_chain_t *c, tgrt_real_t *lower, tgrt_real_t *
 }
 
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
- * and the residuals there. With no weight on orientation only the position is needed: the
- * Jacobian kernel gives it, and the orientation error (not computed) counts as 0. */
+ * and the residuals there. With no weight on orientation only the position error is needed,
+ * and the orientation error (not computed) counts as 0. */
 static void tgrt_terms(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_real_t *q,
-                       const tgrt_real_t *vc,
-                       const tgrt_real_t target[16], const tgrt_real_t w[6], tgrt_real_t err[6],
-                       tgrt_real_t *jac, tgrt_real_t residuals[3])
+                       const tgrt_real_t *vc, const tgrt_real_t target[16], const tgrt_real_t w[6],
+                       tgrt_real_t err[6], tgrt_real_t *jac, tgrt_real_t residuals[3])
 {
+    tgrt_real_t pose[16];
+    tgrt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > TGRT_R(0.0) || w[4] > TGRT_R(0.0) || w[5] > TGRT_R(0.0)) {
-        tgrt_kernel(kernels->terms, c, q, vc, target, err, jac);
+        const tgrt_real_t *arg[2];
+        tgrt_real_t *res[1];
+        arg[0] = pose;
+        arg[1] = target;
+        res[0] = err;
+        tgrt_call(kernels->pose_error, arg, res);
     } else {
-        tgrt_real_t p[3];
         int r;
-        tgrt_kernel(kernels->jacobian, c, q, vc, 0, jac, p);
         for (r = 0; r < 3; ++r) {
-            err[r] = target[12 + r] - p[r];
+            err[r] = target[12 + r] - pose[12 + r];
             err[3 + r] = TGRT_R(0.0);
         }
     }

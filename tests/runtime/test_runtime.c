@@ -50,31 +50,29 @@ static int arm_fk(const double **arg, double **res, int *iw, double *w, int mem)
 static int arm_jacobian(const double **arg, double **res, int *iw, double *w, int mem)
 {
     double pose[16];
+    int i;
     (void)iw; (void)w; (void)mem;
     arm_jac(arg[0], res[0]);
     if (res[1] != 0) {
         arm_pose(arg[0], pose);
-        res[1][0] = pose[12];
-        res[1][1] = pose[13];
-        res[1][2] = pose[14];
+        for (i = 0; i < 16; ++i) {
+            res[1][i] = pose[i];
+        }
     }
     return 0;
 }
 
-/* error = (p_target - p, rotation vector of R_target R^T), for targets turned about z */
-static int arm_terms(const double **arg, double **res, int *iw, double *w, int mem)
+/* error = (p_target - p, rotation vector of R_target R^T), for poses and targets turned about z */
+static int arm_error(const double **arg, double **res, int *iw, double *w, int mem)
 {
-    double pose[16];
-    const double *t = arg[1];
+    const double *pose = arg[0], *t = arg[1];
     (void)iw; (void)w; (void)mem;
-    arm_pose(arg[0], pose);
     res[0][0] = t[12] - pose[12];
     res[0][1] = t[13] - pose[13];
     res[0][2] = t[14] - pose[14];
     res[0][3] = 0.0;
     res[0][4] = 0.0;
     res[0][5] = atan2(t[1] * pose[0] - t[0] * pose[1], t[0] * pose[0] + t[1] * pose[1]);
-    arm_jac(arg[0], res[1]);
     return 0;
 }
 
@@ -84,7 +82,7 @@ static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
     2, 2, arm_index, 1, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0
 };
-static const tgrt_ik_kernels_t arm_kernels = { arm_terms, arm_jacobian, 0 };
+static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, arm_error, 0 };
 
 static void target_at(double x, double y, double angle, double *t)
 {

@@ -126,11 +126,15 @@ def damped_step(q, error, jac, weights, lower, upper, damping_min):
 
 
 def _error(functions, q, vc, target, weights):
-    """The pose error the step sees: orientation rows 0 when no orientation weight is set."""
-    error, jac = (np.array(v, dtype=float) for v in functions.terms(q, vc, target))
-    error = error.ravel()
-    if not (weights[3] > 0 or weights[4] > 0 or weights[5] > 0):
-        error[3:] = 0.0
+    """The pose error the step sees (from the pose, as the C runtime computes it), orientation
+    rows 0 when no orientation weight is set; and the Jacobian."""
+    jac, pose = (np.array(v, dtype=float) for v in functions.kinematics(q, vc))
+    target = np.asarray(target, dtype=float)
+    if weights[3] > 0 or weights[4] > 0 or weights[5] > 0:
+        error = np.array(functions.pose_error(pose.ravel(order="F"), target.ravel(order="F")),
+                         dtype=float).ravel()
+    else:
+        error = np.concatenate([target[:3, 3] - pose[:3, 3], np.zeros(3)])
     return error, jac
 
 

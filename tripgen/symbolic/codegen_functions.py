@@ -2,20 +2,21 @@
 
 * per end effector, on its own coordinates (which the C runtime gathers from the robot's ``q``)
   and, where its chain holds closure-equation groups, the virtual coordinates ``vc`` of those
-  groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n), ``terms`` (the
-  pose error of a target and the Jacobian: what a Newton step needs) and ``project``;
+  groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n, with the pose)
+  and ``project``;
 * per closure group and direction: ``norm``, ``step`` and ``mode`` of its Gauss–Newton solve (the
   same Functions the Python model iterates);
 * per mapped group: its traced mappings ``a2v`` and ``v2a``;
-* for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``)
-  and ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0).
+* for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``),
+  ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0) and
+  ``pose_error`` (the IK's error of a pose from a target, the same for every end effector).
 """
 import warnings
 
 import casadi
 
 from ..errors import NotTraceableError
-from .ik import IKFunctions
+from .ik import IKFunctions, pose_error_function
 from .kinematics import group_virtual_of_actuated, symbols
 
 
@@ -51,21 +52,16 @@ class KernelSet:
     def functions(self, ee, kernel_name):
         """``{kind: casadi.Function}`` for one end effector, named ``kernel_name(kind)``, all on
         its own coordinates (the C runtime gathers them from q and scatters the Jacobian's
-        columns back): ``fk``, ``jacobian`` (6×n geometric, and the position, which a
-        position-only Newton step needs with it), ``terms`` (pose error of a target
-        and the Jacobian, what one Newton step needs) and, where a coordinate wraps or a
-        quaternion is normalised, ``project``."""
+        columns back): ``fk``, ``jacobian`` (6×n geometric, and the pose, which a Newton
+        step needs with it) and, where a coordinate wraps or a quaternion is normalised,
+        ``project``.  The pose error of a target is one robot kernel (``robot_functions``)."""
         problem = self.problems[ee]
         q_e, vc = problem.q, problem.vc
         local_in = [q_e, vc] if problem.closure_groups else [q_e]
-        target = problem.target
         result = {
             "fk": _function(kernel_name("fk"), local_in, [problem.pose_expression]),
             "jacobian": _function(kernel_name("jacobian"), local_in,
-                                  [problem.jacobian_expression,
-                                   problem.pose_expression[0:3, 3]]),
-            "terms": _function(kernel_name("terms"), local_in + [casadi.vec(target)],
-                               [problem.error_expression, problem.jacobian_expression]),
+                                  [problem.jacobian_expression, problem.pose_expression]),
         }
         if problem.wrapped or problem.quaternions:
             result["project"] = casadi.Function(kernel_name("project"), [q_e],
@@ -130,7 +126,8 @@ class KernelSet:
                 q_g = v2a(casadi.vertcat(*[v_of[vk] for vk in g.virtual_keys]))
                 for i, name in enumerate(g.actuated_names):
                     q_values[name] = q_g[i]
-        return {"virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
+        return {"pose_error": pose_error_function(kernel_name("pose_error")),
+                "virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
                                            [casadi.vertcat(*values)]),
                 "actuated": casadi.Function(kernel_name("actuated"), [v],
                                             [casadi.vertcat(*[q_values[n] for n in self.names])])}

@@ -52,6 +52,14 @@ def rotation_vector(rotation):
     return casadi.if_else(c > 0, small, angle * axis)
 
 
+def pose_error_function(name="pose_error"):
+    """``pose_error(pose, target)`` (both 4×4 column-major as 16-vectors) -> the 6×1 error."""
+    pose, target = casadi.SX.sym("pose", 16), casadi.SX.sym("target", 16)
+    return casadi.Function(name, [pose, target],
+                           [pose_error(casadi.reshape(pose, 4, 4), casadi.reshape(target, 4, 4))],
+                           {"cse": True})
+
+
 def pose_error(pose, target):
     """6×1 SX error: position ``p_target − p`` then rotation vector of ``R_target·Rᵀ``."""
     position = target[0:3, 3] - pose[0:3, 3]
@@ -82,7 +90,8 @@ class IKFunctions:
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
-        terms(q, vc, target) -> (pose error (6), jacobian);  error(q, vc, target) -> pose error;
+        kinematics(q, vc) -> (jacobian, pose);  pose_error(pose, target) -> 6×1 error;
+        error(q, vc, target) -> pose error;
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
     """
 
@@ -204,9 +213,11 @@ class IKFunctions:
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
-        # what one Newton step needs: the pose error and the Jacobian (the step's small linear
-        # algebra runs on them in tripgen.solvers.dls and in the C runtime)
-        self.terms = casadi.Function("ik_terms", [q, vc, target], [error, jac])
+        # what one Newton step needs: the Jacobian with the pose, and the pose error of a target
+        # as a function of the pose alone (so one small kernel serves every end effector); the
+        # step's small linear algebra runs on them in tripgen.solvers.dls and in the C runtime
+        self.kinematics = casadi.Function("kinematics", [q, vc], [jac, pose])
+        self.pose_error = pose_error_function()
         self.error = casadi.Function("error", [q, vc, target], [error])
         self.project = casadi.Function("project", [q], [project(q, self.wrapped,
                                                                 self.quaternions)])
