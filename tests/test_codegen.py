@@ -72,11 +72,14 @@ def test_examples_compile_strictly_and_float_has_no_double_runtime(folder, prefi
     if prefix.endswith("f"):
         assert not undefined & DOUBLE_RUNTIME, undefined & DOUBLE_RUNTIME
         assert not any(s.startswith("__aeabi_d") for s in undefined)
-        # float libm, where gcc may merge a joint's sin and cos into one sincos call
-        assert undefined & {"sinf", "cosf", "sincosf"}
     symbols = [line.split()[2] for line in
                run(["nm", "-g", "--defined-only", *objects]).stdout.splitlines()
                if len(line.split()) == 3]
+    if prefix.endswith("f"):
+        # float kernels take a joint's sine and cosine from the runtime, one call for both
+        assert f"{prefix}_rt_sincos" in symbols and not undefined & {"sin", "cos", "sincos"}
+        kernels = open(os.path.join(GENERATED, folder, f"{prefix}_kernels.c")).read()
+        assert f"{prefix}_rt_sincos(" in kernels
     assert symbols and all(s.startswith(prefix + "_") for s in symbols), symbols
 
 

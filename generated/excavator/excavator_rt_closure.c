@@ -51,12 +51,13 @@ static void excavator_rt_mode(const excavator_rt_closure_t *c, const excavator_r
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int excavator_rt_gauss_newton(const excavator_rt_closure_t *c, const excavator_rt_real_t *fixed,
-                             const excavator_rt_real_t *warm, const excavator_rt_real_t *mode, excavator_rt_real_t *x)
+                             const excavator_rt_real_t *warm, const excavator_rt_real_t *mode, int polish,
+                             excavator_rt_real_t *x)
 {
     excavator_rt_real_t value, value_new, damping = EXCAVATOR_RT_CLOSURE_DAMPING_START, candidate[EXCAVATOR_RT_CX];
     const excavator_rt_real_t *arg[3];
     excavator_rt_real_t *res[1];
-    int iteration, polish = EXCAVATOR_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     excavator_rt_copy(warm, x, c->nx);
     value = excavator_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int excavator_rt_gauss_newton(const excavator_rt_closure_t *c, const exca
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int excavator_rt_follow(const excavator_rt_closure_t *c, const excavator_rt_real_t *fixed, const excavator_rt_real_t *warm,
-                       const excavator_rt_real_t *previous, excavator_rt_real_t *x)
+                       const excavator_rt_real_t *previous, int polish, excavator_rt_real_t *x)
 {
     excavator_rt_real_t start[EXCAVATOR_RT_CX], partial[EXCAVATOR_RT_CX], y[EXCAVATOR_RT_CX], mode[EXCAVATOR_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int excavator_rt_follow(const excavator_rt_closure_t *c, const excavator_
             mode[i] = excavator_rt_sign(mode[i]);
         }
     }
-    ok = excavator_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = excavator_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= EXCAVATOR_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         excavator_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (excavator_rt_real_t)k / (excavator_rt_real_t)pieces;
             }
-            ok = excavator_rt_gauss_newton(c, partial, x, mode, y);
+            ok = excavator_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int excavator_rt_follow(const excavator_rt_closure_t *c, const excavator_
     return ok;
 }
 
-int excavator_rt_closure_solve(const excavator_rt_closure_t *c, const excavator_rt_real_t *fixed, const excavator_rt_real_t *warm,
-                       const excavator_rt_real_t *previous, excavator_rt_real_t *out)
+static int excavator_rt_solve(const excavator_rt_closure_t *c, const excavator_rt_real_t *fixed, const excavator_rt_real_t *warm,
+                      const excavator_rt_real_t *previous, int polish, excavator_rt_real_t *out)
 {
     excavator_rt_real_t x[EXCAVATOR_RT_CX];
-    int ok = excavator_rt_follow(c, fixed, warm, previous, x);
+    int ok = excavator_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(excavator_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  excavator_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = excavator_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = excavator_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return EXCAVATOR_RT_ERR_NO_CLOSURE;
     }
     excavator_rt_copy(x, out, c->nx);
     return EXCAVATOR_RT_OK;
+}
+
+int excavator_rt_closure_solve(const excavator_rt_closure_t *c, const excavator_rt_real_t *fixed, const excavator_rt_real_t *warm,
+                       const excavator_rt_real_t *previous, excavator_rt_real_t *out)
+{
+    return excavator_rt_solve(c, fixed, warm, previous, EXCAVATOR_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
         const excavator_rt_closure_t *side = use->virtual_side;
         excavator_rt_real_t a[EXCAVATOR_RT_VC + EXCAVATOR_RT_N], previous[EXCAVATOR_RT_VC + EXCAVATOR_RT_N];
         const excavator_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (excavator_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != EXCAVATOR_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (excavator_rt_solve(side, a, warm, previous, tracked ? 0 : EXCAVATOR_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != EXCAVATOR_RT_OK) {
             return EXCAVATOR_RT_ERR_NO_CLOSURE;
         }
     }

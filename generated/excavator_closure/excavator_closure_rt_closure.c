@@ -51,12 +51,13 @@ static void excavator_closure_rt_mode(const excavator_closure_rt_closure_t *c, c
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int excavator_closure_rt_gauss_newton(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed,
-                             const excavator_closure_rt_real_t *warm, const excavator_closure_rt_real_t *mode, excavator_closure_rt_real_t *x)
+                             const excavator_closure_rt_real_t *warm, const excavator_closure_rt_real_t *mode, int polish,
+                             excavator_closure_rt_real_t *x)
 {
     excavator_closure_rt_real_t value, value_new, damping = EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_START, candidate[EXCAVATOR_CLOSURE_RT_CX];
     const excavator_closure_rt_real_t *arg[3];
     excavator_closure_rt_real_t *res[1];
-    int iteration, polish = EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     excavator_closure_rt_copy(warm, x, c->nx);
     value = excavator_closure_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int excavator_closure_rt_gauss_newton(const excavator_closure_rt_closure_
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
-                       const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *x)
+                       const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *x)
 {
     excavator_closure_rt_real_t start[EXCAVATOR_CLOSURE_RT_CX], partial[EXCAVATOR_CLOSURE_RT_CX], y[EXCAVATOR_CLOSURE_RT_CX], mode[EXCAVATOR_CLOSURE_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, 
             mode[i] = excavator_closure_rt_sign(mode[i]);
         }
     }
-    ok = excavator_closure_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = excavator_closure_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= EXCAVATOR_CLOSURE_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         excavator_closure_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (excavator_closure_rt_real_t)k / (excavator_closure_rt_real_t)pieces;
             }
-            ok = excavator_closure_rt_gauss_newton(c, partial, x, mode, y);
+            ok = excavator_closure_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, 
     return ok;
 }
 
-int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
-                       const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out)
+static int excavator_closure_rt_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
+                      const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *out)
 {
     excavator_closure_rt_real_t x[EXCAVATOR_CLOSURE_RT_CX];
-    int ok = excavator_closure_rt_follow(c, fixed, warm, previous, x);
+    int ok = excavator_closure_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(excavator_closure_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  excavator_closure_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = excavator_closure_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = excavator_closure_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
     excavator_closure_rt_copy(x, out, c->nx);
     return EXCAVATOR_CLOSURE_RT_OK;
+}
+
+int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
+                       const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out)
+{
+    return excavator_closure_rt_solve(c, fixed, warm, previous, EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
         const excavator_closure_rt_closure_t *side = use->virtual_side;
         excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N], previous[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N];
         const excavator_closure_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (excavator_closure_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != EXCAVATOR_CLOSURE_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (excavator_closure_rt_solve(side, a, warm, previous, tracked ? 0 : EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != EXCAVATOR_CLOSURE_RT_OK) {
             return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
         }
     }

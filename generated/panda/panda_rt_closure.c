@@ -51,12 +51,13 @@ static void panda_rt_mode(const panda_rt_closure_t *c, const panda_rt_real_t *x,
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int panda_rt_gauss_newton(const panda_rt_closure_t *c, const panda_rt_real_t *fixed,
-                             const panda_rt_real_t *warm, const panda_rt_real_t *mode, panda_rt_real_t *x)
+                             const panda_rt_real_t *warm, const panda_rt_real_t *mode, int polish,
+                             panda_rt_real_t *x)
 {
     panda_rt_real_t value, value_new, damping = PANDA_RT_CLOSURE_DAMPING_START, candidate[PANDA_RT_CX];
     const panda_rt_real_t *arg[3];
     panda_rt_real_t *res[1];
-    int iteration, polish = PANDA_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     panda_rt_copy(warm, x, c->nx);
     value = panda_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int panda_rt_gauss_newton(const panda_rt_closure_t *c, const panda_rt_rea
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
-                       const panda_rt_real_t *previous, panda_rt_real_t *x)
+                       const panda_rt_real_t *previous, int polish, panda_rt_real_t *x)
 {
     panda_rt_real_t start[PANDA_RT_CX], partial[PANDA_RT_CX], y[PANDA_RT_CX], mode[PANDA_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *f
             mode[i] = panda_rt_sign(mode[i]);
         }
     }
-    ok = panda_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = panda_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= PANDA_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         panda_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (panda_rt_real_t)k / (panda_rt_real_t)pieces;
             }
-            ok = panda_rt_gauss_newton(c, partial, x, mode, y);
+            ok = panda_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *f
     return ok;
 }
 
-int panda_rt_closure_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
-                       const panda_rt_real_t *previous, panda_rt_real_t *out)
+static int panda_rt_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
+                      const panda_rt_real_t *previous, int polish, panda_rt_real_t *out)
 {
     panda_rt_real_t x[PANDA_RT_CX];
-    int ok = panda_rt_follow(c, fixed, warm, previous, x);
+    int ok = panda_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(panda_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  panda_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = panda_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = panda_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
     panda_rt_copy(x, out, c->nx);
     return PANDA_RT_OK;
+}
+
+int panda_rt_closure_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
+                       const panda_rt_real_t *previous, panda_rt_real_t *out)
+{
+    return panda_rt_solve(c, fixed, warm, previous, PANDA_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
         const panda_rt_closure_t *side = use->virtual_side;
         panda_rt_real_t a[PANDA_RT_VC + PANDA_RT_N], previous[PANDA_RT_VC + PANDA_RT_N];
         const panda_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (panda_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != PANDA_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (panda_rt_solve(side, a, warm, previous, tracked ? 0 : PANDA_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != PANDA_RT_OK) {
             return PANDA_RT_ERR_NO_CLOSURE;
         }
     }

@@ -51,12 +51,13 @@ static void pandaf_rt_mode(const pandaf_rt_closure_t *c, const pandaf_rt_real_t 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int pandaf_rt_gauss_newton(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed,
-                             const pandaf_rt_real_t *warm, const pandaf_rt_real_t *mode, pandaf_rt_real_t *x)
+                             const pandaf_rt_real_t *warm, const pandaf_rt_real_t *mode, int polish,
+                             pandaf_rt_real_t *x)
 {
     pandaf_rt_real_t value, value_new, damping = PANDAF_RT_CLOSURE_DAMPING_START, candidate[PANDAF_RT_CX];
     const pandaf_rt_real_t *arg[3];
     pandaf_rt_real_t *res[1];
-    int iteration, polish = PANDAF_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     pandaf_rt_copy(warm, x, c->nx);
     value = pandaf_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int pandaf_rt_gauss_newton(const pandaf_rt_closure_t *c, const pandaf_rt_
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
-                       const pandaf_rt_real_t *previous, pandaf_rt_real_t *x)
+                       const pandaf_rt_real_t *previous, int polish, pandaf_rt_real_t *x)
 {
     pandaf_rt_real_t start[PANDAF_RT_CX], partial[PANDAF_RT_CX], y[PANDAF_RT_CX], mode[PANDAF_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t
             mode[i] = pandaf_rt_sign(mode[i]);
         }
     }
-    ok = pandaf_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = pandaf_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= PANDAF_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         pandaf_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (pandaf_rt_real_t)k / (pandaf_rt_real_t)pieces;
             }
-            ok = pandaf_rt_gauss_newton(c, partial, x, mode, y);
+            ok = pandaf_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t
     return ok;
 }
 
-int pandaf_rt_closure_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
-                       const pandaf_rt_real_t *previous, pandaf_rt_real_t *out)
+static int pandaf_rt_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
+                      const pandaf_rt_real_t *previous, int polish, pandaf_rt_real_t *out)
 {
     pandaf_rt_real_t x[PANDAF_RT_CX];
-    int ok = pandaf_rt_follow(c, fixed, warm, previous, x);
+    int ok = pandaf_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(pandaf_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  pandaf_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = pandaf_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = pandaf_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
     pandaf_rt_copy(x, out, c->nx);
     return PANDAF_RT_OK;
+}
+
+int pandaf_rt_closure_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
+                       const pandaf_rt_real_t *previous, pandaf_rt_real_t *out)
+{
+    return pandaf_rt_solve(c, fixed, warm, previous, PANDAF_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
         const pandaf_rt_closure_t *side = use->virtual_side;
         pandaf_rt_real_t a[PANDAF_RT_VC + PANDAF_RT_N], previous[PANDAF_RT_VC + PANDAF_RT_N];
         const pandaf_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (pandaf_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != PANDAF_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (pandaf_rt_solve(side, a, warm, previous, tracked ? 0 : PANDAF_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != PANDAF_RT_OK) {
             return PANDAF_RT_ERR_NO_CLOSURE;
         }
     }

@@ -51,12 +51,13 @@ static void triped_rt_mode(const triped_rt_closure_t *c, const triped_rt_real_t 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int triped_rt_gauss_newton(const triped_rt_closure_t *c, const triped_rt_real_t *fixed,
-                             const triped_rt_real_t *warm, const triped_rt_real_t *mode, triped_rt_real_t *x)
+                             const triped_rt_real_t *warm, const triped_rt_real_t *mode, int polish,
+                             triped_rt_real_t *x)
 {
     triped_rt_real_t value, value_new, damping = TRIPED_RT_CLOSURE_DAMPING_START, candidate[TRIPED_RT_CX];
     const triped_rt_real_t *arg[3];
     triped_rt_real_t *res[1];
-    int iteration, polish = TRIPED_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     triped_rt_copy(warm, x, c->nx);
     value = triped_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int triped_rt_gauss_newton(const triped_rt_closure_t *c, const triped_rt_
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int triped_rt_follow(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
-                       const triped_rt_real_t *previous, triped_rt_real_t *x)
+                       const triped_rt_real_t *previous, int polish, triped_rt_real_t *x)
 {
     triped_rt_real_t start[TRIPED_RT_CX], partial[TRIPED_RT_CX], y[TRIPED_RT_CX], mode[TRIPED_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int triped_rt_follow(const triped_rt_closure_t *c, const triped_rt_real_t
             mode[i] = triped_rt_sign(mode[i]);
         }
     }
-    ok = triped_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = triped_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= TRIPED_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         triped_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (triped_rt_real_t)k / (triped_rt_real_t)pieces;
             }
-            ok = triped_rt_gauss_newton(c, partial, x, mode, y);
+            ok = triped_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int triped_rt_follow(const triped_rt_closure_t *c, const triped_rt_real_t
     return ok;
 }
 
-int triped_rt_closure_solve(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
-                       const triped_rt_real_t *previous, triped_rt_real_t *out)
+static int triped_rt_solve(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
+                      const triped_rt_real_t *previous, int polish, triped_rt_real_t *out)
 {
     triped_rt_real_t x[TRIPED_RT_CX];
-    int ok = triped_rt_follow(c, fixed, warm, previous, x);
+    int ok = triped_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(triped_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  triped_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = triped_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = triped_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return TRIPED_RT_ERR_NO_CLOSURE;
     }
     triped_rt_copy(x, out, c->nx);
     return TRIPED_RT_OK;
+}
+
+int triped_rt_closure_solve(const triped_rt_closure_t *c, const triped_rt_real_t *fixed, const triped_rt_real_t *warm,
+                       const triped_rt_real_t *previous, triped_rt_real_t *out)
+{
+    return triped_rt_solve(c, fixed, warm, previous, TRIPED_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int triped_rt_chain_closures(const triped_rt_chain_t *c, const triped_rt_real_t 
         const triped_rt_closure_t *side = use->virtual_side;
         triped_rt_real_t a[TRIPED_RT_VC + TRIPED_RT_N], previous[TRIPED_RT_VC + TRIPED_RT_N];
         const triped_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int triped_rt_chain_closures(const triped_rt_chain_t *c, const triped_rt_real_t 
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int triped_rt_chain_closures(const triped_rt_chain_t *c, const triped_rt_real_t 
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (triped_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != TRIPED_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (triped_rt_solve(side, a, warm, previous, tracked ? 0 : TRIPED_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != TRIPED_RT_OK) {
             return TRIPED_RT_ERR_NO_CLOSURE;
         }
     }

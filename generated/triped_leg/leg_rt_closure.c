@@ -51,12 +51,13 @@ static void leg_rt_mode(const leg_rt_closure_t *c, const leg_rt_real_t *x, const
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int leg_rt_gauss_newton(const leg_rt_closure_t *c, const leg_rt_real_t *fixed,
-                             const leg_rt_real_t *warm, const leg_rt_real_t *mode, leg_rt_real_t *x)
+                             const leg_rt_real_t *warm, const leg_rt_real_t *mode, int polish,
+                             leg_rt_real_t *x)
 {
     leg_rt_real_t value, value_new, damping = LEG_RT_CLOSURE_DAMPING_START, candidate[LEG_RT_CX];
     const leg_rt_real_t *arg[3];
     leg_rt_real_t *res[1];
-    int iteration, polish = LEG_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     leg_rt_copy(warm, x, c->nx);
     value = leg_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int leg_rt_gauss_newton(const leg_rt_closure_t *c, const leg_rt_real_t *f
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int leg_rt_follow(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
-                       const leg_rt_real_t *previous, leg_rt_real_t *x)
+                       const leg_rt_real_t *previous, int polish, leg_rt_real_t *x)
 {
     leg_rt_real_t start[LEG_RT_CX], partial[LEG_RT_CX], y[LEG_RT_CX], mode[LEG_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int leg_rt_follow(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, 
             mode[i] = leg_rt_sign(mode[i]);
         }
     }
-    ok = leg_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = leg_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= LEG_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         leg_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (leg_rt_real_t)k / (leg_rt_real_t)pieces;
             }
-            ok = leg_rt_gauss_newton(c, partial, x, mode, y);
+            ok = leg_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int leg_rt_follow(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, 
     return ok;
 }
 
-int leg_rt_closure_solve(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
-                       const leg_rt_real_t *previous, leg_rt_real_t *out)
+static int leg_rt_solve(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
+                      const leg_rt_real_t *previous, int polish, leg_rt_real_t *out)
 {
     leg_rt_real_t x[LEG_RT_CX];
-    int ok = leg_rt_follow(c, fixed, warm, previous, x);
+    int ok = leg_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(leg_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  leg_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = leg_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = leg_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return LEG_RT_ERR_NO_CLOSURE;
     }
     leg_rt_copy(x, out, c->nx);
     return LEG_RT_OK;
+}
+
+int leg_rt_closure_solve(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, const leg_rt_real_t *warm,
+                       const leg_rt_real_t *previous, leg_rt_real_t *out)
+{
+    return leg_rt_solve(c, fixed, warm, previous, LEG_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int leg_rt_chain_closures(const leg_rt_chain_t *c, const leg_rt_real_t *q,
         const leg_rt_closure_t *side = use->virtual_side;
         leg_rt_real_t a[LEG_RT_VC + LEG_RT_N], previous[LEG_RT_VC + LEG_RT_N];
         const leg_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int leg_rt_chain_closures(const leg_rt_chain_t *c, const leg_rt_real_t *q,
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int leg_rt_chain_closures(const leg_rt_chain_t *c, const leg_rt_real_t *q,
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (leg_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != LEG_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (leg_rt_solve(side, a, warm, previous, tracked ? 0 : LEG_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != LEG_RT_OK) {
             return LEG_RT_ERR_NO_CLOSURE;
         }
     }

@@ -51,12 +51,13 @@ static void legf_rt_mode(const legf_rt_closure_t *c, const legf_rt_real_t *x, co
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int legf_rt_gauss_newton(const legf_rt_closure_t *c, const legf_rt_real_t *fixed,
-                             const legf_rt_real_t *warm, const legf_rt_real_t *mode, legf_rt_real_t *x)
+                             const legf_rt_real_t *warm, const legf_rt_real_t *mode, int polish,
+                             legf_rt_real_t *x)
 {
     legf_rt_real_t value, value_new, damping = LEGF_RT_CLOSURE_DAMPING_START, candidate[LEGF_RT_CX];
     const legf_rt_real_t *arg[3];
     legf_rt_real_t *res[1];
-    int iteration, polish = LEGF_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     legf_rt_copy(warm, x, c->nx);
     value = legf_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int legf_rt_gauss_newton(const legf_rt_closure_t *c, const legf_rt_real_t
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int legf_rt_follow(const legf_rt_closure_t *c, const legf_rt_real_t *fixed, const legf_rt_real_t *warm,
-                       const legf_rt_real_t *previous, legf_rt_real_t *x)
+                       const legf_rt_real_t *previous, int polish, legf_rt_real_t *x)
 {
     legf_rt_real_t start[LEGF_RT_CX], partial[LEGF_RT_CX], y[LEGF_RT_CX], mode[LEGF_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int legf_rt_follow(const legf_rt_closure_t *c, const legf_rt_real_t *fixe
             mode[i] = legf_rt_sign(mode[i]);
         }
     }
-    ok = legf_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = legf_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= LEGF_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         legf_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (legf_rt_real_t)k / (legf_rt_real_t)pieces;
             }
-            ok = legf_rt_gauss_newton(c, partial, x, mode, y);
+            ok = legf_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int legf_rt_follow(const legf_rt_closure_t *c, const legf_rt_real_t *fixe
     return ok;
 }
 
-int legf_rt_closure_solve(const legf_rt_closure_t *c, const legf_rt_real_t *fixed, const legf_rt_real_t *warm,
-                       const legf_rt_real_t *previous, legf_rt_real_t *out)
+static int legf_rt_solve(const legf_rt_closure_t *c, const legf_rt_real_t *fixed, const legf_rt_real_t *warm,
+                      const legf_rt_real_t *previous, int polish, legf_rt_real_t *out)
 {
     legf_rt_real_t x[LEGF_RT_CX];
-    int ok = legf_rt_follow(c, fixed, warm, previous, x);
+    int ok = legf_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(legf_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  legf_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = legf_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = legf_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return LEGF_RT_ERR_NO_CLOSURE;
     }
     legf_rt_copy(x, out, c->nx);
     return LEGF_RT_OK;
+}
+
+int legf_rt_closure_solve(const legf_rt_closure_t *c, const legf_rt_real_t *fixed, const legf_rt_real_t *warm,
+                       const legf_rt_real_t *previous, legf_rt_real_t *out)
+{
+    return legf_rt_solve(c, fixed, warm, previous, LEGF_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int legf_rt_chain_closures(const legf_rt_chain_t *c, const legf_rt_real_t *q,
         const legf_rt_closure_t *side = use->virtual_side;
         legf_rt_real_t a[LEGF_RT_VC + LEGF_RT_N], previous[LEGF_RT_VC + LEGF_RT_N];
         const legf_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int legf_rt_chain_closures(const legf_rt_chain_t *c, const legf_rt_real_t *q,
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int legf_rt_chain_closures(const legf_rt_chain_t *c, const legf_rt_real_t *q,
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (legf_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != LEGF_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (legf_rt_solve(side, a, warm, previous, tracked ? 0 : LEGF_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != LEGF_RT_OK) {
             return LEGF_RT_ERR_NO_CLOSURE;
         }
     }

@@ -51,12 +51,13 @@ static void ur5_rt_mode(const ur5_rt_closure_t *c, const ur5_rt_real_t *x, const
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed,
-                             const ur5_rt_real_t *warm, const ur5_rt_real_t *mode, ur5_rt_real_t *x)
+                             const ur5_rt_real_t *warm, const ur5_rt_real_t *mode, int polish,
+                             ur5_rt_real_t *x)
 {
     ur5_rt_real_t value, value_new, damping = UR5_RT_CLOSURE_DAMPING_START, candidate[UR5_RT_CX];
     const ur5_rt_real_t *arg[3];
     ur5_rt_real_t *res[1];
-    int iteration, polish = UR5_RT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     ur5_rt_copy(warm, x, c->nx);
     value = ur5_rt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -117,7 +118,7 @@ static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *f
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
-                       const ur5_rt_real_t *previous, ur5_rt_real_t *x)
+                       const ur5_rt_real_t *previous, int polish, ur5_rt_real_t *x)
 {
     ur5_rt_real_t start[UR5_RT_CX], partial[UR5_RT_CX], y[UR5_RT_CX], mode[UR5_RT_CM];
     int ok, pieces, k, i;
@@ -131,14 +132,14 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
             mode[i] = ur5_rt_sign(mode[i]);
         }
     }
-    ok = ur5_rt_gauss_newton(c, fixed, warm, mode, x);
+    ok = ur5_rt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= UR5_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         ur5_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (ur5_rt_real_t)k / (ur5_rt_real_t)pieces;
             }
-            ok = ur5_rt_gauss_newton(c, partial, x, mode, y);
+            ok = ur5_rt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -148,20 +149,26 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
     return ok;
 }
 
-int ur5_rt_closure_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
-                       const ur5_rt_real_t *previous, ur5_rt_real_t *out)
+static int ur5_rt_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
+                      const ur5_rt_real_t *previous, int polish, ur5_rt_real_t *out)
 {
     ur5_rt_real_t x[UR5_RT_CX];
-    int ok = ur5_rt_follow(c, fixed, warm, previous, x);
+    int ok = ur5_rt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(ur5_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  ur5_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = ur5_rt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = ur5_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return UR5_RT_ERR_NO_CLOSURE;
     }
     ur5_rt_copy(x, out, c->nx);
     return UR5_RT_OK;
+}
+
+int ur5_rt_closure_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
+                       const ur5_rt_real_t *previous, ur5_rt_real_t *out)
+{
+    return ur5_rt_solve(c, fixed, warm, previous, UR5_RT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -179,6 +186,7 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
         const ur5_rt_closure_t *side = use->virtual_side;
         ur5_rt_real_t a[UR5_RT_VC + UR5_RT_N], previous[UR5_RT_VC + UR5_RT_N];
         const ur5_rt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -188,6 +196,7 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -198,7 +207,10 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (ur5_rt_closure_solve(side, a, warm, previous, vc + use->vc_start) != UR5_RT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (ur5_rt_solve(side, a, warm, previous, tracked ? 0 : UR5_RT_CLOSURE_POLISH,
+                       vc + use->vc_start) != UR5_RT_OK) {
             return UR5_RT_ERR_NO_CLOSURE;
         }
     }

@@ -50,12 +50,13 @@ static void tgrt_mode(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
  * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
 static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
-                             const tgrt_real_t *warm, const tgrt_real_t *mode, tgrt_real_t *x)
+                             const tgrt_real_t *warm, const tgrt_real_t *mode, int polish,
+                             tgrt_real_t *x)
 {
     tgrt_real_t value, value_new, damping = TGRT_CLOSURE_DAMPING_START, candidate[TGRT_CX];
     const tgrt_real_t *arg[3];
     tgrt_real_t *res[1];
-    int iteration, polish = TGRT_CLOSURE_POLISH, i, clamped;
+    int iteration, i, clamped;
     tgrt_copy(warm, x, c->nx);
     value = tgrt_norm(c, x, fixed);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
@@ -116,7 +117,7 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
  * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
 static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                       const tgrt_real_t *previous, tgrt_real_t *x)
+                       const tgrt_real_t *previous, int polish, tgrt_real_t *x)
 {
     tgrt_real_t start[TGRT_CX], partial[TGRT_CX], y[TGRT_CX], mode[TGRT_CM];
     int ok, pieces, k, i;
@@ -130,14 +131,14 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
             mode[i] = tgrt_sign(mode[i]);
         }
     }
-    ok = tgrt_gauss_newton(c, fixed, warm, mode, x);
+    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x);
     for (pieces = 2; !ok && previous != 0 && pieces <= TGRT_CLOSURE_MAX_PIECES; pieces *= 2) {
         tgrt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (tgrt_real_t)k / (tgrt_real_t)pieces;
             }
-            ok = tgrt_gauss_newton(c, partial, x, mode, y);
+            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y);
             if (!ok) {
                 break;
             }
@@ -147,20 +148,26 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     return ok;
 }
 
-int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                       const tgrt_real_t *previous, tgrt_real_t *out)
+static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
+                      const tgrt_real_t *previous, int polish, tgrt_real_t *out)
 {
     tgrt_real_t x[TGRT_CX];
-    int ok = tgrt_follow(c, fixed, warm, previous, x);
+    int ok = tgrt_follow(c, fixed, warm, previous, polish, x);
     if (!ok && !(tgrt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  tgrt_same(previous, c->fallback_f, c->nf))) {
-        ok = tgrt_follow(c, fixed, c->fallback_x, c->fallback_f, x);
+        ok = tgrt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
     }
     if (!ok) {
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_copy(x, out, c->nx);
     return TGRT_OK;
+}
+
+int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
+                       const tgrt_real_t *previous, tgrt_real_t *out)
+{
+    return tgrt_solve(c, fixed, warm, previous, TGRT_CLOSURE_POLISH, out);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -178,6 +185,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
         const tgrt_real_t *warm;
+        int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -187,6 +195,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
                 previous[i] = q_previous[use->a_index[i]];
             }
         } else if (track != 0 && track->solved[side->group]) {
+            tracked = 1;
             warm = track->vc + use->robot_vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
@@ -197,7 +206,10 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        if (tgrt_closure_solve(side, a, warm, previous, vc + use->vc_start) != TGRT_OK) {
+        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
+         * loop pays a Newton step or two) */
+        if (tgrt_solve(side, a, warm, previous, tracked ? 0 : TGRT_CLOSURE_POLISH,
+                       vc + use->vc_start) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
         }
     }
