@@ -119,3 +119,48 @@ def test_full_triped_feet_move_independently(tmp_path):
     status, q_out, _ = generated.ik("leg_1_a_ll_joint_fcs", target, seed)
     assert status == 0
     np.testing.assert_array_equal(q_out[[0, 1, 2, 6, 7, 8]], 0.0)   # other legs keep the seed
+
+
+def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
+    # a control loop: the tracked state warm-starts each call; FK, Jacobian and IK mean what the
+    # plain functions mean, and the state records what was solved
+    reference = triped_leg()
+    names = reference.actuated_names
+    path = [np.array([0.25 * math.sin(t), 0.2 * math.cos(1.3 * t), 0.3 + 0.1 * math.sin(0.7 * t)])
+            for t in np.linspace(0.0, 3.0, 40)]
+    for generated, tolerance in ((leg, 1e-9), (leg_float, 2e-4)):
+        lib, ffi, p = generated.lib, generated.ffi, generated.p
+        closure_q = list(generated.spec.closure_groups[0].q_index)   # what the state tracks
+        track = ffi.new(f"{p}_track_t *")
+        getattr(lib, f"{p}_track_reset")(track)
+        assert list(track.solved) == [0]
+        for q in path:
+            pose = ffi.new(f"{generated.ctype}[16]")
+            assert generated.call("track_fk", "a_ll_joint_fcs", track, generated.array(q), pose) == 0
+            assert list(track.solved) == [1]
+            np.testing.assert_allclose([track.q[i] for i in closure_q], q[closure_q], atol=1e-6)
+            status, plain = generated.fk("a_ll_joint_fcs", q)
+            assert status == 0
+            np.testing.assert_allclose(np.array(list(pose)).reshape(4, 4, order="F"), plain,
+                                       atol=tolerance)
+            reference.set_actuated_state(dict(zip(names, q)))
+            np.testing.assert_allclose(plain, forward_kinematics(reference, "A_LL_Joint_FCS"),
+                                       atol=tolerance)
+            jac = ffi.new(f"{generated.ctype}[{6 * generated.spec.nq}]")
+            assert generated.call("track_jacobian", "a_ll_joint_fcs", track, generated.array(q),
+                                  jac) == 0
+            np.testing.assert_allclose(list(jac), list(generated.jacobian("a_ll_joint_fcs", q)[1]
+                                                        .ravel(order="F")), atol=tolerance * 10)
+        # IK from the tracked state lands on a nearby target and records its answer
+        target = generated.fk("a_ll_joint_fcs", path[-1] + 0.01)[1]
+        q_out = ffi.new(f"{generated.ctype}[{generated.spec.nq}]")
+        result = ffi.new(f"{p}_ik_result_t *")
+        status = generated.call("track_ik", "a_ll_joint_fcs", track,
+                                generated.array(target.ravel(order="F")),
+                                generated.array(path[-1]), ffi.NULL, q_out, result)
+        assert status == 0 and result.position_error < (1e-8 if tolerance < 1e-6 else 1e-4)
+        np.testing.assert_allclose([track.q[i] for i in closure_q], [q_out[i] for i in closure_q],
+                                   atol=1e-12)
+        # a NULL track is a NULL input
+        assert generated.call("track_fk", "a_ll_joint_fcs", ffi.NULL, generated.array(path[0]),
+                              pose) == 1
