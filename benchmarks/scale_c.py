@@ -411,7 +411,7 @@ def callgrind_counts(exe, data, work, k=STATES):
     out = os.path.join(work, os.path.basename(exe) + ".callgrind")
     run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", exe, "count", data,
          str(k)])
-    text = run(["callgrind_annotate", "--inclusive=yes", out]).stdout
+    text = run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", out]).stdout
     counts = {}
     for line in text.splitlines():
         match = re.match(r"\s*([\d,]+)\s+(?:\([^)]*\)\s+)?\S*:(run_\w+)\b", line)
@@ -613,6 +613,7 @@ def main(argv=None):
     parser.add_argument("--out", help="also write the report here")
     parser.add_argument("--no-pinocchio", action="store_true")
     parser.add_argument("--no-shipped", action="store_true")
+    parser.add_argument("--no-humanoid", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="work in DIR and keep it (to look inside)")
     args = parser.parse_args(argv)
     for tool in ("gcc", "valgrind", "callgrind_annotate"):
@@ -627,7 +628,8 @@ def main(argv=None):
             print(f"chain {n}: measured", file=sys.stderr)
         shipped = [] if args.no_shipped else [measure_shipped(f, p, e, work, arm)
                                               for f, p, e in SHIPPED]
-        humanoid = [measure_humanoid(work, arm, real) for real in ("double", "float")]
+        humanoid = [] if args.no_humanoid else [measure_humanoid(work, arm, real)
+                                                for real in ("double", "float")]
         times, note = (None, "--no-pinocchio") if args.no_pinocchio else \
             pinocchio_times([r for r in rows if r["n"] <= 24], work)
         text = report(rows, shipped, humanoid, times, note, arm)

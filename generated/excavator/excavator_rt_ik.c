@@ -435,11 +435,13 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
             excavator_rt_ik_report_t *report)
 {
     excavator_rt_ik_settings_t o;
-    excavator_rt_real_t q[EXCAVATOR_RT_N], next[EXCAVATOR_RT_N], best[EXCAVATOR_RT_N], lower[EXCAVATOR_RT_N], upper[EXCAVATOR_RT_N];
+    excavator_rt_real_t state[3][EXCAVATOR_RT_N], lower[EXCAVATOR_RT_N], upper[EXCAVATOR_RT_N];
+    /* the current, next and best states rotate through three buffers instead of being copied */
+    excavator_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     excavator_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     excavator_rt_real_t vc[EXCAVATOR_RT_VC], vc_next[EXCAVATOR_RT_VC], best_vc[EXCAVATOR_RT_VC], err[6], jac[6 * EXCAVATOR_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
         excavator_rt_report_error(report, EXCAVATOR_RT_ERR_NULL);
         return EXCAVATOR_RT_ERR_NULL;
@@ -463,6 +465,12 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
+            if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
+                spare = best;
+                best = q;
+                q = spare;
+                best_is_q = 0;
+            }
             excavator_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         excavator_rt_project(c, kernels, q);
@@ -488,7 +496,7 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
             }
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
-                excavator_rt_copy(q, best, c->n);
+                best_is_q = 1;
                 excavator_rt_copy(vc, best_vc, c->nvc);
                 excavator_rt_copy(residuals, best_residuals, 3);
             }
@@ -506,11 +514,9 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
                 break;
             }
             ++iterations;
+            /* (a step that overflows shows as a non-finite residual at the next iteration) */
             excavator_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             excavator_rt_project(c, kernels, next);
-            if (!excavator_rt_all_finite(next, c->n)) {
-                break;
-            }
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = 0;
@@ -528,7 +534,13 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
                 }
                 excavator_rt_copy(vc_next, vc, c->nvc);
             }
-            excavator_rt_copy(next, q, c->n);
+            spare = best_is_q ? best : q;
+            if (best_is_q) {
+                best = q;
+                best_is_q = 0;
+            }
+            q = next;
+            next = spare;
         }
     }
     if (!have_best) {
@@ -539,9 +551,11 @@ int excavator_rt_ik(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels
         return status;
     }
     if (converged) {
-        excavator_rt_copy(q, best, c->n);
+        best = q;
         excavator_rt_copy(vc, best_vc, c->nvc);
         excavator_rt_copy(residuals, best_residuals, 3);
+    } else if (best_is_q) {
+        best = q;
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];

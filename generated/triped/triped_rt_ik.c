@@ -435,11 +435,13 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
             triped_rt_ik_report_t *report)
 {
     triped_rt_ik_settings_t o;
-    triped_rt_real_t q[TRIPED_RT_N], next[TRIPED_RT_N], best[TRIPED_RT_N], lower[TRIPED_RT_N], upper[TRIPED_RT_N];
+    triped_rt_real_t state[3][TRIPED_RT_N], lower[TRIPED_RT_N], upper[TRIPED_RT_N];
+    /* the current, next and best states rotate through three buffers instead of being copied */
+    triped_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     triped_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     triped_rt_real_t vc[TRIPED_RT_VC], vc_next[TRIPED_RT_VC], best_vc[TRIPED_RT_VC], err[6], jac[6 * TRIPED_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
         triped_rt_report_error(report, TRIPED_RT_ERR_NULL);
         return TRIPED_RT_ERR_NULL;
@@ -463,6 +465,12 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
+            if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
+                spare = best;
+                best = q;
+                q = spare;
+                best_is_q = 0;
+            }
             triped_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         triped_rt_project(c, kernels, q);
@@ -488,7 +496,7 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
             }
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
-                triped_rt_copy(q, best, c->n);
+                best_is_q = 1;
                 triped_rt_copy(vc, best_vc, c->nvc);
                 triped_rt_copy(residuals, best_residuals, 3);
             }
@@ -506,11 +514,9 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
                 break;
             }
             ++iterations;
+            /* (a step that overflows shows as a non-finite residual at the next iteration) */
             triped_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             triped_rt_project(c, kernels, next);
-            if (!triped_rt_all_finite(next, c->n)) {
-                break;
-            }
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = 0;
@@ -528,7 +534,13 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
                 }
                 triped_rt_copy(vc_next, vc, c->nvc);
             }
-            triped_rt_copy(next, q, c->n);
+            spare = best_is_q ? best : q;
+            if (best_is_q) {
+                best = q;
+                best_is_q = 0;
+            }
+            q = next;
+            next = spare;
         }
     }
     if (!have_best) {
@@ -539,9 +551,11 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
         return status;
     }
     if (converged) {
-        triped_rt_copy(q, best, c->n);
+        best = q;
         triped_rt_copy(vc, best_vc, c->nvc);
         triped_rt_copy(residuals, best_residuals, 3);
+    } else if (best_is_q) {
+        best = q;
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];

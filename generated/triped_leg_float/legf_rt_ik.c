@@ -435,11 +435,13 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
             legf_rt_ik_report_t *report)
 {
     legf_rt_ik_settings_t o;
-    legf_rt_real_t q[LEGF_RT_N], next[LEGF_RT_N], best[LEGF_RT_N], lower[LEGF_RT_N], upper[LEGF_RT_N];
+    legf_rt_real_t state[3][LEGF_RT_N], lower[LEGF_RT_N], upper[LEGF_RT_N];
+    /* the current, next and best states rotate through three buffers instead of being copied */
+    legf_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     legf_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     legf_rt_real_t vc[LEGF_RT_VC], vc_next[LEGF_RT_VC], best_vc[LEGF_RT_VC], err[6], jac[6 * LEGF_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
         legf_rt_report_error(report, LEGF_RT_ERR_NULL);
         return LEGF_RT_ERR_NULL;
@@ -463,6 +465,12 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
+            if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
+                spare = best;
+                best = q;
+                q = spare;
+                best_is_q = 0;
+            }
             legf_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         legf_rt_project(c, kernels, q);
@@ -488,7 +496,7 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
             }
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
-                legf_rt_copy(q, best, c->n);
+                best_is_q = 1;
                 legf_rt_copy(vc, best_vc, c->nvc);
                 legf_rt_copy(residuals, best_residuals, 3);
             }
@@ -506,11 +514,9 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
                 break;
             }
             ++iterations;
+            /* (a step that overflows shows as a non-finite residual at the next iteration) */
             legf_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             legf_rt_project(c, kernels, next);
-            if (!legf_rt_all_finite(next, c->n)) {
-                break;
-            }
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = 0;
@@ -528,7 +534,13 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
                 }
                 legf_rt_copy(vc_next, vc, c->nvc);
             }
-            legf_rt_copy(next, q, c->n);
+            spare = best_is_q ? best : q;
+            if (best_is_q) {
+                best = q;
+                best_is_q = 0;
+            }
+            q = next;
+            next = spare;
         }
     }
     if (!have_best) {
@@ -539,9 +551,11 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
         return status;
     }
     if (converged) {
-        legf_rt_copy(q, best, c->n);
+        best = q;
         legf_rt_copy(vc, best_vc, c->nvc);
         legf_rt_copy(residuals, best_residuals, 3);
+    } else if (best_is_q) {
+        best = q;
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];

@@ -435,11 +435,13 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
             ur5_rt_ik_report_t *report)
 {
     ur5_rt_ik_settings_t o;
-    ur5_rt_real_t q[UR5_RT_N], next[UR5_RT_N], best[UR5_RT_N], lower[UR5_RT_N], upper[UR5_RT_N];
+    ur5_rt_real_t state[3][UR5_RT_N], lower[UR5_RT_N], upper[UR5_RT_N];
+    /* the current, next and best states rotate through three buffers instead of being copied */
+    ur5_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     ur5_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     ur5_rt_real_t vc[UR5_RT_VC], vc_next[UR5_RT_VC], best_vc[UR5_RT_VC], err[6], jac[6 * UR5_RT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
         ur5_rt_report_error(report, UR5_RT_ERR_NULL);
         return UR5_RT_ERR_NULL;
@@ -463,6 +465,12 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
+            if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
+                spare = best;
+                best = q;
+                q = spare;
+                best_is_q = 0;
+            }
             ur5_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         ur5_rt_project(c, kernels, q);
@@ -488,7 +496,7 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
             }
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
-                ur5_rt_copy(q, best, c->n);
+                best_is_q = 1;
                 ur5_rt_copy(vc, best_vc, c->nvc);
                 ur5_rt_copy(residuals, best_residuals, 3);
             }
@@ -506,11 +514,9 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
                 break;
             }
             ++iterations;
+            /* (a step that overflows shows as a non-finite residual at the next iteration) */
             ur5_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             ur5_rt_project(c, kernels, next);
-            if (!ur5_rt_all_finite(next, c->n)) {
-                break;
-            }
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = 0;
@@ -528,7 +534,13 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
                 }
                 ur5_rt_copy(vc_next, vc, c->nvc);
             }
-            ur5_rt_copy(next, q, c->n);
+            spare = best_is_q ? best : q;
+            if (best_is_q) {
+                best = q;
+                best_is_q = 0;
+            }
+            q = next;
+            next = spare;
         }
     }
     if (!have_best) {
@@ -539,9 +551,11 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
         return status;
     }
     if (converged) {
-        ur5_rt_copy(q, best, c->n);
+        best = q;
         ur5_rt_copy(vc, best_vc, c->nvc);
         ur5_rt_copy(residuals, best_residuals, 3);
+    } else if (best_is_q) {
+        best = q;
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];

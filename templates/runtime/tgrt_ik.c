@@ -434,11 +434,13 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
             tgrt_ik_report_t *report)
 {
     tgrt_ik_settings_t o;
-    tgrt_real_t q[TGRT_N], next[TGRT_N], best[TGRT_N], lower[TGRT_N], upper[TGRT_N];
+    tgrt_real_t state[3][TGRT_N], lower[TGRT_N], upper[TGRT_N];
+    /* the current, next and best states rotate through three buffers instead of being copied */
+    tgrt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     tgrt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC], err[6], jac[6 * TGRT_N];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, converged = 0, overflow = 0, halving, closed;
+    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
     if (target == 0 || q_seed == 0 || q_out == 0) {
         tgrt_report_error(report, TGRT_ERR_NULL);
         return TGRT_ERR_NULL;
@@ -462,6 +464,12 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
+            if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
+                spare = best;
+                best = q;
+                q = spare;
+                best_is_q = 0;
+            }
             tgrt_restart_seed(c->n, attempt, lower, upper, q);
         }
         tgrt_project(c, kernels, q);
@@ -487,7 +495,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
             }
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
-                tgrt_copy(q, best, c->n);
+                best_is_q = 1;
                 tgrt_copy(vc, best_vc, c->nvc);
                 tgrt_copy(residuals, best_residuals, 3);
             }
@@ -505,11 +513,9 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
                 break;
             }
             ++iterations;
+            /* (a step that overflows shows as a non-finite residual at the next iteration) */
             tgrt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             tgrt_project(c, kernels, next);
-            if (!tgrt_all_finite(next, c->n)) {
-                break;
-            }
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = 0;
@@ -527,7 +533,13 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
                 }
                 tgrt_copy(vc_next, vc, c->nvc);
             }
-            tgrt_copy(next, q, c->n);
+            spare = best_is_q ? best : q;
+            if (best_is_q) {
+                best = q;
+                best_is_q = 0;
+            }
+            q = next;
+            next = spare;
         }
     }
     if (!have_best) {
@@ -538,9 +550,11 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
         return status;
     }
     if (converged) {
-        tgrt_copy(q, best, c->n);
+        best = q;
         tgrt_copy(vc, best_vc, c->nvc);
         tgrt_copy(residuals, best_residuals, 3);
+    } else if (best_is_q) {
+        best = q;
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];

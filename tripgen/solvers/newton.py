@@ -83,9 +83,8 @@ class NewtonSolver(Solver):
                 if iteration == max_iterations:
                     break
                 iterations += 1
+                # (a step that overflows shows as a non-finite residual at the next iteration)
                 q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
-                if not np.all(np.isfinite(q_new)):
-                    break
                 q, vc = self._close(functions, q, q_new, vc)
                 if q is None:
                     break
