@@ -239,3 +239,24 @@ def test_c_outputs_may_alias_inputs(arms, legs):
     shared = leg.array(list(v))
     assert getattr(leg.lib, f"{leg.p}_virtual_to_actuated")(shared, leg.ffi.NULL, shared) == status
     np.testing.assert_array_equal(list(shared)[:3], q_back)
+
+
+def test_a_quaternion_joint_at_a_non_rotation_is_nonfinite_in_c(tmp_path):
+    # a ball joint's rotation is NaN at q = 0 (and for huge q): FK and Jacobian say so, on an
+    # otherwise open chain, instead of an OK with NaN in the rotation
+    from tripgen import Robot, Transformation
+    from tripgen.codegen.api import build_spec, generate
+    from tripgen.codegen.write import write_files
+    from tripgen.validate.compare import Generated
+    ball = Transformation("ball", {"qw": 1, "qx": 0, "qy": 0, "qz": 0},
+                          state_variables=["qw", "qx", "qy", "qz"])
+    tool = Transformation("tool", {"tx": 0.2}, parent=ball)
+    robot = Robot([ball, tool])
+    write_files(generate(robot, "ball", ["ball"]), str(tmp_path / "ball"))
+    spec, _ = build_spec(robot, "ball", ["ball"])
+    generated = Generated(str(tmp_path / "ball"), spec, str(tmp_path / "build"))
+    for q in ([0.0, 0.0, 0.0, 0.0], [1e200, 1e200, 0.0, 0.0]):
+        assert generated.fk("ball", q)[0] == 2
+        assert generated.jacobian("ball", q)[0] == 2
+    status, pose = generated.fk("ball", [1.0, 0.0, 0.0, 0.0])
+    assert status == 0 and np.allclose(pose, np.eye(4))

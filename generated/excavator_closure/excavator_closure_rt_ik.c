@@ -84,11 +84,20 @@ int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_clo
     if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
-    excavator_closure_rt_kernel(fk, c, local, vc, 0, pose, 0);
-    /* on an open chain the rotation is a product of rotations (finite): only the translation
-     * can overflow; a mapping outside its domain may leave NaN anywhere */
-    if (!(c->mappings_defined == 0 ? excavator_closure_rt_all_finite(pose + 12, 3) : excavator_closure_rt_all_finite(pose, 16))) {
-        return excavator_closure_rt_nonfinite(c, q);
+    if (!c->check_all) {
+        /* a product of rotations about axes is finite: only the translation can overflow */
+        excavator_closure_rt_kernel(fk, c, local, vc, 0, pose, 0);
+        if (!excavator_closure_rt_all_finite(pose + 12, 3)) {
+            return EXCAVATOR_CLOSURE_RT_ERR_NONFINITE;
+        }
+    } else {
+        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
+        excavator_closure_rt_real_t out[16];
+        excavator_closure_rt_kernel(fk, c, local, vc, 0, out, 0);
+        if (!excavator_closure_rt_all_finite(out, 16)) {
+            return excavator_closure_rt_nonfinite(c, q);
+        }
+        excavator_closure_rt_copy(out, pose, 16);
     }
     excavator_closure_rt_record(c, local, vc, track);
     return EXCAVATOR_CLOSURE_RT_OK;
@@ -98,7 +107,8 @@ int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavat
                   excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *jac)
 {
     excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC], scattered[6 * EXCAVATOR_CLOSURE_RT_N];
-    excavator_closure_rt_real_t *out = c->contiguous ? jac : scattered;
+    /* straight into jac where the columns are all of q and a failure cannot need q after */
+    excavator_closure_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return EXCAVATOR_CLOSURE_RT_ERR_NULL;
@@ -111,15 +121,20 @@ int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavat
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
     excavator_closure_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = excavator_closure_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+        finite = excavator_closure_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
     }
     if (!finite) {
         return excavator_closure_rt_nonfinite(c, q);
     }
     excavator_closure_rt_record(c, local, vc, track);
-    if (!c->contiguous) {
+    if (out == jac) {
+        return EXCAVATOR_CLOSURE_RT_OK;
+    }
+    if (c->contiguous) {
+        excavator_closure_rt_copy(out, jac, 6 * c->n);
+    } else {
         for (i = 0; i < 6 * c->nq; ++i) {
             jac[i] = EXCAVATOR_CLOSURE_RT_R(0.0);
         }

@@ -1,13 +1,13 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for panda.h with its prefix. Do not edit. */
-/* panda_rt_math.c: sine and cosine for the kernels of float robots.
+/* panda_rt_math.c: sine, cosine and atan2 for the kernels of float robots.
  *
  * A float build's kernels call these instead of sinf/cosf: the reduction x = k pi/2 + r
  * (|r| <= pi/4) in three float parts of pi/2 (Cody and Waite; k P1 and k P2 are exact for
  * |k| < 2048), then the Taylor polynomials of sin and cos on [-pi/4, pi/4] to r^9 and r^10,
  * whose truncation error (below 2e-9) is far under float's rounding. Beyond |x| = 3000 that
  * reduction would lose bits: there x 2/pi mod 4 is computed exactly enough in integers from
- * a 64-bit window of the bits of 2/pi (Payne and Hanek), so every finite float has its sine
- * to float accuracy without libm's large reduction tables. About half of newlib's sinf cost
+ * a 64-bit window of the bits of 2/pi (Payne and Hanek): every finite float's sine and cosine
+ * within 1.1e-7 (absolute), without libm's large reduction tables; NaN and infinities give NaN. About half of newlib's sinf cost
  * per call on a Cortex-M4F, a tenth of its code. A double build uses libm and does not call
  * these. */
 #include <math.h>
@@ -62,6 +62,10 @@ PANDA_RT_COLD float panda_rt_reduce_large(float x, int *quadrant)
     /* |x| = mantissa 2^exponent; x 2/pi mod 4 = mantissa (bits from exponent - 1) 2^-62,
      * whose low 64 bits hold the quadrant (top two) and the fraction of a quadrant */
     bits.f = x;
+    if (((bits.u >> 23) & 0xFFu) == 0xFFu) {   /* NaN or an infinity: NaN */
+        *quadrant = 0;
+        return x - x;
+    }
     exponent = (int)((bits.u >> 23) & 0xFFu) - 150;
     mantissa = (bits.u & 0x7FFFFFu) | 0x800000u;
     product = (unsigned long long)mantissa * panda_rt_window(exponent - 1);
@@ -69,9 +73,10 @@ PANDA_RT_COLD float panda_rt_reduce_large(float x, int *quadrant)
     fraction = product << 2;
     if (fraction >= 0x8000000000000000ULL) {   /* past half a quadrant: from the next one */
         ++q;
-        r = -(float)(0ULL - fraction) * 8.5153040e-20f;   /* 2^-64 pi/2 */
+        /* the top 32 bits are more than float keeps (a 32-bit conversion is one instruction) */
+        r = -(float)(unsigned long)((0ULL - fraction) >> 32) * 3.6572952e-10f;   /* 2^-32 pi/2 */
     } else {
-        r = (float)fraction * 8.5153040e-20f;
+        r = (float)(unsigned long)(fraction >> 32) * 3.6572952e-10f;
     }
     if (x < 0.0f) {
         q = -q;
@@ -141,6 +146,45 @@ void panda_rt_sincos(float x, float *s, float *c)
         *c = sin_r;
         break;
     }
+}
+
+/* atan2(y, x) in (-pi, pi]: atan of z = min/max in [0, 1], past tan(pi/8) as
+ * pi/4 + atan((z - 1)/(z + 1)), by the series to z^15 on |z| <= tan(pi/8) (truncation below
+ * 4e-8), then the octant; NaN, infinities and signed zeros as C99's atan2 defines them. */
+float panda_rt_atan2(float y, float x)
+{
+    float ay = y < 0.0f ? -y : y, ax = x < 0.0f ? -x : x, z, z2, a, base = 0.0f;
+    int swap;
+    if (x != x || y != y) {
+        return x + y;   /* NaN */
+    }
+    if (ay > 3.4028235e38f || ax > 3.4028235e38f) {   /* an infinity: the limiting angles */
+        a = ay > 3.4028235e38f ? (ax > 3.4028235e38f ? (x > 0.0f ? 0.78539816f : 2.3561945f)
+                                                      : 1.5707963f)
+                               : (x > 0.0f ? 0.0f : 3.1415927f);
+        return copysignf(a, y);
+    }
+    if (ay == 0.0f && ax == 0.0f) {   /* the signed zeros: 0 or pi, with y's sign */
+        return copysignf(signbit(x) ? 3.1415927f : 0.0f, y);
+    }
+    swap = ay > ax;
+    z = swap ? ax / ay : ay / ax;
+    if (z > 0.41421356f) {
+        z = (z - 1.0f) / (z + 1.0f);
+        base = 0.785398185f;   /* pi/4 in two parts: this and -2.1855694e-8 below */
+    }
+    z2 = z * z;
+    a = base + (z + (base != 0.0f ? -2.1855694e-8f : 0.0f)) + z * z2 * (-3.3333333e-1f + z2 * (2.0e-1f + z2 * (-1.4285714e-1f
+        + z2 * (1.1111111e-1f + z2 * (-9.0909091e-2f + z2 * (7.6923077e-2f
+        + z2 * -6.6666667e-2f))))));
+    /* the octant, with pi/2 and pi in two parts each */
+    if (swap) {
+        a = (1.57079637f - a) + -4.3711388e-8f;
+    }
+    if (x < 0.0f) {
+        a = (3.14159274f - a) + -8.7422777e-8f;
+    }
+    return copysignf(a, y);
 }
 
 float panda_rt_sin(float x)

@@ -60,6 +60,9 @@ struct pandaf_rt_chain {
     int nq;                          /* the robot's q (at most PANDAF_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
+    /* 1 if any entry of a result may be non-finite (mappings, closures, quaternion joints);
+     * else only translations and linear rows can overflow, and only they are checked */
+    int check_all;
     const pandaf_rt_real_t *q_lower;      /* nq: the robot's limits */
     const pandaf_rt_real_t *q_upper;
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -191,6 +194,7 @@ pandaf_rt_real_t pandaf_rt_halton(int index, int dimension);
 float pandaf_rt_sin(float x);
 float pandaf_rt_cos(float x);
 void pandaf_rt_sincos(float x, float *s, float *c);
+float pandaf_rt_atan2(float y, float x);
 #endif
 
 #endif /* PANDAF_RT_H */

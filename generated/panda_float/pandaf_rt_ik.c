@@ -84,11 +84,20 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_r
     if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
-    pandaf_rt_kernel(fk, c, local, vc, 0, pose, 0);
-    /* on an open chain the rotation is a product of rotations (finite): only the translation
-     * can overflow; a mapping outside its domain may leave NaN anywhere */
-    if (!(c->mappings_defined == 0 ? pandaf_rt_all_finite(pose + 12, 3) : pandaf_rt_all_finite(pose, 16))) {
-        return pandaf_rt_nonfinite(c, q);
+    if (!c->check_all) {
+        /* a product of rotations about axes is finite: only the translation can overflow */
+        pandaf_rt_kernel(fk, c, local, vc, 0, pose, 0);
+        if (!pandaf_rt_all_finite(pose + 12, 3)) {
+            return PANDAF_RT_ERR_NONFINITE;
+        }
+    } else {
+        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
+        pandaf_rt_real_t out[16];
+        pandaf_rt_kernel(fk, c, local, vc, 0, out, 0);
+        if (!pandaf_rt_all_finite(out, 16)) {
+            return pandaf_rt_nonfinite(c, q);
+        }
+        pandaf_rt_copy(out, pose, 16);
     }
     pandaf_rt_record(c, local, vc, track);
     return PANDAF_RT_OK;
@@ -98,7 +107,8 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, co
                   pandaf_rt_track_t *track, pandaf_rt_real_t *jac)
 {
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], scattered[6 * PANDAF_RT_N];
-    pandaf_rt_real_t *out = c->contiguous ? jac : scattered;
+    /* straight into jac where the columns are all of q and a failure cannot need q after */
+    pandaf_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return PANDAF_RT_ERR_NULL;
@@ -111,15 +121,20 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, co
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
     pandaf_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = pandaf_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+        finite = pandaf_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
     }
     if (!finite) {
         return pandaf_rt_nonfinite(c, q);
     }
     pandaf_rt_record(c, local, vc, track);
-    if (!c->contiguous) {
+    if (out == jac) {
+        return PANDAF_RT_OK;
+    }
+    if (c->contiguous) {
+        pandaf_rt_copy(out, jac, 6 * c->n);
+    } else {
         for (i = 0; i < 6 * c->nq; ++i) {
             jac[i] = PANDAF_RT_R(0.0);
         }

@@ -60,6 +60,9 @@ struct legf_rt_chain {
     int nq;                          /* the robot's q (at most LEGF_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
+    /* 1 if any entry of a result may be non-finite (mappings, closures, quaternion joints);
+     * else only translations and linear rows can overflow, and only they are checked */
+    int check_all;
     const legf_rt_real_t *q_lower;      /* nq: the robot's limits */
     const legf_rt_real_t *q_upper;
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -191,6 +194,7 @@ legf_rt_real_t legf_rt_halton(int index, int dimension);
 float legf_rt_sin(float x);
 float legf_rt_cos(float x);
 void legf_rt_sincos(float x, float *s, float *c);
+float legf_rt_atan2(float y, float x);
 #endif
 
 #endif /* LEGF_RT_H */

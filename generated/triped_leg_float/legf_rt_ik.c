@@ -84,11 +84,20 @@ int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t
     if (legf_rt_closures(c, local, 0, 0, track, vc) != LEGF_RT_OK) {
         return LEGF_RT_ERR_NO_CLOSURE;
     }
-    legf_rt_kernel(fk, c, local, vc, 0, pose, 0);
-    /* on an open chain the rotation is a product of rotations (finite): only the translation
-     * can overflow; a mapping outside its domain may leave NaN anywhere */
-    if (!(c->mappings_defined == 0 ? legf_rt_all_finite(pose + 12, 3) : legf_rt_all_finite(pose, 16))) {
-        return legf_rt_nonfinite(c, q);
+    if (!c->check_all) {
+        /* a product of rotations about axes is finite: only the translation can overflow */
+        legf_rt_kernel(fk, c, local, vc, 0, pose, 0);
+        if (!legf_rt_all_finite(pose + 12, 3)) {
+            return LEGF_RT_ERR_NONFINITE;
+        }
+    } else {
+        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
+        legf_rt_real_t out[16];
+        legf_rt_kernel(fk, c, local, vc, 0, out, 0);
+        if (!legf_rt_all_finite(out, 16)) {
+            return legf_rt_nonfinite(c, q);
+        }
+        legf_rt_copy(out, pose, 16);
     }
     legf_rt_record(c, local, vc, track);
     return LEGF_RT_OK;
@@ -98,7 +107,8 @@ int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const le
                   legf_rt_track_t *track, legf_rt_real_t *jac)
 {
     legf_rt_real_t local[LEGF_RT_N], vc[LEGF_RT_VC], scattered[6 * LEGF_RT_N];
-    legf_rt_real_t *out = c->contiguous ? jac : scattered;
+    /* straight into jac where the columns are all of q and a failure cannot need q after */
+    legf_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return LEGF_RT_ERR_NULL;
@@ -111,15 +121,20 @@ int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const le
         return LEGF_RT_ERR_NO_CLOSURE;
     }
     legf_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = legf_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+        finite = legf_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
     }
     if (!finite) {
         return legf_rt_nonfinite(c, q);
     }
     legf_rt_record(c, local, vc, track);
-    if (!c->contiguous) {
+    if (out == jac) {
+        return LEGF_RT_OK;
+    }
+    if (c->contiguous) {
+        legf_rt_copy(out, jac, 6 * c->n);
+    } else {
         for (i = 0; i < 6 * c->nq; ++i) {
             jac[i] = LEGF_RT_R(0.0);
         }

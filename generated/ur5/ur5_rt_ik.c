@@ -84,11 +84,20 @@ int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
     if (ur5_rt_closures(c, local, 0, 0, track, vc) != UR5_RT_OK) {
         return UR5_RT_ERR_NO_CLOSURE;
     }
-    ur5_rt_kernel(fk, c, local, vc, 0, pose, 0);
-    /* on an open chain the rotation is a product of rotations (finite): only the translation
-     * can overflow; a mapping outside its domain may leave NaN anywhere */
-    if (!(c->mappings_defined == 0 ? ur5_rt_all_finite(pose + 12, 3) : ur5_rt_all_finite(pose, 16))) {
-        return ur5_rt_nonfinite(c, q);
+    if (!c->check_all) {
+        /* a product of rotations about axes is finite: only the translation can overflow */
+        ur5_rt_kernel(fk, c, local, vc, 0, pose, 0);
+        if (!ur5_rt_all_finite(pose + 12, 3)) {
+            return UR5_RT_ERR_NONFINITE;
+        }
+    } else {
+        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
+        ur5_rt_real_t out[16];
+        ur5_rt_kernel(fk, c, local, vc, 0, out, 0);
+        if (!ur5_rt_all_finite(out, 16)) {
+            return ur5_rt_nonfinite(c, q);
+        }
+        ur5_rt_copy(out, pose, 16);
     }
     ur5_rt_record(c, local, vc, track);
     return UR5_RT_OK;
@@ -98,7 +107,8 @@ int ur5_rt_jacobian(const ur5_rt_chain_t *c, ur5_rt_eval_t jacobian, const ur5_r
                   ur5_rt_track_t *track, ur5_rt_real_t *jac)
 {
     ur5_rt_real_t local[UR5_RT_N], vc[UR5_RT_VC], scattered[6 * UR5_RT_N];
-    ur5_rt_real_t *out = c->contiguous ? jac : scattered;
+    /* straight into jac where the columns are all of q and a failure cannot need q after */
+    ur5_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return UR5_RT_ERR_NULL;
@@ -111,15 +121,20 @@ int ur5_rt_jacobian(const ur5_rt_chain_t *c, ur5_rt_eval_t jacobian, const ur5_r
         return UR5_RT_ERR_NO_CLOSURE;
     }
     ur5_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = ur5_rt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+        finite = ur5_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
     }
     if (!finite) {
         return ur5_rt_nonfinite(c, q);
     }
     ur5_rt_record(c, local, vc, track);
-    if (!c->contiguous) {
+    if (out == jac) {
+        return UR5_RT_OK;
+    }
+    if (c->contiguous) {
+        ur5_rt_copy(out, jac, 6 * c->n);
+    } else {
         for (i = 0; i < 6 * c->nq; ++i) {
             jac[i] = UR5_RT_R(0.0);
         }

@@ -59,6 +59,9 @@ struct tgrt_chain {
     int nq;                          /* the robot's q (at most TGRT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
+    /* 1 if any entry of a result may be non-finite (mappings, closures, quaternion joints);
+     * else only translations and linear rows can overflow, and only they are checked */
+    int check_all;
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;
     int nvc;                         /* closure coordinates on the chain (0: none) */
@@ -190,6 +193,7 @@ tgrt_real_t tgrt_halton(int index, int dimension);
 float tgrt_sin(float x);
 float tgrt_cos(float x);
 void tgrt_sincos(float x, float *s, float *c);
+float tgrt_atan2(float y, float x);
 #endif
 
 #endif /* TGRT_H */

@@ -83,11 +83,20 @@ int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_tr
     if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(fk, c, local, vc, 0, pose, 0);
-    /* on an open chain the rotation is a product of rotations (finite): only the translation
-     * can overflow; a mapping outside its domain may leave NaN anywhere */
-    if (!(c->mappings_defined == 0 ? tgrt_all_finite(pose + 12, 3) : tgrt_all_finite(pose, 16))) {
-        return tgrt_nonfinite(c, q);
+    if (!c->check_all) {
+        /* a product of rotations about axes is finite: only the translation can overflow */
+        tgrt_kernel(fk, c, local, vc, 0, pose, 0);
+        if (!tgrt_all_finite(pose + 12, 3)) {
+            return TGRT_ERR_NONFINITE;
+        }
+    } else {
+        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
+        tgrt_real_t out[16];
+        tgrt_kernel(fk, c, local, vc, 0, out, 0);
+        if (!tgrt_all_finite(out, 16)) {
+            return tgrt_nonfinite(c, q);
+        }
+        tgrt_copy(out, pose, 16);
     }
     tgrt_record(c, local, vc, track);
     return TGRT_OK;
@@ -97,7 +106,8 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
                   tgrt_track_t *track, tgrt_real_t *jac)
 {
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], scattered[6 * TGRT_N];
-    tgrt_real_t *out = c->contiguous ? jac : scattered;
+    /* straight into jac where the columns are all of q and a failure cannot need q after */
+    tgrt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return TGRT_ERR_NULL;
@@ -110,15 +120,20 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* on an open chain the angular rows are unit axes: only the linear rows can overflow */
+    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = tgrt_all_finite(out + 6 * i, c->mappings_defined == 0 ? 3 : 6);
+        finite = tgrt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
     }
     if (!finite) {
         return tgrt_nonfinite(c, q);
     }
     tgrt_record(c, local, vc, track);
-    if (!c->contiguous) {
+    if (out == jac) {
+        return TGRT_OK;
+    }
+    if (c->contiguous) {
+        tgrt_copy(out, jac, 6 * c->n);
+    } else {
         for (i = 0; i < 6 * c->nq; ++i) {
             jac[i] = TGRT_R(0.0);
         }

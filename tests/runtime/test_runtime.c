@@ -80,7 +80,7 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, 1, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0
 };
 static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, arm_error, 0 };
 

@@ -110,7 +110,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
             initial_q=tuple(float(actuated[n]) for n in problem.names),
             mapped=problem.mapped,
-            contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names)))))
+            contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names))),
+            check_all=problem.mapped or bool(problem.quaternions)))
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model_label(model),
@@ -209,12 +210,13 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
               f"#undef CASADI_CODEGEN_PREFIX\n#undef casadi_real\n#define casadi_real {real}\n"
               f"#undef casadi_int\n#define casadi_int int\n")
     if real == "float":
-        # the runtime's float sine and cosine (tgrt_math.c) in place of libm's
-        source = emit.share_sincos(re.sub(r"\b(sin|cos)f\(", rf"{spec.prefix}_rt_\1(", source),
-                                   spec.prefix)
+        # the runtime's float sine, cosine and atan2 (tgrt_math.c) in place of libm's
+        source = emit.share_sincos(re.sub(r"\b(sin|cos|atan2)f\(", rf"{spec.prefix}_rt_\1(",
+                                          source), spec.prefix)
         banner += (f"float {spec.prefix}_rt_sin(float x);\n"
                    f"float {spec.prefix}_rt_cos(float x);\n"
-                   f"void {spec.prefix}_rt_sincos(float x, float *s, float *c);\n")
+                   f"void {spec.prefix}_rt_sincos(float x, float *s, float *c);\n"
+                   f"float {spec.prefix}_rt_atan2(float y, float x);\n")
     runtime_banner = (f"/* Part of the C runtime of tripgen {spec.tripgen_version}, copied for "
                       f"{spec.prefix}.h with its prefix. Do not edit. */\n")
     output = {

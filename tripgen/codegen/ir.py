@@ -78,6 +78,7 @@ class EndEffectorSpec:
     initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
     mapped: bool = False           # a mapping or closure on its chain (NaN means: cannot close)
     contiguous: bool = False       # its coordinates are all of q, in order
+    check_all: bool = False        # NaN may be anywhere in a result (mappings, quaternions)
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
