@@ -91,7 +91,6 @@ class IKFunctions:
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
         kinematics(q, vc) -> (jacobian, pose);  pose_error(pose, target) -> 6×1 error;
-        error(q, vc, target) -> pose error;
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
     """
 
@@ -206,10 +205,7 @@ class IKFunctions:
         if self.closure_groups:
             jac = jac + casadi.mtimes(casadi.mtimes(jac_virtual, casadi.jacobian(self.virtual, vc)),
                                       self._closure_derivative())
-        target = casadi.SX.sym("target", 4, 4)
-        error = pose_error(pose, target)
         self.pose_expression, self.jacobian_expression = pose, jac
-        self.error_expression, self.target = error, target
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
@@ -218,7 +214,6 @@ class IKFunctions:
         # step's small linear algebra runs on them in tripgen.solvers.dls and in the C runtime
         self.kinematics = casadi.Function("kinematics", [q, vc], [jac, pose])
         self.pose_error = pose_error_function()
-        self.error = casadi.Function("error", [q, vc, target], [error])
         self.project = casadi.Function("project", [q], [project(q, self.wrapped,
                                                                 self.quaternions)])
         self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
