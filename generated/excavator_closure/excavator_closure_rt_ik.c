@@ -474,7 +474,6 @@ int excavator_closure_rt_ik(const excavator_closure_rt_chain_t *c, const excavat
     }
     excavator_closure_rt_gather(c, q_out, q);
     excavator_closure_rt_limits(c, lower, upper);
-    excavator_closure_rt_copy(q, best, c->n);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = EXCAVATOR_CLOSURE_RT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = EXCAVATOR_CLOSURE_RT_HUGE;
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {

@@ -474,7 +474,6 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
     }
     triped_rt_gather(c, q_out, q);
     triped_rt_limits(c, lower, upper);
-    triped_rt_copy(q, best, c->n);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = TRIPED_RT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = TRIPED_RT_HUGE;
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {

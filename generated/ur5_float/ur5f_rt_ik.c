@@ -474,7 +474,6 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, co
     }
     ur5f_rt_gather(c, q_out, q);
     ur5f_rt_limits(c, lower, upper);
-    ur5f_rt_copy(q, best, c->n);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = UR5F_RT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = UR5F_RT_HUGE;
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {

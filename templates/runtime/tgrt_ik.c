@@ -473,7 +473,6 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     }
     tgrt_gather(c, q_out, q);
     tgrt_limits(c, lower, upper);
-    tgrt_copy(q, best, c->n);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = TGRT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = TGRT_HUGE;
     for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {

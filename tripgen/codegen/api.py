@@ -124,7 +124,6 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         defaults=tuple(IK_DEFAULTS[real].items()),
         virtual_names=tuple(f"{t}.{k}" for t, k in kernels.virtual_keys),
         nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
-        initial_v=tuple(float(virtual[t][k]) for t, k in kernels.virtual_keys),
         groups=tuple(group_specs), robot_kernels=robot_kernels,
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,

@@ -100,7 +100,6 @@ class GenSpec:
     virtual_names: Tuple[str, ...] = ()
     nvc: int = 0
     initial_q: Tuple[float, ...] = ()
-    initial_v: Tuple[float, ...] = ()
     groups: Tuple[GroupSpec, ...] = ()
     robot_kernels: Tuple[KernelSpec, ...] = ()
     max_iterations: int = MAX_ITERATIONS
