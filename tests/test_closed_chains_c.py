@@ -137,7 +137,7 @@ def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
         for q in path:
             pose = ffi.new(f"{generated.ctype}[16]")
             assert generated.call("track_fk", "a_ll_joint_fcs", track, generated.array(q), pose) == 0
-            assert list(track.solved) == [1]
+            assert list(track.solved) == [2]   # q, vc, assembly mode and slope
             np.testing.assert_allclose([track.q[i] for i in closure_q], q[closure_q], atol=1e-6)
             status, plain = generated.fk("a_ll_joint_fcs", q)
             assert status == 0
@@ -161,6 +161,16 @@ def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
         assert status == 0 and result.position_error < (1e-8 if tolerance < 1e-6 else 1e-4)
         np.testing.assert_allclose([track.q[i] for i in closure_q], [q_out[i] for i in closure_q],
                                    atol=1e-12)
+        assert list(track.solved) == [1]   # an IK records no slope: the next call finds it
+        # track_init's slope is d vc / d a at the state, by the implicit function theorem
+        q = path[7]
+        assert getattr(lib, f"{p}_track_init")(track, generated.array(q)) == 0
+        group = reference.get_groups()["closed_chain"]
+        nv, na = len(group.virtual_keys), len(closure_q)
+        slope = np.array([track.slope[i] for i in range(nv * na)]).reshape(nv, na, order="F")
+        expected = group.closure.virtual_derivative(np.array([track.vc[i] for i in range(nv)]),
+                                                    q[closure_q])
+        np.testing.assert_allclose(slope, expected, atol=tolerance * 10)
         # a NULL track is a NULL input
         assert generated.call("track_fk", "a_ll_joint_fcs", ffi.NULL, generated.array(path[0]),
                               pose) == 1

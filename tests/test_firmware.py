@@ -82,7 +82,7 @@ MUTATIONS = {
                                          "status = UR5_RT_OK;")], 2),
     "outside limits": ("triped_leg", "leg_rt_closure.c", [
         ("lo - LEG_RT_LIMIT_SLACK *", "lo - 1e300 *"), ("hi + LEG_RT_LIMIT_SLACK *", "hi + 1e300 *"),
-        ("if (x[i] < lo || x[i] > hi) {", "if (x[i] != x[i]) {")], 3),
+        ("        x[i] = x[i] < lo ? lo : hi;\n        clamped = 1;\n", "")], 3),
     "unexpected status": ("ur5", "ur5_rt_ik.c", [("? UR5_RT_OK : UR5_RT_ERR_NOT_RIGID;",
                                                   "? UR5_RT_OK : UR5_RT_ERR_OPTIONS;")], 4),
     "alias mismatch": ("ur5", "ur5_rt_ik.c", [

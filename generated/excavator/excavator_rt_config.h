@@ -18,6 +18,7 @@ typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_MAX_NQ 2
 #define EXCAVATOR_RT_MAX_VC 0
 #define EXCAVATOR_RT_MAX_CLOSURE 0
+#define EXCAVATOR_RT_MAX_EQUATIONS 0
 #define EXCAVATOR_RT_MAX_MODE 0
 #define EXCAVATOR_RT_MAX_W 31
 #define EXCAVATOR_RT_MAX_IW 0

@@ -1,13 +1,26 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for excavator_closure.h with its prefix. Do not edit. */
 /* excavator_closure_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
  * mode, inside the limits, with continuation and a fallback to the group's build state.
- * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python, operation for
+ * operation (tripgen.linalg for the step). */
 #include <math.h>
 
 #include "excavator_closure_rt.h"
 
 #define EXCAVATOR_CLOSURE_RT_CX (EXCAVATOR_CLOSURE_RT_MAX_CLOSURE > 0 ? EXCAVATOR_CLOSURE_RT_MAX_CLOSURE : 1)
+#define EXCAVATOR_CLOSURE_RT_CG (EXCAVATOR_CLOSURE_RT_MAX_EQUATIONS > 0 ? EXCAVATOR_CLOSURE_RT_MAX_EQUATIONS : 1)
 #define EXCAVATOR_CLOSURE_RT_CM (EXCAVATOR_CLOSURE_RT_MAX_MODE > 0 ? EXCAVATOR_CLOSURE_RT_MAX_MODE : 1)
+
+/* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
+ * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
+ * d x / d fixed at a solution). */
+typedef struct {
+    excavator_closure_rt_real_t g[EXCAVATOR_CLOSURE_RT_CG];
+    excavator_closure_rt_real_t jac[EXCAVATOR_CLOSURE_RT_CG * EXCAVATOR_CLOSURE_RT_CX];   /* column-major: jac[i ng + r] = dg_r / dx_i */
+    excavator_closure_rt_real_t signature[EXCAVATOR_CLOSURE_RT_CM];
+    excavator_closure_rt_real_t jac_fixed[EXCAVATOR_CLOSURE_RT_CG * EXCAVATOR_CLOSURE_RT_CX];   /* jac_fixed[k ng + r] = dg_r / dfixed_k */
+    excavator_closure_rt_real_t norm;                     /* |g| */
+} excavator_closure_rt_closure_at_t;
 
 static excavator_closure_rt_real_t excavator_closure_rt_sign(excavator_closure_rt_real_t x)
 {
@@ -25,121 +38,207 @@ static int excavator_closure_rt_same(const excavator_closure_rt_real_t *a, const
     return 1;
 }
 
-static excavator_closure_rt_real_t excavator_closure_rt_norm(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *x,
-                             const excavator_closure_rt_real_t *fixed)
+static void excavator_closure_rt_evaluate(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *x,
+                          const excavator_closure_rt_real_t *fixed, excavator_closure_rt_closure_at_t *at)
 {
     const excavator_closure_rt_real_t *arg[2];
-    excavator_closure_rt_real_t *res[1], value;
+    excavator_closure_rt_real_t *res[4], sum = EXCAVATOR_CLOSURE_RT_R(0.0);
+    int r;
     arg[0] = x;
     arg[1] = fixed;
-    res[0] = &value;
-    excavator_closure_rt_call(c->norm, arg, res);
-    return value;
+    res[0] = at->g;
+    res[1] = at->jac;
+    res[2] = at->signature;
+    res[3] = at->jac_fixed;
+    excavator_closure_rt_call(c->system, arg, res);
+    for (r = 0; r < c->ng; ++r) {
+        sum += at->g[r] * at->g[r];
+    }
+    at->norm = EXCAVATOR_CLOSURE_RT_SQRT(sum);
 }
 
-static void excavator_closure_rt_mode(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *x, const excavator_closure_rt_real_t *fixed,
-                      excavator_closure_rt_real_t *signature)
+/* J^T J of the Jacobian in x, its lower triangle (all the Cholesky factor reads), row-major. */
+static void excavator_closure_rt_normal_matrix(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_closure_at_t *at,
+                               excavator_closure_rt_real_t *a)
 {
-    const excavator_closure_rt_real_t *arg[2];
-    excavator_closure_rt_real_t *res[1];
-    arg[0] = x;
-    arg[1] = fixed;
-    res[0] = signature;
-    excavator_closure_rt_call(c->mode, arg, res);
+    int nx = c->nx, ng = c->ng, i, j, r;
+    for (i = 0; i < nx; ++i) {
+        for (j = 0; j <= i; ++j) {
+            excavator_closure_rt_real_t s = EXCAVATOR_CLOSURE_RT_R(0.0);
+            for (r = 0; r < ng; ++r) {
+                s += at->jac[i * ng + r] * at->jac[j * ng + r];
+            }
+            a[i * nx + j] = s;
+        }
+    }
+}
+
+/* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
+ * (the damping is relative to the problem's scale); 0 where that system is not numerically
+ * positive definite. */
+static int excavator_closure_rt_candidate(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *x,
+                          const excavator_closure_rt_closure_at_t *at, excavator_closure_rt_real_t damping, excavator_closure_rt_real_t *out)
+{
+    excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_CX * EXCAVATOR_CLOSURE_RT_CX], b[EXCAVATOR_CLOSURE_RT_CX], scale = EXCAVATOR_CLOSURE_RT_R(1.0), s;
+    int nx = c->nx, ng = c->ng, i, r;
+    excavator_closure_rt_normal_matrix(c, at, a);
+    for (i = 0; i < nx; ++i) {
+        if (a[i * nx + i] > scale) {
+            scale = a[i * nx + i];
+        }
+    }
+    for (i = 0; i < nx; ++i) {
+        a[i * nx + i] += damping * scale;
+        s = EXCAVATOR_CLOSURE_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * at->g[r];
+        }
+        b[i] = s;
+    }
+    if (!excavator_closure_rt_cholesky_solve(a, b, nx)) {
+        return 0;
+    }
+    for (i = 0; i < nx; ++i) {
+        out[i] = x[i] - b[i];
+    }
+    return 1;
+}
+
+/* The slope d x / d fixed = -(J^T J)^-1 J^T J_fixed at a solution (the implicit function
+ * theorem, least squares where there are more equations than unknowns), column-major nx x nf;
+ * zeros where J^T J is singular (no prediction). */
+static void excavator_closure_rt_slope(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_closure_at_t *at, excavator_closure_rt_real_t *slope)
+{
+    excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_CX * EXCAVATOR_CLOSURE_RT_CX], s;
+    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    excavator_closure_rt_normal_matrix(c, at, a);
+    factored = excavator_closure_rt_cholesky_factor(a, nx);
+    for (k = 0; k < c->nf; ++k) {
+        excavator_closure_rt_real_t *column = slope + k * nx;
+        for (i = 0; i < nx; ++i) {
+            s = EXCAVATOR_CLOSURE_RT_R(0.0);
+            for (r = 0; r < ng && factored; ++r) {
+                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+            }
+            column[i] = s;
+        }
+        if (factored) {
+            excavator_closure_rt_cholesky_substitute(a, column, nx);
+        }
+    }
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
+ * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
+ * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
 static int excavator_closure_rt_gauss_newton(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed,
                              const excavator_closure_rt_real_t *warm, const excavator_closure_rt_real_t *mode, int polish,
-                             excavator_closure_rt_real_t *x)
+                             excavator_closure_rt_real_t *x, excavator_closure_rt_real_t *signs, excavator_closure_rt_real_t *slope,
+                             const excavator_closure_rt_real_t *kept_slope)
 {
-    excavator_closure_rt_real_t value, value_new, damping = EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_START, candidate[EXCAVATOR_CLOSURE_RT_CX];
-    const excavator_closure_rt_real_t *arg[3];
-    excavator_closure_rt_real_t *res[1];
-    int iteration, i, clamped;
+    excavator_closure_rt_closure_at_t evaluations[2];
+    excavator_closure_rt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
+    excavator_closure_rt_real_t damping = EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_START, candidate[EXCAVATOR_CLOSURE_RT_CX];
+    int iteration, i, clamped, accepted, steps = 0;
     excavator_closure_rt_copy(warm, x, c->nx);
-    value = excavator_closure_rt_norm(c, x, fixed);
+    excavator_closure_rt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
-        if (value <= c->tolerance) {
-            if (polish == 0 || value == EXCAVATOR_CLOSURE_RT_R(0.0)) {
+        if (at->norm <= c->tolerance) {
+            if (polish == 0 || at->norm == EXCAVATOR_CLOSURE_RT_R(0.0)) {
                 break;
             }
             --polish;
         }
-        arg[0] = x;
-        arg[1] = fixed;
-        arg[2] = &damping;
-        res[0] = candidate;
-        excavator_closure_rt_call(c->step, arg, res);
-        value_new = excavator_closure_rt_norm(c, candidate, fixed);
-        if (isfinite(value_new) && value_new < value) {
+        accepted = 0;
+        if (excavator_closure_rt_candidate(c, x, at, damping, candidate)) {
+            excavator_closure_rt_evaluate(c, candidate, fixed, next);
+            accepted = isfinite(next->norm) && next->norm < at->norm;
+        }
+        if (accepted) {
+            ++steps;
             excavator_closure_rt_copy(candidate, x, c->nx);
-            value = value_new;
+            spare = at;
+            at = next;
+            next = spare;
             damping = damping * EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_DOWN > EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_MIN
                 ? damping * EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_DOWN : EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_MIN;
-        } else if (value <= c->tolerance) {
+        } else if (at->norm <= c->tolerance) {
             break;
         } else {
             damping = damping * EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_UP < EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_MAX
                 ? damping * EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_UP : EXCAVATOR_CLOSURE_RT_CLOSURE_DAMPING_MAX;
         }
     }
-    if (!(value <= c->tolerance) || !excavator_closure_rt_all_finite(x, c->nx)) {
+    if (!(at->norm <= c->tolerance) || !excavator_closure_rt_all_finite(x, c->nx)) {
         return 0;
     }
-    if (c->nm > 0) {
-        excavator_closure_rt_real_t found[EXCAVATOR_CLOSURE_RT_CM];
-        excavator_closure_rt_mode(c, x, fixed, found);
-        for (i = 0; i < c->nm; ++i) {
-            if (mode[i] != EXCAVATOR_CLOSURE_RT_R(0.0) && excavator_closure_rt_sign(found[i]) != mode[i]) {
-                return 0;
-            }
+    for (i = 0; i < c->nm; ++i) {
+        if (mode[i] != EXCAVATOR_CLOSURE_RT_R(0.0) && excavator_closure_rt_sign(at->signature[i]) != mode[i]) {
+            return 0;
         }
     }
     clamped = 0;
     for (i = 0; i < c->nx; ++i) {
         excavator_closure_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] >= lo && x[i] <= hi) {
+            continue;
+        }
         if (x[i] < lo - EXCAVATOR_CLOSURE_RT_LIMIT_SLACK * (EXCAVATOR_CLOSURE_RT_R(1.0) + excavator_closure_rt_abs(lo)) ||
             x[i] > hi + EXCAVATOR_CLOSURE_RT_LIMIT_SLACK * (EXCAVATOR_CLOSURE_RT_R(1.0) + excavator_closure_rt_abs(hi))) {
             return 0;
         }
-        if (x[i] < lo || x[i] > hi) {
-            x[i] = x[i] < lo ? lo : hi;
-            clamped = 1;
-        }
+        x[i] = x[i] < lo ? lo : hi;
+        clamped = 1;
     }
     if (clamped) {
-        return excavator_closure_rt_norm(c, x, fixed) <= c->tolerance;
+        ++steps;
+        excavator_closure_rt_evaluate(c, x, fixed, at);
+        if (!(at->norm <= c->tolerance)) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = excavator_closure_rt_sign(at->signature[i]);
+    }
+    if (slope != 0 && kept_slope != 0 && steps == 0) {
+        excavator_closure_rt_copy(kept_slope, slope, c->nx * c->nf);
+    } else if (slope != 0) {
+        excavator_closure_rt_slope(c, at, slope);
     }
     return 1;
 }
 
-/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
- * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
+ * (warm_signs: its signs where known, else 0); on failure the change from previous is followed
+ * in 2, 4, then 8 sub-steps. */
 static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
-                       const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *x)
+                       const excavator_closure_rt_real_t *warm_signs, const excavator_closure_rt_real_t *previous, int polish,
+                       excavator_closure_rt_real_t *x, excavator_closure_rt_real_t *signs, excavator_closure_rt_real_t *slope)
 {
     excavator_closure_rt_real_t start[EXCAVATOR_CLOSURE_RT_CX], partial[EXCAVATOR_CLOSURE_RT_CX], y[EXCAVATOR_CLOSURE_RT_CX], mode[EXCAVATOR_CLOSURE_RT_CM];
     int ok, pieces, k, i;
     for (i = 0; i < c->nf; ++i) {
         start[i] = previous != 0 ? previous[i] : fixed[i];
     }
-    mode[0] = EXCAVATOR_CLOSURE_RT_R(0.0);
-    if (c->nm > 0) {
-        excavator_closure_rt_mode(c, warm, start, mode);
+    if (warm_signs != 0) {
+        excavator_closure_rt_copy(warm_signs, mode, c->nm);
+    } else if (c->nm > 0) {
+        excavator_closure_rt_closure_at_t at;
+        excavator_closure_rt_evaluate(c, warm, start, &at);
         for (i = 0; i < c->nm; ++i) {
-            mode[i] = excavator_closure_rt_sign(mode[i]);
+            mode[i] = excavator_closure_rt_sign(at.signature[i]);
         }
     }
-    ok = excavator_closure_rt_gauss_newton(c, fixed, warm, mode, polish, x);
+    ok = excavator_closure_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= EXCAVATOR_CLOSURE_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         excavator_closure_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (excavator_closure_rt_real_t)k / (excavator_closure_rt_real_t)pieces;
             }
-            ok = excavator_closure_rt_gauss_newton(c, partial, x, mode, polish, y);
+            ok = excavator_closure_rt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, 0);
             if (!ok) {
                 break;
             }
@@ -149,33 +248,60 @@ static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, 
     return ok;
 }
 
+/* The solve from warm (see excavator_closure_rt_follow), then from the build state. With warm_slope (the slope
+ * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
+ * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
+ * already, and the solve costs one evaluation. */
 static int excavator_closure_rt_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
-                      const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *out)
+                      const excavator_closure_rt_real_t *warm_signs, const excavator_closure_rt_real_t *warm_slope,
+                      const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *out,
+                      excavator_closure_rt_real_t *signs, excavator_closure_rt_real_t *slope)
 {
-    excavator_closure_rt_real_t x[EXCAVATOR_CLOSURE_RT_CX];
-    int ok = excavator_closure_rt_follow(c, fixed, warm, previous, polish, x);
+    excavator_closure_rt_real_t x[EXCAVATOR_CLOSURE_RT_CX], found[EXCAVATOR_CLOSURE_RT_CM];
+    int ok = 0, i, k;
+    if (warm_slope != 0) {
+        excavator_closure_rt_real_t predicted[EXCAVATOR_CLOSURE_RT_CX];
+        for (i = 0; i < c->nx; ++i) {
+            predicted[i] = warm[i];
+        }
+        for (k = 0; k < c->nf; ++k) {
+            excavator_closure_rt_real_t change = fixed[k] - previous[k];
+            for (i = 0; i < c->nx; ++i) {
+                predicted[i] += warm_slope[k * c->nx + i] * change;
+            }
+        }
+        ok = excavator_closure_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
+                               warm_slope);
+    }
+    if (!ok) {
+        ok = excavator_closure_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
+    }
     if (!ok && !(excavator_closure_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  excavator_closure_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = excavator_closure_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
+        ok = excavator_closure_rt_follow(c, fixed, c->fallback_x, 0, c->fallback_f, polish, x, found, slope);
     }
     if (!ok) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
     excavator_closure_rt_copy(x, out, c->nx);
+    if (signs != 0) {
+        excavator_closure_rt_copy(found, signs, c->nm);
+    }
     return EXCAVATOR_CLOSURE_RT_OK;
 }
 
 int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
-                       const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out)
+                       const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out, excavator_closure_rt_real_t *signs,
+                       excavator_closure_rt_real_t *slope)
 {
-    return excavator_closure_rt_solve(c, fixed, warm, previous, EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, out);
+    return excavator_closure_rt_solve(c, fixed, warm, 0, 0, previous, EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, out, signs, slope);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
+ * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
+ * tracking state where that has it, and from the generation state where neither is given. */
 int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q,
                         const excavator_closure_rt_real_t *vc_warm, const excavator_closure_rt_real_t *q_previous,
                         const excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *vc)
@@ -185,19 +311,24 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
         const excavator_closure_rt_closure_use_t *use = &c->closures[u];
         const excavator_closure_rt_closure_t *side = use->virtual_side;
         excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N], previous[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N];
-        const excavator_closure_rt_real_t *warm;
+        const excavator_closure_rt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
         int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
         if (vc_warm != 0) {
             warm = vc_warm + use->vc_start;
+            warm_signs = vc_warm + c->nvc + use->mode_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if (track != 0 && track->solved[side->group]) {
+        } else if (track != 0 && track->solved[side->group] != EXCAVATOR_CLOSURE_RT_TRACK_UNSOLVED) {
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
+            warm_signs = track->mode + use->robot_mode_start;
+            if (track->solved[side->group] == EXCAVATOR_CLOSURE_RT_TRACK_SLOPED) {
+                warm_slope = track->slope + use->robot_slope_start;
+            }
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
             }
@@ -208,18 +339,21 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
             }
         }
         /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
-         * loop pays a Newton step or two) */
-        if (excavator_closure_rt_solve(side, a, warm, previous, tracked ? 0 : EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH,
-                       vc + use->vc_start) != EXCAVATOR_CLOSURE_RT_OK) {
+         * loop pays one evaluation, or a Newton step or two); with a track the slopes go into
+         * the closure state, for the next tracked solve */
+        if (excavator_closure_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
+                       tracked ? 0 : EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, vc + use->vc_start,
+                       vc + c->nvc + use->mode_start,
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != EXCAVATOR_CLOSURE_RT_OK) {
             return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
         }
     }
     return EXCAVATOR_CLOSURE_RT_OK;
 }
 
-/* Record the chain's solved closures in the tracking state. */
+/* Record the chain's solved closure state in the tracking state. */
 void excavator_closure_rt_chain_record(const excavator_closure_rt_chain_t *c, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t *vc,
-                       excavator_closure_rt_track_t *track)
+                       int with_slopes, excavator_closure_rt_track_t *track)
 {
     int u, i;
     if (track == 0) {
@@ -232,6 +366,11 @@ void excavator_closure_rt_chain_record(const excavator_closure_rt_chain_t *c, co
             track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
         }
         excavator_closure_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+        excavator_closure_rt_copy(vc + c->nvc + use->mode_start, track->mode + use->robot_mode_start, side->nm);
+        if (with_slopes) {
+            excavator_closure_rt_copy(vc + c->nvc + c->nmode + use->slope_start,
+                      track->slope + use->robot_slope_start, side->nx * side->nf);
+        }
+        track->solved[side->group] = with_slopes ? EXCAVATOR_CLOSURE_RT_TRACK_SLOPED : EXCAVATOR_CLOSURE_RT_TRACK_SOLVED;
     }
 }

@@ -1,13 +1,26 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for panda.h with its prefix. Do not edit. */
 /* panda_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
  * mode, inside the limits, with continuation and a fallback to the group's build state.
- * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python, operation for
+ * operation (tripgen.linalg for the step). */
 #include <math.h>
 
 #include "panda_rt.h"
 
 #define PANDA_RT_CX (PANDA_RT_MAX_CLOSURE > 0 ? PANDA_RT_MAX_CLOSURE : 1)
+#define PANDA_RT_CG (PANDA_RT_MAX_EQUATIONS > 0 ? PANDA_RT_MAX_EQUATIONS : 1)
 #define PANDA_RT_CM (PANDA_RT_MAX_MODE > 0 ? PANDA_RT_MAX_MODE : 1)
+
+/* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
+ * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
+ * d x / d fixed at a solution). */
+typedef struct {
+    panda_rt_real_t g[PANDA_RT_CG];
+    panda_rt_real_t jac[PANDA_RT_CG * PANDA_RT_CX];   /* column-major: jac[i ng + r] = dg_r / dx_i */
+    panda_rt_real_t signature[PANDA_RT_CM];
+    panda_rt_real_t jac_fixed[PANDA_RT_CG * PANDA_RT_CX];   /* jac_fixed[k ng + r] = dg_r / dfixed_k */
+    panda_rt_real_t norm;                     /* |g| */
+} panda_rt_closure_at_t;
 
 static panda_rt_real_t panda_rt_sign(panda_rt_real_t x)
 {
@@ -25,121 +38,207 @@ static int panda_rt_same(const panda_rt_real_t *a, const panda_rt_real_t *b, int
     return 1;
 }
 
-static panda_rt_real_t panda_rt_norm(const panda_rt_closure_t *c, const panda_rt_real_t *x,
-                             const panda_rt_real_t *fixed)
+static void panda_rt_evaluate(const panda_rt_closure_t *c, const panda_rt_real_t *x,
+                          const panda_rt_real_t *fixed, panda_rt_closure_at_t *at)
 {
     const panda_rt_real_t *arg[2];
-    panda_rt_real_t *res[1], value;
+    panda_rt_real_t *res[4], sum = PANDA_RT_R(0.0);
+    int r;
     arg[0] = x;
     arg[1] = fixed;
-    res[0] = &value;
-    panda_rt_call(c->norm, arg, res);
-    return value;
+    res[0] = at->g;
+    res[1] = at->jac;
+    res[2] = at->signature;
+    res[3] = at->jac_fixed;
+    panda_rt_call(c->system, arg, res);
+    for (r = 0; r < c->ng; ++r) {
+        sum += at->g[r] * at->g[r];
+    }
+    at->norm = PANDA_RT_SQRT(sum);
 }
 
-static void panda_rt_mode(const panda_rt_closure_t *c, const panda_rt_real_t *x, const panda_rt_real_t *fixed,
-                      panda_rt_real_t *signature)
+/* J^T J of the Jacobian in x, its lower triangle (all the Cholesky factor reads), row-major. */
+static void panda_rt_normal_matrix(const panda_rt_closure_t *c, const panda_rt_closure_at_t *at,
+                               panda_rt_real_t *a)
 {
-    const panda_rt_real_t *arg[2];
-    panda_rt_real_t *res[1];
-    arg[0] = x;
-    arg[1] = fixed;
-    res[0] = signature;
-    panda_rt_call(c->mode, arg, res);
+    int nx = c->nx, ng = c->ng, i, j, r;
+    for (i = 0; i < nx; ++i) {
+        for (j = 0; j <= i; ++j) {
+            panda_rt_real_t s = PANDA_RT_R(0.0);
+            for (r = 0; r < ng; ++r) {
+                s += at->jac[i * ng + r] * at->jac[j * ng + r];
+            }
+            a[i * nx + j] = s;
+        }
+    }
+}
+
+/* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
+ * (the damping is relative to the problem's scale); 0 where that system is not numerically
+ * positive definite. */
+static int panda_rt_candidate(const panda_rt_closure_t *c, const panda_rt_real_t *x,
+                          const panda_rt_closure_at_t *at, panda_rt_real_t damping, panda_rt_real_t *out)
+{
+    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX], b[PANDA_RT_CX], scale = PANDA_RT_R(1.0), s;
+    int nx = c->nx, ng = c->ng, i, r;
+    panda_rt_normal_matrix(c, at, a);
+    for (i = 0; i < nx; ++i) {
+        if (a[i * nx + i] > scale) {
+            scale = a[i * nx + i];
+        }
+    }
+    for (i = 0; i < nx; ++i) {
+        a[i * nx + i] += damping * scale;
+        s = PANDA_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * at->g[r];
+        }
+        b[i] = s;
+    }
+    if (!panda_rt_cholesky_solve(a, b, nx)) {
+        return 0;
+    }
+    for (i = 0; i < nx; ++i) {
+        out[i] = x[i] - b[i];
+    }
+    return 1;
+}
+
+/* The slope d x / d fixed = -(J^T J)^-1 J^T J_fixed at a solution (the implicit function
+ * theorem, least squares where there are more equations than unknowns), column-major nx x nf;
+ * zeros where J^T J is singular (no prediction). */
+static void panda_rt_slope(const panda_rt_closure_t *c, const panda_rt_closure_at_t *at, panda_rt_real_t *slope)
+{
+    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX], s;
+    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    panda_rt_normal_matrix(c, at, a);
+    factored = panda_rt_cholesky_factor(a, nx);
+    for (k = 0; k < c->nf; ++k) {
+        panda_rt_real_t *column = slope + k * nx;
+        for (i = 0; i < nx; ++i) {
+            s = PANDA_RT_R(0.0);
+            for (r = 0; r < ng && factored; ++r) {
+                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+            }
+            column[i] = s;
+        }
+        if (factored) {
+            panda_rt_cholesky_substitute(a, column, nx);
+        }
+    }
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
+ * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
+ * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
 static int panda_rt_gauss_newton(const panda_rt_closure_t *c, const panda_rt_real_t *fixed,
                              const panda_rt_real_t *warm, const panda_rt_real_t *mode, int polish,
-                             panda_rt_real_t *x)
+                             panda_rt_real_t *x, panda_rt_real_t *signs, panda_rt_real_t *slope,
+                             const panda_rt_real_t *kept_slope)
 {
-    panda_rt_real_t value, value_new, damping = PANDA_RT_CLOSURE_DAMPING_START, candidate[PANDA_RT_CX];
-    const panda_rt_real_t *arg[3];
-    panda_rt_real_t *res[1];
-    int iteration, i, clamped;
+    panda_rt_closure_at_t evaluations[2];
+    panda_rt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
+    panda_rt_real_t damping = PANDA_RT_CLOSURE_DAMPING_START, candidate[PANDA_RT_CX];
+    int iteration, i, clamped, accepted, steps = 0;
     panda_rt_copy(warm, x, c->nx);
-    value = panda_rt_norm(c, x, fixed);
+    panda_rt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
-        if (value <= c->tolerance) {
-            if (polish == 0 || value == PANDA_RT_R(0.0)) {
+        if (at->norm <= c->tolerance) {
+            if (polish == 0 || at->norm == PANDA_RT_R(0.0)) {
                 break;
             }
             --polish;
         }
-        arg[0] = x;
-        arg[1] = fixed;
-        arg[2] = &damping;
-        res[0] = candidate;
-        panda_rt_call(c->step, arg, res);
-        value_new = panda_rt_norm(c, candidate, fixed);
-        if (isfinite(value_new) && value_new < value) {
+        accepted = 0;
+        if (panda_rt_candidate(c, x, at, damping, candidate)) {
+            panda_rt_evaluate(c, candidate, fixed, next);
+            accepted = isfinite(next->norm) && next->norm < at->norm;
+        }
+        if (accepted) {
+            ++steps;
             panda_rt_copy(candidate, x, c->nx);
-            value = value_new;
+            spare = at;
+            at = next;
+            next = spare;
             damping = damping * PANDA_RT_CLOSURE_DAMPING_DOWN > PANDA_RT_CLOSURE_DAMPING_MIN
                 ? damping * PANDA_RT_CLOSURE_DAMPING_DOWN : PANDA_RT_CLOSURE_DAMPING_MIN;
-        } else if (value <= c->tolerance) {
+        } else if (at->norm <= c->tolerance) {
             break;
         } else {
             damping = damping * PANDA_RT_CLOSURE_DAMPING_UP < PANDA_RT_CLOSURE_DAMPING_MAX
                 ? damping * PANDA_RT_CLOSURE_DAMPING_UP : PANDA_RT_CLOSURE_DAMPING_MAX;
         }
     }
-    if (!(value <= c->tolerance) || !panda_rt_all_finite(x, c->nx)) {
+    if (!(at->norm <= c->tolerance) || !panda_rt_all_finite(x, c->nx)) {
         return 0;
     }
-    if (c->nm > 0) {
-        panda_rt_real_t found[PANDA_RT_CM];
-        panda_rt_mode(c, x, fixed, found);
-        for (i = 0; i < c->nm; ++i) {
-            if (mode[i] != PANDA_RT_R(0.0) && panda_rt_sign(found[i]) != mode[i]) {
-                return 0;
-            }
+    for (i = 0; i < c->nm; ++i) {
+        if (mode[i] != PANDA_RT_R(0.0) && panda_rt_sign(at->signature[i]) != mode[i]) {
+            return 0;
         }
     }
     clamped = 0;
     for (i = 0; i < c->nx; ++i) {
         panda_rt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] >= lo && x[i] <= hi) {
+            continue;
+        }
         if (x[i] < lo - PANDA_RT_LIMIT_SLACK * (PANDA_RT_R(1.0) + panda_rt_abs(lo)) ||
             x[i] > hi + PANDA_RT_LIMIT_SLACK * (PANDA_RT_R(1.0) + panda_rt_abs(hi))) {
             return 0;
         }
-        if (x[i] < lo || x[i] > hi) {
-            x[i] = x[i] < lo ? lo : hi;
-            clamped = 1;
-        }
+        x[i] = x[i] < lo ? lo : hi;
+        clamped = 1;
     }
     if (clamped) {
-        return panda_rt_norm(c, x, fixed) <= c->tolerance;
+        ++steps;
+        panda_rt_evaluate(c, x, fixed, at);
+        if (!(at->norm <= c->tolerance)) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = panda_rt_sign(at->signature[i]);
+    }
+    if (slope != 0 && kept_slope != 0 && steps == 0) {
+        panda_rt_copy(kept_slope, slope, c->nx * c->nf);
+    } else if (slope != 0) {
+        panda_rt_slope(c, at, slope);
     }
     return 1;
 }
 
-/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
- * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
+ * (warm_signs: its signs where known, else 0); on failure the change from previous is followed
+ * in 2, 4, then 8 sub-steps. */
 static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
-                       const panda_rt_real_t *previous, int polish, panda_rt_real_t *x)
+                       const panda_rt_real_t *warm_signs, const panda_rt_real_t *previous, int polish,
+                       panda_rt_real_t *x, panda_rt_real_t *signs, panda_rt_real_t *slope)
 {
     panda_rt_real_t start[PANDA_RT_CX], partial[PANDA_RT_CX], y[PANDA_RT_CX], mode[PANDA_RT_CM];
     int ok, pieces, k, i;
     for (i = 0; i < c->nf; ++i) {
         start[i] = previous != 0 ? previous[i] : fixed[i];
     }
-    mode[0] = PANDA_RT_R(0.0);
-    if (c->nm > 0) {
-        panda_rt_mode(c, warm, start, mode);
+    if (warm_signs != 0) {
+        panda_rt_copy(warm_signs, mode, c->nm);
+    } else if (c->nm > 0) {
+        panda_rt_closure_at_t at;
+        panda_rt_evaluate(c, warm, start, &at);
         for (i = 0; i < c->nm; ++i) {
-            mode[i] = panda_rt_sign(mode[i]);
+            mode[i] = panda_rt_sign(at.signature[i]);
         }
     }
-    ok = panda_rt_gauss_newton(c, fixed, warm, mode, polish, x);
+    ok = panda_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= PANDA_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
         panda_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (panda_rt_real_t)k / (panda_rt_real_t)pieces;
             }
-            ok = panda_rt_gauss_newton(c, partial, x, mode, polish, y);
+            ok = panda_rt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, 0);
             if (!ok) {
                 break;
             }
@@ -149,33 +248,60 @@ static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *f
     return ok;
 }
 
+/* The solve from warm (see panda_rt_follow), then from the build state. With warm_slope (the slope
+ * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
+ * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
+ * already, and the solve costs one evaluation. */
 static int panda_rt_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
-                      const panda_rt_real_t *previous, int polish, panda_rt_real_t *out)
+                      const panda_rt_real_t *warm_signs, const panda_rt_real_t *warm_slope,
+                      const panda_rt_real_t *previous, int polish, panda_rt_real_t *out,
+                      panda_rt_real_t *signs, panda_rt_real_t *slope)
 {
-    panda_rt_real_t x[PANDA_RT_CX];
-    int ok = panda_rt_follow(c, fixed, warm, previous, polish, x);
+    panda_rt_real_t x[PANDA_RT_CX], found[PANDA_RT_CM];
+    int ok = 0, i, k;
+    if (warm_slope != 0) {
+        panda_rt_real_t predicted[PANDA_RT_CX];
+        for (i = 0; i < c->nx; ++i) {
+            predicted[i] = warm[i];
+        }
+        for (k = 0; k < c->nf; ++k) {
+            panda_rt_real_t change = fixed[k] - previous[k];
+            for (i = 0; i < c->nx; ++i) {
+                predicted[i] += warm_slope[k * c->nx + i] * change;
+            }
+        }
+        ok = panda_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
+                               warm_slope);
+    }
+    if (!ok) {
+        ok = panda_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
+    }
     if (!ok && !(panda_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  panda_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = panda_rt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
+        ok = panda_rt_follow(c, fixed, c->fallback_x, 0, c->fallback_f, polish, x, found, slope);
     }
     if (!ok) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
     panda_rt_copy(x, out, c->nx);
+    if (signs != 0) {
+        panda_rt_copy(found, signs, c->nm);
+    }
     return PANDA_RT_OK;
 }
 
 int panda_rt_closure_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fixed, const panda_rt_real_t *warm,
-                       const panda_rt_real_t *previous, panda_rt_real_t *out)
+                       const panda_rt_real_t *previous, panda_rt_real_t *out, panda_rt_real_t *signs,
+                       panda_rt_real_t *slope)
 {
-    return panda_rt_solve(c, fixed, warm, previous, PANDA_RT_CLOSURE_POLISH, out);
+    return panda_rt_solve(c, fixed, warm, 0, 0, previous, PANDA_RT_CLOSURE_POLISH, out, signs, slope);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
+ * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
+ * tracking state where that has it, and from the generation state where neither is given. */
 int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
                         const panda_rt_real_t *vc_warm, const panda_rt_real_t *q_previous,
                         const panda_rt_track_t *track, panda_rt_real_t *vc)
@@ -185,19 +311,24 @@ int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
         const panda_rt_closure_use_t *use = &c->closures[u];
         const panda_rt_closure_t *side = use->virtual_side;
         panda_rt_real_t a[PANDA_RT_VC + PANDA_RT_N], previous[PANDA_RT_VC + PANDA_RT_N];
-        const panda_rt_real_t *warm;
+        const panda_rt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
         int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
         if (vc_warm != 0) {
             warm = vc_warm + use->vc_start;
+            warm_signs = vc_warm + c->nvc + use->mode_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if (track != 0 && track->solved[side->group]) {
+        } else if (track != 0 && track->solved[side->group] != PANDA_RT_TRACK_UNSOLVED) {
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
+            warm_signs = track->mode + use->robot_mode_start;
+            if (track->solved[side->group] == PANDA_RT_TRACK_SLOPED) {
+                warm_slope = track->slope + use->robot_slope_start;
+            }
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
             }
@@ -208,18 +339,21 @@ int panda_rt_chain_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q,
             }
         }
         /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
-         * loop pays a Newton step or two) */
-        if (panda_rt_solve(side, a, warm, previous, tracked ? 0 : PANDA_RT_CLOSURE_POLISH,
-                       vc + use->vc_start) != PANDA_RT_OK) {
+         * loop pays one evaluation, or a Newton step or two); with a track the slopes go into
+         * the closure state, for the next tracked solve */
+        if (panda_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
+                       tracked ? 0 : PANDA_RT_CLOSURE_POLISH, vc + use->vc_start,
+                       vc + c->nvc + use->mode_start,
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != PANDA_RT_OK) {
             return PANDA_RT_ERR_NO_CLOSURE;
         }
     }
     return PANDA_RT_OK;
 }
 
-/* Record the chain's solved closures in the tracking state. */
+/* Record the chain's solved closure state in the tracking state. */
 void panda_rt_chain_record(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t *vc,
-                       panda_rt_track_t *track)
+                       int with_slopes, panda_rt_track_t *track)
 {
     int u, i;
     if (track == 0) {
@@ -232,6 +366,11 @@ void panda_rt_chain_record(const panda_rt_chain_t *c, const panda_rt_real_t *q, 
             track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
         }
         panda_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+        panda_rt_copy(vc + c->nvc + use->mode_start, track->mode + use->robot_mode_start, side->nm);
+        if (with_slopes) {
+            panda_rt_copy(vc + c->nvc + c->nmode + use->slope_start,
+                      track->slope + use->robot_slope_start, side->nx * side->nf);
+        }
+        track->solved[side->group] = with_slopes ? PANDA_RT_TRACK_SLOPED : PANDA_RT_TRACK_SOLVED;
     }
 }

@@ -29,10 +29,10 @@ typedef int (*pandaf_rt_eval_t)(const pandaf_rt_real_t **arg, pandaf_rt_real_t *
 
 /* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
 typedef struct {
-    pandaf_rt_eval_t norm;                /* (x, fixed) -> |g| */
-    pandaf_rt_eval_t step;                /* (x, fixed, damping) -> the damped Gauss-Newton step's x */
-    pandaf_rt_eval_t mode;                /* (x, fixed) -> assembly-mode signature[nm]; 0 if nm == 0 */
-    int nx, nf, nm;                  /* sizes of x, fixed and the signature */
+    /* (x, fixed) -> g[ng], dg/dx[ng nx], assembly-mode signature[nm], dg/dfixed[ng nf]
+     * (matrices column-major) */
+    pandaf_rt_eval_t system;
+    int nx, nf, ng, nm;              /* sizes of x, fixed, g and the signature */
     const pandaf_rt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
     const pandaf_rt_real_t *upper;
     const pandaf_rt_real_t *fallback_x;   /* the state the group was built in: x ... */
@@ -48,6 +48,10 @@ typedef struct {
     int vc_start;                    /* its first coordinate in the chain's vc */
     int robot_vc_start;              /* ... and in the robot's (the tracking state's) vc */
     const int *a_index;              /* its actuated coordinates in the chain's q */
+    int mode_start;                  /* its assembly-mode signs in the chain's closure state */
+    int robot_mode_start;            /* ... and in the tracking state's */
+    int slope_start;                 /* its d x / d fixed in the chain's closure state */
+    int robot_slope_start;           /* ... and in the tracking state's */
 } pandaf_rt_closure_use_t;
 
 typedef struct pandaf_rt_chain pandaf_rt_chain_t;
@@ -65,7 +69,14 @@ struct pandaf_rt_chain {
     int check_all;
     const pandaf_rt_real_t *q_lower;      /* nq: the robot's limits */
     const pandaf_rt_real_t *q_upper;
+    /* A closed chain's closure state: its nvc closure coordinates vc, then the nmode
+     * assembly-mode signs of their solution, which a solve warm-started from it must keep
+     * (carried along, so that solve need not evaluate them again), then -- where a tracking
+     * state is given -- the nslope entries of each group's d x / d fixed there, from which the
+     * next tracked solve predicts its start */
     int nvc;                         /* closure coordinates on the chain (0: none) */
+    int nmode;
+    int nslope;
     int n_closures;
     const pandaf_rt_closure_use_t *closures;
     const pandaf_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
@@ -76,7 +87,7 @@ struct pandaf_rt_chain {
                           const pandaf_rt_real_t *vc_warm, const pandaf_rt_real_t *q_previous,
                           const pandaf_rt_track_t *track, pandaf_rt_real_t *vc);
     void (*record)(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
-                   pandaf_rt_track_t *track);
+                   int with_slopes, pandaf_rt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const pandaf_rt_real_t *q_full);
@@ -111,12 +122,18 @@ typedef struct {
     unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
 } pandaf_rt_ik_report_t;
 
-/* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
- * and per closure group whether it has been solved (else it starts from the generation state).
- * Each call warm-starts from it and records what it solved. */
+/* A tracking caller's closure state: the robot's q, closure coordinates vc, their
+ * assembly-mode signs and d vc / d q as last solved, and per closure group whether it has been
+ * solved (PANDAF_RT_TRACK_*; unsolved groups start from the generation state). Each call
+ * warm-starts from it and records what it solved. */
+#define PANDAF_RT_TRACK_UNSOLVED 0
+#define PANDAF_RT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
+#define PANDAF_RT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
 struct pandaf_rt_track {
     pandaf_rt_real_t *q;
     pandaf_rt_real_t *vc;
+    pandaf_rt_real_t *mode;
+    pandaf_rt_real_t *slope;
     int *solved;
 };
 
@@ -126,9 +143,8 @@ void pandaf_rt_call(pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, panda
 /* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
 static inline void pandaf_rt_copy(const pandaf_rt_real_t *from, pandaf_rt_real_t *to, int n)
 {
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
+    while (n-- > 0) {
+        *to++ = *from++;
     }
 }
 
@@ -139,9 +155,8 @@ static inline pandaf_rt_real_t pandaf_rt_abs(pandaf_rt_real_t x)
 
 static inline int pandaf_rt_all_finite(const pandaf_rt_real_t *x, int n)
 {
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
+    while (n-- > 0) {
+        if (!isfinite(*x++)) {
             return 0;
         }
     }
@@ -170,21 +185,32 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels_t *k
             const pandaf_rt_ik_settings_t *settings, pandaf_rt_track_t *track, pandaf_rt_real_t *q_out,
             pandaf_rt_ik_report_t *report);
 
-/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
- * solution at q_previous; each group instead from the tracking state where that has it, and
- * from the generation state where neither is given. */
+/* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
+ * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
+ * where that has it, and from the generation state where neither is given. */
 int pandaf_rt_chain_closures(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q,
                         const pandaf_rt_real_t *vc_warm, const pandaf_rt_real_t *q_previous,
                         const pandaf_rt_track_t *track, pandaf_rt_real_t *vc);
-/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+/* Record a closed chain's solved closure state in the tracking state (track may be 0);
+ * with_slopes: the state holds the slopes (pandaf_rt_chain_closures was given a track). */
 void pandaf_rt_chain_record(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
-                       pandaf_rt_track_t *track);
+                       int with_slopes, pandaf_rt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. PANDAF_RT_OK or
- * PANDAF_RT_ERR_NO_CLOSURE; out may alias the inputs. */
+ * PANDAF_RT_ERR_NO_CLOSURE; out may alias the inputs. signs (nm) and slope (d x / d fixed, nx nf
+ * column-major) receive the solution's, where not 0. */
 int pandaf_rt_closure_solve(const pandaf_rt_closure_t *closure, const pandaf_rt_real_t *fixed,
-                       const pandaf_rt_real_t *warm, const pandaf_rt_real_t *previous, pandaf_rt_real_t *out);
+                       const pandaf_rt_real_t *warm, const pandaf_rt_real_t *previous, pandaf_rt_real_t *out,
+                       pandaf_rt_real_t *signs, pandaf_rt_real_t *slope);
+
+/* Cholesky factor of the symmetric k x k matrix a in place (row-major, its lower triangle read
+ * and overwritten); 0 if a is not numerically positive definite. */
+int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k);
+/* Solve L L^T x = b in place (b becomes x) for a factored by pandaf_rt_cholesky_factor. */
+void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k);
+/* Both: solve a x = b in place; 0 (b unchanged) if a is not numerically positive definite. */
+int pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k);
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 pandaf_rt_real_t pandaf_rt_halton(int index, int dimension);

@@ -34,10 +34,10 @@ static int pandaf_rt_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t
 }
 
 static void pandaf_rt_record(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
-                        pandaf_rt_track_t *track)
+                        int with_slopes, pandaf_rt_track_t *track)
 {
     if (c->record != 0) {
-        c->record(c, q, vc, track);
+        c->record(c, q, vc, with_slopes, track);
     }
 }
 
@@ -99,7 +99,7 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_r
         }
         pandaf_rt_copy(out, pose, 16);
     }
-    pandaf_rt_record(c, local, vc, track);
+    pandaf_rt_record(c, local, vc, 1, track);
     return PANDAF_RT_OK;
 }
 
@@ -128,7 +128,7 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, co
     if (!finite) {
         return pandaf_rt_nonfinite(c, q);
     }
-    pandaf_rt_record(c, local, vc, track);
+    pandaf_rt_record(c, local, vc, 1, track);
     if (out == jac) {
         return PANDAF_RT_OK;
     }
@@ -168,46 +168,6 @@ static void pandaf_rt_residuals(const pandaf_rt_real_t err[6], const pandaf_rt_r
     res[0] = PANDAF_RT_SQRT(p);
     res[1] = PANDAF_RT_SQRT(o);
     res[2] = PANDAF_RT_SQRT(e);
-}
-
-/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
- * by its Cholesky factor); 0 if a is not numerically positive definite. */
-static int pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
-{
-    int i, j, l;
-    for (j = 0; j < k; ++j) {
-        pandaf_rt_real_t d = a[j * k + j];
-        for (l = 0; l < j; ++l) {
-            d -= a[j * k + l] * a[j * k + l];
-        }
-        if (!(d > PANDAF_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
-        }
-        d = PANDAF_RT_SQRT(d);
-        a[j * k + j] = d;
-        for (i = j + 1; i < k; ++i) {
-            pandaf_rt_real_t s = a[i * k + j];
-            for (l = 0; l < j; ++l) {
-                s -= a[i * k + l] * a[j * k + l];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for (i = 0; i < k; ++i) {
-        pandaf_rt_real_t s = b[i];
-        for (l = 0; l < i; ++l) {
-            s -= a[i * k + l] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for (i = k - 1; i >= 0; --i) {
-        pandaf_rt_real_t s = b[i];
-        for (l = i + 1; l < k; ++l) {
-            s -= a[l * k + i] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    return 1;
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
@@ -511,7 +471,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
                 best_is_q = 1;
-                pandaf_rt_copy(vc, best_vc, c->nvc);
+                pandaf_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 pandaf_rt_copy(residuals, best_residuals, 3);
             }
             if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
@@ -546,7 +506,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
                 if (!closed) {
                     break;
                 }
-                pandaf_rt_copy(vc_next, vc, c->nvc);
+                pandaf_rt_copy(vc_next, vc, c->nvc + c->nmode);
             }
             spare = best_is_q ? best : q;
             if (best_is_q) {
@@ -566,7 +526,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
     }
     if (converged) {
         best = q;
-        pandaf_rt_copy(vc, best_vc, c->nvc);
+        pandaf_rt_copy(vc, best_vc, c->nvc + c->nmode);
         pandaf_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
@@ -574,7 +534,8 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
-    pandaf_rt_record(c, best, best_vc, track);
+    /* an IK's closure state holds no slopes: the next tracked solve finds them */
+    pandaf_rt_record(c, best, best_vc, 0, track);
     status = converged ? PANDAF_RT_OK : PANDAF_RT_ERR_NOT_CONVERGED;
     report->status = status;
     report->iterations = iterations;

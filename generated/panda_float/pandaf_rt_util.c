@@ -1,5 +1,6 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for pandaf.h with its prefix. Do not edit. */
-/* pandaf_rt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds. */
+/* pandaf_rt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds, a small
+ * Cholesky solve. */
 #include <math.h>
 
 #include "pandaf_rt.h"
@@ -89,4 +90,56 @@ pandaf_rt_real_t pandaf_rt_halton(int index, int dimension)
         index /= base;
     }
     return r;
+}
+
+int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
+{
+    int i, j, l;
+    for (j = 0; j < k; ++j) {
+        pandaf_rt_real_t d = a[j * k + j];
+        for (l = 0; l < j; ++l) {
+            d -= a[j * k + l] * a[j * k + l];
+        }
+        if (!(d > PANDAF_RT_R(0.0)) || !isfinite(d)) {
+            return 0;
+        }
+        d = PANDAF_RT_SQRT(d);
+        a[j * k + j] = d;
+        for (i = j + 1; i < k; ++i) {
+            pandaf_rt_real_t s = a[i * k + j];
+            for (l = 0; l < j; ++l) {
+                s -= a[i * k + l] * a[j * k + l];
+            }
+            a[i * k + j] = s / d;
+        }
+    }
+    return 1;
+}
+
+void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
+{
+    int i, l;
+    for (i = 0; i < k; ++i) {
+        pandaf_rt_real_t s = b[i];
+        for (l = 0; l < i; ++l) {
+            s -= a[i * k + l] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    for (i = k - 1; i >= 0; --i) {
+        pandaf_rt_real_t s = b[i];
+        for (l = i + 1; l < k; ++l) {
+            s -= a[l * k + i] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+}
+
+int pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
+{
+    if (!pandaf_rt_cholesky_factor(a, k)) {
+        return 0;
+    }
+    pandaf_rt_cholesky_substitute(a, b, k);
+    return 1;
 }

@@ -34,10 +34,10 @@ static int triped_rt_closures(const triped_rt_chain_t *c, const triped_rt_real_t
 }
 
 static void triped_rt_record(const triped_rt_chain_t *c, const triped_rt_real_t *q, const triped_rt_real_t *vc,
-                        triped_rt_track_t *track)
+                        int with_slopes, triped_rt_track_t *track)
 {
     if (c->record != 0) {
-        c->record(c, q, vc, track);
+        c->record(c, q, vc, with_slopes, track);
     }
 }
 
@@ -99,7 +99,7 @@ int triped_rt_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_r
         }
         triped_rt_copy(out, pose, 16);
     }
-    triped_rt_record(c, local, vc, track);
+    triped_rt_record(c, local, vc, 1, track);
     return TRIPED_RT_OK;
 }
 
@@ -128,7 +128,7 @@ int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, co
     if (!finite) {
         return triped_rt_nonfinite(c, q);
     }
-    triped_rt_record(c, local, vc, track);
+    triped_rt_record(c, local, vc, 1, track);
     if (out == jac) {
         return TRIPED_RT_OK;
     }
@@ -168,46 +168,6 @@ static void triped_rt_residuals(const triped_rt_real_t err[6], const triped_rt_r
     res[0] = TRIPED_RT_SQRT(p);
     res[1] = TRIPED_RT_SQRT(o);
     res[2] = TRIPED_RT_SQRT(e);
-}
-
-/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
- * by its Cholesky factor); 0 if a is not numerically positive definite. */
-static int triped_rt_cholesky_solve(triped_rt_real_t *a, triped_rt_real_t *b, int k)
-{
-    int i, j, l;
-    for (j = 0; j < k; ++j) {
-        triped_rt_real_t d = a[j * k + j];
-        for (l = 0; l < j; ++l) {
-            d -= a[j * k + l] * a[j * k + l];
-        }
-        if (!(d > TRIPED_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
-        }
-        d = TRIPED_RT_SQRT(d);
-        a[j * k + j] = d;
-        for (i = j + 1; i < k; ++i) {
-            triped_rt_real_t s = a[i * k + j];
-            for (l = 0; l < j; ++l) {
-                s -= a[i * k + l] * a[j * k + l];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for (i = 0; i < k; ++i) {
-        triped_rt_real_t s = b[i];
-        for (l = 0; l < i; ++l) {
-            s -= a[i * k + l] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for (i = k - 1; i >= 0; --i) {
-        triped_rt_real_t s = b[i];
-        for (l = i + 1; l < k; ++l) {
-            s -= a[l * k + i] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    return 1;
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
@@ -511,7 +471,7 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
                 best_is_q = 1;
-                triped_rt_copy(vc, best_vc, c->nvc);
+                triped_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 triped_rt_copy(residuals, best_residuals, 3);
             }
             if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
@@ -546,7 +506,7 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
                 if (!closed) {
                     break;
                 }
-                triped_rt_copy(vc_next, vc, c->nvc);
+                triped_rt_copy(vc_next, vc, c->nvc + c->nmode);
             }
             spare = best_is_q ? best : q;
             if (best_is_q) {
@@ -566,7 +526,7 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
     }
     if (converged) {
         best = q;
-        triped_rt_copy(vc, best_vc, c->nvc);
+        triped_rt_copy(vc, best_vc, c->nvc + c->nmode);
         triped_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
@@ -574,7 +534,8 @@ int triped_rt_ik(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kerne
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
-    triped_rt_record(c, best, best_vc, track);
+    /* an IK's closure state holds no slopes: the next tracked solve finds them */
+    triped_rt_record(c, best, best_vc, 0, track);
     status = converged ? TRIPED_RT_OK : TRIPED_RT_ERR_NOT_CONVERGED;
     report->status = status;
     report->iterations = iterations;

@@ -16,8 +16,9 @@ typedef legf_real_t legf_rt_real_t;
 
 #define LEGF_RT_MAX_N 3
 #define LEGF_RT_MAX_NQ 3
-#define LEGF_RT_MAX_VC 3
+#define LEGF_RT_MAX_VC 10
 #define LEGF_RT_MAX_CLOSURE 3
+#define LEGF_RT_MAX_EQUATIONS 3
 #define LEGF_RT_MAX_MODE 2
 #define LEGF_RT_MAX_W 76
 #define LEGF_RT_MAX_IW 0

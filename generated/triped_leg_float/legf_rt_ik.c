@@ -34,10 +34,10 @@ static int legf_rt_closures(const legf_rt_chain_t *c, const legf_rt_real_t *q, c
 }
 
 static void legf_rt_record(const legf_rt_chain_t *c, const legf_rt_real_t *q, const legf_rt_real_t *vc,
-                        legf_rt_track_t *track)
+                        int with_slopes, legf_rt_track_t *track)
 {
     if (c->record != 0) {
-        c->record(c, q, vc, track);
+        c->record(c, q, vc, with_slopes, track);
     }
 }
 
@@ -99,7 +99,7 @@ int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t
         }
         legf_rt_copy(out, pose, 16);
     }
-    legf_rt_record(c, local, vc, track);
+    legf_rt_record(c, local, vc, 1, track);
     return LEGF_RT_OK;
 }
 
@@ -128,7 +128,7 @@ int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const le
     if (!finite) {
         return legf_rt_nonfinite(c, q);
     }
-    legf_rt_record(c, local, vc, track);
+    legf_rt_record(c, local, vc, 1, track);
     if (out == jac) {
         return LEGF_RT_OK;
     }
@@ -168,46 +168,6 @@ static void legf_rt_residuals(const legf_rt_real_t err[6], const legf_rt_real_t 
     res[0] = LEGF_RT_SQRT(p);
     res[1] = LEGF_RT_SQRT(o);
     res[2] = LEGF_RT_SQRT(e);
-}
-
-/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
- * by its Cholesky factor); 0 if a is not numerically positive definite. */
-static int legf_rt_cholesky_solve(legf_rt_real_t *a, legf_rt_real_t *b, int k)
-{
-    int i, j, l;
-    for (j = 0; j < k; ++j) {
-        legf_rt_real_t d = a[j * k + j];
-        for (l = 0; l < j; ++l) {
-            d -= a[j * k + l] * a[j * k + l];
-        }
-        if (!(d > LEGF_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
-        }
-        d = LEGF_RT_SQRT(d);
-        a[j * k + j] = d;
-        for (i = j + 1; i < k; ++i) {
-            legf_rt_real_t s = a[i * k + j];
-            for (l = 0; l < j; ++l) {
-                s -= a[i * k + l] * a[j * k + l];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for (i = 0; i < k; ++i) {
-        legf_rt_real_t s = b[i];
-        for (l = 0; l < i; ++l) {
-            s -= a[i * k + l] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for (i = k - 1; i >= 0; --i) {
-        legf_rt_real_t s = b[i];
-        for (l = i + 1; l < k; ++l) {
-            s -= a[l * k + i] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    return 1;
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
@@ -511,7 +471,7 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
                 best_is_q = 1;
-                legf_rt_copy(vc, best_vc, c->nvc);
+                legf_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 legf_rt_copy(residuals, best_residuals, 3);
             }
             if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
@@ -546,7 +506,7 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
                 if (!closed) {
                     break;
                 }
-                legf_rt_copy(vc_next, vc, c->nvc);
+                legf_rt_copy(vc_next, vc, c->nvc + c->nmode);
             }
             spare = best_is_q ? best : q;
             if (best_is_q) {
@@ -566,7 +526,7 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
     }
     if (converged) {
         best = q;
-        legf_rt_copy(vc, best_vc, c->nvc);
+        legf_rt_copy(vc, best_vc, c->nvc + c->nmode);
         legf_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
@@ -574,7 +534,8 @@ int legf_rt_ik(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, co
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
-    legf_rt_record(c, best, best_vc, track);
+    /* an IK's closure state holds no slopes: the next tracked solve finds them */
+    legf_rt_record(c, best, best_vc, 0, track);
     status = converged ? LEGF_RT_OK : LEGF_RT_ERR_NOT_CONVERGED;
     report->status = status;
     report->iterations = iterations;

@@ -101,15 +101,13 @@ LEGF_RT_HOT float legf_rt_reduce(float x, int *quadrant)
 /* sin r and cos r on [-pi/4, pi/4] */
 LEGF_RT_HOT float legf_rt_sin_poly(float r, float r2)
 {
-    return r + r * r2 * (-1.6666667e-1f + r2 * (8.3333333e-3f + r2 * (-1.9841270e-4f
-                                                                     + r2 * 2.7557319e-6f)));
+    return r + r * r2 * (-1.6666654611e-1f + r2 * (8.3321608736e-3f + r2 * -1.9515295891e-4f));
 }
 
 LEGF_RT_HOT float legf_rt_cos_poly(float r2)
 {
-    return 1.0f + r2 * (-0.5f + r2 * (4.1666667e-2f + r2 * (-1.3888889e-3f
-                                                          + r2 * (2.4801587e-5f
-                                                                  + r2 * -2.7557319e-7f))));
+    return 1.0f + r2 * (-0.5f + r2 * (4.166664568298827e-2f + r2 * (-1.388731625493765e-3f
+                                                                 + r2 * 2.443315711809948e-5f)));
 }
 
 /* sin(x + shift pi/2): sin or cos of the reduced r by the quadrant k + shift */

@@ -34,10 +34,10 @@ static int ur5_rt_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, cons
 }
 
 static void ur5_rt_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
-                        ur5_rt_track_t *track)
+                        int with_slopes, ur5_rt_track_t *track)
 {
     if (c->record != 0) {
-        c->record(c, q, vc, track);
+        c->record(c, q, vc, with_slopes, track);
     }
 }
 
@@ -99,7 +99,7 @@ int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
         }
         ur5_rt_copy(out, pose, 16);
     }
-    ur5_rt_record(c, local, vc, track);
+    ur5_rt_record(c, local, vc, 1, track);
     return UR5_RT_OK;
 }
 
@@ -128,7 +128,7 @@ int ur5_rt_jacobian(const ur5_rt_chain_t *c, ur5_rt_eval_t jacobian, const ur5_r
     if (!finite) {
         return ur5_rt_nonfinite(c, q);
     }
-    ur5_rt_record(c, local, vc, track);
+    ur5_rt_record(c, local, vc, 1, track);
     if (out == jac) {
         return UR5_RT_OK;
     }
@@ -168,46 +168,6 @@ static void ur5_rt_residuals(const ur5_rt_real_t err[6], const ur5_rt_real_t w[6
     res[0] = UR5_RT_SQRT(p);
     res[1] = UR5_RT_SQRT(o);
     res[2] = UR5_RT_SQRT(e);
-}
-
-/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
- * by its Cholesky factor); 0 if a is not numerically positive definite. */
-static int ur5_rt_cholesky_solve(ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
-{
-    int i, j, l;
-    for (j = 0; j < k; ++j) {
-        ur5_rt_real_t d = a[j * k + j];
-        for (l = 0; l < j; ++l) {
-            d -= a[j * k + l] * a[j * k + l];
-        }
-        if (!(d > UR5_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
-        }
-        d = UR5_RT_SQRT(d);
-        a[j * k + j] = d;
-        for (i = j + 1; i < k; ++i) {
-            ur5_rt_real_t s = a[i * k + j];
-            for (l = 0; l < j; ++l) {
-                s -= a[i * k + l] * a[j * k + l];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for (i = 0; i < k; ++i) {
-        ur5_rt_real_t s = b[i];
-        for (l = 0; l < i; ++l) {
-            s -= a[i * k + l] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for (i = k - 1; i >= 0; --i) {
-        ur5_rt_real_t s = b[i];
-        for (l = i + 1; l < k; ++l) {
-            s -= a[l * k + i] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    return 1;
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
@@ -511,7 +471,7 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
                 best_is_q = 1;
-                ur5_rt_copy(vc, best_vc, c->nvc);
+                ur5_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 ur5_rt_copy(residuals, best_residuals, 3);
             }
             if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
@@ -546,7 +506,7 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
                 if (!closed) {
                     break;
                 }
-                ur5_rt_copy(vc_next, vc, c->nvc);
+                ur5_rt_copy(vc_next, vc, c->nvc + c->nmode);
             }
             spare = best_is_q ? best : q;
             if (best_is_q) {
@@ -566,7 +526,7 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
     }
     if (converged) {
         best = q;
-        ur5_rt_copy(vc, best_vc, c->nvc);
+        ur5_rt_copy(vc, best_vc, c->nvc + c->nmode);
         ur5_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
@@ -574,7 +534,8 @@ int ur5_rt_ik(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, const
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
-    ur5_rt_record(c, best, best_vc, track);
+    /* an IK's closure state holds no slopes: the next tracked solve finds them */
+    ur5_rt_record(c, best, best_vc, 0, track);
     status = converged ? UR5_RT_OK : UR5_RT_ERR_NOT_CONVERGED;
     report->status = status;
     report->iterations = iterations;

@@ -1,5 +1,6 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
-/* ur5_rt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds. */
+/* ur5_rt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds, a small
+ * Cholesky solve. */
 #include <math.h>
 
 #include "ur5_rt.h"
@@ -89,4 +90,56 @@ ur5_rt_real_t ur5_rt_halton(int index, int dimension)
         index /= base;
     }
     return r;
+}
+
+int ur5_rt_cholesky_factor(ur5_rt_real_t *a, int k)
+{
+    int i, j, l;
+    for (j = 0; j < k; ++j) {
+        ur5_rt_real_t d = a[j * k + j];
+        for (l = 0; l < j; ++l) {
+            d -= a[j * k + l] * a[j * k + l];
+        }
+        if (!(d > UR5_RT_R(0.0)) || !isfinite(d)) {
+            return 0;
+        }
+        d = UR5_RT_SQRT(d);
+        a[j * k + j] = d;
+        for (i = j + 1; i < k; ++i) {
+            ur5_rt_real_t s = a[i * k + j];
+            for (l = 0; l < j; ++l) {
+                s -= a[i * k + l] * a[j * k + l];
+            }
+            a[i * k + j] = s / d;
+        }
+    }
+    return 1;
+}
+
+void ur5_rt_cholesky_substitute(const ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
+{
+    int i, l;
+    for (i = 0; i < k; ++i) {
+        ur5_rt_real_t s = b[i];
+        for (l = 0; l < i; ++l) {
+            s -= a[i * k + l] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    for (i = k - 1; i >= 0; --i) {
+        ur5_rt_real_t s = b[i];
+        for (l = i + 1; l < k; ++l) {
+            s -= a[l * k + i] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+}
+
+int ur5_rt_cholesky_solve(ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
+{
+    if (!ur5_rt_cholesky_factor(a, k)) {
+        return 0;
+    }
+    ur5_rt_cholesky_substitute(a, b, k);
+    return 1;
 }

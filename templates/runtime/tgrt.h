@@ -28,10 +28,10 @@ typedef int (*tgrt_eval_t)(const tgrt_real_t **arg, tgrt_real_t **res, int *iw, 
 
 /* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
 typedef struct {
-    tgrt_eval_t norm;                /* (x, fixed) -> |g| */
-    tgrt_eval_t step;                /* (x, fixed, damping) -> the damped Gauss-Newton step's x */
-    tgrt_eval_t mode;                /* (x, fixed) -> assembly-mode signature[nm]; 0 if nm == 0 */
-    int nx, nf, nm;                  /* sizes of x, fixed and the signature */
+    /* (x, fixed) -> g[ng], dg/dx[ng nx], assembly-mode signature[nm], dg/dfixed[ng nf]
+     * (matrices column-major) */
+    tgrt_eval_t system;
+    int nx, nf, ng, nm;              /* sizes of x, fixed, g and the signature */
     const tgrt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
     const tgrt_real_t *upper;
     const tgrt_real_t *fallback_x;   /* the state the group was built in: x ... */
@@ -47,6 +47,10 @@ typedef struct {
     int vc_start;                    /* its first coordinate in the chain's vc */
     int robot_vc_start;              /* ... and in the robot's (the tracking state's) vc */
     const int *a_index;              /* its actuated coordinates in the chain's q */
+    int mode_start;                  /* its assembly-mode signs in the chain's closure state */
+    int robot_mode_start;            /* ... and in the tracking state's */
+    int slope_start;                 /* its d x / d fixed in the chain's closure state */
+    int robot_slope_start;           /* ... and in the tracking state's */
 } tgrt_closure_use_t;
 
 typedef struct tgrt_chain tgrt_chain_t;
@@ -64,7 +68,14 @@ struct tgrt_chain {
     int check_all;
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;
+    /* A closed chain's closure state: its nvc closure coordinates vc, then the nmode
+     * assembly-mode signs of their solution, which a solve warm-started from it must keep
+     * (carried along, so that solve need not evaluate them again), then -- where a tracking
+     * state is given -- the nslope entries of each group's d x / d fixed there, from which the
+     * next tracked solve predicts its start */
     int nvc;                         /* closure coordinates on the chain (0: none) */
+    int nmode;
+    int nslope;
     int n_closures;
     const tgrt_closure_use_t *closures;
     const tgrt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
@@ -75,7 +86,7 @@ struct tgrt_chain {
                           const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                           const tgrt_track_t *track, tgrt_real_t *vc);
     void (*record)(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
-                   tgrt_track_t *track);
+                   int with_slopes, tgrt_track_t *track);
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const tgrt_real_t *q_full);
@@ -110,12 +121,18 @@ typedef struct {
     unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
 } tgrt_ik_report_t;
 
-/* A tracking caller's closure state: the robot's q and closure coordinates vc as last solved,
- * and per closure group whether it has been solved (else it starts from the generation state).
- * Each call warm-starts from it and records what it solved. */
+/* A tracking caller's closure state: the robot's q, closure coordinates vc, their
+ * assembly-mode signs and d vc / d q as last solved, and per closure group whether it has been
+ * solved (TGRT_TRACK_*; unsolved groups start from the generation state). Each call
+ * warm-starts from it and records what it solved. */
+#define TGRT_TRACK_UNSOLVED 0
+#define TGRT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
+#define TGRT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
 struct tgrt_track {
     tgrt_real_t *q;
     tgrt_real_t *vc;
+    tgrt_real_t *mode;
+    tgrt_real_t *slope;
     int *solved;
 };
 
@@ -125,9 +142,8 @@ void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res);
 /* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
 static inline void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
 {
-    int i;
-    for (i = 0; i < n; ++i) {
-        to[i] = from[i];
+    while (n-- > 0) {
+        *to++ = *from++;
     }
 }
 
@@ -138,9 +154,8 @@ static inline tgrt_real_t tgrt_abs(tgrt_real_t x)
 
 static inline int tgrt_all_finite(const tgrt_real_t *x, int n)
 {
-    int i;
-    for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
+    while (n-- > 0) {
+        if (!isfinite(*x++)) {
             return 0;
         }
     }
@@ -169,21 +184,32 @@ int tgrt_ik(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
             const tgrt_ik_settings_t *settings, tgrt_track_t *track, tgrt_real_t *q_out,
             tgrt_ik_report_t *report);
 
-/* A closed chain's closure coordinates at its coordinates q (chain-local): from vc_warm, the
- * solution at q_previous; each group instead from the tracking state where that has it, and
- * from the generation state where neither is given. */
+/* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
+ * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
+ * where that has it, and from the generation state where neither is given. */
 int tgrt_chain_closures(const tgrt_chain_t *chain, const tgrt_real_t *q,
                         const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                         const tgrt_track_t *track, tgrt_real_t *vc);
-/* Record a closed chain's solved closures in the tracking state (track may be 0). */
+/* Record a closed chain's solved closure state in the tracking state (track may be 0);
+ * with_slopes: the state holds the slopes (tgrt_chain_closures was given a track). */
 void tgrt_chain_record(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
-                       tgrt_track_t *track);
+                       int with_slopes, tgrt_track_t *track);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. TGRT_OK or
- * TGRT_ERR_NO_CLOSURE; out may alias the inputs. */
+ * TGRT_ERR_NO_CLOSURE; out may alias the inputs. signs (nm) and slope (d x / d fixed, nx nf
+ * column-major) receive the solution's, where not 0. */
 int tgrt_closure_solve(const tgrt_closure_t *closure, const tgrt_real_t *fixed,
-                       const tgrt_real_t *warm, const tgrt_real_t *previous, tgrt_real_t *out);
+                       const tgrt_real_t *warm, const tgrt_real_t *previous, tgrt_real_t *out,
+                       tgrt_real_t *signs, tgrt_real_t *slope);
+
+/* Cholesky factor of the symmetric k x k matrix a in place (row-major, its lower triangle read
+ * and overwritten); 0 if a is not numerically positive definite. */
+int tgrt_cholesky_factor(tgrt_real_t *a, int k);
+/* Solve L L^T x = b in place (b becomes x) for a factored by tgrt_cholesky_factor. */
+void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k);
+/* Both: solve a x = b in place; 0 (b unchanged) if a is not numerically positive definite. */
+int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k);
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 tgrt_real_t tgrt_halton(int index, int dimension);

@@ -1,12 +1,25 @@
 /* tgrt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
  * mode, inside the limits, with continuation and a fallback to the group's build state.
- * tripgen.model.closure.ClosureEquation runs the same algorithm in Python. */
+ * tripgen.model.closure.ClosureEquation runs the same algorithm in Python, operation for
+ * operation (tripgen.linalg for the step). */
 #include <math.h>
 
 #include "tgrt.h"
 
 #define TGRT_CX (TGRT_MAX_CLOSURE > 0 ? TGRT_MAX_CLOSURE : 1)
+#define TGRT_CG (TGRT_MAX_EQUATIONS > 0 ? TGRT_MAX_EQUATIONS : 1)
 #define TGRT_CM (TGRT_MAX_MODE > 0 ? TGRT_MAX_MODE : 1)
+
+/* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
+ * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
+ * d x / d fixed at a solution). */
+typedef struct {
+    tgrt_real_t g[TGRT_CG];
+    tgrt_real_t jac[TGRT_CG * TGRT_CX];   /* column-major: jac[i ng + r] = dg_r / dx_i */
+    tgrt_real_t signature[TGRT_CM];
+    tgrt_real_t jac_fixed[TGRT_CG * TGRT_CX];   /* jac_fixed[k ng + r] = dg_r / dfixed_k */
+    tgrt_real_t norm;                     /* |g| */
+} tgrt_closure_at_t;
 
 static tgrt_real_t tgrt_sign(tgrt_real_t x)
 {
@@ -24,121 +37,207 @@ static int tgrt_same(const tgrt_real_t *a, const tgrt_real_t *b, int n)
     return 1;
 }
 
-static tgrt_real_t tgrt_norm(const tgrt_closure_t *c, const tgrt_real_t *x,
-                             const tgrt_real_t *fixed)
+static void tgrt_evaluate(const tgrt_closure_t *c, const tgrt_real_t *x,
+                          const tgrt_real_t *fixed, tgrt_closure_at_t *at)
 {
     const tgrt_real_t *arg[2];
-    tgrt_real_t *res[1], value;
+    tgrt_real_t *res[4], sum = TGRT_R(0.0);
+    int r;
     arg[0] = x;
     arg[1] = fixed;
-    res[0] = &value;
-    tgrt_call(c->norm, arg, res);
-    return value;
+    res[0] = at->g;
+    res[1] = at->jac;
+    res[2] = at->signature;
+    res[3] = at->jac_fixed;
+    tgrt_call(c->system, arg, res);
+    for (r = 0; r < c->ng; ++r) {
+        sum += at->g[r] * at->g[r];
+    }
+    at->norm = TGRT_SQRT(sum);
 }
 
-static void tgrt_mode(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_real_t *fixed,
-                      tgrt_real_t *signature)
+/* J^T J of the Jacobian in x, its lower triangle (all the Cholesky factor reads), row-major. */
+static void tgrt_normal_matrix(const tgrt_closure_t *c, const tgrt_closure_at_t *at,
+                               tgrt_real_t *a)
 {
-    const tgrt_real_t *arg[2];
-    tgrt_real_t *res[1];
-    arg[0] = x;
-    arg[1] = fixed;
-    res[0] = signature;
-    tgrt_call(c->mode, arg, res);
+    int nx = c->nx, ng = c->ng, i, j, r;
+    for (i = 0; i < nx; ++i) {
+        for (j = 0; j <= i; ++j) {
+            tgrt_real_t s = TGRT_R(0.0);
+            for (r = 0; r < ng; ++r) {
+                s += at->jac[i * ng + r] * at->jac[j * ng + r];
+            }
+            a[i * nx + j] = s;
+        }
+    }
+}
+
+/* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
+ * (the damping is relative to the problem's scale); 0 where that system is not numerically
+ * positive definite. */
+static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
+                          const tgrt_closure_at_t *at, tgrt_real_t damping, tgrt_real_t *out)
+{
+    tgrt_real_t a[TGRT_CX * TGRT_CX], b[TGRT_CX], scale = TGRT_R(1.0), s;
+    int nx = c->nx, ng = c->ng, i, r;
+    tgrt_normal_matrix(c, at, a);
+    for (i = 0; i < nx; ++i) {
+        if (a[i * nx + i] > scale) {
+            scale = a[i * nx + i];
+        }
+    }
+    for (i = 0; i < nx; ++i) {
+        a[i * nx + i] += damping * scale;
+        s = TGRT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * at->g[r];
+        }
+        b[i] = s;
+    }
+    if (!tgrt_cholesky_solve(a, b, nx)) {
+        return 0;
+    }
+    for (i = 0; i < nx; ++i) {
+        out[i] = x[i] - b[i];
+    }
+    return 1;
+}
+
+/* The slope d x / d fixed = -(J^T J)^-1 J^T J_fixed at a solution (the implicit function
+ * theorem, least squares where there are more equations than unknowns), column-major nx x nf;
+ * zeros where J^T J is singular (no prediction). */
+static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgrt_real_t *slope)
+{
+    tgrt_real_t a[TGRT_CX * TGRT_CX], s;
+    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    tgrt_normal_matrix(c, at, a);
+    factored = tgrt_cholesky_factor(a, nx);
+    for (k = 0; k < c->nf; ++k) {
+        tgrt_real_t *column = slope + k * nx;
+        for (i = 0; i < nx; ++i) {
+            s = TGRT_R(0.0);
+            for (r = 0; r < ng && factored; ++r) {
+                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+            }
+            column[i] = s;
+        }
+        if (factored) {
+            tgrt_cholesky_substitute(a, column, nx);
+        }
+    }
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack). */
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
+ * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
+ * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
 static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
                              const tgrt_real_t *warm, const tgrt_real_t *mode, int polish,
-                             tgrt_real_t *x)
+                             tgrt_real_t *x, tgrt_real_t *signs, tgrt_real_t *slope,
+                             const tgrt_real_t *kept_slope)
 {
-    tgrt_real_t value, value_new, damping = TGRT_CLOSURE_DAMPING_START, candidate[TGRT_CX];
-    const tgrt_real_t *arg[3];
-    tgrt_real_t *res[1];
-    int iteration, i, clamped;
+    tgrt_closure_at_t evaluations[2];
+    tgrt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
+    tgrt_real_t damping = TGRT_CLOSURE_DAMPING_START, candidate[TGRT_CX];
+    int iteration, i, clamped, accepted, steps = 0;
     tgrt_copy(warm, x, c->nx);
-    value = tgrt_norm(c, x, fixed);
+    tgrt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
-        if (value <= c->tolerance) {
-            if (polish == 0 || value == TGRT_R(0.0)) {
+        if (at->norm <= c->tolerance) {
+            if (polish == 0 || at->norm == TGRT_R(0.0)) {
                 break;
             }
             --polish;
         }
-        arg[0] = x;
-        arg[1] = fixed;
-        arg[2] = &damping;
-        res[0] = candidate;
-        tgrt_call(c->step, arg, res);
-        value_new = tgrt_norm(c, candidate, fixed);
-        if (isfinite(value_new) && value_new < value) {
+        accepted = 0;
+        if (tgrt_candidate(c, x, at, damping, candidate)) {
+            tgrt_evaluate(c, candidate, fixed, next);
+            accepted = isfinite(next->norm) && next->norm < at->norm;
+        }
+        if (accepted) {
+            ++steps;
             tgrt_copy(candidate, x, c->nx);
-            value = value_new;
+            spare = at;
+            at = next;
+            next = spare;
             damping = damping * TGRT_CLOSURE_DAMPING_DOWN > TGRT_CLOSURE_DAMPING_MIN
                 ? damping * TGRT_CLOSURE_DAMPING_DOWN : TGRT_CLOSURE_DAMPING_MIN;
-        } else if (value <= c->tolerance) {
+        } else if (at->norm <= c->tolerance) {
             break;
         } else {
             damping = damping * TGRT_CLOSURE_DAMPING_UP < TGRT_CLOSURE_DAMPING_MAX
                 ? damping * TGRT_CLOSURE_DAMPING_UP : TGRT_CLOSURE_DAMPING_MAX;
         }
     }
-    if (!(value <= c->tolerance) || !tgrt_all_finite(x, c->nx)) {
+    if (!(at->norm <= c->tolerance) || !tgrt_all_finite(x, c->nx)) {
         return 0;
     }
-    if (c->nm > 0) {
-        tgrt_real_t found[TGRT_CM];
-        tgrt_mode(c, x, fixed, found);
-        for (i = 0; i < c->nm; ++i) {
-            if (mode[i] != TGRT_R(0.0) && tgrt_sign(found[i]) != mode[i]) {
-                return 0;
-            }
+    for (i = 0; i < c->nm; ++i) {
+        if (mode[i] != TGRT_R(0.0) && tgrt_sign(at->signature[i]) != mode[i]) {
+            return 0;
         }
     }
     clamped = 0;
     for (i = 0; i < c->nx; ++i) {
         tgrt_real_t lo = c->lower[i], hi = c->upper[i];
+        if (x[i] >= lo && x[i] <= hi) {
+            continue;
+        }
         if (x[i] < lo - TGRT_LIMIT_SLACK * (TGRT_R(1.0) + tgrt_abs(lo)) ||
             x[i] > hi + TGRT_LIMIT_SLACK * (TGRT_R(1.0) + tgrt_abs(hi))) {
             return 0;
         }
-        if (x[i] < lo || x[i] > hi) {
-            x[i] = x[i] < lo ? lo : hi;
-            clamped = 1;
-        }
+        x[i] = x[i] < lo ? lo : hi;
+        clamped = 1;
     }
     if (clamped) {
-        return tgrt_norm(c, x, fixed) <= c->tolerance;
+        ++steps;
+        tgrt_evaluate(c, x, fixed, at);
+        if (!(at->norm <= c->tolerance)) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = tgrt_sign(at->signature[i]);
+    }
+    if (slope != 0 && kept_slope != 0 && steps == 0) {
+        tgrt_copy(kept_slope, slope, c->nx * c->nf);
+    } else if (slope != 0) {
+        tgrt_slope(c, at, slope);
     }
     return 1;
 }
 
-/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode;
- * on failure the change from previous is followed in 2, 4, then 8 sub-steps. */
+/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
+ * (warm_signs: its signs where known, else 0); on failure the change from previous is followed
+ * in 2, 4, then 8 sub-steps. */
 static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                       const tgrt_real_t *previous, int polish, tgrt_real_t *x)
+                       const tgrt_real_t *warm_signs, const tgrt_real_t *previous, int polish,
+                       tgrt_real_t *x, tgrt_real_t *signs, tgrt_real_t *slope)
 {
     tgrt_real_t start[TGRT_CX], partial[TGRT_CX], y[TGRT_CX], mode[TGRT_CM];
     int ok, pieces, k, i;
     for (i = 0; i < c->nf; ++i) {
         start[i] = previous != 0 ? previous[i] : fixed[i];
     }
-    mode[0] = TGRT_R(0.0);
-    if (c->nm > 0) {
-        tgrt_mode(c, warm, start, mode);
+    if (warm_signs != 0) {
+        tgrt_copy(warm_signs, mode, c->nm);
+    } else if (c->nm > 0) {
+        tgrt_closure_at_t at;
+        tgrt_evaluate(c, warm, start, &at);
         for (i = 0; i < c->nm; ++i) {
-            mode[i] = tgrt_sign(mode[i]);
+            mode[i] = tgrt_sign(at.signature[i]);
         }
     }
-    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x);
+    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= TGRT_CLOSURE_MAX_PIECES; pieces *= 2) {
         tgrt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (tgrt_real_t)k / (tgrt_real_t)pieces;
             }
-            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y);
+            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, 0);
             if (!ok) {
                 break;
             }
@@ -148,33 +247,60 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     return ok;
 }
 
+/* The solve from warm (see tgrt_follow), then from the build state. With warm_slope (the slope
+ * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
+ * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
+ * already, and the solve costs one evaluation. */
 static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                      const tgrt_real_t *previous, int polish, tgrt_real_t *out)
+                      const tgrt_real_t *warm_signs, const tgrt_real_t *warm_slope,
+                      const tgrt_real_t *previous, int polish, tgrt_real_t *out,
+                      tgrt_real_t *signs, tgrt_real_t *slope)
 {
-    tgrt_real_t x[TGRT_CX];
-    int ok = tgrt_follow(c, fixed, warm, previous, polish, x);
+    tgrt_real_t x[TGRT_CX], found[TGRT_CM];
+    int ok = 0, i, k;
+    if (warm_slope != 0) {
+        tgrt_real_t predicted[TGRT_CX];
+        for (i = 0; i < c->nx; ++i) {
+            predicted[i] = warm[i];
+        }
+        for (k = 0; k < c->nf; ++k) {
+            tgrt_real_t change = fixed[k] - previous[k];
+            for (i = 0; i < c->nx; ++i) {
+                predicted[i] += warm_slope[k * c->nx + i] * change;
+            }
+        }
+        ok = tgrt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
+                               warm_slope);
+    }
+    if (!ok) {
+        ok = tgrt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
+    }
     if (!ok && !(tgrt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
                  tgrt_same(previous, c->fallback_f, c->nf))) {
-        ok = tgrt_follow(c, fixed, c->fallback_x, c->fallback_f, polish, x);
+        ok = tgrt_follow(c, fixed, c->fallback_x, 0, c->fallback_f, polish, x, found, slope);
     }
     if (!ok) {
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_copy(x, out, c->nx);
+    if (signs != 0) {
+        tgrt_copy(found, signs, c->nm);
+    }
     return TGRT_OK;
 }
 
 int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                       const tgrt_real_t *previous, tgrt_real_t *out)
+                       const tgrt_real_t *previous, tgrt_real_t *out, tgrt_real_t *signs,
+                       tgrt_real_t *slope)
 {
-    return tgrt_solve(c, fixed, warm, previous, TGRT_CLOSURE_POLISH, out);
+    return tgrt_solve(c, fixed, warm, 0, 0, previous, TGRT_CLOSURE_POLISH, out, signs, slope);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
 
-/* The chain's closure coordinates at its coordinates q: from vc_warm, the solution at
- * q_previous (chain-local vectors); each group instead from the tracking state where that has
- * it, and from the generation state where neither is given. */
+/* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
+ * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
+ * tracking state where that has it, and from the generation state where neither is given. */
 int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
                         const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                         const tgrt_track_t *track, tgrt_real_t *vc)
@@ -184,19 +310,24 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
-        const tgrt_real_t *warm;
+        const tgrt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
         int tracked = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
         if (vc_warm != 0) {
             warm = vc_warm + use->vc_start;
+            warm_signs = vc_warm + c->nvc + use->mode_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if (track != 0 && track->solved[side->group]) {
+        } else if (track != 0 && track->solved[side->group] != TGRT_TRACK_UNSOLVED) {
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
+            warm_signs = track->mode + use->robot_mode_start;
+            if (track->solved[side->group] == TGRT_TRACK_SLOPED) {
+                warm_slope = track->slope + use->robot_slope_start;
+            }
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->q[c->index[use->a_index[i]]];
             }
@@ -207,18 +338,21 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
             }
         }
         /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
-         * loop pays a Newton step or two) */
-        if (tgrt_solve(side, a, warm, previous, tracked ? 0 : TGRT_CLOSURE_POLISH,
-                       vc + use->vc_start) != TGRT_OK) {
+         * loop pays one evaluation, or a Newton step or two); with a track the slopes go into
+         * the closure state, for the next tracked solve */
+        if (tgrt_solve(side, a, warm, warm_signs, warm_slope, previous,
+                       tracked ? 0 : TGRT_CLOSURE_POLISH, vc + use->vc_start,
+                       vc + c->nvc + use->mode_start,
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
         }
     }
     return TGRT_OK;
 }
 
-/* Record the chain's solved closures in the tracking state. */
+/* Record the chain's solved closure state in the tracking state. */
 void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
-                       tgrt_track_t *track)
+                       int with_slopes, tgrt_track_t *track)
 {
     int u, i;
     if (track == 0) {
@@ -231,6 +365,11 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
             track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
         }
         tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        track->solved[side->group] = 1;
+        tgrt_copy(vc + c->nvc + use->mode_start, track->mode + use->robot_mode_start, side->nm);
+        if (with_slopes) {
+            tgrt_copy(vc + c->nvc + c->nmode + use->slope_start,
+                      track->slope + use->robot_slope_start, side->nx * side->nf);
+        }
+        track->solved[side->group] = with_slopes ? TGRT_TRACK_SLOPED : TGRT_TRACK_SOLVED;
     }
 }

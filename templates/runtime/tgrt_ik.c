@@ -33,10 +33,10 @@ static int tgrt_closures(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt
 }
 
 static void tgrt_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
-                        tgrt_track_t *track)
+                        int with_slopes, tgrt_track_t *track)
 {
     if (c->record != 0) {
-        c->record(c, q, vc, track);
+        c->record(c, q, vc, with_slopes, track);
     }
 }
 
@@ -98,7 +98,7 @@ int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_tr
         }
         tgrt_copy(out, pose, 16);
     }
-    tgrt_record(c, local, vc, track);
+    tgrt_record(c, local, vc, 1, track);
     return TGRT_OK;
 }
 
@@ -127,7 +127,7 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
     if (!finite) {
         return tgrt_nonfinite(c, q);
     }
-    tgrt_record(c, local, vc, track);
+    tgrt_record(c, local, vc, 1, track);
     if (out == jac) {
         return TGRT_OK;
     }
@@ -167,46 +167,6 @@ static void tgrt_residuals(const tgrt_real_t err[6], const tgrt_real_t w[6], tgr
     res[0] = TGRT_SQRT(p);
     res[1] = TGRT_SQRT(o);
     res[2] = TGRT_SQRT(e);
-}
-
-/* Solve a x = b in place (b becomes x) for the symmetric k x k matrix a (row-major, overwritten
- * by its Cholesky factor); 0 if a is not numerically positive definite. */
-static int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
-{
-    int i, j, l;
-    for (j = 0; j < k; ++j) {
-        tgrt_real_t d = a[j * k + j];
-        for (l = 0; l < j; ++l) {
-            d -= a[j * k + l] * a[j * k + l];
-        }
-        if (!(d > TGRT_R(0.0)) || !isfinite(d)) {
-            return 0;
-        }
-        d = TGRT_SQRT(d);
-        a[j * k + j] = d;
-        for (i = j + 1; i < k; ++i) {
-            tgrt_real_t s = a[i * k + j];
-            for (l = 0; l < j; ++l) {
-                s -= a[i * k + l] * a[j * k + l];
-            }
-            a[i * k + j] = s / d;
-        }
-    }
-    for (i = 0; i < k; ++i) {
-        tgrt_real_t s = b[i];
-        for (l = 0; l < i; ++l) {
-            s -= a[i * k + l] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    for (i = k - 1; i >= 0; --i) {
-        tgrt_real_t s = b[i];
-        for (l = i + 1; l < k; ++l) {
-            s -= a[l * k + i] * b[l];
-        }
-        b[i] = s / a[i * k + i];
-    }
-    return 1;
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
@@ -510,7 +470,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
             if (!have_best || residuals[2] < best_residuals[2]) {
                 have_best = 1;
                 best_is_q = 1;
-                tgrt_copy(vc, best_vc, c->nvc);
+                tgrt_copy(vc, best_vc, c->nvc + c->nmode);
                 tgrt_copy(residuals, best_residuals, 3);
             }
             if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
@@ -545,7 +505,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
                 if (!closed) {
                     break;
                 }
-                tgrt_copy(vc_next, vc, c->nvc);
+                tgrt_copy(vc_next, vc, c->nvc + c->nmode);
             }
             spare = best_is_q ? best : q;
             if (best_is_q) {
@@ -565,7 +525,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     }
     if (converged) {
         best = q;
-        tgrt_copy(vc, best_vc, c->nvc);
+        tgrt_copy(vc, best_vc, c->nvc + c->nmode);
         tgrt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
@@ -573,7 +533,8 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
-    tgrt_record(c, best, best_vc, track);
+    /* an IK's closure state holds no slopes: the next tracked solve finds them */
+    tgrt_record(c, best, best_vc, 0, track);
     status = converged ? TGRT_OK : TGRT_ERR_NOT_CONVERGED;
     report->status = status;
     report->iterations = iterations;

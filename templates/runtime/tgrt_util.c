@@ -1,4 +1,5 @@
-/* tgrt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds. */
+/* tgrt_util.c: what the runtime's solvers share -- kernel calls, checks, restart seeds, a small
+ * Cholesky solve. */
 #include <math.h>
 
 #include "tgrt.h"
@@ -88,4 +89,56 @@ tgrt_real_t tgrt_halton(int index, int dimension)
         index /= base;
     }
     return r;
+}
+
+int tgrt_cholesky_factor(tgrt_real_t *a, int k)
+{
+    int i, j, l;
+    for (j = 0; j < k; ++j) {
+        tgrt_real_t d = a[j * k + j];
+        for (l = 0; l < j; ++l) {
+            d -= a[j * k + l] * a[j * k + l];
+        }
+        if (!(d > TGRT_R(0.0)) || !isfinite(d)) {
+            return 0;
+        }
+        d = TGRT_SQRT(d);
+        a[j * k + j] = d;
+        for (i = j + 1; i < k; ++i) {
+            tgrt_real_t s = a[i * k + j];
+            for (l = 0; l < j; ++l) {
+                s -= a[i * k + l] * a[j * k + l];
+            }
+            a[i * k + j] = s / d;
+        }
+    }
+    return 1;
+}
+
+void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
+{
+    int i, l;
+    for (i = 0; i < k; ++i) {
+        tgrt_real_t s = b[i];
+        for (l = 0; l < i; ++l) {
+            s -= a[i * k + l] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+    for (i = k - 1; i >= 0; --i) {
+        tgrt_real_t s = b[i];
+        for (l = i + 1; l < k; ++l) {
+            s -= a[l * k + i] * b[l];
+        }
+        b[i] = s / a[i * k + i];
+    }
+}
+
+int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
+{
+    if (!tgrt_cholesky_factor(a, k)) {
+        return 0;
+    }
+    tgrt_cholesky_substitute(a, b, k);
+    return 1;
 }

@@ -80,7 +80,7 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
 };
 static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, arm_error, 0 };
 
@@ -194,57 +194,92 @@ static void test_jacobian_scatter(void)
 
 /* ---- the closure x^2 = a, x >= 0 ----------------------------------------------------------- */
 
-static int sq_norm(const double **arg, double **res, int *iw, double *w, int mem)
+/* g = x^2 - a, dg/dx = 2 x, assembly-mode signature x, dg/da = -1 */
+static int sq_system(const double **arg, double **res, int *iw, double *w, int mem)
 {
     (void)iw; (void)w; (void)mem;
-    res[0][0] = fabs(arg[0][0] * arg[0][0] - arg[1][0]);
-    return 0;
-}
-
-static int sq_step(const double **arg, double **res, int *iw, double *w, int mem)
-{
-    double x = arg[0][0], g = x * x - arg[1][0], j = 2.0 * x, d = *arg[2];
-    (void)iw; (void)w; (void)mem;
-    res[0][0] = x - j * g / (j * j + d * (j * j > 1.0 ? j * j : 1.0));
-    return 0;
-}
-
-static int sq_mode(const double **arg, double **res, int *iw, double *w, int mem)
-{
-    (void)iw; (void)w; (void)mem;
-    res[0][0] = arg[0][0];
+    res[0][0] = arg[0][0] * arg[0][0] - arg[1][0];
+    res[1][0] = 2.0 * arg[0][0];
+    res[2][0] = arg[0][0];
+    res[3][0] = -1.0;
     return 0;
 }
 
 static const double sq_lower[1] = { 0.0 }, sq_upper[1] = { 10.0 };
 static const double sq_fallback_x[1] = { 1.0 }, sq_fallback_f[1] = { 1.0 };
 static const tgrt_closure_t square = {
-    sq_norm, sq_step, sq_mode, 1, 1, 1, sq_lower, sq_upper, sq_fallback_x, sq_fallback_f, 0,
-    1e-12, 60
+    sq_system, 1, 1, 1, 1, sq_lower, sq_upper, sq_fallback_x, sq_fallback_f, 0, 1e-12, 60
 };
 
 static void test_closure(void)
 {
-    double a = 4.0, warm = 1.5, x = 0.0, previous = 2.25, minus = -1.0;
-    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_OK, "closure solves");
+    double a = 4.0, warm = 1.5, x = 0.0, previous = 2.25, minus = -1.0, sign = 0.0, slope = 0.0;
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x, &sign, &slope) == TGRT_OK,
+          "closure solves");
     check(fabs(x - 2.0) < 1e-12, "closure solution");
+    check(sign == 1.0, "closure solution's assembly-mode sign");
+    check(fabs(slope - 0.25) < 1e-12, "closure solution's slope dx/da = 1 / (2 x)");
     /* a warm start in the other assembly mode (outside the limits) falls back to the build
      * state's mode */
-    check(tgrt_closure_solve(&square, &a, &minus, 0, &x) == TGRT_OK, "closure falls back");
+    check(tgrt_closure_solve(&square, &a, &minus, 0, &x, 0, 0) == TGRT_OK, "closure falls back");
     check(fabs(x - 2.0) < 1e-12, "fallback solution");
     a = -1.0;
-    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_ERR_NO_CLOSURE,
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x, 0, 0) == TGRT_ERR_NO_CLOSURE,
           "no closure");
     /* continuation: a large change from previous is followed in sub-steps */
     a = 81.0;
     warm = 1.0;
     previous = 1.0;
-    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x) == TGRT_OK && fabs(x - 9.0) < 1e-12,
+    check(tgrt_closure_solve(&square, &a, &warm, &previous, &x, 0, 0) == TGRT_OK && fabs(x - 9.0) < 1e-12,
           "closure follows a large change");
     /* out aliasing the input */
     x = 16.0;
-    check(tgrt_closure_solve(&square, &x, &warm, 0, &x) == TGRT_OK && fabs(x - 4.0) < 1e-12,
+    check(tgrt_closure_solve(&square, &x, &warm, 0, &x, 0, 0) == TGRT_OK && fabs(x - 4.0) < 1e-12,
           "closure output may alias its input");
+}
+
+/* a one-coordinate chain closed by x^2 = q: its closure state is x, x's sign, dx/dq */
+static const int rod_index[1] = { 0 };
+static const tgrt_closure_use_t rod_closures[1] = { { &square, 0, 0, rod_index, 0, 0, 0, 0 } };
+static const double rod_initial_vc[1] = { 1.0 }, rod_initial_q[1] = { 1.0 };
+static const double rod_lower[1] = { 0.0 }, rod_upper[1] = { 100.0 };
+static const tgrt_chain_t rod = {
+    1, 1, rod_index, 1, 1, rod_lower, rod_upper, 1, 1, 1, 1, rod_closures, rod_initial_vc,
+    rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0
+};
+
+static void test_tracking(void)
+{
+    double track_q[1] = { 4.0 }, track_vc[1] = { 2.0 }, track_mode[1] = { 1.0 };
+    double track_slope[1] = { 0.25 }, q = 4.41, state[3] = { 0.0, 0.0, 0.0 };
+    double warm[3] = { 2.1, 1.0, 0.0 }, previous = 4.41;
+    int solved[1] = { TGRT_TRACK_SLOPED };
+    tgrt_track_t track;
+    track.q = track_q;
+    track.vc = track_vc;
+    track.mode = track_mode;
+    track.slope = track_slope;
+    track.solved = solved;
+    /* predicted 2 + 0.25 * 0.41, then Newton to the tolerance */
+    check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
+          fabs(state[0] - 2.1) < 1e-12 && state[1] == 1.0 &&
+          fabs(state[2] - 1.0 / 4.2) < 1e-12, "closure state from the track's prediction");
+    tgrt_chain_record(&rod, &q, state, 1, &track);
+    check(track_q[0] == 4.41 && track_vc[0] == state[0] && track_mode[0] == 1.0 &&
+          track_slope[0] == state[2] && solved[0] == TGRT_TRACK_SLOPED, "closure state recorded");
+    /* at the tracked state the prediction is the state itself: it solves to itself */
+    check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
+          state[0] == track_vc[0], "a tracked state solves to itself");
+    tgrt_chain_record(&rod, &q, state, 0, &track);
+    check(solved[0] == TGRT_TRACK_SOLVED, "a closure state without slopes records none");
+    q = 4.0;
+    check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
+          fabs(state[0] - 2.0) < 1e-12, "a track without slopes warm-starts from its state");
+    check(tgrt_chain_closures(&rod, &q, warm, &previous, 0, state) == TGRT_OK &&
+          fabs(state[0] - 2.0) < 1e-12 && state[1] == 1.0, "closure state from a closure state");
+    solved[0] = TGRT_TRACK_UNSOLVED;
+    check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
+          fabs(state[0] - 2.0) < 1e-12, "an unsolved track starts from the generation state");
 }
 
 static void test_halton(void)
@@ -263,6 +298,7 @@ int main(void)
     test_step_forms_agree();
     test_jacobian_scatter();
     test_closure();
+    test_tracking();
     test_halton();
     printf("%s\n", failures ? "runtime tests FAILED" : "runtime tests passed");
     return failures ? 1 : 0;

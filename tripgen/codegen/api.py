@@ -64,6 +64,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
     virtual = robot.get_virtual_state()
     functions = []
     group_specs, vc_offsets, offset, number = [], {}, 0, 0
+    mode_offsets, mode_offset, slope_offsets, slope_offset = {}, 0, {}, 0
     for g in kernels.groups:
         if g.kind not in ("closure", "mapped"):
             continue
@@ -71,6 +72,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         if g.kind == "closure":
             fset = kernels.closure_functions(g, kernel_name)
             vc_offsets[g.get_name()] = offset
+            mode_offsets[g.get_name()] = mode_offset
+            slope_offsets[g.get_name()] = slope_offset
         else:
             fset = kernels.mapping_functions(g, kernel_name)
         group_specs.append(ir.GroupSpec(
@@ -83,35 +86,47 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             initial_a=tuple(float(actuated[n]) for n in g.actuated_names),
             initial_v=tuple(float(virtual[t][k]) for t, k in g.virtual_keys),
             tolerance=_closure_tolerance(g, real), max_iterations=_closure_iterations(g),
-            mode_v=_mode_size(fset.get("mode_v")), mode_a=_mode_size(fset.get("mode_a")),
+            mode_v=_signature_size(g, "virtual"), mode_a=_signature_size(g, "actuated"),
+            equations=_equations(g),
             kernels=_kernel_specs(fset, functions),
             a_lower=tuple(ir.bound(g.actuated_limits[n][0]) for n in g.actuated_names),
             a_upper=tuple(ir.bound(g.actuated_limits[n][1]) for n in g.actuated_names),
             v_lower=tuple(ir.bound(robot.virtual_limits[vk][0]) for vk in g.virtual_keys),
             v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys),
             fallback_a=_fallback(g, "actuated"), fallback_v=_fallback(g, "virtual"),
-            number=number if g.kind == "closure" else -1))
+            number=number if g.kind == "closure" else -1,
+            mode_start=mode_offsets.get(g.get_name(), -1),
+            slope_start=slope_offsets.get(g.get_name(), -1)))
         if g.kind == "closure":
             offset += len(g.virtual_keys)
+            mode_offset += _signature_size(g, "virtual")
+            slope_offset += _slope_size(g)
             number += 1
+    signatures = {g.name: g.mode_v for g in group_specs}
     ee_specs = []
     for ee, frame in zip(endeffectors, frames):
         fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
         problem = kernels.problems[ee]
-        closures = tuple(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index),
-                                       vc_offsets[g.get_name()])
-                         for g, start, a_index in kernels.closure_layout(ee))
+        closures, nmode, nslope = [], 0, 0
+        for g, start, a_index in kernels.closure_layout(ee):
+            closures.append(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index),
+                                          vc_offsets[g.get_name()], nmode,
+                                          mode_offsets[g.get_name()], nslope,
+                                          slope_offsets[g.get_name()]))
+            nmode += signatures[g.get_name()]
+            nslope += _slope_size(g)
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
             position_only_default=len(problem.names) < 6, has_project="project" in fset,
             kernels=_kernel_specs(fset, functions),
-            nvc=int(problem.vc.numel()), closures=closures,
+            nvc=int(problem.vc.numel()), nmode=nmode, nslope=nslope, closures=tuple(closures),
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
             initial_q=tuple(float(actuated[n]) for n in problem.names),
             mapped=problem.mapped,
             contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names))),
-            check_all=problem.mapped or bool(problem.quaternions)))
+            explicit_mappings=problem.explicit_mappings,
+            check_all=problem.explicit_mappings or bool(problem.quaternions)))
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model_label(model),
@@ -123,7 +138,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         endeffectors=tuple(ee_specs),
         defaults=tuple(IK_DEFAULTS[real].items()),
         virtual_names=tuple(f"{t}.{k}" for t, k in kernels.virtual_keys),
-        nvc=offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
+        nvc=offset, nmode=mode_offset, nslope=slope_offset, initial_q=tuple(float(actuated[n]) for n in kernels.names),
         groups=tuple(group_specs), robot_kernels=robot_kernels,
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
@@ -142,9 +157,10 @@ def _runtime_bounds(ee_specs, group_specs, nq, functions):
     """The runtime's array bounds for this robot (its arrays live on the stack)."""
     closures = [g for g in group_specs if g.kind == "closure"]
     return (("MAX_N", max(len(e.indices) for e in ee_specs)), ("MAX_NQ", nq),
-            ("MAX_VC", max(e.nvc for e in ee_specs)),
+            ("MAX_VC", max(e.nvc + e.nmode + e.nslope for e in ee_specs)),
             ("MAX_CLOSURE", max([max(len(g.q_index), len(g.v_index)) for g in closures],
                                 default=0)),
+            ("MAX_EQUATIONS", max([g.equations for g in closures], default=0)),
             ("MAX_MODE", max([max(g.mode_v, g.mode_a) for g in closures], default=0)),
             ("MAX_W", max(f.sz_w() for f in functions)),
             ("MAX_IW", max(f.sz_iw() for f in functions)))
@@ -168,8 +184,16 @@ def _fallback(group, side):
         tuple(float(v) for v in group.closure.initial[side])
 
 
-def _mode_size(function):
-    return 0 if function is None else int(function.numel_out(0))
+def _signature_size(group, unknown):
+    return group.closure.signature_size(unknown) if group.kind == "closure" else 0
+
+
+def _slope_size(group):
+    return len(group.virtual_keys) * len(group.actuated_names) if group.kind == "closure" else 0
+
+
+def _equations(group):
+    return group.closure.expression.numel() if group.kind == "closure" else 0
 
 
 def _closure_tolerance(group, real):

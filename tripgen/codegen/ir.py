@@ -30,6 +30,10 @@ class ClosureUse:
     vc_start: int                  # its first virtual coordinate in the end effector's vc
     a_index: Tuple[int, ...]       # its actuated coordinates in the end effector's q
     robot_vc_start: int = 0        # its first virtual coordinate in the robot's vc
+    mode_start: int = 0            # its assembly-mode signs in the chain's closure state (after vc)
+    robot_mode_start: int = 0      # ... and in the tracking state's signs
+    slope_start: int = 0           # its d vc / d a in the chain's closure state (after the signs)
+    robot_slope_start: int = 0     # ... and in the tracking state's
 
 
 @dataclass(frozen=True)
@@ -49,6 +53,7 @@ class GroupSpec:
     max_iterations: int            # closure groups: Gauss-Newton bound per solve
     mode_v: int                    # closure groups: size of the assembly-mode signature (0: none)
     mode_a: int
+    equations: int                 # closure groups: residuals of the closure equation (else 0)
     kernels: Tuple[KernelSpec, ...]
     a_lower: Tuple[Optional[float], ...] = ()   # limits of each side (None: unbounded)
     a_upper: Tuple[Optional[float], ...] = ()
@@ -57,6 +62,8 @@ class GroupSpec:
     fallback_a: Tuple[float, ...] = ()  # closure groups: the state the group was built in
     fallback_v: Tuple[float, ...] = ()
     number: int = -1               # closure groups: position among the robot's closure groups
+    mode_start: int = -1           # closure groups: first of its signs in the tracking state
+    slope_start: int = -1          # closure groups: first of its d v / d a in the tracking state
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -73,12 +80,15 @@ class EndEffectorSpec:
     has_project: bool
     kernels: Tuple[KernelSpec, ...]
     nvc: int = 0                   # virtual coordinates of its closure groups
+    nmode: int = 0                 # their assembly-mode signs (kept after vc in the closure state)
+    nslope: int = 0                # their d vc / d a (kept after the signs)
     closures: Tuple[ClosureUse, ...] = ()
     initial_vc: Tuple[float, ...] = ()
     initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
     mapped: bool = False           # a mapping or closure on its chain (NaN means: cannot close)
     contiguous: bool = False       # its coordinates are all of q, in order
     check_all: bool = False        # NaN may be anywhere in a result (mappings, quaternions)
+    explicit_mappings: bool = False   # a mapped group on its chain (NaN: outside its domain)
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -99,6 +109,8 @@ class GenSpec:
     defaults: Tuple[Tuple[str, float], ...]
     virtual_names: Tuple[str, ...] = ()
     nvc: int = 0
+    nmode: int = 0                 # assembly-mode signs of the closure groups' virtual sides
+    nslope: int = 0                # entries of their d v / d a (tracking predictions)
     initial_q: Tuple[float, ...] = ()
     groups: Tuple[GroupSpec, ...] = ()
     robot_kernels: Tuple[KernelSpec, ...] = ()

@@ -119,7 +119,7 @@ class Names:
         return f"{self.prefix}_k_{kind}_{self.endeffectors[ee]}"
 
     def group_kernel(self, kind, group):
-        """Name of a group's kernel, e.g. ``p_kg_clstep_v_closed_chain``."""
+        """Name of a group's kernel, e.g. ``p_kg_clsystem_v_closed_chain``."""
         return f"{self.prefix}_kg_{kind}_{self.groups[group]}"
 
     def robot_kernel(self, kind):

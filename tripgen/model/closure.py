@@ -26,47 +26,40 @@ import numpy as np
 
 from ..constants import CLOSURE_SOLVE, LIMIT_SLACK
 from ..errors import ClosureError, ModelError
+from ..linalg import damped_gauss_newton_candidate, norm_2
 
 
-def gauss_newton(norm, step, x0, tolerance, max_iterations):
-    """Damped Gauss–Newton (Levenberg–Marquardt) on ``r(x) = 0`` from ``x0``.
+def gauss_newton(evaluate, x0, tolerance, max_iterations):
+    """Damped Gauss–Newton (Levenberg–Marquardt) on ``g(x) = 0`` from ``x0``.
 
-    ``norm(x)`` is ``|r(x)|``; ``step(x, damping)`` the damped step's candidate (see
-    :func:`damped_gauss_newton_step`).  Returns ``(x, residual_norm, iterations)``.  The damping
+    ``evaluate(x)`` is ``(|g|, g, ∂g/∂x column-major, signature)`` at ``x``: one kernel call per
+    iterate gives the residual, the step (:func:`tripgen.linalg.damped_gauss_newton_candidate`)
+    and the assembly-mode signature.  Returns ``(x, evaluation at x, iterations)``.  The damping
     grows when a step does not reduce the residual and shrinks when it does, so the iteration is
-    bounded and never divides by zero.  Once the residual is within ``tolerance`` up to two more
-    steps polish it (Newton converges quadratically there), so the solution is accurate to
-    rounding, not just to the tolerance.  The generated C runs the same loop on the same kernels.
+    bounded and never divides by zero.  Once the residual is within ``tolerance`` up to
+    ``polish`` more steps polish it (Newton converges quadratically there), so the solution is
+    accurate to rounding, not just to the tolerance.  The C runtime (``tgrt_closure.c``) runs the
+    same loop operation for operation.
     """
-    x = np.array(x0, dtype=float)
-    value = norm(x)
+    x = [float(v) for v in x0]
+    at = evaluate(x)
     damping = CLOSURE_SOLVE["damping_start"]
     polish = CLOSURE_SOLVE["polish"]
     for iteration in range(1, max_iterations + 1):
-        if value <= tolerance:
-            if polish == 0 or value == 0.0:
-                return x, value, iteration - 1
+        if at[0] <= tolerance:
+            if polish == 0 or at[0] == 0.0:
+                return x, at, iteration - 1
             polish -= 1
-        candidate = step(x, damping)
-        value_new = norm(candidate)
-        if math.isfinite(value_new) and value_new < value:
-            x, value = candidate, value_new
+        candidate = damped_gauss_newton_candidate(x, at[1], at[2], damping)
+        new = None if candidate is None else evaluate(candidate)
+        if new is not None and math.isfinite(new[0]) and new[0] < at[0]:
+            x, at = candidate, new
             damping = max(damping * CLOSURE_SOLVE["damping_down"], CLOSURE_SOLVE["damping_min"])
-        elif value <= tolerance:
-            return x, value, iteration
+        elif at[0] <= tolerance:
+            return x, at, iteration
         else:
             damping = min(damping * CLOSURE_SOLVE["damping_up"], CLOSURE_SOLVE["damping_max"])
-    return x, value, max_iterations
-
-
-def damped_gauss_newton_step(g, x, damping):
-    """SX candidate ``x − (JᵀJ + damping·s·I)⁻¹ Jᵀ g`` with ``J = ∂g/∂x`` and
-    ``s = max(1, max diag JᵀJ)`` (so the damping is relative to the problem's scale)."""
-    jac = casadi.jacobian(g, x)
-    jtj = casadi.mtimes(jac.T, jac)
-    scale = casadi.fmax(1.0, casadi.mmax(casadi.fabs(casadi.diag(jtj))))
-    return x - casadi.solve(jtj + damping * scale * casadi.SX.eye(x.numel()),
-                            casadi.mtimes(jac.T, g))
+    return x, at, max_iterations
 
 
 class ClosureEquation:
@@ -129,18 +122,18 @@ class ClosureEquation:
                         for i, side in enumerate(("virtual", "actuated"))}
         bound.symbols = (v, a)
         bound.expression = g
-        damping = casadi.SX.sym("damping")
+        # per unknown side one kernel: (x, fixed) -> g, dg/dx (dense, column-major), the
+        # assembly-mode signature (empty where the mode is not defined) and dg/dfixed (the C's
+        # tracking solves predict the next solution with it)
         bound.kernels = {}
         for unknown, x, fixed, x0, f0 in (("virtual", v, a, initial[0], initial[1]),
                                           ("actuated", a, v, initial[1], initial[0])):
             mode = _assembly_mode(g, x, fixed, x0, f0)
-            bound.kernels[unknown] = {
-                "norm": casadi.Function(f"norm_{unknown}", [x, fixed], [casadi.norm_2(g)]),
-                "step": casadi.Function(f"step_{unknown}", [x, fixed, damping],
-                                        [damped_gauss_newton_step(g, x, damping)]),
-                "mode": None if mode is None else
-                casadi.Function(f"mode_{unknown}", [x, fixed], [mode]),
-            }
+            bound.kernels[unknown] = casadi.Function(
+                f"system_{unknown}", [x, fixed],
+                [g, casadi.densify(casadi.jacobian(g, x)),
+                 casadi.SX(0, 1) if mode is None else mode,
+                 casadi.densify(casadi.jacobian(g, fixed))], {"cse": True})
         bound._derivatives = casadi.Function("closure_d", [v, a], [casadi.jacobian(g, v),
                                                                   casadi.jacobian(g, a)])
         return bound
@@ -151,9 +144,21 @@ class ClosureEquation:
         self.bounds = {"virtual": tuple(np.array(b, dtype=float) for b in virtual_bounds),
                        "actuated": tuple(np.array(b, dtype=float) for b in actuated_bounds)}
 
+    def signature_size(self, unknown):
+        """Entries of the assembly-mode signature when solving for ``unknown`` (0: none)."""
+        return self.kernels[unknown].size1_out(2)
+
+    def _evaluate(self, unknown, x, fixed):
+        """``(|g|, g, ∂g/∂x column-major, signature)`` at ``(x, fixed)``, as lists."""
+        g, jac, signature, _ = self.kernels[unknown](x, fixed)
+        g = [float(v) for v in np.array(g, dtype=float).ravel()]
+        return (norm_2(g), g, [float(v) for v in np.array(jac, dtype=float).ravel(order="F")],
+                np.array(signature, dtype=float).ravel())
+
     def _within_bounds(self, unknown, x, fixed):
         """``x`` clamped into the limits if it is inside them up to the slack and still closes
         the chain there, else None."""
+        x = np.array(x, dtype=float)
         lower, upper = self.bounds[unknown]
         slack = LIMIT_SLACK["double"]
         if np.any(x < lower - slack * (1.0 + np.abs(lower))) or \
@@ -162,22 +167,20 @@ class ClosureEquation:
         if np.all((x >= lower) & (x <= upper)):
             return x
         x = np.clip(x, lower, upper)
-        return x if float(self.kernels[unknown]["norm"](x, fixed)) <= self.tolerance else None
+        return x if self._evaluate(unknown, x, fixed)[0] <= self.tolerance else None
 
     def _mode(self, unknown, x, fixed):
         """The assembly-mode signs at ``(x, fixed)`` (None where the mode is not defined)."""
-        mode = self.kernels[unknown]["mode"]
-        return None if mode is None else np.sign(np.array(mode(x, fixed), dtype=float).ravel())
+        if self.signature_size(unknown) == 0:
+            return None
+        return np.sign(self._evaluate(unknown, x, fixed)[3])
 
     def _newton(self, unknown, warm, fixed, mode):
-        kernels = self.kernels[unknown]
-        x, value, _ = gauss_newton(lambda x: float(kernels["norm"](x, fixed)),
-                                   lambda x, d: np.array(kernels["step"](x, fixed, d),
-                                                         dtype=float).ravel(),
-                                   warm, self.tolerance, self.max_iterations)
-        ok = value <= self.tolerance and np.all(np.isfinite(x)) and \
-            (mode is None or _same_mode(mode, self._mode(unknown, x, fixed)))
-        return (self._within_bounds(unknown, x, fixed) if ok else None), value
+        x, at, _ = gauss_newton(lambda x: self._evaluate(unknown, x, fixed), warm,
+                                self.tolerance, self.max_iterations)
+        ok = at[0] <= self.tolerance and np.all(np.isfinite(x)) and \
+            (mode is None or _same_mode(mode, np.sign(at[3])))
+        return (self._within_bounds(unknown, x, fixed) if ok else None), at[0]
 
     def _follow(self, unknown, warm, fixed, previous_fixed):
         """Solve from ``warm``, then by continuation from ``previous_fixed`` (if given)."""

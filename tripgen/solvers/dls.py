@@ -21,6 +21,8 @@ import math
 
 import numpy as np
 
+from ..linalg import cholesky_solve
+
 
 def residuals(error, weights):
     """(position error, orientation error) over the axes of non-zero weight, and ``|W·err|``."""
@@ -33,35 +35,6 @@ def residuals(error, weights):
     for i in range(6):
         e += (weights[i] * error[i]) * (weights[i] * error[i])
     return math.sqrt(p), math.sqrt(o), math.sqrt(e)
-
-
-def cholesky_solve(a, b, k):
-    """Solve ``a x = b`` in place (lists; ``a`` row-major k×k, overwritten by its factor);
-    False if ``a`` is not numerically positive definite."""
-    for j in range(k):
-        d = a[j * k + j]
-        for l in range(j):
-            d -= a[j * k + l] * a[j * k + l]
-        if not d > 0.0 or not math.isfinite(d):
-            return False
-        d = math.sqrt(d)
-        a[j * k + j] = d
-        for i in range(j + 1, k):
-            s = a[i * k + j]
-            for l in range(j):
-                s -= a[i * k + l] * a[j * k + l]
-            a[i * k + j] = s / d
-    for i in range(k):
-        s = b[i]
-        for l in range(i):
-            s -= a[i * k + l] * b[l]
-        b[i] = s / a[i * k + i]
-    for i in range(k - 1, -1, -1):
-        s = b[i]
-        for l in range(i + 1, k):
-            s -= a[l * k + i] * b[l]
-        b[i] = s / a[i * k + i]
-    return True
 
 
 def damped_step(q, error, jac, weights, lower, upper, damping_min):

@@ -69,13 +69,11 @@ class KernelSet:
         return result
 
     def closure_functions(self, group, kernel_name):
-        """The Gauss–Newton kernels of one closure group, both directions."""
-        result = {}
-        for direction, short in (("virtual", "v"), ("actuated", "a")):
-            for kind, function in group.closure.kernels[direction].items():
-                if function is not None:
-                    result[f"{kind}_{short}"] = _renamed(function, kernel_name(f"cl{kind}_{short}"))
-        return result
+        """The Gauss–Newton kernel of one closure group in each direction: ``(x, fixed)`` → the
+        residual, its Jacobian in x and the assembly-mode signature."""
+        return {f"system_{short}": _renamed(group.closure.kernels[direction],
+                                            kernel_name(f"clsystem_{short}"))
+                for direction, short in (("virtual", "v"), ("actuated", "a"))}
 
     def mapping_functions(self, group, kernel_name):
         """The traced mappings of one mapped group: ``a2v`` and ``v2a``."""
@@ -140,8 +138,9 @@ def _function(name, inputs, outputs):
 
 
 def _renamed(function, name):
+    """The model's Function under its C name, its common subexpressions shared."""
     inputs = function.sx_in()
-    return casadi.Function(name, inputs, function.call(inputs))
+    return casadi.Function(name, inputs, function.call(inputs), {"cse": True})
 
 
 __all__ = ["KernelSet"]

@@ -103,6 +103,9 @@ class IKFunctions:
         groups = self.groups = self._groups_on_chain()
         # a mapping or closure on the chain: a NaN pose means the mechanism cannot take q
         self.mapped = any(g.kind in ("closure", "mapped") for g in groups)
+        # an explicit mapping may be NaN anywhere (outside its domain); a closure's solution is
+        # finite, so its pose is a product of rotations and only a translation can overflow
+        self.explicit_mappings = any(g.kind == "mapped" for g in groups)
         if coordinates == "virtual":
             self._build_virtual(groups)
         else:
