@@ -3,7 +3,6 @@ aliased buffers, in the Python reference and in the generated C alike."""
 import math
 import os
 
-import casadi
 import numpy as np
 import pytest
 
@@ -12,7 +11,7 @@ from tripgen.codegen.api import build_spec
 from tripgen.constants import RIGID_TOLERANCE, Status
 from tripgen.errors import ClosureError, ModelError
 from tripgen.robots import triped_leg, ur5
-from tripgen.symbolic.ik import rotation_vector
+from tripgen.solvers.dls import pose_error
 from tripgen.utility import Rotation
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -51,20 +50,38 @@ def true_orientation_error(target, pose):
 
 
 # --- 1. half turns ------------------------------------------------------------------------------
+def rotation_vector(matrix):
+    """The IK's orientation error of the identity pose from a target with rotation ``matrix``."""
+    target = np.eye(4)
+    target[:3, :3] = matrix
+    return np.array(pose_error(list(np.eye(4).ravel(order="F")), list(target.ravel(order="F")))[3:])
+
+
 def test_rotation_vector_is_exact_up_to_a_half_turn():
-    matrix = casadi.SX.sym("R", 3, 3)
-    function = casadi.Function("rv", [matrix], [rotation_vector(matrix)])
     rng = np.random.default_rng(3)
     for angle in [math.pi, math.pi - 1e-12, math.pi - 1e-7, 3.0, math.pi / 2, 1.0, 1e-9, 0.0]:
         for _ in range(20):
             axis = rng.normal(size=3)
             axis /= np.linalg.norm(axis)
-            rv = np.array(function(Rotation.from_rotvec(angle * axis).as_matrix())).ravel()
+            rv = rotation_vector(Rotation.from_rotvec(angle * axis).as_matrix())
             assert abs(np.linalg.norm(rv) - angle) < 1e-9
             np.testing.assert_allclose(Rotation.from_rotvec(rv).as_matrix(),
                                        Rotation.from_rotvec(angle * axis).as_matrix(), atol=1e-9)
     for flip in (np.diag([-1.0, -1, 1]), np.diag([1.0, -1, -1]), np.diag([-1.0, 1, -1])):
-        assert abs(np.linalg.norm(np.array(function(flip)).ravel()) - math.pi) < 1e-12
+        assert abs(np.linalg.norm(rotation_vector(flip)) - math.pi) < 1e-12
+
+
+def test_pose_error_is_the_position_difference_and_the_rotation_vector():
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        pose, target = np.eye(4), np.eye(4)
+        pose[:3, :3] = Rotation.from_rotvec(rng.normal(size=3)).as_matrix()
+        target[:3, :3] = Rotation.from_rotvec(rng.normal(size=3)).as_matrix()
+        pose[:3, 3], target[:3, 3] = rng.normal(size=3), rng.normal(size=3)
+        error = pose_error(list(pose.ravel(order="F")), list(target.ravel(order="F")))
+        np.testing.assert_allclose(error[:3], target[:3, 3] - pose[:3, 3], atol=1e-15)
+        np.testing.assert_allclose(
+            error[3:], Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T).as_rotvec(), atol=1e-9)
 
 
 @pytest.mark.parametrize("flip", [HALF_TURN_Z, np.diag([1.0, -1, -1, 1]), np.diag([-1.0, 1, -1, 1])])

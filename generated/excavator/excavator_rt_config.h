@@ -11,6 +11,7 @@
 typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_R(x) x
 #define EXCAVATOR_RT_SQRT sqrt
+#define EXCAVATOR_RT_ATAN2 atan2
 #define EXCAVATOR_RT_HUGE HUGE_VAL
 #define EXCAVATOR_RT_FAST_TRIG 0
 
@@ -20,7 +21,7 @@ typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_MAX_CLOSURE 0
 #define EXCAVATOR_RT_MAX_EQUATIONS 0
 #define EXCAVATOR_RT_MAX_MODE 0
-#define EXCAVATOR_RT_MAX_W 31
+#define EXCAVATOR_RT_MAX_W 18
 #define EXCAVATOR_RT_MAX_IW 0
 
 #define EXCAVATOR_RT_OK EXCAVATOR_OK

@@ -11,6 +11,7 @@
 typedef excavator_closure_real_t excavator_closure_rt_real_t;
 #define EXCAVATOR_CLOSURE_RT_R(x) x
 #define EXCAVATOR_CLOSURE_RT_SQRT sqrt
+#define EXCAVATOR_CLOSURE_RT_ATAN2 atan2
 #define EXCAVATOR_CLOSURE_RT_HUGE HUGE_VAL
 #define EXCAVATOR_CLOSURE_RT_FAST_TRIG 0
 
@@ -20,7 +21,7 @@ typedef excavator_closure_real_t excavator_closure_rt_real_t;
 #define EXCAVATOR_CLOSURE_RT_MAX_CLOSURE 1
 #define EXCAVATOR_CLOSURE_RT_MAX_EQUATIONS 1
 #define EXCAVATOR_CLOSURE_RT_MAX_MODE 1
-#define EXCAVATOR_CLOSURE_RT_MAX_W 31
+#define EXCAVATOR_CLOSURE_RT_MAX_W 15
 #define EXCAVATOR_CLOSURE_RT_MAX_IW 0
 
 #define EXCAVATOR_CLOSURE_RT_OK EXCAVATOR_CLOSURE_OK

@@ -11,6 +11,7 @@
 typedef panda_real_t panda_rt_real_t;
 #define PANDA_RT_R(x) x
 #define PANDA_RT_SQRT sqrt
+#define PANDA_RT_ATAN2 atan2
 #define PANDA_RT_HUGE HUGE_VAL
 #define PANDA_RT_FAST_TRIG 0
 

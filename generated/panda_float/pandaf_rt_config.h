@@ -11,6 +11,7 @@
 typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_R(x) x##f
 #define PANDAF_RT_SQRT sqrtf
+#define PANDAF_RT_ATAN2 pandaf_rt_atan2
 #define PANDAF_RT_HUGE HUGE_VALF
 #define PANDAF_RT_FAST_TRIG 1  /* the kernels call pandaf_rt_sin and _cos (pandaf_rt_math.c) */
 

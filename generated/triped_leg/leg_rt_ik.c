@@ -293,6 +293,63 @@ static void leg_rt_limits(const leg_rt_chain_t *c, leg_rt_real_t *lower, leg_rt_
     }
 }
 
+/* The IK's error of pose from target (both 4x4 column-major): p_target - p, then the rotation
+ * vector of R_target R^T, exact for every angle in [0, pi]. Up to pi/2 its axis comes from the
+ * skew part sin(angle) n. Beyond, that part vanishes again towards pi (a half turn would read as
+ * no error), so the axis comes from the symmetric part (R + R^T)/2 - cos(angle) I =
+ * (1 - cos(angle)) n n^T, pivoting on its largest diagonal entry; the skew part only picks the
+ * sign. tripgen.solvers.dls.pose_error computes it operation for operation the same way. */
+static void leg_rt_pose_error(const leg_rt_real_t pose[16], const leg_rt_real_t target[16],
+                            leg_rt_real_t err[6])
+{
+    leg_rt_real_t m[9], v[3], diagonal[3], axis[3], s, c, angle, d;
+    int i, j, k;
+    for (i = 0; i < 3; ++i) {   /* m = R_target R^T, row-major */
+        err[i] = target[12 + i] - pose[12 + i];
+        for (j = 0; j < 3; ++j) {
+            s = LEG_RT_R(0.0);
+            for (k = 0; k < 3; ++k) {
+                s += target[4 * k + i] * pose[4 * k + j];
+            }
+            m[3 * i + j] = s;
+        }
+    }
+    v[0] = LEG_RT_R(0.5) * (m[7] - m[5]);
+    v[1] = LEG_RT_R(0.5) * (m[2] - m[6]);
+    v[2] = LEG_RT_R(0.5) * (m[3] - m[1]);
+    s = LEG_RT_SQRT(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    c = LEG_RT_R(0.5) * (m[0] + m[4] + m[8] - LEG_RT_R(1.0));
+    angle = LEG_RT_ATAN2(s, c);
+    if (c > LEG_RT_R(0.0)) {
+        /* near 0 the factor angle / sin(angle) tends to 1 */
+        d = s > LEG_RT_R(1e-12) ? angle / s : LEG_RT_R(1.0);
+        for (i = 0; i < 3; ++i) {
+            err[3 + i] = d * v[i];
+        }
+        return;
+    }
+    /* the column k of B = (1 - c) n n^T is (1 - c) n_k n and B_kk = (1 - c) n_k^2, so
+     * n = B[:, k] / sqrt((1 - c) B_kk) for the pivot k of largest B_kk (>= (1 - c) / 3) */
+    for (i = 0; i < 3; ++i) {
+        diagonal[i] = m[4 * i] - c;
+    }
+    k = diagonal[0] >= diagonal[1] && diagonal[0] >= diagonal[2] ? 0
+        : (diagonal[1] >= diagonal[2] ? 1 : 2);
+    d = (LEG_RT_R(1.0) - c) * diagonal[k];
+    d = LEG_RT_SQRT(d > LEG_RT_R(1e-12) ? d : LEG_RT_R(1e-12));
+    for (i = 0; i < 3; ++i) {
+        axis[i] = (i == k ? diagonal[i] : LEG_RT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
+    }
+    if (v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2] < LEG_RT_R(0.0)) {
+        for (i = 0; i < 3; ++i) {
+            axis[i] = -axis[i];
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        err[3 + i] = angle * axis[i];
+    }
+}
+
 /* The pose error err (6) and the Jacobian (6 x n) at the chain-local q with solved closures vc,
  * and the residuals there. With no weight on orientation only the position error is needed,
  * and the orientation error (not computed) counts as 0. */
@@ -303,12 +360,7 @@ static void leg_rt_terms(const leg_rt_chain_t *c, const leg_rt_ik_kernels_t *ker
     leg_rt_real_t pose[16];
     leg_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
     if (w[3] > LEG_RT_R(0.0) || w[4] > LEG_RT_R(0.0) || w[5] > LEG_RT_R(0.0)) {
-        const leg_rt_real_t *arg[2];
-        leg_rt_real_t *res[1];
-        arg[0] = pose;
-        arg[1] = target;
-        res[0] = err;
-        leg_rt_call(kernels->pose_error, arg, res);
+        leg_rt_pose_error(pose, target, err);
     } else {
         int r;
         for (r = 0; r < 3; ++r) {

@@ -11,6 +11,7 @@
 typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_R(x) x##f
 #define LEGF_RT_SQRT sqrtf
+#define LEGF_RT_ATAN2 legf_rt_atan2
 #define LEGF_RT_HUGE HUGE_VALF
 #define LEGF_RT_FAST_TRIG 1  /* the kernels call legf_rt_sin and _cos (legf_rt_math.c) */
 

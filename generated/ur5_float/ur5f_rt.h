@@ -96,7 +96,6 @@ struct ur5f_rt_chain {
 /* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
 typedef struct {
     ur5f_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], pose[16] */
-    ur5f_rt_eval_t pose_error;          /* (pose[16], target[16]) -> error[6] (the robot's one) */
     ur5f_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
 } ur5f_rt_ik_kernels_t;
 

@@ -11,6 +11,7 @@
 typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_R(x) x##f
 #define UR5F_RT_SQRT sqrtf
+#define UR5F_RT_ATAN2 ur5f_rt_atan2
 #define UR5F_RT_HUGE HUGE_VALF
 #define UR5F_RT_FAST_TRIG 1  /* the kernels call ur5f_rt_sin and _cos (ur5f_rt_math.c) */
 

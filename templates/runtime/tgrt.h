@@ -95,7 +95,6 @@ struct tgrt_chain {
 /* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
 typedef struct {
     tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], pose[16] */
-    tgrt_eval_t pose_error;          /* (pose[16], target[16]) -> error[6] (the robot's one) */
     tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
 } tgrt_ik_kernels_t;
 

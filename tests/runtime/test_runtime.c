@@ -62,27 +62,13 @@ static int arm_jacobian(const double **arg, double **res, int *iw, double *w, in
     return 0;
 }
 
-/* error = (p_target - p, rotation vector of R_target R^T), for poses and targets turned about z */
-static int arm_error(const double **arg, double **res, int *iw, double *w, int mem)
-{
-    const double *pose = arg[0], *t = arg[1];
-    (void)iw; (void)w; (void)mem;
-    res[0][0] = t[12] - pose[12];
-    res[0][1] = t[13] - pose[13];
-    res[0][2] = t[14] - pose[14];
-    res[0][3] = 0.0;
-    res[0][4] = 0.0;
-    res[0][5] = atan2(t[1] * pose[0] - t[0] * pose[1], t[0] * pose[0] + t[1] * pose[1]);
-    return 0;
-}
-
 static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
     2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
 };
-static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, arm_error, 0 };
+static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, 0 };
 
 static void target_at(double x, double y, double angle, double *t)
 {
@@ -173,6 +159,27 @@ static void test_step_forms_agree(void)
     check(fabs(res[2] - sqrt(pow(0.8 - (cos(0.3) + 0.5 * cos(1.2)), 2) +
                              pow(0.9 - (sin(0.3) + 0.5 * sin(1.2)), 2))) < 1e-12,
           "residuals of the step");
+}
+
+/* the runtime's pose error is exact up to half turns, about any axis */
+static void test_half_turn_errors(void)
+{
+    double q[2] = { 0.3, 0.9 }, pose[16], target[16], next[2], res[3], pi = 3.14159265358979323846;
+    int i;
+    tgrt_ik_settings_t s;
+    settings_default(&s, 0);
+    arm_pose(q, pose);
+    target_at(pose[12], pose[13], 1.2 + pi, target);   /* a half turn about z */
+    check(tgrt_ik_step(&arm, &arm_kernels, q, target, &s, next, res) == TGRT_OK &&
+          fabs(res[1] - pi) < 1e-12 && res[0] < 1e-15, "a half turn about z is an error of pi");
+    for (i = 0; i < 16; ++i) {   /* a half turn about the tool's x axis */
+        target[i] = (i >= 4 && i < 12) ? -pose[i] : pose[i];
+    }
+    check(tgrt_ik_step(&arm, &arm_kernels, q, target, &s, next, res) == TGRT_OK &&
+          fabs(res[1] - pi) < 1e-12, "a half turn about x is an error of pi");
+    target_at(pose[12], pose[13], 1.2 + 1e-9, target);
+    check(tgrt_ik_step(&arm, &arm_kernels, q, target, &s, next, res) == TGRT_OK &&
+          fabs(res[1] - 1e-9) < 1e-15, "a tiny turn is its angle");
 }
 
 static void test_jacobian_scatter(void)
@@ -295,6 +302,7 @@ int main(void)
 {
     test_arm_ik();
     test_arm_errors();
+    test_half_turn_errors();
     test_step_forms_agree();
     test_jacobian_scatter();
     test_closure();

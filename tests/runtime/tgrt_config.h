@@ -8,6 +8,7 @@
 typedef double tgrt_real_t;
 #define TGRT_R(x) x
 #define TGRT_SQRT sqrt
+#define TGRT_ATAN2 atan2
 #define TGRT_HUGE HUGE_VAL
 #define TGRT_FAST_TRIG 0
 

@@ -98,14 +98,60 @@ def damped_step(q, error, jac, weights, lower, upper, damping_min):
     return np.array(out)
 
 
+def pose_error(pose, target):
+    """The IK's error of ``pose`` from ``target`` (both 4×4 column-major, as 16-sequences): 6
+    floats, ``p_target − p`` then the rotation vector of ``R_target·Rᵀ``, exact for every angle
+    in [0, π].
+
+    Up to π/2 the axis comes from the skew part ``sin θ · n``.  Beyond, that part vanishes again
+    towards π (where ``sin θ ≈ 0`` would read as ``θ ≈ 0``: a half turn would look like no error),
+    so the axis comes from the symmetric part ``(R + Rᵀ)/2 − cos θ·I = (1 − cos θ)·n nᵀ``, pivoting
+    on its largest diagonal entry; the skew part only picks the sign (either is right at π).
+    The C runtime (``tgrt_ik.c``) computes it operation for operation the same way.
+    """
+    error = [0.0] * 6
+    m = [0.0] * 9   # R_target · Rᵀ, row-major
+    for i in range(3):
+        error[i] = target[12 + i] - pose[12 + i]
+        for j in range(3):
+            s = 0.0
+            for k in range(3):
+                s += target[4 * k + i] * pose[4 * k + j]
+            m[3 * i + j] = s
+    v = [0.5 * (m[7] - m[5]), 0.5 * (m[2] - m[6]), 0.5 * (m[3] - m[1])]
+    s = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    c = 0.5 * (m[0] + m[4] + m[8] - 1.0)
+    angle = math.atan2(s, c)
+    if c > 0.0:
+        # near 0 the factor angle / sin(angle) tends to 1
+        scale = angle / s if s > 1e-12 else 1.0
+        for i in range(3):
+            error[3 + i] = scale * v[i]
+        return error
+    # B = (R + Rᵀ)/2 − c·I = (1 − c)·n nᵀ: its column k is (1 − c)·n_k·n, and B_kk = (1 − c)·n_k²,
+    # so n = B[:, k] / sqrt((1 − c)·B_kk) for the pivot k of largest B_kk (≥ (1 − c)/3)
+    diagonal = [m[0] - c, m[4] - c, m[8] - c]
+    k = 0 if diagonal[0] >= diagonal[1] and diagonal[0] >= diagonal[2] else \
+        (1 if diagonal[1] >= diagonal[2] else 2)
+    column = [diagonal[i] if i == k else 0.5 * (m[3 * i + k] + m[3 * k + i]) for i in range(3)]
+    d = (1.0 - c) * diagonal[k]
+    d = math.sqrt(d if d > 1e-12 else 1e-12)
+    axis = [column[i] / d for i in range(3)]
+    if v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2] < 0.0:
+        axis = [-a for a in axis]
+    for i in range(3):
+        error[3 + i] = angle * axis[i]
+    return error
+
+
 def _error(functions, q, vc, target, weights):
     """The pose error the step sees (from the pose, as the C runtime computes it), orientation
     rows 0 when no orientation weight is set; and the Jacobian."""
     jac, pose = (np.array(v, dtype=float) for v in functions.kinematics(q, vc))
     target = np.asarray(target, dtype=float)
     if weights[3] > 0 or weights[4] > 0 or weights[5] > 0:
-        error = np.array(functions.pose_error(pose.ravel(order="F"), target.ravel(order="F")),
-                         dtype=float).ravel()
+        error = np.array(pose_error([float(v) for v in pose.ravel(order="F")],
+                                    [float(v) for v in target.ravel(order="F")]))
     else:
         error = np.concatenate([target[:3, 3] - pose[:3, 3], np.zeros(3)])
     return error, jac

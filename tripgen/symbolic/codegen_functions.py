@@ -4,19 +4,18 @@
   and, where its chain holds closure-equation groups, the virtual coordinates ``vc`` of those
   groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n, with the pose)
   and ``project``;
-* per closure group and direction: ``norm``, ``step`` and ``mode`` of its Gauss–Newton solve (the
-  same Functions the Python model iterates);
+* per closure group and direction: ``system`` of its Gauss–Newton solve (the residual, its
+  Jacobians and the assembly-mode signature: the same Function the Python model iterates);
 * per mapped group: its traced mappings ``a2v`` and ``v2a``;
-* for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``),
-  ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0) and
-  ``pose_error`` (the IK's error of a pose from a target, the same for every end effector).
+* for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``)
+  and ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0).
 """
 import warnings
 
 import casadi
 
 from ..errors import NotTraceableError
-from .ik import IKFunctions, pose_error_function
+from .ik import IKFunctions
 from .kinematics import group_virtual_of_actuated, symbols
 
 
@@ -124,8 +123,7 @@ class KernelSet:
                 q_g = v2a(casadi.vertcat(*[v_of[vk] for vk in g.virtual_keys]))
                 for i, name in enumerate(g.actuated_names):
                     q_values[name] = q_g[i]
-        return {"pose_error": pose_error_function(kernel_name("pose_error")),
-                "virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
+        return {"virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
                                            [casadi.vertcat(*values)]),
                 "actuated": casadi.Function(kernel_name("actuated"), [v],
                                             [casadi.vertcat(*[q_values[n] for n in self.names])])}

@@ -1,9 +1,9 @@
 """The inverse-kinematics problem of one end effector as casadi Functions.
 
-The kernels built here -- forward kinematics, the geometric Jacobian and the pose error of a
-target -- are what the Python reference solver (``tripgen.solvers.newton``) evaluates and what the
-C generator emits, so Python and C see the same numbers; the step's small linear algebra on them
-runs in ``tripgen.solvers.dls`` and, the same, in the C runtime.
+The kernels built here -- forward kinematics and the geometric Jacobian -- are what the Python
+reference solver (``tripgen.solvers.newton``) evaluates and what the C generator emits, so Python
+and C see the same numbers; the pose error of a target and the step's small linear algebra on them
+run in ``tripgen.solvers.dls`` and, the same, in the C runtime.
 
 Coordinates ``q`` are the actuated coordinates that move the end effector (or, for
 ``coordinates='virtual'``, the virtual ones).  Groups defined by a closure equation contribute
@@ -21,50 +21,6 @@ import numpy as np
 from ..errors import ModelError
 from ..model.group import MimicGroup
 from . import kinematics
-
-
-def rotation_vector(rotation):
-    """Axis-angle vector (3×1 SX) of a 3×3 SX rotation, exact for every angle in [0, π].
-
-    Up to π/2 the axis comes from the skew part ``sin θ · n``.  Beyond, that part vanishes again
-    towards π (where ``sin θ ≈ 0`` would read as ``θ ≈ 0``: a half turn would look like no error),
-    so the axis comes from the symmetric part ``(R + Rᵀ)/2 − cos θ·I = (1 − cos θ)·n nᵀ``, pivoting
-    on its largest diagonal entry; the skew part only picks the sign (either is right at π).
-    """
-    v = 0.5 * casadi.vertcat(rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0],
-                             rotation[1, 0] - rotation[0, 1])
-    s = casadi.norm_2(v)
-    c = 0.5 * (rotation[0, 0] + rotation[1, 1] + rotation[2, 2] - 1.0)
-    angle = casadi.atan2(s, c)
-    # near 0 the factor angle/sin(angle) tends to 1; the guard keeps 0/0 out of the expression
-    small = casadi.if_else(s > 1e-12, angle / casadi.fmax(s, 1e-12), 1.0) * v
-    # B = (R + Rᵀ)/2 − c·I = (1 − c)·n nᵀ: its column k is (1 − c)·n_k·n, and B_kk = (1 − c)·n_k²,
-    # so n = B[:, k] / sqrt((1 − c)·B_kk) for the pivot k of largest B_kk (≥ (1 − c)/3)
-    b = [[0.5 * (rotation[i, j] + rotation[j, i]) - (c if i == j else 0.0) for j in range(3)]
-         for i in range(3)]
-    first = casadi.logic_and(b[0][0] >= b[1][1], b[0][0] >= b[2][2])
-    second = b[1][1] >= b[2][2]
-    column = [casadi.if_else(first, b[i][0], casadi.if_else(second, b[i][1], b[i][2]))
-              for i in range(3)]
-    pivot = casadi.if_else(first, b[0][0], casadi.if_else(second, b[1][1], b[2][2]))
-    axis = casadi.vertcat(*column) / casadi.sqrt(casadi.fmax((1.0 - c) * pivot, 1e-12))
-    axis = casadi.if_else(casadi.dot(v, axis) < 0, -axis, axis)   # the skew part's side
-    return casadi.if_else(c > 0, small, angle * axis)
-
-
-def pose_error_function(name="pose_error"):
-    """``pose_error(pose, target)`` (both 4×4 column-major as 16-vectors) -> the 6×1 error."""
-    pose, target = casadi.SX.sym("pose", 16), casadi.SX.sym("target", 16)
-    return casadi.Function(name, [pose, target],
-                           [pose_error(casadi.reshape(pose, 4, 4), casadi.reshape(target, 4, 4))],
-                           {"cse": True})
-
-
-def pose_error(pose, target):
-    """6×1 SX error: position ``p_target − p`` then rotation vector of ``R_target·Rᵀ``."""
-    position = target[0:3, 3] - pose[0:3, 3]
-    rotation = casadi.mtimes(target[0:3, 0:3], pose[0:3, 0:3].T)
-    return casadi.vertcat(position, rotation_vector(rotation))
 
 
 def project(q, wrapped, quaternions):
@@ -90,7 +46,7 @@ class IKFunctions:
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
-        kinematics(q, vc) -> (jacobian, pose);  pose_error(pose, target) -> 6×1 error;
+        kinematics(q, vc) -> (jacobian, pose);
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
     """
 
@@ -212,11 +168,9 @@ class IKFunctions:
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
         self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
-        # what one Newton step needs: the Jacobian with the pose, and the pose error of a target
-        # as a function of the pose alone (so one small kernel serves every end effector); the
-        # step's small linear algebra runs on them in tripgen.solvers.dls and in the C runtime
+        # what one Newton step needs: the Jacobian with the pose; the pose error of a target and
+        # the step's small linear algebra run on them in tripgen.solvers.dls and in the C runtime
         self.kinematics = casadi.Function("kinematics", [q, vc], [jac, pose])
-        self.pose_error = pose_error_function()
         self.project = casadi.Function("project", [q], [project(q, self.wrapped,
                                                                 self.quaternions)])
         self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
