@@ -13,7 +13,7 @@ IK_DEFAULTS = {
                "tolerance_orientation": 1e-9, "damping": 1e-9, "stall_iterations": 10,
                "stall_ratio": 0.01, "max_halvings": 8},
     "float": {"max_iterations": 100, "max_restarts": 20, "tolerance_position": 2e-5,
-              "tolerance_orientation": 2e-5, "damping": 1e-4, "stall_iterations": 10,
+              "tolerance_orientation": 2e-5, "damping": 1e-5, "stall_iterations": 10,
               "stall_ratio": 0.01, "max_halvings": 8},
 }
 
