@@ -92,7 +92,8 @@ excavator_rt_real_t excavator_rt_halton(int index, int dimension)
     return r;
 }
 
-int excavator_rt_cholesky_factor(excavator_rt_real_t *a, int k)
+/* the two halves, static so that excavator_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int excavator_rt_factor(excavator_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int excavator_rt_cholesky_factor(excavator_rt_real_t *a, int k)
     return 1;
 }
 
-void excavator_rt_cholesky_substitute(const excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
+static inline void excavator_rt_substitute(const excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void excavator_rt_cholesky_substitute(const excavator_rt_real_t *a, excavator_rt
     }
 }
 
+int excavator_rt_cholesky_factor(excavator_rt_real_t *a, int k)
+{
+    return excavator_rt_factor(a, k);
+}
+
+void excavator_rt_cholesky_substitute(const excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
+{
+    excavator_rt_substitute(a, b, k);
+}
+
 int excavator_rt_cholesky_solve(excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
 {
-    if (!excavator_rt_cholesky_factor(a, k)) {
+    if (!excavator_rt_factor(a, k)) {
         return 0;
     }
-    excavator_rt_cholesky_substitute(a, b, k);
+    excavator_rt_substitute(a, b, k);
     return 1;
 }

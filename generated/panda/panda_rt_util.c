@@ -92,7 +92,8 @@ panda_rt_real_t panda_rt_halton(int index, int dimension)
     return r;
 }
 
-int panda_rt_cholesky_factor(panda_rt_real_t *a, int k)
+/* the two halves, static so that panda_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int panda_rt_factor(panda_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int panda_rt_cholesky_factor(panda_rt_real_t *a, int k)
     return 1;
 }
 
-void panda_rt_cholesky_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, int k)
+static inline void panda_rt_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void panda_rt_cholesky_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, 
     }
 }
 
+int panda_rt_cholesky_factor(panda_rt_real_t *a, int k)
+{
+    return panda_rt_factor(a, k);
+}
+
+void panda_rt_cholesky_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, int k)
+{
+    panda_rt_substitute(a, b, k);
+}
+
 int panda_rt_cholesky_solve(panda_rt_real_t *a, panda_rt_real_t *b, int k)
 {
-    if (!panda_rt_cholesky_factor(a, k)) {
+    if (!panda_rt_factor(a, k)) {
         return 0;
     }
-    panda_rt_cholesky_substitute(a, b, k);
+    panda_rt_substitute(a, b, k);
     return 1;
 }

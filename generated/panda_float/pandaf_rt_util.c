@@ -92,7 +92,8 @@ pandaf_rt_real_t pandaf_rt_halton(int index, int dimension)
     return r;
 }
 
-int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
+/* the two halves, static so that pandaf_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int pandaf_rt_factor(pandaf_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
     return 1;
 }
 
-void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
+static inline void pandaf_rt_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *
     }
 }
 
+int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
+{
+    return pandaf_rt_factor(a, k);
+}
+
+void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
+{
+    pandaf_rt_substitute(a, b, k);
+}
+
 int pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
 {
-    if (!pandaf_rt_cholesky_factor(a, k)) {
+    if (!pandaf_rt_factor(a, k)) {
         return 0;
     }
-    pandaf_rt_cholesky_substitute(a, b, k);
+    pandaf_rt_substitute(a, b, k);
     return 1;
 }

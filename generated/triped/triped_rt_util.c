@@ -92,7 +92,8 @@ triped_rt_real_t triped_rt_halton(int index, int dimension)
     return r;
 }
 
-int triped_rt_cholesky_factor(triped_rt_real_t *a, int k)
+/* the two halves, static so that triped_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int triped_rt_factor(triped_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int triped_rt_cholesky_factor(triped_rt_real_t *a, int k)
     return 1;
 }
 
-void triped_rt_cholesky_substitute(const triped_rt_real_t *a, triped_rt_real_t *b, int k)
+static inline void triped_rt_substitute(const triped_rt_real_t *a, triped_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void triped_rt_cholesky_substitute(const triped_rt_real_t *a, triped_rt_real_t *
     }
 }
 
+int triped_rt_cholesky_factor(triped_rt_real_t *a, int k)
+{
+    return triped_rt_factor(a, k);
+}
+
+void triped_rt_cholesky_substitute(const triped_rt_real_t *a, triped_rt_real_t *b, int k)
+{
+    triped_rt_substitute(a, b, k);
+}
+
 int triped_rt_cholesky_solve(triped_rt_real_t *a, triped_rt_real_t *b, int k)
 {
-    if (!triped_rt_cholesky_factor(a, k)) {
+    if (!triped_rt_factor(a, k)) {
         return 0;
     }
-    triped_rt_cholesky_substitute(a, b, k);
+    triped_rt_substitute(a, b, k);
     return 1;
 }

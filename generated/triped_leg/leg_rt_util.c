@@ -92,7 +92,8 @@ leg_rt_real_t leg_rt_halton(int index, int dimension)
     return r;
 }
 
-int leg_rt_cholesky_factor(leg_rt_real_t *a, int k)
+/* the two halves, static so that leg_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int leg_rt_factor(leg_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int leg_rt_cholesky_factor(leg_rt_real_t *a, int k)
     return 1;
 }
 
-void leg_rt_cholesky_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
+static inline void leg_rt_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void leg_rt_cholesky_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
     }
 }
 
+int leg_rt_cholesky_factor(leg_rt_real_t *a, int k)
+{
+    return leg_rt_factor(a, k);
+}
+
+void leg_rt_cholesky_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
+{
+    leg_rt_substitute(a, b, k);
+}
+
 int leg_rt_cholesky_solve(leg_rt_real_t *a, leg_rt_real_t *b, int k)
 {
-    if (!leg_rt_cholesky_factor(a, k)) {
+    if (!leg_rt_factor(a, k)) {
         return 0;
     }
-    leg_rt_cholesky_substitute(a, b, k);
+    leg_rt_substitute(a, b, k);
     return 1;
 }

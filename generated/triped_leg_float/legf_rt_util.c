@@ -92,7 +92,8 @@ legf_rt_real_t legf_rt_halton(int index, int dimension)
     return r;
 }
 
-int legf_rt_cholesky_factor(legf_rt_real_t *a, int k)
+/* the two halves, static so that legf_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int legf_rt_factor(legf_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int legf_rt_cholesky_factor(legf_rt_real_t *a, int k)
     return 1;
 }
 
-void legf_rt_cholesky_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int k)
+static inline void legf_rt_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void legf_rt_cholesky_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int
     }
 }
 
+int legf_rt_cholesky_factor(legf_rt_real_t *a, int k)
+{
+    return legf_rt_factor(a, k);
+}
+
+void legf_rt_cholesky_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int k)
+{
+    legf_rt_substitute(a, b, k);
+}
+
 int legf_rt_cholesky_solve(legf_rt_real_t *a, legf_rt_real_t *b, int k)
 {
-    if (!legf_rt_cholesky_factor(a, k)) {
+    if (!legf_rt_factor(a, k)) {
         return 0;
     }
-    legf_rt_cholesky_substitute(a, b, k);
+    legf_rt_substitute(a, b, k);
     return 1;
 }

@@ -92,7 +92,8 @@ ur5_rt_real_t ur5_rt_halton(int index, int dimension)
     return r;
 }
 
-int ur5_rt_cholesky_factor(ur5_rt_real_t *a, int k)
+/* the two halves, static so that ur5_rt_cholesky_solve, the IK step's call, inlines them */
+static inline int ur5_rt_factor(ur5_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -116,7 +117,7 @@ int ur5_rt_cholesky_factor(ur5_rt_real_t *a, int k)
     return 1;
 }
 
-void ur5_rt_cholesky_substitute(const ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
+static inline void ur5_rt_substitute(const ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -135,11 +136,21 @@ void ur5_rt_cholesky_substitute(const ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
     }
 }
 
+int ur5_rt_cholesky_factor(ur5_rt_real_t *a, int k)
+{
+    return ur5_rt_factor(a, k);
+}
+
+void ur5_rt_cholesky_substitute(const ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
+{
+    ur5_rt_substitute(a, b, k);
+}
+
 int ur5_rt_cholesky_solve(ur5_rt_real_t *a, ur5_rt_real_t *b, int k)
 {
-    if (!ur5_rt_cholesky_factor(a, k)) {
+    if (!ur5_rt_factor(a, k)) {
         return 0;
     }
-    ur5_rt_cholesky_substitute(a, b, k);
+    ur5_rt_substitute(a, b, k);
     return 1;
 }

@@ -91,7 +91,8 @@ tgrt_real_t tgrt_halton(int index, int dimension)
     return r;
 }
 
-int tgrt_cholesky_factor(tgrt_real_t *a, int k)
+/* the two halves, static so that tgrt_cholesky_solve, the IK step's call, inlines them */
+static inline int tgrt_factor(tgrt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -115,7 +116,7 @@ int tgrt_cholesky_factor(tgrt_real_t *a, int k)
     return 1;
 }
 
-void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
+static inline void tgrt_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
 {
     int i, l;
     for (i = 0; i < k; ++i) {
@@ -134,11 +135,21 @@ void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
     }
 }
 
+int tgrt_cholesky_factor(tgrt_real_t *a, int k)
+{
+    return tgrt_factor(a, k);
+}
+
+void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
+{
+    tgrt_substitute(a, b, k);
+}
+
 int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
 {
-    if (!tgrt_cholesky_factor(a, k)) {
+    if (!tgrt_factor(a, k)) {
         return 0;
     }
-    tgrt_cholesky_substitute(a, b, k);
+    tgrt_substitute(a, b, k);
     return 1;
 }
