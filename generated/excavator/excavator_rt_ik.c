@@ -121,9 +121,10 @@ int excavator_rt_jacobian(const excavator_rt_chain_t *c, excavator_rt_eval_t jac
         return EXCAVATOR_RT_ERR_NO_CLOSURE;
     }
     excavator_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
+    /* on an open chain without check_all the angular rows are unit axes and only the linear
+     * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = excavator_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
+        finite = excavator_rt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
     }
     if (!finite) {
         return excavator_rt_nonfinite(c, q);

@@ -121,9 +121,10 @@ int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, co
         return TRIPED_RT_ERR_NO_CLOSURE;
     }
     triped_rt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
+    /* on an open chain without check_all the angular rows are unit axes and only the linear
+     * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = triped_rt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
+        finite = triped_rt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
     }
     if (!finite) {
         return triped_rt_nonfinite(c, q);

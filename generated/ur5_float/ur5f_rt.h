@@ -30,7 +30,8 @@ typedef int (*ur5f_rt_eval_t)(const ur5f_rt_real_t **arg, ur5f_rt_real_t **res, 
 /* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
 typedef struct {
     /* (x, fixed) -> g[ng], dg/dx[ng nx], assembly-mode signature[nm], dg/dfixed[ng nf]
-     * (matrices column-major) */
+     * (matrices column-major; dg/dfixed, which only a tracking slope needs, only when solving
+     * for the virtual side) */
     ur5f_rt_eval_t system;
     int nx, nf, ng, nm;              /* sizes of x, fixed, g and the signature */
     const ur5f_rt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
@@ -64,8 +65,9 @@ struct ur5f_rt_chain {
     int nq;                          /* the robot's q (at most UR5F_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
-    /* 1 if any entry of a result may be non-finite (mappings, closures, quaternion joints);
-     * else only translations and linear rows can overflow, and only they are checked */
+    /* 1 if any entry of a result may be non-finite (explicit mappings, quaternion joints);
+     * else only translations and linear rows can overflow (and, on a closed chain, the
+     * Jacobian's closure terms), and only they are checked */
     int check_all;
     const ur5f_rt_real_t *q_lower;      /* nq: the robot's limits */
     const ur5f_rt_real_t *q_upper;

@@ -29,7 +29,8 @@ typedef int (*tgrt_eval_t)(const tgrt_real_t **arg, tgrt_real_t **res, int *iw, 
 /* One direction of a closure group's solve: find x with g(x, fixed) = 0. */
 typedef struct {
     /* (x, fixed) -> g[ng], dg/dx[ng nx], assembly-mode signature[nm], dg/dfixed[ng nf]
-     * (matrices column-major) */
+     * (matrices column-major; dg/dfixed, which only a tracking slope needs, only when solving
+     * for the virtual side) */
     tgrt_eval_t system;
     int nx, nf, ng, nm;              /* sizes of x, fixed, g and the signature */
     const tgrt_real_t *lower;        /* nx: limits of x (-HUGE/HUGE where unbounded) */
@@ -63,8 +64,9 @@ struct tgrt_chain {
     int nq;                          /* the robot's q (at most TGRT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
     int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
-    /* 1 if any entry of a result may be non-finite (mappings, closures, quaternion joints);
-     * else only translations and linear rows can overflow, and only they are checked */
+    /* 1 if any entry of a result may be non-finite (explicit mappings, quaternion joints);
+     * else only translations and linear rows can overflow (and, on a closed chain, the
+     * Jacobian's closure terms), and only they are checked */
     int check_all;
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;

@@ -120,9 +120,10 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_kernel(jacobian, c, local, vc, 0, out, 0);
-    /* without check_all the angular rows are unit axes: only the linear rows can overflow */
+    /* on an open chain without check_all the angular rows are unit axes and only the linear
+     * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
-        finite = tgrt_all_finite(out + 6 * i, c->check_all ? 6 : 3);
+        finite = tgrt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
     }
     if (!finite) {
         return tgrt_nonfinite(c, q);

@@ -3,12 +3,12 @@
  * A float build's kernels call these instead of sinf/cosf: the reduction x = k pi/2 + r
  * (|r| <= pi/4) in three float parts of pi/2 (Cody and Waite; k P1 and k P2 are exact for
  * |k| < 2048), then minimax polynomials of sin and cos on [-pi/4, pi/4] to r^7 and r^8 (the
- * coefficients of Cephes' sinf and cosf), whose error (below 3e-9) is far under float's
- * rounding. Beyond |x| = 3000 that
- * reduction would lose bits: there x 2/pi mod 4 is computed exactly enough in integers from
- * a 64-bit window of the bits of 2/pi (Payne and Hanek): every finite float's sine and cosine
- * within 1.1e-7 (absolute), without libm's large reduction tables; NaN and infinities give NaN. About half of newlib's sinf cost
- * per call on a Cortex-M4F, a tenth of its code. A double build uses libm and does not call
+ * coefficients of Cephes' sinf and cosf), whose error (below 6e-9) is far under float's
+ * rounding. Beyond |x| = 3000 that reduction would lose bits: there x 2/pi mod 4 is computed
+ * exactly enough in integers from a 64-bit window of the bits of 2/pi (Payne and Hanek): every
+ * finite float's sine and cosine within 1.1e-7 (absolute), without libm's large reduction
+ * tables; NaN and infinities give NaN. About half of newlib's sinf cost per call on a
+ * Cortex-M4F, a tenth of its code. A double build uses libm and does not call
  * these. */
 #include <math.h>
 

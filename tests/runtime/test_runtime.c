@@ -239,6 +239,14 @@ static void test_closure(void)
     previous = 1.0;
     check(tgrt_closure_solve(&square, &a, &warm, &previous, &x, 0, 0) == TGRT_OK && fabs(x - 9.0) < 1e-12,
           "closure follows a large change");
+    /* a solution just past a limit (within the slack) is clamped onto it; farther out it is
+     * none */
+    a = 100.0 + 1e-13;
+    check(tgrt_closure_solve(&square, &a, &warm, 0, &x, 0, 0) == TGRT_OK && x == 10.0,
+          "a solution within the slack is clamped onto the limit");
+    a = 100.001;
+    check(tgrt_closure_solve(&square, &a, &warm, 0, &x, 0, 0) == TGRT_ERR_NO_CLOSURE,
+          "a solution beyond the slack is none");
     /* out aliasing the input */
     x = 16.0;
     check(tgrt_closure_solve(&square, &x, &warm, 0, &x, 0, 0) == TGRT_OK && fabs(x - 4.0) < 1e-12,
@@ -274,9 +282,11 @@ static void test_tracking(void)
     tgrt_chain_record(&rod, &q, state, 1, &track);
     check(track_q[0] == 4.41 && track_vc[0] == state[0] && track_mode[0] == 1.0 &&
           track_slope[0] == state[2] && solved[0] == TGRT_TRACK_SLOPED, "closure state recorded");
-    /* at the tracked state the prediction is the state itself: it solves to itself */
+    /* at the tracked state the prediction is the state itself: it solves to itself, and the
+     * slope that predicted it is kept */
+    track_slope[0] = 0.2;
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
-          state[0] == track_vc[0], "a tracked state solves to itself");
+          state[0] == track_vc[0] && state[2] == 0.2, "a tracked state solves to itself");
     tgrt_chain_record(&rod, &q, state, 0, &track);
     check(solved[0] == TGRT_TRACK_SOLVED, "a closure state without slopes records none");
     q = 4.0;

@@ -87,7 +87,7 @@ class EndEffectorSpec:
     initial_q: Tuple[float, ...] = ()   # its coordinates' initial values (closure warm start)
     mapped: bool = False           # a mapping or closure on its chain (NaN means: cannot close)
     contiguous: bool = False       # its coordinates are all of q, in order
-    check_all: bool = False        # NaN may be anywhere in a result (mappings, quaternions)
+    check_all: bool = False        # NaN anywhere in a result (explicit mappings, quaternions)
     explicit_mappings: bool = False   # a mapped group on its chain (NaN: outside its domain)
 
     def kernel(self, kind):

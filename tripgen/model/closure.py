@@ -37,7 +37,7 @@ def gauss_newton(evaluate, x0, tolerance, max_iterations):
     and the assembly-mode signature.  Returns ``(x, evaluation at x, iterations)``.  The damping
     grows when a step does not reduce the residual and shrinks when it does, so the iteration is
     bounded and never divides by zero.  Once the residual is within ``tolerance`` up to
-    ``polish`` more steps polish it (Newton converges quadratically there), so the solution is
+    ``CLOSURE_SOLVE["polish"]`` more steps polish it (Newton converges quadratically there), so the solution is
     accurate to rounding, not just to the tolerance.  The C runtime (``tgrt_closure.c``) runs the
     same loop operation for operation.
     """
@@ -133,7 +133,8 @@ class ClosureEquation:
                 f"system_{unknown}", [x, fixed],
                 [g, casadi.densify(casadi.jacobian(g, x)),
                  casadi.SX(0, 1) if mode is None else mode,
-                 casadi.densify(casadi.jacobian(g, fixed))], {"cse": True})
+                 casadi.densify(casadi.jacobian(g, fixed)) if unknown == "virtual"
+                 else casadi.SX(0, 1)], {"cse": True})
         bound._derivatives = casadi.Function("closure_d", [v, a], [casadi.jacobian(g, v),
                                                                   casadi.jacobian(g, a)])
         return bound

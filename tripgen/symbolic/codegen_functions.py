@@ -5,7 +5,9 @@
   groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n, with the pose)
   and ``project``;
 * per closure group and direction: ``system`` of its Gauss–Newton solve (the residual, its
-  Jacobians and the assembly-mode signature: the same Function the Python model iterates);
+  Jacobian in the unknowns, the assembly-mode signature and, solving for the virtual side, its
+  Jacobian in the actuated side for the tracking slope: the same Function the Python model
+  iterates);
 * per mapped group: its traced mappings ``a2v`` and ``v2a``;
 * for the robot: ``virtual`` (all virtual coordinates from ``q`` and the closure groups' ``vc``)
   and ``actuated`` (``q`` from the virtual coordinates, closure groups' entries left 0).
@@ -53,7 +55,7 @@ class KernelSet:
         its own coordinates (the C runtime gathers them from q and scatters the Jacobian's
         columns back): ``fk``, ``jacobian`` (6×n geometric, and the pose, which a Newton
         step needs with it) and, where a coordinate wraps or a quaternion is normalised,
-        ``project``.  The pose error of a target is one robot kernel (``robot_functions``)."""
+        ``project``.  The pose error of a target is computed by the C runtime."""
         problem = self.problems[ee]
         q_e, vc = problem.q, problem.vc
         local_in = [q_e, vc] if problem.closure_groups else [q_e]
@@ -69,7 +71,8 @@ class KernelSet:
 
     def closure_functions(self, group, kernel_name):
         """The Gauss–Newton kernel of one closure group in each direction: ``(x, fixed)`` → the
-        residual, its Jacobian in x and the assembly-mode signature."""
+        residual, its Jacobian in x, the assembly-mode signature and its Jacobian in fixed
+        (empty when solving for the actuated side, which is never tracked)."""
         return {f"system_{short}": _renamed(group.closure.kernels[direction],
                                             kernel_name(f"clsystem_{short}"))
                 for direction, short in (("virtual", "v"), ("actuated", "a"))}
