@@ -37,9 +37,9 @@ def gauss_newton(evaluate, x0, tolerance, max_iterations):
     and the assembly-mode signature.  Returns ``(x, evaluation at x, iterations)``.  The damping
     grows when a step does not reduce the residual and shrinks when it does, so the iteration is
     bounded and never divides by zero.  Once the residual is within ``tolerance`` up to
-    ``CLOSURE_SOLVE["polish"]`` more steps polish it (Newton converges quadratically there), so the solution is
-    accurate to rounding, not just to the tolerance.  The C runtime (``tgrt_closure.c``) runs the
-    same loop operation for operation.
+    ``CLOSURE_SOLVE["polish"]`` more steps polish it (Newton converges quadratically there), so
+    the solution is accurate to rounding, not just to the tolerance.  The C runtime
+    (``tgrt_closure.c``) runs the same loop operation for operation.
     """
     x = [float(v) for v in x0]
     at = evaluate(x)
