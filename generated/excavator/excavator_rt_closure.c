@@ -73,14 +73,37 @@ static void excavator_rt_normal_matrix(const excavator_rt_closure_t *c, const ex
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void excavator_rt_transposed_times(const excavator_rt_closure_t *c, const excavator_rt_closure_at_t *at,
+                                  const excavator_rt_real_t *v, excavator_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        excavator_rt_real_t s = EXCAVATOR_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void excavator_rt_signs(const excavator_rt_closure_t *c, const excavator_rt_closure_at_t *at, excavator_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = excavator_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int excavator_rt_candidate(const excavator_rt_closure_t *c, const excavator_rt_real_t *x,
                           const excavator_rt_closure_at_t *at, excavator_rt_real_t damping, excavator_rt_real_t *out)
 {
-    excavator_rt_real_t a[EXCAVATOR_RT_CX * EXCAVATOR_RT_CX], b[EXCAVATOR_RT_CX], scale = EXCAVATOR_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    excavator_rt_real_t a[EXCAVATOR_RT_CX * EXCAVATOR_RT_CX], b[EXCAVATOR_RT_CX], scale = EXCAVATOR_RT_R(1.0);
+    int nx = c->nx, i;
     excavator_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int excavator_rt_candidate(const excavator_rt_closure_t *c, const excavat
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = EXCAVATOR_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    excavator_rt_transposed_times(c, at, at->g, b);
     if (!excavator_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int excavator_rt_candidate(const excavator_rt_closure_t *c, const excavat
  * zeros where J^T J is singular (no prediction). */
 static void excavator_rt_slope(const excavator_rt_closure_t *c, const excavator_rt_closure_at_t *at, excavator_rt_real_t *slope)
 {
-    excavator_rt_real_t a[EXCAVATOR_RT_CX * EXCAVATOR_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    excavator_rt_real_t a[EXCAVATOR_RT_CX * EXCAVATOR_RT_CX];
+    int nx = c->nx, i, k, factored;
     excavator_rt_normal_matrix(c, at, a);
     factored = excavator_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         excavator_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = EXCAVATOR_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = EXCAVATOR_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            excavator_rt_cholesky_substitute(a, column, nx);
+        excavator_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        excavator_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int excavator_rt_gauss_newton(const excavator_rt_closure_t *c, const exca
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = excavator_rt_sign(at->signature[i]);
-    }
+    excavator_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         excavator_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int excavator_rt_follow(const excavator_rt_closure_t *c, const excavator_
     } else if (c->nm > 0) {
         excavator_rt_closure_at_t at;
         excavator_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = excavator_rt_sign(at.signature[i]);
-        }
+        excavator_rt_signs(c, &at, mode);
     }
     ok = excavator_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= EXCAVATOR_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int excavator_rt_solve(const excavator_rt_closure_t *c, const excavator_r
     int ok = 0, i, k;
     if (warm_slope != 0) {
         excavator_rt_real_t predicted[EXCAVATOR_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        excavator_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             excavator_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

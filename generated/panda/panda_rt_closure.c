@@ -73,14 +73,37 @@ static void panda_rt_normal_matrix(const panda_rt_closure_t *c, const panda_rt_c
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void panda_rt_transposed_times(const panda_rt_closure_t *c, const panda_rt_closure_at_t *at,
+                                  const panda_rt_real_t *v, panda_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        panda_rt_real_t s = PANDA_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void panda_rt_signs(const panda_rt_closure_t *c, const panda_rt_closure_at_t *at, panda_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = panda_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int panda_rt_candidate(const panda_rt_closure_t *c, const panda_rt_real_t *x,
                           const panda_rt_closure_at_t *at, panda_rt_real_t damping, panda_rt_real_t *out)
 {
-    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX], b[PANDA_RT_CX], scale = PANDA_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX], b[PANDA_RT_CX], scale = PANDA_RT_R(1.0);
+    int nx = c->nx, i;
     panda_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int panda_rt_candidate(const panda_rt_closure_t *c, const panda_rt_real_t
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = PANDA_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    panda_rt_transposed_times(c, at, at->g, b);
     if (!panda_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int panda_rt_candidate(const panda_rt_closure_t *c, const panda_rt_real_t
  * zeros where J^T J is singular (no prediction). */
 static void panda_rt_slope(const panda_rt_closure_t *c, const panda_rt_closure_at_t *at, panda_rt_real_t *slope)
 {
-    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    panda_rt_real_t a[PANDA_RT_CX * PANDA_RT_CX];
+    int nx = c->nx, i, k, factored;
     panda_rt_normal_matrix(c, at, a);
     factored = panda_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         panda_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = PANDA_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = PANDA_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            panda_rt_cholesky_substitute(a, column, nx);
+        panda_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        panda_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int panda_rt_gauss_newton(const panda_rt_closure_t *c, const panda_rt_rea
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = panda_rt_sign(at->signature[i]);
-    }
+    panda_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         panda_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int panda_rt_follow(const panda_rt_closure_t *c, const panda_rt_real_t *f
     } else if (c->nm > 0) {
         panda_rt_closure_at_t at;
         panda_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = panda_rt_sign(at.signature[i]);
-        }
+        panda_rt_signs(c, &at, mode);
     }
     ok = panda_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= PANDA_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int panda_rt_solve(const panda_rt_closure_t *c, const panda_rt_real_t *fi
     int ok = 0, i, k;
     if (warm_slope != 0) {
         panda_rt_real_t predicted[PANDA_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        panda_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             panda_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

@@ -73,14 +73,37 @@ static void pandaf_rt_normal_matrix(const pandaf_rt_closure_t *c, const pandaf_r
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void pandaf_rt_transposed_times(const pandaf_rt_closure_t *c, const pandaf_rt_closure_at_t *at,
+                                  const pandaf_rt_real_t *v, pandaf_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        pandaf_rt_real_t s = PANDAF_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void pandaf_rt_signs(const pandaf_rt_closure_t *c, const pandaf_rt_closure_at_t *at, pandaf_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = pandaf_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int pandaf_rt_candidate(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *x,
                           const pandaf_rt_closure_at_t *at, pandaf_rt_real_t damping, pandaf_rt_real_t *out)
 {
-    pandaf_rt_real_t a[PANDAF_RT_CX * PANDAF_RT_CX], b[PANDAF_RT_CX], scale = PANDAF_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    pandaf_rt_real_t a[PANDAF_RT_CX * PANDAF_RT_CX], b[PANDAF_RT_CX], scale = PANDAF_RT_R(1.0);
+    int nx = c->nx, i;
     pandaf_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int pandaf_rt_candidate(const pandaf_rt_closure_t *c, const pandaf_rt_rea
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = PANDAF_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    pandaf_rt_transposed_times(c, at, at->g, b);
     if (!pandaf_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int pandaf_rt_candidate(const pandaf_rt_closure_t *c, const pandaf_rt_rea
  * zeros where J^T J is singular (no prediction). */
 static void pandaf_rt_slope(const pandaf_rt_closure_t *c, const pandaf_rt_closure_at_t *at, pandaf_rt_real_t *slope)
 {
-    pandaf_rt_real_t a[PANDAF_RT_CX * PANDAF_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    pandaf_rt_real_t a[PANDAF_RT_CX * PANDAF_RT_CX];
+    int nx = c->nx, i, k, factored;
     pandaf_rt_normal_matrix(c, at, a);
     factored = pandaf_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         pandaf_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = PANDAF_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = PANDAF_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            pandaf_rt_cholesky_substitute(a, column, nx);
+        pandaf_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        pandaf_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int pandaf_rt_gauss_newton(const pandaf_rt_closure_t *c, const pandaf_rt_
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = pandaf_rt_sign(at->signature[i]);
-    }
+    pandaf_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         pandaf_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t
     } else if (c->nm > 0) {
         pandaf_rt_closure_at_t at;
         pandaf_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = pandaf_rt_sign(at.signature[i]);
-        }
+        pandaf_rt_signs(c, &at, mode);
     }
     ok = pandaf_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= PANDAF_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int pandaf_rt_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t 
     int ok = 0, i, k;
     if (warm_slope != 0) {
         pandaf_rt_real_t predicted[PANDAF_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        pandaf_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             pandaf_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

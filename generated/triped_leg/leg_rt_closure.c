@@ -73,14 +73,37 @@ static void leg_rt_normal_matrix(const leg_rt_closure_t *c, const leg_rt_closure
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void leg_rt_transposed_times(const leg_rt_closure_t *c, const leg_rt_closure_at_t *at,
+                                  const leg_rt_real_t *v, leg_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        leg_rt_real_t s = LEG_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void leg_rt_signs(const leg_rt_closure_t *c, const leg_rt_closure_at_t *at, leg_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = leg_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int leg_rt_candidate(const leg_rt_closure_t *c, const leg_rt_real_t *x,
                           const leg_rt_closure_at_t *at, leg_rt_real_t damping, leg_rt_real_t *out)
 {
-    leg_rt_real_t a[LEG_RT_CX * LEG_RT_CX], b[LEG_RT_CX], scale = LEG_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    leg_rt_real_t a[LEG_RT_CX * LEG_RT_CX], b[LEG_RT_CX], scale = LEG_RT_R(1.0);
+    int nx = c->nx, i;
     leg_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int leg_rt_candidate(const leg_rt_closure_t *c, const leg_rt_real_t *x,
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = LEG_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    leg_rt_transposed_times(c, at, at->g, b);
     if (!leg_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int leg_rt_candidate(const leg_rt_closure_t *c, const leg_rt_real_t *x,
  * zeros where J^T J is singular (no prediction). */
 static void leg_rt_slope(const leg_rt_closure_t *c, const leg_rt_closure_at_t *at, leg_rt_real_t *slope)
 {
-    leg_rt_real_t a[LEG_RT_CX * LEG_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    leg_rt_real_t a[LEG_RT_CX * LEG_RT_CX];
+    int nx = c->nx, i, k, factored;
     leg_rt_normal_matrix(c, at, a);
     factored = leg_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         leg_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = LEG_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = LEG_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            leg_rt_cholesky_substitute(a, column, nx);
+        leg_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        leg_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int leg_rt_gauss_newton(const leg_rt_closure_t *c, const leg_rt_real_t *f
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = leg_rt_sign(at->signature[i]);
-    }
+    leg_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         leg_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int leg_rt_follow(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, 
     } else if (c->nm > 0) {
         leg_rt_closure_at_t at;
         leg_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = leg_rt_sign(at.signature[i]);
-        }
+        leg_rt_signs(c, &at, mode);
     }
     ok = leg_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= LEG_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int leg_rt_solve(const leg_rt_closure_t *c, const leg_rt_real_t *fixed, c
     int ok = 0, i, k;
     if (warm_slope != 0) {
         leg_rt_real_t predicted[LEG_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        leg_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             leg_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

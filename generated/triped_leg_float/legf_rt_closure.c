@@ -73,14 +73,37 @@ static void legf_rt_normal_matrix(const legf_rt_closure_t *c, const legf_rt_clos
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void legf_rt_transposed_times(const legf_rt_closure_t *c, const legf_rt_closure_at_t *at,
+                                  const legf_rt_real_t *v, legf_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        legf_rt_real_t s = LEGF_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void legf_rt_signs(const legf_rt_closure_t *c, const legf_rt_closure_at_t *at, legf_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = legf_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int legf_rt_candidate(const legf_rt_closure_t *c, const legf_rt_real_t *x,
                           const legf_rt_closure_at_t *at, legf_rt_real_t damping, legf_rt_real_t *out)
 {
-    legf_rt_real_t a[LEGF_RT_CX * LEGF_RT_CX], b[LEGF_RT_CX], scale = LEGF_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    legf_rt_real_t a[LEGF_RT_CX * LEGF_RT_CX], b[LEGF_RT_CX], scale = LEGF_RT_R(1.0);
+    int nx = c->nx, i;
     legf_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int legf_rt_candidate(const legf_rt_closure_t *c, const legf_rt_real_t *x
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = LEGF_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    legf_rt_transposed_times(c, at, at->g, b);
     if (!legf_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int legf_rt_candidate(const legf_rt_closure_t *c, const legf_rt_real_t *x
  * zeros where J^T J is singular (no prediction). */
 static void legf_rt_slope(const legf_rt_closure_t *c, const legf_rt_closure_at_t *at, legf_rt_real_t *slope)
 {
-    legf_rt_real_t a[LEGF_RT_CX * LEGF_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    legf_rt_real_t a[LEGF_RT_CX * LEGF_RT_CX];
+    int nx = c->nx, i, k, factored;
     legf_rt_normal_matrix(c, at, a);
     factored = legf_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         legf_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = LEGF_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = LEGF_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            legf_rt_cholesky_substitute(a, column, nx);
+        legf_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        legf_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int legf_rt_gauss_newton(const legf_rt_closure_t *c, const legf_rt_real_t
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = legf_rt_sign(at->signature[i]);
-    }
+    legf_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         legf_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int legf_rt_follow(const legf_rt_closure_t *c, const legf_rt_real_t *fixe
     } else if (c->nm > 0) {
         legf_rt_closure_at_t at;
         legf_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = legf_rt_sign(at.signature[i]);
-        }
+        legf_rt_signs(c, &at, mode);
     }
     ok = legf_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= LEGF_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int legf_rt_solve(const legf_rt_closure_t *c, const legf_rt_real_t *fixed
     int ok = 0, i, k;
     if (warm_slope != 0) {
         legf_rt_real_t predicted[LEGF_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        legf_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             legf_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

@@ -73,14 +73,37 @@ static void ur5_rt_normal_matrix(const ur5_rt_closure_t *c, const ur5_rt_closure
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void ur5_rt_transposed_times(const ur5_rt_closure_t *c, const ur5_rt_closure_at_t *at,
+                                  const ur5_rt_real_t *v, ur5_rt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        ur5_rt_real_t s = UR5_RT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void ur5_rt_signs(const ur5_rt_closure_t *c, const ur5_rt_closure_at_t *at, ur5_rt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = ur5_rt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int ur5_rt_candidate(const ur5_rt_closure_t *c, const ur5_rt_real_t *x,
                           const ur5_rt_closure_at_t *at, ur5_rt_real_t damping, ur5_rt_real_t *out)
 {
-    ur5_rt_real_t a[UR5_RT_CX * UR5_RT_CX], b[UR5_RT_CX], scale = UR5_RT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    ur5_rt_real_t a[UR5_RT_CX * UR5_RT_CX], b[UR5_RT_CX], scale = UR5_RT_R(1.0);
+    int nx = c->nx, i;
     ur5_rt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -89,12 +112,8 @@ static int ur5_rt_candidate(const ur5_rt_closure_t *c, const ur5_rt_real_t *x,
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = UR5_RT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    ur5_rt_transposed_times(c, at, at->g, b);
     if (!ur5_rt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -109,22 +128,23 @@ static int ur5_rt_candidate(const ur5_rt_closure_t *c, const ur5_rt_real_t *x,
  * zeros where J^T J is singular (no prediction). */
 static void ur5_rt_slope(const ur5_rt_closure_t *c, const ur5_rt_closure_at_t *at, ur5_rt_real_t *slope)
 {
-    ur5_rt_real_t a[UR5_RT_CX * UR5_RT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    ur5_rt_real_t a[UR5_RT_CX * UR5_RT_CX];
+    int nx = c->nx, i, k, factored;
     ur5_rt_normal_matrix(c, at, a);
     factored = ur5_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         ur5_rt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = UR5_RT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = UR5_RT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            ur5_rt_cholesky_substitute(a, column, nx);
+        ur5_rt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        ur5_rt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -199,9 +219,7 @@ static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *f
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = ur5_rt_sign(at->signature[i]);
-    }
+    ur5_rt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         ur5_rt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -227,9 +245,7 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
     } else if (c->nm > 0) {
         ur5_rt_closure_at_t at;
         ur5_rt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = ur5_rt_sign(at.signature[i]);
-        }
+        ur5_rt_signs(c, &at, mode);
     }
     ok = ur5_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= UR5_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -261,9 +277,7 @@ static int ur5_rt_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, c
     int ok = 0, i, k;
     if (warm_slope != 0) {
         ur5_rt_real_t predicted[UR5_RT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        ur5_rt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             ur5_rt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {

@@ -72,14 +72,37 @@ static void tgrt_normal_matrix(const tgrt_closure_t *c, const tgrt_closure_at_t 
     }
 }
 
+/* out = J^T v for the Jacobian in x and a vector v of ng entries. */
+static void tgrt_transposed_times(const tgrt_closure_t *c, const tgrt_closure_at_t *at,
+                                  const tgrt_real_t *v, tgrt_real_t *out)
+{
+    int nx = c->nx, ng = c->ng, i, r;
+    for (i = 0; i < nx; ++i) {
+        tgrt_real_t s = TGRT_R(0.0);
+        for (r = 0; r < ng; ++r) {
+            s += at->jac[i * ng + r] * v[r];
+        }
+        out[i] = s;
+    }
+}
+
+/* The signs of the assembly-mode signature at one x. */
+static void tgrt_signs(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgrt_real_t *signs)
+{
+    int i;
+    for (i = 0; i < c->nm; ++i) {
+        signs[i] = tgrt_sign(at->signature[i]);
+    }
+}
+
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
  * (the damping is relative to the problem's scale); 0 where that system is not numerically
  * positive definite. */
 static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
                           const tgrt_closure_at_t *at, tgrt_real_t damping, tgrt_real_t *out)
 {
-    tgrt_real_t a[TGRT_CX * TGRT_CX], b[TGRT_CX], scale = TGRT_R(1.0), s;
-    int nx = c->nx, ng = c->ng, i, r;
+    tgrt_real_t a[TGRT_CX * TGRT_CX], b[TGRT_CX], scale = TGRT_R(1.0);
+    int nx = c->nx, i;
     tgrt_normal_matrix(c, at, a);
     for (i = 0; i < nx; ++i) {
         if (a[i * nx + i] > scale) {
@@ -88,12 +111,8 @@ static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
     }
     for (i = 0; i < nx; ++i) {
         a[i * nx + i] += damping * scale;
-        s = TGRT_R(0.0);
-        for (r = 0; r < ng; ++r) {
-            s += at->jac[i * ng + r] * at->g[r];
-        }
-        b[i] = s;
     }
+    tgrt_transposed_times(c, at, at->g, b);
     if (!tgrt_cholesky_solve(a, b, nx)) {
         return 0;
     }
@@ -108,22 +127,23 @@ static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
  * zeros where J^T J is singular (no prediction). */
 static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgrt_real_t *slope)
 {
-    tgrt_real_t a[TGRT_CX * TGRT_CX], s;
-    int nx = c->nx, ng = c->ng, i, k, r, factored;
+    tgrt_real_t a[TGRT_CX * TGRT_CX];
+    int nx = c->nx, i, k, factored;
     tgrt_normal_matrix(c, at, a);
     factored = tgrt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
         tgrt_real_t *column = slope + k * nx;
-        for (i = 0; i < nx; ++i) {
-            s = TGRT_R(0.0);
-            for (r = 0; r < ng && factored; ++r) {
-                s -= at->jac[i * ng + r] * at->jac_fixed[k * ng + r];
+        if (!factored) {
+            for (i = 0; i < nx; ++i) {
+                column[i] = TGRT_R(0.0);
             }
-            column[i] = s;
+            continue;
         }
-        if (factored) {
-            tgrt_cholesky_substitute(a, column, nx);
+        tgrt_transposed_times(c, at, at->jac_fixed + k * c->ng, column);
+        for (i = 0; i < nx; ++i) {
+            column[i] = -column[i];
         }
+        tgrt_cholesky_substitute(a, column, nx);
     }
 }
 
@@ -198,9 +218,7 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
             return 0;
         }
     }
-    for (i = 0; i < c->nm; ++i) {
-        signs[i] = tgrt_sign(at->signature[i]);
-    }
+    tgrt_signs(c, at, signs);
     if (slope != 0 && kept_slope != 0 && steps == 0) {
         tgrt_copy(kept_slope, slope, c->nx * c->nf);
     } else if (slope != 0) {
@@ -226,9 +244,7 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     } else if (c->nm > 0) {
         tgrt_closure_at_t at;
         tgrt_evaluate(c, warm, start, &at);
-        for (i = 0; i < c->nm; ++i) {
-            mode[i] = tgrt_sign(at.signature[i]);
-        }
+        tgrt_signs(c, &at, mode);
     }
     ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
     for (pieces = 2; !ok && previous != 0 && pieces <= TGRT_CLOSURE_MAX_PIECES; pieces *= 2) {
@@ -260,9 +276,7 @@ static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const t
     int ok = 0, i, k;
     if (warm_slope != 0) {
         tgrt_real_t predicted[TGRT_CX];
-        for (i = 0; i < c->nx; ++i) {
-            predicted[i] = warm[i];
-        }
+        tgrt_copy(warm, predicted, c->nx);
         for (k = 0; k < c->nf; ++k) {
             tgrt_real_t change = fixed[k] - previous[k];
             for (i = 0; i < c->nx; ++i) {
