@@ -9,7 +9,8 @@ when the function is referenced, so it includes its kernels and the libm it pull
 measured by painting the stack before one call and finding the deepest word it changed.  The
 instruction count is SysTick ticks of that call under `qemu -icount shift=0`, converted with the
 ticks of a loop of known length.  Inputs are the reference state 1 and IK target 0 of the robot's
-vectors, seed zeros, default options.
+vectors, seed zeros, default options; a tracking call (closed chains) is the third sample of a
+control loop, its state tracked at 0.002 and then 0.001 rad (or m) from its q.
 """
 import argparse
 import os

@@ -126,18 +126,23 @@ def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
     # plain functions mean, and the state records what was solved
     reference = triped_leg()
     names = reference.actuated_names
+    # coarse samples, then a millisecond control loop (where float predictions close as they are)
+    times = [*np.linspace(0.0, 3.0, 40), *(3.0 + 0.001 * k for k in range(1, 31))]
     path = [np.array([0.25 * math.sin(t), 0.2 * math.cos(1.3 * t), 0.3 + 0.1 * math.sin(0.7 * t)])
-            for t in np.linspace(0.0, 3.0, 40)]
+            for t in times]
     for generated, tolerance in ((leg, 1e-9), (leg_float, 2e-4)):
         lib, ffi, p = generated.lib, generated.ffi, generated.p
         closure_q = list(generated.spec.closure_groups[0].q_index)   # what the state tracks
         track = ffi.new(f"{p}_track_t *")
         getattr(lib, f"{p}_track_reset")(track)
         assert list(track.solved) == [0]
+        states = []
         for q in path:
             pose = ffi.new(f"{generated.ctype}[16]")
             assert generated.call("track_fk", "a_ll_joint_fcs", track, generated.array(q), pose) == 0
-            assert list(track.solved) == [2]   # q, vc, assembly mode and slope
+            # q, vc, assembly mode and slope; 3: it closed at its prediction
+            assert list(track.solved) in ([2], [3])
+            states.append(track.solved[0])
             np.testing.assert_allclose([track.q[i] for i in closure_q], q[closure_q], atol=1e-6)
             status, plain = generated.fk("a_ll_joint_fcs", q)
             assert status == 0
@@ -151,6 +156,9 @@ def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
                                   jac) == 0
             np.testing.assert_allclose(list(jac), list(generated.jacobian("a_ll_joint_fcs", q)[1]
                                                         .ravel(order="F")), atol=tolerance * 10)
+        if generated.spec.real == "float":
+            # the control loop's FK took the shortcut (its pose checked above like every other)
+            assert states[-20:] == [3] * 20
         # IK from the tracked state lands on a nearby target and records its answer
         target = generated.fk("a_ll_joint_fcs", path[-1] + 0.01)[1]
         q_out = ffi.new(f"{generated.ctype}[{generated.spec.nq}]")

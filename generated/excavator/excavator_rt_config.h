@@ -20,6 +20,7 @@ typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_MAX_VC 0
 #define EXCAVATOR_RT_MAX_CLOSURE 0
 #define EXCAVATOR_RT_MAX_EQUATIONS 0
+#define EXCAVATOR_RT_MAX_CHAIN_EQUATIONS 0
 #define EXCAVATOR_RT_MAX_MODE 0
 #define EXCAVATOR_RT_MAX_W 18
 #define EXCAVATOR_RT_MAX_IW 0

@@ -10,6 +10,7 @@
 #define EXCAVATOR_CLOSURE_RT_CX (EXCAVATOR_CLOSURE_RT_MAX_CLOSURE > 0 ? EXCAVATOR_CLOSURE_RT_MAX_CLOSURE : 1)
 #define EXCAVATOR_CLOSURE_RT_CG (EXCAVATOR_CLOSURE_RT_MAX_EQUATIONS > 0 ? EXCAVATOR_CLOSURE_RT_MAX_EQUATIONS : 1)
 #define EXCAVATOR_CLOSURE_RT_CM (EXCAVATOR_CLOSURE_RT_MAX_MODE > 0 ? EXCAVATOR_CLOSURE_RT_MAX_MODE : 1)
+#define EXCAVATOR_CLOSURE_RT_CHAIN_G (EXCAVATOR_CLOSURE_RT_MAX_CHAIN_EQUATIONS > 0 ? EXCAVATOR_CLOSURE_RT_MAX_CHAIN_EQUATIONS : 1)
 
 /* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
  * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
@@ -149,7 +150,8 @@ static void excavator_closure_rt_slope(const excavator_closure_rt_closure_t *c, 
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack),
+ * 2 if warm was such a solution already (no step, no clamp), 0 if not.
  * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
  * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
  * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
@@ -225,7 +227,50 @@ static int excavator_closure_rt_gauss_newton(const excavator_closure_rt_closure_
     } else if (slope != 0) {
         excavator_closure_rt_slope(c, at, slope);
     }
+    return steps == 0 ? 2 : 1;
+}
+
+/* 1 if x, where the residual is g and the signature 'signature', closes the equation as it is:
+ * |g| within the tolerance, the signature's signs those of mode, inside the limits -- where
+ * Gauss-Newton from x would stop without a step, a clamp or a new sign. */
+static int excavator_closure_rt_accepts(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *x, const excavator_closure_rt_real_t *g,
+                        const excavator_closure_rt_real_t *signature, const excavator_closure_rt_real_t *mode)
+{
+    excavator_closure_rt_real_t sum = EXCAVATOR_CLOSURE_RT_R(0.0);
+    int i;
+    for (i = 0; i < c->ng; ++i) {
+        sum += g[i] * g[i];
+    }
+    if (!(EXCAVATOR_CLOSURE_RT_SQRT(sum) <= c->tolerance)) {
+        return 0;
+    }
+    for (i = 0; i < c->nm; ++i) {
+        if (excavator_closure_rt_sign(signature[i]) != mode[i]) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nx; ++i) {
+        if (!(isfinite(x[i]) && x[i] >= c->lower[i] && x[i] <= c->upper[i])) {
+            return 0;
+        }
+    }
     return 1;
+}
+
+/* The first-order prediction at fixed of the solution warm at previous whose slope d x / d fixed
+ * (nx nf, column-major) is 'slope'. */
+static void excavator_closure_rt_predict(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *warm,
+                         const excavator_closure_rt_real_t *slope, const excavator_closure_rt_real_t *fixed,
+                         const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *x)
+{
+    int i, k;
+    excavator_closure_rt_copy(warm, x, c->nx);
+    for (k = 0; k < c->nf; ++k) {
+        excavator_closure_rt_real_t change = fixed[k] - previous[k];
+        for (i = 0; i < c->nx; ++i) {
+            x[i] += slope[k * c->nx + i] * change;
+        }
+    }
 }
 
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
@@ -267,25 +312,22 @@ static int excavator_closure_rt_follow(const excavator_closure_rt_closure_t *c, 
 /* The solve from warm (see excavator_closure_rt_follow), then from the build state. With warm_slope (the slope
  * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
  * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation. */
+ * already, and the solve costs one evaluation (then *at_prediction, if not 0, is 1). */
 static int excavator_closure_rt_solve(const excavator_closure_rt_closure_t *c, const excavator_closure_rt_real_t *fixed, const excavator_closure_rt_real_t *warm,
                       const excavator_closure_rt_real_t *warm_signs, const excavator_closure_rt_real_t *warm_slope,
                       const excavator_closure_rt_real_t *previous, int polish, excavator_closure_rt_real_t *out,
-                      excavator_closure_rt_real_t *signs, excavator_closure_rt_real_t *slope)
+                      excavator_closure_rt_real_t *signs, excavator_closure_rt_real_t *slope, int *at_prediction)
 {
     excavator_closure_rt_real_t x[EXCAVATOR_CLOSURE_RT_CX], found[EXCAVATOR_CLOSURE_RT_CM];
-    int ok = 0, i, k;
+    int ok = 0;
     if (warm_slope != 0) {
         excavator_closure_rt_real_t predicted[EXCAVATOR_CLOSURE_RT_CX];
-        excavator_closure_rt_copy(warm, predicted, c->nx);
-        for (k = 0; k < c->nf; ++k) {
-            excavator_closure_rt_real_t change = fixed[k] - previous[k];
-            for (i = 0; i < c->nx; ++i) {
-                predicted[i] += warm_slope[k * c->nx + i] * change;
-            }
-        }
+        excavator_closure_rt_predict(c, warm, warm_slope, fixed, previous, predicted);
         ok = excavator_closure_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
                                warm_slope);
+    }
+    if (at_prediction != 0) {
+        *at_prediction = ok == 2;
     }
     if (!ok) {
         ok = excavator_closure_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
@@ -308,7 +350,8 @@ int excavator_closure_rt_closure_solve(const excavator_closure_rt_closure_t *c, 
                        const excavator_closure_rt_real_t *previous, excavator_closure_rt_real_t *out, excavator_closure_rt_real_t *signs,
                        excavator_closure_rt_real_t *slope)
 {
-    return excavator_closure_rt_solve(c, fixed, warm, 0, 0, previous, EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, out, signs, slope);
+    return excavator_closure_rt_solve(c, fixed, warm, 0, 0, previous, EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, out, signs, slope,
+                      0);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -326,7 +369,7 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
         const excavator_closure_rt_closure_t *side = use->virtual_side;
         excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N], previous[EXCAVATOR_CLOSURE_RT_VC + EXCAVATOR_CLOSURE_RT_N];
         const excavator_closure_rt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
-        int tracked = 0;
+        int tracked = 0, at_prediction = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -340,7 +383,7 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
             warm_signs = track->mode + use->robot_mode_start;
-            if (track->solved[side->group] == EXCAVATOR_CLOSURE_RT_TRACK_SLOPED) {
+            if (track->solved[side->group] >= EXCAVATOR_CLOSURE_RT_TRACK_SLOPED) {
                 warm_slope = track->slope + use->robot_slope_start;
             }
             for (i = 0; i < side->nf; ++i) {
@@ -358,11 +401,71 @@ int excavator_closure_rt_chain_closures(const excavator_closure_rt_chain_t *c, c
         if (excavator_closure_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : EXCAVATOR_CLOSURE_RT_CLOSURE_POLISH, vc + use->vc_start,
                        vc + c->nvc + use->mode_start,
-                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != EXCAVATOR_CLOSURE_RT_OK) {
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0,
+                       &at_prediction) != EXCAVATOR_CLOSURE_RT_OK) {
             return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
+        }
+        if (track != 0) {
+            /* whether predictions close: a solve at the tracked q itself does not tell */
+            if (tracked && excavator_closure_rt_same(a, previous, side->nf)) {
+                at_prediction = track->solved[side->group] == EXCAVATOR_CLOSURE_RT_TRACK_PREDICTED;
+            }
+            vc[c->nvc + c->nmode + c->nslope + u] = at_prediction ? EXCAVATOR_CLOSURE_RT_R(1.0) : EXCAVATOR_CLOSURE_RT_R(0.0);
         }
     }
     return EXCAVATOR_CLOSURE_RT_OK;
+}
+
+/* The tracked FK's shortcut. A closed chain's fk_closing kernel returns, after the pose, each
+ * closure group's residual and signature at (q, vc). Where the track holds every group with its
+ * slope, and its last solve closed at its prediction (so this one likely does too; where
+ * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
+ * the closure state predicted from it (what excavator_closure_rt_chain_closures would start from), the pose
+ * there, and 1 if every group closes at its prediction as it is (excavator_closure_rt_accepts: what
+ * excavator_closure_rt_chain_closures would then return, without a step); else 0, and the caller solves. One
+ * kernel call, sharing the trigonometry of the pose and the closures. */
+int excavator_closure_rt_chain_predicted_fk(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk_closing,
+                            const excavator_closure_rt_real_t *q, const excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *vc,
+                            excavator_closure_rt_real_t pose[16])
+{
+    excavator_closure_rt_real_t g[EXCAVATOR_CLOSURE_RT_CHAIN_G], signature[EXCAVATOR_CLOSURE_RT_VC];
+    const excavator_closure_rt_real_t *arg[2];
+    excavator_closure_rt_real_t *res[3];
+    int u, i, g_start;
+    for (u = 0; u < c->n_closures; ++u) {
+        const excavator_closure_rt_closure_use_t *use = &c->closures[u];
+        const excavator_closure_rt_closure_t *side = use->virtual_side;
+        excavator_closure_rt_real_t a[EXCAVATOR_CLOSURE_RT_CX], previous[EXCAVATOR_CLOSURE_RT_CX];
+        if (track->solved[side->group] != EXCAVATOR_CLOSURE_RT_TRACK_PREDICTED) {
+            return 0;
+        }
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+            previous[i] = track->q[c->index[use->a_index[i]]];
+        }
+        excavator_closure_rt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
+                     a, previous, vc + use->vc_start);
+        excavator_closure_rt_copy(track->mode + use->robot_mode_start, vc + c->nvc + use->mode_start, side->nm);
+        excavator_closure_rt_copy(track->slope + use->robot_slope_start,
+                  vc + c->nvc + c->nmode + use->slope_start, side->nx * side->nf);
+        vc[c->nvc + c->nmode + c->nslope + u] = EXCAVATOR_CLOSURE_RT_R(1.0);
+    }
+    arg[0] = q;
+    arg[1] = vc;
+    res[0] = pose;
+    res[1] = g;
+    res[2] = signature;
+    excavator_closure_rt_call(fk_closing, arg, res);
+    for (u = 0, g_start = 0; u < c->n_closures; ++u) {
+        const excavator_closure_rt_closure_use_t *use = &c->closures[u];
+        const excavator_closure_rt_closure_t *side = use->virtual_side;
+        if (!excavator_closure_rt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
+                          vc + c->nvc + use->mode_start)) {
+            return 0;
+        }
+        g_start += side->ng;
+    }
+    return 1;
 }
 
 /* Record the chain's solved closure state in the tracking state. */
@@ -385,6 +488,8 @@ void excavator_closure_rt_chain_record(const excavator_closure_rt_chain_t *c, co
             excavator_closure_rt_copy(vc + c->nvc + c->nmode + use->slope_start,
                       track->slope + use->robot_slope_start, side->nx * side->nf);
         }
-        track->solved[side->group] = with_slopes ? EXCAVATOR_CLOSURE_RT_TRACK_SLOPED : EXCAVATOR_CLOSURE_RT_TRACK_SOLVED;
+        track->solved[side->group] = !with_slopes ? EXCAVATOR_CLOSURE_RT_TRACK_SOLVED
+            : (vc[c->nvc + c->nmode + c->nslope + u] != EXCAVATOR_CLOSURE_RT_R(0.0) ? EXCAVATOR_CLOSURE_RT_TRACK_PREDICTED
+                                                                   : EXCAVATOR_CLOSURE_RT_TRACK_SLOPED);
     }
 }

@@ -70,10 +70,20 @@ static void excavator_closure_rt_kernel(excavator_closure_rt_eval_t kernel, cons
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
-            excavator_closure_rt_real_t pose[16])
+/* excavator_closure_rt_chain_predicted_fk, or 0 */
+typedef int (*excavator_closure_rt_shortcut_t)(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t *q,
+                               const excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *vc, excavator_closure_rt_real_t pose[16]);
+
+/* excavator_closure_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int excavator_closure_rt_fk_by(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, excavator_closure_rt_shortcut_t shortcut,
+                      excavator_closure_rt_eval_t shortcut_kernel, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
+                      excavator_closure_rt_real_t pose[16])
 {
-    excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC], out[16];
+    excavator_closure_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return EXCAVATOR_CLOSURE_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_clo
         return EXCAVATOR_CLOSURE_RT_ERR_NONFINITE;
     }
     excavator_closure_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
-        return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
+            return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
+        }
+        excavator_closure_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        excavator_closure_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!excavator_closure_rt_all_finite(pose + 12, 3)) {
             return EXCAVATOR_CLOSURE_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        excavator_closure_rt_real_t out[16];
-        excavator_closure_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!excavator_closure_rt_all_finite(out, 16)) {
             return excavator_closure_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_clo
     }
     excavator_closure_rt_record(c, local, vc, 1, track);
     return EXCAVATOR_CLOSURE_RT_OK;
+}
+
+int excavator_closure_rt_fk(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track,
+            excavator_closure_rt_real_t pose[16])
+{
+    return excavator_closure_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int excavator_closure_rt_track_fk(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t fk, excavator_closure_rt_eval_t fk_closing,
+                  const excavator_closure_rt_real_t *q, excavator_closure_rt_track_t *track, excavator_closure_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return EXCAVATOR_CLOSURE_RT_ERR_NULL;
+    }
+    return excavator_closure_rt_fk_by(c, fk, excavator_closure_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t jacobian, const excavator_closure_rt_real_t *q,

@@ -20,6 +20,7 @@ typedef panda_real_t panda_rt_real_t;
 #define PANDA_RT_MAX_VC 0
 #define PANDA_RT_MAX_CLOSURE 0
 #define PANDA_RT_MAX_EQUATIONS 0
+#define PANDA_RT_MAX_CHAIN_EQUATIONS 0
 #define PANDA_RT_MAX_MODE 0
 #define PANDA_RT_MAX_W 51
 #define PANDA_RT_MAX_IW 0

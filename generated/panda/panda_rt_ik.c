@@ -70,10 +70,20 @@ static void panda_rt_kernel(panda_rt_eval_t kernel, const panda_rt_chain_t *c, c
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q, panda_rt_track_t *track,
-            panda_rt_real_t pose[16])
+/* panda_rt_chain_predicted_fk, or 0 */
+typedef int (*panda_rt_shortcut_t)(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q,
+                               const panda_rt_track_t *track, panda_rt_real_t *vc, panda_rt_real_t pose[16]);
+
+/* panda_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int panda_rt_fk_by(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_rt_shortcut_t shortcut,
+                      panda_rt_eval_t shortcut_kernel, const panda_rt_real_t *q, panda_rt_track_t *track,
+                      panda_rt_real_t pose[16])
 {
-    panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC], out[16];
+    panda_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return PANDA_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_re
         return PANDA_RT_ERR_NONFINITE;
     }
     panda_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
-        return PANDA_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
+            return PANDA_RT_ERR_NO_CLOSURE;
+        }
+        panda_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        panda_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!panda_rt_all_finite(pose + 12, 3)) {
             return PANDA_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        panda_rt_real_t out[16];
-        panda_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!panda_rt_all_finite(out, 16)) {
             return panda_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_re
     }
     panda_rt_record(c, local, vc, 1, track);
     return PANDA_RT_OK;
+}
+
+int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q, panda_rt_track_t *track,
+            panda_rt_real_t pose[16])
+{
+    return panda_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int panda_rt_track_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_rt_eval_t fk_closing,
+                  const panda_rt_real_t *q, panda_rt_track_t *track, panda_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return PANDA_RT_ERR_NULL;
+    }
+    return panda_rt_fk_by(c, fk, panda_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,

@@ -10,6 +10,7 @@
 #define PANDAF_RT_CX (PANDAF_RT_MAX_CLOSURE > 0 ? PANDAF_RT_MAX_CLOSURE : 1)
 #define PANDAF_RT_CG (PANDAF_RT_MAX_EQUATIONS > 0 ? PANDAF_RT_MAX_EQUATIONS : 1)
 #define PANDAF_RT_CM (PANDAF_RT_MAX_MODE > 0 ? PANDAF_RT_MAX_MODE : 1)
+#define PANDAF_RT_CHAIN_G (PANDAF_RT_MAX_CHAIN_EQUATIONS > 0 ? PANDAF_RT_MAX_CHAIN_EQUATIONS : 1)
 
 /* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
  * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
@@ -149,7 +150,8 @@ static void pandaf_rt_slope(const pandaf_rt_closure_t *c, const pandaf_rt_closur
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack),
+ * 2 if warm was such a solution already (no step, no clamp), 0 if not.
  * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
  * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
  * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
@@ -225,7 +227,50 @@ static int pandaf_rt_gauss_newton(const pandaf_rt_closure_t *c, const pandaf_rt_
     } else if (slope != 0) {
         pandaf_rt_slope(c, at, slope);
     }
+    return steps == 0 ? 2 : 1;
+}
+
+/* 1 if x, where the residual is g and the signature 'signature', closes the equation as it is:
+ * |g| within the tolerance, the signature's signs those of mode, inside the limits -- where
+ * Gauss-Newton from x would stop without a step, a clamp or a new sign. */
+static int pandaf_rt_accepts(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *x, const pandaf_rt_real_t *g,
+                        const pandaf_rt_real_t *signature, const pandaf_rt_real_t *mode)
+{
+    pandaf_rt_real_t sum = PANDAF_RT_R(0.0);
+    int i;
+    for (i = 0; i < c->ng; ++i) {
+        sum += g[i] * g[i];
+    }
+    if (!(PANDAF_RT_SQRT(sum) <= c->tolerance)) {
+        return 0;
+    }
+    for (i = 0; i < c->nm; ++i) {
+        if (pandaf_rt_sign(signature[i]) != mode[i]) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nx; ++i) {
+        if (!(isfinite(x[i]) && x[i] >= c->lower[i] && x[i] <= c->upper[i])) {
+            return 0;
+        }
+    }
     return 1;
+}
+
+/* The first-order prediction at fixed of the solution warm at previous whose slope d x / d fixed
+ * (nx nf, column-major) is 'slope'. */
+static void pandaf_rt_predict(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *warm,
+                         const pandaf_rt_real_t *slope, const pandaf_rt_real_t *fixed,
+                         const pandaf_rt_real_t *previous, pandaf_rt_real_t *x)
+{
+    int i, k;
+    pandaf_rt_copy(warm, x, c->nx);
+    for (k = 0; k < c->nf; ++k) {
+        pandaf_rt_real_t change = fixed[k] - previous[k];
+        for (i = 0; i < c->nx; ++i) {
+            x[i] += slope[k * c->nx + i] * change;
+        }
+    }
 }
 
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
@@ -267,25 +312,22 @@ static int pandaf_rt_follow(const pandaf_rt_closure_t *c, const pandaf_rt_real_t
 /* The solve from warm (see pandaf_rt_follow), then from the build state. With warm_slope (the slope
  * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
  * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation. */
+ * already, and the solve costs one evaluation (then *at_prediction, if not 0, is 1). */
 static int pandaf_rt_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t *fixed, const pandaf_rt_real_t *warm,
                       const pandaf_rt_real_t *warm_signs, const pandaf_rt_real_t *warm_slope,
                       const pandaf_rt_real_t *previous, int polish, pandaf_rt_real_t *out,
-                      pandaf_rt_real_t *signs, pandaf_rt_real_t *slope)
+                      pandaf_rt_real_t *signs, pandaf_rt_real_t *slope, int *at_prediction)
 {
     pandaf_rt_real_t x[PANDAF_RT_CX], found[PANDAF_RT_CM];
-    int ok = 0, i, k;
+    int ok = 0;
     if (warm_slope != 0) {
         pandaf_rt_real_t predicted[PANDAF_RT_CX];
-        pandaf_rt_copy(warm, predicted, c->nx);
-        for (k = 0; k < c->nf; ++k) {
-            pandaf_rt_real_t change = fixed[k] - previous[k];
-            for (i = 0; i < c->nx; ++i) {
-                predicted[i] += warm_slope[k * c->nx + i] * change;
-            }
-        }
+        pandaf_rt_predict(c, warm, warm_slope, fixed, previous, predicted);
         ok = pandaf_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
                                warm_slope);
+    }
+    if (at_prediction != 0) {
+        *at_prediction = ok == 2;
     }
     if (!ok) {
         ok = pandaf_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
@@ -308,7 +350,8 @@ int pandaf_rt_closure_solve(const pandaf_rt_closure_t *c, const pandaf_rt_real_t
                        const pandaf_rt_real_t *previous, pandaf_rt_real_t *out, pandaf_rt_real_t *signs,
                        pandaf_rt_real_t *slope)
 {
-    return pandaf_rt_solve(c, fixed, warm, 0, 0, previous, PANDAF_RT_CLOSURE_POLISH, out, signs, slope);
+    return pandaf_rt_solve(c, fixed, warm, 0, 0, previous, PANDAF_RT_CLOSURE_POLISH, out, signs, slope,
+                      0);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -326,7 +369,7 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
         const pandaf_rt_closure_t *side = use->virtual_side;
         pandaf_rt_real_t a[PANDAF_RT_VC + PANDAF_RT_N], previous[PANDAF_RT_VC + PANDAF_RT_N];
         const pandaf_rt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
-        int tracked = 0;
+        int tracked = 0, at_prediction = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -340,7 +383,7 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
             warm_signs = track->mode + use->robot_mode_start;
-            if (track->solved[side->group] == PANDAF_RT_TRACK_SLOPED) {
+            if (track->solved[side->group] >= PANDAF_RT_TRACK_SLOPED) {
                 warm_slope = track->slope + use->robot_slope_start;
             }
             for (i = 0; i < side->nf; ++i) {
@@ -358,11 +401,71 @@ int pandaf_rt_chain_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
         if (pandaf_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : PANDAF_RT_CLOSURE_POLISH, vc + use->vc_start,
                        vc + c->nvc + use->mode_start,
-                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != PANDAF_RT_OK) {
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0,
+                       &at_prediction) != PANDAF_RT_OK) {
             return PANDAF_RT_ERR_NO_CLOSURE;
+        }
+        if (track != 0) {
+            /* whether predictions close: a solve at the tracked q itself does not tell */
+            if (tracked && pandaf_rt_same(a, previous, side->nf)) {
+                at_prediction = track->solved[side->group] == PANDAF_RT_TRACK_PREDICTED;
+            }
+            vc[c->nvc + c->nmode + c->nslope + u] = at_prediction ? PANDAF_RT_R(1.0) : PANDAF_RT_R(0.0);
         }
     }
     return PANDAF_RT_OK;
+}
+
+/* The tracked FK's shortcut. A closed chain's fk_closing kernel returns, after the pose, each
+ * closure group's residual and signature at (q, vc). Where the track holds every group with its
+ * slope, and its last solve closed at its prediction (so this one likely does too; where
+ * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
+ * the closure state predicted from it (what pandaf_rt_chain_closures would start from), the pose
+ * there, and 1 if every group closes at its prediction as it is (pandaf_rt_accepts: what
+ * pandaf_rt_chain_closures would then return, without a step); else 0, and the caller solves. One
+ * kernel call, sharing the trigonometry of the pose and the closures. */
+int pandaf_rt_chain_predicted_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk_closing,
+                            const pandaf_rt_real_t *q, const pandaf_rt_track_t *track, pandaf_rt_real_t *vc,
+                            pandaf_rt_real_t pose[16])
+{
+    pandaf_rt_real_t g[PANDAF_RT_CHAIN_G], signature[PANDAF_RT_VC];
+    const pandaf_rt_real_t *arg[2];
+    pandaf_rt_real_t *res[3];
+    int u, i, g_start;
+    for (u = 0; u < c->n_closures; ++u) {
+        const pandaf_rt_closure_use_t *use = &c->closures[u];
+        const pandaf_rt_closure_t *side = use->virtual_side;
+        pandaf_rt_real_t a[PANDAF_RT_CX], previous[PANDAF_RT_CX];
+        if (track->solved[side->group] != PANDAF_RT_TRACK_PREDICTED) {
+            return 0;
+        }
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+            previous[i] = track->q[c->index[use->a_index[i]]];
+        }
+        pandaf_rt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
+                     a, previous, vc + use->vc_start);
+        pandaf_rt_copy(track->mode + use->robot_mode_start, vc + c->nvc + use->mode_start, side->nm);
+        pandaf_rt_copy(track->slope + use->robot_slope_start,
+                  vc + c->nvc + c->nmode + use->slope_start, side->nx * side->nf);
+        vc[c->nvc + c->nmode + c->nslope + u] = PANDAF_RT_R(1.0);
+    }
+    arg[0] = q;
+    arg[1] = vc;
+    res[0] = pose;
+    res[1] = g;
+    res[2] = signature;
+    pandaf_rt_call(fk_closing, arg, res);
+    for (u = 0, g_start = 0; u < c->n_closures; ++u) {
+        const pandaf_rt_closure_use_t *use = &c->closures[u];
+        const pandaf_rt_closure_t *side = use->virtual_side;
+        if (!pandaf_rt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
+                          vc + c->nvc + use->mode_start)) {
+            return 0;
+        }
+        g_start += side->ng;
+    }
+    return 1;
 }
 
 /* Record the chain's solved closure state in the tracking state. */
@@ -385,6 +488,8 @@ void pandaf_rt_chain_record(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *
             pandaf_rt_copy(vc + c->nvc + c->nmode + use->slope_start,
                       track->slope + use->robot_slope_start, side->nx * side->nf);
         }
-        track->solved[side->group] = with_slopes ? PANDAF_RT_TRACK_SLOPED : PANDAF_RT_TRACK_SOLVED;
+        track->solved[side->group] = !with_slopes ? PANDAF_RT_TRACK_SOLVED
+            : (vc[c->nvc + c->nmode + c->nslope + u] != PANDAF_RT_R(0.0) ? PANDAF_RT_TRACK_PREDICTED
+                                                                   : PANDAF_RT_TRACK_SLOPED);
     }
 }

@@ -20,6 +20,7 @@ typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_MAX_VC 0
 #define PANDAF_RT_MAX_CLOSURE 0
 #define PANDAF_RT_MAX_EQUATIONS 0
+#define PANDAF_RT_MAX_CHAIN_EQUATIONS 0
 #define PANDAF_RT_MAX_MODE 0
 #define PANDAF_RT_MAX_W 51
 #define PANDAF_RT_MAX_IW 0

@@ -70,10 +70,20 @@ static void pandaf_rt_kernel(pandaf_rt_eval_t kernel, const pandaf_rt_chain_t *c
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
-            pandaf_rt_real_t pose[16])
+/* pandaf_rt_chain_predicted_fk, or 0 */
+typedef int (*pandaf_rt_shortcut_t)(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q,
+                               const pandaf_rt_track_t *track, pandaf_rt_real_t *vc, pandaf_rt_real_t pose[16]);
+
+/* pandaf_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int pandaf_rt_fk_by(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pandaf_rt_shortcut_t shortcut,
+                      pandaf_rt_eval_t shortcut_kernel, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
+                      pandaf_rt_real_t pose[16])
 {
-    pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], out[16];
+    pandaf_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return PANDAF_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_r
         return PANDAF_RT_ERR_NONFINITE;
     }
     pandaf_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
-        return PANDAF_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
+            return PANDAF_RT_ERR_NO_CLOSURE;
+        }
+        pandaf_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        pandaf_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!pandaf_rt_all_finite(pose + 12, 3)) {
             return PANDAF_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        pandaf_rt_real_t out[16];
-        pandaf_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!pandaf_rt_all_finite(out, 16)) {
             return pandaf_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_r
     }
     pandaf_rt_record(c, local, vc, 1, track);
     return PANDAF_RT_OK;
+}
+
+int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
+            pandaf_rt_real_t pose[16])
+{
+    return pandaf_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int pandaf_rt_track_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pandaf_rt_eval_t fk_closing,
+                  const pandaf_rt_real_t *q, pandaf_rt_track_t *track, pandaf_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return PANDAF_RT_ERR_NULL;
+    }
+    return pandaf_rt_fk_by(c, fk, pandaf_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,

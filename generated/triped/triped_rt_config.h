@@ -17,9 +17,10 @@ typedef triped_real_t triped_rt_real_t;
 
 #define TRIPED_RT_MAX_N 3
 #define TRIPED_RT_MAX_NQ 9
-#define TRIPED_RT_MAX_VC 10
+#define TRIPED_RT_MAX_VC 11
 #define TRIPED_RT_MAX_CLOSURE 3
 #define TRIPED_RT_MAX_EQUATIONS 3
+#define TRIPED_RT_MAX_CHAIN_EQUATIONS 3
 #define TRIPED_RT_MAX_MODE 2
 #define TRIPED_RT_MAX_W 82
 #define TRIPED_RT_MAX_IW 0

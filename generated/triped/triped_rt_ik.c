@@ -70,10 +70,20 @@ static void triped_rt_kernel(triped_rt_eval_t kernel, const triped_rt_chain_t *c
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int triped_rt_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_rt_real_t *q, triped_rt_track_t *track,
-            triped_rt_real_t pose[16])
+/* triped_rt_chain_predicted_fk, or 0 */
+typedef int (*triped_rt_shortcut_t)(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_rt_real_t *q,
+                               const triped_rt_track_t *track, triped_rt_real_t *vc, triped_rt_real_t pose[16]);
+
+/* triped_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int triped_rt_fk_by(const triped_rt_chain_t *c, triped_rt_eval_t fk, triped_rt_shortcut_t shortcut,
+                      triped_rt_eval_t shortcut_kernel, const triped_rt_real_t *q, triped_rt_track_t *track,
+                      triped_rt_real_t pose[16])
 {
-    triped_rt_real_t local[TRIPED_RT_N], vc[TRIPED_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    triped_rt_real_t local[TRIPED_RT_N], vc[TRIPED_RT_VC], out[16];
+    triped_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return TRIPED_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int triped_rt_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_r
         return TRIPED_RT_ERR_NONFINITE;
     }
     triped_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (triped_rt_closures(c, local, 0, 0, track, vc) != TRIPED_RT_OK) {
-        return TRIPED_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (triped_rt_closures(c, local, 0, 0, track, vc) != TRIPED_RT_OK) {
+            return TRIPED_RT_ERR_NO_CLOSURE;
+        }
+        triped_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        triped_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!triped_rt_all_finite(pose + 12, 3)) {
             return TRIPED_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        triped_rt_real_t out[16];
-        triped_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!triped_rt_all_finite(out, 16)) {
             return triped_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int triped_rt_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_r
     }
     triped_rt_record(c, local, vc, 1, track);
     return TRIPED_RT_OK;
+}
+
+int triped_rt_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, const triped_rt_real_t *q, triped_rt_track_t *track,
+            triped_rt_real_t pose[16])
+{
+    return triped_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int triped_rt_track_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, triped_rt_eval_t fk_closing,
+                  const triped_rt_real_t *q, triped_rt_track_t *track, triped_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return TRIPED_RT_ERR_NULL;
+    }
+    return triped_rt_fk_by(c, fk, triped_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, const triped_rt_real_t *q,

@@ -75,7 +75,8 @@ struct leg_rt_chain {
      * assembly-mode signs of their solution, which a solve warm-started from it must keep
      * (carried along, so that solve need not evaluate them again), then -- where a tracking
      * state is given -- the nslope entries of each group's d x / d fixed there, from which the
-     * next tracked solve predicts its start */
+     * next tracked solve predicts its start, and per group 1 where it closed at that
+     * prediction without a step (else 0) */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int nmode;
     int nslope;
@@ -130,6 +131,8 @@ typedef struct {
 #define LEG_RT_TRACK_UNSOLVED 0
 #define LEG_RT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
 #define LEG_RT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
+#define LEG_RT_TRACK_PREDICTED 3           /* ... and it closed at its last prediction: the next
+                                          * tracked FK tries its prediction first */
 struct leg_rt_track {
     leg_rt_real_t *q;
     leg_rt_real_t *vc;
@@ -175,6 +178,11 @@ int leg_rt_fk(const leg_rt_chain_t *chain, leg_rt_eval_t fk, const leg_rt_real_t
             leg_rt_track_t *track, leg_rt_real_t pose[16]);
 int leg_rt_jacobian(const leg_rt_chain_t *chain, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
                   leg_rt_track_t *track, leg_rt_real_t *jac);
+/* leg_rt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
+ * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
+ * at the next prediction, which in a control loop closes as it is -- one kernel call. */
+int leg_rt_track_fk(const leg_rt_chain_t *chain, leg_rt_eval_t fk, leg_rt_eval_t fk_closing,
+                  const leg_rt_real_t *q, leg_rt_track_t *track, leg_rt_real_t pose[16]);
 /* One damped Newton step from q (settings checked); residuals at q. */
 int leg_rt_ik_step(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernels,
                  const leg_rt_real_t *q, const leg_rt_real_t target[16],
@@ -196,6 +204,13 @@ int leg_rt_chain_closures(const leg_rt_chain_t *chain, const leg_rt_real_t *q,
  * with_slopes: the state holds the slopes (leg_rt_chain_closures was given a track). */
 void leg_rt_chain_record(const leg_rt_chain_t *chain, const leg_rt_real_t *q, const leg_rt_real_t *vc,
                        int with_slopes, leg_rt_track_t *track);
+
+/* leg_rt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
+ * slope, the closure state predicted from it and the pose there by fk_closing; 1 if every
+ * closure closes at its prediction without a step, else 0 (then solve: leg_rt_chain_closures). */
+int leg_rt_chain_predicted_fk(const leg_rt_chain_t *chain, leg_rt_eval_t fk_closing,
+                            const leg_rt_real_t *q, const leg_rt_track_t *track, leg_rt_real_t *vc,
+                            leg_rt_real_t pose[16]);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. LEG_RT_OK or

@@ -17,9 +17,10 @@ typedef leg_real_t leg_rt_real_t;
 
 #define LEG_RT_MAX_N 3
 #define LEG_RT_MAX_NQ 3
-#define LEG_RT_MAX_VC 10
+#define LEG_RT_MAX_VC 11
 #define LEG_RT_MAX_CLOSURE 3
 #define LEG_RT_MAX_EQUATIONS 3
+#define LEG_RT_MAX_CHAIN_EQUATIONS 3
 #define LEG_RT_MAX_MODE 2
 #define LEG_RT_MAX_W 76
 #define LEG_RT_MAX_IW 0

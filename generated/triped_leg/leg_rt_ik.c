@@ -70,10 +70,20 @@ static void leg_rt_kernel(leg_rt_eval_t kernel, const leg_rt_chain_t *c, const l
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int leg_rt_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, const leg_rt_real_t *q, leg_rt_track_t *track,
-            leg_rt_real_t pose[16])
+/* leg_rt_chain_predicted_fk, or 0 */
+typedef int (*leg_rt_shortcut_t)(const leg_rt_chain_t *c, leg_rt_eval_t fk, const leg_rt_real_t *q,
+                               const leg_rt_track_t *track, leg_rt_real_t *vc, leg_rt_real_t pose[16]);
+
+/* leg_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int leg_rt_fk_by(const leg_rt_chain_t *c, leg_rt_eval_t fk, leg_rt_shortcut_t shortcut,
+                      leg_rt_eval_t shortcut_kernel, const leg_rt_real_t *q, leg_rt_track_t *track,
+                      leg_rt_real_t pose[16])
 {
-    leg_rt_real_t local[LEG_RT_N], vc[LEG_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    leg_rt_real_t local[LEG_RT_N], vc[LEG_RT_VC], out[16];
+    leg_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return LEG_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int leg_rt_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, const leg_rt_real_t *q,
         return LEG_RT_ERR_NONFINITE;
     }
     leg_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (leg_rt_closures(c, local, 0, 0, track, vc) != LEG_RT_OK) {
-        return LEG_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (leg_rt_closures(c, local, 0, 0, track, vc) != LEG_RT_OK) {
+            return LEG_RT_ERR_NO_CLOSURE;
+        }
+        leg_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        leg_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!leg_rt_all_finite(pose + 12, 3)) {
             return LEG_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        leg_rt_real_t out[16];
-        leg_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!leg_rt_all_finite(out, 16)) {
             return leg_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int leg_rt_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, const leg_rt_real_t *q,
     }
     leg_rt_record(c, local, vc, 1, track);
     return LEG_RT_OK;
+}
+
+int leg_rt_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, const leg_rt_real_t *q, leg_rt_track_t *track,
+            leg_rt_real_t pose[16])
+{
+    return leg_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int leg_rt_track_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, leg_rt_eval_t fk_closing,
+                  const leg_rt_real_t *q, leg_rt_track_t *track, leg_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return LEG_RT_ERR_NULL;
+    }
+    return leg_rt_fk_by(c, fk, leg_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int leg_rt_jacobian(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_rt_real_t *q,

@@ -70,10 +70,20 @@ static void legf_rt_kernel(legf_rt_eval_t kernel, const legf_rt_chain_t *c, cons
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t *q, legf_rt_track_t *track,
-            legf_rt_real_t pose[16])
+/* legf_rt_chain_predicted_fk, or 0 */
+typedef int (*legf_rt_shortcut_t)(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t *q,
+                               const legf_rt_track_t *track, legf_rt_real_t *vc, legf_rt_real_t pose[16]);
+
+/* legf_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int legf_rt_fk_by(const legf_rt_chain_t *c, legf_rt_eval_t fk, legf_rt_shortcut_t shortcut,
+                      legf_rt_eval_t shortcut_kernel, const legf_rt_real_t *q, legf_rt_track_t *track,
+                      legf_rt_real_t pose[16])
 {
-    legf_rt_real_t local[LEGF_RT_N], vc[LEGF_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    legf_rt_real_t local[LEGF_RT_N], vc[LEGF_RT_VC], out[16];
+    legf_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return LEGF_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t
         return LEGF_RT_ERR_NONFINITE;
     }
     legf_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (legf_rt_closures(c, local, 0, 0, track, vc) != LEGF_RT_OK) {
-        return LEGF_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (legf_rt_closures(c, local, 0, 0, track, vc) != LEGF_RT_OK) {
+            return LEGF_RT_ERR_NO_CLOSURE;
+        }
+        legf_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        legf_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!legf_rt_all_finite(pose + 12, 3)) {
             return LEGF_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        legf_rt_real_t out[16];
-        legf_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!legf_rt_all_finite(out, 16)) {
             return legf_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t
     }
     legf_rt_record(c, local, vc, 1, track);
     return LEGF_RT_OK;
+}
+
+int legf_rt_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, const legf_rt_real_t *q, legf_rt_track_t *track,
+            legf_rt_real_t pose[16])
+{
+    return legf_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int legf_rt_track_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, legf_rt_eval_t fk_closing,
+                  const legf_rt_real_t *q, legf_rt_track_t *track, legf_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return LEGF_RT_ERR_NULL;
+    }
+    return legf_rt_fk_by(c, fk, legf_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const legf_rt_real_t *q,

@@ -20,6 +20,7 @@ typedef ur5_real_t ur5_rt_real_t;
 #define UR5_RT_MAX_VC 0
 #define UR5_RT_MAX_CLOSURE 0
 #define UR5_RT_MAX_EQUATIONS 0
+#define UR5_RT_MAX_CHAIN_EQUATIONS 0
 #define UR5_RT_MAX_MODE 0
 #define UR5_RT_MAX_W 40
 #define UR5_RT_MAX_IW 0

@@ -70,10 +70,20 @@ static void ur5_rt_kernel(ur5_rt_eval_t kernel, const ur5_rt_chain_t *c, const u
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q, ur5_rt_track_t *track,
-            ur5_rt_real_t pose[16])
+/* ur5_rt_chain_predicted_fk, or 0 */
+typedef int (*ur5_rt_shortcut_t)(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
+                               const ur5_rt_track_t *track, ur5_rt_real_t *vc, ur5_rt_real_t pose[16]);
+
+/* ur5_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int ur5_rt_fk_by(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, ur5_rt_shortcut_t shortcut,
+                      ur5_rt_eval_t shortcut_kernel, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+                      ur5_rt_real_t pose[16])
 {
-    ur5_rt_real_t local[UR5_RT_N], vc[UR5_RT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    ur5_rt_real_t local[UR5_RT_N], vc[UR5_RT_VC], out[16];
+    ur5_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return UR5_RT_ERR_NULL;
     }
@@ -81,19 +91,18 @@ int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
         return UR5_RT_ERR_NONFINITE;
     }
     ur5_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (ur5_rt_closures(c, local, 0, 0, track, vc) != UR5_RT_OK) {
-        return UR5_RT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (ur5_rt_closures(c, local, 0, 0, track, vc) != UR5_RT_OK) {
+            return UR5_RT_ERR_NO_CLOSURE;
+        }
+        ur5_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        ur5_rt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!ur5_rt_all_finite(pose + 12, 3)) {
             return UR5_RT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        ur5_rt_real_t out[16];
-        ur5_rt_kernel(fk, c, local, vc, 0, out, 0);
         if (!ur5_rt_all_finite(out, 16)) {
             return ur5_rt_nonfinite(c, q);
         }
@@ -101,6 +110,21 @@ int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q,
     }
     ur5_rt_record(c, local, vc, 1, track);
     return UR5_RT_OK;
+}
+
+int ur5_rt_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, const ur5_rt_real_t *q, ur5_rt_track_t *track,
+            ur5_rt_real_t pose[16])
+{
+    return ur5_rt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int ur5_rt_track_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk, ur5_rt_eval_t fk_closing,
+                  const ur5_rt_real_t *q, ur5_rt_track_t *track, ur5_rt_real_t pose[16])
+{
+    if (track == 0) {
+        return UR5_RT_ERR_NULL;
+    }
+    return ur5_rt_fk_by(c, fk, ur5_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int ur5_rt_jacobian(const ur5_rt_chain_t *c, ur5_rt_eval_t jacobian, const ur5_rt_real_t *q,

@@ -74,7 +74,8 @@ struct tgrt_chain {
      * assembly-mode signs of their solution, which a solve warm-started from it must keep
      * (carried along, so that solve need not evaluate them again), then -- where a tracking
      * state is given -- the nslope entries of each group's d x / d fixed there, from which the
-     * next tracked solve predicts its start */
+     * next tracked solve predicts its start, and per group 1 where it closed at that
+     * prediction without a step (else 0) */
     int nvc;                         /* closure coordinates on the chain (0: none) */
     int nmode;
     int nslope;
@@ -129,6 +130,8 @@ typedef struct {
 #define TGRT_TRACK_UNSOLVED 0
 #define TGRT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
 #define TGRT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
+#define TGRT_TRACK_PREDICTED 3           /* ... and it closed at its last prediction: the next
+                                          * tracked FK tries its prediction first */
 struct tgrt_track {
     tgrt_real_t *q;
     tgrt_real_t *vc;
@@ -174,6 +177,11 @@ int tgrt_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, const tgrt_real_t *q,
             tgrt_track_t *track, tgrt_real_t pose[16]);
 int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
                   tgrt_track_t *track, tgrt_real_t *jac);
+/* tgrt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
+ * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
+ * at the next prediction, which in a control loop closes as it is -- one kernel call. */
+int tgrt_track_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, tgrt_eval_t fk_closing,
+                  const tgrt_real_t *q, tgrt_track_t *track, tgrt_real_t pose[16]);
 /* One damped Newton step from q (settings checked); residuals at q. */
 int tgrt_ik_step(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
                  const tgrt_real_t *q, const tgrt_real_t target[16],
@@ -195,6 +203,13 @@ int tgrt_chain_closures(const tgrt_chain_t *chain, const tgrt_real_t *q,
  * with_slopes: the state holds the slopes (tgrt_chain_closures was given a track). */
 void tgrt_chain_record(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
                        int with_slopes, tgrt_track_t *track);
+
+/* tgrt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
+ * slope, the closure state predicted from it and the pose there by fk_closing; 1 if every
+ * closure closes at its prediction without a step, else 0 (then solve: tgrt_chain_closures). */
+int tgrt_chain_predicted_fk(const tgrt_chain_t *chain, tgrt_eval_t fk_closing,
+                            const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
+                            tgrt_real_t pose[16]);
 
 /* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
  * assembly mode; where that fails, again from the group's build state. TGRT_OK or

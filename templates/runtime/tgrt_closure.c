@@ -9,6 +9,7 @@
 #define TGRT_CX (TGRT_MAX_CLOSURE > 0 ? TGRT_MAX_CLOSURE : 1)
 #define TGRT_CG (TGRT_MAX_EQUATIONS > 0 ? TGRT_MAX_EQUATIONS : 1)
 #define TGRT_CM (TGRT_MAX_MODE > 0 ? TGRT_MAX_MODE : 1)
+#define TGRT_CHAIN_G (TGRT_MAX_CHAIN_EQUATIONS > 0 ? TGRT_MAX_CHAIN_EQUATIONS : 1)
 
 /* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
  * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
@@ -148,7 +149,8 @@ static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgr
 }
 
 /* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack).
+ * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack),
+ * 2 if warm was such a solution already (no step, no clamp), 0 if not.
  * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
  * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
  * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
@@ -224,7 +226,50 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
     } else if (slope != 0) {
         tgrt_slope(c, at, slope);
     }
+    return steps == 0 ? 2 : 1;
+}
+
+/* 1 if x, where the residual is g and the signature 'signature', closes the equation as it is:
+ * |g| within the tolerance, the signature's signs those of mode, inside the limits -- where
+ * Gauss-Newton from x would stop without a step, a clamp or a new sign. */
+static int tgrt_accepts(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_real_t *g,
+                        const tgrt_real_t *signature, const tgrt_real_t *mode)
+{
+    tgrt_real_t sum = TGRT_R(0.0);
+    int i;
+    for (i = 0; i < c->ng; ++i) {
+        sum += g[i] * g[i];
+    }
+    if (!(TGRT_SQRT(sum) <= c->tolerance)) {
+        return 0;
+    }
+    for (i = 0; i < c->nm; ++i) {
+        if (tgrt_sign(signature[i]) != mode[i]) {
+            return 0;
+        }
+    }
+    for (i = 0; i < c->nx; ++i) {
+        if (!(isfinite(x[i]) && x[i] >= c->lower[i] && x[i] <= c->upper[i])) {
+            return 0;
+        }
+    }
     return 1;
+}
+
+/* The first-order prediction at fixed of the solution warm at previous whose slope d x / d fixed
+ * (nx nf, column-major) is 'slope'. */
+static void tgrt_predict(const tgrt_closure_t *c, const tgrt_real_t *warm,
+                         const tgrt_real_t *slope, const tgrt_real_t *fixed,
+                         const tgrt_real_t *previous, tgrt_real_t *x)
+{
+    int i, k;
+    tgrt_copy(warm, x, c->nx);
+    for (k = 0; k < c->nf; ++k) {
+        tgrt_real_t change = fixed[k] - previous[k];
+        for (i = 0; i < c->nx; ++i) {
+            x[i] += slope[k * c->nx + i] * change;
+        }
+    }
 }
 
 /* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
@@ -266,25 +311,22 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
 /* The solve from warm (see tgrt_follow), then from the build state. With warm_slope (the slope
  * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
  * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation. */
+ * already, and the solve costs one evaluation (then *at_prediction, if not 0, is 1). */
 static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
                       const tgrt_real_t *warm_signs, const tgrt_real_t *warm_slope,
                       const tgrt_real_t *previous, int polish, tgrt_real_t *out,
-                      tgrt_real_t *signs, tgrt_real_t *slope)
+                      tgrt_real_t *signs, tgrt_real_t *slope, int *at_prediction)
 {
     tgrt_real_t x[TGRT_CX], found[TGRT_CM];
-    int ok = 0, i, k;
+    int ok = 0;
     if (warm_slope != 0) {
         tgrt_real_t predicted[TGRT_CX];
-        tgrt_copy(warm, predicted, c->nx);
-        for (k = 0; k < c->nf; ++k) {
-            tgrt_real_t change = fixed[k] - previous[k];
-            for (i = 0; i < c->nx; ++i) {
-                predicted[i] += warm_slope[k * c->nx + i] * change;
-            }
-        }
+        tgrt_predict(c, warm, warm_slope, fixed, previous, predicted);
         ok = tgrt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
                                warm_slope);
+    }
+    if (at_prediction != 0) {
+        *at_prediction = ok == 2;
     }
     if (!ok) {
         ok = tgrt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
@@ -307,7 +349,8 @@ int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
                        const tgrt_real_t *previous, tgrt_real_t *out, tgrt_real_t *signs,
                        tgrt_real_t *slope)
 {
-    return tgrt_solve(c, fixed, warm, 0, 0, previous, TGRT_CLOSURE_POLISH, out, signs, slope);
+    return tgrt_solve(c, fixed, warm, 0, 0, previous, TGRT_CLOSURE_POLISH, out, signs, slope,
+                      0);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -325,7 +368,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
         const tgrt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
-        int tracked = 0;
+        int tracked = 0, at_prediction = 0;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
@@ -339,7 +382,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
             tracked = 1;
             warm = track->vc + use->robot_vc_start;
             warm_signs = track->mode + use->robot_mode_start;
-            if (track->solved[side->group] == TGRT_TRACK_SLOPED) {
+            if (track->solved[side->group] >= TGRT_TRACK_SLOPED) {
                 warm_slope = track->slope + use->robot_slope_start;
             }
             for (i = 0; i < side->nf; ++i) {
@@ -357,11 +400,71 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         if (tgrt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : TGRT_CLOSURE_POLISH, vc + use->vc_start,
                        vc + c->nvc + use->mode_start,
-                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0) != TGRT_OK) {
+                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0,
+                       &at_prediction) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
+        }
+        if (track != 0) {
+            /* whether predictions close: a solve at the tracked q itself does not tell */
+            if (tracked && tgrt_same(a, previous, side->nf)) {
+                at_prediction = track->solved[side->group] == TGRT_TRACK_PREDICTED;
+            }
+            vc[c->nvc + c->nmode + c->nslope + u] = at_prediction ? TGRT_R(1.0) : TGRT_R(0.0);
         }
     }
     return TGRT_OK;
+}
+
+/* The tracked FK's shortcut. A closed chain's fk_closing kernel returns, after the pose, each
+ * closure group's residual and signature at (q, vc). Where the track holds every group with its
+ * slope, and its last solve closed at its prediction (so this one likely does too; where
+ * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
+ * the closure state predicted from it (what tgrt_chain_closures would start from), the pose
+ * there, and 1 if every group closes at its prediction as it is (tgrt_accepts: what
+ * tgrt_chain_closures would then return, without a step); else 0, and the caller solves. One
+ * kernel call, sharing the trigonometry of the pose and the closures. */
+int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
+                            const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
+                            tgrt_real_t pose[16])
+{
+    tgrt_real_t g[TGRT_CHAIN_G], signature[TGRT_VC];
+    const tgrt_real_t *arg[2];
+    tgrt_real_t *res[3];
+    int u, i, g_start;
+    for (u = 0; u < c->n_closures; ++u) {
+        const tgrt_closure_use_t *use = &c->closures[u];
+        const tgrt_closure_t *side = use->virtual_side;
+        tgrt_real_t a[TGRT_CX], previous[TGRT_CX];
+        if (track->solved[side->group] != TGRT_TRACK_PREDICTED) {
+            return 0;
+        }
+        for (i = 0; i < side->nf; ++i) {
+            a[i] = q[use->a_index[i]];
+            previous[i] = track->q[c->index[use->a_index[i]]];
+        }
+        tgrt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
+                     a, previous, vc + use->vc_start);
+        tgrt_copy(track->mode + use->robot_mode_start, vc + c->nvc + use->mode_start, side->nm);
+        tgrt_copy(track->slope + use->robot_slope_start,
+                  vc + c->nvc + c->nmode + use->slope_start, side->nx * side->nf);
+        vc[c->nvc + c->nmode + c->nslope + u] = TGRT_R(1.0);
+    }
+    arg[0] = q;
+    arg[1] = vc;
+    res[0] = pose;
+    res[1] = g;
+    res[2] = signature;
+    tgrt_call(fk_closing, arg, res);
+    for (u = 0, g_start = 0; u < c->n_closures; ++u) {
+        const tgrt_closure_use_t *use = &c->closures[u];
+        const tgrt_closure_t *side = use->virtual_side;
+        if (!tgrt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
+                          vc + c->nvc + use->mode_start)) {
+            return 0;
+        }
+        g_start += side->ng;
+    }
+    return 1;
 }
 
 /* Record the chain's solved closure state in the tracking state. */
@@ -384,6 +487,8 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
             tgrt_copy(vc + c->nvc + c->nmode + use->slope_start,
                       track->slope + use->robot_slope_start, side->nx * side->nf);
         }
-        track->solved[side->group] = with_slopes ? TGRT_TRACK_SLOPED : TGRT_TRACK_SOLVED;
+        track->solved[side->group] = !with_slopes ? TGRT_TRACK_SOLVED
+            : (vc[c->nvc + c->nmode + c->nslope + u] != TGRT_R(0.0) ? TGRT_TRACK_PREDICTED
+                                                                   : TGRT_TRACK_SLOPED);
     }
 }

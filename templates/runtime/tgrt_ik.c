@@ -69,10 +69,20 @@ static void tgrt_kernel(tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_re
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_track_t *track,
-            tgrt_real_t pose[16])
+/* tgrt_chain_predicted_fk, or 0 */
+typedef int (*tgrt_shortcut_t)(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q,
+                               const tgrt_track_t *track, tgrt_real_t *vc, tgrt_real_t pose[16]);
+
+/* tgrt_fk, first by the shortcut with its kernel where one is given (a reference to it links
+ * it: the plain FK does not) */
+static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t shortcut,
+                      tgrt_eval_t shortcut_kernel, const tgrt_real_t *q, tgrt_track_t *track,
+                      tgrt_real_t pose[16])
 {
-    tgrt_real_t local[TGRT_N], vc[TGRT_VC];
+    /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
+     * is written */
+    tgrt_real_t local[TGRT_N], vc[TGRT_VC], out[16];
+    tgrt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
         return TGRT_ERR_NULL;
     }
@@ -80,19 +90,18 @@ int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_tr
         return TGRT_ERR_NONFINITE;
     }
     tgrt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
-        return TGRT_ERR_NO_CLOSURE;
+    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+            return TGRT_ERR_NO_CLOSURE;
+        }
+        tgrt_kernel(fk, c, local, vc, 0, result, 0);
     }
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        tgrt_kernel(fk, c, local, vc, 0, pose, 0);
         if (!tgrt_all_finite(pose + 12, 3)) {
             return TGRT_ERR_NONFINITE;
         }
     } else {
-        /* NaN may be anywhere; the status is decided on q before pose (maybe q) is written */
-        tgrt_real_t out[16];
-        tgrt_kernel(fk, c, local, vc, 0, out, 0);
         if (!tgrt_all_finite(out, 16)) {
             return tgrt_nonfinite(c, q);
         }
@@ -100,6 +109,21 @@ int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_tr
     }
     tgrt_record(c, local, vc, 1, track);
     return TGRT_OK;
+}
+
+int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_track_t *track,
+            tgrt_real_t pose[16])
+{
+    return tgrt_fk_by(c, fk, 0, 0, q, track, pose);
+}
+
+int tgrt_track_fk(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_eval_t fk_closing,
+                  const tgrt_real_t *q, tgrt_track_t *track, tgrt_real_t pose[16])
+{
+    if (track == 0) {
+        return TGRT_ERR_NULL;
+    }
+    return tgrt_fk_by(c, fk, tgrt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
 int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,

@@ -263,10 +263,29 @@ static const tgrt_chain_t rod = {
     rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0
 };
 
+/* the rod's end is at (x, 0, 0); after the pose its closure's residual and signature, counting
+ * the calls that ask for them */
+static int rod_fk_closing_calls = 0;
+static int rod_fk(const double **arg, double **res, int *iw, double *w, int mem)
+{
+    int i;
+    (void)iw; (void)w; (void)mem;
+    for (i = 0; i < 16; ++i) {
+        res[0][i] = i % 5 == 0 ? 1.0 : 0.0;
+    }
+    res[0][12] = arg[1][0];
+    if (res[1] != 0) {
+        ++rod_fk_closing_calls;
+        res[1][0] = arg[1][0] * arg[1][0] - arg[0][0];
+        res[2][0] = arg[1][0];
+    }
+    return 0;
+}
+
 static void test_tracking(void)
 {
     double track_q[1] = { 4.0 }, track_vc[1] = { 2.0 }, track_mode[1] = { 1.0 };
-    double track_slope[1] = { 0.25 }, q = 4.41, state[3] = { 0.0, 0.0, 0.0 };
+    double track_slope[1] = { 0.25 }, q = 4.41, state[4] = { 0.0, 0.0, 0.0, 0.0 };
     double warm[3] = { 2.1, 1.0, 0.0 }, previous = 4.41;
     int solved[1] = { TGRT_TRACK_SLOPED };
     tgrt_track_t track;
@@ -281,12 +300,14 @@ static void test_tracking(void)
           fabs(state[2] - 1.0 / 4.2) < 1e-12, "closure state from the track's prediction");
     tgrt_chain_record(&rod, &q, state, 1, &track);
     check(track_q[0] == 4.41 && track_vc[0] == state[0] && track_mode[0] == 1.0 &&
-          track_slope[0] == state[2] && solved[0] == TGRT_TRACK_SLOPED, "closure state recorded");
+          track_slope[0] == state[2] && state[3] == 0.0 && solved[0] == TGRT_TRACK_SLOPED,
+          "closure state recorded (its prediction needed steps)");
     /* at the tracked state the prediction is the state itself: it solves to itself, and the
      * slope that predicted it is kept */
     track_slope[0] = 0.2;
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
-          state[0] == track_vc[0] && state[2] == 0.2, "a tracked state solves to itself");
+          state[0] == track_vc[0] && state[2] == 0.2 && state[3] == 0.0,
+          "a tracked state solves to itself (which tells nothing of its predictions)");
     tgrt_chain_record(&rod, &q, state, 0, &track);
     check(solved[0] == TGRT_TRACK_SOLVED, "a closure state without slopes records none");
     q = 4.0;
@@ -297,6 +318,66 @@ static void test_tracking(void)
     solved[0] = TGRT_TRACK_UNSOLVED;
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
           fabs(state[0] - 2.0) < 1e-12, "an unsolved track starts from the generation state");
+}
+
+static void test_tracked_fk(void)
+{
+    double track_q[1] = { 4.0 }, track_vc[1] = { 2.0 }, track_mode[1] = { 1.0 };
+    double track_slope[1] = { 0.25 }, q = 4.0, pose[16], state[4];
+    int solved[1] = { TGRT_TRACK_SLOPED };
+    tgrt_track_t track;
+    track.q = track_q;
+    track.vc = track_vc;
+    track.mode = track_mode;
+    track.slope = track_slope;
+    track.solved = solved;
+    rod_fk_closing_calls = 0;
+    /* a track whose last prediction is not known to have closed: solved from the prediction;
+     * at the tracked q that tells nothing, across a change that closes it is recorded */
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK && pose[12] == 2.0 &&
+          rod_fk_closing_calls == 0 && track_slope[0] == 0.25 &&
+          solved[0] == TGRT_TRACK_SLOPED, "a tracked fk at the tracked q");
+    q = 4.0 + 1e-7;   /* predicted 2 + 0.25e-7: |g| = 6e-16, within the tolerance */
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
+          fabs(pose[12] - (2.0 + 0.25e-7)) < 1e-15 && rod_fk_closing_calls == 0 &&
+          solved[0] == TGRT_TRACK_PREDICTED, "a tracked fk records a prediction that closed");
+    /* then the next tries its prediction with the pose: one kernel call, slope and signs kept */
+    q = 4.0 + 2e-7;
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
+          fabs(pose[12] - (2.0 + 0.5e-7)) < 1e-15 && rod_fk_closing_calls == 1 &&
+          track_slope[0] == 0.25 &&
+          solved[0] == TGRT_TRACK_PREDICTED,
+          "a tracked fk at a closing prediction evaluates its kernel once");
+    /* a prediction that does not close (the slope is off) is solved, and so recorded */
+    q = 4.41;
+    track_slope[0] = 0.2;
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
+          fabs(pose[12] - 2.1) < 1e-12 && rod_fk_closing_calls == 2 && track_q[0] == 4.41 &&
+          track_vc[0] == pose[12] && fabs(track_slope[0] - 1.0 / 4.2) < 1e-12 &&
+          solved[0] == TGRT_TRACK_SLOPED, "a prediction that does not close is solved");
+    /* after a prediction that needed steps the next call does not try the shortcut; it tries
+     * again after a prediction that closed */
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
+          fabs(pose[12] - 2.1) < 1e-12 && rod_fk_closing_calls == 2 &&
+          solved[0] == TGRT_TRACK_SLOPED, "after a miss the shortcut waits");
+    q = 4.41 + 1e-7;
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK && rod_fk_closing_calls == 2 &&
+          solved[0] == TGRT_TRACK_PREDICTED, "... for a prediction that closes");
+    /* the prediction's assembly mode must be the track's */
+    q = 4.0;
+    track_q[0] = 4.0;
+    track_vc[0] = 2.0;
+    track_mode[0] = -1.0;
+    solved[0] = TGRT_TRACK_PREDICTED;
+    check(tgrt_chain_predicted_fk(&rod, rod_fk, &q, &track, state, pose) == 0,
+          "a prediction in another assembly mode is no shortcut");
+    track_mode[0] = 1.0;
+    check(tgrt_chain_predicted_fk(&rod, rod_fk, &q, &track, state, pose) == 1 && state[3] == 1.0,
+          "a prediction in the track's assembly mode is");
+    solved[0] = TGRT_TRACK_SLOPED;
+    check(tgrt_chain_predicted_fk(&rod, rod_fk, &q, &track, state, pose) == 0,
+          "a track whose last prediction needed steps is no shortcut");
+    check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, 0, pose) == TGRT_ERR_NULL, "a tracked fk needs a track");
 }
 
 static void test_halton(void)
@@ -317,6 +398,7 @@ int main(void)
     test_jacobian_scatter();
     test_closure();
     test_tracking();
+    test_tracked_fk();
     test_halton();
     printf("%s\n", failures ? "runtime tests FAILED" : "runtime tests passed");
     return failures ? 1 : 0;

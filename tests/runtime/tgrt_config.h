@@ -14,10 +14,11 @@ typedef double tgrt_real_t;
 
 #define TGRT_MAX_N 4
 #define TGRT_MAX_NQ 4
-#define TGRT_MAX_VC 3
+#define TGRT_MAX_VC 4
 #define TGRT_MAX_CLOSURE 2
 #define TGRT_MAX_MODE 1
 #define TGRT_MAX_EQUATIONS 1
+#define TGRT_MAX_CHAIN_EQUATIONS 1
 #define TGRT_MAX_W 4
 #define TGRT_MAX_IW 1
 

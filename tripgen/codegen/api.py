@@ -157,11 +157,15 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
 def _runtime_bounds(ee_specs, group_specs, nq, functions):
     """The runtime's array bounds for this robot (its arrays live on the stack)."""
     closures = [g for g in group_specs if g.kind == "closure"]
+    equations = {g.ident: g.equations for g in closures}
     return (("MAX_N", max(len(e.indices) for e in ee_specs)), ("MAX_NQ", nq),
-            ("MAX_VC", max(e.nvc + e.nmode + e.nslope for e in ee_specs)),
+            # a chain's closure state: vc, signs, slopes, a flag per closure group
+            ("MAX_VC", max(e.nvc + e.nmode + e.nslope + len(e.closures) for e in ee_specs)),
             ("MAX_CLOSURE", max([max(len(g.q_index), len(g.v_index)) for g in closures],
                                 default=0)),
             ("MAX_EQUATIONS", max([g.equations for g in closures], default=0)),
+            ("MAX_CHAIN_EQUATIONS", max(sum(equations[use.group] for use in e.closures)
+                                        for e in ee_specs)),
             ("MAX_MODE", max([max(g.mode_v, g.mode_a) for g in closures], default=0)),
             ("MAX_W", max(f.sz_w() for f in functions)),
             ("MAX_IW", max(f.sz_iw() for f in functions)))

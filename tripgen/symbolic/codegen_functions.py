@@ -2,8 +2,9 @@
 
 * per end effector, on its own coordinates (which the C runtime gathers from the robot's ``q``)
   and, where its chain holds closure-equation groups, the virtual coordinates ``vc`` of those
-  groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n, with the pose)
-  and ``project``;
+  groups (which the runtime solves first): ``fk``, ``jacobian`` (geometric, 6×n, with the
+  pose), ``project`` and, on a closed chain, ``fk_closing`` (the pose with the closure groups'
+  residuals and signatures at ``(q, vc)``: the tracked FK's kernel);
 * per closure group and direction: ``system`` of its Gauss–Newton solve (the residual, its
   Jacobian in the unknowns, the assembly-mode signature and, solving for the virtual side, its
   Jacobian in the actuated side for the tracking slope: the same Function the Python model
@@ -64,10 +65,29 @@ class KernelSet:
             "jacobian": _function(kernel_name("jacobian"), local_in,
                                   [problem.jacobian_expression, problem.pose_expression]),
         }
+        if problem.closure_groups:
+            result["fk_closing"] = _function(kernel_name("fk_closing"), local_in,
+                                             [problem.pose_expression, *self._closing(problem)])
         if problem.wrapped or problem.quaternions:
             result["project"] = casadi.Function(kernel_name("project"), [q_e],
                                                 [problem.project(q_e)])
         return result
+
+    @staticmethod
+    def _closing(problem):
+        """The residuals and assembly-mode signatures of a closed chain's closure groups at
+        ``(q, vc)``, one group after the other: ``fk_closing`` returns them after the pose.  A
+        tracked FK evaluates it at the predicted closure state and so checks there that the
+        chain closes, sharing the trigonometry of the angles both read (else the runtime
+        solves and calls it again)."""
+        residuals, signatures = [], []
+        for g, sl, a_index in problem.closure_functions:
+            system = g.closure.kernels["virtual"]
+            residual, _, signature, _ = system.call(
+                [problem.vc[sl], casadi.vertcat(*[problem.q[i] for i in a_index])])
+            residuals.append(residual)
+            signatures.append(signature)
+        return [casadi.vertcat(*residuals), casadi.vertcat(*signatures)]
 
     def closure_functions(self, group, kernel_name):
         """The Gauss–Newton kernel of one closure group in each direction: ``(x, fixed)`` → the
