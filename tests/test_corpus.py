@@ -5,6 +5,7 @@ in an included file, MJCF default classes and an include.  Every one imports, ge
 validates; the MuJoCo one also matches the mujoco package."""
 import math
 import os
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
@@ -15,6 +16,7 @@ import pytest
 
 from tripgen import forward_kinematics
 from tripgen.loading import load_robot
+from tripgen.validate.compare import validate_directory
 
 from conftest import rot_x, rot_y, rot_z
 
@@ -41,6 +43,28 @@ def test_corpus_model_imports_generates_and_validates(name, tmp_path):
                              *endeffectors, "--validate"], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "0 failed" in result.stdout and "FAIL" not in result.stdout
+
+
+@pytest.mark.parametrize("real", ["double", "float"])
+def test_leaves_fixed_to_one_link_share_its_kernels(real, tmp_path):
+    # tool0, tcp and camera hang off wrist_3 by fixed joints: one set of kernels, the fixed
+    # transforms applied by the runtime; validated like any end effector against Python
+    path = os.path.join(CORPUS, "cell_arm.urdf")
+    out = tmp_path / "gen"
+    result = subprocess.run([sys.executable, "-m", "tripgen", "generate", path, "--name", "cell",
+                             "--out", str(out), "--real", real], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+    report = validate_directory(str(out), robot=load_robot(path), samples=40, ik_samples=20)
+    assert report.passed, report.table()
+    checked = {check.function for check in report.checks}
+    for leaf in ("tool0", "tcp", "camera", "finger_tip", "base_imu"):
+        assert {f"cell_fk_{leaf}", f"cell_jacobian_{leaf}", f"cell_ik_{leaf}"} <= checked
+    kernels = (out / "cell_kernels.c").read_text()
+    assert sorted(set(re.findall(r"^/\* cell_k_fk_(\w+):", kernels, re.M))) == \
+        ["base_imu", "finger_tip", "tool0"]
+    source = (out / "cell.c").read_text()
+    assert "static const cell_real_t cell_tool_tcp[16]" in source
+    assert "static const cell_real_t cell_tool_camera[16]" in source
 
 
 def test_the_hands_mimic_of_a_mimic_composes():

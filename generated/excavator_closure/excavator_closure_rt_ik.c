@@ -68,6 +68,41 @@ static void excavator_closure_rt_kernel(excavator_closure_rt_eval_t kernel, cons
     excavator_closure_rt_call(kernel, arg, res);
 }
 
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+ * its own. pose = pose tool; the Jacobian's linear rows, velocities of the kernels' origin o,
+ * become those of its origin p = o + R t: v + w x (R t). */
+static void excavator_closure_rt_tool(const excavator_closure_rt_chain_t *c, excavator_closure_rt_real_t pose[16], excavator_closure_rt_real_t *jac)
+{
+    const excavator_closure_rt_real_t *t = c->tool;
+    excavator_closure_rt_real_t rotated[12], lever[3];
+    int i, j, k;
+    if (t == 0) {
+        return;
+    }
+    for (j = 0; j < 4; ++j) {   /* R times the columns of tool's upper 3 x 4 */
+        for (i = 0; i < 3; ++i) {
+            excavator_closure_rt_real_t s = EXCAVATOR_CLOSURE_RT_R(0.0);
+            for (k = 0; k < 3; ++k) {
+                s += pose[4 * k + i] * t[4 * j + k];
+            }
+            rotated[3 * j + i] = s;
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        lever[i] = rotated[9 + i];
+        for (j = 0; j < 3; ++j) {
+            pose[4 * j + i] = rotated[3 * j + i];
+        }
+        pose[12 + i] += lever[i];
+    }
+    for (k = 0; jac != 0 && k < c->n; ++k) {
+        excavator_closure_rt_real_t *v = jac + 6 * k, *w = v + 3;
+        v[0] += w[1] * lever[2] - w[2] * lever[1];
+        v[1] += w[2] * lever[0] - w[0] * lever[2];
+        v[2] += w[0] * lever[1] - w[1] * lever[0];
+    }
+}
+
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
 /* excavator_closure_rt_chain_predicted_fk, or 0 */
@@ -97,6 +132,7 @@ static int excavator_closure_rt_fk_by(const excavator_closure_rt_chain_t *c, exc
         }
         excavator_closure_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
+    excavator_closure_rt_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!excavator_closure_rt_all_finite(pose + 12, 3)) {
@@ -130,7 +166,7 @@ int excavator_closure_rt_track_fk(const excavator_closure_rt_chain_t *c, excavat
 int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavator_closure_rt_eval_t jacobian, const excavator_closure_rt_real_t *q,
                   excavator_closure_rt_track_t *track, excavator_closure_rt_real_t *jac)
 {
-    excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC], scattered[6 * EXCAVATOR_CLOSURE_RT_N];
+    excavator_closure_rt_real_t local[EXCAVATOR_CLOSURE_RT_N], vc[EXCAVATOR_CLOSURE_RT_VC], scattered[6 * EXCAVATOR_CLOSURE_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
     excavator_closure_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
     int i, r, finite = 1;
@@ -144,7 +180,8 @@ int excavator_closure_rt_jacobian(const excavator_closure_rt_chain_t *c, excavat
     if (excavator_closure_rt_closures(c, local, 0, 0, track, vc) != EXCAVATOR_CLOSURE_RT_OK) {
         return EXCAVATOR_CLOSURE_RT_ERR_NO_CLOSURE;
     }
-    excavator_closure_rt_kernel(jacobian, c, local, vc, 0, out, 0);
+    excavator_closure_rt_kernel(jacobian, c, local, vc, 0, out, c->tool != 0 ? pose : 0);
+    excavator_closure_rt_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
@@ -384,6 +421,7 @@ static void excavator_closure_rt_terms(const excavator_closure_rt_chain_t *c, co
 {
     excavator_closure_rt_real_t pose[16];
     excavator_closure_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
+    excavator_closure_rt_tool(c, pose, jac);
     if (w[3] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[4] > EXCAVATOR_CLOSURE_RT_R(0.0) || w[5] > EXCAVATOR_CLOSURE_RT_R(0.0)) {
         excavator_closure_rt_pose_error(pose, target, err);
     } else {

@@ -94,6 +94,10 @@ struct panda_rt_chain {
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const panda_rt_real_t *q_full);
+    /* 16: the end effector's pose in the frame of its kernels' end effector (one moving frame
+     * carries several: their kernels are shared), column-major and rigid; 0 where the kernels
+     * are its own */
+    const panda_rt_real_t *tool;
 };
 
 /* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */

@@ -66,7 +66,7 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
 };
 static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, 0 };
 
@@ -260,7 +260,7 @@ static const double rod_initial_vc[1] = { 1.0 }, rod_initial_q[1] = { 1.0 };
 static const double rod_lower[1] = { 0.0 }, rod_upper[1] = { 100.0 };
 static const tgrt_chain_t rod = {
     1, 1, rod_index, 1, 1, rod_lower, rod_upper, 1, 1, 1, 1, rod_closures, rod_initial_vc,
-    rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0
+    rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0, 0
 };
 
 /* the rod's end is at (x, 0, 0); after the pose its closure's residual and signature, counting
@@ -380,6 +380,39 @@ static void test_tracked_fk(void)
     check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, 0, pose) == TGRT_ERR_NULL, "a tracked fk needs a track");
 }
 
+/* a tool 0.25 further along the arm's last link, turned 90 degrees about z: the arm with a
+ * last link of 0.75 whose frame is turned so */
+static const double arm_tool[16] = {
+    0.0, 1.0, 0.0, 0.0,   -1.0, 0.0, 0.0, 0.0,   0.0, 0.0, 1.0, 0.0,   0.25, 0.0, 0.0, 1.0
+};
+static const tgrt_chain_t arm_with_tool = {
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, arm_tool
+};
+
+static void test_tool(void)
+{
+    double q[2] = { 0.2, 0.7 }, pose[16], jac[12], target[16], seed[2] = { 0.0, 0.5 }, out[2];
+    double c1 = cos(0.2), s1 = sin(0.2), c12 = cos(0.9), s12 = sin(0.9);
+    tgrt_ik_settings_t s;
+    tgrt_ik_report_t r;
+    check(tgrt_fk(&arm_with_tool, arm_fk, q, 0, pose) == TGRT_OK &&
+          fabs(pose[12] - (c1 + 0.75 * c12)) < 1e-15 && fabs(pose[13] - (s1 + 0.75 * s12)) < 1e-15 &&
+          fabs(pose[0] + s12) < 1e-15 && fabs(pose[1] - c12) < 1e-15 &&
+          fabs(pose[4] + c12) < 1e-15 && pose[10] == 1.0 && pose[15] == 1.0,
+          "a tool's pose is the kernels' pose times the tool");
+    check(tgrt_jacobian(&arm_with_tool, arm_jacobian, q, 0, jac) == TGRT_OK &&
+          fabs(jac[0] - (-s1 - 0.75 * s12)) < 1e-15 && fabs(jac[1] - (c1 + 0.75 * c12)) < 1e-15 &&
+          fabs(jac[6] + 0.75 * s12) < 1e-15 && fabs(jac[7] - 0.75 * c12) < 1e-15 &&
+          jac[5] == 1.0 && jac[11] == 1.0, "a tool's Jacobian is at the tool point");
+    /* IK of the tool reaches a pose of it */
+    q[0] = 0.4;
+    q[1] = 1.1;
+    (void)tgrt_fk(&arm_with_tool, arm_fk, q, 0, target);
+    settings_default(&s, 0);
+    check(tgrt_ik(&arm_with_tool, &arm_kernels, target, seed, &s, 0, out, &r) == TGRT_OK &&
+          fabs(out[0] - 0.4) < 1e-8 && fabs(out[1] - 1.1) < 1e-8, "IK of a tool");
+}
+
 static void test_halton(void)
 {
     check(tgrt_halton(1, 0) == 0.5 && tgrt_halton(2, 0) == 0.25 && tgrt_halton(3, 0) == 0.75,
@@ -399,6 +432,7 @@ int main(void)
     test_closure();
     test_tracking();
     test_tracked_fk();
+    test_tool();
     test_halton();
     printf("%s\n", failures ? "runtime tests FAILED" : "runtime tests passed");
     return failures ? 1 : 0;

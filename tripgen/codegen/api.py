@@ -6,6 +6,7 @@ import re
 from dataclasses import replace
 
 import casadi
+import numpy as np
 
 from .. import __version__
 from ..constants import (CLOSURE_SOLVE, IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT,
@@ -13,6 +14,7 @@ from ..constants import (CLOSURE_SOLVE, IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT,
                          Status)
 from ..errors import ModelError
 from ..symbolic.codegen_functions import KernelSet
+from ..symbolic.kinematics import moving_frame
 from . import emit, fit, ir
 from .naming import Names, c_sources
 from .runtime import runtime_files
@@ -104,8 +106,20 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             number += 1
     signatures = {g.name: g.mode_v for g in group_specs}
     ee_specs = []
+    # end effectors fixed to one moving frame share the kernels of the first of them; the
+    # runtime applies each other's fixed transform from it (kernel code grows with the moving
+    # frames, not with the leaves hung on them)
+    owners = {}
     for ee, frame in zip(endeffectors, frames):
-        fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
+        moving, fixed = moving_frame(robot, ee)
+        owner = owners.get(id(moving)) if moving is not None else None
+        if owner is None:
+            fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
+            ee_kernels, tool, shares = _kernel_specs(fset, functions), (), ""
+            if moving is not None:
+                owners[id(moving)] = (ee_kernels, fixed, ee)
+        else:
+            ee_kernels, tool, shares = owner[0], _tool(owner[1], fixed), owner[2]
         problem = kernels.problems[ee]
         closures, nmode, nslope = [], 0, 0
         for g, start, a_index in kernels.closure_layout(ee):
@@ -118,8 +132,9 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
-            position_only_default=len(problem.names) < 6, has_project="project" in fset,
-            kernels=_kernel_specs(fset, functions),
+            position_only_default=len(problem.names) < 6,
+            has_project=any(k.kind == "project" for k in ee_kernels), kernels=ee_kernels,
+            tool=tool, shares=shares,
             nvc=int(problem.vc.numel()), nmode=nmode, nslope=nslope, closures=tuple(closures),
             initial_vc=tuple(float(v) for v in problem.initial_vc()),
             initial_q=tuple(float(actuated[n]) for n in problem.names),
@@ -182,6 +197,15 @@ def model_label(model):
     if sep and target.endswith(".py"):
         return f"{os.path.basename(target)}:{attribute}"
     return model
+
+
+def _tool(owner_fixed, fixed):
+    """An end effector's pose in the frame of the end effector whose kernels it shares, 4×4
+    column-major: ``owner_fixed⁻¹ · fixed`` (both rigid, from the same moving frame)."""
+    rotation, translation = owner_fixed[:3, :3], owner_fixed[:3, 3]
+    inverse = np.eye(4)
+    inverse[:3, :3], inverse[:3, 3] = rotation.T, -rotation.T @ translation
+    return tuple(float(v) for v in (inverse @ fixed).ravel(order="F"))
 
 
 def _fallback(group, side):

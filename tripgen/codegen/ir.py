@@ -89,6 +89,10 @@ class EndEffectorSpec:
     contiguous: bool = False       # its coordinates are all of q, in order
     check_all: bool = False        # NaN anywhere in a result (explicit mappings, quaternions)
     explicit_mappings: bool = False   # a mapped group on its chain (NaN: outside its domain)
+    # the end effector whose kernels it shares (on the same moving frame; "": its own), and its
+    # pose in that one's frame (4x4 column-major)
+    shares: str = ""
+    tool: Tuple[float, ...] = ()
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)

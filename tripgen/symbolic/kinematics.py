@@ -201,6 +201,20 @@ def pose_and_jacobian(robot, endeffector, v):
     return pose, jac
 
 
+def moving_frame(robot, endeffector):
+    """``(trafo, fixed)``: the last transformation on the chain to ``endeffector`` that has state
+    (None where none has) and the constant 4×4 transform from its frame to the end effector --
+    end effectors on one moving frame share its kinematics up to their fixed transforms (URDF
+    leaves such as cameras, tool points and soles on one link)."""
+    last, fixed = None, np.eye(4)
+    for trafo in robot.chain_to(robot.resolve_endeffector(endeffector)):
+        if trafo.state_variables:
+            last, fixed = trafo, np.eye(4)
+        else:
+            fixed = fixed @ trafo.get_transformation_matrix()
+    return last, fixed
+
+
 def geometric_jacobian(pose, x):
     """6×N SX Jacobian of a 4×4 pose w.r.t. ``x`` by differentiating the pose (the slow, general
     form, kept as the independent check of :func:`pose_and_jacobian`): rows linear velocity,

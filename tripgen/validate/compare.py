@@ -274,8 +274,9 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
             reference = solver.solve(target if full else target[:3, 3], local_seed)
             if reference.iterations != result.iterations or reference.converged != ok:
                 iteration_mismatch += 1
-            state_error = max(state_error, float(np.max(np.abs(
-                q_out[list(ee.indices)] - np.array(list(reference.q.values()))))))
+            if ee.indices:   # a frame fixed to the base has no coordinates to compare
+                state_error = max(state_error, float(np.max(np.abs(
+                    q_out[list(ee.indices)] - np.array(list(reference.q.values()))))))
     count = min(tried, count)
     rate = converged / max(count, 1)
     note = f"{100 * rate:.1f}% converged, {false_claims} false claims"
