@@ -245,7 +245,7 @@ static const excavator_rt_chain_t excavator_chain_link_2 = {
     excavator_actuated_lower, excavator_actuated_upper,
     0, 0, 0, 0, 0, 0, 0, 0, 0,
     excavator_mappings_defined,
-    0
+    0, 0
 };
 
 static const excavator_rt_ik_kernels_t excavator_ik_kernels_link_2 = {

@@ -94,9 +94,10 @@ struct excavator_rt_chain {
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const excavator_rt_real_t *q_full);
-    /* 16: the end effector's pose in the frame of its kernels' end effector (one moving frame
-     * carries several: their kernels are shared), column-major and rigid; 0 where the kernels
-     * are its own */
+    /* where the kernels are another end effector's on the same moving frame (it carries
+     * several: they share the kernels): excavator_rt_tool, and the end effector's pose in that one's
+     * frame (16, column-major, rigid); else 0, 0 (and excavator_rt_tool is not linked) */
+    void (*apply_tool)(const excavator_rt_chain_t *chain, excavator_rt_real_t pose[16], excavator_rt_real_t *jac);
     const excavator_rt_real_t *tool;
 };
 
@@ -182,6 +183,9 @@ int excavator_rt_fk(const excavator_rt_chain_t *chain, excavator_rt_eval_t fk, c
             excavator_rt_track_t *track, excavator_rt_real_t pose[16]);
 int excavator_rt_jacobian(const excavator_rt_chain_t *chain, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
                   excavator_rt_track_t *track, excavator_rt_real_t *jac);
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+ * its own, by the chain's tool. */
+void excavator_rt_tool(const excavator_rt_chain_t *chain, excavator_rt_real_t pose[16], excavator_rt_real_t *jac);
 /* excavator_rt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
  * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
  * at the next prediction, which in a control loop closes as it is -- one kernel call. */

@@ -421,7 +421,7 @@ static const excavator_closure_rt_chain_t excavator_closure_chain_link_2 = {
     2, 2, 2, 2, excavator_closure_closures_link_2, excavator_closure_initial_vc_link_2, excavator_closure_initial_q_link_2,
     excavator_closure_rt_chain_closures, excavator_closure_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const excavator_closure_rt_ik_kernels_t excavator_closure_ik_kernels_link_2 = {

@@ -190,7 +190,7 @@ static const panda_rt_chain_t panda_chain_panda_hand_tcp = {
     panda_actuated_lower, panda_actuated_upper,
     0, 0, 0, 0, 0, 0, 0, 0, 0,
     0,
-    0
+    0, 0
 };
 
 static const panda_rt_ik_kernels_t panda_ik_kernels_panda_hand_tcp = {

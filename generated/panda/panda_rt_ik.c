@@ -68,17 +68,13 @@ static void panda_rt_kernel(panda_rt_eval_t kernel, const panda_rt_chain_t *c, c
     panda_rt_call(kernel, arg, res);
 }
 
-/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
- * its own. pose = pose tool; the Jacobian's linear rows, velocities of the kernels' origin o,
- * become those of its origin p = o + R t: v + w x (R t). */
-static void panda_rt_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt_real_t *jac)
+/* pose = pose tool; the Jacobian's linear rows, velocities of the kernels' origin o, become
+ * those of the end effector's origin p = o + R t: v + w x (R t). */
+void panda_rt_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt_real_t *jac)
 {
     const panda_rt_real_t *t = c->tool;
     panda_rt_real_t rotated[12], lever[3];
     int i, j, k;
-    if (t == 0) {
-        return;
-    }
     for (j = 0; j < 4; ++j) {   /* R times the columns of tool's upper 3 x 4 */
         for (i = 0; i < 3; ++i) {
             panda_rt_real_t s = PANDA_RT_R(0.0);
@@ -100,6 +96,14 @@ static void panda_rt_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], p
         v[0] += w[1] * lever[2] - w[2] * lever[1];
         v[1] += w[2] * lever[0] - w[0] * lever[2];
         v[2] += w[0] * lever[1] - w[1] * lever[0];
+    }
+}
+
+/* the chain's tool, where it has one (images without tools do not link panda_rt_tool) */
+static void panda_rt_apply_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt_real_t *jac)
+{
+    if (c->apply_tool != 0) {
+        c->apply_tool(c, pose, jac);
     }
 }
 
@@ -132,7 +136,7 @@ static int panda_rt_fk_by(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_r
         }
         panda_rt_kernel(fk, c, local, vc, 0, result, 0);
     }
-    panda_rt_tool(c, result, 0);
+    panda_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!panda_rt_all_finite(pose + 12, 3)) {
@@ -180,8 +184,8 @@ int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const
     if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
-    panda_rt_kernel(jacobian, c, local, vc, 0, out, c->tool != 0 ? pose : 0);
-    panda_rt_tool(c, pose, out);
+    panda_rt_kernel(jacobian, c, local, vc, 0, out, c->apply_tool != 0 ? pose : 0);
+    panda_rt_apply_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
@@ -421,7 +425,7 @@ static void panda_rt_terms(const panda_rt_chain_t *c, const panda_rt_ik_kernels_
 {
     panda_rt_real_t pose[16];
     panda_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
-    panda_rt_tool(c, pose, jac);
+    panda_rt_apply_tool(c, pose, jac);
     if (w[3] > PANDA_RT_R(0.0) || w[4] > PANDA_RT_R(0.0) || w[5] > PANDA_RT_R(0.0)) {
         panda_rt_pose_error(pose, target, err);
     } else {

@@ -190,7 +190,7 @@ static const pandaf_rt_chain_t pandaf_chain_panda_hand_tcp = {
     pandaf_actuated_lower, pandaf_actuated_upper,
     0, 0, 0, 0, 0, 0, 0, 0, 0,
     0,
-    0
+    0, 0
 };
 
 static const pandaf_rt_ik_kernels_t pandaf_ik_kernels_panda_hand_tcp = {

@@ -537,7 +537,7 @@ static const triped_rt_chain_t triped_chain_leg_0_a_ll_joint_fcs = {
     3, 1, 6, 1, triped_closures_leg_0_a_ll_joint_fcs, triped_initial_vc_leg_0_a_ll_joint_fcs, triped_initial_q_leg_0_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_0_a_ll_joint_fcs = {
@@ -631,7 +631,7 @@ static const triped_rt_chain_t triped_chain_leg_1_a_ll_joint_fcs = {
     3, 1, 6, 1, triped_closures_leg_1_a_ll_joint_fcs, triped_initial_vc_leg_1_a_ll_joint_fcs, triped_initial_q_leg_1_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_1_a_ll_joint_fcs = {
@@ -725,7 +725,7 @@ static const triped_rt_chain_t triped_chain_leg_2_a_ll_joint_fcs = {
     3, 1, 6, 1, triped_closures_leg_2_a_ll_joint_fcs, triped_initial_vc_leg_2_a_ll_joint_fcs, triped_initial_q_leg_2_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_2_a_ll_joint_fcs = {

@@ -335,7 +335,7 @@ static const leg_rt_chain_t leg_chain_a_ll_joint_fcs = {
     3, 1, 6, 1, leg_closures_a_ll_joint_fcs, leg_initial_vc_a_ll_joint_fcs, leg_initial_q_a_ll_joint_fcs,
     leg_rt_chain_closures, leg_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const leg_rt_ik_kernels_t leg_ik_kernels_a_ll_joint_fcs = {

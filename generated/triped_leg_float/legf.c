@@ -335,7 +335,7 @@ static const legf_rt_chain_t legf_chain_a_ll_joint_fcs = {
     3, 1, 6, 1, legf_closures_a_ll_joint_fcs, legf_initial_vc_a_ll_joint_fcs, legf_initial_q_a_ll_joint_fcs,
     legf_rt_chain_closures, legf_rt_chain_record,
     0,
-    0
+    0, 0
 };
 
 static const legf_rt_ik_kernels_t legf_ik_kernels_a_ll_joint_fcs = {

@@ -94,9 +94,10 @@ struct legf_rt_chain {
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const legf_rt_real_t *q_full);
-    /* 16: the end effector's pose in the frame of its kernels' end effector (one moving frame
-     * carries several: their kernels are shared), column-major and rigid; 0 where the kernels
-     * are its own */
+    /* where the kernels are another end effector's on the same moving frame (it carries
+     * several: they share the kernels): legf_rt_tool, and the end effector's pose in that one's
+     * frame (16, column-major, rigid); else 0, 0 (and legf_rt_tool is not linked) */
+    void (*apply_tool)(const legf_rt_chain_t *chain, legf_rt_real_t pose[16], legf_rt_real_t *jac);
     const legf_rt_real_t *tool;
 };
 
@@ -182,6 +183,9 @@ int legf_rt_fk(const legf_rt_chain_t *chain, legf_rt_eval_t fk, const legf_rt_re
             legf_rt_track_t *track, legf_rt_real_t pose[16]);
 int legf_rt_jacobian(const legf_rt_chain_t *chain, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
                   legf_rt_track_t *track, legf_rt_real_t *jac);
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+ * its own, by the chain's tool. */
+void legf_rt_tool(const legf_rt_chain_t *chain, legf_rt_real_t pose[16], legf_rt_real_t *jac);
 /* legf_rt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
  * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
  * at the next prediction, which in a control loop closes as it is -- one kernel call. */

@@ -186,7 +186,7 @@ static const ur5_rt_chain_t ur5_chain_tool0 = {
     ur5_actuated_lower, ur5_actuated_upper,
     0, 0, 0, 0, 0, 0, 0, 0, 0,
     0,
-    0
+    0, 0
 };
 
 static const ur5_rt_ik_kernels_t ur5_ik_kernels_tool0 = {

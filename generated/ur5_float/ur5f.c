@@ -186,7 +186,7 @@ static const ur5f_rt_chain_t ur5f_chain_tool0 = {
     ur5f_actuated_lower, ur5f_actuated_upper,
     0, 0, 0, 0, 0, 0, 0, 0, 0,
     0,
-    0
+    0, 0
 };
 
 static const ur5f_rt_ik_kernels_t ur5f_ik_kernels_tool0 = {

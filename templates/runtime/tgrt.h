@@ -93,9 +93,10 @@ struct tgrt_chain {
     /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
      * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
     int (*mappings_defined)(const tgrt_real_t *q_full);
-    /* 16: the end effector's pose in the frame of its kernels' end effector (one moving frame
-     * carries several: their kernels are shared), column-major and rigid; 0 where the kernels
-     * are its own */
+    /* where the kernels are another end effector's on the same moving frame (it carries
+     * several: they share the kernels): tgrt_tool, and the end effector's pose in that one's
+     * frame (16, column-major, rigid); else 0, 0 (and tgrt_tool is not linked) */
+    void (*apply_tool)(const tgrt_chain_t *chain, tgrt_real_t pose[16], tgrt_real_t *jac);
     const tgrt_real_t *tool;
 };
 
@@ -181,6 +182,9 @@ int tgrt_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, const tgrt_real_t *q,
             tgrt_track_t *track, tgrt_real_t pose[16]);
 int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
                   tgrt_track_t *track, tgrt_real_t *jac);
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+ * its own, by the chain's tool. */
+void tgrt_tool(const tgrt_chain_t *chain, tgrt_real_t pose[16], tgrt_real_t *jac);
 /* tgrt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
  * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
  * at the next prediction, which in a control loop closes as it is -- one kernel call. */

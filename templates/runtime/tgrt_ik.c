@@ -67,17 +67,13 @@ static void tgrt_kernel(tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_re
     tgrt_call(kernel, arg, res);
 }
 
-/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
- * its own. pose = pose tool; the Jacobian's linear rows, velocities of the kernels' origin o,
- * become those of its origin p = o + R t: v + w x (R t). */
-static void tgrt_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
+/* pose = pose tool; the Jacobian's linear rows, velocities of the kernels' origin o, become
+ * those of the end effector's origin p = o + R t: v + w x (R t). */
+void tgrt_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
 {
     const tgrt_real_t *t = c->tool;
     tgrt_real_t rotated[12], lever[3];
     int i, j, k;
-    if (t == 0) {
-        return;
-    }
     for (j = 0; j < 4; ++j) {   /* R times the columns of tool's upper 3 x 4 */
         for (i = 0; i < 3; ++i) {
             tgrt_real_t s = TGRT_R(0.0);
@@ -99,6 +95,14 @@ static void tgrt_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *
         v[0] += w[1] * lever[2] - w[2] * lever[1];
         v[1] += w[2] * lever[0] - w[0] * lever[2];
         v[2] += w[0] * lever[1] - w[1] * lever[0];
+    }
+}
+
+/* the chain's tool, where it has one (images without tools do not link tgrt_tool) */
+static void tgrt_apply_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
+{
+    if (c->apply_tool != 0) {
+        c->apply_tool(c, pose, jac);
     }
 }
 
@@ -131,7 +135,7 @@ static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t sho
         }
         tgrt_kernel(fk, c, local, vc, 0, result, 0);
     }
-    tgrt_tool(c, result, 0);
+    tgrt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!tgrt_all_finite(pose + 12, 3)) {
@@ -179,8 +183,8 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
     if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(jacobian, c, local, vc, 0, out, c->tool != 0 ? pose : 0);
-    tgrt_tool(c, pose, out);
+    tgrt_kernel(jacobian, c, local, vc, 0, out, c->apply_tool != 0 ? pose : 0);
+    tgrt_apply_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
     for (i = 0; i < c->n && finite; ++i) {
@@ -420,7 +424,7 @@ static void tgrt_terms(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, 
 {
     tgrt_real_t pose[16];
     tgrt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
-    tgrt_tool(c, pose, jac);
+    tgrt_apply_tool(c, pose, jac);
     if (w[3] > TGRT_R(0.0) || w[4] > TGRT_R(0.0) || w[5] > TGRT_R(0.0)) {
         tgrt_pose_error(pose, target, err);
     } else {

@@ -66,7 +66,7 @@ static const int arm_index[2] = { 0, 1 };
 static const double arm_lower[2] = { -3.0, 0.05 };   /* elbow bent one way only */
 static const double arm_upper[2] = { 3.0, 3.0 };
 static const tgrt_chain_t arm = {
-    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0
 };
 static const tgrt_ik_kernels_t arm_kernels = { arm_jacobian, 0 };
 
@@ -260,7 +260,7 @@ static const double rod_initial_vc[1] = { 1.0 }, rod_initial_q[1] = { 1.0 };
 static const double rod_lower[1] = { 0.0 }, rod_upper[1] = { 100.0 };
 static const tgrt_chain_t rod = {
     1, 1, rod_index, 1, 1, rod_lower, rod_upper, 1, 1, 1, 1, rod_closures, rod_initial_vc,
-    rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0, 0
+    rod_initial_q, tgrt_chain_closures, tgrt_chain_record, 0, 0, 0
 };
 
 /* the rod's end is at (x, 0, 0); after the pose its closure's residual and signature, counting
@@ -386,7 +386,7 @@ static const double arm_tool[16] = {
     0.0, 1.0, 0.0, 0.0,   -1.0, 0.0, 0.0, 0.0,   0.0, 0.0, 1.0, 0.0,   0.25, 0.0, 0.0, 1.0
 };
 static const tgrt_chain_t arm_with_tool = {
-    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, arm_tool
+    2, 2, arm_index, 1, 0, arm_lower, arm_upper, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, tgrt_tool, arm_tool
 };
 
 static void test_tool(void)
