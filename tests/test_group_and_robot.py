@@ -154,7 +154,8 @@ def test_two_robots_never_share_state_and_inputs_are_not_modified():
     r1, r2 = Robot([joint, tip]), Robot([joint, tip])
     r1.set_actuated_state({"j_rz": 1.0})
     assert r2.get_actuated_state() == {"j_rz": 0.0}
-    assert joint.get_state() == {"rz": 0.0} and joint.children == []
+    # its children are its child's doing (as in TriP), not the robots'
+    assert joint.get_state() == {"rz": 0.0} and joint.children == ["tip"]
     assert joint.__dict__.keys() == before.keys()
     g = double_mapping_group()
     r3, r4 = Robot([g]), Robot([g])

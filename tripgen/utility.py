@@ -92,6 +92,14 @@ def rotation_error(actual, desired):
         .as_rotvec()
 
 
+def _quat_product(a, b):
+    """The Hamilton product a·b of two scalar-first quaternions."""
+    return np.array([a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+                     a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+                     a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+                     a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]])
+
+
 class Rotation:
     """A 3D rotation, stored as a unit quaternion (scalar first).
 
@@ -114,37 +122,40 @@ class Rotation:
 
     @classmethod
     def from_matrix(cls, matrix):
-        """From a 3×3 rotation matrix (Shepperd's method: the largest of four pivots)."""
+        """From a 3×3 rotation matrix (Shepperd's method: the largest of the pivots m00, m11, m22,
+        trace, the first on a tie). The sign is the computation's, as in TriP and SciPy: the
+        pivot's component is positive (w where the trace is the pivot), w may be negative."""
         m = np.asarray(matrix, dtype=float)[:3, :3]
         trace = np.trace(m)
-        pivots = [trace, m[0, 0], m[1, 1], m[2, 2]]
-        k = int(np.argmax(pivots))
-        if k == 0:
+        k = int(np.argmax([m[0, 0], m[1, 1], m[2, 2], trace]))
+        if k == 3:
             w = math.sqrt(1.0 + trace) / 2.0
             q = [w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w),
                  (m[1, 0] - m[0, 1]) / (4 * w)]
         else:
-            i, j, l = [(0, 1, 2), (1, 2, 0), (2, 0, 1)][k - 1]
+            i, j, l = [(0, 1, 2), (1, 2, 0), (2, 0, 1)][k]
             s = math.sqrt(max(1.0 + m[i, i] - m[j, j] - m[l, l], 0.0)) * 2.0
             v = [0.0, 0.0, 0.0]
             v[i] = s / 4.0
             v[j] = (m[j, i] + m[i, j]) / s
             v[l] = (m[l, i] + m[i, l]) / s
             q = [(m[l, j] - m[j, l]) / s] + v
-        q = np.array(q)
-        return cls(q if q[0] >= 0 else -q)
+        return cls(np.array(q))
 
     @classmethod
     def from_euler(cls, seq, rpy, degrees=False):
+        """From Euler angles: 'xyz' extrinsic (R = Rz·Ry·Rx, TriP's and SciPy's lower case),
+        'XYZ' intrinsic (R = Rx·Ry·Rz); the quaternion is the product of the three axis
+        quaternions, its sign the computation's (w may be negative, as in TriP)."""
         angles = np.asarray(rpy, dtype=float).reshape(3)
         if degrees:
             angles = np.radians(angles)
-        x, y, z = (x_axis_rotation_matrix(angles[0]), y_axis_rotation_matrix(angles[1]),
-                   z_axis_rotation_matrix(angles[2]))
+        about = [np.concatenate([[math.cos(a / 2)], math.sin(a / 2) * axis])
+                 for a, axis in zip(angles, np.eye(3))]
         if seq == "xyz":
-            return cls.from_matrix(z @ y @ x)
+            return cls(_quat_product(_quat_product(about[2], about[1]), about[0]))
         if seq == "XYZ":
-            return cls.from_matrix(x @ y @ z)
+            return cls(_quat_product(_quat_product(about[0], about[1]), about[2]))
         raise ModelError(f"Rotation.from_euler: sequence must be 'xyz' (extrinsic, Rz·Ry·Rx) or "
                          f"'XYZ' (intrinsic, Rx·Ry·Rz), got {seq!r}")
 

@@ -105,6 +105,8 @@ class KinematicGroup:
             raise ModelError(f"{owner}: parent must be a Transformation or KinematicGroup")
         self.parent = parent if parent is not None else head.parent
         self.children = []
+        if parent is not None:   # as in TriP: a group given its parent is that one's child
+            parent.add_children(name)
         self._virtual_keys = [(t.get_name(), k) for t in self._chain for k in t.state_variables]
         self._a2v_args, self._v2a_args = act_to_virt_args, virt_to_act_args
         self._closure = None

@@ -61,6 +61,7 @@ class Robot:
             if isinstance(item, Transformation) and id(item) not in owner_of:
                 group = OpenKinematicGroup(item.get_name(), [item])
                 group.internal = item.internal      # an importer's internal frame stays internal
+                group.children = item.children      # TriP: the group of a frame has its children
                 owner_of[id(item)] = group
                 groups.append(group)
         self._owner_of = owner_of

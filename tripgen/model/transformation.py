@@ -121,6 +121,8 @@ class Transformation:
         self.parent = parent
         self.children = []
         self._matrix = None
+        if parent is not None:   # as in TriP: the parent lists its children by name
+            parent.add_children(name)
 
     # --- TriP's API ---------------------------------------------------------------------------
     @staticmethod

@@ -1,0 +1,71 @@
+"""TriP's conventions that TriP code relies on (issue: TriP code ports by changing imports):
+quaternions keep the sign of their computation as in TriP and SciPy, and every group lists its
+children by name. Reference figures are those of TriP 1.0.4's own tests."""
+import numpy as np
+import pytest
+
+from tripgen import Transformation, KinematicGroup
+from tripgen.robots import triped
+from tripgen.utility import Rotation
+
+# (extrinsic xyz Euler angles, scalar-first quaternion), from SciPy via TriP's tests
+FROM_EULER = [
+    ([1, 2, 3], [0.4359528440735657, -0.7182870182434115, 0.3106224510657039, 0.44443511344300074]),
+    ([1, 0, 0], [0.8775825618903728, 0.479425538604203, 0.0, 0.0]),
+    ([-2.018987322821037, -2.477643741973166, -1.7329756283622468],
+     [-0.4975785988500945, -0.562138163026927, -0.1155880687282515, -0.6504272611159234]),
+    ([1.7518638481261277, -1.4762648402511551, 2.783050177056892],
+     [-0.4241491835815902, 0.5252649613496548, 0.482281714511987, 0.5582101201991901]),
+]
+# (rotation matrix, scalar-first quaternion): a negative w where the pivot is a diagonal entry
+FROM_MATRIX = [
+    ([[0.41198224566568303, -0.8337376517741568, -0.3676304629248995],
+      [-0.058726644927620864, -0.4269176212762076, 0.902381585483331],
+      [-0.9092974268256819, -0.35017548837401474, -0.2248450953661529]],
+     [-0.43595284407356566, 0.7182870182434113, -0.31062245106570385, -0.4444351134430007]),
+    ([[1., 0., 0.], [0., 0.54030231, -0.84147098], [0., 0.84147098, 0.54030231]],
+     [0.8775825618903726, 0.47942553860420295, 0.0, 0.0]),
+    ([[0.80573183, 0.00708378, -0.59223816], [-0.59170947, -0.0342715, -0.80542248],
+      [-0.02600233, 0.99938745, -0.02342209]],
+     [0.6610669854921286, 0.6825367059399726, -0.2141370877143812, -0.22644953831298634]),
+]
+
+
+@pytest.mark.parametrize("angles, quat", FROM_EULER)
+def test_euler_quaternions_keep_the_sign_of_their_computation(angles, quat):
+    assert np.allclose(Rotation.from_euler("xyz", angles).as_quat(), quat)
+    assert np.allclose(Rotation.from_euler("xyz", np.degrees(angles), degrees=True).as_quat(), quat)
+
+
+@pytest.mark.parametrize("matrix, quat", FROM_MATRIX)
+def test_matrix_quaternions_keep_the_sign_of_their_pivot(matrix, quat):
+    rotation = Rotation.from_matrix(np.array(matrix))
+    assert np.allclose(rotation.as_quat(), quat)
+    assert np.allclose(rotation.as_matrix(), matrix, atol=1e-7)
+
+
+def test_intrinsic_euler_is_the_product_in_the_other_order():
+    angles = [0.3, -0.5, 0.7]
+    intrinsic = Rotation.from_euler("XYZ", angles).as_matrix()
+    extrinsic_reversed = Rotation.from_euler("xyz", angles[::-1]).as_matrix()
+    x, y, z = (Rotation.from_euler("xyz", [a if i == k else 0.0 for i in range(3)]).as_matrix()
+               for k, a in enumerate(angles))
+    assert np.allclose(intrinsic, x @ y @ z) and not np.allclose(intrinsic, extrinsic_reversed)
+
+
+def test_every_group_of_the_triped_lists_its_children_as_trip_does():
+    children = sorted(group.children for group in triped().get_groups().values())
+    expected = sorted(names for leg in range(3) for names in (
+        [f"leg_{leg}_A_P_LL"], [f"leg_{leg}_A_LL_Joint_FCS"], [],
+        [f"leg_{leg}_zero_angle_convention"], [f"leg_{leg}_extend_joint"]))
+    assert children == expected
+
+
+def test_a_group_given_a_parent_is_its_child():
+    base = Transformation("base", {"tz": 1.0})
+    joint = Transformation("joint", {"rz": 0.0}, ["rz"])
+    KinematicGroup("arm", [joint], {"q": 0.0},
+                   actuated_to_virtual=lambda a: {"joint": {"rz": a["q"]}},
+                   virtual_to_actuated=lambda v: {"q": v["joint"]["rz"]}, parent=base)
+    tip = Transformation("tip", {"tx": 0.5}, parent=joint)
+    assert base.children == ["arm"] and joint.children == ["tip"] and tip.children == []
