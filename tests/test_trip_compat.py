@@ -69,3 +69,58 @@ def test_a_group_given_a_parent_is_its_child():
                    virtual_to_actuated=lambda v: {"q": v["joint"]["rz"]}, parent=base)
     tip = Transformation("tip", {"tx": 0.5}, parent=joint)
     assert base.children == ["arm"] and joint.children == ["tip"] and tip.children == []
+
+
+def test_trip_code_ports_by_its_import_prefix():
+    import tripgen.trip as trip
+    from tripgen.trip import Robot, Utility, forward_kinematics, urdf_parser
+    from tripgen.trip.KinematicGroup import KinematicGroup as Group, Transformation as Trafo
+    from tripgen.trip.Solver import CCDSolver, SimpleInvKinSolver
+    from tripgen.trip.Utility import Rotation as R, get_translation
+    from tripgen.trip.robots.excavator_rr import closure_excavator, geometric_excavator
+    from tripgen.trip.robots.triped import triped as three_legs
+    from tripgen.trip.robots.triped_leg import triped_leg
+    # as in TriP's package: Robot is the class, Utility and urdf_parser are modules
+    assert isinstance(Robot, type) and Utility.Rotation is R and callable(urdf_parser.from_urdf)
+    assert trip.Transformation is Trafo and trip.KinematicGroup is Group
+    assert trip.SimpleInvKinSolver is SimpleInvKinSolver and trip.CCDSolver is CCDSolver
+    assert len(three_legs.actuated_names) == 9 and len(triped_leg.actuated_names) == 3
+    assert geometric_excavator.actuated_names and closure_excavator.actuated_names
+    first = trip.Transformation(name="first", values={"tx": 0}, state_variables=["tx"])
+    second = trip.Transformation(name="second", parent=first, values={"ty": 0},
+                                 state_variables=["ty"])
+    robot = trip.Robot([first, second])
+    assert robot.get_actuated_state() == {"first_tx": 0, "second_ty": 0}
+    robot.set_actuated_state({"first_tx": 1.0, "second_ty": 2.0})
+    assert np.allclose(get_translation(forward_kinematics(robot, "second")), [1.0, 2.0, 0.0])
+
+
+@pytest.mark.parametrize("target, to_align", [
+    ([1, 2, 3], [4, 5, 6]), ([1, 0, 0], [0, 1, 0]), ([1, 0, 0], [-1, 0, 0]),
+    ([0, 0, 1], [0, 0, -1]), ([0, 1, 4], [0, -1, -4]), ([-3, 1, 4], [3, -1, -4]),
+    ([8, 9, 3], [8, 9, 3])])
+def test_align_vectors_turns_a_row_vector_onto_another_by_a_rotation(target, to_align):
+    from tripgen.trip.urdf_parser import align_vectors
+    target = np.array(target, float) / np.linalg.norm(target)
+    to_align = np.array(to_align, float) / np.linalg.norm(to_align)
+    rotation = align_vectors(target, to_align)
+    assert np.allclose(to_align @ rotation, target)
+    # a rotation also for opposite vectors (TriP returns -I there, a reflection)
+    assert np.allclose(rotation @ rotation.T, np.eye(3)) and np.isclose(np.linalg.det(rotation), 1)
+
+
+def test_xml_that_is_not_well_formed_is_also_elementtrees_parse_error(tmp_path):
+    from xml.etree.ElementTree import ParseError
+    from tripgen.errors import URDFError
+    from tripgen.trip.urdf_parser import from_urdf
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r">\n  <link name="a">\n</robot>\n')
+    with pytest.raises(ParseError) as caught:
+        from_urdf(str(bad))
+    assert isinstance(caught.value, URDFError) and f"{bad}:3" in str(caught.value)
+    invalid = tmp_path / "invalid.urdf"
+    invalid.write_text('<robot name="r"><link name="a"/><link name="b"/><joint type="revolute">'
+                       '<parent link="a"/><child link="b"/></joint></robot>')
+    with pytest.raises(ValueError) as caught:
+        from_urdf(str(invalid))
+    assert not isinstance(caught.value, ParseError)

@@ -3,8 +3,10 @@
 Every error a user can cause is a :class:`TripgenError`, a ``ValueError`` subclass, whose message
 names the file, element, group, transformation or joint at fault.  Where TriP's manual documents a
 ``KeyError`` or ``RuntimeError`` the matching subclass also derives from that built-in type, so code
-written against TriP keeps catching what it caught before.
+written against TriP keeps catching what it caught before (files that are not well-formed XML
+also raise ElementTree's ``ParseError``).
 """
+from xml.etree.ElementTree import ParseError
 
 
 class TripgenError(ValueError):
@@ -47,6 +49,10 @@ class URDFError(FileModelError):
     """A URDF file is malformed or uses something tripgen cannot model."""
 
 
+class URDFSyntaxError(URDFError, ParseError):
+    """A URDF file is not well-formed XML; also ElementTree's ParseError, as TriP raises."""
+
+
 class DHError(ModelError):
     """A Denavit–Hartenberg table is malformed."""
 
@@ -58,3 +64,7 @@ class DHError(ModelError):
 
 class MJCFError(FileModelError):
     """A MuJoCo (MJCF) file is malformed or uses something tripgen cannot model."""
+
+
+class MJCFSyntaxError(MJCFError, ParseError):
+    """An MJCF file is not well-formed XML; also ElementTree's ParseError."""

@@ -25,6 +25,29 @@ def align_z_to(axis):
     return axis_rotation(v / s, math.atan2(s, c))
 
 
+def align_vectors(target, to_align):
+    """TriP's ``urdf_parser.align_vectors``: the 3×3 rotation R with ``to_align @ R`` parallel to
+    ``target`` (row vectors; R is the transpose of the shortest rotation taking ``to_align``
+    onto ``target``).  For opposite vectors that is a half turn about an axis perpendicular to
+    them -- a rotation, where TriP returns -I (a reflection)."""
+    b = np.asarray(target, dtype=float).reshape(3)
+    a = np.asarray(to_align, dtype=float).reshape(3)
+    na, nb = np.linalg.norm(a), np.linalg.norm(b)
+    if not (np.isfinite(na) and np.isfinite(nb)) or na == 0.0 or nb == 0.0:
+        raise ValueError(f"align_vectors: {target} and {to_align} must be non-zero and finite")
+    a, b = a / na, b / nb
+    axis = np.cross(a, b)
+    s, c = float(np.linalg.norm(axis)), float(np.dot(a, b))
+    if s < 1e-12 and c > 0.0:
+        return np.eye(3)
+    if s < 1e-12:   # opposite: about the unit axis perpendicular to a nearest a coordinate axis
+        helper = np.eye(3)[int(np.argmin(np.abs(a)))]
+        axis = np.cross(a, helper)
+        axis /= np.linalg.norm(axis)
+        return (2.0 * np.outer(axis, axis) - np.eye(3)).T
+    return axis_rotation(axis / s, math.atan2(s, c)).T
+
+
 def rpy_matrix(roll, pitch, yaw):
     """URDF's rpy: ``Rz(yaw)·Ry(pitch)·Rx(roll)``."""
     cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),

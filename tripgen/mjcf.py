@@ -32,7 +32,7 @@ import os
 
 import numpy as np
 
-from .errors import MJCFError, ModelError
+from .errors import MJCFError, MJCFSyntaxError, ModelError
 from .frames import align_z_to, axis_rotation, transformation_values
 from .model.group import OpenKinematicGroup
 from .model.transformation import Transformation
@@ -64,7 +64,7 @@ def _load(path, shown):
             text = handle.read()
     except OSError as exc:
         raise MJCFError(shown, None, "file", f"cannot be read: {exc.strerror}") from None
-    return parse_xml(text, shown, MJCFError)
+    return parse_xml(text, shown, MJCFSyntaxError)
 
 
 class _Includes:

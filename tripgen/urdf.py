@@ -33,7 +33,7 @@ import re
 
 import numpy as np
 
-from .errors import ModelError, URDFError
+from .errors import ModelError, URDFError, URDFSyntaxError
 from .frames import align_z_to, rpy_matrix, transformation_values
 from .model.group import MimicGroup, OpenKinematicGroup
 from .model.transformation import Transformation
@@ -47,7 +47,7 @@ UNSUPPORTED = ("floating", "planar")
 
 
 def _parse_xml(text, path):
-    return parse_xml(text, path, URDFError)
+    return parse_xml(text, path, URDFSyntaxError)
 
 
 class _Reader:

@@ -209,7 +209,9 @@ class Transformation:
                 f"requires unit quaternions (norm within {QUATERNION_TOLERANCE} of 1)")
 
     def __repr__(self):
-        return f"Transformation({self._name!r}, state_variables={self._state_variables})"
+        # also for an object whose construction failed half way (tracebacks show it)
+        return (f"Transformation({getattr(self, '_name', '?')!r}, "
+                f"state_variables={getattr(self, '_state_variables', '?')})")
 
 
 def array_find(arr, obj):

@@ -1,0 +1,4 @@
+"""TriP's ``trip_kinematics.Robot``: the Robot and forward kinematics."""
+from ..model import Robot, forward_kinematics
+
+__all__ = ["Robot", "forward_kinematics"]
