@@ -309,6 +309,26 @@ def test_triped_leg_lands_on_target_for_same_sign_swings(rng):
             result.virtual_state["gimbal_joint"]["rx"], abs=1e-9)
 
 
+def test_a_step_that_cannot_close_ends_its_attempt_and_the_next_restarts(monkeypatch):
+    # where no halving of a step closes the chain, the attempt ends; the restart that follows
+    # draws its seed for the solver's coordinates (it once read the size of that failed state)
+    robot = triped_leg()
+    state = {"swing_left": 0.3, "swing_right": 0.2, "extend_joint_ry": 0.4}
+    target = fk_at(triped_leg, state, "A_LL_Joint_FCS")[:3, 3]
+    close, failed = NewtonSolver._close, []
+
+    def fails_once(self, functions, q, q_new, vc):
+        if not failed:
+            failed.append(True)
+            return None, None
+        return close(self, functions, q, q_new, vc)
+
+    monkeypatch.setattr(NewtonSolver, "_close", fails_once)
+    result = NewtonSolver(robot, "A_LL_Joint_FCS").solve_actuated(target)
+    assert failed and result.restarts >= 1
+    assert result.converged and result.position_error < 1e-9
+
+
 def test_quaternion_joint_stays_unit():
     ball = Transformation("ball", {"qw": 1, "qx": 0, "qy": 0, "qz": 0}, ["qw", "qx", "qy", "qz"])
     arm = Transformation("arm", {"tx": 0.5}, parent=ball)

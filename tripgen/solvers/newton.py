@@ -53,7 +53,8 @@ class NewtonSolver(Solver):
                 q = np.clip(seed, lower, upper)
             else:
                 restarts += 1
-                q = box_point(box_lo, box_hi, halton(attempt, q.size))
+                # (q may be None here: the last attempt's step left where the chain closes)
+                q = box_point(box_lo, box_hi, halton(attempt, len(lower)))
             q = self._project(functions, q)
             vc = functions.solve_closures(q, vc_start, q_start)
             if vc is None:
