@@ -77,6 +77,11 @@ def test_mapping_arguments_are_passed_not_ignored():
     g.pass_arg_a_to_v("other")
     g.set_actuated_state({"a": 2})
     assert seen[-1] == "other"
+    # a list is unpacked as TriP unpacks it: [tip] arrives as tip
+    tip = {"a": 0.5}
+    g.pass_arg_a_to_v([tip])
+    g.set_actuated_state({"a": 3})
+    assert seen[-1] is tip
 
 
 def test_non_finite_mapping_result_is_an_error_after_construction():

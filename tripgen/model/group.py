@@ -2,8 +2,10 @@
 
 The virtual state is ``{transformation_name: {key: value}}`` over the stateful transformations of
 the virtual chain; the actuated state is ``{name: value}``.  Mappings have TriP's signature
-``f(state, tips=None)``; ``tips`` carries the arguments given with ``act_to_virt_args`` /
-``pass_arg_a_to_v`` (and the reverse), which TriP silently ignored and tripgen passes on.
+``f(state, tips=None)``.  The arguments given with ``act_to_virt_args`` / ``pass_arg_a_to_v``
+(and the reverse) are passed as TriP passes them: a list or tuple as ``f(state, *args)``, so
+``[tip]`` arrives as ``tip``; any other object as ``f(state, args)``.  (TriP silently ignored the
+constructor's arguments; tripgen passes them on too.)
 """
 import math
 import numbers
@@ -19,6 +21,16 @@ from .transformation import Transformation
 
 class ModelWarning(UserWarning):
     """Something in a model is suspicious but TriP accepted it, so tripgen does too."""
+
+
+def call_mapping(mapping, state, args):
+    """``mapping(state)``, or with the group's arguments as TriP passes them: a list or tuple
+    unpacked, ``mapping(state, *args)``, anything else as one argument."""
+    if args is None:
+        return mapping(state)
+    if isinstance(args, (list, tuple)):
+        return mapping(state, *args)
+    return mapping(state, args)
 
 
 def order_chain(chain, owner):
@@ -186,8 +198,7 @@ class KinematicGroup:
                                             None if initial else
                                             list(self._actuated_state.values()))
             return dict(zip(self._virtual_keys, (float(v) for v in x)))
-        result = self._a2v(dict(actuated)) if self._a2v_args is None else \
-            self._a2v(dict(actuated), self._a2v_args)
+        result = call_mapping(self._a2v, dict(actuated), self._a2v_args)
         flat = self._check_fit(result, "actuated_to_virtual does not fit virtual state", owner)
         return self._finite(flat, "actuated_to_virtual", actuated, initial)
 
@@ -202,8 +213,7 @@ class KinematicGroup:
                                              None if initial else
                                              [previous[t][k] for t, k in self._virtual_keys])
             return dict(zip(self._actuated_state, (float(v) for v in x)))
-        result = self._v2a(_copy_virtual(virtual)) if self._v2a_args is None else \
-            self._v2a(_copy_virtual(virtual), self._v2a_args)
+        result = call_mapping(self._v2a, _copy_virtual(virtual), self._v2a_args)
         if not isinstance(result, dict) or set(result) != set(self._actuated_state):
             raise ModelRuntimeError(f"virtual_to_actuated does not fit actuated state ({owner}: "
                                     f"expected keys {sorted(self._actuated_state)}, got "

@@ -18,6 +18,7 @@ import warnings
 import casadi
 
 from ..errors import NotTraceableError
+from ..model.group import call_mapping
 from .ik import IKFunctions
 from .kinematics import group_virtual_of_actuated, symbols
 
@@ -110,8 +111,7 @@ class KernelSet:
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                result = v2a_mapping(state) if group._v2a_args is None else \
-                    v2a_mapping(state, group._v2a_args)
+                result = call_mapping(v2a_mapping, state, group._v2a_args)
                 v2a = casadi.vertcat(*[casadi.SX(result[n]) for n in group.actuated_names])
         except Exception as exc:
             raise NotTraceableError(

@@ -10,7 +10,7 @@ import casadi
 import numpy as np
 
 from ..errors import ModelError, NotTraceableError
-from ..model.group import MimicGroup
+from ..model.group import MimicGroup, call_mapping
 
 
 def cached(robot, key, build):
@@ -80,7 +80,7 @@ def _traced_mapping(group):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            result = a2v(state) if group._a2v_args is None else a2v(state, group._a2v_args)
+            result = call_mapping(a2v, state, group._a2v_args)
             values = casadi.vertcat(*[casadi.SX(result[t][k]) for t, k in group.virtual_keys])
     except Exception as exc:  # user code that only works on floats
         raise NotTraceableError(
