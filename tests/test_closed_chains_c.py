@@ -182,3 +182,54 @@ def test_tracking_follows_a_trajectory_like_the_plain_functions(leg, leg_float):
         # a NULL track is a NULL input
         assert generated.call("track_fk", "a_ll_joint_fcs", ffi.NULL, generated.array(path[0]),
                               pose) == 1
+
+
+def _leg_with_an_arm():
+    """A TriPed leg and, beside it, a one-joint arm with two frames on its moving link."""
+    from tripgen import Robot, Transformation
+    from tripgen.robots.triped import leg_model
+    base = Transformation("arm_base", {"tx": 0.1})
+    joint = Transformation("arm_joint", {"rz": 0}, ["rz"], parent=base, limits={"rz": (-1, 1)})
+    tip = Transformation("arm_tip", {"tx": 0.3}, parent=joint)
+    camera = Transformation("arm_camera", {"ty": 0.2, "rx": 0.5}, parent=joint)
+    return Robot(leg_model(None) + [base, joint, tip, camera])
+
+
+def _leg_on_a_leg():
+    """Leg 1's closed chain hung on leg 0's: its fixed first frames follow leg 0's gimbal, but
+    carry leg 1's coordinates and closure too (the same last moving frame, other kernels)."""
+    from tripgen import Robot
+    from tripgen.robots.triped import leg_model
+    leg0, leg1 = leg_model(0), leg_model(1)
+    leg1[0].get_virtual_chain()[0].parent = leg0[0]
+    leg1[0].parent = leg0[0]
+    return Robot(leg0 + leg1)
+
+
+def test_open_end_effectors_of_a_closed_robot_and_shared_kernels_by_coordinates(tmp_path):
+    from tripgen.codegen.api import generate
+    from tripgen.codegen.write import write_files
+    from tripgen.validate.compare import Generated, validate_directory
+    robot = _leg_with_an_arm()
+    out = str(tmp_path / "mixed")
+    write_files(generate(robot, "mx"), out)
+    report = validate_directory(out, robot=robot, samples=20, ik_samples=10)
+    assert report.passed, report.table()
+    spec, _ = build_spec(_leg_with_an_arm(), "mx")
+    shares = {ee.name: ee.shares for ee in spec.endeffectors}
+    assert shares["arm_camera"] == "arm_tip" and shares["A_LL_Joint_FCS"] == ""
+    generated = Generated(out, spec, str(tmp_path / "build"))
+    track = generated.ffi.new("mx_track_t *")
+    q = np.array([0.1, -0.05, 0.3, 0.4])
+    assert generated.lib.mx_track_init(track, generated.array(q)) == 0
+    for ee in ("arm_tip", "arm_camera", "a_ll_joint_fcs"):
+        pose = generated.ffi.new("double[16]")
+        assert generated.call("track_fk", ee, track, generated.array(q), pose) == 0
+        np.testing.assert_allclose(np.array(list(pose)).reshape(4, 4, order="F"),
+                                   generated.fk(ee, q)[1], atol=1e-12)
+    # frames on one moving frame whose coordinates differ do not share kernels
+    spec, _ = build_spec(_leg_on_a_leg(), "s2",
+                         ["leg_0_A_P_LL", "leg_1_A_ccs_P_trans", "leg_1_A_LL_Joint_FCS"])
+    ees = {ee.name: ee for ee in spec.endeffectors}
+    assert ees["leg_1_A_ccs_P_trans"].shares == ""
+    assert len(ees["leg_1_A_ccs_P_trans"].indices) == 4 and len(ees["leg_0_A_P_LL"].indices) == 2

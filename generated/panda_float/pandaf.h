@@ -16,6 +16,7 @@
  * PANDAF_ERR_OPTIONS. Closure solves accept only solutions inside the limits: a warm start chooses
  * among those; where it reaches none, the solve follows the change from the generation state.
  * Outputs may alias inputs: every function reads all of its inputs before it writes an output.
+ * After an error status the outputs hold no result (they may have been written).
  */
 #ifndef PANDAF_H
 #define PANDAF_H

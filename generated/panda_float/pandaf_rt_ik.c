@@ -120,7 +120,8 @@ static int pandaf_rt_fk_by(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pand
                       pandaf_rt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], out[16];
     pandaf_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -139,13 +140,13 @@ static int pandaf_rt_fk_by(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pand
     pandaf_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!pandaf_rt_all_finite(pose + 12, 3)) {
+        if (!pandaf_rt_all_finite(result + 12, 3)) {
             return PANDAF_RT_ERR_NONFINITE;
         }
-    } else {
-        if (!pandaf_rt_all_finite(out, 16)) {
-            return pandaf_rt_nonfinite(c, q);
-        }
+    } else if (!pandaf_rt_all_finite(out, 16)) {
+        return pandaf_rt_nonfinite(c, q);
+    }
+    if (result == out) {
         pandaf_rt_copy(out, pose, 16);
     }
     pandaf_rt_record(c, local, vc, 1, track);

@@ -120,7 +120,8 @@ static int triped_rt_fk_by(const triped_rt_chain_t *c, triped_rt_eval_t fk, trip
                       triped_rt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     triped_rt_real_t local[TRIPED_RT_N], vc[TRIPED_RT_VC], out[16];
     triped_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -139,13 +140,13 @@ static int triped_rt_fk_by(const triped_rt_chain_t *c, triped_rt_eval_t fk, trip
     triped_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!triped_rt_all_finite(pose + 12, 3)) {
+        if (!triped_rt_all_finite(result + 12, 3)) {
             return TRIPED_RT_ERR_NONFINITE;
         }
-    } else {
-        if (!triped_rt_all_finite(out, 16)) {
-            return triped_rt_nonfinite(c, q);
-        }
+    } else if (!triped_rt_all_finite(out, 16)) {
+        return triped_rt_nonfinite(c, q);
+    }
+    if (result == out) {
         triped_rt_copy(out, pose, 16);
     }
     triped_rt_record(c, local, vc, 1, track);

@@ -120,7 +120,8 @@ static int leg_rt_fk_by(const leg_rt_chain_t *c, leg_rt_eval_t fk, leg_rt_shortc
                       leg_rt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     leg_rt_real_t local[LEG_RT_N], vc[LEG_RT_VC], out[16];
     leg_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -139,13 +140,13 @@ static int leg_rt_fk_by(const leg_rt_chain_t *c, leg_rt_eval_t fk, leg_rt_shortc
     leg_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!leg_rt_all_finite(pose + 12, 3)) {
+        if (!leg_rt_all_finite(result + 12, 3)) {
             return LEG_RT_ERR_NONFINITE;
         }
-    } else {
-        if (!leg_rt_all_finite(out, 16)) {
-            return leg_rt_nonfinite(c, q);
-        }
+    } else if (!leg_rt_all_finite(out, 16)) {
+        return leg_rt_nonfinite(c, q);
+    }
+    if (result == out) {
         leg_rt_copy(out, pose, 16);
     }
     leg_rt_record(c, local, vc, 1, track);

@@ -120,7 +120,8 @@ static int legf_rt_fk_by(const legf_rt_chain_t *c, legf_rt_eval_t fk, legf_rt_sh
                       legf_rt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     legf_rt_real_t local[LEGF_RT_N], vc[LEGF_RT_VC], out[16];
     legf_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -139,13 +140,13 @@ static int legf_rt_fk_by(const legf_rt_chain_t *c, legf_rt_eval_t fk, legf_rt_sh
     legf_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!legf_rt_all_finite(pose + 12, 3)) {
+        if (!legf_rt_all_finite(result + 12, 3)) {
             return LEGF_RT_ERR_NONFINITE;
         }
-    } else {
-        if (!legf_rt_all_finite(out, 16)) {
-            return legf_rt_nonfinite(c, q);
-        }
+    } else if (!legf_rt_all_finite(out, 16)) {
+        return legf_rt_nonfinite(c, q);
+    }
+    if (result == out) {
         legf_rt_copy(out, pose, 16);
     }
     legf_rt_record(c, local, vc, 1, track);

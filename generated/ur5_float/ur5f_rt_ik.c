@@ -120,7 +120,8 @@ static int ur5f_rt_fk_by(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk, ur5f_rt_sh
                       ur5f_rt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC], out[16];
     ur5f_rt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -139,13 +140,13 @@ static int ur5f_rt_fk_by(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk, ur5f_rt_sh
     ur5f_rt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!ur5f_rt_all_finite(pose + 12, 3)) {
+        if (!ur5f_rt_all_finite(result + 12, 3)) {
             return UR5F_RT_ERR_NONFINITE;
         }
-    } else {
-        if (!ur5f_rt_all_finite(out, 16)) {
-            return ur5f_rt_nonfinite(c, q);
-        }
+    } else if (!ur5f_rt_all_finite(out, 16)) {
+        return ur5f_rt_nonfinite(c, q);
+    }
+    if (result == out) {
         ur5f_rt_copy(out, pose, 16);
     }
     ur5f_rt_record(c, local, vc, 1, track);

@@ -119,7 +119,8 @@ static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t sho
                       tgrt_real_t pose[16])
 {
     /* where NaN may be anywhere (check_all), the status is decided on q before pose (maybe q)
-     * is written */
+     * is written; else the kernel writes pose itself (after an error status it holds no
+     * result: a shortcut that missed, a translation that overflowed) */
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], out[16];
     tgrt_real_t *result = c->check_all ? out : pose;
     if (q == 0 || pose == 0) {
@@ -138,13 +139,13 @@ static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t sho
     tgrt_apply_tool(c, result, 0);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
-        if (!tgrt_all_finite(pose + 12, 3)) {
+        if (!tgrt_all_finite(result + 12, 3)) {
             return TGRT_ERR_NONFINITE;
         }
-    } else {
-        if (!tgrt_all_finite(out, 16)) {
-            return tgrt_nonfinite(c, q);
-        }
+    } else if (!tgrt_all_finite(out, 16)) {
+        return tgrt_nonfinite(c, q);
+    }
+    if (result == out) {
         tgrt_copy(out, pose, 16);
     }
     tgrt_record(c, local, vc, 1, track);

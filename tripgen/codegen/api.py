@@ -112,12 +112,18 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
     owners = {}
     for ee, frame in zip(endeffectors, frames):
         moving, fixed = moving_frame(robot, ee)
-        owner = owners.get(id(moving)) if moving is not None else None
+        # the same moving frame with the same coordinates and closures: a group whose chain
+        # starts with fixed frames may hang on a moving frame and add coordinates of its own
+        key = None if moving is None else (
+            id(moving), tuple(kernels.problems[ee].names),
+            tuple((g.get_name(), start, tuple(a_index))
+                  for g, start, a_index in kernels.closure_layout(ee)))
+        owner = owners.get(key) if key is not None else None
         if owner is None:
             fset = kernels.functions(ee, lambda kind, ee=ee: names.kernel(kind, ee))
             ee_kernels, tool, shares = _kernel_specs(fset, functions), (), ""
-            if moving is not None:
-                owners[id(moving)] = (ee_kernels, fixed, ee)
+            if key is not None:
+                owners[key] = (ee_kernels, fixed, ee)
         else:
             ee_kernels, tool, shares = owner[0], _tool(owner[1], fixed), owner[2]
         problem = kernels.problems[ee]

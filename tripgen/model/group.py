@@ -117,8 +117,6 @@ class KinematicGroup:
             raise ModelError(f"{owner}: parent must be a Transformation or KinematicGroup")
         self.parent = parent if parent is not None else head.parent
         self.children = []
-        if parent is not None:   # as in TriP: a group given its parent is that one's child
-            parent.add_children(name)
         self._virtual_keys = [(t.get_name(), k) for t in self._chain for k in t.state_variables]
         self._a2v_args, self._v2a_args = act_to_virt_args, virt_to_act_args
         self._closure = None
@@ -137,6 +135,8 @@ class KinematicGroup:
             virtual_limits = [self._trafo(t).limits[k] for t, k in self._virtual_keys]
             actuated_limits = [self._actuated_limits[n] for n in self._actuated_state]
             self._closure.set_bounds(tuple(zip(*virtual_limits)), tuple(zip(*actuated_limits)))
+        if parent is not None and hasattr(parent, "add_children"):
+            parent.add_children(name)   # as in TriP: built with a parent, it is that one's child
 
     # --- construction ---------------------------------------------------------------------------
     def _init_mappings(self, owner, actuated_state, a2v, v2a, closure):

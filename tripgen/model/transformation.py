@@ -121,8 +121,8 @@ class Transformation:
         self.parent = parent
         self.children = []
         self._matrix = None
-        if parent is not None:   # as in TriP: the parent lists its children by name
-            parent.add_children(name)
+        if parent is not None and hasattr(parent, "add_children"):
+            parent.add_children(name)   # as in TriP: the parent lists its children by name
 
     # --- TriP's API ---------------------------------------------------------------------------
     @staticmethod

@@ -233,6 +233,8 @@ class CCDSolver(Solver):
         current = Rotation.from_quat([q[index[k]] for k in keys]).as_matrix()
         base = parent[:3, :3]
         new = Rotation.from_matrix(base.T @ turn @ base @ current).as_quat()
+        if float(np.dot(new, [q[index[k]] for k in keys])) < 0.0:
+            new = -new   # the same rotation: keep the sign, so the change measures the turn
         change = 0.0
         for k, value in zip(keys, new):
             change += abs(q[index[k]] - value)
