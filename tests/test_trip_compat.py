@@ -124,3 +124,37 @@ def test_xml_that_is_not_well_formed_is_also_elementtrees_parse_error(tmp_path):
     with pytest.raises(ValueError) as caught:
         from_urdf(str(invalid))
     assert not isinstance(caught.value, ParseError)
+
+
+# TriP 1.0.4's own mappings on states of its reference motion: (swings, TriP's gimbal, TriP's
+# gimbal -> swing without a tip, with the swings as the tip); without a tip its least squares
+# may land a whole number of turns away (0.86101 -> 32.27693), which the rule reproduces
+TRIP_LEG_MAPPINGS = [
+    ([-0.30789, 0.53685], [0.11327162004049142, -0.006356450329461131, 0.05156454923493244],
+     [-0.30790226403486, 0.536856618167822], [-0.3078900041269559, 0.5368500023184397]),
+    ([-0.69661, 0.86101], [0.07536445154948172, 0.5241858676326, -0.018424737652901067],
+     [-0.6966159282804385, 32.27693498314641], [-0.6966100014496872, 0.8610100010551166]),
+    ([-0.28673, 0.01218], [-0.1524926877574788, -0.31311849180068396, -0.08336413796848108],
+     [-0.2867316866132019, 0.012415019559578105], [-0.28673000324285547, 0.012180104480339588]),
+    ([-0.66028, 0.77869], [0.056832757540628165, 0.42169340949496836, -0.01244267706891715],
+     [-0.6602868638395116, 4.568101612638907], [-0.6602800018981431, 0.7786900016081795]),
+]
+
+
+@pytest.mark.parametrize("swings, gimbal, back, back_from_tip", TRIP_LEG_MAPPINGS)
+def test_the_trip_closure_rule_reproduces_trips_mappings_both_ways(swings, gimbal, back,
+                                                                   back_from_tip):
+    robot = triped(closure_rule="trip")
+    group = robot.get_groups()["leg_0_closed_chain"]
+    names = ["leg_0_swing_left", "leg_0_swing_right"]
+    group.set_actuated_state(dict(zip(names, swings)))
+    found = group.get_virtual_state()["leg_0_gimbal_joint"]
+    assert np.allclose([found["rx"], found["ry"], found["rz"]], gimbal, atol=1e-12)
+    virtual = {"leg_0_gimbal_joint": dict(zip(("rx", "ry", "rz"), gimbal))}
+    group.set_virtual_state(virtual)
+    assert np.allclose([group.get_actuated_state()[n] for n in names], back, atol=1e-9)
+    # the tip as TriP passes it: mapping_argument {group: [tip]}
+    robot.pass_group_arg_v_to_a({"leg_0_closed_chain": [dict(zip(names, swings))]})
+    group = robot.get_groups()["leg_0_closed_chain"]
+    group.set_virtual_state(virtual)
+    assert np.allclose([group.get_actuated_state()[n] for n in names], back_from_tip, atol=1e-9)

@@ -72,18 +72,27 @@ def _cardan_closure(gimbal, left, right):
 
 
 class _TripMappings:
-    """TriP 1.0.4's IPOPT mappings (Python only): least squares of the squared rod residuals."""
+    """TriP 1.0.4's IPOPT mappings (Python only): least squares of the squared rod residuals.
+
+    As TriP's: swing → gimbal starts from the gimbal at zero; gimbal → swing starts from the tip
+    (``tips``: the group's swing names → values, TriP's ``mapping_argument``) or from zero,
+    adds the continuity term |tip − swing|² where a tip is given, and keeps
+    ``swing_left · swing_right <= 0`` -- so, as in TriP, a state whose swings share a sign does
+    not round-trip (tripgen's Cardan rule has neither restriction)."""
 
     def __init__(self, gimbal, left, right):
         self.gimbal, self.left, self.right = gimbal, left, right
         v, a = casadi.SX.sym("v", 3), casadi.SX.sym("a", 2)
+        tip, weight = casadi.SX.sym("tip", 2), casadi.SX.sym("weight")
         r = rod_residuals(v[0], v[1], v[2], a[0], a[1])
         objective = r[0] ** 2 + r[1] ** 2
         opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes"}
         self._to_virtual = casadi.nlpsol("swing_to_gimbal", "ipopt",
                                          {"x": v, "f": objective, "p": a}, opts)
-        self._to_actuated = casadi.nlpsol("gimbal_to_swing", "ipopt",
-                                          {"x": a, "f": objective, "p": v}, opts)
+        self._to_actuated = casadi.nlpsol(
+            "gimbal_to_swing", "ipopt",
+            {"x": a, "f": objective + weight * casadi.sumsqr(tip - a),
+             "p": casadi.vertcat(v, tip, weight), "g": a[0] * a[1]}, opts)
 
     def __deepcopy__(self, memo):
         return self
@@ -95,7 +104,9 @@ class _TripMappings:
 
     def gimbal_to_swing(self, state, tips=None):
         g = state[self.gimbal]
-        x = self._to_actuated(x0=[0, 0], p=[g["rx"], g["ry"], g["rz"]])["x"]
+        tip = [float(tips[self.left]), float(tips[self.right])] if tips else [0.0, 0.0]
+        x = self._to_actuated(x0=tip, p=[g["rx"], g["ry"], g["rz"], *tip, 1.0 if tips else 0.0],
+                              ubg=0)["x"]
         x = np.array(x).ravel()
         return {self.left: x[0], self.right: x[1]}
 
