@@ -25,6 +25,14 @@ def align_z_to(axis):
     return axis_rotation(v / s, math.atan2(s, c))
 
 
+def rigid_inverse(pose):
+    """The inverse of a rigid 4×4 transform: ``[Rᵀ, −Rᵀ t]``."""
+    out = np.eye(4)
+    out[:3, :3] = pose[:3, :3].T
+    out[:3, 3] = -pose[:3, :3].T @ pose[:3, 3]
+    return out
+
+
 def align_vectors(target, to_align):
     """TriP's ``urdf_parser.align_vectors``: the 3×3 rotation R with ``to_align @ R`` parallel to
     ``target`` (row vectors; R is the transpose of the shortest rotation taking ``to_align``

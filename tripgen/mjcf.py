@@ -33,7 +33,7 @@ import os
 import numpy as np
 
 from .errors import MJCFError, MJCFSyntaxError, ModelError
-from .frames import align_z_to, axis_rotation, transformation_values
+from .frames import align_z_to, axis_rotation, rigid_inverse, transformation_values
 from .model.group import OpenKinematicGroup
 from .model.transformation import Transformation
 from .urdf import NUMBER
@@ -403,7 +403,7 @@ class _Builder:
                                     limits={key: bounds})
             motion.source, motion.internal = pre.source, True
             post_name = body_name if body_name is not None else self.fresh(f"{name}_end")
-            post = self.frame(post_name, _inverse(align) @ back, motion, element,
+            post = self.frame(post_name, rigid_inverse(align) @ back, motion, element,
                               body_internal if body_name is not None else True, keep=False)
         except ModelError as exc:
             self.fail(element, str(exc))
@@ -413,10 +413,3 @@ class _Builder:
         group.source, group.internal = pre.source, True
         self.objects.append(group)
         return post
-
-
-def _inverse(pose):
-    out = np.eye(4)
-    out[:3, :3] = pose[:3, :3].T
-    out[:3, 3] = -pose[:3, :3].T @ pose[:3, 3]
-    return out

@@ -6,13 +6,13 @@ import re
 from dataclasses import replace
 
 import casadi
-import numpy as np
 
 from .. import __version__
 from ..constants import (CLOSURE_SOLVE, IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT,
                          MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, SAMPLING_BOUND, STATUS_MEANINGS,
                          Status)
 from ..errors import ModelError
+from ..frames import rigid_inverse
 from ..symbolic.codegen_functions import KernelSet
 from ..symbolic.kinematics import moving_frame
 from . import emit, fit, ir
@@ -208,10 +208,7 @@ def model_label(model):
 def _tool(owner_fixed, fixed):
     """An end effector's pose in the frame of the end effector whose kernels it shares, 4×4
     column-major: ``owner_fixed⁻¹ · fixed`` (both rigid, from the same moving frame)."""
-    rotation, translation = owner_fixed[:3, :3], owner_fixed[:3, 3]
-    inverse = np.eye(4)
-    inverse[:3, :3], inverse[:3, 3] = rotation.T, -rotation.T @ translation
-    return tuple(float(v) for v in (inverse @ fixed).ravel(order="F"))
+    return tuple(float(v) for v in (rigid_inverse(owner_fixed) @ fixed).ravel(order="F"))
 
 
 def _fallback(group, side):
