@@ -39,12 +39,22 @@ static int excavator_rt_same(const excavator_rt_real_t *a, const excavator_rt_re
     return 1;
 }
 
+/* |g| of a residual of ng entries */
+static excavator_rt_real_t excavator_rt_norm(const excavator_rt_closure_t *c, const excavator_rt_real_t *g)
+{
+    excavator_rt_real_t sum = EXCAVATOR_RT_R(0.0);
+    int r;
+    for (r = 0; r < c->ng; ++r) {
+        sum += g[r] * g[r];
+    }
+    return EXCAVATOR_RT_SQRT(sum);
+}
+
 static void excavator_rt_evaluate(const excavator_rt_closure_t *c, const excavator_rt_real_t *x,
                           const excavator_rt_real_t *fixed, excavator_rt_closure_at_t *at)
 {
     const excavator_rt_real_t *arg[2];
-    excavator_rt_real_t *res[4], sum = EXCAVATOR_RT_R(0.0);
-    int r;
+    excavator_rt_real_t *res[4];
     arg[0] = x;
     arg[1] = fixed;
     res[0] = at->g;
@@ -52,10 +62,7 @@ static void excavator_rt_evaluate(const excavator_rt_closure_t *c, const excavat
     res[2] = at->signature;
     res[3] = at->jac_fixed;
     excavator_rt_call(c->system, arg, res);
-    for (r = 0; r < c->ng; ++r) {
-        sum += at->g[r] * at->g[r];
-    }
-    at->norm = EXCAVATOR_RT_SQRT(sum);
+    at->norm = excavator_rt_norm(c, at->g);
 }
 
 /* J^T J of the Jacobian in x, its lower triangle (all the Cholesky factor reads), row-major. */
@@ -236,12 +243,8 @@ static int excavator_rt_gauss_newton(const excavator_rt_closure_t *c, const exca
 static int excavator_rt_accepts(const excavator_rt_closure_t *c, const excavator_rt_real_t *x, const excavator_rt_real_t *g,
                         const excavator_rt_real_t *signature, const excavator_rt_real_t *mode)
 {
-    excavator_rt_real_t sum = EXCAVATOR_RT_R(0.0);
     int i;
-    for (i = 0; i < c->ng; ++i) {
-        sum += g[i] * g[i];
-    }
-    if (!(EXCAVATOR_RT_SQRT(sum) <= c->tolerance)) {
+    if (!(excavator_rt_norm(c, g) <= c->tolerance)) {
         return 0;
     }
     for (i = 0; i < c->nm; ++i) {
@@ -356,6 +359,23 @@ int excavator_rt_closure_solve(const excavator_rt_closure_t *c, const excavator_
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
 
+/* A chain's closure state (see excavator_rt_chain_t): vc, then the signs, the slopes and a flag per
+ * closure group; where closure use u keeps its signs, its slope and its flag. */
+static int excavator_rt_signs_at(const excavator_rt_chain_t *c, const excavator_rt_closure_use_t *use)
+{
+    return c->nvc + use->mode_start;
+}
+
+static int excavator_rt_slope_at(const excavator_rt_chain_t *c, const excavator_rt_closure_use_t *use)
+{
+    return c->nvc + c->nmode + use->slope_start;
+}
+
+static int excavator_rt_flag_at(const excavator_rt_chain_t *c, int u)
+{
+    return c->nvc + c->nmode + c->nslope + u;
+}
+
 /* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
  * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
  * tracking state where that has it, and from the generation state where neither is given. */
@@ -375,7 +395,7 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
         }
         if (vc_warm != 0) {
             warm = vc_warm + use->vc_start;
-            warm_signs = vc_warm + c->nvc + use->mode_start;
+            warm_signs = vc_warm + excavator_rt_signs_at(c, use);
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
@@ -400,8 +420,7 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
          * the closure state, for the next tracked solve */
         if (excavator_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : EXCAVATOR_RT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + c->nvc + use->mode_start,
-                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0,
+                       vc + excavator_rt_signs_at(c, use), track != 0 ? vc + excavator_rt_slope_at(c, use) : 0,
                        &at_prediction) != EXCAVATOR_RT_OK) {
             return EXCAVATOR_RT_ERR_NO_CLOSURE;
         }
@@ -410,7 +429,7 @@ int excavator_rt_chain_closures(const excavator_rt_chain_t *c, const excavator_r
             if (tracked && excavator_rt_same(a, previous, side->nf)) {
                 at_prediction = track->solved[side->group] == EXCAVATOR_RT_TRACK_PREDICTED;
             }
-            vc[c->nvc + c->nmode + c->nslope + u] = at_prediction ? EXCAVATOR_RT_R(1.0) : EXCAVATOR_RT_R(0.0);
+            vc[excavator_rt_flag_at(c, u)] = at_prediction ? EXCAVATOR_RT_R(1.0) : EXCAVATOR_RT_R(0.0);
         }
     }
     return EXCAVATOR_RT_OK;
@@ -445,10 +464,10 @@ int excavator_rt_chain_predicted_fk(const excavator_rt_chain_t *c, excavator_rt_
         }
         excavator_rt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
                      a, previous, vc + use->vc_start);
-        excavator_rt_copy(track->mode + use->robot_mode_start, vc + c->nvc + use->mode_start, side->nm);
-        excavator_rt_copy(track->slope + use->robot_slope_start,
-                  vc + c->nvc + c->nmode + use->slope_start, side->nx * side->nf);
-        vc[c->nvc + c->nmode + c->nslope + u] = EXCAVATOR_RT_R(1.0);
+        excavator_rt_copy(track->mode + use->robot_mode_start, vc + excavator_rt_signs_at(c, use), side->nm);
+        excavator_rt_copy(track->slope + use->robot_slope_start, vc + excavator_rt_slope_at(c, use),
+                  side->nx * side->nf);
+        vc[excavator_rt_flag_at(c, u)] = EXCAVATOR_RT_R(1.0);
     }
     arg[0] = q;
     arg[1] = vc;
@@ -460,7 +479,7 @@ int excavator_rt_chain_predicted_fk(const excavator_rt_chain_t *c, excavator_rt_
         const excavator_rt_closure_use_t *use = &c->closures[u];
         const excavator_rt_closure_t *side = use->virtual_side;
         if (!excavator_rt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
-                          vc + c->nvc + use->mode_start)) {
+                          vc + excavator_rt_signs_at(c, use))) {
             return 0;
         }
         g_start += side->ng;
@@ -483,13 +502,12 @@ void excavator_rt_chain_record(const excavator_rt_chain_t *c, const excavator_rt
             track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
         }
         excavator_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        excavator_rt_copy(vc + c->nvc + use->mode_start, track->mode + use->robot_mode_start, side->nm);
+        excavator_rt_copy(vc + excavator_rt_signs_at(c, use), track->mode + use->robot_mode_start, side->nm);
         if (with_slopes) {
-            excavator_rt_copy(vc + c->nvc + c->nmode + use->slope_start,
-                      track->slope + use->robot_slope_start, side->nx * side->nf);
+            excavator_rt_copy(vc + excavator_rt_slope_at(c, use), track->slope + use->robot_slope_start,
+                      side->nx * side->nf);
         }
         track->solved[side->group] = !with_slopes ? EXCAVATOR_RT_TRACK_SOLVED
-            : (vc[c->nvc + c->nmode + c->nslope + u] != EXCAVATOR_RT_R(0.0) ? EXCAVATOR_RT_TRACK_PREDICTED
-                                                                   : EXCAVATOR_RT_TRACK_SLOPED);
+            : (vc[excavator_rt_flag_at(c, u)] != EXCAVATOR_RT_R(0.0) ? EXCAVATOR_RT_TRACK_PREDICTED : EXCAVATOR_RT_TRACK_SLOPED);
     }
 }

@@ -38,12 +38,22 @@ static int tgrt_same(const tgrt_real_t *a, const tgrt_real_t *b, int n)
     return 1;
 }
 
+/* |g| of a residual of ng entries */
+static tgrt_real_t tgrt_norm(const tgrt_closure_t *c, const tgrt_real_t *g)
+{
+    tgrt_real_t sum = TGRT_R(0.0);
+    int r;
+    for (r = 0; r < c->ng; ++r) {
+        sum += g[r] * g[r];
+    }
+    return TGRT_SQRT(sum);
+}
+
 static void tgrt_evaluate(const tgrt_closure_t *c, const tgrt_real_t *x,
                           const tgrt_real_t *fixed, tgrt_closure_at_t *at)
 {
     const tgrt_real_t *arg[2];
-    tgrt_real_t *res[4], sum = TGRT_R(0.0);
-    int r;
+    tgrt_real_t *res[4];
     arg[0] = x;
     arg[1] = fixed;
     res[0] = at->g;
@@ -51,10 +61,7 @@ static void tgrt_evaluate(const tgrt_closure_t *c, const tgrt_real_t *x,
     res[2] = at->signature;
     res[3] = at->jac_fixed;
     tgrt_call(c->system, arg, res);
-    for (r = 0; r < c->ng; ++r) {
-        sum += at->g[r] * at->g[r];
-    }
-    at->norm = TGRT_SQRT(sum);
+    at->norm = tgrt_norm(c, at->g);
 }
 
 /* J^T J of the Jacobian in x, its lower triangle (all the Cholesky factor reads), row-major. */
@@ -235,12 +242,8 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
 static int tgrt_accepts(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_real_t *g,
                         const tgrt_real_t *signature, const tgrt_real_t *mode)
 {
-    tgrt_real_t sum = TGRT_R(0.0);
     int i;
-    for (i = 0; i < c->ng; ++i) {
-        sum += g[i] * g[i];
-    }
-    if (!(TGRT_SQRT(sum) <= c->tolerance)) {
+    if (!(tgrt_norm(c, g) <= c->tolerance)) {
         return 0;
     }
     for (i = 0; i < c->nm; ++i) {
@@ -355,6 +358,23 @@ int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
 
+/* A chain's closure state (see tgrt_chain_t): vc, then the signs, the slopes and a flag per
+ * closure group; where closure use u keeps its signs, its slope and its flag. */
+static int tgrt_signs_at(const tgrt_chain_t *c, const tgrt_closure_use_t *use)
+{
+    return c->nvc + use->mode_start;
+}
+
+static int tgrt_slope_at(const tgrt_chain_t *c, const tgrt_closure_use_t *use)
+{
+    return c->nvc + c->nmode + use->slope_start;
+}
+
+static int tgrt_flag_at(const tgrt_chain_t *c, int u)
+{
+    return c->nvc + c->nmode + c->nslope + u;
+}
+
 /* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
  * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
  * tracking state where that has it, and from the generation state where neither is given. */
@@ -374,7 +394,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         }
         if (vc_warm != 0) {
             warm = vc_warm + use->vc_start;
-            warm_signs = vc_warm + c->nvc + use->mode_start;
+            warm_signs = vc_warm + tgrt_signs_at(c, use);
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
@@ -399,8 +419,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
          * the closure state, for the next tracked solve */
         if (tgrt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : TGRT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + c->nvc + use->mode_start,
-                       track != 0 ? vc + c->nvc + c->nmode + use->slope_start : 0,
+                       vc + tgrt_signs_at(c, use), track != 0 ? vc + tgrt_slope_at(c, use) : 0,
                        &at_prediction) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
         }
@@ -409,7 +428,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
             if (tracked && tgrt_same(a, previous, side->nf)) {
                 at_prediction = track->solved[side->group] == TGRT_TRACK_PREDICTED;
             }
-            vc[c->nvc + c->nmode + c->nslope + u] = at_prediction ? TGRT_R(1.0) : TGRT_R(0.0);
+            vc[tgrt_flag_at(c, u)] = at_prediction ? TGRT_R(1.0) : TGRT_R(0.0);
         }
     }
     return TGRT_OK;
@@ -444,10 +463,10 @@ int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
         }
         tgrt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
                      a, previous, vc + use->vc_start);
-        tgrt_copy(track->mode + use->robot_mode_start, vc + c->nvc + use->mode_start, side->nm);
-        tgrt_copy(track->slope + use->robot_slope_start,
-                  vc + c->nvc + c->nmode + use->slope_start, side->nx * side->nf);
-        vc[c->nvc + c->nmode + c->nslope + u] = TGRT_R(1.0);
+        tgrt_copy(track->mode + use->robot_mode_start, vc + tgrt_signs_at(c, use), side->nm);
+        tgrt_copy(track->slope + use->robot_slope_start, vc + tgrt_slope_at(c, use),
+                  side->nx * side->nf);
+        vc[tgrt_flag_at(c, u)] = TGRT_R(1.0);
     }
     arg[0] = q;
     arg[1] = vc;
@@ -459,7 +478,7 @@ int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
         if (!tgrt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
-                          vc + c->nvc + use->mode_start)) {
+                          vc + tgrt_signs_at(c, use))) {
             return 0;
         }
         g_start += side->ng;
@@ -482,13 +501,12 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
             track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
         }
         tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
-        tgrt_copy(vc + c->nvc + use->mode_start, track->mode + use->robot_mode_start, side->nm);
+        tgrt_copy(vc + tgrt_signs_at(c, use), track->mode + use->robot_mode_start, side->nm);
         if (with_slopes) {
-            tgrt_copy(vc + c->nvc + c->nmode + use->slope_start,
-                      track->slope + use->robot_slope_start, side->nx * side->nf);
+            tgrt_copy(vc + tgrt_slope_at(c, use), track->slope + use->robot_slope_start,
+                      side->nx * side->nf);
         }
         track->solved[side->group] = !with_slopes ? TGRT_TRACK_SOLVED
-            : (vc[c->nvc + c->nmode + c->nslope + u] != TGRT_R(0.0) ? TGRT_TRACK_PREDICTED
-                                                                   : TGRT_TRACK_SLOPED);
+            : (vc[tgrt_flag_at(c, u)] != TGRT_R(0.0) ? TGRT_TRACK_PREDICTED : TGRT_TRACK_SLOPED);
     }
 }
