@@ -4,8 +4,8 @@ TriP's ``solve_actuated`` solves the *virtual* (open) chain for the target and t
 virtual state to the actuated one with the group's mapping; on the TriPed leg that mapping is a
 least-squares IPOPT fit of the swing angles to the gimbal, so the actuated state it returns need
 not put the foot on the target.  This script measures by how much: it samples N actuated states
-(``swing_left, swing_right`` in [-0.35, 0.35] (tripgen's limits), ``extend_joint_ry`` in
-[-0.2, 1.2], fixed numpy seed), takes TriP's own forward kinematics of ``A_LL_Joint_FCS`` as the targets, calls
+(``swing_left, swing_right`` in [-0.35, 0.35], a box about the zero state where the rods always
+close; ``extend_joint_ry`` in [-0.2, 1.2]; fixed numpy seed), takes TriP's own forward kinematics of ``A_LL_Joint_FCS`` as the targets, calls
 ``solve_actuated(target)`` of TriP's SimpleInvKinSolver (and CCDSolver on the first ``--n-ccd``
 targets: it takes up to seconds per solve) from its default initial state, sets the returned
 actuated state on the leg, recomputes TriP's forward kinematics and reports the miss distance.

@@ -17,7 +17,7 @@ def run(capsys, *argv):
 def test_info_on_module_attribute(capsys):
     code, out, err = run(capsys, "info", "tripgen.robots:triped_leg")
     assert code == 0 and err == ""
-    assert "swing_left" in out and "limits [-0.35, 0.35]" in out
+    assert "swing_left" in out and "limits [-1.1, 0.3]" in out
     assert "end effectors (leaf frames): A_LL_Joint_FCS" in out
     assert " 0.443146" in out and "-0.028251" in out
 

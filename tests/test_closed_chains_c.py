@@ -5,7 +5,7 @@ import os
 import numpy as np
 import pytest
 
-from tripgen import forward_kinematics
+from tripgen import ClosureError, forward_kinematics
 from tripgen.codegen.api import build_spec
 from tripgen.robots import closure_excavator, triped, triped_leg
 from tripgen.robots.excavator import L_1, L_2
@@ -79,10 +79,15 @@ def test_leg_ik_lands_on_targets_and_reports_misses(leg):
     robot = triped_leg()
     lower, upper = np.array(list(leg.lib.leg_actuated_lower)), np.array(list(leg.lib.leg_actuated_upper))
     landed = 0
-    for _ in range(100):
+    tried = 0
+    while tried < 100:
         q = lower + rng.random(3) * (upper - lower)
         reference = triped_leg()
-        reference.set_actuated_state(dict(zip(robot.actuated_names, q)))
+        try:
+            reference.set_actuated_state(dict(zip(robot.actuated_names, q)))
+        except ClosureError:   # near the box's far corner the rods cannot reach
+            continue
+        tried += 1
         target = forward_kinematics(reference, "A_LL_Joint_FCS")
         status, q_out, result = leg.ik("a_ll_joint_fcs", target, np.zeros(3))
         check = triped_leg()

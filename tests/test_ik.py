@@ -1,11 +1,12 @@
 """Inverse kinematics: analytic solutions, cold starts on random reachable targets, honesty."""
+import copy
 import math
 
 import numpy as np
 import pytest
 
-from tripgen import (CCDSolver, ModelError, NewtonSolver, Robot, SimpleInvKinSolver,
-                     Transformation, forward_kinematics)
+from tripgen import (CCDSolver, ClosureError, ModelError, NewtonSolver, Robot,
+                     SimpleInvKinSolver, Transformation, forward_kinematics)
 from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 from tripgen.robots.excavator import L_1, L_2, L_3, L_4, L_5
 from tripgen.utility import Rotation
@@ -37,8 +38,16 @@ def wrap(a):
 
 
 def random_state(robot, rng, box=math.pi):
-    return {n: rng.uniform(max(lo, -box), min(hi, box))
-            for n, (lo, hi) in robot.actuated_limits.items()}
+    """A random state inside the limits that the mechanism can take (a closed chain's limits are a
+    box, and near its corners the rods may not reach: such states are drawn again)."""
+    while True:
+        state = {n: rng.uniform(max(lo, -box), min(hi, box))
+                 for n, (lo, hi) in robot.actuated_limits.items()}
+        try:
+            copy.deepcopy(robot).set_actuated_state(state)
+        except ClosureError:
+            continue
+        return state
 
 
 def fk_at(build, state, ee):
@@ -296,7 +305,7 @@ def test_continuous_joint_angles_stay_wrapped(rng):
 def test_triped_leg_lands_on_target_for_same_sign_swings(rng):
     robot = triped_leg()
     solver = NewtonSolver(robot, "A_LL_Joint_FCS")
-    for swings in [(0.3, 0.33), (-0.3, -0.25), (0.34, 0.1), (-0.1, -0.34)]:
+    for swings in [(0.3, 0.33), (-0.3, -0.25), (0.28, 0.1), (-0.1, -0.29), (-0.9, 0.8)]:
         state = {"swing_left": swings[0], "swing_right": swings[1], "extend_joint_ry": 0.4}
         target = fk_at(triped_leg, state, "A_LL_Joint_FCS")[:3, 3]
         result = solver.solve_actuated(target)

@@ -17,6 +17,7 @@ from tripgen.utility import Rotation
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OK, NONFINITE, OPTIONS, NOT_RIGID = (Status.OK, Status.ERR_NONFINITE, Status.ERR_OPTIONS,
                                      Status.ERR_NOT_RIGID)
+NO_CLOSURE = Status.ERR_NO_CLOSURE
 HALF_TURN_Z = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
@@ -213,10 +214,15 @@ def test_c_warm_start_chooses_only_among_solutions_inside_the_limits(legs):
         assert list(shared) == list(out)
         # many states and warm starts inside the limits: always the state, never outside
         rng = np.random.default_rng(11)
-        for _ in range(300):
-            a = rng.uniform(-0.35, 0.35, 2)
-            warm = rng.uniform(-0.35, 0.35, 2)
-            assert a2v(leg.array(a), leg.ffi.NULL, v) == OK
+        lower = np.array(list(getattr(leg.lib, f"{leg.p}_actuated_lower")))[:2]
+        upper = np.array(list(getattr(leg.lib, f"{leg.p}_actuated_upper")))[:2]
+        closed = 0
+        while closed < 300:
+            a = rng.uniform(lower, upper)
+            warm = rng.uniform(lower, upper)
+            if a2v(leg.array(a), leg.ffi.NULL, v) == NO_CLOSURE:
+                continue   # near the box's far corner the rods cannot reach
+            closed += 1
             assert v2a(v, leg.array(warm), out) == OK
             np.testing.assert_allclose(list(out), a, atol=tolerance)
 

@@ -49,8 +49,8 @@ def test_cardan_leg_closes_the_rods_and_keeps_rz_zero(rng):
         assert abs(g["rz"]) < 1e-12
 
 
-@pytest.mark.parametrize("swings", [(0.3, 0.34), (-0.35, -0.2), (0.34, -0.3), (-0.1, 0.33),
-                                    (0.0, 0.35)])
+@pytest.mark.parametrize("swings", [(0.3, 0.34), (-0.35, -0.2), (0.29, -0.29), (-0.1, 0.33),
+                                    (0.0, 0.35), (-1.0, 0.5), (-0.6, 1.05)])
 def test_round_trip_same_and_opposite_sign_swings(swings):
     # TriP's reverse mapping forces swing_left * swing_right <= 0; same-sign states must work here
     robot = triped_leg()
@@ -64,7 +64,7 @@ def test_round_trip_same_and_opposite_sign_swings(swings):
 
 def test_a_gimbal_state_whose_swings_are_beyond_the_limits_is_a_closure_error():
     # the gimbal state of swings (0.4, -0.3) closes the chain, but only with a swing beyond the
-    # ±0.35 limits: a closure solve accepts only solutions inside the limits
+    # limits (swing_left <= 0.3): a closure solve accepts only solutions inside the limits
     robot = triped_leg()
     robot.set_actuated_state(dict(zip(NAMES, [0.4, -0.3, 0.3])))
     virtual = robot.get_virtual_state()

@@ -25,8 +25,14 @@ from ..utility import (get_translation, hom_rotation, hom_translation_matrix,
                        x_axis_rotation_matrix, y_axis_rotation_matrix, z_axis_rotation_matrix)
 
 RADIUS = 0.11
-SWING_LIMITS = (-0.35, 0.35)   # inside: the closure solves, and no lever passes a dead point
-EXTEND_LIMITS = (-0.2, 1.2)
+# Each lever turns away from its dead point (rod and lever in line): the right lever's lies at
+# swing_right = -0.57 (swing_left = 0) to -0.415 (swing_left = 0.3), the left's mirrors it, so
+# inside these limits the swings are a function of the gimbal; they cover TriP's reference motion
+# (swing_left -1.02...-0.04, swing_right 0.01...0.90, extend -0.33...-0.19).  Near the far corner
+# (both swings large) the rods cannot reach: such states are closure errors.
+SWING_LEFT_LIMITS = (-1.1, 0.3)
+SWING_RIGHT_LIMITS = (-0.3, 1.1)
+EXTEND_LIMITS = (-0.5, 1.2)
 CLOSURE_RULES = ("cardan", "trip")
 
 
@@ -128,7 +134,7 @@ def leg_model(leg_number=None, closure_rule="cardan"):
     chain += [a_ccs_p_trans, gimbal]
     left, right = prefix + "swing_left", prefix + "swing_right"
     swing = {left: 0.0, right: 0.0}
-    limits = {left: SWING_LIMITS, right: SWING_LIMITS}
+    limits = {left: SWING_LEFT_LIMITS, right: SWING_RIGHT_LIMITS}
     if closure_rule == "cardan":
         closed_chain = KinematicGroup(prefix + "closed_chain", chain, swing,
                                       closure=_cardan_closure(gimbal.get_name(), left, right),

@@ -162,37 +162,71 @@ def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir):
     return report
 
 
-def fresh_robot(pristine, spec, q):
-    """A copy of the model at the generation state, moved to ``q``; None if it cannot close."""
+def fresh_robot(pristine, spec, q, only=None):
+    """A copy of the model at the generation state, moved to ``q``; None if it cannot close.
+
+    ``only``: the indices of ``q`` to apply (the coordinates that move one end effector); the
+    others keep their generation state, so that a closure elsewhere on the robot that cannot
+    close at ``q`` does not hide this end effector's reference."""
     robot = copy.deepcopy(pristine)
+    names = spec.actuated_names if only is None else [spec.actuated_names[i] for i in only]
+    values = q if only is None else [q[i] for i in only]
     try:
-        robot.set_actuated_state(dict(zip(spec.actuated_names, (float(v) for v in q))))
+        robot.set_actuated_state(dict(zip(names, (float(v) for v in values))))
     except ClosureError:
         return None
     return robot
+
+
+def closure_condition(robot, frame):
+    """The largest condition number of ``∂g/∂v`` over the closure groups that move ``frame``
+    (1 without closures).  Rounding in a closure solve and in its implicit-function derivative
+    grows with it, so the tolerance of FK and Jacobians grows with it too."""
+    owners = {robot.group_of(t.get_name()) for t in robot.chain_to(frame)}
+    condition = 1.0
+    for group in robot.groups:
+        if group not in owners or group.kind != "closure":
+            continue
+        virtual = group.get_virtual_state()
+        actuated = group.get_actuated_state()
+        v = [virtual[t][k] for t, k in group.virtual_keys]
+        a = [actuated[n] for n in group.actuated_names]
+        g_v = np.array(group.closure._derivatives(v, a)[0], dtype=float)
+        condition = max(condition, float(np.linalg.cond(g_v)))
+    return condition
 
 
 def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolerance):
     columns = [pristine.actuated_names.index(n) for n in spec.actuated_names]
     fk_error = jac_error = 0.0
     wrong_status = 0
+    reference_condition = closure_condition(pristine, ee.frame)
+    widest = fk_ok = jac_ok = 1.0
     for q in states:
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)   # compare at the inputs C really sees
-        robot = fresh_robot(pristine, spec, q)
+        robot = fresh_robot(pristine, spec, q, ee.indices)
         status, pose = generated.fk(ee.ident, q)
         status_j, jac = generated.jacobian(ee.ident, q)
         if robot is None:           # the mechanism cannot take q: C must say so
             wrong_status += (status != 5) + (status_j != 5)
             continue
         wrong_status += (status != 0) + (status_j != 0)
-        fk_error = max(fk_error, _relative(pose, forward_kinematics(robot, ee.frame)))
-        jac_error = max(jac_error, _relative(jac, robot.jacobian(ee.frame)[:, columns]))
-    note = f"{wrong_status} wrong statuses" if wrong_status else ""
+        # as ill-conditioned as the generation state: the plain tolerance; worse: proportionally
+        scale = max(1.0, closure_condition(robot, ee.frame) / reference_condition)
+        widest = max(widest, scale)
+        error = _relative(pose, forward_kinematics(robot, ee.frame))
+        fk_error, fk_ok = max(fk_error, error), max(fk_ok, error / (tolerance * scale))
+        error = _relative(jac, robot.jacobian(ee.frame)[:, columns])
+        jac_error, jac_ok = max(jac_error, error), max(jac_ok, error / (tolerance * scale))
+    notes = [f"{wrong_status} wrong statuses"] if wrong_status else []
+    if widest > 1.0:
+        notes.append(f"tolerance scaled by closure conditioning, up to x{widest:.3g}")
+    note = "; ".join(notes)
     report.checks.append(Check(f"{spec.prefix}_fk_{ee.ident}", len(states), fk_error, tolerance,
-                               not wrong_status and fk_error <= tolerance, note))
+                               not wrong_status and fk_ok <= 1.0, note))
     report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
-                               tolerance, not wrong_status and jac_error <= tolerance, note))
+                               tolerance, not wrong_status and jac_ok <= 1.0, note))
 
 
 def _relative(actual, reference):
