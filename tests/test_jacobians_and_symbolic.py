@@ -5,7 +5,8 @@ import casadi
 import numpy as np
 import pytest
 
-from tripgen import (KinematicGroup, NotTraceableError, Robot, Transformation, forward_kinematics)
+from tripgen import (CCDSolver, KinematicGroup, NewtonSolver, NotTraceableError, Robot,
+                     SimpleInvKinSolver, Transformation, forward_kinematics)
 from tripgen.robots import EXAMPLES, panda, ur5
 from tripgen.symbolic.kinematics import pose_of_actuated
 
@@ -89,15 +90,52 @@ def test_quaternion_joint_jacobian(rng):
     np.testing.assert_allclose(twist[:3], np.cross(w, position), atol=1e-12)
 
 
-def test_untraceable_mapping_gives_a_clear_error():
-    joint = Transformation("j", {"rz": 0}, ["rz"])
-    group = KinematicGroup("float only", [joint], {"a": 0.0},
-                           lambda s, t=None: {"j": {"rz": math.atan(s["a"])}},
-                           lambda s, t=None: {"a": math.tan(s["j"]["rz"])})
-    robot = Robot([group])
-    with pytest.raises(NotTraceableError, match="'float only'.*cannot be evaluated on casadi"):
-        robot.jacobian("j")
-    np.testing.assert_allclose(robot.jacobian("j", coordinates="virtual")[5], [1.0])
+def float_only_arm():
+    """A planar 2R arm whose shoulder is driven through a mapping written with math (atan)."""
+    shoulder = Transformation("shoulder", {"rz": 0}, ["rz"])
+    upper = Transformation("upper", {"tx": 0.5}, parent=shoulder)
+    group = KinematicGroup("float only", [shoulder], {"a": 0.0},
+                           lambda s, t=None: {"shoulder": {"rz": math.atan(s["a"])}},
+                           lambda s, t=None: {"a": math.tan(s["shoulder"]["rz"])})
+    elbow = Transformation("elbow", {"rz": 0}, ["rz"], parent=upper)
+    tip = Transformation("tip", {"tx": 0.4}, parent=elbow)
+    return Robot([group, upper, elbow, tip])
+
+
+def test_untraceable_mapping_has_a_numeric_jacobian():
+    robot = float_only_arm()
+    robot.set_actuated_state({"a": 0.5, "elbow_rz": 0.7})
+    theta = math.atan(0.5)
+    # d tip / d a = d tip / d theta * 1 / (1 + a²): wz row 1 / 1.25, the position by the chain rule
+    jac = robot.jacobian("tip")
+    np.testing.assert_allclose(jac[5], [1 / 1.25, 1.0], atol=1e-9)
+    tip_x = 0.5 * math.cos(theta) + 0.4 * math.cos(theta + 0.7)
+    tip_y = 0.5 * math.sin(theta) + 0.4 * math.sin(theta + 0.7)
+    np.testing.assert_allclose(jac[:2, 0], [-tip_y / 1.25, tip_x / 1.25], atol=1e-9)
+    np.testing.assert_allclose(robot.jacobian("tip", coordinates="virtual")[5], [1.0, 1.0])
+
+
+@pytest.mark.parametrize("solver_class", [NewtonSolver, SimpleInvKinSolver, CCDSolver])
+def test_untraceable_mapping_is_solved_numerically_in_python(solver_class):
+    robot = float_only_arm()
+    reference = float_only_arm()
+    reference.set_actuated_state({"a": -0.8, "elbow_rz": 1.1})
+    target = forward_kinematics(reference, "tip")[:3, 3]
+    result = solver_class(robot, "tip").solve_actuated(target, {"a": 0.2, "elbow_rz": 0.9})
+    assert result.converged and result.position_error < 1e-9
+    check = float_only_arm()
+    check.set_actuated_state(dict(result))
+    np.testing.assert_allclose(forward_kinematics(check, "tip")[:3, 3], target, atol=1e-9)
+    assert abs(result["elbow_rz"]) == pytest.approx(1.1, abs=1e-7)   # either elbow branch
+    # out of reach: an honest miss, not an error
+    far = solver_class(robot, "tip").solve_actuated([2.0, 0.0, 0.0])
+    assert not far.converged and far.position_error == pytest.approx(1.1, abs=1e-6)
+
+
+def test_c_generation_of_an_untraceable_mapping_says_only_c_needs_it():
+    from tripgen.codegen.api import build_spec
+    with pytest.raises(NotTraceableError, match="'float only'.*Only C generation needs this"):
+        build_spec(float_only_arm(), "arm", ["tip"], "double", "test")
 
 
 def test_closure_written_with_math_is_rejected():

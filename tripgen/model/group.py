@@ -349,6 +349,16 @@ class KinematicGroup:
     def actuated_limits(self):
         return dict(self._actuated_limits)
 
+    def virtual_of(self, actuated):
+        """The virtual coordinates (``virtual_keys`` order) that the group's mapping gives for the
+        actuated values ``{name: value}`` (the others at their current values); the group's
+        state does not change.  Raises ModelRuntimeError where the mapping is not finite."""
+        self._require_state()
+        full = dict(self._actuated_state)
+        full.update(actuated)
+        flat = self._call_a2v(full)
+        return [flat[vk] for vk in self._virtual_keys]
+
     @property
     def closure(self):
         return self._closure

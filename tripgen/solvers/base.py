@@ -122,6 +122,58 @@ class Solver:
             self._apply(result)
         return result
 
+    def _solve_through_virtual(self, target, seed):
+        """TriP's sequential solve, made to land: this solver on the virtual chain, the groups'
+        own mappings from that virtual state to actuated coordinates (TriP's mapping arguments
+        included), then Newton steps in actuated coordinates from there, so the result lands on
+        the target rather than near it.  ``solver`` reads ``"<name>+newton"``."""
+        actuated, virtual = self.functions("actuated"), self.functions("virtual")
+        pose, has_orientation = parse_target(target, self.orientation, self.owner)
+        weights = self.weights.copy()
+        if not has_orientation:
+            weights[3:] = 0.0
+        seed = np.clip(parse_seed(seed, actuated.names, self.owner), actuated.lower,
+                       actuated.upper)
+        robot = copy.deepcopy(self.robot)   # mapping states must not move the user's robot
+        start = seed
+        try:
+            robot.set_actuated_state(dict(zip(actuated.names, seed)))
+            state = robot.get_virtual_state()
+            virtual_seed = np.array([state[t][k] for t, k in (n.rsplit(".", 1)
+                                                              for n in virtual.names)])
+        except ModelError:           # the seed is not a state of the mechanism
+            virtual_seed = np.clip(np.zeros(len(virtual.names)), virtual.lower, virtual.upper)
+        q_virtual, iterations = self._virtual_solve(virtual, pose, weights, virtual_seed)
+        try:
+            robot.set_virtual_state(_nested(virtual.names, q_virtual))
+            start = np.array([robot.get_actuated_state()[n] for n in actuated.names])
+        except ModelError:           # the virtual solution is not a state of the mechanism
+            pass
+        result = self._polisher().solve(target, start, "actuated")
+        result.iterations += iterations
+        result.solver = f"{self.name}+newton"
+        self.last_result = result
+        if self.update_robot and result.status != "unreachable_seed":
+            self._apply(result)
+        return result
+
+    def _virtual_solve(self, functions, target, weights, seed):
+        """This solver on the virtual chain: ``(q, iterations)``."""
+        result = self._solve(functions, target, weights, seed)
+        return np.array([result.q[n] for n in functions.names]), result.iterations
+
+    def _polisher(self):
+        """The Newton solver that finishes ``_solve_through_virtual`` (built once: its casadi
+        Functions are what a solve costs to set up)."""
+        if getattr(self, "_polish", None) is None:
+            from .newton import NewtonSolver   # (newton imports this module)
+            self._polish = NewtonSolver(
+                self.robot, self.endeffector, self.orientation, weights=self.weights,
+                options={"tolerance_position": self.options.get("tolerance_position", 1e-9),
+                         "tolerance_orientation": self.options.get("tolerance_orientation",
+                                                                   1e-9)})
+        return self._polish
+
     def _apply(self, result):
         if result.coordinates == "actuated":
             self.robot.set_actuated_state(result.actuated_state)
@@ -178,3 +230,12 @@ class Solver:
                 virtual[trafo][key] = float(value)
         return actuated, virtual
 
+
+
+def _nested(names, values):
+    """``{transformation: {key: value}}`` from ``transformation.key`` names."""
+    state = {}
+    for name, value in zip(names, values):
+        trafo, key = name.rsplit(".", 1)
+        state.setdefault(trafo, {})[key] = float(value)
+    return state

@@ -14,7 +14,8 @@ from the tip to the base and sets each to its exact optimum with the others fixe
 
 ``solve_actuated`` on a chain with mapped or closure groups runs CCD on the virtual chain, maps the
 result to actuated coordinates and refines it with the Newton solver in actuated coordinates, so
-it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``.
+it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``
+(``Solver._solve_through_virtual``).
 
 Options: ``max_iterations`` (sweeps per attempt, 200), ``max_restarts`` (attempts after the first,
 from deterministic Halton points of the limits box, 5), ``precision`` (an attempt has stalled when a
@@ -23,17 +24,15 @@ do not cut the error by 1 %, 20), ``stepsize`` (fraction of each closed-form ste
 ``orientation_weight`` (m², scales the orientation terms against the position terms, 1.0),
 ``tolerance_position`` (1e-9 m), ``tolerance_orientation`` (1e-9 rad).
 """
-import copy
 import math
 
 import numpy as np
 
-from ..errors import ModelError
 from ..frames import axis_rotation
 from ..utility import Rotation
 from .base import Solver
 from .newton import NewtonSolver
-from .targets import box_point, halton, parse_seed, parse_target, sampling_box
+from .targets import box_point, halton, sampling_box
 
 
 class CCDSolver(Solver):
@@ -49,37 +48,11 @@ class CCDSolver(Solver):
         if coordinates == "virtual" or all(g.kind == "open"
                                            for g in self.functions("actuated").groups):
             return super().solve(target, seed, coordinates)
-        return self._solve_mapped(target, seed)
+        return self._solve_through_virtual(target, seed)
 
-    def _solve_mapped(self, target, seed):
-        actuated, virtual = self.functions("actuated"), self.functions("virtual")
-        pose, has_orientation = parse_target(target, self.orientation, self.owner)
-        weights = self.weights.copy()
-        if not has_orientation:
-            weights[3:] = 0.0
-        seed = np.clip(parse_seed(seed, actuated.names, self.owner), actuated.lower,
-                       actuated.upper)
-        robot = copy.deepcopy(self.robot)   # mapping states must not move the user's robot
-        robot.set_actuated_state(dict(zip(actuated.names, seed)))
-        state = robot.get_virtual_state()
-        virtual_seed = [state[t][k] for t, k in (n.rsplit(".", 1) for n in virtual.names)]
-        q_virtual, sweeps, _ = self._ccd(virtual, pose, weights, np.array(virtual_seed))
-        try:
-            robot.set_virtual_state(_nested(virtual.names, q_virtual))
-            start = [robot.get_actuated_state()[n] for n in actuated.names]
-        except ModelError:           # the virtual solution is not a state of the mechanism
-            start = seed
-        refine = NewtonSolver(self.robot, self.endeffector, self.orientation, weights=self.weights,
-                              options={"tolerance_position": self.options["tolerance_position"],
-                                       "tolerance_orientation":
-                                           self.options["tolerance_orientation"]})
-        result = refine.solve(target, start, "actuated")
-        result.iterations += sweeps
-        result.solver = "ccd+newton"
-        self.last_result = result
-        if self.update_robot and result.status != "unreachable_seed":
-            self._apply(result)
-        return result
+    def _virtual_solve(self, functions, target, weights, seed):
+        q, sweeps, _ = self._ccd(functions, target, weights, seed)
+        return q, sweeps
 
     def _solve(self, functions, target, weights, seed):
         if functions.coordinates == "actuated":
@@ -250,11 +223,3 @@ def _virtual_name(functions, actuated_name):
             if name == actuated_name:
                 return f"{trafo}.{key}"
     raise KeyError(actuated_name)
-
-
-def _nested(names, values):
-    state = {}
-    for name, value in zip(names, values):
-        trafo, key = name.rsplit(".", 1)
-        state.setdefault(trafo, {})[key] = float(value)
-    return state

@@ -108,7 +108,7 @@ class NewtonSolver(Solver):
 
     def _close(self, functions, q, q_new, vc):
         """Re-solve the closure groups at ``q_new``, halving the step while they cannot close."""
-        if not functions.closure_groups:
+        if not functions.vc_groups:
             return q_new, vc
         for _ in range(int(self.options["max_halvings"]) + 1):
             vc_new = functions.solve_closures(q_new, vc, q)

@@ -4,6 +4,9 @@ Unlike TriP it bounds the coordinates by their limits, supports orientation and 
 couples closure equations as equality constraints (so ``solve_actuated`` on a closed chain lands
 on the target instead of solving the virtual chain and projecting), keeps quaternion joints unit by
 a constraint, wraps unbounded angles, and reports whether it reached the target.  No restarts.
+Where a group's mapping runs only on numbers (it cannot be traced on casadi symbols, so it cannot
+enter the NLP), ``solve_actuated`` is TriP's sequential solve -- the virtual chain, then the
+mapping -- finished by Newton steps in actuated coordinates (``solver`` ``"ipopt+newton"``).
 """
 import casadi
 import numpy as np
@@ -22,6 +25,13 @@ class SimpleInvKinSolver(Solver):
     name = "ipopt"
     default_options = {"max_iterations": 300, "tolerance_position": 1e-9,
                        "tolerance_orientation": 1e-9}
+
+    def solve(self, target, seed=None, coordinates="actuated"):
+        if coordinates == "actuated" and self.functions("actuated").numeric_groups:
+            # a mapping that runs only on numbers cannot enter the NLP: IPOPT solves the virtual
+            # chain, the mappings take it to actuated coordinates, Newton steps finish it
+            return self._solve_through_virtual(target, seed)
+        return super().solve(target, seed, coordinates)
 
     def _nlp(self, functions):
         key = ("nlp", functions.coordinates)

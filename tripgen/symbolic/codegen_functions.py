@@ -29,6 +29,11 @@ class KernelSet:
     def __init__(self, robot, endeffectors):
         self.robot = robot
         self.problems = {ee: IKFunctions(robot, ee, "actuated") for ee in endeffectors}
+        for problem in self.problems.values():
+            if problem.untraceable is not None:
+                raise NotTraceableError(
+                    f"{problem.untraceable} (Only C generation needs this: the Python solvers "
+                    f"and Robot.jacobian evaluate such a mapping on numbers.)")
         moving = set()
         for problem in self.problems.values():
             moving.update(problem.names)

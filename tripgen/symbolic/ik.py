@@ -9,7 +9,9 @@ Coordinates ``q`` are the actuated coordinates that move the end effector (or, f
 ``coordinates='virtual'``, the virtual ones).  Groups defined by a closure equation contribute
 extra inputs ``vc``: their virtual coordinates, which the caller keeps solved
 (``g(vc, q) = 0``); the Jacobian then follows the implicit-function theorem,
-``d vc / d q = -(∂g/∂vc)⁻¹ ∂g/∂q``.
+``d vc / d q = -(∂g/∂vc)⁻¹ ∂g/∂q``.  So do groups whose mapping runs only on numbers (it cannot be
+traced on casadi symbols): their ``vc`` is the mapping's value at ``q`` and ``d vc / d q`` its
+central difference (``tripgen.symbolic.numeric_mapping``); C cannot be generated for them.
 
 The step itself is described in ``tripgen.solvers.dls``.
 """
@@ -18,9 +20,9 @@ import math
 import casadi
 import numpy as np
 
-from ..errors import ModelError
+from ..errors import ModelError, NotTraceableError
 from ..model.group import MimicGroup
-from . import kinematics
+from . import kinematics, numeric_mapping
 
 
 def project(q, wrapped, quaternions):
@@ -45,6 +47,9 @@ class IKFunctions:
         wrapped: indices of unbounded revolute coordinates (kept in (−π, π]).
         quaternions: index quadruples ``(qw, qx, qy, qz)`` of quaternion joints.
         closure_groups: ``[(group, slice of vc)]`` for closure-equation groups on the chain.
+        numeric_groups: the same for groups whose mapping cannot be traced (evaluated on
+            numbers); ``untraceable`` holds the first one's NotTraceableError.
+        vc_groups: both, in the order of ``vc`` -- the groups ``solve_closures`` keeps solved.
         fk(q, vc) -> 4×4 pose;  jacobian(q, vc) -> 6×n;
         kinematics(q, vc) -> (jacobian, pose);
         project(q) -> q with unbounded angles wrapped and quaternions normalised.
@@ -97,7 +102,8 @@ class IKFunctions:
             else:
                 values.append(casadi.SX(0.0))
         self.vc = casadi.SX(0, 1)
-        self.closure_groups = []
+        self.closure_groups, self.numeric_groups, self.vc_groups = [], [], []
+        self.untraceable = None
         self.virtual = casadi.vertcat(*values)
         self._angle_keys(keys)
 
@@ -115,21 +121,33 @@ class IKFunctions:
         self.lower = np.array([limits[n][0] for n in self.names])
         self.upper = np.array([limits[n][1] for n in self.names])
         a_of = {n: self.q[i] for i, n in enumerate(self.names)}
-        values, vc_names, self.closure_groups = {}, [], []
+        values, vc_names = {}, []
+        self.closure_groups, self.numeric_groups, self.vc_groups = [], [], []
+        self.untraceable = None
         for g in robot.groups:
             if g not in groups:
                 for vk in g.virtual_keys:
                     values[vk] = casadi.SX(0.0)
                 continue
-            if g.kind == "closure":
+            expressions = None
+            if g.kind != "closure":
+                try:
+                    expressions = kinematics.group_virtual_of_actuated(g, a_of)
+                except NotTraceableError as exc:
+                    if g.kind != "mapped":
+                        raise
+                    self.untraceable = self.untraceable or exc
+            if expressions is None:   # solved (closure) or evaluated (numeric mapping) at q
                 start = len(vc_names)
                 vc_names += [f"{t}.{k}" for t, k in g.virtual_keys]
-                self.closure_groups.append((g, slice(start, len(vc_names))))
+                entry = (g, slice(start, len(vc_names)))
+                (self.closure_groups if g.kind == "closure" else self.numeric_groups).append(entry)
+                self.vc_groups.append(entry)
                 continue
-            for vk, expr in zip(g.virtual_keys, kinematics.group_virtual_of_actuated(g, a_of)):
+            for vk, expr in zip(g.virtual_keys, expressions):
                 values[vk] = expr
         self.vc = kinematics.symbols(vc_names)
-        for g, sl in self.closure_groups:
+        for g, sl in self.vc_groups:
             for i, vk in enumerate(g.virtual_keys):
                 values[vk] = self.vc[sl.start + i]
         self.virtual = casadi.vertcat(*[values[vk] for vk in robot.virtual_keys])
@@ -162,19 +180,47 @@ class IKFunctions:
         # entries of q, mimics multiples of them), so this costs what the mappings cost
         jac = casadi.mtimes(jac_virtual, casadi.jacobian(self.virtual, q))
         if self.closure_groups:
-            jac = jac + casadi.mtimes(casadi.mtimes(jac_virtual, casadi.jacobian(self.virtual, vc)),
-                                      self._closure_derivative())
+            jac = jac + casadi.mtimes(casadi.mtimes(
+                jac_virtual, casadi.jacobian(self.virtual, self._vc_of(self.closure_groups))),
+                self._closure_derivative())
         self.pose_expression, self.jacobian_expression = pose, jac
         self.fk = casadi.Function("fk", [q, vc], [pose])
         self.virtual_of = casadi.Function("virtual", [q, vc], [self.virtual])
-        self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
         # what one Newton step needs: the Jacobian with the pose; the pose error of a target and
         # the step's small linear algebra run on them in tripgen.solvers.dls and in the C runtime
-        self.kinematics = casadi.Function("kinematics", [q, vc], [jac, pose])
+        if self.numeric_groups:
+            # the columns through numerically evaluated mappings: J_v · ∂v/∂vc · (d vc / d q)
+            through = casadi.mtimes(jac_virtual, casadi.jacobian(
+                self.virtual, self._vc_of(self.numeric_groups)))
+            self._parts = casadi.Function("kinematics_parts", [q, vc], [jac, through, pose])
+            self.kinematics = self._numeric_kinematics
+            self.jacobian = lambda q, vc: self._numeric_kinematics(q, vc)[0]
+        else:
+            self.jacobian = casadi.Function("jacobian", [q, vc], [jac])
+            self.kinematics = casadi.Function("kinematics", [q, vc], [jac, pose])
         self.project = casadi.Function("project", [q], [project(q, self.wrapped,
                                                                 self.quaternions)])
         self.closure_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
                                   for g, sl in self.closure_groups]
+        self.numeric_functions = [(g, sl, [self.names.index(n) for n in g.actuated_names])
+                                  for g, sl in self.numeric_groups]
+
+    def _vc_of(self, entries):
+        return casadi.vertcat(*[self.vc[i] for _, sl in entries for i in range(sl.start, sl.stop)])
+
+    def _numeric_kinematics(self, q, vc):
+        """(Jacobian, pose) where numerically evaluated mappings move the end effector."""
+        jac, through, pose = (np.array(v, dtype=float) for v in self._parts(q, vc))
+        q, vc = np.asarray(q, dtype=float).ravel(), np.asarray(vc, dtype=float).ravel()
+        rows = []
+        for g, sl, a_index in self.numeric_functions:
+            block = np.zeros((sl.stop - sl.start, len(self.names)))
+            try:
+                block[:, a_index] = numeric_mapping.derivative(g, q[a_index], at=vc[sl])
+            except ModelError:      # no derivative there: the step sees NaN and ends
+                block[:] = math.nan
+            rows.append(block)
+        return jac + through @ np.vstack(rows), pose
 
     def _closure_derivative(self):
         """d vc / d q (SX), block by block, by the implicit-function theorem."""
@@ -197,14 +243,20 @@ class IKFunctions:
     # --- numeric helpers ------------------------------------------------------------------------
     def solve_closures(self, q, vc_warm, q_warm=None):
         """The closure groups' virtual coordinates for ``q``, warm-started from ``vc_warm`` (their
-        values at ``q_warm``, if known), in the same assembly mode; None where a closure has no
-        such solution (the mechanism cannot take ``q`` from there)."""
+        values at ``q_warm``, if known), in the same assembly mode, and the numeric mappings'
+        values at ``q``; None where a closure has no such solution or a mapping fails (the
+        mechanism cannot take ``q`` from there)."""
         vc = np.array(vc_warm, dtype=float)
         for g, sl, a_index in self.closure_functions:
             try:
                 vc[sl] = g.closure.solve_virtual(
                     [q[i] for i in a_index], vc[sl],
                     None if q_warm is None else [q_warm[i] for i in a_index])
+            except ModelError:
+                return None
+        for g, sl, a_index in self.numeric_functions:
+            try:
+                vc[sl] = numeric_mapping.virtual_at(g, [q[i] for i in a_index])
             except ModelError:
                 return None
         return vc
@@ -218,9 +270,9 @@ class IKFunctions:
         return np.array([state[n] for n in self.names], dtype=float)
 
     def initial_vc(self):
-        """The closure groups' current virtual coordinates in the robot."""
+        """The current virtual coordinates in the robot of the groups in ``vc``."""
         values = []
         state = self.robot.get_virtual_state()
-        for g, _ in self.closure_groups:
+        for g, _ in self.vc_groups:
             values += [state[t][k] for t, k in g.virtual_keys]
         return np.array(values, dtype=float)

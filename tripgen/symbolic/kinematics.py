@@ -11,6 +11,7 @@ import numpy as np
 
 from ..errors import ModelError, NotTraceableError
 from ..model.group import MimicGroup, call_mapping
+from . import numeric_mapping
 
 
 def cached(robot, key, build):
@@ -269,7 +270,13 @@ def actuated_derivative(robot):
         else:
             func = cached(robot, ("mapping_jacobian", group.get_name()),
                           lambda g=group: _mapping_jacobian(g))
-            d = np.array(func([state[n] for n in group.actuated_names]), dtype=float)
+            values = [state[n] for n in group.actuated_names]
+            if func is None:        # a mapping that runs only on numbers
+                vstate = group.get_virtual_state()
+                d = numeric_mapping.derivative(group, values,
+                                               at=[vstate[t][k] for t, k in group.virtual_keys])
+            else:
+                d = np.array(func(values), dtype=float)
             for j, n in enumerate(group.actuated_names):
                 block[:, col[n]] = d[:, j]
         blocks.append(block)
@@ -277,8 +284,14 @@ def actuated_derivative(robot):
 
 
 def _mapping_jacobian(group):
+    """d virtual / d actuated of a mapped group as a casadi Function; None if the mapping cannot
+    be traced (its derivative is then taken numerically)."""
     a = symbols([f"{group.get_name()}.{n}" for n in group.actuated_names])
-    return casadi.Function("dmap", [a], [casadi.jacobian(_traced_mapping(group)(a), a)])
+    try:
+        traced = _traced_mapping(group)
+    except NotTraceableError:
+        return None
+    return casadi.Function("dmap", [a], [casadi.jacobian(traced(a), a)])
 
 
 def numeric_jacobian(robot, endeffector, coordinates, kind):
