@@ -134,8 +134,10 @@ def test_untraceable_mapping_is_solved_numerically_in_python(solver_class):
 
 def test_c_generation_of_an_untraceable_mapping_says_only_c_needs_it():
     from tripgen.codegen.api import build_spec
-    with pytest.raises(NotTraceableError, match="'float only'.*Only C generation needs this"):
+    with pytest.raises(NotTraceableError,
+                       match="'float only'.*Only C generation needs this") as error:
         build_spec(float_only_arm(), "arm", ["tip"], "double", "test")
+    assert "\n" not in str(error.value)
 
 
 def test_closure_written_with_math_is_rejected():

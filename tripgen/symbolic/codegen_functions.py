@@ -20,7 +20,7 @@ import casadi
 from ..errors import NotTraceableError
 from ..model.group import call_mapping
 from .ik import IKFunctions
-from .kinematics import group_virtual_of_actuated, symbols
+from .kinematics import _first_line, group_virtual_of_actuated, symbols
 
 
 class KernelSet:
@@ -121,8 +121,9 @@ class KernelSet:
         except Exception as exc:
             raise NotTraceableError(
                 f"KinematicGroup {group.get_name()!r}: its virtual_to_actuated mapping cannot be "
-                f"evaluated on casadi symbols ({type(exc).__name__}: {exc}); write it with numpy "
-                f"ufuncs or casadi functions, or declare the group with a ClosureEquation") from exc
+                f"evaluated on casadi symbols ({type(exc).__name__}: {_first_line(exc)}); write it "
+                f"with numpy ufuncs or casadi functions, or declare the group with a "
+                f"ClosureEquation") from exc
         return {"a2v": casadi.Function(kernel_name("a2v"), [a], [a2v]),
                 "v2a": casadi.Function(kernel_name("v2a"), [v], [v2a])}
 

@@ -86,7 +86,7 @@ def _traced_mapping(group):
     except Exception as exc:  # user code that only works on floats
         raise NotTraceableError(
             f"KinematicGroup {name!r}: its actuated_to_virtual mapping cannot be evaluated on "
-            f"casadi symbols ({type(exc).__name__}: {exc}). {hint}") from exc
+            f"casadi symbols ({type(exc).__name__}: {_first_line(exc)}). {hint}") from exc
     function = casadi.Function("a2v", [a], [values])
     actuated = group.get_actuated_state()
     virtual = group.get_virtual_state()
@@ -98,6 +98,12 @@ def _traced_mapping(group):
             f"casadi symbols but {numeric.tolist()} on numbers at the current state, so it cannot "
             f"be evaluated on casadi symbols. {hint}")
     return function
+
+
+def _first_line(exc):
+    """An exception's first line (casadi's list every overload of the call that failed)."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else ""
 
 
 def _column(matrix, i):
