@@ -50,6 +50,7 @@ Figures are printed and written to ``--out``; nothing here is asserted by the te
 """
 import argparse
 import contextlib
+import copy
 import math
 import os
 import platform
@@ -63,7 +64,8 @@ from importlib import metadata
 
 import numpy as np
 
-from tripgen import CCDSolver, NewtonSolver, SimpleInvKinSolver, forward_kinematics
+from tripgen import (CCDSolver, ClosureError, NewtonSolver, SimpleInvKinSolver,
+                     forward_kinematics)
 from tripgen.codegen.api import build_spec, generate
 from tripgen.codegen.write import write_files
 from tripgen.codegen.naming import c_sources
@@ -151,10 +153,22 @@ def bounds(robot):
 
 
 def random_states(robot, count, rng):
-    """``count`` states uniformly inside the limits ([-pi, pi] where unbounded)."""
-    _, lo, hi = bounds(robot)
+    """``count`` states uniformly inside the limits ([-pi, pi] where unbounded) that the mechanism
+    can take (a closed chain's limits are a box around a reachable set that need not be one:
+    states where it cannot close are drawn again)."""
+    names, lo, hi = bounds(robot)
     lo, hi = np.where(np.isfinite(lo), lo, -math.pi), np.where(np.isfinite(hi), hi, math.pi)
-    return [lo + rng.random(lo.size) * (hi - lo) for _ in range(count)]
+    closed = any(g.kind == "closure" for g in robot.groups)
+    states = []
+    while len(states) < count:
+        q = lo + rng.random(lo.size) * (hi - lo)
+        if closed:
+            try:
+                copy.deepcopy(robot).set_actuated_state(dict(zip(names, (float(v) for v in q))))
+            except ClosureError:
+                continue
+        states.append(q)
+    return states
 
 
 def seed_state(robot):

@@ -88,6 +88,17 @@ int fuzz_all_finite(const double *x, int n)
     return 1;
 }
 
+int fuzz_all_within(const double *x, int n, double bound)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!(fabs(x[i]) <= bound)) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 int fuzz_is_rigid(const double t[16], double tolerance)
 {
     int i, j, k;

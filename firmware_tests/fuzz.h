@@ -34,6 +34,7 @@ double fuzz_value(fuzz_rng_t *rng, double lower, double upper, double real_max);
 double fuzz_inside(fuzz_rng_t *rng, double lower, double upper);
 
 int fuzz_all_finite(const double *x, int n);
+int fuzz_all_within(const double *x, int n, double bound);   /* every |x_i| <= bound */
 /* The rule of the generated header: column-major 4x4 t is rigid to `tolerance`. */
 int fuzz_is_rigid(const double t[16], double tolerance);
 /* Turn a rigid target into one that is not: scaled, reflected, zero, sheared, bad last row. */

@@ -231,7 +231,6 @@ class Solver:
         return actuated, virtual
 
 
-
 def _nested(names, values):
     """``{transformation: {key: value}}`` from ``transformation.key`` names."""
     state = {}

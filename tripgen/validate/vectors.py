@@ -76,4 +76,32 @@ def fuzz_source(directory):
                        manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
-    return f"{spec.prefix}_fuzz.c", emit.render("tests/PREFIX_fuzz.c.j2", spec)
+    return f"{spec.prefix}_fuzz.c", emit.render("tests/PREFIX_fuzz.c.j2", spec,
+                                                box_closes=box_closes(robot))
+
+
+def box_closes(robot, samples=400):
+    """``{closure group name: whether the model closes it at every one of ``samples`` Halton
+    points of its actuated limits box}``, each solved from the build state as the generated C
+    does without a warm start.  A box of limits around a reachable set that is not a box (the
+    TriPed's far corner) has states the mechanism cannot take."""
+    from ..errors import ClosureError
+    from ..solvers.targets import box_point, halton, sampling_box
+    result = {}
+    for group in robot.groups:
+        if group.kind != "closure":
+            continue
+        closure = group.closure
+        limits = group.actuated_limits
+        lower, upper = sampling_box(np.array([limits[n][0] for n in group.actuated_names]),
+                                    np.array([limits[n][1] for n in group.actuated_names]))
+        closes = True
+        for k in range(1, samples + 1):
+            a = box_point(lower, upper, halton(k, len(group.actuated_names)))
+            try:
+                closure.solve_virtual(a, closure.initial["virtual"], closure.initial["actuated"])
+            except ClosureError:
+                closes = False
+                break
+        result[group.get_name()] = closes
+    return result
