@@ -76,8 +76,21 @@ def fuzz_source(directory):
                        manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
-    return f"{spec.prefix}_fuzz.c", emit.render("tests/PREFIX_fuzz.c.j2", spec,
-                                                box_closes=box_closes(robot))
+    return f"{spec.prefix}_fuzz.c", emit.render(
+        "tests/PREFIX_fuzz.c.j2", spec, box_closes=box_closes(robot),
+        jacobian_norms={ee.ident: jacobian_norms(robot, ee) for ee in spec.endeffectors})
+
+
+def jacobian_norms(robot, ee):
+    """Frobenius norms of the linear and the angular rows of an end effector's Jacobian (its own
+    coordinates) at the build state.  Where closures lose rank (near the edge of what the rods
+    reach) the Jacobian grows with the closure's ill-conditioning, and so does the spread between
+    two closure solves that both meet the tolerance -- an IK's internal one and its q_out's FK:
+    the harness scales its slack by the Jacobian's growth over these."""
+    jac = robot.jacobian(ee.frame)[:, [robot.actuated_names.index(n)
+                                       for n in ee.coordinate_names]]
+    return (max(float(np.linalg.norm(jac[:3])), 1e-12),
+            max(float(np.linalg.norm(jac[3:])), 1e-12))
 
 
 def box_closes(robot, samples=400):
