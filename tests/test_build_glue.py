@@ -25,8 +25,10 @@ def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_pa
     model = tmp_path / "arm.urdf"
     shutil.copy(UR5, model)
     build = tmp_path / "build"
+    package = run([TRIPGEN, "glue", "cmake-dir"]).strip()
+    assert os.path.isfile(os.path.join(package, "tripgenConfig.cmake"))
     run(["cmake", "-S", os.path.join(ROOT, "examples", "firmware-cmake"), "-B", str(build),
-         f"-DTRIPGEN_EXECUTABLE={TRIPGEN}", f"-DARM_MODEL={model}"])
+         f"-Dtripgen_DIR={package}", f"-DTRIPGEN_EXECUTABLE={TRIPGEN}", f"-DARM_MODEL={model}"])
     first = run(["cmake", "--build", str(build)])
     assert "tripgen: generating arm" in first
     output = run([str(build / "arm_firmware")])
@@ -39,25 +41,36 @@ def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_pa
     assert run([str(build / "arm_firmware")]) != output
 
 
+MAKE_INCLUDE = ("include $(or $(shell $(TRIPGEN) glue make 2>/dev/null),$(error tripgen: "
+                "'$(TRIPGEN)' not found: pip install tripgen, or set "
+                "TRIPGEN=/path/to/venv/bin/tripgen))\n")
+
+
 def test_make_fragment_builds_and_regenerates(tmp_path):
     model = tmp_path / "arm.urdf"
     shutil.copy(UR5, model)
     (tmp_path / "main.c").write_text(
         '#include "arm.h"\nint main(void) { arm_real_t q[ARM_NQ] = {0}, pose[16];\n'
         'return arm_fk_tool0(q, pose); }\n')
-    glue = run([TRIPGEN, "glue", "make"]).strip()
+    # the README's lines as written; the fragment's rules must not become the default goal
     (tmp_path / "Makefile").write_text(
-        f"TRIPGEN := {TRIPGEN}\ninclude {glue}\n"
-        f"$(eval $(call tripgen_generate,arm,arm.urdf,gen/arm,--endeffector tool0,arm.urdf))\n"
+        "TRIPGEN ?= tripgen\n" + MAKE_INCLUDE +
+        "$(eval $(call tripgen_generate,arm,arm.urdf,gen/arm,--endeffector tool0,arm.urdf))\n"
         "app: main.c $(arm_SOURCES)\n"
         "\t$(CC) -std=c99 -I$(arm_INCLUDE) main.c $(arm_SOURCES) -lm -o $@\n")
-    first = run(["make", "app"], cwd=tmp_path)
-    assert "generate arm.urdf" in first
+    first = run(["make", f"TRIPGEN={TRIPGEN}"], cwd=tmp_path)
+    assert "generate arm.urdf" in first and os.path.exists(tmp_path / "app")
     run([str(tmp_path / "app")])
-    assert "generate" not in run(["make", "app"], cwd=tmp_path)
+    assert "generate" not in run(["make", f"TRIPGEN={TRIPGEN}", "app"], cwd=tmp_path)
     os.utime(model, None)
     model.write_text(model.read_text() + "\n")
-    assert "generate arm.urdf" in run(["make", "app"], cwd=tmp_path)
+    assert "generate arm.urdf" in run(["make", f"TRIPGEN={TRIPGEN}", "app"], cwd=tmp_path)
+    # without tripgen on PATH: one line that says what to do, and nothing built
+    missing = subprocess.run(["make", "-C", str(tmp_path), "app"], capture_output=True, text=True,
+                             env={"PATH": "/usr/bin:/bin"})
+    lines = [line for line in missing.stderr.splitlines() if line.strip()]
+    assert missing.returncode != 0 and len(lines) == 1, missing.stderr
+    assert "tripgen: 'tripgen' not found: pip install tripgen" in lines[0]
 
 
 def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
@@ -76,3 +89,20 @@ def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
          "--out", "out", "--real", "float"], cwd=work)
     run(["gcc", "-std=c99", "-c", "out/arm.c", "-o", "arm.o"], cwd=work)
     assert os.path.exists(work / "out" / "arm_kernels.c")
+    # find_package(tripgen) from a fresh shell: the venv is not on PATH, only named to CMake
+    package = venv / "share" / "tripgen" / "cmake"
+    assert (package / "tripgenConfig.cmake").is_file() and (package / "tripgen.cmake").is_file()
+    assert run([str(venv / "bin" / "tripgen"), "glue", "cmake-dir"]).strip() == str(package)
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake is not installed (apt-get install cmake)")
+    fresh = {"PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": str(tmp_path)}
+    build = tmp_path / "cmake-build"
+    run(["cmake", "-S", os.path.join(ROOT, "examples", "firmware-cmake"), "-B", str(build),
+         f"-DCMAKE_PREFIX_PATH={venv}", f"-DARM_MODEL={UR5}"], env=fresh)
+    assert "tripgen: generating arm" in run(["cmake", "--build", str(build)], env=fresh)
+    assert "ik status 0" in run([str(build / "arm_firmware")])
+    # without it, one clear message
+    missing = subprocess.run(["cmake", "-S", os.path.join(ROOT, "examples", "firmware-cmake"),
+                              "-B", str(tmp_path / "no-tripgen")], env=fresh,
+                             capture_output=True, text=True)
+    assert missing.returncode != 0 and "tripgen not found: pip install tripgen" in missing.stderr

@@ -136,10 +136,25 @@ def _glue(args):
                 paths.update(os.path.join(folder, n) for n in names
                              if n.endswith((".py", ".j2", ".urdf", ".cmake", ".mk")))
         print("\n".join(sorted(paths)))
+    elif args.what == "cmake-dir":
+        print(_cmake_package_dir())
     else:
         name = {"cmake": "tripgen.cmake", "make": "tripgen.mk"}[args.what]
         print(resources.files("tripgen.templates").joinpath("glue", name))
     return EXIT_OK
+
+
+def _cmake_package_dir():
+    """The folder of tripgenConfig.cmake for find_package(tripgen): where pip installed it
+    (<prefix>/share/tripgen/cmake beside this program's <prefix>/bin), else the package's own
+    copy (a source checkout run with ``python -m tripgen``)."""
+    from importlib import resources
+    prefix = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] or sys.executable)))
+    for base in (prefix, sys.prefix):
+        folder = os.path.join(base, "share", "tripgen", "cmake")
+        if os.path.isfile(os.path.join(folder, "tripgenConfig.cmake")):
+            return folder
+    return str(resources.files("tripgen.templates").joinpath("glue"))
 
 
 MODEL_HELP = ("a .urdf, .urdf.xacro, MuJoCo .xml or .dh.json file, path/to/file.py:attribute "
@@ -186,9 +201,10 @@ def build_parser():
                                           "DIR/tripgen.json)")
     validate.add_argument("--samples", type=int, default=200, help="random states per function")
     validate.set_defaults(run=_validate)
-    glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, or "
-                                         "(deps) the files a build should depend on")
-    glue.add_argument("what", choices=("cmake", "make", "deps"))
+    glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, the "
+                                         "folder of tripgenConfig.cmake (cmake-dir), or (deps) "
+                                         "the files a build should depend on")
+    glue.add_argument("what", choices=("cmake", "make", "deps", "cmake-dir"))
     glue.set_defaults(run=_glue)
     return parser
 

@@ -1,5 +1,6 @@
 # A firmware-style project whose build regenerates its robot's kinematics with tripgen.
-#   cmake -S examples/firmware-cmake -B build/firmware && cmake --build build/firmware
+#   cmake -S examples/firmware-cmake -B build/firmware [-DCMAKE_PREFIX_PATH=/path/to/venv]
+#   cmake --build build/firmware
 #   build/firmware/arm_firmware
 cmake_minimum_required(VERSION 3.16)
 project(arm_firmware C)
@@ -8,12 +9,13 @@ set(ARM_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/../../tripgen/robots/ur5.urdf CACHE FI
     "the robot model tripgen generates the kinematics of")
 set(ARM_REAL float CACHE STRING "float or double")
 
-if(NOT TRIPGEN_EXECUTABLE)
-  find_program(TRIPGEN_EXECUTABLE tripgen REQUIRED)
+# tripgenConfig.cmake, which `pip install tripgen` puts in <venv>/share/tripgen/cmake: found
+# through PATH in an activated venv, else pass -DCMAKE_PREFIX_PATH=/path/to/venv
+find_package(tripgen QUIET)
+if(NOT tripgen_FOUND)
+  message(FATAL_ERROR "tripgen not found: pip install tripgen, then activate its venv or pass "
+                      "-DCMAKE_PREFIX_PATH=/path/to/venv (or -Dtripgen_DIR=\"$(tripgen glue cmake-dir)\")")
 endif()
-execute_process(COMMAND ${TRIPGEN_EXECUTABLE} glue cmake OUTPUT_VARIABLE TRIPGEN_CMAKE
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-include(${TRIPGEN_CMAKE})
 
 tripgen_generate(arm_kinematics MODEL ${ARM_MODEL} NAME arm
                  OUT ${CMAKE_CURRENT_BINARY_DIR}/generated/arm REAL ${ARM_REAL}

@@ -1,8 +1,7 @@
 # tripgen.cmake: regenerate a robot's C kinematics as part of a CMake build.
 #
-#   execute_process(COMMAND tripgen glue cmake OUTPUT_VARIABLE TRIPGEN_CMAKE
-#                   OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-#   include(${TRIPGEN_CMAKE})
+#   find_package(tripgen REQUIRED)   # (tripgenConfig.cmake includes this file), or
+#   include(<the path `tripgen glue cmake` prints>)
 #   tripgen_generate(<target> MODEL <model> NAME <prefix> OUT <dir>
 #                    [REAL float|double] [ENDEFFECTORS <ee>...] [ARGS <name:=value>...]
 #                    [DEPENDS <file>...])
@@ -15,10 +14,19 @@
 cmake_minimum_required(VERSION 3.16)
 
 if(NOT TRIPGEN_EXECUTABLE)
-  find_program(TRIPGEN_EXECUTABLE tripgen REQUIRED)
+  find_program(TRIPGEN_EXECUTABLE tripgen)
+endif()
+if(NOT TRIPGEN_EXECUTABLE)
+  message(FATAL_ERROR "tripgen: the tripgen program was not found. Install it (pip install "
+                      "tripgen), activate the venv it is in, or pass "
+                      "-DTRIPGEN_EXECUTABLE=/path/to/venv/bin/tripgen")
 endif()
 execute_process(COMMAND ${TRIPGEN_EXECUTABLE} glue deps OUTPUT_VARIABLE _tripgen_deps
-                OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+                OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _tripgen_status)
+if(NOT _tripgen_status EQUAL 0)
+  message(FATAL_ERROR "tripgen: ${TRIPGEN_EXECUTABLE} does not run (${_tripgen_status}); "
+                      "reinstall tripgen or pass -DTRIPGEN_EXECUTABLE=/path/to/venv/bin/tripgen")
+endif()
 string(REPLACE "\n" ";" TRIPGEN_DEPENDS "${_tripgen_deps}")
 
 function(tripgen_generate target)
