@@ -144,6 +144,42 @@ def _glue(args):
     return EXIT_OK
 
 
+def _init(args):
+    from .firmware.kit import firmware_files
+    name = args.name or _prefix_from_model(args.model)
+    check_prefix(name)
+    endeffectors = args.endeffector or None
+    if os.path.isdir(args.directory) and os.listdir(args.directory) and not args.force:
+        raise UsageError(f"{args.directory} exists and is not empty; pass --force to overwrite "
+                         f"the files tripgen init writes there")
+    robot = load_robot(args.model, args.model_args)
+    files = firmware_files(robot, name, args.model, args.target, args.real, endeffectors,
+                           args.model_args, args.directory)
+    changed = write_files(files, args.directory)
+    print(f"tripgen: {args.directory}: firmware project for {args.target} ({len(changed)} of "
+          f"{len(files)} files written); build and run it with\n"
+          f"  cmake -S {args.directory} -B {args.directory}/build && "
+          f"cmake --build {args.directory}/build --target run")
+    return EXIT_OK
+
+
+def _prefix_from_model(model):
+    """A C prefix from the model's name: its file stem or attribute, lower case, other characters
+    as ``_`` (``UR5e-arm.urdf`` → ``ur5e_arm``)."""
+    import re
+    stem = model.rpartition(":")[2] if ":" in model and not model.lower().endswith(
+        MODEL_SUFFIXES) else os.path.basename(model)
+    for suffix in MODEL_SUFFIXES:
+        if stem.lower().endswith(suffix):
+            stem = stem[:-len(suffix)]
+            break
+    name = re.sub(r"[^a-z0-9_]", "_", stem.lower()).strip("_") or "robot"
+    return name if name[0].isalpha() else f"robot_{name}"
+
+
+MODEL_SUFFIXES = (".urdf.xacro", ".xacro", ".urdf", ".xml", ".dh.json", ".dh.yaml", ".dh.yml")
+
+
 def _cmake_package_dir():
     """The folder of tripgenConfig.cmake for find_package(tripgen): where pip installed it
     (<prefix>/share/tripgen/cmake beside this program's <prefix>/bin), else the package's own
@@ -201,6 +237,22 @@ def build_parser():
                                           "DIR/tripgen.json)")
     validate.add_argument("--samples", type=int, default=200, help="random states per function")
     validate.set_defaults(run=_validate)
+    init = verbs.add_parser("init", help="write a project around a robot's generated C: "
+                                         "'firmware', a CMake project for a microcontroller")
+    init.add_argument("kind", choices=("firmware",))
+    init.add_argument("directory")
+    init.add_argument("--model", required=True, help=MODEL_HELP)
+    init.add_argument("--target", choices=("m4f", "m7", "m0plus", "host"), default="m4f",
+                      help="Cortex-M4F (float), Cortex-M7 (double), Cortex-M0+ (float in "
+                           "software) or the host (double); default m4f")
+    init.add_argument("--name", help="C prefix <p> (default: from the model's name)")
+    init.add_argument("--real", choices=("float", "double"),
+                      help="the C floating-point type (default: the target's)")
+    init.add_argument("--endeffector", action="extend", nargs="+", metavar="EE",
+                      help="end effectors to generate (repeatable); default: every leaf frame")
+    init.add_argument("--force", action="store_true",
+                      help="write into a directory that is not empty")
+    init.set_defaults(run=_init, model_args=[])
     glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, the "
                                          "folder of tripgenConfig.cmake (cmake-dir), or (deps) "
                                          "the files a build should depend on")

@@ -1,0 +1,94 @@
+#include "semihost.h"
+
+#if defined(__arm__)
+/* ARM semihosting: BKPT 0xAB with the operation in r0 and its argument in r1 */
+static long semihost_call(long operation, const void *argument)
+{
+    register long r0 __asm__("r0") = operation;
+    register const void *r1 __asm__("r1") = argument;
+    __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
+    return r0;
+}
+
+void semihost_print(const char *text)
+{
+    (void)semihost_call(0x04, text);          /* SYS_WRITE0 (qemu writes it to stderr) */
+}
+
+void semihost_exit(int status)
+{
+    long block[2];
+    block[0] = 0x20026;                       /* ADP_Stopped_ApplicationExit */
+    block[1] = status;
+    (void)semihost_call(0x20, block);         /* SYS_EXIT_EXTENDED */
+    for (;;) {
+    }
+}
+#else
+#include <stdio.h>
+#include <stdlib.h>
+
+void semihost_print(const char *text)
+{
+    (void)fputs(text, stdout);
+    (void)fflush(stdout);
+}
+
+void semihost_exit(int status)
+{
+    exit(status);
+}
+#endif
+
+void semihost_print_int(long value)
+{
+    char buffer[24];
+    int i = 23;
+    unsigned long magnitude = value < 0 ? 0UL - (unsigned long)value : (unsigned long)value;
+    buffer[i] = '\0';
+    do {
+        buffer[--i] = (char)('0' + (int)(magnitude % 10UL));
+        magnitude /= 10UL;
+    } while (magnitude != 0UL && i > 1);
+    if (value < 0) {
+        buffer[--i] = '-';
+    }
+    semihost_print(buffer + i);
+}
+
+void semihost_print_real(double value, int decimals)
+{
+    double scale = 1.0;
+    unsigned long whole, fraction;
+    char digits[12];
+    int i;
+    if (value != value) {
+        semihost_print("nan");
+        return;
+    }
+    if (value < 0.0) {
+        semihost_print("-");
+        value = -value;
+    }
+    if (value >= 1e9) {
+        semihost_print("huge");
+        return;
+    }
+    decimals = decimals < 0 ? 0 : (decimals > 9 ? 9 : decimals);
+    for (i = 0; i < decimals; ++i) {
+        scale *= 10.0;
+    }
+    value = value * scale + 0.5;              /* rounded to 'decimals' digits */
+    whole = (unsigned long)(value / scale);
+    fraction = (unsigned long)(value - (double)whole * scale);
+    semihost_print_int((long)whole);
+    if (decimals > 0) {
+        digits[decimals] = '\0';
+        for (i = decimals - 1; i >= 0; --i) {
+            digits[i] = (char)('0' + (int)(fraction % 10UL));
+            fraction /= 10UL;
+        }
+        semihost_print(".");
+        semihost_print(digits);
+    }
+}

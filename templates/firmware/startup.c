@@ -1,0 +1,48 @@
+/* startup.c: the reset of a Cortex-M image -- vector table, .data copied from flash, .bss zeroed,
+ * the FPU enabled where there is one -- then main(), whose return value ends the run.  A fault
+ * ends the run with status 3 instead of leaving qemu in a lockup. */
+#include "semihost.h"
+
+extern unsigned long __data_load, __data_start, __data_end, __bss_start, __bss_end;
+extern unsigned long __stack_top;
+int main(void);
+
+void reset_handler(void);
+void fault_handler(void);
+void _exit(int status);
+
+__attribute__((section(".vectors"), used))
+static void (*const vectors[16])(void) = {
+    (void (*)(void))(&__stack_top), reset_handler, fault_handler, fault_handler, fault_handler,
+    fault_handler, fault_handler, 0, 0, 0, 0, fault_handler, fault_handler, 0, fault_handler,
+    fault_handler,
+};
+
+void reset_handler(void)
+{
+    unsigned long *source = &__data_load, *target = &__data_start;
+    while (target < &__data_end) {
+        *target++ = *source++;
+    }
+    for (target = &__bss_start; target < &__bss_end; ++target) {
+        *target = 0UL;
+    }
+#if defined(__ARM_FP)
+    /* CPACR: full access to CP10 and CP11 before the first floating-point instruction */
+    *(volatile unsigned long *)0xE000ED88UL |= 0xFUL << 20;
+    __asm__ volatile("dsb\n isb");
+#endif
+    semihost_exit(main());
+}
+
+void fault_handler(void)
+{
+    semihost_print("FAULT: the processor took an exception\n");
+    semihost_exit(3);
+}
+
+/* newlib's libm may refer to it; nothing here reaches it */
+void _exit(int status)
+{
+    semihost_exit(status);
+}

@@ -1,0 +1,97 @@
+"""tripgen init firmware: the CMake project it writes builds with strict warnings in C99 and the
+compiler's default (GNU) dialect and its image runs -- under qemu for the Cortex-M targets -- and
+exits 0 after FK and IK of the robot, for a model that tripgen does not ship."""
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TRIPGEN = os.path.join(os.path.dirname(sys.executable), "tripgen")
+CELL_ARM = os.path.join(ROOT, "tests", "corpus", "cell_arm.urdf")   # not in the wheel
+TOOLS = {"cmake": "cmake", "arm-none-eabi-gcc": "gcc-arm-none-eabi libnewlib-arm-none-eabi",
+         "qemu-system-arm": "qemu-system-arm"}
+
+
+def require(*tools):
+    missing = [t for t in tools if shutil.which(t) is None]
+    if missing:
+        pytest.fail(f"missing {missing}: apt-get install {' '.join(TOOLS[t] for t in missing)}")
+
+
+def init(tmp_path, *arguments):
+    folder = tmp_path / "firmware"
+    result = subprocess.run([TRIPGEN, "init", "firmware", str(folder), *arguments],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    return folder
+
+
+def build_and_run(folder, build, *options):
+    configure = subprocess.run(["cmake", "-S", str(folder), "-B", str(build), *options],
+                               capture_output=True, text=True)
+    assert configure.returncode == 0, configure.stdout + configure.stderr
+    run = subprocess.run(["cmake", "--build", str(build), "--target", "run"],
+                         capture_output=True, text=True, timeout=300)
+    output = run.stdout + run.stderr
+    assert run.returncode == 0, output
+    assert "warning" not in output.lower(), output
+    return output
+
+
+@pytest.mark.parametrize("target, model, name, real, runs", [
+    ("m4f", CELL_ARM, "cell_arm", "float", True),
+    ("m7", "tripgen.robots:triped_leg", "triped_leg", "double", True),
+    # ARMv6-M code: cross-compiled for the M0+, run on qemu's micro:bit (a Cortex-M0)
+    ("m0plus", CELL_ARM, "cell_arm", "float", True),
+    ("host", "tripgen.robots:triped_leg", "triped_leg", "double", True),
+])
+def test_the_project_builds_in_both_dialects_and_its_image_runs(tmp_path, target, model, name,
+                                                                real, runs):
+    require("cmake", *(["arm-none-eabi-gcc", "qemu-system-arm"] if target != "host" else []))
+    folder = init(tmp_path, "--model", model, "--target", target)
+    assert (folder / "kinematics" / f"{name}.h").is_file()
+    assert f"--real {real}" in (folder / "README.md").read_text()
+    for dialect, options in (("c99", ["-DCMAKE_C_STANDARD=99"]), ("default", [])):
+        output = build_and_run(folder, tmp_path / f"build-{dialect}", *options)
+        assert "ik " in output and "status 0" in output and "misses the target by" in output
+    if target != "host":
+        elf = tmp_path / "build-c99" / "firmware.elf"
+        header = subprocess.run(["arm-none-eabi-readelf", "-h", "-A", str(elf)],
+                                capture_output=True, text=True).stdout
+        assert "ARM" in header
+        if target == "m0plus":
+            assert "v6S-M" in header or "v6-M" in header, header   # Tag_CPU_arch: no FPU code
+
+
+def test_an_image_that_fails_exits_non_zero_under_qemu(tmp_path):
+    require("cmake", "arm-none-eabi-gcc", "qemu-system-arm")
+    folder = init(tmp_path, "--model", CELL_ARM, "--target", "m4f")
+    main = folder / "main.c"
+    # an IK target out of reach: the image must report it through qemu's exit status
+    main.write_text(main.read_text().replace(
+        "status = cell_arm_fk_tool0(reference_state, target);",
+        "status = cell_arm_fk_tool0(reference_state, target);\n    target[12] += 100.0f;"))
+    subprocess.run(["cmake", "-S", str(folder), "-B", str(tmp_path / "build")], check=True,
+                   capture_output=True)
+    run = subprocess.run(["cmake", "--build", str(tmp_path / "build"), "--target", "run"],
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode != 0 and "ik tool0: status 3" in run.stdout + run.stderr
+
+
+def test_init_refuses_a_folder_that_is_not_empty_and_names_bad_arguments(tmp_path):
+    (tmp_path / "firmware").mkdir()
+    (tmp_path / "firmware" / "notes.txt").write_text("mine")
+    result = subprocess.run([TRIPGEN, "init", "firmware", str(tmp_path / "firmware"), "--model",
+                             CELL_ARM], capture_output=True, text=True)
+    assert result.returncode == 2 and "not empty; pass --force" in result.stderr
+    assert (tmp_path / "firmware" / "notes.txt").read_text() == "mine"
+    result = subprocess.run([TRIPGEN, "init", "firmware", str(tmp_path / "other"), "--model",
+                             CELL_ARM, "--target", "m3"], capture_output=True, text=True)
+    assert result.returncode == 2 and "m3" in result.stderr
+    result = subprocess.run([TRIPGEN, "init", "firmware", str(tmp_path / "other"), "--model",
+                             str(tmp_path / "missing.urdf")], capture_output=True, text=True)
+    assert result.returncode == 3 and "missing.urdf" in result.stderr
+    assert not (tmp_path / "other").exists()
