@@ -135,7 +135,7 @@ def test_untraceable_mapping_is_solved_numerically_in_python(solver_class):
 def test_c_generation_of_an_untraceable_mapping_says_only_c_needs_it():
     from tripgen.codegen.api import build_spec
     with pytest.raises(NotTraceableError,
-                       match="'float only'.*Only C generation needs this") as error:
+                       match="'float only'.*Only C generation needs a trace") as error:
         build_spec(float_only_arm(), "arm", ["tip"], "double", "test")
     assert "\n" not in str(error.value)
 
@@ -146,3 +146,69 @@ def test_closure_written_with_math_is_rejected():
     with pytest.raises(ModelError, match="'bad'.*NaN on casadi symbols"):
         KinematicGroup("bad", [joint], {"a": 0.0},
                        closure=ClosureEquation(lambda v, a: [math.sin(v["j"]["rz"]) - a["a"]]))
+
+
+def mixed_arm(numeric_first):
+    """A planar arm with a closure-equation joint and a joint driven by a float-only mapping, in
+    either order along the chain (their virtual coordinates interleave in the solvers' vc)."""
+    from tripgen import ClosureEquation
+    first = Transformation("first", {"rz": 0}, ["rz"])
+    link = Transformation("link", {"tx": 0.5}, parent=first)
+    second = Transformation("second", {"rz": 0}, ["rz"], parent=link)
+    tip = Transformation("tip", {"tx": 0.4}, parent=second)
+
+    def numeric(joint):
+        return KinematicGroup("numeric", [joint], {"a": 0.0},
+                              lambda s, t=None: {joint.get_name(): {"rz": math.atan(s["a"])}},
+                              lambda s, t=None: {"a": math.tan(s[joint.get_name()]["rz"])})
+
+    def closed(joint):
+        name = joint.get_name()
+        return KinematicGroup("closed", [joint], {"c": 0.0}, closure=ClosureEquation(
+            lambda v, a: [v[name]["rz"] - 0.5 * a["c"] - 0.1 * a["c"] ** 3]))
+    groups = [numeric(first), closed(second)] if numeric_first else [closed(first),
+                                                                     numeric(second)]
+    return Robot([groups[0], link, groups[1], tip])
+
+
+@pytest.mark.parametrize("numeric_first", [True, False])
+def test_closure_and_numeric_groups_on_one_chain(numeric_first):
+    robot = mixed_arm(numeric_first)
+    state = {"a": 0.4, "c": -0.7}
+    robot.set_actuated_state(state)
+    jac = robot.jacobian("tip", kind="position")
+    for j, name in enumerate(robot.actuated_names):
+        shifted = []
+        for sign in (1, -1):
+            other = mixed_arm(numeric_first)
+            other.set_actuated_state({**state, name: state[name] + sign * 1e-6})
+            shifted.append(forward_kinematics(other, "tip")[:3, 3])
+        np.testing.assert_allclose(jac[:, j], (shifted[0] - shifted[1]) / 2e-6, atol=1e-7)
+    reference = mixed_arm(numeric_first)
+    reference.set_actuated_state({"a": -0.6, "c": 0.5})
+    target = forward_kinematics(reference, "tip")[:3, 3]
+    for solver_class in (NewtonSolver, SimpleInvKinSolver, CCDSolver):
+        result = solver_class(mixed_arm(numeric_first), "tip").solve_actuated(target)
+        assert result.converged, (solver_class.__name__, result.result.message)
+
+
+def test_a_float_mapping_outside_its_domain_is_no_traceback_for_any_solver():
+    joint = Transformation("j", {"rz": 0}, ["rz"])
+    arm = Transformation("arm", {"tx": 1.0}, parent=joint)
+    group = KinematicGroup("domain", [joint], {"a": 1.0},
+                           lambda s, t=None: {"j": {"rz": math.acos(s["a"] - 1.0)}},
+                           lambda s, t=None: {"a": math.cos(s["j"]["rz"]) + 1.0})
+    robot = Robot([group, arm])
+    target = [math.cos(0.8), math.sin(0.8), 0.0]
+    for solver_class in (NewtonSolver, SimpleInvKinSolver, CCDSolver):
+        result = solver_class(robot, "arm").solve_actuated(target, {"a": 3.0})   # acos(2)
+        assert result.converged and result["a"] == pytest.approx(math.cos(0.8) + 1.0, abs=1e-8)
+
+
+def test_a_solver_uses_its_tolerances_as_they_are_now():
+    robot = float_only_arm()
+    solver = CCDSolver(robot, "tip")
+    assert "within 1e-09 m" in solver.solve_actuated([0.6, 0.3, 0.0]).result.message
+    solver.options["tolerance_position"] = 1e-3
+    result = solver.solve_actuated([0.6, 0.3, 0.0])
+    assert result.converged and "within 0.001 m" in result.result.message

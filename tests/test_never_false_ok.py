@@ -216,15 +216,19 @@ def test_c_warm_start_chooses_only_among_solutions_inside_the_limits(legs):
         rng = np.random.default_rng(11)
         lower = np.array(list(getattr(leg.lib, f"{leg.p}_actuated_lower")))[:2]
         upper = np.array(list(getattr(leg.lib, f"{leg.p}_actuated_upper")))[:2]
-        closed = 0
+        closed = skipped = 0
         while closed < 300:
             a = rng.uniform(lower, upper)
             warm = rng.uniform(lower, upper)
-            if a2v(leg.array(a), leg.ffi.NULL, v) == NO_CLOSURE:
-                continue   # near the box's far corner the rods cannot reach
+            status = a2v(leg.array(a), leg.ffi.NULL, v)
+            if status == NO_CLOSURE:
+                skipped += 1   # near the box's far corner the rods cannot reach: 3 % of it
+                continue
+            assert status == OK
             closed += 1
             assert v2a(v, leg.array(warm), out) == OK
             np.testing.assert_allclose(list(out), a, atol=tolerance)
+        assert skipped < 0.08 * (closed + skipped)
 
 
 def test_python_warm_start_chooses_only_among_solutions_inside_the_limits():

@@ -32,22 +32,23 @@ def test_the_reference_motion_has_19_states_and_lies_inside_the_limits():
 
 
 def test_forward_kinematics_puts_every_foot_on_the_reference():
-    # TriP's test accepts 0.1 m; TriP 1.0.4's own rule is 0.080 m off, the Cardan rule 0.0123 m
+    # TriP's test accepts 0.1 m per coordinate; the Cardan rule's feet lie within 14.9 mm of the
+    # reference (TriP 1.0.4's own rule: 107 mm)
     robot = triped()
     worst = 0.0
     for row, feet in zip(JOINTS, FEET):
         robot.set_actuated_state({k: v for leg in range(3) for k, v in leg_state(row, leg).items()})
         for leg in range(3):
             foot = forward_kinematics(robot, f"leg_{leg}_A_LL_Joint_FCS")[:3, 3]
-            worst = max(worst, float(np.max(np.abs(foot - feet[3 * leg:3 * leg + 3]))))
-    assert worst < 0.0125
+            worst = max(worst, float(np.linalg.norm(foot - feet[3 * leg:3 * leg + 3])))
+    assert worst < 0.015
 
 
 @pytest.mark.parametrize("solver_class", SOLVERS)
 def test_inverse_kinematics_lands_on_every_reference_foot(solver_class):
     # as TriP's test calls it: one solver per leg, update_robot=False, TriP's mapping argument;
     # TriP's test accepts joint values within 0.03 rad of the reference (tripgen: 0.028, the feet
-    # being up to 12 mm off the model's); every solve must land on its target
+    # being up to 15 mm off the model's); every solve must land on its target
     robot = triped()
     solvers = [solver_class(robot, f"leg_{leg}_A_LL_Joint_FCS", update_robot=False)
                for leg in range(3)]

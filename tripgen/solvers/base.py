@@ -141,13 +141,14 @@ class Solver:
             state = robot.get_virtual_state()
             virtual_seed = np.array([state[t][k] for t, k in (n.rsplit(".", 1)
                                                               for n in virtual.names)])
-        except ModelError:           # the seed is not a state of the mechanism
+        except (ArithmeticError, ValueError):   # not a state of the mechanism (a ModelError,
+            # or a mapping written with math outside its domain)
             virtual_seed = np.clip(np.zeros(len(virtual.names)), virtual.lower, virtual.upper)
         q_virtual, iterations = self._virtual_solve(virtual, pose, weights, virtual_seed)
         try:
             robot.set_virtual_state(_nested(virtual.names, q_virtual))
             start = np.array([robot.get_actuated_state()[n] for n in actuated.names])
-        except ModelError:           # the virtual solution is not a state of the mechanism
+        except (ArithmeticError, ValueError):   # the virtual solution is not a state of it
             pass
         result = self._polisher().solve(target, start, "actuated")
         result.iterations += iterations
@@ -163,16 +164,16 @@ class Solver:
         return np.array([result.q[n] for n in functions.names]), result.iterations
 
     def _polisher(self):
-        """The Newton solver that finishes ``_solve_through_virtual`` (built once: its casadi
-        Functions are what a solve costs to set up)."""
-        if getattr(self, "_polish", None) is None:
-            from .newton import NewtonSolver   # (newton imports this module)
-            self._polish = NewtonSolver(
-                self.robot, self.endeffector, self.orientation, weights=self.weights,
-                options={"tolerance_position": self.options.get("tolerance_position", 1e-9),
-                         "tolerance_orientation": self.options.get("tolerance_orientation",
-                                                                   1e-9)})
-        return self._polish
+        """The Newton solver that finishes ``_solve_through_virtual``, with this solver's current
+        tolerances and weights; it shares this solver's casadi Functions (what a solve costs to
+        set up)."""
+        from .newton import NewtonSolver   # (newton imports this module)
+        tol_p, tol_o = self.tolerances()
+        polish = NewtonSolver(self.robot, self.endeffector, self.orientation, weights=self.weights,
+                              options={"tolerance_position": tol_p,
+                                       "tolerance_orientation": tol_o})
+        polish._functions = self._functions
+        return polish
 
     def _apply(self, result):
         if result.coordinates == "actuated":

@@ -32,8 +32,8 @@ class KernelSet:
         for problem in self.problems.values():
             if problem.untraceable is not None:
                 raise NotTraceableError(
-                    f"{problem.untraceable} (Only C generation needs this: the Python solvers "
-                    f"and Robot.jacobian evaluate such a mapping on numbers.)")
+                    f"{problem.untraceable}. Only C generation needs a trace: the Python "
+                    f"solvers and Robot.jacobian evaluate such a mapping on numbers.")
         moving = set()
         for problem in self.problems.values():
             moving.update(problem.names)

@@ -252,14 +252,18 @@ def virtual_functions(robot, endeffector):
     return cached(robot, ("virtual", frame), build)
 
 
-def actuated_derivative(robot):
-    """d(virtual)/d(actuated) at the current state, NV×NQ (numpy)."""
+def actuated_derivative(robot, moving=None):
+    """d(virtual)/d(actuated) at the current state, NV×NQ (numpy).  ``moving``: a boolean per
+    virtual coordinate; a mapping that runs only on numbers is differentiated only where one of
+    its coordinates moves the frame asked for (each difference costs two mapping calls)."""
     names = robot.actuated_names
     col = {n: i for i, n in enumerate(names)}
     state = robot.get_actuated_state()
-    blocks = []
+    blocks, start = [], 0
     for group in robot.groups:
         block = np.zeros((len(group.virtual_keys), len(names)))
+        rows = slice(start, start + len(group.virtual_keys))
+        start = rows.stop
         if isinstance(group, MimicGroup):
             block[0, col[group.master]] = group.multiplier
         elif group.kind == "open":
@@ -277,12 +281,14 @@ def actuated_derivative(robot):
             func = cached(robot, ("mapping_jacobian", group.get_name()),
                           lambda g=group: _mapping_jacobian(g))
             values = [state[n] for n in group.actuated_names]
-            if func is None:        # a mapping that runs only on numbers
+            if func is not None:
+                d = np.array(func(values), dtype=float)
+            elif moving is None or np.any(moving[rows]):   # a mapping that runs on numbers only
                 vstate = group.get_virtual_state()
                 d = numeric_mapping.derivative(group, values,
                                                at=[vstate[t][k] for t, k in group.virtual_keys])
-            else:
-                d = np.array(func(values), dtype=float)
+            else:           # it does not move the frame asked for: its block does not matter
+                d = np.zeros((len(group.virtual_keys), len(values)))
             for j, n in enumerate(group.actuated_names):
                 block[:, col[n]] = d[:, j]
         blocks.append(block)
@@ -309,7 +315,7 @@ def numeric_jacobian(robot, endeffector, coordinates, kind):
     _, jac_fn = virtual_functions(robot, endeffector)
     jac = np.array(jac_fn(robot.virtual_vector()), dtype=float)
     if coordinates == "actuated":
-        jac = jac @ actuated_derivative(robot)
+        jac = jac @ actuated_derivative(robot, np.any(jac != 0.0, axis=0))
     return jac[:3] if kind == "position" else jac
 
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..errors import ModelError
 
-# about the cube root of double epsilon, relative to the coordinate: the step at which central
+# about the cube root of double epsilon, times max(1, |coordinate|): the step at which central
 # differences' truncation (∝ h²) and rounding (∝ ε/h) errors balance
 STEP = 6e-6
 
@@ -19,14 +19,14 @@ def virtual_at(group, values):
     sequence in ``actuated_names`` order), from its own mapping; the group does not move.
 
     Raises ModelError where the mapping fails or is not finite there (outside its domain)."""
+    state = {name: float(value) for name, value in zip(group.actuated_names, values)}
     try:
-        return np.array(group.virtual_of(dict(zip(group.actuated_names, values))), dtype=float)
+        return np.array(group.virtual_of(state), dtype=float)
+    except ModelError:
+        raise
     except (ArithmeticError, ValueError) as exc:   # user code outside its domain (math errors)
-        if isinstance(exc, ModelError):
-            raise
         raise ModelError(f"KinematicGroup {group.get_name()!r}: its actuated_to_virtual mapping "
-                         f"failed at {dict(zip(group.actuated_names, values))} "
-                         f"({type(exc).__name__}: {exc})") from exc
+                         f"failed at {state} ({type(exc).__name__}: {exc})") from exc
 
 
 def derivative(group, values, at=None):

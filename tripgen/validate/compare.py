@@ -22,6 +22,7 @@ from ..utility import Rotation
 from .build import BuildError, build, read_manifest
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
+MAX_CONDITION_SCALE = 100.0   # how far a closure's ill-conditioning may widen the FK tolerance
 IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
 
 
@@ -212,13 +213,15 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
             wrong_status += (status != 5) + (status_j != 5)
             continue
         wrong_status += (status != 0) + (status_j != 0)
-        # as ill-conditioned as the generation state: the plain tolerance; worse: proportionally
-        scale = max(1.0, closure_condition(robot, ee.frame) / reference_condition)
+        # as ill-conditioned as the generation state: the plain tolerance; worse: proportionally,
+        # up to MAX_CONDITION_SCALE (beyond, near a singularity, the tolerance stops growing)
+        scale = min(MAX_CONDITION_SCALE,
+                    max(1.0, closure_condition(robot, ee.frame) / reference_condition))
         widest = max(widest, scale)
         error = _relative(pose, forward_kinematics(robot, ee.frame))
-        fk_error, fk_ok = max(fk_error, error), max(fk_ok, error / (tolerance * scale))
+        fk_error, fk_ok = np.fmax(fk_error, error), _worse(fk_ok, error / (tolerance * scale))
         error = _relative(jac, robot.jacobian(ee.frame)[:, columns])
-        jac_error, jac_ok = max(jac_error, error), max(jac_ok, error / (tolerance * scale))
+        jac_error, jac_ok = np.fmax(jac_error, error), _worse(jac_ok, error / (tolerance * scale))
     notes = [f"{wrong_status} wrong statuses"] if wrong_status else []
     if widest > 1.0:
         notes.append(f"tolerance scaled by closure conditioning, up to x{widest:.3g}")
@@ -227,6 +230,11 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
                                not wrong_status and fk_ok <= 1.0, note))
     report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
                                tolerance, not wrong_status and jac_ok <= 1.0, note))
+
+
+def _worse(ratio, new):
+    """The larger error-to-tolerance ratio; a non-finite error (NaN from an OK call) fails."""
+    return max(ratio, new) if np.isfinite(new) else np.inf
 
 
 def _relative(actual, reference):

@@ -89,8 +89,10 @@ def jacobian_norms(robot, ee):
     the harness scales its slack by the Jacobian's growth over these."""
     jac = robot.jacobian(ee.frame)[:, [robot.actuated_names.index(n)
                                        for n in ee.coordinate_names]]
-    return (max(float(np.linalg.norm(jac[:3])), 1e-12),
-            max(float(np.linalg.norm(jac[3:])), 1e-12))
+    linear, angular = float(np.linalg.norm(jac[:3])), float(np.linalg.norm(jac[3:]))
+    # a block that vanishes at the build state (a tip on an axis) must not make growth unbounded
+    floor = 1e-3 * max(linear, angular, 1e-9)
+    return max(linear, floor), max(angular, floor)
 
 
 def box_closes(robot, samples=400):
@@ -106,13 +108,16 @@ def box_closes(robot, samples=400):
             continue
         closure = group.closure
         limits = group.actuated_limits
+        state = group.get_virtual_state()
+        start_v = [state[t][key] for t, key in group.virtual_keys]
+        start_a = [group.get_actuated_state()[n] for n in group.actuated_names]
         lower, upper = sampling_box(np.array([limits[n][0] for n in group.actuated_names]),
                                     np.array([limits[n][1] for n in group.actuated_names]))
         closes = True
         for k in range(1, samples + 1):
             a = box_point(lower, upper, halton(k, len(group.actuated_names)))
             try:
-                closure.solve_virtual(a, closure.initial["virtual"], closure.initial["actuated"])
+                closure.solve_virtual(a, start_v, start_a)
             except ClosureError:
                 closes = False
                 break
