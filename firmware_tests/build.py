@@ -20,18 +20,18 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 GENERATED = os.path.join(ROOT, "generated")
+# startup code, semihosting and linker scripts: those `tripgen init firmware` ships
+FIRMWARE = os.path.join(ROOT, "templates", "firmware")
 
 # generated folder -> prefix
 HOST_ROBOTS = {"ur5": "ur5", "ur5_float": "ur5f", "panda": "panda", "panda_float": "pandaf",
                "excavator": "excavator", "excavator_closure": "excavator_closure",
                "triped_leg": "leg", "triped_leg_float": "legf", "triped": "triped"}
 TARGETS = {
-    # two different robots linked into one image per target
-    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf"}, "machine": "mps2-an386",
-            "flags": ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]},
-    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure"},
-           "machine": "mps2-an500",
-           "flags": ["-mcpu=cortex-m7", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv5-d16"]},
+    # two different robots linked into one image per target (CPU flags and qemu board:
+    # tripgen.firmware.targets)
+    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf"}},
+    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure"}},
 }
 TOOLS = {"gcc": "gcc", "valgrind": "valgrind", "arm-none-eabi-gcc": "gcc-arm-none-eabi",
          "qemu-system-arm": "qemu-system-arm"}
@@ -72,7 +72,7 @@ def robot_sources(generated, folder, prefix):
 
 
 def includes(build, robots, generated=GENERATED):
-    flags = ["-I", HERE]
+    flags = ["-I", HERE, "-I", FIRMWARE]
     for folder in robots:
         flags += ["-I", os.path.join(generated, folder), "-I", os.path.join(build, folder)]
     return flags
@@ -97,7 +97,8 @@ def host(build, sanitize=True):
     flags = ["-O1", "-g"] + (SANITIZE if sanitize else [])
     code, output = run(["gcc", *WARNINGS, *flags, *includes(build, HOST_ROBOTS),
                         robots_macro(HOST_ROBOTS), os.path.join(HERE, "main.c"),
-                        os.path.join(HERE, "harness.c"), *sources, "-lm", "-o", exe])
+                        os.path.join(HERE, "harness.c"), os.path.join(FIRMWARE, "semihost.c"),
+                        *sources, "-lm", "-o", exe])
     if code:
         return code, output
     command = [exe] if sanitize else ["valgrind", "--error-exitcode=99", "--leak-check=full",
@@ -106,22 +107,27 @@ def host(build, sanitize=True):
 
 
 def cross_compile(build, target, robots, main_sources, extra_flags=(), name="tests"):
+    from tripgen.firmware.kit import linker_script
+    from tripgen.firmware.targets import TARGETS as CPUS
     require("arm-none-eabi-gcc")
-    spec = TARGETS[target]
+    os.makedirs(build, exist_ok=True)
+    linker = os.path.join(build, f"{target}.ld")
+    with open(linker, "w", encoding="utf-8") as handle:
+        handle.write(linker_script(target))
     exe = os.path.join(build, f"{name}.elf")
-    command = ["arm-none-eabi-gcc", *WARNINGS, "-Os", *spec["flags"], "-ffunction-sections",
-               "-fdata-sections", "-DHARNESS_SEMIHOSTING", *extra_flags,
-               *includes(build, robots), *main_sources, os.path.join(HERE, "startup.c"),
+    command = ["arm-none-eabi-gcc", *WARNINGS, "-Os", *CPUS[target].flags, "-ffunction-sections",
+               "-fdata-sections", *extra_flags, *includes(build, robots), *main_sources,
+               os.path.join(FIRMWARE, "startup.c"), os.path.join(FIRMWARE, "semihost.c"),
                os.path.join(HERE, "harness.c"), "-nostartfiles", "--specs=nano.specs",
-               "-T", os.path.join(HERE, "cortex-m.ld"), "-Wl,--gc-sections", "-lm", "-lc",
-               "-o", exe]
+               "-T", linker, "-Wl,--gc-sections", "-lm", "-lc", "-o", exe]
     code, output = run(command)
     return code, output, exe
 
 
 def qemu(target, elf, icount=False):
+    from tripgen.firmware.targets import TARGETS as CPUS
     require("qemu-system-arm")
-    command = ["qemu-system-arm", "-M", TARGETS[target]["machine"], "-nographic",
+    command = ["qemu-system-arm", "-M", CPUS[target].machine, "-nographic",
                "-semihosting-config", "enable=on,target=native", "-kernel", elf]
     if icount:
         command[1:1] = ["-icount", "shift=0"]

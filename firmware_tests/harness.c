@@ -2,48 +2,22 @@
 
 #include <math.h>
 
+#include "semihost.h"
+
 static long passed;
 static long failed;
 
-#ifdef HARNESS_SEMIHOSTING
-/* ARM semihosting: operations are requested with BKPT 0xAB, r0 = operation, r1 = argument */
-static long semihost(long operation, const void *argument)
-{
-    register long r0 __asm__("r0") = operation;
-    register const void *r1 __asm__("r1") = argument;
-    __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
-    return r0;
-}
-
+/* output and exit through tripgen's semihost.c (templates/firmware/: semihosting on Cortex-M,
+ * stdio on the host), which the firmware projects of `tripgen init firmware` use too */
 void harness_print(const char *text)
 {
-    semihost(0x04, text);   /* SYS_WRITE0 */
+    semihost_print(text);
 }
 
 void harness_exit(int status)
 {
-    long block[2];
-    block[0] = 0x20026;     /* ADP_Stopped_ApplicationExit */
-    block[1] = status;
-    semihost(0x20, block);  /* SYS_EXIT_EXTENDED: qemu exits with 'status' */
-    for (;;) {
-    }
+    semihost_exit(status);
 }
-#else
-#include <stdio.h>
-#include <stdlib.h>
-
-void harness_print(const char *text)
-{
-    fputs(text, stdout);
-    fflush(stdout);
-}
-
-void harness_exit(int status)
-{
-    exit(status);
-}
-#endif
 
 void harness_print_int(long value)
 {
@@ -176,77 +150,6 @@ void harness_check_close_f(const float *actual, const double *expected, int n, d
     }
     report_close(error, tolerance, what);
 }
-
-#ifdef HARNESS_SEMIHOSTING
-extern unsigned long __stack_limit;   /* from the linker script */
-#define PAINT 0xC5A5C5A5UL
-
-static unsigned long *paint_top;
-unsigned long harness_stack_reference;
-
-void harness_stack_paint(void)
-{
-    unsigned long sp;
-    unsigned long *p;
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-    paint_top = (unsigned long *)(sp - 32UL);   /* leave this frame alone */
-    for (p = &__stack_limit; p < paint_top; ++p) {
-        *p = PAINT;
-    }
-}
-
-unsigned long harness_stack_used(void)
-{
-    unsigned long *p = &__stack_limit;
-    while (p < paint_top && *p == PAINT) {
-        ++p;
-    }
-    if (p >= paint_top) {
-        return 0UL;
-    }
-    return harness_stack_reference - (unsigned long)p;
-}
-
-#define SYST_CSR (*(volatile unsigned long *)0xE000E010UL)
-#define SYST_RVR (*(volatile unsigned long *)0xE000E014UL)
-#define SYST_CVR (*(volatile unsigned long *)0xE000E018UL)
-static unsigned long counter_start;
-
-void harness_counter_start(void)
-{
-    SYST_RVR = 0x00FFFFFFUL;
-    SYST_CVR = 0UL;
-    SYST_CSR = 5UL;                     /* enable, processor clock, no interrupt */
-    counter_start = SYST_CVR;
-}
-
-/* SysTick ticks since harness_counter_start (qemu -icount makes them deterministic) */
-unsigned long harness_counter_ticks(void)
-{
-    unsigned long now = SYST_CVR;
-    return (counter_start - now) & 0x00FFFFFFUL;
-}
-#else
-unsigned long harness_stack_reference;
-
-void harness_stack_paint(void)
-{
-}
-
-unsigned long harness_stack_used(void)
-{
-    return 0UL;
-}
-
-void harness_counter_start(void)
-{
-}
-
-unsigned long harness_counter_ticks(void)
-{
-    return 0UL;
-}
-#endif
 
 int harness_finish(void)
 {

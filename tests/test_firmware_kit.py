@@ -95,3 +95,46 @@ def test_init_refuses_a_folder_that_is_not_empty_and_names_bad_arguments(tmp_pat
                              str(tmp_path / "missing.urdf")], capture_output=True, text=True)
     assert result.returncode == 3 and "missing.urdf" in result.stderr
     assert not (tmp_path / "other").exists()
+
+
+def test_budget_of_a_users_own_robot(tmp_path):
+    require("arm-none-eabi-gcc", "qemu-system-arm")
+    out = tmp_path / "cell"
+    subprocess.run([TRIPGEN, "generate", CELL_ARM, "--name", "cell", "--out", str(out),
+                    "--real", "float", "--endeffector", "tool0"], check=True,
+                   capture_output=True)
+    markdown, rows_json = tmp_path / "budget.md", tmp_path / "budget.json"
+    # outside any project, the manifest's model path is not followed: --model names it
+    refused = subprocess.run([TRIPGEN, "budget", str(out), "--target", "m0plus"],
+                             capture_output=True, text=True)
+    assert refused.returncode == 3 and "give the model with --model" in refused.stderr
+    result = subprocess.run([TRIPGEN, "budget", str(out), "--target", "m0plus", "--model",
+                             CELL_ARM, "--markdown", str(markdown), "--json", str(rows_json)],
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    import json
+    rows = json.loads(rows_json.read_text())
+    functions = [r["function"] for r in rows]
+    assert functions == ["cell_fk_tool0", "cell_jacobian_tool0", "cell_ik_tool0",
+                         "cell_ik_step_tool0", "cell_actuated_to_virtual",
+                         "cell_virtual_to_actuated"]
+    assert all(r["code"] > 0 and r["status"] == 0 and r["double"] == [] for r in rows)
+    by_name = {r["function"]: r for r in rows}
+    # float in software: an IK solve costs many FK's, an FK far more than the M4F's ~800
+    assert by_name["cell_ik_tool0"]["instructions"] > 10 * by_name["cell_fk_tool0"]["instructions"]
+    assert by_name["cell_fk_tool0"]["instructions"] > 5000 and by_name["cell_fk_tool0"]["stack"] > 0
+    assert "cell_ik_tool0" in result.stdout and "no double-precision runtime" in result.stdout
+    assert markdown.read_text().count("| m0plus | `cell_") == 6
+    # the kinematics of `tripgen init firmware`, with the command its README gives
+    kit = init(tmp_path, "--model", CELL_ARM, "--target", "m4f", "--endeffector", "tool0")
+    command = next(line for line in (kit / "README.md").read_text().splitlines()
+                   if line.startswith("tripgen budget "))
+    assert command == f"tripgen budget kinematics --target m4f --model {CELL_ARM}"
+    result = subprocess.run([TRIPGEN, *command.split()[1:]], cwd=kit, capture_output=True,
+                            text=True, timeout=600)
+    assert result.returncode == 0 and "cell_arm_ik_tool0" in result.stdout, result.stderr
+    # a directory tripgen did not generate: one clear line
+    bad = subprocess.run([TRIPGEN, "budget", str(tmp_path), "--target", "m4f"],
+                         capture_output=True, text=True)
+    assert bad.returncode != 0 and "no tripgen.json" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1

@@ -163,6 +163,24 @@ def _init(args):
     return EXIT_OK
 
 
+def _budget(args):
+    from .firmware import budget
+    robot = None
+    if args.model:
+        from .validate.build import read_manifest
+        robot = load_robot(args.model, read_manifest(args.directory).get("model_args"))
+    rows = budget.measure(args.directory, args.target, args.build, robot)
+    print(budget.text_table(rows))
+    print(budget.summary(rows))
+    if args.markdown:
+        with open(args.markdown, "w", encoding="utf-8") as handle:
+            handle.write(budget.markdown(rows) + "\n\n" + budget.summary(rows) + "\n")
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            handle.write(budget.to_json(rows))
+    return EXIT_STALE if budget.float_pulls_double(rows) else EXIT_OK
+
+
 def _prefix_from_model(model):
     """A C prefix from the model's name: its file stem or attribute, lower case, other characters
     as ``_`` (``UR5e-arm.urdf`` → ``ur5e_arm``)."""
@@ -253,6 +271,18 @@ def build_parser():
     init.add_argument("--force", action="store_true",
                       help="write into a directory that is not empty")
     init.set_defaults(run=_init, model_args=[])
+    budget = verbs.add_parser("budget", help="code bytes, stack bytes and instructions per call of "
+                                             "every function of a generated directory on a "
+                                             "Cortex-M under qemu")
+    budget.add_argument("directory", help="a directory tripgen generated")
+    budget.add_argument("--target", choices=("m4f", "m7", "m0plus"), required=True)
+    budget.add_argument("--model", help="the model (default: the one recorded in "
+                                        "DIR/tripgen.json)")
+    budget.add_argument("--markdown", metavar="FILE", help="also write the table as Markdown")
+    budget.add_argument("--json", metavar="FILE", help="also write the rows as JSON")
+    budget.add_argument("--build", metavar="DIR",
+                        help="keep the images in DIR (default: a temporary folder)")
+    budget.set_defaults(run=_budget)
     glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, the "
                                          "folder of tripgenConfig.cmake (cmake-dir), or (deps) "
                                          "the files a build should depend on")

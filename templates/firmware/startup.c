@@ -9,13 +9,14 @@ int main(void);
 
 void reset_handler(void);
 void fault_handler(void);
+void systick_handler(void);
 void _exit(int status);
 
 __attribute__((section(".vectors"), used))
 static void (*const vectors[16])(void) = {
     (void (*)(void))(&__stack_top), reset_handler, fault_handler, fault_handler, fault_handler,
     fault_handler, fault_handler, 0, 0, 0, 0, fault_handler, fault_handler, 0, fault_handler,
-    fault_handler,
+    systick_handler,
 };
 
 void reset_handler(void)
@@ -39,6 +40,12 @@ void fault_handler(void)
 {
     semihost_print("FAULT: the processor took an exception\n");
     semihost_exit(3);
+}
+
+/* SysTick: a firmware that uses it defines its own handler (tripgen budget's measure.c does) */
+__attribute__((weak)) void systick_handler(void)
+{
+    fault_handler();
 }
 
 /* newlib's libm may refer to it; nothing here reaches it */

@@ -41,6 +41,9 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
         "first": first, "model_comment": " ".join(str(model).split()),
         "build_state": [emit.c_real(v, real) for v in _build_state(robot, spec)],
         "reference_state": [emit.c_real(v, real) for v in _reference_state(robot, spec)],
+        "budget_command": " ".join(["tripgen", "budget", "kinematics", "--target",
+                                    target if info.cross else "m4f", "--model",
+                                    shlex.quote(str(model))]),
         "regenerate_command": " ".join(
             ["tripgen", "generate", shlex.quote(str(model)), *map(shlex.quote, model_args),
              "--name", spec.prefix, "--out", "kinematics", "--real", real,
@@ -49,15 +52,25 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
     }
     templates = ["CMakeLists.txt", "main.c", "README.md"]
     if info.cross:
-        templates += ["linker.ld"]
+        files["linker.ld"] = linker_script(target)
         files["cmake/arm-none-eabi.cmake"] = emit.render("firmware/arm-none-eabi.cmake.j2", spec,
                                                          **context)
     for path in templates:
         files[path] = emit.render(f"firmware/{path}.j2", spec, **context)
-    folder = resources.files("tripgen.templates").joinpath("firmware")
     for path in STATIC_FILES + (CROSS_FILES if info.cross else ()):
-        files[path] = folder.joinpath(path).read_text(encoding="utf-8")
+        files[path] = support_file(path)
     return files
+
+
+def linker_script(target):
+    """The linker script of a Cortex-M target (its board's flash, RAM and stack)."""
+    return emit.environment().get_template("firmware/linker.ld.j2").render(target=TARGETS[target])
+
+
+def support_file(name):
+    """A C file of templates/firmware/ (startup.c, semihost.c ...), as text."""
+    return resources.files("tripgen.templates").joinpath("firmware", name).read_text(
+        encoding="utf-8")
 
 
 def _build_state(robot, spec):

@@ -19,11 +19,13 @@ STATES, IK_TARGETS = 6, 4
 TOLERANCE = {"double": 1e-9, "float": 1e-4}
 
 
-def reference_vectors(directory, seed=7):
-    """The spec and ``{name: data}`` the vector template needs."""
+def reference_vectors(directory, seed=7, robot=None):
+    """The spec and ``{name: data}`` the vector template needs (``robot``: the model, if not the
+    one the directory's tripgen.json names)."""
     manifest = read_manifest(directory)
-    robot = load_robot(resolve_reference(manifest["model"], directory),
-                       manifest.get("model_args"))
+    if robot is None:
+        robot = load_robot(resolve_reference(manifest["model"], directory),
+                           manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
     pristine = copy.deepcopy(robot)
@@ -59,10 +61,10 @@ def reference_vectors(directory, seed=7):
     return spec, data
 
 
-def test_sources(directory):
+def test_sources(directory, robot=None):
     """``{file name: text}``: the vectors header, the test source and the budget source of a
     generated directory."""
-    spec, data = reference_vectors(directory)
+    spec, data = reference_vectors(directory, robot=robot)
     return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data)
             for kind in ("vectors.h", "test.c", "budget.c")}
 

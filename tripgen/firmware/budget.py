@@ -1,0 +1,193 @@
+"""``tripgen budget``: per generated function, its code bytes, worst-case stack and instructions
+per call on a Cortex-M under qemu, and whether a float build pulls in double-precision runtime.
+
+How each figure is measured:
+
+* code bytes: the growth of a minimal image (``-Os``, ``-ffunction-sections``,
+  ``--gc-sections``, newlib nano) when the function is referenced, so it includes its kernels and
+  the libm it pulls in;
+* stack bytes: the stack painted before one call, the deepest word it changed after it;
+* instructions: SysTick ticks of that call under ``qemu -icount shift=0``, converted with the
+  ticks of a loop of known length.
+
+Inputs: the reference state 1 and IK target 0 of the robot's vectors (from the Python model),
+seed zeros, default options; a tracking call (closed chains) is the third sample of a control
+loop.  The C support files are ``templates/firmware/`` (shipped in the wheel).
+"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+
+from ..codegen.naming import c_sources
+from ..errors import TripgenError
+from .kit import linker_script, support_file
+from .targets import TARGETS
+
+DOUBLE_RUNTIME = re.compile(r"^(__aeabi_d\w+|__(add|sub|mul|div)df3|__(extendsf|truncdf)\w+|"
+                            r"sin|cos|tan|atan2|atan|asin|acos|sqrt|fmin|fmax|floor|fmod|exp|log|"
+                            r"pow|fabs)$")
+BUDGET_TARGETS = ("m4f", "m7", "m0plus")
+TOOLS = {"arm-none-eabi-gcc": "gcc-arm-none-eabi libnewlib-arm-none-eabi",
+         "arm-none-eabi-size": "binutils-arm-none-eabi",
+         "arm-none-eabi-nm": "binutils-arm-none-eabi", "qemu-system-arm": "qemu-system-arm"}
+SUPPORT = ("startup.c", "semihost.c", "measure.c", "budget_main.c")
+WARNINGS = ("-std=c99", "-Wall", "-Wextra", "-Wno-unused-parameter", "-Werror")
+
+
+class BudgetError(TripgenError):
+    """A budget cannot be measured: a tool is missing, or an image does not build or run."""
+
+
+def require_tools():
+    missing = [t for t in TOOLS if shutil.which(t) is None]
+    if missing:
+        packages = " ".join(sorted({p for t in missing for p in TOOLS[t].split()}))
+        raise BudgetError(f"tripgen budget needs {', '.join(missing)}: apt-get install {packages}")
+
+
+def measure(directory, target, build_dir=None, robot=None):
+    """The budget rows (dicts) of every function of the generated ``directory`` on ``target``
+    (``robot``: its model, if not the one its tripgen.json names)."""
+    if target not in BUDGET_TARGETS:
+        raise BudgetError(f"budget target must be one of {list(BUDGET_TARGETS)}, got {target!r}")
+    require_tools()
+    from ..validate.vectors import reference_vectors, test_sources
+    spec, _ = reference_vectors(directory, robot=robot)
+    sources = test_sources(directory, robot)
+    if build_dir is None:
+        with tempfile.TemporaryDirectory(prefix=f"tripgen_budget_{spec.prefix}_") as scratch:
+            return _measure(directory, target, spec, sources, scratch)
+    os.makedirs(build_dir, exist_ok=True)
+    return _measure(directory, target, spec, sources, build_dir)
+
+
+def _measure(directory, target, spec, sources, build):
+    info = TARGETS[target]
+    p = spec.prefix
+    for name, text in sources.items():
+        _write(os.path.join(build, name), text)
+    _write(os.path.join(build, "linker.ld"), linker_script(target))
+    for name in SUPPORT + ("semihost.h", "measure.h"):
+        _write(os.path.join(build, name), support_file(name))
+    generated = [os.path.join(directory, name) for name in c_sources(p)]
+    budget_c = os.path.join(build, f"{p}_budget.c")
+    common = [os.path.join(build, name) for name in SUPPORT] + [budget_c, *generated]
+    flags = [*WARNINGS, "-Os", *info.flags, "-ffunction-sections", "-fdata-sections",
+             "-I", build, "-I", directory, f"-DROBOTS=X({p})", "-nostartfiles",
+             "--specs=nano.specs", "-T", os.path.join(build, "linker.ld"), "-Wl,--gc-sections"]
+    elf = _compile(build, flags, common, "budget")
+    output = _run(info, elf)
+    calibration = re.search(r"CALIBRATE (\d+) (\d+)", output)
+    if not calibration:
+        raise BudgetError(f"{directory}: the budget image printed no calibration:\n{output}")
+    ticks, instructions = map(int, calibration.groups())
+    per_tick = instructions / ticks
+    measured = {m[0]: (int(m[1]), int(m[2]), int(m[3]))
+                for m in re.findall(rf"BUDGET {p} (\w+) (\d+) (\d+) (-?\d+)", output)}
+    names = re.findall(r'END\("([^"]+)"\)', sources[f"{p}_budget.c"])
+    sizes, symbols = {}, {}
+    for index in range(-1, len(names)):
+        image = _compile(build, [*flags, f"-DMEASURE={index}"], common, f"size_{index}")
+        sizes[index], symbols[index] = _text_size(image), _defined_symbols(image)
+    rows = []
+    for index, name in enumerate(names):
+        if name not in measured:
+            raise BudgetError(f"{directory}: the budget image did not measure {name}:\n{output}")
+        ticks_call, stack, status = measured[name]
+        double = sorted(s for s in symbols[index] - symbols[-1] if DOUBLE_RUNTIME.match(s))
+        rows.append({"target": target, "robot": p, "real": spec.real, "function": f"{p}_{name}",
+                     "code": sizes[index] - sizes[-1], "stack": stack,
+                     "instructions": round(ticks_call * per_tick), "status": status,
+                     "double": double})
+    return rows
+
+
+def _write(path, text):
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write(text)
+
+
+def _compile(build, flags, sources, name):
+    elf = os.path.join(build, f"{name}.elf")
+    result = subprocess.run(["arm-none-eabi-gcc", *flags, *sources, "-lm", "-lc", "-o", elf],
+                            capture_output=True, text=True)
+    if result.returncode:
+        raise BudgetError(f"the budget image {name} does not build:\n{result.stderr[-3000:]}")
+    return elf
+
+
+def _run(info, elf):
+    command = ["qemu-system-arm", "-icount", "shift=0", "-M", info.machine, "-nographic",
+               "-semihosting-config", "enable=on,target=native", "-kernel", elf]
+    try:
+        result = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    except subprocess.TimeoutExpired:
+        raise BudgetError(f"{elf}: the budget image did not finish on qemu {info.machine} "
+                          f"within 300 s") from None
+    output = result.stdout + result.stderr
+    if result.returncode:
+        raise BudgetError(f"{elf}: the budget image failed on qemu {info.machine} (exit "
+                          f"{result.returncode}):\n{output[-3000:]}")
+    return output
+
+
+def _text_size(elf):
+    output = subprocess.run(["arm-none-eabi-size", "-A", elf], capture_output=True, text=True,
+                            check=True).stdout
+    return sum(int(line.split()[1]) for line in output.splitlines()
+               if line.startswith((".text", ".ARM.exidx", ".data")))
+
+
+def _defined_symbols(elf):
+    output = subprocess.run(["arm-none-eabi-nm", "--defined-only", elf], capture_output=True,
+                            text=True, check=True).stdout
+    return {line.split()[-1] for line in output.splitlines() if line.strip()}
+
+
+COLUMNS = ("target", "function", "code bytes", "stack bytes", "instructions per call", "status",
+           "double-precision runtime (none allowed in float)")
+
+
+def _cells(row):
+    return [row["target"], row["function"], str(row["code"]),
+            str(row["stack"]) if row["stack"] else "< 48", str(row["instructions"]),
+            str(row["status"]), ", ".join(row["double"]) if row["double"] else "none"]
+
+
+def markdown(rows):
+    lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+    for row in rows:
+        cells = _cells(row)
+        cells[1] = f"`{cells[1]}`"
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def text_table(rows):
+    cells = [list(COLUMNS[:6]) + ["double runtime"]] + [_cells(r) for r in rows]
+    widths = [max(len(line[i]) for line in cells) for i in range(len(cells[0]))]
+    right = {2, 3, 4, 5}
+    return "\n".join("  ".join(c.rjust(w) if i in right else c.ljust(w)
+                               for i, (c, w) in enumerate(zip(line, widths))).rstrip()
+                     for line in cells)
+
+
+def float_pulls_double(rows):
+    """The functions of float builds that pull in double-precision runtime."""
+    return [r["function"] for r in rows if r["real"] == "float" and r["double"]]
+
+
+def summary(rows):
+    pulled = float_pulls_double(rows)
+    if not any(r["real"] == "float" for r in rows):
+        return "Double builds: the double-precision runtime is theirs to use."
+    if not pulled:
+        return "Float images pull in no double-precision runtime."
+    return f"**Float images pull in double-precision runtime: {', '.join(pulled)}.**"
+
+
+def to_json(rows):
+    return json.dumps(rows, indent=1, sort_keys=True) + "\n"
