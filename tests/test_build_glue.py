@@ -80,6 +80,9 @@ def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
     wheel = glob.glob(str(dist / "tripgen-*.whl"))[0]
     listing = run([sys.executable, "-m", "zipfile", "-l", wheel])
     assert "tripgen/templates/c/PREFIX.c.j2" in listing and "tripgen/robots/ur5.urdf" in listing
+    for shipped in ("startup.c", "semihost.c", "measure.c", "budget_main.c", "main.c.j2",
+                    "linker.ld.j2", "CMakeLists.txt.j2", "arm-none-eabi.cmake.j2"):
+        assert f"tripgen/templates/firmware/{shipped}" in listing, shipped
     venv = tmp_path / "venv"
     run([sys.executable, "-m", "venv", str(venv)])
     run([str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", wheel])
@@ -106,3 +109,9 @@ def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
                               "-B", str(tmp_path / "no-tripgen")], env=fresh,
                              capture_output=True, text=True)
     assert missing.returncode != 0 and "tripgen not found: pip install tripgen" in missing.stderr
+    # the firmware kit from the wheel alone (host target: no cross tools needed here)
+    run([str(venv / "bin" / "tripgen"), "init", "firmware", "kit", "--model", UR5, "--target",
+         "host"], cwd=work)
+    run(["cmake", "-S", "kit", "-B", "kit/build"], cwd=work, env=fresh)
+    assert "misses the target by" in run(["cmake", "--build", "kit/build", "--target", "run"],
+                                         cwd=work, env=fresh)
