@@ -119,6 +119,21 @@ def test_full_triped_feet_move_independently(tmp_path):
         assert status == 0
         np.testing.assert_allclose(pose, forward_kinematics(robot, f"leg_{leg_number}_A_LL_Joint_FCS"),
                                    atol=1e-12)
+        # firmware maps a foot's coordinates by this table, not by name; its compact Jacobian
+        # is 6 x 3 where the full one is 6 x 9 with six zero columns
+        ee = f"leg_{leg_number}_a_ll_joint_fcs"
+        status, compact, indices = generated.jacobian_compact(ee, q)
+        assert status == 0 and indices == [3 * leg_number, 3 * leg_number + 1, 3 * leg_number + 2]
+        assert [robot.actuated_names[i] for i in indices] == [
+            f"leg_{leg_number}_swing_left", f"leg_{leg_number}_swing_right",
+            f"leg_{leg_number}_extend_joint_ry"]
+        full = generated.jacobian(ee, q)[1]
+        np.testing.assert_array_equal(compact, full[:, indices])
+        assert not np.any(np.delete(full, indices, axis=1))
+        np.testing.assert_allclose(compact, robot.jacobian(f"leg_{leg_number}_A_LL_Joint_FCS")[
+            :, indices], atol=1e-12)
+        assert generated.call("jacobian_compact", ee, generated.ffi.NULL,
+                              generated.ffi.new("double[18]")) == 1   # ERR_NULL
     target = forward_kinematics(robot, "leg_1_A_LL_Joint_FCS")
     seed = np.zeros(9)
     status, q_out, _ = generated.ik("leg_1_a_ll_joint_fcs", target, seed)

@@ -36,14 +36,14 @@ void excavator_ik_options_default(excavator_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = EXCAVATOR_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = EXCAVATOR_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = EXCAVATOR_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = EXCAVATOR_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = EXCAVATOR_IK_DEFAULT_DAMPING;
+    options->stall_iterations = EXCAVATOR_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = EXCAVATOR_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = EXCAVATOR_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -260,6 +260,13 @@ int excavator_fk_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t
 int excavator_jacobian_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_NQ])
 {
     return excavator_rt_jacobian(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, 0, jac);
+}
+
+const int excavator_coordinates_link_2[EXCAVATOR_LINK_2_NC] = { 0, 1 };
+
+int excavator_jacobian_compact_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_LINK_2_NC])
+{
+    return excavator_rt_jacobian_compact(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, jac);
 }
 
 int excavator_ik_step_link_2(const excavator_real_t q[EXCAVATOR_NQ], const excavator_real_t target[16],

@@ -183,6 +183,9 @@ int excavator_rt_fk(const excavator_rt_chain_t *chain, excavator_rt_eval_t fk, c
             excavator_rt_track_t *track, excavator_rt_real_t pose[16]);
 int excavator_rt_jacobian(const excavator_rt_chain_t *chain, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
                   excavator_rt_track_t *track, excavator_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int excavator_rt_jacobian_compact(const excavator_rt_chain_t *chain, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
+                          excavator_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void excavator_rt_tool(const excavator_rt_chain_t *chain, excavator_rt_real_t pose[16], excavator_rt_real_t *jac);

@@ -168,12 +168,14 @@ int excavator_rt_track_fk(const excavator_rt_chain_t *c, excavator_rt_eval_t fk,
     return excavator_rt_fk_by(c, fk, excavator_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int excavator_rt_jacobian(const excavator_rt_chain_t *c, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
-                  excavator_rt_track_t *track, excavator_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int excavator_rt_jacobian_of(const excavator_rt_chain_t *c, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
+                            excavator_rt_track_t *track, int compact, excavator_rt_real_t *jac)
 {
     excavator_rt_real_t local[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC], scattered[6 * EXCAVATOR_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    excavator_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    excavator_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return EXCAVATOR_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int excavator_rt_jacobian(const excavator_rt_chain_t *c, excavator_rt_eval_t jac
     if (out == jac) {
         return EXCAVATOR_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         excavator_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int excavator_rt_jacobian(const excavator_rt_chain_t *c, excavator_rt_eval_t jac
         }
     }
     return EXCAVATOR_RT_OK;
+}
+
+int excavator_rt_jacobian(const excavator_rt_chain_t *c, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
+                  excavator_rt_track_t *track, excavator_rt_real_t *jac)
+{
+    return excavator_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int excavator_rt_jacobian_compact(const excavator_rt_chain_t *c, excavator_rt_eval_t jacobian, const excavator_rt_real_t *q,
+                          excavator_rt_real_t *jac)
+{
+    return excavator_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -40,14 +40,14 @@ void excavator_closure_ik_options_default(excavator_closure_ik_options_t *option
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = EXCAVATOR_CLOSURE_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = EXCAVATOR_CLOSURE_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = EXCAVATOR_CLOSURE_IK_DEFAULT_DAMPING;
+    options->stall_iterations = EXCAVATOR_CLOSURE_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = EXCAVATOR_CLOSURE_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -436,6 +436,13 @@ int excavator_closure_fk_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSU
 int excavator_closure_jacobian_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ])
 {
     return excavator_closure_rt_jacobian(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, 0, jac);
+}
+
+const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_LINK_2_NC] = { 0, 1 };
+
+int excavator_closure_jacobian_compact_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_LINK_2_NC])
+{
+    return excavator_closure_rt_jacobian_compact(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, jac);
 }
 
 int excavator_closure_ik_step_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], const excavator_closure_real_t target[16],

@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } excavator_closure_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 1e-09, tolerance_orientation 1e-09, damping 1e-09, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what excavator_closure_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in double. */
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_ITERATIONS 100
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_RESTARTS 20
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_TOLERANCE_POSITION 1e-09
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_TOLERANCE_ORIENTATION 1e-09
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_DAMPING 1e-09
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_STALL_ITERATIONS 10
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_STALL_RATIO 0.01
+#define EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_HALVINGS 8
 void excavator_closure_ik_options_default(excavator_closure_ik_options_t *options);
 
 /* EXCAVATOR_CLOSURE_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -140,6 +149,12 @@ int excavator_closure_track_init(excavator_closure_track_t *track, const excavat
 /* End effector link_2 (frame link_2). */
 int excavator_closure_fk_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t pose[16]);
 int excavator_closure_jacobian_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ]);
+/* The EXCAVATOR_CLOSURE_LINK_2_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x EXCAVATOR_CLOSURE_LINK_2_NC column-major with only their columns, in that order. */
+#define EXCAVATOR_CLOSURE_LINK_2_NC 2
+extern const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_LINK_2_NC];
+int excavator_closure_jacobian_compact_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ],
+    excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_LINK_2_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int excavator_closure_ik_link_2(const excavator_closure_real_t target[16], const excavator_closure_real_t q_seed[EXCAVATOR_CLOSURE_NQ],

@@ -56,14 +56,14 @@ void panda_ik_options_default(panda_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = PANDA_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = PANDA_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = PANDA_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = PANDA_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = PANDA_IK_DEFAULT_DAMPING;
+    options->stall_iterations = PANDA_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = PANDA_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = PANDA_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -205,6 +205,13 @@ int panda_fk_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t pose[16
 int panda_jacobian_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_NQ])
 {
     return panda_rt_jacobian(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, 0, jac);
+}
+
+const int panda_coordinates_panda_hand_tcp[PANDA_PANDA_HAND_TCP_NC] = { 0, 1, 2, 3, 4, 5, 6 };
+
+int panda_jacobian_compact_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_PANDA_HAND_TCP_NC])
+{
+    return panda_rt_jacobian_compact(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, jac);
 }
 
 int panda_ik_step_panda_hand_tcp(const panda_real_t q[PANDA_NQ], const panda_real_t target[16],

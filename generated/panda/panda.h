@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } panda_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 1e-09, tolerance_orientation 1e-09, damping 1e-09, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what panda_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in double. */
+#define PANDA_IK_DEFAULT_MAX_ITERATIONS 100
+#define PANDA_IK_DEFAULT_MAX_RESTARTS 20
+#define PANDA_IK_DEFAULT_TOLERANCE_POSITION 1e-09
+#define PANDA_IK_DEFAULT_TOLERANCE_ORIENTATION 1e-09
+#define PANDA_IK_DEFAULT_DAMPING 1e-09
+#define PANDA_IK_DEFAULT_STALL_ITERATIONS 10
+#define PANDA_IK_DEFAULT_STALL_RATIO 0.01
+#define PANDA_IK_DEFAULT_MAX_HALVINGS 8
 void panda_ik_options_default(panda_ik_options_t *options);
 
 /* PANDA_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -99,6 +108,12 @@ int panda_virtual_to_actuated(const panda_real_t v[PANDA_NV], const panda_real_t
 /* End effector panda_hand_tcp (frame panda_hand_tcp). */
 int panda_fk_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t pose[16]);
 int panda_jacobian_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_NQ]);
+/* The PANDA_PANDA_HAND_TCP_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x PANDA_PANDA_HAND_TCP_NC column-major with only their columns, in that order. */
+#define PANDA_PANDA_HAND_TCP_NC 7
+extern const int panda_coordinates_panda_hand_tcp[PANDA_PANDA_HAND_TCP_NC];
+int panda_jacobian_compact_panda_hand_tcp(const panda_real_t q[PANDA_NQ],
+    panda_real_t jac[6 * PANDA_PANDA_HAND_TCP_NC]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int panda_ik_panda_hand_tcp(const panda_real_t target[16], const panda_real_t q_seed[PANDA_NQ],

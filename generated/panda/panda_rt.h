@@ -183,6 +183,9 @@ int panda_rt_fk(const panda_rt_chain_t *chain, panda_rt_eval_t fk, const panda_r
             panda_rt_track_t *track, panda_rt_real_t pose[16]);
 int panda_rt_jacobian(const panda_rt_chain_t *chain, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
                   panda_rt_track_t *track, panda_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int panda_rt_jacobian_compact(const panda_rt_chain_t *chain, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
+                          panda_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void panda_rt_tool(const panda_rt_chain_t *chain, panda_rt_real_t pose[16], panda_rt_real_t *jac);

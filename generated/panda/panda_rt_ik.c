@@ -168,12 +168,14 @@ int panda_rt_track_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_rt_ev
     return panda_rt_fk_by(c, fk, panda_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
-                  panda_rt_track_t *track, panda_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int panda_rt_jacobian_of(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
+                            panda_rt_track_t *track, int compact, panda_rt_real_t *jac)
 {
     panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC], scattered[6 * PANDA_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    panda_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    panda_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return PANDA_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const
     if (out == jac) {
         return PANDA_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         panda_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const
         }
     }
     return PANDA_RT_OK;
+}
+
+int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
+                  panda_rt_track_t *track, panda_rt_real_t *jac)
+{
+    return panda_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int panda_rt_jacobian_compact(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
+                          panda_rt_real_t *jac)
+{
+    return panda_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -56,14 +56,14 @@ void pandaf_ik_options_default(pandaf_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 2e-05f;
-    options->tolerance_orientation = 2e-05f;
-    options->damping = 1e-05f;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01f;
-    options->max_halvings = 8;
+    options->max_iterations = PANDAF_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = PANDAF_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = PANDAF_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = PANDAF_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = PANDAF_IK_DEFAULT_DAMPING;
+    options->stall_iterations = PANDAF_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = PANDAF_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = PANDAF_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0f;
     }
@@ -205,6 +205,13 @@ int pandaf_fk_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t pos
 int pandaf_jacobian_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_NQ])
 {
     return pandaf_rt_jacobian(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, 0, jac);
+}
+
+const int pandaf_coordinates_panda_hand_tcp[PANDAF_PANDA_HAND_TCP_NC] = { 0, 1, 2, 3, 4, 5, 6 };
+
+int pandaf_jacobian_compact_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_PANDA_HAND_TCP_NC])
+{
+    return pandaf_rt_jacobian_compact(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, jac);
 }
 
 int pandaf_ik_step_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], const pandaf_real_t target[16],

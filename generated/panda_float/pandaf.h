@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } pandaf_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 2e-05, tolerance_orientation 2e-05, damping 1e-05, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what pandaf_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in float. */
+#define PANDAF_IK_DEFAULT_MAX_ITERATIONS 100
+#define PANDAF_IK_DEFAULT_MAX_RESTARTS 20
+#define PANDAF_IK_DEFAULT_TOLERANCE_POSITION 2e-05f
+#define PANDAF_IK_DEFAULT_TOLERANCE_ORIENTATION 2e-05f
+#define PANDAF_IK_DEFAULT_DAMPING 1e-05f
+#define PANDAF_IK_DEFAULT_STALL_ITERATIONS 10
+#define PANDAF_IK_DEFAULT_STALL_RATIO 0.01f
+#define PANDAF_IK_DEFAULT_MAX_HALVINGS 8
 void pandaf_ik_options_default(pandaf_ik_options_t *options);
 
 /* PANDAF_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -99,6 +108,12 @@ int pandaf_virtual_to_actuated(const pandaf_real_t v[PANDAF_NV], const pandaf_re
 /* End effector panda_hand_tcp (frame panda_hand_tcp). */
 int pandaf_fk_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t pose[16]);
 int pandaf_jacobian_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_NQ]);
+/* The PANDAF_PANDA_HAND_TCP_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x PANDAF_PANDA_HAND_TCP_NC column-major with only their columns, in that order. */
+#define PANDAF_PANDA_HAND_TCP_NC 7
+extern const int pandaf_coordinates_panda_hand_tcp[PANDAF_PANDA_HAND_TCP_NC];
+int pandaf_jacobian_compact_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ],
+    pandaf_real_t jac[6 * PANDAF_PANDA_HAND_TCP_NC]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int pandaf_ik_panda_hand_tcp(const pandaf_real_t target[16], const pandaf_real_t q_seed[PANDAF_NQ],

@@ -183,6 +183,9 @@ int pandaf_rt_fk(const pandaf_rt_chain_t *chain, pandaf_rt_eval_t fk, const pand
             pandaf_rt_track_t *track, pandaf_rt_real_t pose[16]);
 int pandaf_rt_jacobian(const pandaf_rt_chain_t *chain, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
                   pandaf_rt_track_t *track, pandaf_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int pandaf_rt_jacobian_compact(const pandaf_rt_chain_t *chain, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                          pandaf_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void pandaf_rt_tool(const pandaf_rt_chain_t *chain, pandaf_rt_real_t pose[16], pandaf_rt_real_t *jac);

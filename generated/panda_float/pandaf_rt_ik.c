@@ -168,12 +168,14 @@ int pandaf_rt_track_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pandaf_r
     return pandaf_rt_fk_by(c, fk, pandaf_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
-                  pandaf_rt_track_t *track, pandaf_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int pandaf_rt_jacobian_of(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                            pandaf_rt_track_t *track, int compact, pandaf_rt_real_t *jac)
 {
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], scattered[6 * PANDAF_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    pandaf_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    pandaf_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return PANDAF_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, co
     if (out == jac) {
         return PANDAF_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         pandaf_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, co
         }
     }
     return PANDAF_RT_OK;
+}
+
+int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                  pandaf_rt_track_t *track, pandaf_rt_real_t *jac)
+{
+    return pandaf_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int pandaf_rt_jacobian_compact(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
+                          pandaf_rt_real_t *jac)
+{
+    return pandaf_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -71,14 +71,14 @@ void triped_ik_options_default(triped_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = TRIPED_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = TRIPED_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = TRIPED_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = TRIPED_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = TRIPED_IK_DEFAULT_DAMPING;
+    options->stall_iterations = TRIPED_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = TRIPED_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = TRIPED_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -554,6 +554,13 @@ int triped_jacobian_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], tripe
     return triped_rt_jacobian(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, 0, jac);
 }
 
+const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_LEG_0_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+
+int triped_jacobian_compact_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_0_A_LL_JOINT_FCS_NC])
+{
+    return triped_rt_jacobian_compact(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, jac);
+}
+
 int triped_ik_step_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const triped_real_t target[16],
     const triped_ik_options_t *options, triped_real_t q_next[TRIPED_NQ], triped_real_t residuals[3])
 {
@@ -648,6 +655,13 @@ int triped_jacobian_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], tripe
     return triped_rt_jacobian(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, 0, jac);
 }
 
+const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_LEG_1_A_LL_JOINT_FCS_NC] = { 3, 4, 5 };
+
+int triped_jacobian_compact_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_1_A_LL_JOINT_FCS_NC])
+{
+    return triped_rt_jacobian_compact(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, jac);
+}
+
 int triped_ik_step_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const triped_real_t target[16],
     const triped_ik_options_t *options, triped_real_t q_next[TRIPED_NQ], triped_real_t residuals[3])
 {
@@ -740,6 +754,13 @@ int triped_fk_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real
 int triped_jacobian_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ])
 {
     return triped_rt_jacobian(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, 0, jac);
+}
+
+const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_LEG_2_A_LL_JOINT_FCS_NC] = { 6, 7, 8 };
+
+int triped_jacobian_compact_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_2_A_LL_JOINT_FCS_NC])
+{
+    return triped_rt_jacobian_compact(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, jac);
 }
 
 int triped_ik_step_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const triped_real_t target[16],

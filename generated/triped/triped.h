@@ -81,7 +81,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } triped_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 1e-09, tolerance_orientation 1e-09, damping 1e-09, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what triped_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in double. */
+#define TRIPED_IK_DEFAULT_MAX_ITERATIONS 100
+#define TRIPED_IK_DEFAULT_MAX_RESTARTS 20
+#define TRIPED_IK_DEFAULT_TOLERANCE_POSITION 1e-09
+#define TRIPED_IK_DEFAULT_TOLERANCE_ORIENTATION 1e-09
+#define TRIPED_IK_DEFAULT_DAMPING 1e-09
+#define TRIPED_IK_DEFAULT_STALL_ITERATIONS 10
+#define TRIPED_IK_DEFAULT_STALL_RATIO 0.01
+#define TRIPED_IK_DEFAULT_MAX_HALVINGS 8
 void triped_ik_options_default(triped_ik_options_t *options);
 
 /* TRIPED_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -151,6 +160,12 @@ int triped_track_init(triped_track_t *track, const triped_real_t q[TRIPED_NQ]);
 /* End effector leg_0_A_LL_Joint_FCS (frame leg_0_A_LL_Joint_FCS). */
 int triped_fk_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
+/* The TRIPED_LEG_0_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_LEG_0_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
+#define TRIPED_LEG_0_A_LL_JOINT_FCS_NC 3
+extern const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_LEG_0_A_LL_JOINT_FCS_NC];
+int triped_jacobian_compact_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
+    triped_real_t jac[6 * TRIPED_LEG_0_A_LL_JOINT_FCS_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_0_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],
@@ -170,6 +185,12 @@ int triped_track_ik_leg_0_a_ll_joint_fcs(triped_track_t *track, const triped_rea
 /* End effector leg_1_A_LL_Joint_FCS (frame leg_1_A_LL_Joint_FCS). */
 int triped_fk_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
+/* The TRIPED_LEG_1_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_LEG_1_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
+#define TRIPED_LEG_1_A_LL_JOINT_FCS_NC 3
+extern const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_LEG_1_A_LL_JOINT_FCS_NC];
+int triped_jacobian_compact_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
+    triped_real_t jac[6 * TRIPED_LEG_1_A_LL_JOINT_FCS_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_1_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],
@@ -189,6 +210,12 @@ int triped_track_ik_leg_1_a_ll_joint_fcs(triped_track_t *track, const triped_rea
 /* End effector leg_2_A_LL_Joint_FCS (frame leg_2_A_LL_Joint_FCS). */
 int triped_fk_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
+/* The TRIPED_LEG_2_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_LEG_2_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
+#define TRIPED_LEG_2_A_LL_JOINT_FCS_NC 3
+extern const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_LEG_2_A_LL_JOINT_FCS_NC];
+int triped_jacobian_compact_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
+    triped_real_t jac[6 * TRIPED_LEG_2_A_LL_JOINT_FCS_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_2_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],

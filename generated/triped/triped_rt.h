@@ -183,6 +183,9 @@ int triped_rt_fk(const triped_rt_chain_t *chain, triped_rt_eval_t fk, const trip
             triped_rt_track_t *track, triped_rt_real_t pose[16]);
 int triped_rt_jacobian(const triped_rt_chain_t *chain, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
                   triped_rt_track_t *track, triped_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int triped_rt_jacobian_compact(const triped_rt_chain_t *chain, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
+                          triped_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void triped_rt_tool(const triped_rt_chain_t *chain, triped_rt_real_t pose[16], triped_rt_real_t *jac);

@@ -168,12 +168,14 @@ int triped_rt_track_fk(const triped_rt_chain_t *c, triped_rt_eval_t fk, triped_r
     return triped_rt_fk_by(c, fk, triped_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
-                  triped_rt_track_t *track, triped_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int triped_rt_jacobian_of(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
+                            triped_rt_track_t *track, int compact, triped_rt_real_t *jac)
 {
     triped_rt_real_t local[TRIPED_RT_N], vc[TRIPED_RT_VC], scattered[6 * TRIPED_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    triped_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    triped_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return TRIPED_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, co
     if (out == jac) {
         return TRIPED_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         triped_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, co
         }
     }
     return TRIPED_RT_OK;
+}
+
+int triped_rt_jacobian(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
+                  triped_rt_track_t *track, triped_rt_real_t *jac)
+{
+    return triped_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int triped_rt_jacobian_compact(const triped_rt_chain_t *c, triped_rt_eval_t jacobian, const triped_rt_real_t *q,
+                          triped_rt_real_t *jac)
+{
+    return triped_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -45,14 +45,14 @@ void leg_ik_options_default(leg_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = LEG_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = LEG_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = LEG_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = LEG_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = LEG_IK_DEFAULT_DAMPING;
+    options->stall_iterations = LEG_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = LEG_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = LEG_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -350,6 +350,13 @@ int leg_fk_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t pose[16])
 int leg_jacobian_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_NQ])
 {
     return leg_rt_jacobian(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, 0, jac);
+}
+
+const int leg_coordinates_a_ll_joint_fcs[LEG_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+
+int leg_jacobian_compact_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_A_LL_JOINT_FCS_NC])
+{
+    return leg_rt_jacobian_compact(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, jac);
 }
 
 int leg_ik_step_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], const leg_real_t target[16],

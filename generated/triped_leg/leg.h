@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } leg_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 1e-09, tolerance_orientation 1e-09, damping 1e-09, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what leg_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in double. */
+#define LEG_IK_DEFAULT_MAX_ITERATIONS 100
+#define LEG_IK_DEFAULT_MAX_RESTARTS 20
+#define LEG_IK_DEFAULT_TOLERANCE_POSITION 1e-09
+#define LEG_IK_DEFAULT_TOLERANCE_ORIENTATION 1e-09
+#define LEG_IK_DEFAULT_DAMPING 1e-09
+#define LEG_IK_DEFAULT_STALL_ITERATIONS 10
+#define LEG_IK_DEFAULT_STALL_RATIO 0.01
+#define LEG_IK_DEFAULT_MAX_HALVINGS 8
 void leg_ik_options_default(leg_ik_options_t *options);
 
 /* LEG_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -131,6 +140,12 @@ int leg_track_init(leg_track_t *track, const leg_real_t q[LEG_NQ]);
 /* End effector A_LL_Joint_FCS (frame A_LL_Joint_FCS). */
 int leg_fk_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t pose[16]);
 int leg_jacobian_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_NQ]);
+/* The LEG_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x LEG_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
+#define LEG_A_LL_JOINT_FCS_NC 3
+extern const int leg_coordinates_a_ll_joint_fcs[LEG_A_LL_JOINT_FCS_NC];
+int leg_jacobian_compact_a_ll_joint_fcs(const leg_real_t q[LEG_NQ],
+    leg_real_t jac[6 * LEG_A_LL_JOINT_FCS_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int leg_ik_a_ll_joint_fcs(const leg_real_t target[16], const leg_real_t q_seed[LEG_NQ],

@@ -183,6 +183,9 @@ int leg_rt_fk(const leg_rt_chain_t *chain, leg_rt_eval_t fk, const leg_rt_real_t
             leg_rt_track_t *track, leg_rt_real_t pose[16]);
 int leg_rt_jacobian(const leg_rt_chain_t *chain, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
                   leg_rt_track_t *track, leg_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int leg_rt_jacobian_compact(const leg_rt_chain_t *chain, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
+                          leg_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void leg_rt_tool(const leg_rt_chain_t *chain, leg_rt_real_t pose[16], leg_rt_real_t *jac);

@@ -168,12 +168,14 @@ int leg_rt_track_fk(const leg_rt_chain_t *c, leg_rt_eval_t fk, leg_rt_eval_t fk_
     return leg_rt_fk_by(c, fk, leg_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int leg_rt_jacobian(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
-                  leg_rt_track_t *track, leg_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int leg_rt_jacobian_of(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
+                            leg_rt_track_t *track, int compact, leg_rt_real_t *jac)
 {
     leg_rt_real_t local[LEG_RT_N], vc[LEG_RT_VC], scattered[6 * LEG_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    leg_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    leg_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return LEG_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int leg_rt_jacobian(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_r
     if (out == jac) {
         return LEG_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         leg_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int leg_rt_jacobian(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_r
         }
     }
     return LEG_RT_OK;
+}
+
+int leg_rt_jacobian(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
+                  leg_rt_track_t *track, leg_rt_real_t *jac)
+{
+    return leg_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int leg_rt_jacobian_compact(const leg_rt_chain_t *c, leg_rt_eval_t jacobian, const leg_rt_real_t *q,
+                          leg_rt_real_t *jac)
+{
+    return leg_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -45,14 +45,14 @@ void legf_ik_options_default(legf_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 2e-05f;
-    options->tolerance_orientation = 2e-05f;
-    options->damping = 1e-05f;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01f;
-    options->max_halvings = 8;
+    options->max_iterations = LEGF_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = LEGF_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = LEGF_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = LEGF_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = LEGF_IK_DEFAULT_DAMPING;
+    options->stall_iterations = LEGF_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = LEGF_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = LEGF_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0f;
     }
@@ -350,6 +350,13 @@ int legf_fk_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t pose[16])
 int legf_jacobian_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_NQ])
 {
     return legf_rt_jacobian(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, 0, jac);
+}
+
+const int legf_coordinates_a_ll_joint_fcs[LEGF_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+
+int legf_jacobian_compact_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_A_LL_JOINT_FCS_NC])
+{
+    return legf_rt_jacobian_compact(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, jac);
 }
 
 int legf_ik_step_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], const legf_real_t target[16],

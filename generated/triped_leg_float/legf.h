@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } legf_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 2e-05, tolerance_orientation 2e-05, damping 1e-05, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what legf_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in float. */
+#define LEGF_IK_DEFAULT_MAX_ITERATIONS 100
+#define LEGF_IK_DEFAULT_MAX_RESTARTS 20
+#define LEGF_IK_DEFAULT_TOLERANCE_POSITION 2e-05f
+#define LEGF_IK_DEFAULT_TOLERANCE_ORIENTATION 2e-05f
+#define LEGF_IK_DEFAULT_DAMPING 1e-05f
+#define LEGF_IK_DEFAULT_STALL_ITERATIONS 10
+#define LEGF_IK_DEFAULT_STALL_RATIO 0.01f
+#define LEGF_IK_DEFAULT_MAX_HALVINGS 8
 void legf_ik_options_default(legf_ik_options_t *options);
 
 /* LEGF_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -131,6 +140,12 @@ int legf_track_init(legf_track_t *track, const legf_real_t q[LEGF_NQ]);
 /* End effector A_LL_Joint_FCS (frame A_LL_Joint_FCS). */
 int legf_fk_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t pose[16]);
 int legf_jacobian_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_NQ]);
+/* The LEGF_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x LEGF_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
+#define LEGF_A_LL_JOINT_FCS_NC 3
+extern const int legf_coordinates_a_ll_joint_fcs[LEGF_A_LL_JOINT_FCS_NC];
+int legf_jacobian_compact_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ],
+    legf_real_t jac[6 * LEGF_A_LL_JOINT_FCS_NC]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int legf_ik_a_ll_joint_fcs(const legf_real_t target[16], const legf_real_t q_seed[LEGF_NQ],

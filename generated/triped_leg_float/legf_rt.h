@@ -183,6 +183,9 @@ int legf_rt_fk(const legf_rt_chain_t *chain, legf_rt_eval_t fk, const legf_rt_re
             legf_rt_track_t *track, legf_rt_real_t pose[16]);
 int legf_rt_jacobian(const legf_rt_chain_t *chain, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
                   legf_rt_track_t *track, legf_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int legf_rt_jacobian_compact(const legf_rt_chain_t *chain, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
+                          legf_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void legf_rt_tool(const legf_rt_chain_t *chain, legf_rt_real_t pose[16], legf_rt_real_t *jac);

@@ -168,12 +168,14 @@ int legf_rt_track_fk(const legf_rt_chain_t *c, legf_rt_eval_t fk, legf_rt_eval_t
     return legf_rt_fk_by(c, fk, legf_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
-                  legf_rt_track_t *track, legf_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int legf_rt_jacobian_of(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
+                            legf_rt_track_t *track, int compact, legf_rt_real_t *jac)
 {
     legf_rt_real_t local[LEGF_RT_N], vc[LEGF_RT_VC], scattered[6 * LEGF_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    legf_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    legf_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return LEGF_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const le
     if (out == jac) {
         return LEGF_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         legf_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const le
         }
     }
     return LEGF_RT_OK;
+}
+
+int legf_rt_jacobian(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
+                  legf_rt_track_t *track, legf_rt_real_t *jac)
+{
+    return legf_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int legf_rt_jacobian_compact(const legf_rt_chain_t *c, legf_rt_eval_t jacobian, const legf_rt_real_t *q,
+                          legf_rt_real_t *jac)
+{
+    return legf_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

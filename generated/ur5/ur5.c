@@ -52,14 +52,14 @@ void ur5_ik_options_default(ur5_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 1e-09;
-    options->tolerance_orientation = 1e-09;
-    options->damping = 1e-09;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01;
-    options->max_halvings = 8;
+    options->max_iterations = UR5_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = UR5_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = UR5_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = UR5_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = UR5_IK_DEFAULT_DAMPING;
+    options->stall_iterations = UR5_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = UR5_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = UR5_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0;
     }
@@ -201,6 +201,13 @@ int ur5_fk_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t pose[16])
 int ur5_jacobian_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_NQ])
 {
     return ur5_rt_jacobian(&ur5_chain_tool0, ur5_k_jacobian_tool0, q, 0, jac);
+}
+
+const int ur5_coordinates_tool0[UR5_TOOL0_NC] = { 0, 1, 2, 3, 4, 5 };
+
+int ur5_jacobian_compact_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_TOOL0_NC])
+{
+    return ur5_rt_jacobian_compact(&ur5_chain_tool0, ur5_k_jacobian_tool0, q, jac);
 }
 
 int ur5_ik_step_tool0(const ur5_real_t q[UR5_NQ], const ur5_real_t target[16],

@@ -183,6 +183,9 @@ int ur5_rt_fk(const ur5_rt_chain_t *chain, ur5_rt_eval_t fk, const ur5_rt_real_t
             ur5_rt_track_t *track, ur5_rt_real_t pose[16]);
 int ur5_rt_jacobian(const ur5_rt_chain_t *chain, ur5_rt_eval_t jacobian, const ur5_rt_real_t *q,
                   ur5_rt_track_t *track, ur5_rt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int ur5_rt_jacobian_compact(const ur5_rt_chain_t *chain, ur5_rt_eval_t jacobian, const ur5_rt_real_t *q,
+                          ur5_rt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void ur5_rt_tool(const ur5_rt_chain_t *chain, ur5_rt_real_t pose[16], ur5_rt_real_t *jac);

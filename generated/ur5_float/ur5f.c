@@ -52,14 +52,14 @@ void ur5f_ik_options_default(ur5f_ik_options_t *options)
     if (options == 0) {
         return;
     }
-    options->max_iterations = 100;
-    options->max_restarts = 20;
-    options->tolerance_position = 2e-05f;
-    options->tolerance_orientation = 2e-05f;
-    options->damping = 1e-05f;
-    options->stall_iterations = 10;
-    options->stall_ratio = 0.01f;
-    options->max_halvings = 8;
+    options->max_iterations = UR5F_IK_DEFAULT_MAX_ITERATIONS;
+    options->max_restarts = UR5F_IK_DEFAULT_MAX_RESTARTS;
+    options->tolerance_position = UR5F_IK_DEFAULT_TOLERANCE_POSITION;
+    options->tolerance_orientation = UR5F_IK_DEFAULT_TOLERANCE_ORIENTATION;
+    options->damping = UR5F_IK_DEFAULT_DAMPING;
+    options->stall_iterations = UR5F_IK_DEFAULT_STALL_ITERATIONS;
+    options->stall_ratio = UR5F_IK_DEFAULT_STALL_RATIO;
+    options->max_halvings = UR5F_IK_DEFAULT_MAX_HALVINGS;
     for (i = 0; i < 6; ++i) {
         options->weights[i] = 1.0f;
     }
@@ -201,6 +201,13 @@ int ur5f_fk_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t pose[16])
 int ur5f_jacobian_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_NQ])
 {
     return ur5f_rt_jacobian(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, 0, jac);
+}
+
+const int ur5f_coordinates_tool0[UR5F_TOOL0_NC] = { 0, 1, 2, 3, 4, 5 };
+
+int ur5f_jacobian_compact_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_TOOL0_NC])
+{
+    return ur5f_rt_jacobian_compact(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, jac);
 }
 
 int ur5f_ik_step_tool0(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t target[16],

@@ -79,7 +79,16 @@ typedef struct {
     unsigned long active_limits;      /* bit i: q_out[i] is at a limit (i < 32) */
 } ur5f_ik_result_t;
 
-/* Full-pose weights and the defaults: max_iterations 100, max_restarts 20, tolerance_position 2e-05, tolerance_orientation 2e-05, damping 1e-05, stall_iterations 10, stall_ratio 0.01, max_halvings 8. */
+/* The IK defaults: what ur5f_ik_options_default writes (with full-pose weights 1), what an ik
+ * call with options NULL uses, and the Python NewtonSolver's defaults in float. */
+#define UR5F_IK_DEFAULT_MAX_ITERATIONS 100
+#define UR5F_IK_DEFAULT_MAX_RESTARTS 20
+#define UR5F_IK_DEFAULT_TOLERANCE_POSITION 2e-05f
+#define UR5F_IK_DEFAULT_TOLERANCE_ORIENTATION 2e-05f
+#define UR5F_IK_DEFAULT_DAMPING 1e-05f
+#define UR5F_IK_DEFAULT_STALL_ITERATIONS 10
+#define UR5F_IK_DEFAULT_STALL_RATIO 0.01f
+#define UR5F_IK_DEFAULT_MAX_HALVINGS 8
 void ur5f_ik_options_default(ur5f_ik_options_t *options);
 
 /* UR5F_ERR_LIMITS if any coordinate of q is outside its limits. */
@@ -99,6 +108,12 @@ int ur5f_virtual_to_actuated(const ur5f_real_t v[UR5F_NV], const ur5f_real_t q_w
 /* End effector tool0 (frame tool0). */
 int ur5f_fk_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t pose[16]);
 int ur5f_jacobian_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_NQ]);
+/* The UR5F_TOOL0_NC coordinates that move it, as indices into q, and its Jacobian
+ * 6 x UR5F_TOOL0_NC column-major with only their columns, in that order. */
+#define UR5F_TOOL0_NC 6
+extern const int ur5f_coordinates_tool0[UR5F_TOOL0_NC];
+int ur5f_jacobian_compact_tool0(const ur5f_real_t q[UR5F_NQ],
+    ur5f_real_t jac[6 * UR5F_TOOL0_NC]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int ur5f_ik_tool0(const ur5f_real_t target[16], const ur5f_real_t q_seed[UR5F_NQ],

@@ -168,12 +168,14 @@ int ur5f_rt_track_fk(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk, ur5f_rt_eval_t
     return ur5f_rt_fk_by(c, fk, ur5f_rt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int ur5f_rt_jacobian(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur5f_rt_real_t *q,
-                  ur5f_rt_track_t *track, ur5f_rt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int ur5f_rt_jacobian_of(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur5f_rt_real_t *q,
+                            ur5f_rt_track_t *track, int compact, ur5f_rt_real_t *jac)
 {
     ur5f_rt_real_t local[UR5F_RT_N], vc[UR5F_RT_VC], scattered[6 * UR5F_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    ur5f_rt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    ur5f_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return UR5F_RT_ERR_NULL;
@@ -199,7 +201,7 @@ int ur5f_rt_jacobian(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur
     if (out == jac) {
         return UR5F_RT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         ur5f_rt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -212,6 +214,18 @@ int ur5f_rt_jacobian(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur
         }
     }
     return UR5F_RT_OK;
+}
+
+int ur5f_rt_jacobian(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur5f_rt_real_t *q,
+                  ur5f_rt_track_t *track, ur5f_rt_real_t *jac)
+{
+    return ur5f_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int ur5f_rt_jacobian_compact(const ur5f_rt_chain_t *c, ur5f_rt_eval_t jacobian, const ur5f_rt_real_t *q,
+                          ur5f_rt_real_t *jac)
+{
+    return ur5f_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

@@ -182,6 +182,9 @@ int tgrt_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, const tgrt_real_t *q,
             tgrt_track_t *track, tgrt_real_t pose[16]);
 int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
                   tgrt_track_t *track, tgrt_real_t *jac);
+/* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
+int tgrt_jacobian_compact(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                          tgrt_real_t *jac);
 /* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
  * its own, by the chain's tool. */
 void tgrt_tool(const tgrt_chain_t *chain, tgrt_real_t pose[16], tgrt_real_t *jac);

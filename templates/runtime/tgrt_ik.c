@@ -167,12 +167,14 @@ int tgrt_track_fk(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_eval_t fk_closing,
     return tgrt_fk_by(c, fk, tgrt_chain_predicted_fk, fk_closing, q, track, pose);
 }
 
-int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
-                  tgrt_track_t *track, tgrt_real_t *jac)
+/* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
+ * compact 6 x n, the chain's own columns in the order of its index. */
+static int tgrt_jacobian_of(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                            tgrt_track_t *track, int compact, tgrt_real_t *jac)
 {
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], scattered[6 * TGRT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    tgrt_real_t *out = c->contiguous && !c->check_all ? jac : scattered;
+    tgrt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
     int i, r, finite = 1;
     if (q == 0 || jac == 0) {
         return TGRT_ERR_NULL;
@@ -198,7 +200,7 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
     if (out == jac) {
         return TGRT_OK;
     }
-    if (c->contiguous) {
+    if (c->contiguous || compact) {
         tgrt_copy(out, jac, 6 * c->n);
     } else {
         for (i = 0; i < 6 * c->nq; ++i) {
@@ -211,6 +213,18 @@ int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t
         }
     }
     return TGRT_OK;
+}
+
+int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                  tgrt_track_t *track, tgrt_real_t *jac)
+{
+    return tgrt_jacobian_of(c, jacobian, q, track, 0, jac);
+}
+
+int tgrt_jacobian_compact(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
+                          tgrt_real_t *jac)
+{
+    return tgrt_jacobian_of(c, jacobian, q, 0, 1, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */

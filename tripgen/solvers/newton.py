@@ -21,6 +21,8 @@ import numpy as np
 
 from ..constants import IK_DEFAULTS
 from ..errors import ModelError
+from ..model import Robot
+from ..symbolic.ik import actuated_coordinates, groups_on_chain
 from . import dls
 from .base import Solver
 from .targets import box_point, halton, sampling_box
@@ -37,6 +39,15 @@ class NewtonSolver(Solver):
 
     name = "newton"
     default_options = dict(IK_DEFAULTS["double"])   # the generated C's defaults, in double
+
+    def __init__(self, robot, endeffector, orientation=None, update_robot=False, options=None,
+                 weights=None):
+        """``orientation`` None (the default): as the generated C with ``options`` NULL -- the
+        full pose where six or more coordinates move the end effector, else position only."""
+        if orientation is None and isinstance(robot, Robot):
+            orientation = len(actuated_coordinates(robot, groups_on_chain(robot,
+                                                                          endeffector))) >= 6
+        super().__init__(robot, endeffector, bool(orientation), update_robot, options, weights)
 
     def _solve(self, functions, target, weights, seed):
         opts = self.options

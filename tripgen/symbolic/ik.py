@@ -38,6 +38,26 @@ def project(q, wrapped, quaternions):
     return casadi.vertcat(*out) if out else casadi.SX(0, 1)
 
 
+def groups_on_chain(robot, endeffector):
+    """The groups whose coordinates move ``endeffector``, in the robot's order."""
+    owners = []
+    for trafo in robot.chain_to(robot.resolve_endeffector(endeffector)):
+        group = robot.group_of(trafo.get_name())
+        if group not in owners:
+            owners.append(group)
+    return [g for g in robot.groups if g in owners]
+
+
+def actuated_coordinates(robot, groups):
+    """The actuated coordinates of ``groups`` (a mimic's master included), in model order."""
+    names = []
+    for g in groups:
+        names += g.actuated_names
+        if isinstance(g, MimicGroup) and g.master not in names:
+            names.append(g.master)
+    return [n for n in robot.actuated_names if n in names]
+
+
 class IKFunctions:
     """Everything the IK of one end effector needs, as casadi Functions and plain data.
 
@@ -75,13 +95,7 @@ class IKFunctions:
 
     # --- which coordinates move the end effector ----------------------------------------------
     def _groups_on_chain(self):
-        robot = self.robot
-        owners = []
-        for trafo in robot.chain_to(self.endeffector):
-            group = robot.group_of(trafo.get_name())
-            if group not in owners:
-                owners.append(group)
-        return [g for g in robot.groups if g in owners]
+        return groups_on_chain(self.robot, self.endeffector)
 
     def _build_virtual(self, groups):
         keys = [vk for g in groups if not isinstance(g, MimicGroup) for vk in g.virtual_keys]
@@ -109,13 +123,7 @@ class IKFunctions:
 
     def _build_actuated(self, groups):
         robot = self.robot
-        names = []
-        for g in groups:
-            names += g.actuated_names
-            if isinstance(g, MimicGroup) and g.master not in names:
-                names.append(g.master)
-        order = robot.actuated_names
-        self.names = [n for n in order if n in names]
+        self.names = actuated_coordinates(robot, groups)
         self.q = kinematics.symbols(self.names)
         limits = robot.actuated_limits
         self.lower = np.array([limits[n][0] for n in self.names])

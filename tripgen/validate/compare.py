@@ -86,6 +86,15 @@ class Generated:
         status = self.call("jacobian", ee, self.array(q), jac)
         return status, np.array(list(jac)).reshape(6, self.spec.nq, order="F")
 
+    def jacobian_compact(self, ee, q):
+        """(status, 6 x NC Jacobian, the NC coordinate indices) of an end effector moved by
+        some coordinate."""
+        n = len(next(e for e in self.spec.endeffectors if e.ident == ee).indices)
+        jac = self.ffi.new(f"{self.ctype}[{6 * n}]")
+        status = self.call("jacobian_compact", ee, self.array(q), jac)
+        indices = list(getattr(self.lib, f"{self.p}_coordinates_{ee}"))
+        return status, np.array(list(jac)).reshape(6, n, order="F"), indices
+
     def actuated_to_virtual(self, q, v_warm=None):
         out = self.ffi.new(f"{self.ctype}[{self.spec.nv}]")
         warm = self.ffi.NULL if v_warm is None else self.array(v_warm)
@@ -209,6 +218,11 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
         robot = fresh_robot(pristine, spec, q, ee.indices)
         status, pose = generated.fk(ee.ident, q)
         status_j, jac = generated.jacobian(ee.ident, q)
+        if ee.indices:   # the compact variant: the same columns, at the coordinates it lists
+            status_c, compact, indices = generated.jacobian_compact(ee.ident, q)
+            wrong_status += status_c != status_j or indices != list(ee.indices)
+            if status_c == 0 and status_j == 0 and not np.array_equal(compact, jac[:, indices]):
+                wrong_status += 1
         if robot is None:           # the mechanism cannot take q: C must say so
             wrong_status += (status != 5) + (status_j != 5)
             continue
