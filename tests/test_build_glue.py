@@ -41,9 +41,16 @@ def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_pa
     assert run([str(build / "arm_firmware")]) != output
 
 
-MAKE_INCLUDE = ("include $(or $(shell $(TRIPGEN) glue make 2>/dev/null),$(error tripgen: "
-                "'$(TRIPGEN)' not found: pip install tripgen, or set "
-                "TRIPGEN=/path/to/venv/bin/tripgen))\n")
+def readme_block(language, after):
+    """The first ```language block of the README after the line starting with ``after``."""
+    text = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
+    text = text[text.index(after):]
+    start = text.index(f"```{language}\n") + len(language) + 4
+    return text[start:text.index("```", start)]
+
+
+# the README's Make lines as written (its first two: the TRIPGEN default and the include)
+MAKE_INCLUDE = "".join(readme_block("make", "Make (tripgen on PATH").splitlines(True)[:2])
 
 
 def test_make_fragment_builds_and_regenerates(tmp_path):
@@ -53,8 +60,9 @@ def test_make_fragment_builds_and_regenerates(tmp_path):
         '#include "arm.h"\nint main(void) { arm_real_t q[ARM_NQ] = {0}, pose[16];\n'
         'return arm_fk_tool0(q, pose); }\n')
     # the README's lines as written; the fragment's rules must not become the default goal
+    assert MAKE_INCLUDE.startswith("TRIPGEN ?= tripgen\ninclude $(or $(shell $(TRIPGEN) glue make")
     (tmp_path / "Makefile").write_text(
-        "TRIPGEN ?= tripgen\n" + MAKE_INCLUDE +
+        MAKE_INCLUDE +
         "$(eval $(call tripgen_generate,arm,arm.urdf,gen/arm,--endeffector tool0,arm.urdf))\n"
         "app: main.c $(arm_SOURCES)\n"
         "\t$(CC) -std=c99 -I$(arm_INCLUDE) main.c $(arm_SOURCES) -lm -o $@\n")
