@@ -5,7 +5,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean generate check-generated firmware fuzz budget bench bench-smoke
+.PHONY: demo test venv clean generate check-generated firmware fuzz budget misra bench bench-smoke
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -41,6 +41,10 @@ fuzz: $(STAMP)
 # code size, stack and instructions per call on the M4F and M7 -> firmware_tests/BUDGET.md
 budget: $(STAMP)
 	cd firmware_tests && ../$(BIN)/python budget.py
+
+# cppcheck's MISRA C:2012 addon on generated/ -> firmware_tests/MISRA.md (apt-get install cppcheck)
+misra: $(STAMP)
+	$(BIN)/python firmware_tests/misra.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info
