@@ -224,7 +224,7 @@ class IKFunctions:
         for g, sl, a_index in self.numeric_functions:
             block = np.zeros((sl.stop - sl.start, len(self.names)))
             try:
-                block[:, a_index] = numeric_mapping.derivative(g, q[a_index], at=vc[sl])
+                block[:, a_index] = numeric_mapping.derivative(g, q[a_index], centre=vc[sl])
             except ModelError:      # no derivative there: the step sees NaN and ends
                 block[:] = math.nan
             rows.append(block)

@@ -285,8 +285,8 @@ def actuated_derivative(robot, moving=None):
                 d = np.array(func(values), dtype=float)
             elif moving is None or np.any(moving[rows]):   # a mapping that runs on numbers only
                 vstate = group.get_virtual_state()
-                d = numeric_mapping.derivative(group, values,
-                                               at=[vstate[t][k] for t, k in group.virtual_keys])
+                d = numeric_mapping.derivative(
+                    group, values, centre=[vstate[t][k] for t, k in group.virtual_keys])
             else:           # it does not move the frame asked for: its block does not matter
                 d = np.zeros((len(group.virtual_keys), len(values)))
             for j, n in enumerate(group.actuated_names):

@@ -29,12 +29,12 @@ def virtual_at(group, values):
                          f"failed at {state} ({type(exc).__name__}: {exc})") from exc
 
 
-def derivative(group, values, at=None):
+def derivative(group, values, centre=None):
     """``d virtual / d actuated`` of the group at ``values`` (nv × na), by central differences;
     a one-sided difference where the mapping fails on one side (at the edge of its domain).
-    ``at``: the virtual coordinates at ``values`` if already known."""
+    ``centre``: the virtual coordinates at ``values`` if already known."""
     values = np.asarray(values, dtype=float)
-    centre = virtual_at(group, values) if at is None else np.asarray(at, dtype=float)
+    centre = virtual_at(group, values) if centre is None else np.asarray(centre, dtype=float)
     out = np.zeros((centre.size, values.size))
     for j in range(values.size):
         h = STEP * max(1.0, abs(values[j]))
