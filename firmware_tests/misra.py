@@ -51,6 +51,8 @@ def findings(folder):
     result = subprocess.run(["cppcheck", "--addon=misra", "--std=c99", "--enable=style", "-q",
                              "--template={file}:{line}: {id}", *sources],
                             capture_output=True, text=True)
+    if result.returncode != 0 or "Traceback" in result.stderr or "Bailing out" in result.stderr:
+        raise SystemExit(f"misra: cppcheck failed on {folder}:\n{result.stderr[-2000:]}")
     out = []
     for line in result.stderr.splitlines():
         match = FINDING.match(line.strip())

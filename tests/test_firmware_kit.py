@@ -41,20 +41,21 @@ def build_and_run(folder, build, *options):
     return output
 
 
-@pytest.mark.parametrize("target, model, name, real, runs", [
-    ("m4f", CELL_ARM, "cell_arm", "float", True),
-    ("m7", "tripgen.robots:triped_leg", "triped_leg", "double", True),
+@pytest.mark.parametrize("target, model, name, real", [
+    ("m4f", CELL_ARM, "cell_arm", "float"),
+    ("m7", "tripgen.robots:triped_leg", "triped_leg", "double"),
     # ARMv6-M code: cross-compiled for the M0+, run on qemu's micro:bit (a Cortex-M0)
-    ("m0plus", CELL_ARM, "cell_arm", "float", True),
-    ("host", "tripgen.robots:triped_leg", "triped_leg", "double", True),
+    ("m0plus", CELL_ARM, "cell_arm", "float"),
+    ("host", "tripgen.robots:triped_leg", "triped_leg", "double"),
 ])
 def test_the_project_builds_in_both_dialects_and_its_image_runs(tmp_path, target, model, name,
-                                                                real, runs):
+                                                                real):
     require("cmake", *(["arm-none-eabi-gcc", "qemu-system-arm"] if target != "host" else []))
     folder = init(tmp_path, "--model", model, "--target", target)
     assert (folder / "kinematics" / f"{name}.h").is_file()
     assert f"--real {real}" in (folder / "README.md").read_text()
-    for dialect, options in (("c99", ["-DCMAKE_C_STANDARD=99"]), ("default", [])):
+    for dialect, options in (("c99", ["-DCMAKE_C_STANDARD=99", "-DCMAKE_C_EXTENSIONS=OFF"]),
+                             ("default", [])):
         output = build_and_run(folder, tmp_path / f"build-{dialect}", *options)
         assert "ik " in output and "status 0" in output and "misses the target by" in output
     if target != "host":
@@ -79,6 +80,40 @@ def test_an_image_that_fails_exits_non_zero_under_qemu(tmp_path):
     run = subprocess.run(["cmake", "--build", str(tmp_path / "build"), "--target", "run"],
                          capture_output=True, text=True, timeout=300)
     assert run.returncode != 0 and "ik tool0: status 3" in run.stdout + run.stderr
+
+
+def test_init_again_with_force_replaces_the_kinematics_and_keeps_flags(tmp_path):
+    require("cmake", "arm-none-eabi-gcc")
+    work = tmp_path / "work"
+    work.mkdir()
+    shutil.copy(CELL_ARM, work / "my--arm.urdf")
+    # a relative model: the README's commands name it from inside the project
+    result = subprocess.run([TRIPGEN, "init", "firmware", "fw", "--model", "my--arm.urdf"],
+                            cwd=work, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    folder = work / "fw"
+    assert (folder / "kinematics" / "my_arm.h").is_file()        # the prefix from the file name
+    readme = (folder / "README.md").read_text()
+    assert "tripgen generate ../my--arm.urdf --name my_arm --out kinematics" in readme
+    result = subprocess.run([TRIPGEN, "init", "firmware", "fw", "--model", "my--arm.urdf",
+                             "--name", "arm", "--force"], cwd=work, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    left = sorted(p.name for p in (folder / "kinematics").iterdir())
+    assert not [name for name in left if name.startswith("my_arm")], left
+    # the user's own flags do not replace the CPU's
+    configure = subprocess.run(["cmake", "-S", str(folder), "-B", str(tmp_path / "b"),
+                                "-DCMAKE_C_FLAGS=-Wpedantic -Wno-pedantic"],
+                               capture_output=True, text=True)
+    assert configure.returncode == 0, configure.stderr
+    built = subprocess.run(["cmake", "--build", str(tmp_path / "b")], capture_output=True,
+                           text=True, timeout=300)
+    assert built.returncode == 0, built.stdout + built.stderr
+    # a prefix made from a file name that cannot be one: says so, and which option helps
+    shutil.copy(CELL_ARM, work / "math.urdf")
+    result = subprocess.run([TRIPGEN, "init", "firmware", "m", "--model", "math.urdf"],
+                            cwd=work, capture_output=True, text=True)
+    assert result.returncode == 2 and "made from the model's name" in result.stderr
+    assert "--name" in result.stderr and not (work / "m").exists()
 
 
 def test_init_refuses_a_folder_that_is_not_empty_and_names_bad_arguments(tmp_path):
@@ -129,7 +164,8 @@ def test_budget_of_a_users_own_robot(tmp_path):
     kit = init(tmp_path, "--model", CELL_ARM, "--target", "m4f", "--endeffector", "tool0")
     command = next(line for line in (kit / "README.md").read_text().splitlines()
                    if line.startswith("tripgen budget "))
-    assert command == f"tripgen budget kinematics --target m4f --model {CELL_ARM}"
+    assert command == ("tripgen budget kinematics --target m4f --model "
+                       f"{os.path.relpath(CELL_ARM, kit)}")   # as seen from the project
     result = subprocess.run([TRIPGEN, *command.split()[1:]], cwd=kit, capture_output=True,
                             text=True, timeout=600)
     assert result.returncode == 0 and "cell_arm_ik_tool0" in result.stdout, result.stderr

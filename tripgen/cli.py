@@ -147,7 +147,13 @@ def _glue(args):
 def _init(args):
     from .firmware.kit import firmware_files
     name = args.name or _prefix_from_model(args.model)
-    check_prefix(name)
+    try:
+        check_prefix(name)
+    except NamingError as exc:
+        if args.name:
+            raise
+        raise UsageError(f"the C prefix {name!r} made from the model's name cannot be used "
+                         f"({exc}); give one with --name") from None
     endeffectors = args.endeffector or None
     if os.path.isdir(args.directory) and os.listdir(args.directory) and not args.force:
         raise UsageError(f"{args.directory} exists and is not empty; pass --force to overwrite "
@@ -155,7 +161,13 @@ def _init(args):
     robot = load_robot(args.model, args.model_args)
     files = firmware_files(robot, name, args.model, args.target, args.real, endeffectors,
                            args.model_args, args.directory)
-    changed = write_files(files, args.directory)
+    # the kinematics in their own write: its tripgen.json lists them, so files of an earlier
+    # generation (another --name) go, and a firmware build compiles every .c there
+    kinematics = {k[len("kinematics/"):]: v for k, v in files.items()
+                  if k.startswith("kinematics/")}
+    changed = write_files(kinematics, os.path.join(args.directory, "kinematics"))
+    changed += write_files({k: v for k, v in files.items() if not k.startswith("kinematics/")},
+                           args.directory)
     print(f"tripgen: {args.directory}: firmware project for {args.target} ({len(changed)} of "
           f"{len(files)} files written); build and run it with\n"
           f"  cmake -S {args.directory} -B {args.directory}/build && "
@@ -165,6 +177,12 @@ def _init(args):
 
 def _budget(args):
     from .firmware import budget
+    for option, path in (("--markdown", args.markdown), ("--json", args.json)):
+        folder = os.path.dirname(os.path.abspath(path)) if path else None
+        if folder and not os.path.isdir(folder):
+            raise UsageError(f"{option} {path}: the folder {folder} does not exist")
+    if args.build and os.path.exists(args.build) and not os.path.isdir(args.build):
+        raise UsageError(f"--build {args.build} is a file, not a folder")
     robot = None
     if args.model:
         from .validate.build import read_manifest
@@ -191,7 +209,7 @@ def _prefix_from_model(model):
         if stem.lower().endswith(suffix):
             stem = stem[:-len(suffix)]
             break
-    name = re.sub(r"[^a-z0-9_]", "_", stem.lower()).strip("_") or "robot"
+    name = re.sub(r"[^a-z0-9]+", "_", stem.lower()).strip("_") or "robot"
     return name if name[0].isalpha() else f"robot_{name}"
 
 

@@ -262,9 +262,9 @@ int excavator_jacobian_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_
     return excavator_rt_jacobian(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, 0, jac);
 }
 
-const int excavator_coordinates_link_2[EXCAVATOR_LINK_2_NC] = { 0, 1 };
+const int excavator_coordinates_link_2[EXCAVATOR_NQ_LINK_2] = { 0, 1 };
 
-int excavator_jacobian_compact_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_LINK_2_NC])
+int excavator_jacobian_compact_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_NQ_LINK_2])
 {
     return excavator_rt_jacobian_compact(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, jac);
 }

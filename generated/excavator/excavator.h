@@ -126,12 +126,11 @@ int excavator_geometric_group_2_virtual_to_actuated(const excavator_real_t v[1],
 /* End effector link_2 (frame link_2). */
 int excavator_fk_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t pose[16]);
 int excavator_jacobian_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_NQ]);
-/* The EXCAVATOR_LINK_2_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x EXCAVATOR_LINK_2_NC column-major with only their columns, in that order. */
-#define EXCAVATOR_LINK_2_NC 2
-extern const int excavator_coordinates_link_2[EXCAVATOR_LINK_2_NC];
+/* The EXCAVATOR_NQ_LINK_2 coordinates that move it, as indices into q, and its Jacobian
+ * 6 x EXCAVATOR_NQ_LINK_2 column-major with only their columns, in that order. */
+extern const int excavator_coordinates_link_2[EXCAVATOR_NQ_LINK_2];
 int excavator_jacobian_compact_link_2(const excavator_real_t q[EXCAVATOR_NQ],
-    excavator_real_t jac[6 * EXCAVATOR_LINK_2_NC]);
+    excavator_real_t jac[6 * EXCAVATOR_NQ_LINK_2]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int excavator_ik_link_2(const excavator_real_t target[16], const excavator_real_t q_seed[EXCAVATOR_NQ],

@@ -438,9 +438,9 @@ int excavator_closure_jacobian_link_2(const excavator_closure_real_t q[EXCAVATOR
     return excavator_closure_rt_jacobian(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, 0, jac);
 }
 
-const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_LINK_2_NC] = { 0, 1 };
+const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_NQ_LINK_2] = { 0, 1 };
 
-int excavator_closure_jacobian_compact_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_LINK_2_NC])
+int excavator_closure_jacobian_compact_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ_LINK_2])
 {
     return excavator_closure_rt_jacobian_compact(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, jac);
 }

@@ -149,12 +149,11 @@ int excavator_closure_track_init(excavator_closure_track_t *track, const excavat
 /* End effector link_2 (frame link_2). */
 int excavator_closure_fk_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t pose[16]);
 int excavator_closure_jacobian_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ]);
-/* The EXCAVATOR_CLOSURE_LINK_2_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x EXCAVATOR_CLOSURE_LINK_2_NC column-major with only their columns, in that order. */
-#define EXCAVATOR_CLOSURE_LINK_2_NC 2
-extern const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_LINK_2_NC];
+/* The EXCAVATOR_CLOSURE_NQ_LINK_2 coordinates that move it, as indices into q, and its Jacobian
+ * 6 x EXCAVATOR_CLOSURE_NQ_LINK_2 column-major with only their columns, in that order. */
+extern const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_NQ_LINK_2];
 int excavator_closure_jacobian_compact_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ],
-    excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_LINK_2_NC]);
+    excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ_LINK_2]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int excavator_closure_ik_link_2(const excavator_closure_real_t target[16], const excavator_closure_real_t q_seed[EXCAVATOR_CLOSURE_NQ],

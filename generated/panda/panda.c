@@ -207,9 +207,9 @@ int panda_jacobian_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t j
     return panda_rt_jacobian(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, 0, jac);
 }
 
-const int panda_coordinates_panda_hand_tcp[PANDA_PANDA_HAND_TCP_NC] = { 0, 1, 2, 3, 4, 5, 6 };
+const int panda_coordinates_panda_hand_tcp[PANDA_NQ_PANDA_HAND_TCP] = { 0, 1, 2, 3, 4, 5, 6 };
 
-int panda_jacobian_compact_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_PANDA_HAND_TCP_NC])
+int panda_jacobian_compact_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_NQ_PANDA_HAND_TCP])
 {
     return panda_rt_jacobian_compact(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, jac);
 }

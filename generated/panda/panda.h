@@ -108,12 +108,11 @@ int panda_virtual_to_actuated(const panda_real_t v[PANDA_NV], const panda_real_t
 /* End effector panda_hand_tcp (frame panda_hand_tcp). */
 int panda_fk_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t pose[16]);
 int panda_jacobian_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_NQ]);
-/* The PANDA_PANDA_HAND_TCP_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x PANDA_PANDA_HAND_TCP_NC column-major with only their columns, in that order. */
-#define PANDA_PANDA_HAND_TCP_NC 7
-extern const int panda_coordinates_panda_hand_tcp[PANDA_PANDA_HAND_TCP_NC];
+/* The PANDA_NQ_PANDA_HAND_TCP coordinates that move it, as indices into q, and its Jacobian
+ * 6 x PANDA_NQ_PANDA_HAND_TCP column-major with only their columns, in that order. */
+extern const int panda_coordinates_panda_hand_tcp[PANDA_NQ_PANDA_HAND_TCP];
 int panda_jacobian_compact_panda_hand_tcp(const panda_real_t q[PANDA_NQ],
-    panda_real_t jac[6 * PANDA_PANDA_HAND_TCP_NC]);
+    panda_real_t jac[6 * PANDA_NQ_PANDA_HAND_TCP]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int panda_ik_panda_hand_tcp(const panda_real_t target[16], const panda_real_t q_seed[PANDA_NQ],

@@ -207,9 +207,9 @@ int pandaf_jacobian_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real
     return pandaf_rt_jacobian(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, 0, jac);
 }
 
-const int pandaf_coordinates_panda_hand_tcp[PANDAF_PANDA_HAND_TCP_NC] = { 0, 1, 2, 3, 4, 5, 6 };
+const int pandaf_coordinates_panda_hand_tcp[PANDAF_NQ_PANDA_HAND_TCP] = { 0, 1, 2, 3, 4, 5, 6 };
 
-int pandaf_jacobian_compact_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_PANDA_HAND_TCP_NC])
+int pandaf_jacobian_compact_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_NQ_PANDA_HAND_TCP])
 {
     return pandaf_rt_jacobian_compact(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, jac);
 }

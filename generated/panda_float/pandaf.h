@@ -108,12 +108,11 @@ int pandaf_virtual_to_actuated(const pandaf_real_t v[PANDAF_NV], const pandaf_re
 /* End effector panda_hand_tcp (frame panda_hand_tcp). */
 int pandaf_fk_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t pose[16]);
 int pandaf_jacobian_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_NQ]);
-/* The PANDAF_PANDA_HAND_TCP_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x PANDAF_PANDA_HAND_TCP_NC column-major with only their columns, in that order. */
-#define PANDAF_PANDA_HAND_TCP_NC 7
-extern const int pandaf_coordinates_panda_hand_tcp[PANDAF_PANDA_HAND_TCP_NC];
+/* The PANDAF_NQ_PANDA_HAND_TCP coordinates that move it, as indices into q, and its Jacobian
+ * 6 x PANDAF_NQ_PANDA_HAND_TCP column-major with only their columns, in that order. */
+extern const int pandaf_coordinates_panda_hand_tcp[PANDAF_NQ_PANDA_HAND_TCP];
 int pandaf_jacobian_compact_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ],
-    pandaf_real_t jac[6 * PANDAF_PANDA_HAND_TCP_NC]);
+    pandaf_real_t jac[6 * PANDAF_NQ_PANDA_HAND_TCP]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int pandaf_ik_panda_hand_tcp(const pandaf_real_t target[16], const pandaf_real_t q_seed[PANDAF_NQ],

@@ -554,9 +554,9 @@ int triped_jacobian_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], tripe
     return triped_rt_jacobian(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, 0, jac);
 }
 
-const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_LEG_0_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_NQ_LEG_0_A_LL_JOINT_FCS] = { 0, 1, 2 };
 
-int triped_jacobian_compact_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_0_A_LL_JOINT_FCS_NC])
+int triped_jacobian_compact_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ_LEG_0_A_LL_JOINT_FCS])
 {
     return triped_rt_jacobian_compact(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, jac);
 }
@@ -655,9 +655,9 @@ int triped_jacobian_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], tripe
     return triped_rt_jacobian(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, 0, jac);
 }
 
-const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_LEG_1_A_LL_JOINT_FCS_NC] = { 3, 4, 5 };
+const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_NQ_LEG_1_A_LL_JOINT_FCS] = { 3, 4, 5 };
 
-int triped_jacobian_compact_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_1_A_LL_JOINT_FCS_NC])
+int triped_jacobian_compact_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ_LEG_1_A_LL_JOINT_FCS])
 {
     return triped_rt_jacobian_compact(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, jac);
 }
@@ -756,9 +756,9 @@ int triped_jacobian_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], tripe
     return triped_rt_jacobian(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, 0, jac);
 }
 
-const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_LEG_2_A_LL_JOINT_FCS_NC] = { 6, 7, 8 };
+const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_NQ_LEG_2_A_LL_JOINT_FCS] = { 6, 7, 8 };
 
-int triped_jacobian_compact_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_LEG_2_A_LL_JOINT_FCS_NC])
+int triped_jacobian_compact_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ_LEG_2_A_LL_JOINT_FCS])
 {
     return triped_rt_jacobian_compact(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, jac);
 }

@@ -160,12 +160,11 @@ int triped_track_init(triped_track_t *track, const triped_real_t q[TRIPED_NQ]);
 /* End effector leg_0_A_LL_Joint_FCS (frame leg_0_A_LL_Joint_FCS). */
 int triped_fk_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
-/* The TRIPED_LEG_0_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x TRIPED_LEG_0_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
-#define TRIPED_LEG_0_A_LL_JOINT_FCS_NC 3
-extern const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_LEG_0_A_LL_JOINT_FCS_NC];
+/* The TRIPED_NQ_LEG_0_A_LL_JOINT_FCS coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_NQ_LEG_0_A_LL_JOINT_FCS column-major with only their columns, in that order. */
+extern const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_NQ_LEG_0_A_LL_JOINT_FCS];
 int triped_jacobian_compact_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
-    triped_real_t jac[6 * TRIPED_LEG_0_A_LL_JOINT_FCS_NC]);
+    triped_real_t jac[6 * TRIPED_NQ_LEG_0_A_LL_JOINT_FCS]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_0_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],
@@ -185,12 +184,11 @@ int triped_track_ik_leg_0_a_ll_joint_fcs(triped_track_t *track, const triped_rea
 /* End effector leg_1_A_LL_Joint_FCS (frame leg_1_A_LL_Joint_FCS). */
 int triped_fk_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
-/* The TRIPED_LEG_1_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x TRIPED_LEG_1_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
-#define TRIPED_LEG_1_A_LL_JOINT_FCS_NC 3
-extern const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_LEG_1_A_LL_JOINT_FCS_NC];
+/* The TRIPED_NQ_LEG_1_A_LL_JOINT_FCS coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_NQ_LEG_1_A_LL_JOINT_FCS column-major with only their columns, in that order. */
+extern const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_NQ_LEG_1_A_LL_JOINT_FCS];
 int triped_jacobian_compact_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
-    triped_real_t jac[6 * TRIPED_LEG_1_A_LL_JOINT_FCS_NC]);
+    triped_real_t jac[6 * TRIPED_NQ_LEG_1_A_LL_JOINT_FCS]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_1_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],
@@ -210,12 +208,11 @@ int triped_track_ik_leg_1_a_ll_joint_fcs(triped_track_t *track, const triped_rea
 /* End effector leg_2_A_LL_Joint_FCS (frame leg_2_A_LL_Joint_FCS). */
 int triped_fk_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16]);
 int triped_jacobian_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ]);
-/* The TRIPED_LEG_2_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x TRIPED_LEG_2_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
-#define TRIPED_LEG_2_A_LL_JOINT_FCS_NC 3
-extern const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_LEG_2_A_LL_JOINT_FCS_NC];
+/* The TRIPED_NQ_LEG_2_A_LL_JOINT_FCS coordinates that move it, as indices into q, and its Jacobian
+ * 6 x TRIPED_NQ_LEG_2_A_LL_JOINT_FCS column-major with only their columns, in that order. */
+extern const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_NQ_LEG_2_A_LL_JOINT_FCS];
 int triped_jacobian_compact_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ],
-    triped_real_t jac[6 * TRIPED_LEG_2_A_LL_JOINT_FCS_NC]);
+    triped_real_t jac[6 * TRIPED_NQ_LEG_2_A_LL_JOINT_FCS]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int triped_ik_leg_2_a_ll_joint_fcs(const triped_real_t target[16], const triped_real_t q_seed[TRIPED_NQ],

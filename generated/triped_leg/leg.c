@@ -352,9 +352,9 @@ int leg_jacobian_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * L
     return leg_rt_jacobian(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, 0, jac);
 }
 
-const int leg_coordinates_a_ll_joint_fcs[LEG_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+const int leg_coordinates_a_ll_joint_fcs[LEG_NQ_A_LL_JOINT_FCS] = { 0, 1, 2 };
 
-int leg_jacobian_compact_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_A_LL_JOINT_FCS_NC])
+int leg_jacobian_compact_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_NQ_A_LL_JOINT_FCS])
 {
     return leg_rt_jacobian_compact(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, jac);
 }

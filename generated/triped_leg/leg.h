@@ -140,12 +140,11 @@ int leg_track_init(leg_track_t *track, const leg_real_t q[LEG_NQ]);
 /* End effector A_LL_Joint_FCS (frame A_LL_Joint_FCS). */
 int leg_fk_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t pose[16]);
 int leg_jacobian_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_NQ]);
-/* The LEG_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x LEG_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
-#define LEG_A_LL_JOINT_FCS_NC 3
-extern const int leg_coordinates_a_ll_joint_fcs[LEG_A_LL_JOINT_FCS_NC];
+/* The LEG_NQ_A_LL_JOINT_FCS coordinates that move it, as indices into q, and its Jacobian
+ * 6 x LEG_NQ_A_LL_JOINT_FCS column-major with only their columns, in that order. */
+extern const int leg_coordinates_a_ll_joint_fcs[LEG_NQ_A_LL_JOINT_FCS];
 int leg_jacobian_compact_a_ll_joint_fcs(const leg_real_t q[LEG_NQ],
-    leg_real_t jac[6 * LEG_A_LL_JOINT_FCS_NC]);
+    leg_real_t jac[6 * LEG_NQ_A_LL_JOINT_FCS]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int leg_ik_a_ll_joint_fcs(const leg_real_t target[16], const leg_real_t q_seed[LEG_NQ],

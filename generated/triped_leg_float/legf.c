@@ -352,9 +352,9 @@ int legf_jacobian_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6
     return legf_rt_jacobian(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, 0, jac);
 }
 
-const int legf_coordinates_a_ll_joint_fcs[LEGF_A_LL_JOINT_FCS_NC] = { 0, 1, 2 };
+const int legf_coordinates_a_ll_joint_fcs[LEGF_NQ_A_LL_JOINT_FCS] = { 0, 1, 2 };
 
-int legf_jacobian_compact_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_A_LL_JOINT_FCS_NC])
+int legf_jacobian_compact_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_NQ_A_LL_JOINT_FCS])
 {
     return legf_rt_jacobian_compact(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, jac);
 }

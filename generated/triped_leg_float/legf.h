@@ -140,12 +140,11 @@ int legf_track_init(legf_track_t *track, const legf_real_t q[LEGF_NQ]);
 /* End effector A_LL_Joint_FCS (frame A_LL_Joint_FCS). */
 int legf_fk_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t pose[16]);
 int legf_jacobian_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_NQ]);
-/* The LEGF_A_LL_JOINT_FCS_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x LEGF_A_LL_JOINT_FCS_NC column-major with only their columns, in that order. */
-#define LEGF_A_LL_JOINT_FCS_NC 3
-extern const int legf_coordinates_a_ll_joint_fcs[LEGF_A_LL_JOINT_FCS_NC];
+/* The LEGF_NQ_A_LL_JOINT_FCS coordinates that move it, as indices into q, and its Jacobian
+ * 6 x LEGF_NQ_A_LL_JOINT_FCS column-major with only their columns, in that order. */
+extern const int legf_coordinates_a_ll_joint_fcs[LEGF_NQ_A_LL_JOINT_FCS];
 int legf_jacobian_compact_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ],
-    legf_real_t jac[6 * LEGF_A_LL_JOINT_FCS_NC]);
+    legf_real_t jac[6 * LEGF_NQ_A_LL_JOINT_FCS]);
 /* options NULL: defaults, position only (fewer than 6 coordinates move it); result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int legf_ik_a_ll_joint_fcs(const legf_real_t target[16], const legf_real_t q_seed[LEGF_NQ],

@@ -203,9 +203,9 @@ int ur5_jacobian_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_NQ])
     return ur5_rt_jacobian(&ur5_chain_tool0, ur5_k_jacobian_tool0, q, 0, jac);
 }
 
-const int ur5_coordinates_tool0[UR5_TOOL0_NC] = { 0, 1, 2, 3, 4, 5 };
+const int ur5_coordinates_tool0[UR5_NQ_TOOL0] = { 0, 1, 2, 3, 4, 5 };
 
-int ur5_jacobian_compact_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_TOOL0_NC])
+int ur5_jacobian_compact_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_NQ_TOOL0])
 {
     return ur5_rt_jacobian_compact(&ur5_chain_tool0, ur5_k_jacobian_tool0, q, jac);
 }

@@ -108,12 +108,11 @@ int ur5_virtual_to_actuated(const ur5_real_t v[UR5_NV], const ur5_real_t q_warm[
 /* End effector tool0 (frame tool0). */
 int ur5_fk_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t pose[16]);
 int ur5_jacobian_tool0(const ur5_real_t q[UR5_NQ], ur5_real_t jac[6 * UR5_NQ]);
-/* The UR5_TOOL0_NC coordinates that move it, as indices into q, and its Jacobian
- * 6 x UR5_TOOL0_NC column-major with only their columns, in that order. */
-#define UR5_TOOL0_NC 6
-extern const int ur5_coordinates_tool0[UR5_TOOL0_NC];
+/* The UR5_NQ_TOOL0 coordinates that move it, as indices into q, and its Jacobian
+ * 6 x UR5_NQ_TOOL0 column-major with only their columns, in that order. */
+extern const int ur5_coordinates_tool0[UR5_NQ_TOOL0];
 int ur5_jacobian_compact_tool0(const ur5_real_t q[UR5_NQ],
-    ur5_real_t jac[6 * UR5_TOOL0_NC]);
+    ur5_real_t jac[6 * UR5_NQ_TOOL0]);
 /* options NULL: defaults; result may be NULL.
  * The seed is clamped into the limits; q_out never leaves them. */
 int ur5_ik_tool0(const ur5_real_t target[16], const ur5_real_t q_seed[UR5_NQ],

@@ -203,9 +203,9 @@ int ur5f_jacobian_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_N
     return ur5f_rt_jacobian(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, 0, jac);
 }
 
-const int ur5f_coordinates_tool0[UR5F_TOOL0_NC] = { 0, 1, 2, 3, 4, 5 };
+const int ur5f_coordinates_tool0[UR5F_NQ_TOOL0] = { 0, 1, 2, 3, 4, 5 };
 
-int ur5f_jacobian_compact_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_TOOL0_NC])
+int ur5f_jacobian_compact_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_NQ_TOOL0])
 {
     return ur5f_rt_jacobian_compact(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, jac);
 }

@@ -35,8 +35,9 @@ unsigned long measure_stack_used(void)
 static unsigned long counter_start;
 static volatile unsigned long counter_wraps;
 
-/* SysTick counts 24 bits: a call longer than 2^24 ticks (an IK in software float) wraps it, so
- * each wrap is counted here (startup.c's vector table points at this handler) */
+/* SysTick counts 24 bits: a call longer than 2^24 ticks (about 670 million instructions on the
+ * mps2 boards under qemu -icount) wraps it, so each wrap is counted here (startup.c's vector
+ * table points at this handler) */
 void systick_handler(void)
 {
     ++counter_wraps;

@@ -1,6 +1,6 @@
 #include "semihost.h"
 
-#if defined(__arm__)
+#if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'   /* a Cortex-M, not ARM Linux */
 /* ARM semihosting: BKPT 0xAB with the operation in r0 and its argument in r1 */
 static long semihost_call(long operation, const void *argument)
 {

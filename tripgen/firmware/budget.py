@@ -84,6 +84,9 @@ def _measure(directory, target, spec, sources, build):
     if not calibration:
         raise BudgetError(f"{directory}: the budget image printed no calibration:\n{output}")
     ticks, instructions = map(int, calibration.groups())
+    if ticks == 0:
+        raise BudgetError(f"qemu {info.machine}: SysTick did not count during the calibration "
+                          f"loop; no instruction counts can be made there")
     per_tick = instructions / ticks
     measured = {m[0]: (int(m[1]), int(m[2]), int(m[3]))
                 for m in re.findall(rf"BUDGET {p} (\w+) (\d+) (\d+) (-?\d+)", output)}
@@ -101,7 +104,7 @@ def _measure(directory, target, spec, sources, build):
         rows.append({"target": target, "robot": p, "real": spec.real, "function": f"{p}_{name}",
                      "code": sizes[index] - sizes[-1], "stack": stack,
                      "instructions": round(ticks_call * per_tick), "status": status,
-                     "double": double})
+                     "double": double, "resolution": per_tick})
     return rows
 
 
@@ -180,13 +183,25 @@ def float_pulls_double(rows):
     return [r["function"] for r in rows if r["real"] == "float" and r["double"]]
 
 
+def resolution(rows):
+    """How finely instructions are counted: one SysTick tick (40 instructions on the mps2
+    boards, 62.5 on the micro:bit under qemu -icount shift=0)."""
+    per_target = {}
+    for row in rows:
+        per_target[row["target"]] = row["resolution"]
+    return "Instructions are counted in SysTick ticks of " + ", ".join(
+        f"{value:g} ({target})" for target, value in per_target.items()) + "."
+
+
 def summary(rows):
     pulled = float_pulls_double(rows)
     if not any(r["real"] == "float" for r in rows):
-        return "Double builds: the double-precision runtime is theirs to use."
-    if not pulled:
-        return "Float images pull in no double-precision runtime."
-    return f"**Float images pull in double-precision runtime: {', '.join(pulled)}.**"
+        text = "Double builds: the double-precision runtime is theirs to use."
+    elif not pulled:
+        text = "Float images pull in no double-precision runtime."
+    else:
+        text = f"**Float images pull in double-precision runtime: {', '.join(pulled)}.**"
+    return f"{text} {resolution(rows)}" if rows else text
 
 
 def to_json(rows):

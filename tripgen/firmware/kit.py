@@ -36,6 +36,8 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
         model_args=model_args).items()}
     spec, _ = build_spec(robot, name, endeffectors, real, model)
     first = spec.endeffectors[0]
+    # the README's commands run in the project: a model file named relative to it
+    from_project = reference_from(str(model), out_dir)
     context = {
         "target": info, "target_name": target, "real": real, "p": spec.prefix, "P": spec.macro,
         "first": first, "model_comment": " ".join(str(model).split()),
@@ -43,9 +45,9 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
         "reference_state": [emit.c_real(v, real) for v in _reference_state(robot, spec)],
         "budget_command": " ".join(["tripgen", "budget", "kinematics", "--target",
                                     target if info.cross else "m4f", "--model",
-                                    shlex.quote(str(model))]),
+                                    shlex.quote(from_project)]),
         "regenerate_command": " ".join(
-            ["tripgen", "generate", shlex.quote(str(model)), *map(shlex.quote, model_args),
+            ["tripgen", "generate", shlex.quote(from_project), *map(shlex.quote, model_args),
              "--name", spec.prefix, "--out", "kinematics", "--real", real,
              *[part for ee in spec.endeffectors for part in ("--endeffector",
                                                                shlex.quote(ee.name))]]),
