@@ -8,6 +8,7 @@ traceback.
 import argparse
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -202,7 +203,6 @@ def _budget(args):
 def _prefix_from_model(model):
     """A C prefix from the model's name: its file stem or attribute, lower case, other characters
     as ``_`` (``UR5e-arm.urdf`` → ``ur5e_arm``)."""
-    import re
     stem = model.rpartition(":")[2] if ":" in model and not model.lower().endswith(
         MODEL_SUFFIXES) else os.path.basename(model)
     for suffix in MODEL_SUFFIXES:
