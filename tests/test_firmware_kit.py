@@ -100,9 +100,10 @@ def test_init_again_with_force_replaces_the_kinematics_and_keeps_flags(tmp_path)
     assert result.returncode == 0, result.stderr
     left = sorted(p.name for p in (folder / "kinematics").iterdir())
     assert not [name for name in left if name.startswith("my_arm")], left
-    # the user's own flags do not replace the CPU's
+    # the user's own flags do not replace the CPU's (and -Wpedantic passes: no object pointer
+    # becomes a function pointer in the vector table)
     configure = subprocess.run(["cmake", "-S", str(folder), "-B", str(tmp_path / "b"),
-                                "-DCMAKE_C_FLAGS=-Wpedantic -Wno-pedantic"],
+                                "-DCMAKE_C_FLAGS=-Wpedantic"],
                                capture_output=True, text=True)
     assert configure.returncode == 0, configure.stderr
     built = subprocess.run(["cmake", "--build", str(tmp_path / "b")], capture_output=True,

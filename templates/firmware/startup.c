@@ -12,11 +12,20 @@ void fault_handler(void);
 void systick_handler(void);
 void _exit(int status);
 
+/* an entry is the initial stack pointer or a handler: a union, so that no object pointer is
+ * cast to a function pointer (which ISO C leaves undefined and -Wpedantic rejects) */
+union vector {
+    void (*handler)(void);
+    const void *stack;
+};
+
 __attribute__((section(".vectors"), used))
-static void (*const vectors[16])(void) = {
-    (void (*)(void))(&__stack_top), reset_handler, fault_handler, fault_handler, fault_handler,
-    fault_handler, fault_handler, 0, 0, 0, 0, fault_handler, fault_handler, 0, fault_handler,
-    systick_handler,
+static const union vector vectors[16] = {
+    {.stack = &__stack_top}, {.handler = reset_handler}, {.handler = fault_handler},
+    {.handler = fault_handler}, {.handler = fault_handler}, {.handler = fault_handler},
+    {.handler = fault_handler}, {.handler = 0}, {.handler = 0}, {.handler = 0}, {.handler = 0},
+    {.handler = fault_handler}, {.handler = fault_handler}, {.handler = 0},
+    {.handler = fault_handler}, {.handler = systick_handler},
 };
 
 void reset_handler(void)
