@@ -19,22 +19,6 @@ void harness_exit(int status)
     semihost_exit(status);
 }
 
-void harness_print_int(long value)
-{
-    char buffer[24];
-    int i = 23;
-    unsigned long magnitude = value < 0 ? (unsigned long)(-value) : (unsigned long)value;
-    buffer[i] = '\0';
-    do {
-        buffer[--i] = (char)('0' + (int)(magnitude % 10UL));
-        magnitude /= 10UL;
-    } while (magnitude != 0UL && i > 1);
-    if (value < 0) {
-        buffer[--i] = '-';
-    }
-    harness_print(buffer + i);
-}
-
 /* scientific notation with 6 significant digits, without printf */
 void harness_print_real(double value)
 {
@@ -73,7 +57,7 @@ void harness_print_real(double value)
         value = (value - digit) * 10.0;
     }
     harness_print("e");
-    harness_print_int(exponent);
+    semihost_print_int(exponent);
 }
 
 void harness_check(int ok, const char *what)
@@ -98,9 +82,9 @@ void harness_check_status(int status, int expected, const char *what)
     harness_print("FAIL ");
     harness_print(what);
     harness_print(": status ");
-    harness_print_int(status);
+    semihost_print_int(status);
     harness_print(", expected ");
-    harness_print_int(expected);
+    semihost_print_int(expected);
     harness_print("\n");
 }
 
@@ -153,9 +137,9 @@ void harness_check_close_f(const float *actual, const double *expected, int n, d
 
 int harness_finish(void)
 {
-    harness_print_int(passed);
+    semihost_print_int(passed);
     harness_print(" passed, ");
-    harness_print_int(failed);
+    semihost_print_int(failed);
     harness_print(" failed\n");
     return failed == 0 && passed > 0 ? 0 : 1;
 }

@@ -5,7 +5,6 @@
 #define TRIPGEN_HARNESS_H
 
 void harness_print(const char *text);
-void harness_print_int(long value);
 void harness_print_real(double value);
 
 /* record one check; 'what' names it when it fails */
