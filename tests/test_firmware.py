@@ -78,11 +78,11 @@ def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
 
 # each mutation reintroduces a bug of the kind the harness exists for; the harness must see it
 MUTATIONS = {
-    "false OK": ("ur5", "ur5_rt_ik.c", [("status = converged ? UR5_RT_OK : UR5_RT_ERR_NOT_CONVERGED;",
-                                         "status = UR5_RT_OK;")], 2),
+    "false OK": ("ur5", "ur5_rt_ik.c", [("        status = UR5_RT_ERR_NOT_CONVERGED;",
+                                         "        status = UR5_RT_OK;")], 2),
     "outside limits": ("triped_leg", "leg_rt_closure.c", [
         ("lo - LEG_RT_LIMIT_SLACK *", "lo - 1e300 *"), ("hi + LEG_RT_LIMIT_SLACK *", "hi + 1e300 *"),
-        ("        x[i] = x[i] < lo ? lo : hi;\n        clamped = 1;\n", "")], 3),
+        ("        x[i] = x[i] < lo ? lo : hi;\n        clamped = true;\n", "")], 3),
     "unexpected status": ("ur5", "ur5_rt_ik.c", [("? UR5_RT_OK : UR5_RT_ERR_NOT_RIGID;",
                                                   "? UR5_RT_OK : UR5_RT_ERR_OPTIONS;")], 4),
     "alias mismatch": ("ur5", "ur5_rt_ik.c", [

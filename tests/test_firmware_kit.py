@@ -2,6 +2,7 @@
 compiler's default (GNU) dialect and its image runs -- under qemu for the Cortex-M targets -- and
 exits 0 after FK and IK of the robot, for a model that tripgen does not ship."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -144,6 +145,15 @@ def test_budget_of_a_users_own_robot(tmp_path):
     refused = subprocess.run([TRIPGEN, "budget", str(out), "--target", "m0plus"],
                              capture_output=True, text=True)
     assert refused.returncode == 3 and "give the model with --model" in refused.stderr
+    # another robot's model (a link 1 mm longer) is no budget of this one: the folder is stale
+    other = tmp_path / "other.urdf"
+    text = open(CELL_ARM).read()
+    other.write_text(re.sub(r'xyz="([-\d.]+) ', lambda m: f'xyz="{float(m[1]) + 0.001} ', text,
+                            count=1))
+    assert other.read_text() != text
+    stale = subprocess.run([TRIPGEN, "budget", str(out), "--target", "m0plus", "--model",
+                            str(other)], capture_output=True, text=True)
+    assert stale.returncode == 1 and "the generated code is stale" in stale.stderr
     result = subprocess.run([TRIPGEN, "budget", str(out), "--target", "m0plus", "--model",
                              CELL_ARM, "--markdown", str(markdown), "--json", str(rows_json)],
                             capture_output=True, text=True, timeout=600)

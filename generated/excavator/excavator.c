@@ -4,6 +4,8 @@
  * Model hash 1e24902a50414f0c46c484e5a0d7787d088a315276d9ba8c3c8b799fa1706a11. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "excavator.h"
 #include "excavator_kernels.h"
@@ -33,7 +35,7 @@ const char *const excavator_virtual_names[EXCAVATOR_NV] = {
 void excavator_ik_options_default(excavator_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = EXCAVATOR_IK_DEFAULT_MAX_ITERATIONS;
@@ -51,12 +53,12 @@ void excavator_ik_options_default(excavator_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void excavator_settings(const excavator_ik_options_t *options, int position_only,
+static void excavator_settings(const excavator_ik_options_t *options, bool position_only,
                              excavator_rt_ik_settings_t *s)
 {
     excavator_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         excavator_ik_options_default(&o);
@@ -79,7 +81,7 @@ static void excavator_settings(const excavator_ik_options_t *options, int positi
 
 static void excavator_report(const excavator_rt_ik_report_t *r, excavator_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -92,7 +94,7 @@ static void excavator_report(const excavator_rt_ik_report_t *r, excavator_ik_res
 int excavator_check_limits(const excavator_real_t q[EXCAVATOR_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return EXCAVATOR_ERR_NULL;
     }
     if (!excavator_rt_all_finite(q, EXCAVATOR_NQ)) {
@@ -122,10 +124,10 @@ int excavator_geometric_group_1_actuated_to_virtual(const excavator_real_t a[1],
                                               excavator_real_t v_out[1])
 {
     excavator_real_t a_in[1];   /* v_out may alias a */
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(a, 1) || (v_warm != 0 && !excavator_rt_all_finite(v_warm, 1))) {
+    if (!excavator_rt_all_finite(a, 1) || ((v_warm != NULL) && !excavator_rt_all_finite(v_warm, 1))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     (void)v_warm;
@@ -138,10 +140,10 @@ int excavator_geometric_group_1_virtual_to_actuated(const excavator_real_t v[1],
                                               excavator_real_t a_out[1])
 {
     excavator_real_t v_in[1];   /* a_out may alias v */
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(v, 1) || (a_warm != 0 && !excavator_rt_all_finite(a_warm, 1))) {
+    if (!excavator_rt_all_finite(v, 1) || ((a_warm != NULL) && !excavator_rt_all_finite(a_warm, 1))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     (void)a_warm;
@@ -156,10 +158,10 @@ int excavator_geometric_group_2_actuated_to_virtual(const excavator_real_t a[1],
                                               excavator_real_t v_out[1])
 {
     excavator_real_t a_in[1];   /* v_out may alias a */
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(a, 1) || (v_warm != 0 && !excavator_rt_all_finite(v_warm, 1))) {
+    if (!excavator_rt_all_finite(a, 1) || ((v_warm != NULL) && !excavator_rt_all_finite(v_warm, 1))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     (void)v_warm;
@@ -172,10 +174,10 @@ int excavator_geometric_group_2_virtual_to_actuated(const excavator_real_t v[1],
                                               excavator_real_t a_out[1])
 {
     excavator_real_t v_in[1];   /* a_out may alias v */
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(v, 1) || (a_warm != 0 && !excavator_rt_all_finite(a_warm, 1))) {
+    if (!excavator_rt_all_finite(v, 1) || ((a_warm != NULL) && !excavator_rt_all_finite(a_warm, 1))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     (void)a_warm;
@@ -193,10 +195,10 @@ int excavator_actuated_to_virtual(const excavator_real_t q[EXCAVATOR_NQ], const 
     excavator_real_t vc[1], q_in[EXCAVATOR_NQ];
     const excavator_real_t *arg[2];
     excavator_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(q, EXCAVATOR_NQ) || (v_warm != 0 && !excavator_rt_all_finite(v_warm, EXCAVATOR_NV))) {
+    if (!excavator_rt_all_finite(q, EXCAVATOR_NQ) || ((v_warm != NULL) && !excavator_rt_all_finite(v_warm, EXCAVATOR_NV))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     vc[0] = 0.0;
@@ -213,10 +215,10 @@ int excavator_virtual_to_actuated(const excavator_real_t v[EXCAVATOR_NV], const 
                                 excavator_real_t q_out[EXCAVATOR_NQ])
 {
     excavator_real_t v_in[EXCAVATOR_NV], q_local[EXCAVATOR_NQ];   /* q_out may alias v or q_warm */
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return EXCAVATOR_ERR_NULL;
     }
-    if (!excavator_rt_all_finite(v, EXCAVATOR_NV) || (q_warm != 0 && !excavator_rt_all_finite(q_warm, EXCAVATOR_NQ))) {
+    if (!excavator_rt_all_finite(v, EXCAVATOR_NV) || ((q_warm != NULL) && !excavator_rt_all_finite(q_warm, EXCAVATOR_NQ))) {
         return EXCAVATOR_ERR_NONFINITE;
     }
     excavator_rt_copy(v, v_in, EXCAVATOR_NV);
@@ -228,11 +230,11 @@ int excavator_virtual_to_actuated(const excavator_real_t v[EXCAVATOR_NV], const 
     return EXCAVATOR_OK;
 }
 
-/* 1 if every mapping has a value at q: a non-finite result there is an overflow */
-static int excavator_mappings_defined(const excavator_real_t *q)
+/* true if every mapping has a value at q: a non-finite result there is an overflow */
+static bool excavator_mappings_defined(const excavator_real_t *q)
 {
     excavator_real_t v[EXCAVATOR_NV];
-    return excavator_actuated_to_virtual(q, 0, v) == EXCAVATOR_OK;
+    return excavator_actuated_to_virtual(q, NULL, v) == EXCAVATOR_OK;
 }
 
 /* ---- end effector link_2 -------------------------------------------------- */
@@ -241,25 +243,25 @@ static const int excavator_index_link_2[2] = { 0, 1 };
 
 
 static const excavator_rt_chain_t excavator_chain_link_2 = {
-    2, EXCAVATOR_NQ, excavator_index_link_2, 1, 1,
+    2, EXCAVATOR_NQ, excavator_index_link_2, true, true,
     excavator_actuated_lower, excavator_actuated_upper,
-    0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, NULL, NULL, NULL, NULL, NULL,
     excavator_mappings_defined,
-    0, 0
+    NULL, NULL
 };
 
 static const excavator_rt_ik_kernels_t excavator_ik_kernels_link_2 = {
-    excavator_k_jacobian_link_2, 0
+    excavator_k_jacobian_link_2, NULL
 };
 
 int excavator_fk_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t pose[16])
 {
-    return excavator_rt_fk(&excavator_chain_link_2, excavator_k_fk_link_2, q, 0, pose);
+    return excavator_rt_fk(&excavator_chain_link_2, excavator_k_fk_link_2, q, NULL, pose);
 }
 
 int excavator_jacobian_link_2(const excavator_real_t q[EXCAVATOR_NQ], excavator_real_t jac[6 * EXCAVATOR_NQ])
 {
-    return excavator_rt_jacobian(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, 0, jac);
+    return excavator_rt_jacobian(&excavator_chain_link_2, excavator_k_jacobian_link_2, q, NULL, jac);
 }
 
 const int excavator_coordinates_link_2[EXCAVATOR_NQ_LINK_2] = { 0, 1 };
@@ -273,7 +275,7 @@ int excavator_ik_step_link_2(const excavator_real_t q[EXCAVATOR_NQ], const excav
     const excavator_ik_options_t *options, excavator_real_t q_next[EXCAVATOR_NQ], excavator_real_t residuals[3])
 {
     excavator_rt_ik_settings_t s;
-    excavator_settings(options, 1, &s);
+    excavator_settings(options, true, &s);
     return excavator_rt_ik_step(&excavator_chain_link_2, &excavator_ik_kernels_link_2, q, target, &s, q_next, residuals);
 }
 
@@ -282,8 +284,8 @@ int excavator_ik_link_2(const excavator_real_t target[16], const excavator_real_
 {
     excavator_rt_ik_settings_t s;
     excavator_rt_ik_report_t r;
-    excavator_settings(options, 1, &s);
-    (void)excavator_rt_ik(&excavator_chain_link_2, &excavator_ik_kernels_link_2, target, q_seed, &s, 0, q_out, &r);
+    excavator_settings(options, true, &s);
+    (void)excavator_rt_ik(&excavator_chain_link_2, &excavator_ik_kernels_link_2, target, q_seed, &s, NULL, q_out, &r);
     excavator_report(&r, result);
     return r.status;
 }

@@ -38,15 +38,17 @@ static const unsigned long excavator_rt_two_over_pi[8] = {
 static unsigned long long excavator_rt_window(int s)
 {
     unsigned long long hi;
-    int j, o;
+    int j, o, back = 1 - s, rest;
     if (s < 1) {
         hi = ((unsigned long long)excavator_rt_two_over_pi[0] << 32) | excavator_rt_two_over_pi[1];
-        return 1 - s >= 64 ? 0ULL : hi >> (1 - s);
+        return (back >= 64) ? 0ULL : (hi >> (unsigned int)back);
     }
     j = (s - 1) / 32;
     o = (s - 1) % 32;
+    rest = 32 - o;
     hi = ((unsigned long long)excavator_rt_two_over_pi[j] << 32) | excavator_rt_two_over_pi[j + 1];
-    return o == 0 ? hi : (hi << o) | (excavator_rt_two_over_pi[j + 2] >> (32 - o));
+    return (o == 0) ? hi
+                    : ((hi << (unsigned int)o) | (excavator_rt_two_over_pi[j + 2] >> (unsigned int)rest));
 }
 
 /* x = k pi/2 + r with |r| <= pi/4 for large |x|: r, and k in *quadrant; x finite */
@@ -58,6 +60,7 @@ EXCAVATOR_RT_COLD float excavator_rt_reduce_large(float x, int *quadrant)
     } bits;
     unsigned long long product, fraction;
     unsigned long mantissa;
+    unsigned int biased;
     int exponent, q;
     float r;
     /* |x| = mantissa 2^exponent; x 2/pi mod 4 = mantissa (bits from exponent - 1) 2^-62,
@@ -67,7 +70,8 @@ EXCAVATOR_RT_COLD float excavator_rt_reduce_large(float x, int *quadrant)
         *quadrant = 0;
         return x - x;
     }
-    exponent = (int)((bits.u >> 23) & 0xFFu) - 150;
+    biased = (bits.u >> 23) & 0xFFu;
+    exponent = (int)biased - 150;
     mantissa = (bits.u & 0x7FFFFFu) | 0x800000u;
     product = (unsigned long long)mantissa * excavator_rt_window(exponent - 1);
     q = (int)(product >> 62);
@@ -90,12 +94,15 @@ EXCAVATOR_RT_COLD float excavator_rt_reduce_large(float x, int *quadrant)
 /* x = k pi/2 + r with |r| <= pi/4: r, and k (its low two bits: k mod 4) in *quadrant */
 EXCAVATOR_RT_HOT float excavator_rt_reduce(float x, int *quadrant)
 {
-    float k;
-    if (!(x <= EXCAVATOR_RT_TRIG_LIMIT && x >= -EXCAVATOR_RT_TRIG_LIMIT)) {
+    float k, shifted;
+    int whole;
+    if (!((x <= EXCAVATOR_RT_TRIG_LIMIT) && (x >= -EXCAVATOR_RT_TRIG_LIMIT))) {
         return excavator_rt_reduce_large(x, quadrant);
     }
-    k = (float)(int)(x * 0.636619772f + (x >= 0.0f ? 0.5f : -0.5f));
-    *quadrant = (int)k;
+    shifted = x * 0.636619772f + ((x >= 0.0f) ? 0.5f : -0.5f);
+    whole = (int)shifted;   /* rounded half away from zero */
+    k = (float)whole;
+    *quadrant = whole;
     return ((x - k * 1.5703125f) - k * 4.837512969970703e-4f) - k * 7.549790126404332e-8f;
 }
 
@@ -112,13 +119,14 @@ EXCAVATOR_RT_HOT float excavator_rt_cos_poly(float r2)
 }
 
 /* sin(x + shift pi/2): sin or cos of the reduced r by the quadrant k + shift */
-static float excavator_rt_trig(float x, int shift)
+static float excavator_rt_trig(float x, unsigned int shift)
 {
     int quadrant;
     float r = excavator_rt_reduce(x, &quadrant), r2 = r * r, y;
-    quadrant += shift;   /* its low two bits are the quadrant mod 4 */
-    y = (quadrant & 1) ? excavator_rt_cos_poly(r2) : excavator_rt_sin_poly(r, r2);
-    return (quadrant & 2) ? -y : y;
+    /* the low two bits of k + shift (two's complement) are the quadrant mod 4 */
+    unsigned int turns = (unsigned int)quadrant + shift;
+    y = ((turns & 1u) != 0u) ? excavator_rt_cos_poly(r2) : excavator_rt_sin_poly(r, r2);
+    return ((turns & 2u) != 0u) ? -y : y;
 }
 
 /* sin and cos of one x, one reduction for both: the kernels' call where both are needed */
@@ -127,16 +135,16 @@ void excavator_rt_sincos(float x, float *s, float *c)
     int quadrant;
     float r = excavator_rt_reduce(x, &quadrant), r2 = r * r;
     float sin_r = excavator_rt_sin_poly(r, r2), cos_r = excavator_rt_cos_poly(r2);
-    switch (quadrant & 3) {
-    case 0:
+    switch ((unsigned int)quadrant & 3u) {
+    case 0u:
         *s = sin_r;
         *c = cos_r;
         break;
-    case 1:
+    case 1u:
         *s = cos_r;
         *c = -sin_r;
         break;
-    case 2:
+    case 2u:
         *s = -sin_r;
         *c = -cos_r;
         break;
@@ -153,7 +161,7 @@ void excavator_rt_sincos(float x, float *s, float *c)
 float excavator_rt_atan2(float y, float x)
 {
     float ay = y < 0.0f ? -y : y, ax = x < 0.0f ? -x : x, z, z2, a, base = 0.0f;
-    int swap;
+    bool swap;
     if (x != x || y != y) {
         return x + y;   /* NaN */
     }
@@ -166,7 +174,7 @@ float excavator_rt_atan2(float y, float x)
     if (ay == 0.0f && ax == 0.0f) {   /* the signed zeros: 0 or pi, with y's sign */
         return copysignf(signbit(x) ? 3.1415927f : 0.0f, y);
     }
-    swap = ay > ax;
+    swap = (ay > ax);
     z = swap ? ax / ay : ay / ax;
     if (z > 0.41421356f) {
         z = (z - 1.0f) / (z + 1.0f);
@@ -188,12 +196,12 @@ float excavator_rt_atan2(float y, float x)
 
 float excavator_rt_sin(float x)
 {
-    return excavator_rt_trig(x, 0);
+    return excavator_rt_trig(x, 0u);
 }
 
 float excavator_rt_cos(float x)
 {
-    return excavator_rt_trig(x, 1);
+    return excavator_rt_trig(x, 1u);
 }
 
 #else

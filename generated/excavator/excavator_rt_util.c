@@ -5,33 +5,33 @@
 
 #include "excavator_rt.h"
 
-void excavator_rt_call(excavator_rt_eval_t kernel, const excavator_rt_real_t **arg, excavator_rt_real_t **res)
+void excavator_rt_call(const excavator_rt_eval_t kernel, const excavator_rt_real_t **arg, excavator_rt_real_t **res)
 {
     int iw[EXCAVATOR_RT_MAX_IW > 0 ? EXCAVATOR_RT_MAX_IW : 1];
     excavator_rt_real_t w[EXCAVATOR_RT_MAX_W > 0 ? EXCAVATOR_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int excavator_rt_is_rigid(const excavator_rt_real_t t[16])
+bool excavator_rt_is_rigid(const excavator_rt_real_t t[16])
 {
     int i, j, k;
     excavator_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (excavator_rt_abs(t[4 * i + 3]) > EXCAVATOR_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (excavator_rt_abs(t[15] - EXCAVATOR_RT_R(1.0)) > EXCAVATOR_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? EXCAVATOR_RT_R(-1.0) : EXCAVATOR_RT_R(0.0);
+            dot = (i == j) ? EXCAVATOR_RT_R(-1.0) : EXCAVATOR_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(excavator_rt_abs(dot) <= EXCAVATOR_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int excavator_rt_is_rigid(const excavator_rt_real_t t[16])
 
 int excavator_rt_ik_check(excavator_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !excavator_rt_all_finite(o->weights, 6)) {
         return EXCAVATOR_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int excavator_rt_ik_check(excavator_rt_ik_settings_t *o)
             return EXCAVATOR_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > EXCAVATOR_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ excavator_rt_real_t excavator_rt_halton(int index, int dimension)
     excavator_rt_real_t f = EXCAVATOR_RT_R(1.0), r = EXCAVATOR_RT_R(0.0);
     while (index > 0) {
         f /= (excavator_rt_real_t)base;
-        r += f * (excavator_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (excavator_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that excavator_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int excavator_rt_factor(excavator_rt_real_t *a, int k)
+static inline bool excavator_rt_factor(excavator_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int excavator_rt_factor(excavator_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > EXCAVATOR_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > EXCAVATOR_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = EXCAVATOR_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int excavator_rt_factor(excavator_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void excavator_rt_substitute(const excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void excavator_rt_substitute(const excavator_rt_real_t *a, excavat
     }
 }
 
-int excavator_rt_cholesky_factor(excavator_rt_real_t *a, int k)
+bool excavator_rt_cholesky_factor(excavator_rt_real_t *a, int k)
 {
     return excavator_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void excavator_rt_cholesky_substitute(const excavator_rt_real_t *a, excavator_rt
     excavator_rt_substitute(a, b, k);
 }
 
-int excavator_rt_cholesky_solve(excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
+bool excavator_rt_cholesky_solve(excavator_rt_real_t *a, excavator_rt_real_t *b, int k)
 {
     if (!excavator_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     excavator_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

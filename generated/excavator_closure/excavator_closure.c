@@ -4,6 +4,8 @@
  * Model hash 0dba9d66d59a6f852e7c5aae4fc521cb42e7bc338ee6ae6c7836dada26bf6d56. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "excavator_closure.h"
 #include "excavator_closure_kernels.h"
@@ -37,7 +39,7 @@ static const excavator_closure_real_t excavator_closure_initial_q[EXCAVATOR_CLOS
 void excavator_closure_ik_options_default(excavator_closure_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = EXCAVATOR_CLOSURE_IK_DEFAULT_MAX_ITERATIONS;
@@ -55,12 +57,12 @@ void excavator_closure_ik_options_default(excavator_closure_ik_options_t *option
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void excavator_closure_settings(const excavator_closure_ik_options_t *options, int position_only,
+static void excavator_closure_settings(const excavator_closure_ik_options_t *options, bool position_only,
                              excavator_closure_rt_ik_settings_t *s)
 {
     excavator_closure_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         excavator_closure_ik_options_default(&o);
@@ -83,7 +85,7 @@ static void excavator_closure_settings(const excavator_closure_ik_options_t *opt
 
 static void excavator_closure_report(const excavator_closure_rt_ik_report_t *r, excavator_closure_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -96,7 +98,7 @@ static void excavator_closure_report(const excavator_closure_rt_ik_report_t *r, 
 int excavator_closure_check_limits(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
     if (!excavator_closure_rt_all_finite(q, EXCAVATOR_CLOSURE_NQ)) {
@@ -155,29 +157,29 @@ static const excavator_closure_rt_closure_t excavator_closure_closure_a_closure_
 int excavator_closure_closure_group_1_actuated_to_virtual(const excavator_closure_real_t a[1], const excavator_closure_real_t v_warm[1],
                                               excavator_closure_real_t v_out[1])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(a, 1) || (v_warm != 0 && !excavator_closure_rt_all_finite(v_warm, 1))) {
+    if (!excavator_closure_rt_all_finite(a, 1) || ((v_warm != NULL) && !excavator_closure_rt_all_finite(v_warm, 1))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
     return excavator_closure_rt_closure_solve(&excavator_closure_closure_v_closure_group_1, a,
-                                  v_warm != 0 ? v_warm : excavator_closure_initial_v_closure_group_1,
-                                  v_warm != 0 ? 0 : excavator_closure_initial_a_closure_group_1, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : excavator_closure_initial_v_closure_group_1,
+                                  (v_warm != NULL) ? NULL : excavator_closure_initial_a_closure_group_1, v_out, NULL, NULL);
 }
 
 int excavator_closure_closure_group_1_virtual_to_actuated(const excavator_closure_real_t v[1], const excavator_closure_real_t a_warm[1],
                                               excavator_closure_real_t a_out[1])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(v, 1) || (a_warm != 0 && !excavator_closure_rt_all_finite(a_warm, 1))) {
+    if (!excavator_closure_rt_all_finite(v, 1) || ((a_warm != NULL) && !excavator_closure_rt_all_finite(a_warm, 1))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
     return excavator_closure_rt_closure_solve(&excavator_closure_closure_a_closure_group_1, v,
-                                  a_warm != 0 ? a_warm : excavator_closure_initial_a_closure_group_1,
-                                  a_warm != 0 ? 0 : excavator_closure_initial_v_closure_group_1, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : excavator_closure_initial_a_closure_group_1,
+                                  (a_warm != NULL) ? NULL : excavator_closure_initial_v_closure_group_1, a_out, NULL, NULL);
 }
 
 /* ---- group closure group 2 (closure) ------------------------------------------ */
@@ -215,29 +217,29 @@ static const excavator_closure_rt_closure_t excavator_closure_closure_a_closure_
 int excavator_closure_closure_group_2_actuated_to_virtual(const excavator_closure_real_t a[1], const excavator_closure_real_t v_warm[1],
                                               excavator_closure_real_t v_out[1])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(a, 1) || (v_warm != 0 && !excavator_closure_rt_all_finite(v_warm, 1))) {
+    if (!excavator_closure_rt_all_finite(a, 1) || ((v_warm != NULL) && !excavator_closure_rt_all_finite(v_warm, 1))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
     return excavator_closure_rt_closure_solve(&excavator_closure_closure_v_closure_group_2, a,
-                                  v_warm != 0 ? v_warm : excavator_closure_initial_v_closure_group_2,
-                                  v_warm != 0 ? 0 : excavator_closure_initial_a_closure_group_2, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : excavator_closure_initial_v_closure_group_2,
+                                  (v_warm != NULL) ? NULL : excavator_closure_initial_a_closure_group_2, v_out, NULL, NULL);
 }
 
 int excavator_closure_closure_group_2_virtual_to_actuated(const excavator_closure_real_t v[1], const excavator_closure_real_t a_warm[1],
                                               excavator_closure_real_t a_out[1])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(v, 1) || (a_warm != 0 && !excavator_closure_rt_all_finite(a_warm, 1))) {
+    if (!excavator_closure_rt_all_finite(v, 1) || ((a_warm != NULL) && !excavator_closure_rt_all_finite(a_warm, 1))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
     return excavator_closure_rt_closure_solve(&excavator_closure_closure_a_closure_group_2, v,
-                                  a_warm != 0 ? a_warm : excavator_closure_initial_a_closure_group_2,
-                                  a_warm != 0 ? 0 : excavator_closure_initial_v_closure_group_2, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : excavator_closure_initial_a_closure_group_2,
+                                  (a_warm != NULL) ? NULL : excavator_closure_initial_v_closure_group_2, a_out, NULL, NULL);
 }
 
 /* ---- the robot's mappings ------------------------------------------------------------------ */
@@ -249,7 +251,7 @@ static const int excavator_closure_q_index_closure_group_2[1] = { 1 };
 static const int excavator_closure_v_index_closure_group_2[1] = { 1 };
 
 /* Each closure group of the robot for its share of q, from v_warm (else the generation state);
- * vc in the robot's closure order, and (where not 0) their assembly-mode signs and slopes. */
+ * vc in the robot's closure order, and (where not NULL) their assembly-mode signs and slopes. */
 static int excavator_closure_solve_groups(const excavator_closure_real_t *q, const excavator_closure_real_t *v_warm, excavator_closure_real_t *vc, excavator_closure_real_t *mode,
                                 excavator_closure_real_t *slope)
 {
@@ -259,24 +261,24 @@ static int excavator_closure_solve_groups(const excavator_closure_real_t *q, con
         a[i] = q[excavator_closure_q_index_closure_group_1[i]];
     }
     for (i = 0; i < 1; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[excavator_closure_v_index_closure_group_1[i]] : excavator_closure_initial_v_closure_group_1[i];
+        warm[i] = (v_warm != NULL) ? v_warm[excavator_closure_v_index_closure_group_1[i]] : excavator_closure_initial_v_closure_group_1[i];
     }
     if (excavator_closure_rt_closure_solve(&excavator_closure_closure_v_closure_group_1, a, warm,
-                               v_warm != 0 ? 0 : excavator_closure_initial_a_closure_group_1, vc + 0,
-                               mode != 0 ? mode + 0 : 0,
-                               slope != 0 ? slope + 0 : 0) != EXCAVATOR_CLOSURE_OK) {
+                               (v_warm != NULL) ? NULL : excavator_closure_initial_a_closure_group_1, vc,
+                               (mode != NULL) ? mode : NULL,
+                               (slope != NULL) ? slope : NULL) != EXCAVATOR_CLOSURE_OK) {
         return EXCAVATOR_CLOSURE_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 1; ++i) {
         a[i] = q[excavator_closure_q_index_closure_group_2[i]];
     }
     for (i = 0; i < 1; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[excavator_closure_v_index_closure_group_2[i]] : excavator_closure_initial_v_closure_group_2[i];
+        warm[i] = (v_warm != NULL) ? v_warm[excavator_closure_v_index_closure_group_2[i]] : excavator_closure_initial_v_closure_group_2[i];
     }
     if (excavator_closure_rt_closure_solve(&excavator_closure_closure_v_closure_group_2, a, warm,
-                               v_warm != 0 ? 0 : excavator_closure_initial_a_closure_group_2, vc + 1,
-                               mode != 0 ? mode + 1 : 0,
-                               slope != 0 ? slope + 1 : 0) != EXCAVATOR_CLOSURE_OK) {
+                               (v_warm != NULL) ? NULL : excavator_closure_initial_a_closure_group_2, vc + 1,
+                               (mode != NULL) ? mode + 1 : NULL,
+                               (slope != NULL) ? slope + 1 : NULL) != EXCAVATOR_CLOSURE_OK) {
         return EXCAVATOR_CLOSURE_ERR_NO_CLOSURE;
     }
     return EXCAVATOR_CLOSURE_OK;
@@ -288,13 +290,13 @@ int excavator_closure_actuated_to_virtual(const excavator_closure_real_t q[EXCAV
     excavator_closure_real_t vc[2], q_in[EXCAVATOR_CLOSURE_NQ];
     const excavator_closure_real_t *arg[2];
     excavator_closure_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(q, EXCAVATOR_CLOSURE_NQ) || (v_warm != 0 && !excavator_closure_rt_all_finite(v_warm, EXCAVATOR_CLOSURE_NV))) {
+    if (!excavator_closure_rt_all_finite(q, EXCAVATOR_CLOSURE_NQ) || ((v_warm != NULL) && !excavator_closure_rt_all_finite(v_warm, EXCAVATOR_CLOSURE_NV))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
-    if (excavator_closure_solve_groups(q, v_warm, vc, 0, 0) != EXCAVATOR_CLOSURE_OK) {
+    if (excavator_closure_solve_groups(q, v_warm, vc, NULL, NULL) != EXCAVATOR_CLOSURE_OK) {
         return EXCAVATOR_CLOSURE_ERR_NO_CLOSURE;
     }
     excavator_closure_rt_copy(q, q_in, EXCAVATOR_CLOSURE_NQ);   /* v_out may alias q */
@@ -312,10 +314,10 @@ int excavator_closure_virtual_to_actuated(const excavator_closure_real_t v[EXCAV
     excavator_closure_real_t v_in[EXCAVATOR_CLOSURE_NV], q_local[EXCAVATOR_CLOSURE_NQ];   /* q_out may alias v or q_warm */
     excavator_closure_real_t vg[EXCAVATOR_CLOSURE_RT_MAX_CLOSURE], warm[EXCAVATOR_CLOSURE_RT_MAX_CLOSURE], a[EXCAVATOR_CLOSURE_RT_MAX_CLOSURE];
     int i;
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
-    if (!excavator_closure_rt_all_finite(v, EXCAVATOR_CLOSURE_NV) || (q_warm != 0 && !excavator_closure_rt_all_finite(q_warm, EXCAVATOR_CLOSURE_NQ))) {
+    if (!excavator_closure_rt_all_finite(v, EXCAVATOR_CLOSURE_NV) || ((q_warm != NULL) && !excavator_closure_rt_all_finite(q_warm, EXCAVATOR_CLOSURE_NQ))) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
     excavator_closure_rt_copy(v, v_in, EXCAVATOR_CLOSURE_NV);
@@ -324,10 +326,10 @@ int excavator_closure_virtual_to_actuated(const excavator_closure_real_t v[EXCAV
         vg[i] = v_in[excavator_closure_v_index_closure_group_1[i]];
     }
     for (i = 0; i < 1; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[excavator_closure_q_index_closure_group_1[i]] : excavator_closure_initial_q[excavator_closure_q_index_closure_group_1[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[excavator_closure_q_index_closure_group_1[i]] : excavator_closure_initial_q[excavator_closure_q_index_closure_group_1[i]];
     }
     if (excavator_closure_rt_closure_solve(&excavator_closure_closure_a_closure_group_1, vg, warm,
-                               q_warm != 0 ? 0 : excavator_closure_initial_v_closure_group_1, a, 0, 0) != EXCAVATOR_CLOSURE_OK) {
+                               (q_warm != NULL) ? NULL : excavator_closure_initial_v_closure_group_1, a, NULL, NULL) != EXCAVATOR_CLOSURE_OK) {
         return EXCAVATOR_CLOSURE_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 1; ++i) {
@@ -337,10 +339,10 @@ int excavator_closure_virtual_to_actuated(const excavator_closure_real_t v[EXCAV
         vg[i] = v_in[excavator_closure_v_index_closure_group_2[i]];
     }
     for (i = 0; i < 1; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[excavator_closure_q_index_closure_group_2[i]] : excavator_closure_initial_q[excavator_closure_q_index_closure_group_2[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[excavator_closure_q_index_closure_group_2[i]] : excavator_closure_initial_q[excavator_closure_q_index_closure_group_2[i]];
     }
     if (excavator_closure_rt_closure_solve(&excavator_closure_closure_a_closure_group_2, vg, warm,
-                               q_warm != 0 ? 0 : excavator_closure_initial_v_closure_group_2, a, 0, 0) != EXCAVATOR_CLOSURE_OK) {
+                               (q_warm != NULL) ? NULL : excavator_closure_initial_v_closure_group_2, a, NULL, NULL) != EXCAVATOR_CLOSURE_OK) {
         return EXCAVATOR_CLOSURE_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 1; ++i) {
@@ -356,11 +358,11 @@ int excavator_closure_virtual_to_actuated(const excavator_closure_real_t v[EXCAV
 void excavator_closure_track_reset(excavator_closure_track_t *track)
 {
     int i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (i = 0; i < EXCAVATOR_CLOSURE_NUM_CLOSURES; ++i) {
-        track->solved[i] = 0;
+        track->solved[i] = EXCAVATOR_CLOSURE_RT_TRACK_UNSOLVED;
     }
 }
 
@@ -380,13 +382,13 @@ int excavator_closure_track_init(excavator_closure_track_t *track, const excavat
 {
     excavator_closure_real_t vc[EXCAVATOR_CLOSURE_NVC], mode[2], slope[2];
     int i, status;
-    if (track == 0 || q == 0) {
+    if ((track == NULL) || (q == NULL)) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
     if (!excavator_closure_rt_all_finite(q, EXCAVATOR_CLOSURE_NQ)) {
         return EXCAVATOR_CLOSURE_ERR_NONFINITE;
     }
-    status = excavator_closure_solve_groups(q, 0, vc, mode, slope);
+    status = excavator_closure_solve_groups(q, NULL, vc, mode, slope);
     if (status != EXCAVATOR_CLOSURE_OK) {
         return status;
     }
@@ -416,26 +418,26 @@ static const excavator_closure_real_t excavator_closure_initial_q_link_2[2] = { 
 
 
 static const excavator_closure_rt_chain_t excavator_closure_chain_link_2 = {
-    2, EXCAVATOR_CLOSURE_NQ, excavator_closure_index_link_2, 1, 0,
+    2, EXCAVATOR_CLOSURE_NQ, excavator_closure_index_link_2, true, false,
     excavator_closure_actuated_lower, excavator_closure_actuated_upper,
     2, 2, 2, 2, excavator_closure_closures_link_2, excavator_closure_initial_vc_link_2, excavator_closure_initial_q_link_2,
     excavator_closure_rt_chain_closures, excavator_closure_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const excavator_closure_rt_ik_kernels_t excavator_closure_ik_kernels_link_2 = {
-    excavator_closure_k_jacobian_link_2, 0
+    excavator_closure_k_jacobian_link_2, NULL
 };
 
 int excavator_closure_fk_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t pose[16])
 {
-    return excavator_closure_rt_fk(&excavator_closure_chain_link_2, excavator_closure_k_fk_link_2, q, 0, pose);
+    return excavator_closure_rt_fk(&excavator_closure_chain_link_2, excavator_closure_k_fk_link_2, q, NULL, pose);
 }
 
 int excavator_closure_jacobian_link_2(const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ])
 {
-    return excavator_closure_rt_jacobian(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, 0, jac);
+    return excavator_closure_rt_jacobian(&excavator_closure_chain_link_2, excavator_closure_k_jacobian_link_2, q, NULL, jac);
 }
 
 const int excavator_closure_coordinates_link_2[EXCAVATOR_CLOSURE_NQ_LINK_2] = { 0, 1 };
@@ -449,7 +451,7 @@ int excavator_closure_ik_step_link_2(const excavator_closure_real_t q[EXCAVATOR_
     const excavator_closure_ik_options_t *options, excavator_closure_real_t q_next[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t residuals[3])
 {
     excavator_closure_rt_ik_settings_t s;
-    excavator_closure_settings(options, 1, &s);
+    excavator_closure_settings(options, true, &s);
     return excavator_closure_rt_ik_step(&excavator_closure_chain_link_2, &excavator_closure_ik_kernels_link_2, q, target, &s, q_next, residuals);
 }
 
@@ -458,8 +460,8 @@ int excavator_closure_ik_link_2(const excavator_closure_real_t target[16], const
 {
     excavator_closure_rt_ik_settings_t s;
     excavator_closure_rt_ik_report_t r;
-    excavator_closure_settings(options, 1, &s);
-    (void)excavator_closure_rt_ik(&excavator_closure_chain_link_2, &excavator_closure_ik_kernels_link_2, target, q_seed, &s, 0, q_out, &r);
+    excavator_closure_settings(options, true, &s);
+    (void)excavator_closure_rt_ik(&excavator_closure_chain_link_2, &excavator_closure_ik_kernels_link_2, target, q_seed, &s, NULL, q_out, &r);
     excavator_closure_report(&r, result);
     return r.status;
 }
@@ -467,7 +469,7 @@ int excavator_closure_ik_link_2(const excavator_closure_real_t target[16], const
 int excavator_closure_track_fk_link_2(excavator_closure_track_t *track, const excavator_closure_real_t q[EXCAVATOR_CLOSURE_NQ], excavator_closure_real_t pose[16])
 {
     excavator_closure_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
     t = excavator_closure_track_view(track);
@@ -479,7 +481,7 @@ int excavator_closure_track_jacobian_link_2(excavator_closure_track_t *track, co
                                   excavator_closure_real_t jac[6 * EXCAVATOR_CLOSURE_NQ])
 {
     excavator_closure_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return EXCAVATOR_CLOSURE_ERR_NULL;
     }
     t = excavator_closure_track_view(track);
@@ -493,12 +495,12 @@ int excavator_closure_track_ik_link_2(excavator_closure_track_t *track, const ex
     excavator_closure_rt_ik_settings_t s;
     excavator_closure_rt_ik_report_t r;
     excavator_closure_rt_track_t t;
-    excavator_closure_settings(options, 1, &s);
-    if (track != 0) {
+    excavator_closure_settings(options, true, &s);
+    if (track != NULL) {
         t = excavator_closure_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)excavator_closure_rt_ik(&excavator_closure_chain_link_2, &excavator_closure_ik_kernels_link_2, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)excavator_closure_rt_ik(&excavator_closure_chain_link_2, &excavator_closure_ik_kernels_link_2, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     excavator_closure_report(&r, result);
     return r.status;

@@ -4,6 +4,8 @@
  * Model hash 10fff8483b262ea9e5dafa110e58bf2773a97446cf4d5d34ca1929a7e357341f. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "panda.h"
 #include "panda_kernels.h"
@@ -53,7 +55,7 @@ const char *const panda_virtual_names[PANDA_NV] = {
 void panda_ik_options_default(panda_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = PANDA_IK_DEFAULT_MAX_ITERATIONS;
@@ -71,12 +73,12 @@ void panda_ik_options_default(panda_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void panda_settings(const panda_ik_options_t *options, int position_only,
+static void panda_settings(const panda_ik_options_t *options, bool position_only,
                              panda_rt_ik_settings_t *s)
 {
     panda_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         panda_ik_options_default(&o);
@@ -99,7 +101,7 @@ static void panda_settings(const panda_ik_options_t *options, int position_only,
 
 static void panda_report(const panda_rt_ik_report_t *r, panda_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -112,7 +114,7 @@ static void panda_report(const panda_rt_ik_report_t *r, panda_ik_result_t *resul
 int panda_check_limits(const panda_real_t q[PANDA_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return PANDA_ERR_NULL;
     }
     if (!panda_rt_all_finite(q, PANDA_NQ)) {
@@ -145,10 +147,10 @@ int panda_actuated_to_virtual(const panda_real_t q[PANDA_NQ], const panda_real_t
     panda_real_t vc[1], q_in[PANDA_NQ];
     const panda_real_t *arg[2];
     panda_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return PANDA_ERR_NULL;
     }
-    if (!panda_rt_all_finite(q, PANDA_NQ) || (v_warm != 0 && !panda_rt_all_finite(v_warm, PANDA_NV))) {
+    if (!panda_rt_all_finite(q, PANDA_NQ) || ((v_warm != NULL) && !panda_rt_all_finite(v_warm, PANDA_NV))) {
         return PANDA_ERR_NONFINITE;
     }
     vc[0] = 0.0;
@@ -165,10 +167,10 @@ int panda_virtual_to_actuated(const panda_real_t v[PANDA_NV], const panda_real_t
                                 panda_real_t q_out[PANDA_NQ])
 {
     panda_real_t v_in[PANDA_NV], q_local[PANDA_NQ];   /* q_out may alias v or q_warm */
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return PANDA_ERR_NULL;
     }
-    if (!panda_rt_all_finite(v, PANDA_NV) || (q_warm != 0 && !panda_rt_all_finite(q_warm, PANDA_NQ))) {
+    if (!panda_rt_all_finite(v, PANDA_NV) || ((q_warm != NULL) && !panda_rt_all_finite(q_warm, PANDA_NQ))) {
         return PANDA_ERR_NONFINITE;
     }
     panda_rt_copy(v, v_in, PANDA_NV);
@@ -186,25 +188,25 @@ static const int panda_index_panda_hand_tcp[7] = { 0, 1, 2, 3, 4, 5, 6 };
 
 
 static const panda_rt_chain_t panda_chain_panda_hand_tcp = {
-    7, PANDA_NQ, panda_index_panda_hand_tcp, 1, 0,
+    7, PANDA_NQ, panda_index_panda_hand_tcp, true, false,
     panda_actuated_lower, panda_actuated_upper,
-    0, 0, 0, 0, 0, 0, 0, 0, 0,
-    0,
-    0, 0
+    0, 0, 0, 0, NULL, NULL, NULL, NULL, NULL,
+    NULL,
+    NULL, NULL
 };
 
 static const panda_rt_ik_kernels_t panda_ik_kernels_panda_hand_tcp = {
-    panda_k_jacobian_panda_hand_tcp, 0
+    panda_k_jacobian_panda_hand_tcp, NULL
 };
 
 int panda_fk_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t pose[16])
 {
-    return panda_rt_fk(&panda_chain_panda_hand_tcp, panda_k_fk_panda_hand_tcp, q, 0, pose);
+    return panda_rt_fk(&panda_chain_panda_hand_tcp, panda_k_fk_panda_hand_tcp, q, NULL, pose);
 }
 
 int panda_jacobian_panda_hand_tcp(const panda_real_t q[PANDA_NQ], panda_real_t jac[6 * PANDA_NQ])
 {
-    return panda_rt_jacobian(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, 0, jac);
+    return panda_rt_jacobian(&panda_chain_panda_hand_tcp, panda_k_jacobian_panda_hand_tcp, q, NULL, jac);
 }
 
 const int panda_coordinates_panda_hand_tcp[PANDA_NQ_PANDA_HAND_TCP] = { 0, 1, 2, 3, 4, 5, 6 };
@@ -218,7 +220,7 @@ int panda_ik_step_panda_hand_tcp(const panda_real_t q[PANDA_NQ], const panda_rea
     const panda_ik_options_t *options, panda_real_t q_next[PANDA_NQ], panda_real_t residuals[3])
 {
     panda_rt_ik_settings_t s;
-    panda_settings(options, 0, &s);
+    panda_settings(options, false, &s);
     return panda_rt_ik_step(&panda_chain_panda_hand_tcp, &panda_ik_kernels_panda_hand_tcp, q, target, &s, q_next, residuals);
 }
 
@@ -227,8 +229,8 @@ int panda_ik_panda_hand_tcp(const panda_real_t target[16], const panda_real_t q_
 {
     panda_rt_ik_settings_t s;
     panda_rt_ik_report_t r;
-    panda_settings(options, 0, &s);
-    (void)panda_rt_ik(&panda_chain_panda_hand_tcp, &panda_ik_kernels_panda_hand_tcp, target, q_seed, &s, 0, q_out, &r);
+    panda_settings(options, false, &s);
+    (void)panda_rt_ik(&panda_chain_panda_hand_tcp, &panda_ik_kernels_panda_hand_tcp, target, q_seed, &s, NULL, q_out, &r);
     panda_report(&r, result);
     return r.status;
 }

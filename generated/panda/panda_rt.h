@@ -15,6 +15,8 @@
 #define PANDA_RT_H
 
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "panda_rt_config.h"
 
@@ -64,11 +66,11 @@ struct panda_rt_chain {
     int n;                           /* coordinates solved (at most PANDA_RT_MAX_N) */
     int nq;                          /* the robot's q (at most PANDA_RT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
-    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
-    /* 1 if any entry of a result may be non-finite (explicit mappings, quaternion joints);
+    bool contiguous;                 /* index is 0 .. nq - 1 (n == nq) */
+    /* true if any entry of a result may be non-finite (explicit mappings, quaternion joints);
      * else only translations and linear rows can overflow (and, on a closed chain, the
      * Jacobian's closure terms), and only they are checked */
-    int check_all;
+    bool check_all;
     const panda_rt_real_t *q_lower;      /* nq: the robot's limits */
     const panda_rt_real_t *q_upper;
     /* A closed chain's closure state: its nvc closure coordinates vc, then the nmode
@@ -84,19 +86,19 @@ struct panda_rt_chain {
     const panda_rt_closure_use_t *closures;
     const panda_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const panda_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: panda_rt_chain_closures and panda_rt_chain_record (panda_rt_closure.c); 0 on open
-     * chains, which then link no closure code */
+    /* closed chains: panda_rt_chain_closures and panda_rt_chain_record (panda_rt_closure.c); NULL on
+     * open chains, which then link no closure code */
     int (*solve_closures)(const panda_rt_chain_t *chain, const panda_rt_real_t *q,
                           const panda_rt_real_t *vc_warm, const panda_rt_real_t *q_previous,
                           const panda_rt_track_t *track, panda_rt_real_t *vc);
     void (*record)(const panda_rt_chain_t *chain, const panda_rt_real_t *q, const panda_rt_real_t *vc,
-                   int with_slopes, panda_rt_track_t *track);
-    /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
-     * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
-    int (*mappings_defined)(const panda_rt_real_t *q_full);
+                   bool with_slopes, panda_rt_track_t *track);
+    /* chains with mappings: true if every mapping has a value at the robot's q (then a non-finite
+     * result is an overflow, else q is outside a mapping's domain); NULL for open chains */
+    bool (*mappings_defined)(const panda_rt_real_t *q_full);
     /* where the kernels are another end effector's on the same moving frame (it carries
      * several: they share the kernels): panda_rt_tool, and the end effector's pose in that one's
-     * frame (16, column-major, rigid); else 0, 0 (and panda_rt_tool is not linked) */
+     * frame (16, column-major, rigid); else NULL, NULL (and panda_rt_tool is not linked) */
     void (*apply_tool)(const panda_rt_chain_t *chain, panda_rt_real_t pose[16], panda_rt_real_t *jac);
     const panda_rt_real_t *tool;
 };
@@ -104,7 +106,7 @@ struct panda_rt_chain {
 /* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
 typedef struct {
     panda_rt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], pose[16] */
-    panda_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+    panda_rt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or NULL */
 } panda_rt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by panda_rt_ik_check. */
@@ -147,7 +149,7 @@ struct panda_rt_track {
 };
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (PANDA_RT_MAX_W, PANDA_RT_MAX_IW). */
-void panda_rt_call(panda_rt_eval_t kernel, const panda_rt_real_t **arg, panda_rt_real_t **res);
+void panda_rt_call(const panda_rt_eval_t kernel, const panda_rt_real_t **arg, panda_rt_real_t **res);
 
 /* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
 static inline void panda_rt_copy(const panda_rt_real_t *from, panda_rt_real_t *to, int n)
@@ -162,23 +164,23 @@ static inline panda_rt_real_t panda_rt_abs(panda_rt_real_t x)
     return x < PANDA_RT_R(0.0) ? -x : x;
 }
 
-static inline int panda_rt_all_finite(const panda_rt_real_t *x, int n)
+static inline bool panda_rt_all_finite(const panda_rt_real_t *x, int n)
 {
     while (n-- > 0) {
         if (!isfinite(*x++)) {
-            return 0;
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* PANDA_RT_OK or the status of the first option out of range (iteration counts are capped). */
 int panda_rt_ik_check(panda_rt_ik_settings_t *settings);
-/* 1 if the column-major 4x4 t is a rigid transform to PANDA_RT_RIGID_TOLERANCE. */
-int panda_rt_is_rigid(const panda_rt_real_t t[16]);
+/* true if the column-major 4x4 t is a rigid transform to PANDA_RT_RIGID_TOLERANCE. */
+bool panda_rt_is_rigid(const panda_rt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
- * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
+ * end effector) of a chain at the robot's q; track may be NULL (closures from the generation state). */
 int panda_rt_fk(const panda_rt_chain_t *chain, panda_rt_eval_t fk, const panda_rt_real_t *q,
             panda_rt_track_t *track, panda_rt_real_t pose[16]);
 int panda_rt_jacobian(const panda_rt_chain_t *chain, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
@@ -186,10 +188,10 @@ int panda_rt_jacobian(const panda_rt_chain_t *chain, panda_rt_eval_t jacobian, c
 /* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
 int panda_rt_jacobian_compact(const panda_rt_chain_t *chain, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
                           panda_rt_real_t *jac);
-/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or NULL) to
  * its own, by the chain's tool. */
 void panda_rt_tool(const panda_rt_chain_t *chain, panda_rt_real_t pose[16], panda_rt_real_t *jac);
-/* panda_rt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
+/* panda_rt_fk of a closed chain with a track (not NULL): where the track's last prediction closed the
  * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
  * at the next prediction, which in a control loop closes as it is -- one kernel call. */
 int panda_rt_track_fk(const panda_rt_chain_t *chain, panda_rt_eval_t fk, panda_rt_eval_t fk_closing,
@@ -211,33 +213,33 @@ int panda_rt_ik(const panda_rt_chain_t *chain, const panda_rt_ik_kernels_t *kern
 int panda_rt_chain_closures(const panda_rt_chain_t *chain, const panda_rt_real_t *q,
                         const panda_rt_real_t *vc_warm, const panda_rt_real_t *q_previous,
                         const panda_rt_track_t *track, panda_rt_real_t *vc);
-/* Record a closed chain's solved closure state in the tracking state (track may be 0);
+/* Record a closed chain's solved closure state in the tracking state (track may be NULL);
  * with_slopes: the state holds the slopes (panda_rt_chain_closures was given a track). */
 void panda_rt_chain_record(const panda_rt_chain_t *chain, const panda_rt_real_t *q, const panda_rt_real_t *vc,
-                       int with_slopes, panda_rt_track_t *track);
+                       bool with_slopes, panda_rt_track_t *track);
 
 /* panda_rt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
- * slope, the closure state predicted from it and the pose there by fk_closing; 1 if every
- * closure closes at its prediction without a step, else 0 (then solve: panda_rt_chain_closures). */
-int panda_rt_chain_predicted_fk(const panda_rt_chain_t *chain, panda_rt_eval_t fk_closing,
+ * slope, the closure state predicted from it and the pose there by fk_closing; true if every
+ * closure closes at its prediction without a step (else solve: panda_rt_chain_closures). */
+bool panda_rt_chain_predicted_fk(const panda_rt_chain_t *chain, panda_rt_eval_t fk_closing,
                             const panda_rt_real_t *q, const panda_rt_track_t *track, panda_rt_real_t *vc,
                             panda_rt_real_t pose[16]);
 
-/* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
+/* Solve one closure side for fixed from warm (the solution at previous, if not NULL), keeping the
  * assembly mode; where that fails, again from the group's build state. PANDA_RT_OK or
  * PANDA_RT_ERR_NO_CLOSURE; out may alias the inputs. signs (nm) and slope (d x / d fixed, nx nf
- * column-major) receive the solution's, where not 0. */
+ * column-major) receive the solution's, where not NULL. */
 int panda_rt_closure_solve(const panda_rt_closure_t *closure, const panda_rt_real_t *fixed,
                        const panda_rt_real_t *warm, const panda_rt_real_t *previous, panda_rt_real_t *out,
                        panda_rt_real_t *signs, panda_rt_real_t *slope);
 
 /* Cholesky factor of the symmetric k x k matrix a in place (row-major, its lower triangle read
- * and overwritten); 0 if a is not numerically positive definite. */
-int panda_rt_cholesky_factor(panda_rt_real_t *a, int k);
+ * and overwritten); false if a is not numerically positive definite. */
+bool panda_rt_cholesky_factor(panda_rt_real_t *a, int k);
 /* Solve L L^T x = b in place (b becomes x) for a factored by panda_rt_cholesky_factor. */
 void panda_rt_cholesky_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, int k);
-/* Both: solve a x = b in place; 0 (b unchanged) if a is not numerically positive definite. */
-int panda_rt_cholesky_solve(panda_rt_real_t *a, panda_rt_real_t *b, int k);
+/* Both: solve a x = b in place; false (b unchanged) if a is not numerically positive definite. */
+bool panda_rt_cholesky_solve(panda_rt_real_t *a, panda_rt_real_t *b, int k);
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 panda_rt_real_t panda_rt_halton(int index, int dimension);

@@ -29,14 +29,14 @@ static int panda_rt_closures(const panda_rt_chain_t *c, const panda_rt_real_t *q
                          const panda_rt_real_t *q_previous, const panda_rt_track_t *track,
                          panda_rt_real_t *vc)
 {
-    return c->solve_closures == 0 ? PANDA_RT_OK
+    return (c->solve_closures == NULL) ? PANDA_RT_OK
                                   : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
 static void panda_rt_record(const panda_rt_chain_t *c, const panda_rt_real_t *q, const panda_rt_real_t *vc,
-                        int with_slopes, panda_rt_track_t *track)
+                        bool with_slopes, panda_rt_track_t *track)
 {
-    if (c->record != 0) {
+    if (c->record != NULL) {
         c->record(c, q, vc, with_slopes, track);
     }
 }
@@ -45,13 +45,13 @@ static void panda_rt_record(const panda_rt_chain_t *c, const panda_rt_real_t *q,
  * overflow of the real type. */
 static int panda_rt_nonfinite(const panda_rt_chain_t *c, const panda_rt_real_t *q)
 {
-    if (c->mappings_defined != 0 && !c->mappings_defined(q)) {
+    if ((c->mappings_defined != NULL) && !c->mappings_defined(q)) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
     return PANDA_RT_ERR_NONFINITE;
 }
 
-static void panda_rt_kernel(panda_rt_eval_t kernel, const panda_rt_chain_t *c, const panda_rt_real_t *q,
+static void panda_rt_kernel(const panda_rt_eval_t kernel, const panda_rt_chain_t *c, const panda_rt_real_t *q,
                         const panda_rt_real_t *vc, const panda_rt_real_t *target, panda_rt_real_t *out0,
                         panda_rt_real_t *out1)
 {
@@ -91,7 +91,10 @@ void panda_rt_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt
         }
         pose[12 + i] += lever[i];
     }
-    for (k = 0; jac != 0 && k < c->n; ++k) {
+    if (jac == NULL) {
+        return;
+    }
+    for (k = 0; k < c->n; ++k) {
         panda_rt_real_t *v = jac + 6 * k, *w = v + 3;
         v[0] += w[1] * lever[2] - w[2] * lever[1];
         v[1] += w[2] * lever[0] - w[0] * lever[2];
@@ -102,15 +105,15 @@ void panda_rt_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt
 /* the chain's tool, where it has one (images without tools do not link panda_rt_tool) */
 static void panda_rt_apply_tool(const panda_rt_chain_t *c, panda_rt_real_t pose[16], panda_rt_real_t *jac)
 {
-    if (c->apply_tool != 0) {
+    if (c->apply_tool != NULL) {
         c->apply_tool(c, pose, jac);
     }
 }
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-/* panda_rt_chain_predicted_fk, or 0 */
-typedef int (*panda_rt_shortcut_t)(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q,
+/* panda_rt_chain_predicted_fk, or NULL */
+typedef bool (*panda_rt_shortcut_t)(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q,
                                const panda_rt_track_t *track, panda_rt_real_t *vc, panda_rt_real_t pose[16]);
 
 /* panda_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
@@ -124,20 +127,20 @@ static int panda_rt_fk_by(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_r
      * result: a shortcut that missed, a translation that overflowed) */
     panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC], out[16];
     panda_rt_real_t *result = c->check_all ? out : pose;
-    if (q == 0 || pose == 0) {
+    if ((q == NULL) || (pose == NULL)) {
         return PANDA_RT_ERR_NULL;
     }
     if (!panda_rt_all_finite(q, c->nq)) {
         return PANDA_RT_ERR_NONFINITE;
     }
     panda_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
-        if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
+    if ((shortcut == NULL) || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (panda_rt_closures(c, local, NULL, NULL, track, vc) != PANDA_RT_OK) {
             return PANDA_RT_ERR_NO_CLOSURE;
         }
-        panda_rt_kernel(fk, c, local, vc, 0, result, 0);
+        panda_rt_kernel(fk, c, local, vc, NULL, result, NULL);
     }
-    panda_rt_apply_tool(c, result, 0);
+    panda_rt_apply_tool(c, result, NULL);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!panda_rt_all_finite(result + 12, 3)) {
@@ -145,24 +148,26 @@ static int panda_rt_fk_by(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_r
         }
     } else if (!panda_rt_all_finite(out, 16)) {
         return panda_rt_nonfinite(c, q);
+    } else {
+        /* every entry finite */
     }
     if (result == out) {
         panda_rt_copy(out, pose, 16);
     }
-    panda_rt_record(c, local, vc, 1, track);
+    panda_rt_record(c, local, vc, true, track);
     return PANDA_RT_OK;
 }
 
 int panda_rt_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, const panda_rt_real_t *q, panda_rt_track_t *track,
             panda_rt_real_t pose[16])
 {
-    return panda_rt_fk_by(c, fk, 0, 0, q, track, pose);
+    return panda_rt_fk_by(c, fk, NULL, NULL, q, track, pose);
 }
 
 int panda_rt_track_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_rt_eval_t fk_closing,
                   const panda_rt_real_t *q, panda_rt_track_t *track, panda_rt_real_t pose[16])
 {
-    if (track == 0) {
+    if (track == NULL) {
         return PANDA_RT_ERR_NULL;
     }
     return panda_rt_fk_by(c, fk, panda_rt_chain_predicted_fk, fk_closing, q, track, pose);
@@ -171,33 +176,34 @@ int panda_rt_track_fk(const panda_rt_chain_t *c, panda_rt_eval_t fk, panda_rt_ev
 /* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
  * compact 6 x n, the chain's own columns in the order of its index. */
 static int panda_rt_jacobian_of(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
-                            panda_rt_track_t *track, int compact, panda_rt_real_t *jac)
+                            panda_rt_track_t *track, bool compact, panda_rt_real_t *jac)
 {
     panda_rt_real_t local[PANDA_RT_N], vc[PANDA_RT_VC], scattered[6 * PANDA_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    panda_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
-    int i, r, finite = 1;
-    if (q == 0 || jac == 0) {
+    panda_rt_real_t *out = (c->contiguous && !c->check_all && !compact) ? jac : scattered;
+    int i, r;
+    bool finite = true;
+    if ((q == NULL) || (jac == NULL)) {
         return PANDA_RT_ERR_NULL;
     }
     if (!panda_rt_all_finite(q, c->nq)) {
         return PANDA_RT_ERR_NONFINITE;
     }
     panda_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (panda_rt_closures(c, local, 0, 0, track, vc) != PANDA_RT_OK) {
+    if (panda_rt_closures(c, local, NULL, NULL, track, vc) != PANDA_RT_OK) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
-    panda_rt_kernel(jacobian, c, local, vc, 0, out, c->apply_tool != 0 ? pose : 0);
+    panda_rt_kernel(jacobian, c, local, vc, NULL, out, (c->apply_tool != NULL) ? pose : NULL);
     panda_rt_apply_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
-    for (i = 0; i < c->n && finite; ++i) {
-        finite = panda_rt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
+    for (i = 0; (i < c->n) && finite; ++i) {
+        finite = panda_rt_all_finite(out + 6 * i, (c->check_all || (c->nvc > 0)) ? 6 : 3);
     }
     if (!finite) {
         return panda_rt_nonfinite(c, q);
     }
-    panda_rt_record(c, local, vc, 1, track);
+    panda_rt_record(c, local, vc, true, track);
     if (out == jac) {
         return PANDA_RT_OK;
     }
@@ -219,13 +225,13 @@ static int panda_rt_jacobian_of(const panda_rt_chain_t *c, panda_rt_eval_t jacob
 int panda_rt_jacobian(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
                   panda_rt_track_t *track, panda_rt_real_t *jac)
 {
-    return panda_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+    return panda_rt_jacobian_of(c, jacobian, q, track, false, jac);
 }
 
 int panda_rt_jacobian_compact(const panda_rt_chain_t *c, panda_rt_eval_t jacobian, const panda_rt_real_t *q,
                           panda_rt_real_t *jac)
 {
-    return panda_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
+    return panda_rt_jacobian_of(c, jacobian, q, NULL, true, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */
@@ -355,7 +361,7 @@ static void panda_rt_project(const panda_rt_chain_t *c, const panda_rt_ik_kernel
     panda_rt_real_t projected[PANDA_RT_N];
     const panda_rt_real_t *arg[1];
     panda_rt_real_t *res[1];
-    if (kernels->project == 0) {
+    if (kernels->project == NULL) {
         return;
     }
     arg[0] = q;
@@ -414,8 +420,13 @@ static void panda_rt_pose_error(const panda_rt_real_t pose[16], const panda_rt_r
     for (i = 0; i < 3; ++i) {
         diagonal[i] = m[4 * i] - c;
     }
-    k = diagonal[0] >= diagonal[1] && diagonal[0] >= diagonal[2] ? 0
-        : (diagonal[1] >= diagonal[2] ? 1 : 2);
+    if ((diagonal[0] >= diagonal[1]) && (diagonal[0] >= diagonal[2])) {
+        k = 0;
+    } else if (diagonal[1] >= diagonal[2]) {
+        k = 1;
+    } else {
+        k = 2;
+    }
     d = (PANDA_RT_R(1.0) - c) * diagonal[k];
     d = PANDA_RT_SQRT(d > PANDA_RT_R(1e-12) ? d : PANDA_RT_R(1e-12));
     for (i = 0; i < 3; ++i) {
@@ -439,7 +450,7 @@ static void panda_rt_terms(const panda_rt_chain_t *c, const panda_rt_ik_kernels_
                        panda_rt_real_t err[6], panda_rt_real_t *jac, panda_rt_real_t residuals[3])
 {
     panda_rt_real_t pose[16];
-    panda_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
+    panda_rt_kernel(kernels->jacobian, c, q, vc, NULL, jac, pose);
     panda_rt_apply_tool(c, pose, jac);
     if (w[3] > PANDA_RT_R(0.0) || w[4] > PANDA_RT_R(0.0) || w[5] > PANDA_RT_R(0.0)) {
         panda_rt_pose_error(pose, target, err);
@@ -476,7 +487,7 @@ int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *ker
     panda_rt_real_t local[PANDA_RT_N], next[PANDA_RT_N], lower[PANDA_RT_N], upper[PANDA_RT_N], vc[PANDA_RT_VC];
     panda_rt_real_t t[16], res[3];
     int i, status;
-    if (q == 0 || target == 0 || q_next == 0 || residuals == 0) {
+    if ((q == NULL) || (target == NULL) || (q_next == NULL) || (residuals == NULL)) {
         return PANDA_RT_ERR_NULL;
     }
     s = *settings;
@@ -487,7 +498,7 @@ int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *ker
     panda_rt_copy(target, t, 16);   /* the outputs may alias the inputs */
     panda_rt_gather(c, q, local);
     panda_rt_limits(c, lower, upper);
-    if (panda_rt_closures(c, local, 0, 0, 0, vc) != PANDA_RT_OK) {
+    if (panda_rt_closures(c, local, NULL, NULL, NULL, vc) != PANDA_RT_OK) {
         return PANDA_RT_ERR_NO_CLOSURE;
     }
     {
@@ -549,9 +560,9 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
     panda_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     panda_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     panda_rt_real_t vc[PANDA_RT_VC], vc_next[PANDA_RT_VC], best_vc[PANDA_RT_VC], err[6], jac[6 * PANDA_RT_N];
-    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
-    if (target == 0 || q_seed == 0 || q_out == 0) {
+    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0, halving;
+    bool have_best = false, best_is_q = false, converged = false, overflow = false, closed;
+    if ((target == NULL) || (q_seed == NULL) || (q_out == NULL)) {
         panda_rt_report_error(report, PANDA_RT_ERR_NULL);
         return PANDA_RT_ERR_NULL;
     }
@@ -570,53 +581,57 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
     panda_rt_limits(c, lower, upper);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = PANDA_RT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = PANDA_RT_HUGE;
-    for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
+    for (attempt = 0; (attempt <= o.max_restarts) && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
             if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
                 spare = best;
                 best = q;
                 q = spare;
-                best_is_q = 0;
+                best_is_q = false;
             }
             panda_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         panda_rt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
-        if (panda_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != PANDA_RT_OK) {
+        if (panda_rt_closures(c, q, NULL, NULL, (attempt == 0) ? track : NULL, vc) != PANDA_RT_OK) {
             continue;
         }
         stall_best = PANDA_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
             panda_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
-            if (!isfinite(residuals[2])) {
+            if (isfinite(residuals[2]) == 0) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
-                if (iteration == 0 && !overflow) {
+                if ((iteration == 0) && !overflow) {
                     panda_rt_real_t full[PANDA_RT_NQ];
                     panda_rt_copy(q_out, full, c->nq);
                     for (i = 0; i < c->n; ++i) {
                         full[c->index[i]] = q[i];
                     }
-                    overflow = panda_rt_nonfinite(c, full) == PANDA_RT_ERR_NONFINITE;
+                    overflow = (panda_rt_nonfinite(c, full) == PANDA_RT_ERR_NONFINITE);
                 }
                 break;
             }
-            if (!have_best || residuals[2] < best_residuals[2]) {
-                have_best = 1;
-                best_is_q = 1;
+            if (!have_best || (residuals[2] < best_residuals[2])) {
+                have_best = true;
+                best_is_q = true;
                 panda_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 panda_rt_copy(residuals, best_residuals, 3);
             }
-            if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
-                converged = 1;
+            if ((residuals[0] <= o.tolerance_position) &&
+                (residuals[1] <= o.tolerance_orientation)) {
+                converged = true;
                 break;
             }
             if (residuals[2] < (PANDA_RT_R(1.0) - o.stall_ratio) * stall_best) {
                 stall_best = residuals[2];
                 stall_count = 0;
-            } else if (++stall_count >= o.stall_iterations) {
-                break;
+            } else {
+                ++stall_count;
+                if (stall_count >= o.stall_iterations) {
+                    break;
+                }
             }
             if (iteration == o.max_iterations) {
                 break;
@@ -627,10 +642,10 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
             panda_rt_project(c, kernels, next);
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
-                closed = 0;
+                closed = false;
                 for (halving = 0; halving <= o.max_halvings; ++halving) {
-                    if (panda_rt_closures(c, next, vc, q, 0, vc_next) == PANDA_RT_OK) {
-                        closed = 1;
+                    if (panda_rt_closures(c, next, vc, q, NULL, vc_next) == PANDA_RT_OK) {
+                        closed = true;
                         break;
                     }
                     for (i = 0; i < c->n; ++i) {
@@ -645,7 +660,7 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
             spare = best_is_q ? best : q;
             if (best_is_q) {
                 best = q;
-                best_is_q = 0;
+                best_is_q = false;
             }
             q = next;
             next = spare;
@@ -654,7 +669,11 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
     if (!have_best) {
         /* the weighted error overflows, or no seed the mechanism can take: q_out holds the
          * clamped seed */
-        status = overflow ? PANDA_RT_ERR_NONFINITE : PANDA_RT_ERR_NO_CLOSURE;
+        if (overflow) {
+            status = PANDA_RT_ERR_NONFINITE;
+        } else {
+            status = PANDA_RT_ERR_NO_CLOSURE;
+        }
         panda_rt_report_error(report, status);
         return status;
     }
@@ -664,22 +683,28 @@ int panda_rt_ik(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels,
         panda_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
+    } else {
+        /* best is the best state already */
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
     /* an IK's closure state holds no slopes: the next tracked solve finds them */
-    panda_rt_record(c, best, best_vc, 0, track);
-    status = converged ? PANDA_RT_OK : PANDA_RT_ERR_NOT_CONVERGED;
+    panda_rt_record(c, best, best_vc, false, track);
+    if (converged) {
+        status = PANDA_RT_OK;
+    } else {
+        status = PANDA_RT_ERR_NOT_CONVERGED;
+    }
     report->status = status;
     report->iterations = iterations;
     report->restarts = restarts;
     report->position_error = best_residuals[0];
     report->orientation_error = best_residuals[1];
     report->active_limits = 0UL;
-    for (i = 0; i < c->nq && i < 32; ++i) {
-        if (q_out[i] <= c->q_lower[i] || q_out[i] >= c->q_upper[i]) {
-            report->active_limits |= 1UL << i;
+    for (i = 0; (i < c->nq) && (i < 32); ++i) {
+        if ((q_out[i] <= c->q_lower[i]) || (q_out[i] >= c->q_upper[i])) {
+            report->active_limits |= 1UL << (unsigned int)i;
         }
     }
     return status;

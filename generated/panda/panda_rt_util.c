@@ -5,33 +5,33 @@
 
 #include "panda_rt.h"
 
-void panda_rt_call(panda_rt_eval_t kernel, const panda_rt_real_t **arg, panda_rt_real_t **res)
+void panda_rt_call(const panda_rt_eval_t kernel, const panda_rt_real_t **arg, panda_rt_real_t **res)
 {
     int iw[PANDA_RT_MAX_IW > 0 ? PANDA_RT_MAX_IW : 1];
     panda_rt_real_t w[PANDA_RT_MAX_W > 0 ? PANDA_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int panda_rt_is_rigid(const panda_rt_real_t t[16])
+bool panda_rt_is_rigid(const panda_rt_real_t t[16])
 {
     int i, j, k;
     panda_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (panda_rt_abs(t[4 * i + 3]) > PANDA_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (panda_rt_abs(t[15] - PANDA_RT_R(1.0)) > PANDA_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? PANDA_RT_R(-1.0) : PANDA_RT_R(0.0);
+            dot = (i == j) ? PANDA_RT_R(-1.0) : PANDA_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(panda_rt_abs(dot) <= PANDA_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int panda_rt_is_rigid(const panda_rt_real_t t[16])
 
 int panda_rt_ik_check(panda_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !panda_rt_all_finite(o->weights, 6)) {
         return PANDA_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int panda_rt_ik_check(panda_rt_ik_settings_t *o)
             return PANDA_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > PANDA_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ panda_rt_real_t panda_rt_halton(int index, int dimension)
     panda_rt_real_t f = PANDA_RT_R(1.0), r = PANDA_RT_R(0.0);
     while (index > 0) {
         f /= (panda_rt_real_t)base;
-        r += f * (panda_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (panda_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that panda_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int panda_rt_factor(panda_rt_real_t *a, int k)
+static inline bool panda_rt_factor(panda_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int panda_rt_factor(panda_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > PANDA_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > PANDA_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = PANDA_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int panda_rt_factor(panda_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void panda_rt_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void panda_rt_substitute(const panda_rt_real_t *a, panda_rt_real_t
     }
 }
 
-int panda_rt_cholesky_factor(panda_rt_real_t *a, int k)
+bool panda_rt_cholesky_factor(panda_rt_real_t *a, int k)
 {
     return panda_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void panda_rt_cholesky_substitute(const panda_rt_real_t *a, panda_rt_real_t *b, 
     panda_rt_substitute(a, b, k);
 }
 
-int panda_rt_cholesky_solve(panda_rt_real_t *a, panda_rt_real_t *b, int k)
+bool panda_rt_cholesky_solve(panda_rt_real_t *a, panda_rt_real_t *b, int k)
 {
     if (!panda_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     panda_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

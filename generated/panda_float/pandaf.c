@@ -4,6 +4,8 @@
  * Model hash d4f89a11fcf2ca0c788f6de9d03dde5672883b6cb49d612d9fc403210d138bdf. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "pandaf.h"
 #include "pandaf_kernels.h"
@@ -53,7 +55,7 @@ const char *const pandaf_virtual_names[PANDAF_NV] = {
 void pandaf_ik_options_default(pandaf_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = PANDAF_IK_DEFAULT_MAX_ITERATIONS;
@@ -71,12 +73,12 @@ void pandaf_ik_options_default(pandaf_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void pandaf_settings(const pandaf_ik_options_t *options, int position_only,
+static void pandaf_settings(const pandaf_ik_options_t *options, bool position_only,
                              pandaf_rt_ik_settings_t *s)
 {
     pandaf_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         pandaf_ik_options_default(&o);
@@ -99,7 +101,7 @@ static void pandaf_settings(const pandaf_ik_options_t *options, int position_onl
 
 static void pandaf_report(const pandaf_rt_ik_report_t *r, pandaf_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -112,7 +114,7 @@ static void pandaf_report(const pandaf_rt_ik_report_t *r, pandaf_ik_result_t *re
 int pandaf_check_limits(const pandaf_real_t q[PANDAF_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return PANDAF_ERR_NULL;
     }
     if (!pandaf_rt_all_finite(q, PANDAF_NQ)) {
@@ -145,10 +147,10 @@ int pandaf_actuated_to_virtual(const pandaf_real_t q[PANDAF_NQ], const pandaf_re
     pandaf_real_t vc[1], q_in[PANDAF_NQ];
     const pandaf_real_t *arg[2];
     pandaf_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return PANDAF_ERR_NULL;
     }
-    if (!pandaf_rt_all_finite(q, PANDAF_NQ) || (v_warm != 0 && !pandaf_rt_all_finite(v_warm, PANDAF_NV))) {
+    if (!pandaf_rt_all_finite(q, PANDAF_NQ) || ((v_warm != NULL) && !pandaf_rt_all_finite(v_warm, PANDAF_NV))) {
         return PANDAF_ERR_NONFINITE;
     }
     vc[0] = 0.0f;
@@ -165,10 +167,10 @@ int pandaf_virtual_to_actuated(const pandaf_real_t v[PANDAF_NV], const pandaf_re
                                 pandaf_real_t q_out[PANDAF_NQ])
 {
     pandaf_real_t v_in[PANDAF_NV], q_local[PANDAF_NQ];   /* q_out may alias v or q_warm */
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return PANDAF_ERR_NULL;
     }
-    if (!pandaf_rt_all_finite(v, PANDAF_NV) || (q_warm != 0 && !pandaf_rt_all_finite(q_warm, PANDAF_NQ))) {
+    if (!pandaf_rt_all_finite(v, PANDAF_NV) || ((q_warm != NULL) && !pandaf_rt_all_finite(q_warm, PANDAF_NQ))) {
         return PANDAF_ERR_NONFINITE;
     }
     pandaf_rt_copy(v, v_in, PANDAF_NV);
@@ -186,25 +188,25 @@ static const int pandaf_index_panda_hand_tcp[7] = { 0, 1, 2, 3, 4, 5, 6 };
 
 
 static const pandaf_rt_chain_t pandaf_chain_panda_hand_tcp = {
-    7, PANDAF_NQ, pandaf_index_panda_hand_tcp, 1, 0,
+    7, PANDAF_NQ, pandaf_index_panda_hand_tcp, true, false,
     pandaf_actuated_lower, pandaf_actuated_upper,
-    0, 0, 0, 0, 0, 0, 0, 0, 0,
-    0,
-    0, 0
+    0, 0, 0, 0, NULL, NULL, NULL, NULL, NULL,
+    NULL,
+    NULL, NULL
 };
 
 static const pandaf_rt_ik_kernels_t pandaf_ik_kernels_panda_hand_tcp = {
-    pandaf_k_jacobian_panda_hand_tcp, 0
+    pandaf_k_jacobian_panda_hand_tcp, NULL
 };
 
 int pandaf_fk_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t pose[16])
 {
-    return pandaf_rt_fk(&pandaf_chain_panda_hand_tcp, pandaf_k_fk_panda_hand_tcp, q, 0, pose);
+    return pandaf_rt_fk(&pandaf_chain_panda_hand_tcp, pandaf_k_fk_panda_hand_tcp, q, NULL, pose);
 }
 
 int pandaf_jacobian_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], pandaf_real_t jac[6 * PANDAF_NQ])
 {
-    return pandaf_rt_jacobian(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, 0, jac);
+    return pandaf_rt_jacobian(&pandaf_chain_panda_hand_tcp, pandaf_k_jacobian_panda_hand_tcp, q, NULL, jac);
 }
 
 const int pandaf_coordinates_panda_hand_tcp[PANDAF_NQ_PANDA_HAND_TCP] = { 0, 1, 2, 3, 4, 5, 6 };
@@ -218,7 +220,7 @@ int pandaf_ik_step_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], const pandaf
     const pandaf_ik_options_t *options, pandaf_real_t q_next[PANDAF_NQ], pandaf_real_t residuals[3])
 {
     pandaf_rt_ik_settings_t s;
-    pandaf_settings(options, 0, &s);
+    pandaf_settings(options, false, &s);
     return pandaf_rt_ik_step(&pandaf_chain_panda_hand_tcp, &pandaf_ik_kernels_panda_hand_tcp, q, target, &s, q_next, residuals);
 }
 
@@ -227,8 +229,8 @@ int pandaf_ik_panda_hand_tcp(const pandaf_real_t target[16], const pandaf_real_t
 {
     pandaf_rt_ik_settings_t s;
     pandaf_rt_ik_report_t r;
-    pandaf_settings(options, 0, &s);
-    (void)pandaf_rt_ik(&pandaf_chain_panda_hand_tcp, &pandaf_ik_kernels_panda_hand_tcp, target, q_seed, &s, 0, q_out, &r);
+    pandaf_settings(options, false, &s);
+    (void)pandaf_rt_ik(&pandaf_chain_panda_hand_tcp, &pandaf_ik_kernels_panda_hand_tcp, target, q_seed, &s, NULL, q_out, &r);
     pandaf_report(&r, result);
     return r.status;
 }

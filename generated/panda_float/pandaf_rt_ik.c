@@ -29,14 +29,14 @@ static int pandaf_rt_closures(const pandaf_rt_chain_t *c, const pandaf_rt_real_t
                          const pandaf_rt_real_t *q_previous, const pandaf_rt_track_t *track,
                          pandaf_rt_real_t *vc)
 {
-    return c->solve_closures == 0 ? PANDAF_RT_OK
+    return (c->solve_closures == NULL) ? PANDAF_RT_OK
                                   : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
 static void pandaf_rt_record(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q, const pandaf_rt_real_t *vc,
-                        int with_slopes, pandaf_rt_track_t *track)
+                        bool with_slopes, pandaf_rt_track_t *track)
 {
-    if (c->record != 0) {
+    if (c->record != NULL) {
         c->record(c, q, vc, with_slopes, track);
     }
 }
@@ -45,13 +45,13 @@ static void pandaf_rt_record(const pandaf_rt_chain_t *c, const pandaf_rt_real_t 
  * overflow of the real type. */
 static int pandaf_rt_nonfinite(const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q)
 {
-    if (c->mappings_defined != 0 && !c->mappings_defined(q)) {
+    if ((c->mappings_defined != NULL) && !c->mappings_defined(q)) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
     return PANDAF_RT_ERR_NONFINITE;
 }
 
-static void pandaf_rt_kernel(pandaf_rt_eval_t kernel, const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q,
+static void pandaf_rt_kernel(const pandaf_rt_eval_t kernel, const pandaf_rt_chain_t *c, const pandaf_rt_real_t *q,
                         const pandaf_rt_real_t *vc, const pandaf_rt_real_t *target, pandaf_rt_real_t *out0,
                         pandaf_rt_real_t *out1)
 {
@@ -91,7 +91,10 @@ void pandaf_rt_tool(const pandaf_rt_chain_t *c, pandaf_rt_real_t pose[16], panda
         }
         pose[12 + i] += lever[i];
     }
-    for (k = 0; jac != 0 && k < c->n; ++k) {
+    if (jac == NULL) {
+        return;
+    }
+    for (k = 0; k < c->n; ++k) {
         pandaf_rt_real_t *v = jac + 6 * k, *w = v + 3;
         v[0] += w[1] * lever[2] - w[2] * lever[1];
         v[1] += w[2] * lever[0] - w[0] * lever[2];
@@ -102,15 +105,15 @@ void pandaf_rt_tool(const pandaf_rt_chain_t *c, pandaf_rt_real_t pose[16], panda
 /* the chain's tool, where it has one (images without tools do not link pandaf_rt_tool) */
 static void pandaf_rt_apply_tool(const pandaf_rt_chain_t *c, pandaf_rt_real_t pose[16], pandaf_rt_real_t *jac)
 {
-    if (c->apply_tool != 0) {
+    if (c->apply_tool != NULL) {
         c->apply_tool(c, pose, jac);
     }
 }
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-/* pandaf_rt_chain_predicted_fk, or 0 */
-typedef int (*pandaf_rt_shortcut_t)(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q,
+/* pandaf_rt_chain_predicted_fk, or NULL */
+typedef bool (*pandaf_rt_shortcut_t)(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q,
                                const pandaf_rt_track_t *track, pandaf_rt_real_t *vc, pandaf_rt_real_t pose[16]);
 
 /* pandaf_rt_fk, first by the shortcut with its kernel where one is given (a reference to it links
@@ -124,20 +127,20 @@ static int pandaf_rt_fk_by(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pand
      * result: a shortcut that missed, a translation that overflowed) */
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], out[16];
     pandaf_rt_real_t *result = c->check_all ? out : pose;
-    if (q == 0 || pose == 0) {
+    if ((q == NULL) || (pose == NULL)) {
         return PANDAF_RT_ERR_NULL;
     }
     if (!pandaf_rt_all_finite(q, c->nq)) {
         return PANDAF_RT_ERR_NONFINITE;
     }
     pandaf_rt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
-        if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
+    if ((shortcut == NULL) || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (pandaf_rt_closures(c, local, NULL, NULL, track, vc) != PANDAF_RT_OK) {
             return PANDAF_RT_ERR_NO_CLOSURE;
         }
-        pandaf_rt_kernel(fk, c, local, vc, 0, result, 0);
+        pandaf_rt_kernel(fk, c, local, vc, NULL, result, NULL);
     }
-    pandaf_rt_apply_tool(c, result, 0);
+    pandaf_rt_apply_tool(c, result, NULL);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!pandaf_rt_all_finite(result + 12, 3)) {
@@ -145,24 +148,26 @@ static int pandaf_rt_fk_by(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pand
         }
     } else if (!pandaf_rt_all_finite(out, 16)) {
         return pandaf_rt_nonfinite(c, q);
+    } else {
+        /* every entry finite */
     }
     if (result == out) {
         pandaf_rt_copy(out, pose, 16);
     }
-    pandaf_rt_record(c, local, vc, 1, track);
+    pandaf_rt_record(c, local, vc, true, track);
     return PANDAF_RT_OK;
 }
 
 int pandaf_rt_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, const pandaf_rt_real_t *q, pandaf_rt_track_t *track,
             pandaf_rt_real_t pose[16])
 {
-    return pandaf_rt_fk_by(c, fk, 0, 0, q, track, pose);
+    return pandaf_rt_fk_by(c, fk, NULL, NULL, q, track, pose);
 }
 
 int pandaf_rt_track_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pandaf_rt_eval_t fk_closing,
                   const pandaf_rt_real_t *q, pandaf_rt_track_t *track, pandaf_rt_real_t pose[16])
 {
-    if (track == 0) {
+    if (track == NULL) {
         return PANDAF_RT_ERR_NULL;
     }
     return pandaf_rt_fk_by(c, fk, pandaf_rt_chain_predicted_fk, fk_closing, q, track, pose);
@@ -171,33 +176,34 @@ int pandaf_rt_track_fk(const pandaf_rt_chain_t *c, pandaf_rt_eval_t fk, pandaf_r
 /* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
  * compact 6 x n, the chain's own columns in the order of its index. */
 static int pandaf_rt_jacobian_of(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
-                            pandaf_rt_track_t *track, int compact, pandaf_rt_real_t *jac)
+                            pandaf_rt_track_t *track, bool compact, pandaf_rt_real_t *jac)
 {
     pandaf_rt_real_t local[PANDAF_RT_N], vc[PANDAF_RT_VC], scattered[6 * PANDAF_RT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    pandaf_rt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
-    int i, r, finite = 1;
-    if (q == 0 || jac == 0) {
+    pandaf_rt_real_t *out = (c->contiguous && !c->check_all && !compact) ? jac : scattered;
+    int i, r;
+    bool finite = true;
+    if ((q == NULL) || (jac == NULL)) {
         return PANDAF_RT_ERR_NULL;
     }
     if (!pandaf_rt_all_finite(q, c->nq)) {
         return PANDAF_RT_ERR_NONFINITE;
     }
     pandaf_rt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (pandaf_rt_closures(c, local, 0, 0, track, vc) != PANDAF_RT_OK) {
+    if (pandaf_rt_closures(c, local, NULL, NULL, track, vc) != PANDAF_RT_OK) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
-    pandaf_rt_kernel(jacobian, c, local, vc, 0, out, c->apply_tool != 0 ? pose : 0);
+    pandaf_rt_kernel(jacobian, c, local, vc, NULL, out, (c->apply_tool != NULL) ? pose : NULL);
     pandaf_rt_apply_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
-    for (i = 0; i < c->n && finite; ++i) {
-        finite = pandaf_rt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
+    for (i = 0; (i < c->n) && finite; ++i) {
+        finite = pandaf_rt_all_finite(out + 6 * i, (c->check_all || (c->nvc > 0)) ? 6 : 3);
     }
     if (!finite) {
         return pandaf_rt_nonfinite(c, q);
     }
-    pandaf_rt_record(c, local, vc, 1, track);
+    pandaf_rt_record(c, local, vc, true, track);
     if (out == jac) {
         return PANDAF_RT_OK;
     }
@@ -219,13 +225,13 @@ static int pandaf_rt_jacobian_of(const pandaf_rt_chain_t *c, pandaf_rt_eval_t ja
 int pandaf_rt_jacobian(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
                   pandaf_rt_track_t *track, pandaf_rt_real_t *jac)
 {
-    return pandaf_rt_jacobian_of(c, jacobian, q, track, 0, jac);
+    return pandaf_rt_jacobian_of(c, jacobian, q, track, false, jac);
 }
 
 int pandaf_rt_jacobian_compact(const pandaf_rt_chain_t *c, pandaf_rt_eval_t jacobian, const pandaf_rt_real_t *q,
                           pandaf_rt_real_t *jac)
 {
-    return pandaf_rt_jacobian_of(c, jacobian, q, 0, 1, jac);
+    return pandaf_rt_jacobian_of(c, jacobian, q, NULL, true, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */
@@ -355,7 +361,7 @@ static void pandaf_rt_project(const pandaf_rt_chain_t *c, const pandaf_rt_ik_ker
     pandaf_rt_real_t projected[PANDAF_RT_N];
     const pandaf_rt_real_t *arg[1];
     pandaf_rt_real_t *res[1];
-    if (kernels->project == 0) {
+    if (kernels->project == NULL) {
         return;
     }
     arg[0] = q;
@@ -414,8 +420,13 @@ static void pandaf_rt_pose_error(const pandaf_rt_real_t pose[16], const pandaf_r
     for (i = 0; i < 3; ++i) {
         diagonal[i] = m[4 * i] - c;
     }
-    k = diagonal[0] >= diagonal[1] && diagonal[0] >= diagonal[2] ? 0
-        : (diagonal[1] >= diagonal[2] ? 1 : 2);
+    if ((diagonal[0] >= diagonal[1]) && (diagonal[0] >= diagonal[2])) {
+        k = 0;
+    } else if (diagonal[1] >= diagonal[2]) {
+        k = 1;
+    } else {
+        k = 2;
+    }
     d = (PANDAF_RT_R(1.0) - c) * diagonal[k];
     d = PANDAF_RT_SQRT(d > PANDAF_RT_R(1e-12) ? d : PANDAF_RT_R(1e-12));
     for (i = 0; i < 3; ++i) {
@@ -439,7 +450,7 @@ static void pandaf_rt_terms(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kerne
                        pandaf_rt_real_t err[6], pandaf_rt_real_t *jac, pandaf_rt_real_t residuals[3])
 {
     pandaf_rt_real_t pose[16];
-    pandaf_rt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
+    pandaf_rt_kernel(kernels->jacobian, c, q, vc, NULL, jac, pose);
     pandaf_rt_apply_tool(c, pose, jac);
     if (w[3] > PANDAF_RT_R(0.0) || w[4] > PANDAF_RT_R(0.0) || w[5] > PANDAF_RT_R(0.0)) {
         pandaf_rt_pose_error(pose, target, err);
@@ -476,7 +487,7 @@ int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *
     pandaf_rt_real_t local[PANDAF_RT_N], next[PANDAF_RT_N], lower[PANDAF_RT_N], upper[PANDAF_RT_N], vc[PANDAF_RT_VC];
     pandaf_rt_real_t t[16], res[3];
     int i, status;
-    if (q == 0 || target == 0 || q_next == 0 || residuals == 0) {
+    if ((q == NULL) || (target == NULL) || (q_next == NULL) || (residuals == NULL)) {
         return PANDAF_RT_ERR_NULL;
     }
     s = *settings;
@@ -487,7 +498,7 @@ int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *
     pandaf_rt_copy(target, t, 16);   /* the outputs may alias the inputs */
     pandaf_rt_gather(c, q, local);
     pandaf_rt_limits(c, lower, upper);
-    if (pandaf_rt_closures(c, local, 0, 0, 0, vc) != PANDAF_RT_OK) {
+    if (pandaf_rt_closures(c, local, NULL, NULL, NULL, vc) != PANDAF_RT_OK) {
         return PANDAF_RT_ERR_NO_CLOSURE;
     }
     {
@@ -549,9 +560,9 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
     pandaf_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     pandaf_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     pandaf_rt_real_t vc[PANDAF_RT_VC], vc_next[PANDAF_RT_VC], best_vc[PANDAF_RT_VC], err[6], jac[6 * PANDAF_RT_N];
-    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
-    if (target == 0 || q_seed == 0 || q_out == 0) {
+    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0, halving;
+    bool have_best = false, best_is_q = false, converged = false, overflow = false, closed;
+    if ((target == NULL) || (q_seed == NULL) || (q_out == NULL)) {
         pandaf_rt_report_error(report, PANDAF_RT_ERR_NULL);
         return PANDAF_RT_ERR_NULL;
     }
@@ -570,53 +581,57 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
     pandaf_rt_limits(c, lower, upper);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = PANDAF_RT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = PANDAF_RT_HUGE;
-    for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
+    for (attempt = 0; (attempt <= o.max_restarts) && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
             if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
                 spare = best;
                 best = q;
                 q = spare;
-                best_is_q = 0;
+                best_is_q = false;
             }
             pandaf_rt_restart_seed(c->n, attempt, lower, upper, q);
         }
         pandaf_rt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
-        if (pandaf_rt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != PANDAF_RT_OK) {
+        if (pandaf_rt_closures(c, q, NULL, NULL, (attempt == 0) ? track : NULL, vc) != PANDAF_RT_OK) {
             continue;
         }
         stall_best = PANDAF_RT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
             pandaf_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
-            if (!isfinite(residuals[2])) {
+            if (isfinite(residuals[2]) == 0) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
-                if (iteration == 0 && !overflow) {
+                if ((iteration == 0) && !overflow) {
                     pandaf_rt_real_t full[PANDAF_RT_NQ];
                     pandaf_rt_copy(q_out, full, c->nq);
                     for (i = 0; i < c->n; ++i) {
                         full[c->index[i]] = q[i];
                     }
-                    overflow = pandaf_rt_nonfinite(c, full) == PANDAF_RT_ERR_NONFINITE;
+                    overflow = (pandaf_rt_nonfinite(c, full) == PANDAF_RT_ERR_NONFINITE);
                 }
                 break;
             }
-            if (!have_best || residuals[2] < best_residuals[2]) {
-                have_best = 1;
-                best_is_q = 1;
+            if (!have_best || (residuals[2] < best_residuals[2])) {
+                have_best = true;
+                best_is_q = true;
                 pandaf_rt_copy(vc, best_vc, c->nvc + c->nmode);
                 pandaf_rt_copy(residuals, best_residuals, 3);
             }
-            if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
-                converged = 1;
+            if ((residuals[0] <= o.tolerance_position) &&
+                (residuals[1] <= o.tolerance_orientation)) {
+                converged = true;
                 break;
             }
             if (residuals[2] < (PANDAF_RT_R(1.0) - o.stall_ratio) * stall_best) {
                 stall_best = residuals[2];
                 stall_count = 0;
-            } else if (++stall_count >= o.stall_iterations) {
-                break;
+            } else {
+                ++stall_count;
+                if (stall_count >= o.stall_iterations) {
+                    break;
+                }
             }
             if (iteration == o.max_iterations) {
                 break;
@@ -627,10 +642,10 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
             pandaf_rt_project(c, kernels, next);
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
-                closed = 0;
+                closed = false;
                 for (halving = 0; halving <= o.max_halvings; ++halving) {
-                    if (pandaf_rt_closures(c, next, vc, q, 0, vc_next) == PANDAF_RT_OK) {
-                        closed = 1;
+                    if (pandaf_rt_closures(c, next, vc, q, NULL, vc_next) == PANDAF_RT_OK) {
+                        closed = true;
                         break;
                     }
                     for (i = 0; i < c->n; ++i) {
@@ -645,7 +660,7 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
             spare = best_is_q ? best : q;
             if (best_is_q) {
                 best = q;
-                best_is_q = 0;
+                best_is_q = false;
             }
             q = next;
             next = spare;
@@ -654,7 +669,11 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
     if (!have_best) {
         /* the weighted error overflows, or no seed the mechanism can take: q_out holds the
          * clamped seed */
-        status = overflow ? PANDAF_RT_ERR_NONFINITE : PANDAF_RT_ERR_NO_CLOSURE;
+        if (overflow) {
+            status = PANDAF_RT_ERR_NONFINITE;
+        } else {
+            status = PANDAF_RT_ERR_NO_CLOSURE;
+        }
         pandaf_rt_report_error(report, status);
         return status;
     }
@@ -664,22 +683,28 @@ int pandaf_rt_ik(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kerne
         pandaf_rt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
+    } else {
+        /* best is the best state already */
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
     /* an IK's closure state holds no slopes: the next tracked solve finds them */
-    pandaf_rt_record(c, best, best_vc, 0, track);
-    status = converged ? PANDAF_RT_OK : PANDAF_RT_ERR_NOT_CONVERGED;
+    pandaf_rt_record(c, best, best_vc, false, track);
+    if (converged) {
+        status = PANDAF_RT_OK;
+    } else {
+        status = PANDAF_RT_ERR_NOT_CONVERGED;
+    }
     report->status = status;
     report->iterations = iterations;
     report->restarts = restarts;
     report->position_error = best_residuals[0];
     report->orientation_error = best_residuals[1];
     report->active_limits = 0UL;
-    for (i = 0; i < c->nq && i < 32; ++i) {
-        if (q_out[i] <= c->q_lower[i] || q_out[i] >= c->q_upper[i]) {
-            report->active_limits |= 1UL << i;
+    for (i = 0; (i < c->nq) && (i < 32); ++i) {
+        if ((q_out[i] <= c->q_lower[i]) || (q_out[i] >= c->q_upper[i])) {
+            report->active_limits |= 1UL << (unsigned int)i;
         }
     }
     return status;

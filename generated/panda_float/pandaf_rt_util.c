@@ -5,33 +5,33 @@
 
 #include "pandaf_rt.h"
 
-void pandaf_rt_call(pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, pandaf_rt_real_t **res)
+void pandaf_rt_call(const pandaf_rt_eval_t kernel, const pandaf_rt_real_t **arg, pandaf_rt_real_t **res)
 {
     int iw[PANDAF_RT_MAX_IW > 0 ? PANDAF_RT_MAX_IW : 1];
     pandaf_rt_real_t w[PANDAF_RT_MAX_W > 0 ? PANDAF_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int pandaf_rt_is_rigid(const pandaf_rt_real_t t[16])
+bool pandaf_rt_is_rigid(const pandaf_rt_real_t t[16])
 {
     int i, j, k;
     pandaf_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (pandaf_rt_abs(t[4 * i + 3]) > PANDAF_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (pandaf_rt_abs(t[15] - PANDAF_RT_R(1.0)) > PANDAF_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? PANDAF_RT_R(-1.0) : PANDAF_RT_R(0.0);
+            dot = (i == j) ? PANDAF_RT_R(-1.0) : PANDAF_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(pandaf_rt_abs(dot) <= PANDAF_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int pandaf_rt_is_rigid(const pandaf_rt_real_t t[16])
 
 int pandaf_rt_ik_check(pandaf_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !pandaf_rt_all_finite(o->weights, 6)) {
         return PANDAF_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int pandaf_rt_ik_check(pandaf_rt_ik_settings_t *o)
             return PANDAF_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > PANDAF_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ pandaf_rt_real_t pandaf_rt_halton(int index, int dimension)
     pandaf_rt_real_t f = PANDAF_RT_R(1.0), r = PANDAF_RT_R(0.0);
     while (index > 0) {
         f /= (pandaf_rt_real_t)base;
-        r += f * (pandaf_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (pandaf_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that pandaf_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int pandaf_rt_factor(pandaf_rt_real_t *a, int k)
+static inline bool pandaf_rt_factor(pandaf_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int pandaf_rt_factor(pandaf_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > PANDAF_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > PANDAF_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = PANDAF_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int pandaf_rt_factor(pandaf_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void pandaf_rt_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void pandaf_rt_substitute(const pandaf_rt_real_t *a, pandaf_rt_rea
     }
 }
 
-int pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
+bool pandaf_rt_cholesky_factor(pandaf_rt_real_t *a, int k)
 {
     return pandaf_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void pandaf_rt_cholesky_substitute(const pandaf_rt_real_t *a, pandaf_rt_real_t *
     pandaf_rt_substitute(a, b, k);
 }
 
-int pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
+bool pandaf_rt_cholesky_solve(pandaf_rt_real_t *a, pandaf_rt_real_t *b, int k)
 {
     if (!pandaf_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     pandaf_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

@@ -4,6 +4,8 @@
  * Model hash faa8822854ceceafa926a673055952109b8bdecb63c12fdfe79a4c425d480fcf. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "triped.h"
 #include "triped_kernels.h"
@@ -68,7 +70,7 @@ static const triped_real_t triped_initial_q[TRIPED_NQ] = {
 void triped_ik_options_default(triped_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = TRIPED_IK_DEFAULT_MAX_ITERATIONS;
@@ -86,12 +88,12 @@ void triped_ik_options_default(triped_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void triped_settings(const triped_ik_options_t *options, int position_only,
+static void triped_settings(const triped_ik_options_t *options, bool position_only,
                              triped_rt_ik_settings_t *s)
 {
     triped_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         triped_ik_options_default(&o);
@@ -114,7 +116,7 @@ static void triped_settings(const triped_ik_options_t *options, int position_onl
 
 static void triped_report(const triped_rt_ik_report_t *r, triped_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -127,7 +129,7 @@ static void triped_report(const triped_rt_ik_report_t *r, triped_ik_result_t *re
 int triped_check_limits(const triped_real_t q[TRIPED_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return TRIPED_ERR_NULL;
     }
     if (!triped_rt_all_finite(q, TRIPED_NQ)) {
@@ -186,29 +188,29 @@ static const triped_rt_closure_t triped_closure_a_leg_0_closed_chain = {
 int triped_leg_0_closed_chain_actuated_to_virtual(const triped_real_t a[2], const triped_real_t v_warm[3],
                                               triped_real_t v_out[3])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(a, 2) || (v_warm != 0 && !triped_rt_all_finite(v_warm, 3))) {
+    if (!triped_rt_all_finite(a, 2) || ((v_warm != NULL) && !triped_rt_all_finite(v_warm, 3))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_v_leg_0_closed_chain, a,
-                                  v_warm != 0 ? v_warm : triped_initial_v_leg_0_closed_chain,
-                                  v_warm != 0 ? 0 : triped_initial_a_leg_0_closed_chain, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : triped_initial_v_leg_0_closed_chain,
+                                  (v_warm != NULL) ? NULL : triped_initial_a_leg_0_closed_chain, v_out, NULL, NULL);
 }
 
 int triped_leg_0_closed_chain_virtual_to_actuated(const triped_real_t v[3], const triped_real_t a_warm[2],
                                               triped_real_t a_out[2])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(v, 3) || (a_warm != 0 && !triped_rt_all_finite(a_warm, 2))) {
+    if (!triped_rt_all_finite(v, 3) || ((a_warm != NULL) && !triped_rt_all_finite(a_warm, 2))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_a_leg_0_closed_chain, v,
-                                  a_warm != 0 ? a_warm : triped_initial_a_leg_0_closed_chain,
-                                  a_warm != 0 ? 0 : triped_initial_v_leg_0_closed_chain, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : triped_initial_a_leg_0_closed_chain,
+                                  (a_warm != NULL) ? NULL : triped_initial_v_leg_0_closed_chain, a_out, NULL, NULL);
 }
 
 /* ---- group leg_1_closed_chain (closure) ------------------------------------------ */
@@ -246,29 +248,29 @@ static const triped_rt_closure_t triped_closure_a_leg_1_closed_chain = {
 int triped_leg_1_closed_chain_actuated_to_virtual(const triped_real_t a[2], const triped_real_t v_warm[3],
                                               triped_real_t v_out[3])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(a, 2) || (v_warm != 0 && !triped_rt_all_finite(v_warm, 3))) {
+    if (!triped_rt_all_finite(a, 2) || ((v_warm != NULL) && !triped_rt_all_finite(v_warm, 3))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_v_leg_1_closed_chain, a,
-                                  v_warm != 0 ? v_warm : triped_initial_v_leg_1_closed_chain,
-                                  v_warm != 0 ? 0 : triped_initial_a_leg_1_closed_chain, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : triped_initial_v_leg_1_closed_chain,
+                                  (v_warm != NULL) ? NULL : triped_initial_a_leg_1_closed_chain, v_out, NULL, NULL);
 }
 
 int triped_leg_1_closed_chain_virtual_to_actuated(const triped_real_t v[3], const triped_real_t a_warm[2],
                                               triped_real_t a_out[2])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(v, 3) || (a_warm != 0 && !triped_rt_all_finite(a_warm, 2))) {
+    if (!triped_rt_all_finite(v, 3) || ((a_warm != NULL) && !triped_rt_all_finite(a_warm, 2))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_a_leg_1_closed_chain, v,
-                                  a_warm != 0 ? a_warm : triped_initial_a_leg_1_closed_chain,
-                                  a_warm != 0 ? 0 : triped_initial_v_leg_1_closed_chain, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : triped_initial_a_leg_1_closed_chain,
+                                  (a_warm != NULL) ? NULL : triped_initial_v_leg_1_closed_chain, a_out, NULL, NULL);
 }
 
 /* ---- group leg_2_closed_chain (closure) ------------------------------------------ */
@@ -306,29 +308,29 @@ static const triped_rt_closure_t triped_closure_a_leg_2_closed_chain = {
 int triped_leg_2_closed_chain_actuated_to_virtual(const triped_real_t a[2], const triped_real_t v_warm[3],
                                               triped_real_t v_out[3])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(a, 2) || (v_warm != 0 && !triped_rt_all_finite(v_warm, 3))) {
+    if (!triped_rt_all_finite(a, 2) || ((v_warm != NULL) && !triped_rt_all_finite(v_warm, 3))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_v_leg_2_closed_chain, a,
-                                  v_warm != 0 ? v_warm : triped_initial_v_leg_2_closed_chain,
-                                  v_warm != 0 ? 0 : triped_initial_a_leg_2_closed_chain, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : triped_initial_v_leg_2_closed_chain,
+                                  (v_warm != NULL) ? NULL : triped_initial_a_leg_2_closed_chain, v_out, NULL, NULL);
 }
 
 int triped_leg_2_closed_chain_virtual_to_actuated(const triped_real_t v[3], const triped_real_t a_warm[2],
                                               triped_real_t a_out[2])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(v, 3) || (a_warm != 0 && !triped_rt_all_finite(a_warm, 2))) {
+    if (!triped_rt_all_finite(v, 3) || ((a_warm != NULL) && !triped_rt_all_finite(a_warm, 2))) {
         return TRIPED_ERR_NONFINITE;
     }
     return triped_rt_closure_solve(&triped_closure_a_leg_2_closed_chain, v,
-                                  a_warm != 0 ? a_warm : triped_initial_a_leg_2_closed_chain,
-                                  a_warm != 0 ? 0 : triped_initial_v_leg_2_closed_chain, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : triped_initial_a_leg_2_closed_chain,
+                                  (a_warm != NULL) ? NULL : triped_initial_v_leg_2_closed_chain, a_out, NULL, NULL);
 }
 
 /* ---- the robot's mappings ------------------------------------------------------------------ */
@@ -343,7 +345,7 @@ static const int triped_q_index_leg_2_closed_chain[2] = { 6, 7 };
 static const int triped_v_index_leg_2_closed_chain[3] = { 8, 9, 10 };
 
 /* Each closure group of the robot for its share of q, from v_warm (else the generation state);
- * vc in the robot's closure order, and (where not 0) their assembly-mode signs and slopes. */
+ * vc in the robot's closure order, and (where not NULL) their assembly-mode signs and slopes. */
 static int triped_solve_groups(const triped_real_t *q, const triped_real_t *v_warm, triped_real_t *vc, triped_real_t *mode,
                                 triped_real_t *slope)
 {
@@ -353,36 +355,36 @@ static int triped_solve_groups(const triped_real_t *q, const triped_real_t *v_wa
         a[i] = q[triped_q_index_leg_0_closed_chain[i]];
     }
     for (i = 0; i < 3; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[triped_v_index_leg_0_closed_chain[i]] : triped_initial_v_leg_0_closed_chain[i];
+        warm[i] = (v_warm != NULL) ? v_warm[triped_v_index_leg_0_closed_chain[i]] : triped_initial_v_leg_0_closed_chain[i];
     }
     if (triped_rt_closure_solve(&triped_closure_v_leg_0_closed_chain, a, warm,
-                               v_warm != 0 ? 0 : triped_initial_a_leg_0_closed_chain, vc + 0,
-                               mode != 0 ? mode + 0 : 0,
-                               slope != 0 ? slope + 0 : 0) != TRIPED_OK) {
+                               (v_warm != NULL) ? NULL : triped_initial_a_leg_0_closed_chain, vc,
+                               (mode != NULL) ? mode : NULL,
+                               (slope != NULL) ? slope : NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
         a[i] = q[triped_q_index_leg_1_closed_chain[i]];
     }
     for (i = 0; i < 3; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[triped_v_index_leg_1_closed_chain[i]] : triped_initial_v_leg_1_closed_chain[i];
+        warm[i] = (v_warm != NULL) ? v_warm[triped_v_index_leg_1_closed_chain[i]] : triped_initial_v_leg_1_closed_chain[i];
     }
     if (triped_rt_closure_solve(&triped_closure_v_leg_1_closed_chain, a, warm,
-                               v_warm != 0 ? 0 : triped_initial_a_leg_1_closed_chain, vc + 3,
-                               mode != 0 ? mode + 1 : 0,
-                               slope != 0 ? slope + 6 : 0) != TRIPED_OK) {
+                               (v_warm != NULL) ? NULL : triped_initial_a_leg_1_closed_chain, vc + 3,
+                               (mode != NULL) ? mode + 1 : NULL,
+                               (slope != NULL) ? slope + 6 : NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
         a[i] = q[triped_q_index_leg_2_closed_chain[i]];
     }
     for (i = 0; i < 3; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[triped_v_index_leg_2_closed_chain[i]] : triped_initial_v_leg_2_closed_chain[i];
+        warm[i] = (v_warm != NULL) ? v_warm[triped_v_index_leg_2_closed_chain[i]] : triped_initial_v_leg_2_closed_chain[i];
     }
     if (triped_rt_closure_solve(&triped_closure_v_leg_2_closed_chain, a, warm,
-                               v_warm != 0 ? 0 : triped_initial_a_leg_2_closed_chain, vc + 6,
-                               mode != 0 ? mode + 2 : 0,
-                               slope != 0 ? slope + 12 : 0) != TRIPED_OK) {
+                               (v_warm != NULL) ? NULL : triped_initial_a_leg_2_closed_chain, vc + 6,
+                               (mode != NULL) ? mode + 2 : NULL,
+                               (slope != NULL) ? slope + 12 : NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     return TRIPED_OK;
@@ -394,13 +396,13 @@ int triped_actuated_to_virtual(const triped_real_t q[TRIPED_NQ], const triped_re
     triped_real_t vc[9], q_in[TRIPED_NQ];
     const triped_real_t *arg[2];
     triped_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(q, TRIPED_NQ) || (v_warm != 0 && !triped_rt_all_finite(v_warm, TRIPED_NV))) {
+    if (!triped_rt_all_finite(q, TRIPED_NQ) || ((v_warm != NULL) && !triped_rt_all_finite(v_warm, TRIPED_NV))) {
         return TRIPED_ERR_NONFINITE;
     }
-    if (triped_solve_groups(q, v_warm, vc, 0, 0) != TRIPED_OK) {
+    if (triped_solve_groups(q, v_warm, vc, NULL, NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     triped_rt_copy(q, q_in, TRIPED_NQ);   /* v_out may alias q */
@@ -418,10 +420,10 @@ int triped_virtual_to_actuated(const triped_real_t v[TRIPED_NV], const triped_re
     triped_real_t v_in[TRIPED_NV], q_local[TRIPED_NQ];   /* q_out may alias v or q_warm */
     triped_real_t vg[TRIPED_RT_MAX_CLOSURE], warm[TRIPED_RT_MAX_CLOSURE], a[TRIPED_RT_MAX_CLOSURE];
     int i;
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return TRIPED_ERR_NULL;
     }
-    if (!triped_rt_all_finite(v, TRIPED_NV) || (q_warm != 0 && !triped_rt_all_finite(q_warm, TRIPED_NQ))) {
+    if (!triped_rt_all_finite(v, TRIPED_NV) || ((q_warm != NULL) && !triped_rt_all_finite(q_warm, TRIPED_NQ))) {
         return TRIPED_ERR_NONFINITE;
     }
     triped_rt_copy(v, v_in, TRIPED_NV);
@@ -430,10 +432,10 @@ int triped_virtual_to_actuated(const triped_real_t v[TRIPED_NV], const triped_re
         vg[i] = v_in[triped_v_index_leg_0_closed_chain[i]];
     }
     for (i = 0; i < 2; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[triped_q_index_leg_0_closed_chain[i]] : triped_initial_q[triped_q_index_leg_0_closed_chain[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[triped_q_index_leg_0_closed_chain[i]] : triped_initial_q[triped_q_index_leg_0_closed_chain[i]];
     }
     if (triped_rt_closure_solve(&triped_closure_a_leg_0_closed_chain, vg, warm,
-                               q_warm != 0 ? 0 : triped_initial_v_leg_0_closed_chain, a, 0, 0) != TRIPED_OK) {
+                               (q_warm != NULL) ? NULL : triped_initial_v_leg_0_closed_chain, a, NULL, NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
@@ -443,10 +445,10 @@ int triped_virtual_to_actuated(const triped_real_t v[TRIPED_NV], const triped_re
         vg[i] = v_in[triped_v_index_leg_1_closed_chain[i]];
     }
     for (i = 0; i < 2; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[triped_q_index_leg_1_closed_chain[i]] : triped_initial_q[triped_q_index_leg_1_closed_chain[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[triped_q_index_leg_1_closed_chain[i]] : triped_initial_q[triped_q_index_leg_1_closed_chain[i]];
     }
     if (triped_rt_closure_solve(&triped_closure_a_leg_1_closed_chain, vg, warm,
-                               q_warm != 0 ? 0 : triped_initial_v_leg_1_closed_chain, a, 0, 0) != TRIPED_OK) {
+                               (q_warm != NULL) ? NULL : triped_initial_v_leg_1_closed_chain, a, NULL, NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
@@ -456,10 +458,10 @@ int triped_virtual_to_actuated(const triped_real_t v[TRIPED_NV], const triped_re
         vg[i] = v_in[triped_v_index_leg_2_closed_chain[i]];
     }
     for (i = 0; i < 2; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[triped_q_index_leg_2_closed_chain[i]] : triped_initial_q[triped_q_index_leg_2_closed_chain[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[triped_q_index_leg_2_closed_chain[i]] : triped_initial_q[triped_q_index_leg_2_closed_chain[i]];
     }
     if (triped_rt_closure_solve(&triped_closure_a_leg_2_closed_chain, vg, warm,
-                               q_warm != 0 ? 0 : triped_initial_v_leg_2_closed_chain, a, 0, 0) != TRIPED_OK) {
+                               (q_warm != NULL) ? NULL : triped_initial_v_leg_2_closed_chain, a, NULL, NULL) != TRIPED_OK) {
         return TRIPED_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
@@ -475,11 +477,11 @@ int triped_virtual_to_actuated(const triped_real_t v[TRIPED_NV], const triped_re
 void triped_track_reset(triped_track_t *track)
 {
     int i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (i = 0; i < TRIPED_NUM_CLOSURES; ++i) {
-        track->solved[i] = 0;
+        track->solved[i] = TRIPED_RT_TRACK_UNSOLVED;
     }
 }
 
@@ -499,13 +501,13 @@ int triped_track_init(triped_track_t *track, const triped_real_t q[TRIPED_NQ])
 {
     triped_real_t vc[TRIPED_NVC], mode[3], slope[18];
     int i, status;
-    if (track == 0 || q == 0) {
+    if ((track == NULL) || (q == NULL)) {
         return TRIPED_ERR_NULL;
     }
     if (!triped_rt_all_finite(q, TRIPED_NQ)) {
         return TRIPED_ERR_NONFINITE;
     }
-    status = triped_solve_groups(q, 0, vc, mode, slope);
+    status = triped_solve_groups(q, NULL, vc, mode, slope);
     if (status != TRIPED_OK) {
         return status;
     }
@@ -532,26 +534,26 @@ static const triped_real_t triped_initial_q_leg_0_a_ll_joint_fcs[3] = { 0.0, 0.0
 
 
 static const triped_rt_chain_t triped_chain_leg_0_a_ll_joint_fcs = {
-    3, TRIPED_NQ, triped_index_leg_0_a_ll_joint_fcs, 0, 0,
+    3, TRIPED_NQ, triped_index_leg_0_a_ll_joint_fcs, false, false,
     triped_actuated_lower, triped_actuated_upper,
     3, 1, 6, 1, triped_closures_leg_0_a_ll_joint_fcs, triped_initial_vc_leg_0_a_ll_joint_fcs, triped_initial_q_leg_0_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_0_a_ll_joint_fcs = {
-    triped_k_jacobian_leg_0_a_ll_joint_fcs, 0
+    triped_k_jacobian_leg_0_a_ll_joint_fcs, NULL
 };
 
 int triped_fk_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
-    return triped_rt_fk(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_fk_leg_0_a_ll_joint_fcs, q, 0, pose);
+    return triped_rt_fk(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_fk_leg_0_a_ll_joint_fcs, q, NULL, pose);
 }
 
 int triped_jacobian_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ])
 {
-    return triped_rt_jacobian(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, 0, jac);
+    return triped_rt_jacobian(&triped_chain_leg_0_a_ll_joint_fcs, triped_k_jacobian_leg_0_a_ll_joint_fcs, q, NULL, jac);
 }
 
 const int triped_coordinates_leg_0_a_ll_joint_fcs[TRIPED_NQ_LEG_0_A_LL_JOINT_FCS] = { 0, 1, 2 };
@@ -565,7 +567,7 @@ int triped_ik_step_leg_0_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const 
     const triped_ik_options_t *options, triped_real_t q_next[TRIPED_NQ], triped_real_t residuals[3])
 {
     triped_rt_ik_settings_t s;
-    triped_settings(options, 1, &s);
+    triped_settings(options, true, &s);
     return triped_rt_ik_step(&triped_chain_leg_0_a_ll_joint_fcs, &triped_ik_kernels_leg_0_a_ll_joint_fcs, q, target, &s, q_next, residuals);
 }
 
@@ -574,8 +576,8 @@ int triped_ik_leg_0_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 {
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
-    triped_settings(options, 1, &s);
-    (void)triped_rt_ik(&triped_chain_leg_0_a_ll_joint_fcs, &triped_ik_kernels_leg_0_a_ll_joint_fcs, target, q_seed, &s, 0, q_out, &r);
+    triped_settings(options, true, &s);
+    (void)triped_rt_ik(&triped_chain_leg_0_a_ll_joint_fcs, &triped_ik_kernels_leg_0_a_ll_joint_fcs, target, q_seed, &s, NULL, q_out, &r);
     triped_report(&r, result);
     return r.status;
 }
@@ -583,7 +585,7 @@ int triped_ik_leg_0_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 int triped_track_fk_leg_0_a_ll_joint_fcs(triped_track_t *track, const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -595,7 +597,7 @@ int triped_track_jacobian_leg_0_a_ll_joint_fcs(triped_track_t *track, const trip
                                   triped_real_t jac[6 * TRIPED_NQ])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -609,12 +611,12 @@ int triped_track_ik_leg_0_a_ll_joint_fcs(triped_track_t *track, const triped_rea
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
     triped_rt_track_t t;
-    triped_settings(options, 1, &s);
-    if (track != 0) {
+    triped_settings(options, true, &s);
+    if (track != NULL) {
         t = triped_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)triped_rt_ik(&triped_chain_leg_0_a_ll_joint_fcs, &triped_ik_kernels_leg_0_a_ll_joint_fcs, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)triped_rt_ik(&triped_chain_leg_0_a_ll_joint_fcs, &triped_ik_kernels_leg_0_a_ll_joint_fcs, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     triped_report(&r, result);
     return r.status;
@@ -633,26 +635,26 @@ static const triped_real_t triped_initial_q_leg_1_a_ll_joint_fcs[3] = { 0.0, 0.0
 
 
 static const triped_rt_chain_t triped_chain_leg_1_a_ll_joint_fcs = {
-    3, TRIPED_NQ, triped_index_leg_1_a_ll_joint_fcs, 0, 0,
+    3, TRIPED_NQ, triped_index_leg_1_a_ll_joint_fcs, false, false,
     triped_actuated_lower, triped_actuated_upper,
     3, 1, 6, 1, triped_closures_leg_1_a_ll_joint_fcs, triped_initial_vc_leg_1_a_ll_joint_fcs, triped_initial_q_leg_1_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_1_a_ll_joint_fcs = {
-    triped_k_jacobian_leg_1_a_ll_joint_fcs, 0
+    triped_k_jacobian_leg_1_a_ll_joint_fcs, NULL
 };
 
 int triped_fk_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
-    return triped_rt_fk(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_fk_leg_1_a_ll_joint_fcs, q, 0, pose);
+    return triped_rt_fk(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_fk_leg_1_a_ll_joint_fcs, q, NULL, pose);
 }
 
 int triped_jacobian_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ])
 {
-    return triped_rt_jacobian(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, 0, jac);
+    return triped_rt_jacobian(&triped_chain_leg_1_a_ll_joint_fcs, triped_k_jacobian_leg_1_a_ll_joint_fcs, q, NULL, jac);
 }
 
 const int triped_coordinates_leg_1_a_ll_joint_fcs[TRIPED_NQ_LEG_1_A_LL_JOINT_FCS] = { 3, 4, 5 };
@@ -666,7 +668,7 @@ int triped_ik_step_leg_1_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const 
     const triped_ik_options_t *options, triped_real_t q_next[TRIPED_NQ], triped_real_t residuals[3])
 {
     triped_rt_ik_settings_t s;
-    triped_settings(options, 1, &s);
+    triped_settings(options, true, &s);
     return triped_rt_ik_step(&triped_chain_leg_1_a_ll_joint_fcs, &triped_ik_kernels_leg_1_a_ll_joint_fcs, q, target, &s, q_next, residuals);
 }
 
@@ -675,8 +677,8 @@ int triped_ik_leg_1_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 {
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
-    triped_settings(options, 1, &s);
-    (void)triped_rt_ik(&triped_chain_leg_1_a_ll_joint_fcs, &triped_ik_kernels_leg_1_a_ll_joint_fcs, target, q_seed, &s, 0, q_out, &r);
+    triped_settings(options, true, &s);
+    (void)triped_rt_ik(&triped_chain_leg_1_a_ll_joint_fcs, &triped_ik_kernels_leg_1_a_ll_joint_fcs, target, q_seed, &s, NULL, q_out, &r);
     triped_report(&r, result);
     return r.status;
 }
@@ -684,7 +686,7 @@ int triped_ik_leg_1_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 int triped_track_fk_leg_1_a_ll_joint_fcs(triped_track_t *track, const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -696,7 +698,7 @@ int triped_track_jacobian_leg_1_a_ll_joint_fcs(triped_track_t *track, const trip
                                   triped_real_t jac[6 * TRIPED_NQ])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -710,12 +712,12 @@ int triped_track_ik_leg_1_a_ll_joint_fcs(triped_track_t *track, const triped_rea
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
     triped_rt_track_t t;
-    triped_settings(options, 1, &s);
-    if (track != 0) {
+    triped_settings(options, true, &s);
+    if (track != NULL) {
         t = triped_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)triped_rt_ik(&triped_chain_leg_1_a_ll_joint_fcs, &triped_ik_kernels_leg_1_a_ll_joint_fcs, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)triped_rt_ik(&triped_chain_leg_1_a_ll_joint_fcs, &triped_ik_kernels_leg_1_a_ll_joint_fcs, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     triped_report(&r, result);
     return r.status;
@@ -734,26 +736,26 @@ static const triped_real_t triped_initial_q_leg_2_a_ll_joint_fcs[3] = { 0.0, 0.0
 
 
 static const triped_rt_chain_t triped_chain_leg_2_a_ll_joint_fcs = {
-    3, TRIPED_NQ, triped_index_leg_2_a_ll_joint_fcs, 0, 0,
+    3, TRIPED_NQ, triped_index_leg_2_a_ll_joint_fcs, false, false,
     triped_actuated_lower, triped_actuated_upper,
     3, 1, 6, 1, triped_closures_leg_2_a_ll_joint_fcs, triped_initial_vc_leg_2_a_ll_joint_fcs, triped_initial_q_leg_2_a_ll_joint_fcs,
     triped_rt_chain_closures, triped_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const triped_rt_ik_kernels_t triped_ik_kernels_leg_2_a_ll_joint_fcs = {
-    triped_k_jacobian_leg_2_a_ll_joint_fcs, 0
+    triped_k_jacobian_leg_2_a_ll_joint_fcs, NULL
 };
 
 int triped_fk_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
-    return triped_rt_fk(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_fk_leg_2_a_ll_joint_fcs, q, 0, pose);
+    return triped_rt_fk(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_fk_leg_2_a_ll_joint_fcs, q, NULL, pose);
 }
 
 int triped_jacobian_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], triped_real_t jac[6 * TRIPED_NQ])
 {
-    return triped_rt_jacobian(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, 0, jac);
+    return triped_rt_jacobian(&triped_chain_leg_2_a_ll_joint_fcs, triped_k_jacobian_leg_2_a_ll_joint_fcs, q, NULL, jac);
 }
 
 const int triped_coordinates_leg_2_a_ll_joint_fcs[TRIPED_NQ_LEG_2_A_LL_JOINT_FCS] = { 6, 7, 8 };
@@ -767,7 +769,7 @@ int triped_ik_step_leg_2_a_ll_joint_fcs(const triped_real_t q[TRIPED_NQ], const 
     const triped_ik_options_t *options, triped_real_t q_next[TRIPED_NQ], triped_real_t residuals[3])
 {
     triped_rt_ik_settings_t s;
-    triped_settings(options, 1, &s);
+    triped_settings(options, true, &s);
     return triped_rt_ik_step(&triped_chain_leg_2_a_ll_joint_fcs, &triped_ik_kernels_leg_2_a_ll_joint_fcs, q, target, &s, q_next, residuals);
 }
 
@@ -776,8 +778,8 @@ int triped_ik_leg_2_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 {
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
-    triped_settings(options, 1, &s);
-    (void)triped_rt_ik(&triped_chain_leg_2_a_ll_joint_fcs, &triped_ik_kernels_leg_2_a_ll_joint_fcs, target, q_seed, &s, 0, q_out, &r);
+    triped_settings(options, true, &s);
+    (void)triped_rt_ik(&triped_chain_leg_2_a_ll_joint_fcs, &triped_ik_kernels_leg_2_a_ll_joint_fcs, target, q_seed, &s, NULL, q_out, &r);
     triped_report(&r, result);
     return r.status;
 }
@@ -785,7 +787,7 @@ int triped_ik_leg_2_a_ll_joint_fcs(const triped_real_t target[16], const triped_
 int triped_track_fk_leg_2_a_ll_joint_fcs(triped_track_t *track, const triped_real_t q[TRIPED_NQ], triped_real_t pose[16])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -797,7 +799,7 @@ int triped_track_jacobian_leg_2_a_ll_joint_fcs(triped_track_t *track, const trip
                                   triped_real_t jac[6 * TRIPED_NQ])
 {
     triped_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return TRIPED_ERR_NULL;
     }
     t = triped_track_view(track);
@@ -811,12 +813,12 @@ int triped_track_ik_leg_2_a_ll_joint_fcs(triped_track_t *track, const triped_rea
     triped_rt_ik_settings_t s;
     triped_rt_ik_report_t r;
     triped_rt_track_t t;
-    triped_settings(options, 1, &s);
-    if (track != 0) {
+    triped_settings(options, true, &s);
+    if (track != NULL) {
         t = triped_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)triped_rt_ik(&triped_chain_leg_2_a_ll_joint_fcs, &triped_ik_kernels_leg_2_a_ll_joint_fcs, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)triped_rt_ik(&triped_chain_leg_2_a_ll_joint_fcs, &triped_ik_kernels_leg_2_a_ll_joint_fcs, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     triped_report(&r, result);
     return r.status;

@@ -5,33 +5,33 @@
 
 #include "triped_rt.h"
 
-void triped_rt_call(triped_rt_eval_t kernel, const triped_rt_real_t **arg, triped_rt_real_t **res)
+void triped_rt_call(const triped_rt_eval_t kernel, const triped_rt_real_t **arg, triped_rt_real_t **res)
 {
     int iw[TRIPED_RT_MAX_IW > 0 ? TRIPED_RT_MAX_IW : 1];
     triped_rt_real_t w[TRIPED_RT_MAX_W > 0 ? TRIPED_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int triped_rt_is_rigid(const triped_rt_real_t t[16])
+bool triped_rt_is_rigid(const triped_rt_real_t t[16])
 {
     int i, j, k;
     triped_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (triped_rt_abs(t[4 * i + 3]) > TRIPED_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (triped_rt_abs(t[15] - TRIPED_RT_R(1.0)) > TRIPED_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? TRIPED_RT_R(-1.0) : TRIPED_RT_R(0.0);
+            dot = (i == j) ? TRIPED_RT_R(-1.0) : TRIPED_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(triped_rt_abs(dot) <= TRIPED_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int triped_rt_is_rigid(const triped_rt_real_t t[16])
 
 int triped_rt_ik_check(triped_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !triped_rt_all_finite(o->weights, 6)) {
         return TRIPED_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int triped_rt_ik_check(triped_rt_ik_settings_t *o)
             return TRIPED_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > TRIPED_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ triped_rt_real_t triped_rt_halton(int index, int dimension)
     triped_rt_real_t f = TRIPED_RT_R(1.0), r = TRIPED_RT_R(0.0);
     while (index > 0) {
         f /= (triped_rt_real_t)base;
-        r += f * (triped_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (triped_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that triped_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int triped_rt_factor(triped_rt_real_t *a, int k)
+static inline bool triped_rt_factor(triped_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int triped_rt_factor(triped_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > TRIPED_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > TRIPED_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = TRIPED_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int triped_rt_factor(triped_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void triped_rt_substitute(const triped_rt_real_t *a, triped_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void triped_rt_substitute(const triped_rt_real_t *a, triped_rt_rea
     }
 }
 
-int triped_rt_cholesky_factor(triped_rt_real_t *a, int k)
+bool triped_rt_cholesky_factor(triped_rt_real_t *a, int k)
 {
     return triped_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void triped_rt_cholesky_substitute(const triped_rt_real_t *a, triped_rt_real_t *
     triped_rt_substitute(a, b, k);
 }
 
-int triped_rt_cholesky_solve(triped_rt_real_t *a, triped_rt_real_t *b, int k)
+bool triped_rt_cholesky_solve(triped_rt_real_t *a, triped_rt_real_t *b, int k)
 {
     if (!triped_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     triped_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

@@ -4,6 +4,8 @@
  * Model hash e2657dc58620ba247d00305492c52ba4e4c9a87699342a1f16ce0c4a9085bf5f. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "leg.h"
 #include "leg_kernels.h"
@@ -42,7 +44,7 @@ static const leg_real_t leg_initial_q[LEG_NQ] = {
 void leg_ik_options_default(leg_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = LEG_IK_DEFAULT_MAX_ITERATIONS;
@@ -60,12 +62,12 @@ void leg_ik_options_default(leg_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void leg_settings(const leg_ik_options_t *options, int position_only,
+static void leg_settings(const leg_ik_options_t *options, bool position_only,
                              leg_rt_ik_settings_t *s)
 {
     leg_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         leg_ik_options_default(&o);
@@ -88,7 +90,7 @@ static void leg_settings(const leg_ik_options_t *options, int position_only,
 
 static void leg_report(const leg_rt_ik_report_t *r, leg_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -101,7 +103,7 @@ static void leg_report(const leg_rt_ik_report_t *r, leg_ik_result_t *result)
 int leg_check_limits(const leg_real_t q[LEG_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return LEG_ERR_NULL;
     }
     if (!leg_rt_all_finite(q, LEG_NQ)) {
@@ -160,29 +162,29 @@ static const leg_rt_closure_t leg_closure_a_closed_chain = {
 int leg_closed_chain_actuated_to_virtual(const leg_real_t a[2], const leg_real_t v_warm[3],
                                               leg_real_t v_out[3])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return LEG_ERR_NULL;
     }
-    if (!leg_rt_all_finite(a, 2) || (v_warm != 0 && !leg_rt_all_finite(v_warm, 3))) {
+    if (!leg_rt_all_finite(a, 2) || ((v_warm != NULL) && !leg_rt_all_finite(v_warm, 3))) {
         return LEG_ERR_NONFINITE;
     }
     return leg_rt_closure_solve(&leg_closure_v_closed_chain, a,
-                                  v_warm != 0 ? v_warm : leg_initial_v_closed_chain,
-                                  v_warm != 0 ? 0 : leg_initial_a_closed_chain, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : leg_initial_v_closed_chain,
+                                  (v_warm != NULL) ? NULL : leg_initial_a_closed_chain, v_out, NULL, NULL);
 }
 
 int leg_closed_chain_virtual_to_actuated(const leg_real_t v[3], const leg_real_t a_warm[2],
                                               leg_real_t a_out[2])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return LEG_ERR_NULL;
     }
-    if (!leg_rt_all_finite(v, 3) || (a_warm != 0 && !leg_rt_all_finite(a_warm, 2))) {
+    if (!leg_rt_all_finite(v, 3) || ((a_warm != NULL) && !leg_rt_all_finite(a_warm, 2))) {
         return LEG_ERR_NONFINITE;
     }
     return leg_rt_closure_solve(&leg_closure_a_closed_chain, v,
-                                  a_warm != 0 ? a_warm : leg_initial_a_closed_chain,
-                                  a_warm != 0 ? 0 : leg_initial_v_closed_chain, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : leg_initial_a_closed_chain,
+                                  (a_warm != NULL) ? NULL : leg_initial_v_closed_chain, a_out, NULL, NULL);
 }
 
 /* ---- the robot's mappings ------------------------------------------------------------------ */
@@ -191,7 +193,7 @@ static const int leg_q_index_closed_chain[2] = { 0, 1 };
 static const int leg_v_index_closed_chain[3] = { 0, 1, 2 };
 
 /* Each closure group of the robot for its share of q, from v_warm (else the generation state);
- * vc in the robot's closure order, and (where not 0) their assembly-mode signs and slopes. */
+ * vc in the robot's closure order, and (where not NULL) their assembly-mode signs and slopes. */
 static int leg_solve_groups(const leg_real_t *q, const leg_real_t *v_warm, leg_real_t *vc, leg_real_t *mode,
                                 leg_real_t *slope)
 {
@@ -201,12 +203,12 @@ static int leg_solve_groups(const leg_real_t *q, const leg_real_t *v_warm, leg_r
         a[i] = q[leg_q_index_closed_chain[i]];
     }
     for (i = 0; i < 3; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[leg_v_index_closed_chain[i]] : leg_initial_v_closed_chain[i];
+        warm[i] = (v_warm != NULL) ? v_warm[leg_v_index_closed_chain[i]] : leg_initial_v_closed_chain[i];
     }
     if (leg_rt_closure_solve(&leg_closure_v_closed_chain, a, warm,
-                               v_warm != 0 ? 0 : leg_initial_a_closed_chain, vc + 0,
-                               mode != 0 ? mode + 0 : 0,
-                               slope != 0 ? slope + 0 : 0) != LEG_OK) {
+                               (v_warm != NULL) ? NULL : leg_initial_a_closed_chain, vc,
+                               (mode != NULL) ? mode : NULL,
+                               (slope != NULL) ? slope : NULL) != LEG_OK) {
         return LEG_ERR_NO_CLOSURE;
     }
     return LEG_OK;
@@ -218,13 +220,13 @@ int leg_actuated_to_virtual(const leg_real_t q[LEG_NQ], const leg_real_t v_warm[
     leg_real_t vc[3], q_in[LEG_NQ];
     const leg_real_t *arg[2];
     leg_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return LEG_ERR_NULL;
     }
-    if (!leg_rt_all_finite(q, LEG_NQ) || (v_warm != 0 && !leg_rt_all_finite(v_warm, LEG_NV))) {
+    if (!leg_rt_all_finite(q, LEG_NQ) || ((v_warm != NULL) && !leg_rt_all_finite(v_warm, LEG_NV))) {
         return LEG_ERR_NONFINITE;
     }
-    if (leg_solve_groups(q, v_warm, vc, 0, 0) != LEG_OK) {
+    if (leg_solve_groups(q, v_warm, vc, NULL, NULL) != LEG_OK) {
         return LEG_ERR_NO_CLOSURE;
     }
     leg_rt_copy(q, q_in, LEG_NQ);   /* v_out may alias q */
@@ -242,10 +244,10 @@ int leg_virtual_to_actuated(const leg_real_t v[LEG_NV], const leg_real_t q_warm[
     leg_real_t v_in[LEG_NV], q_local[LEG_NQ];   /* q_out may alias v or q_warm */
     leg_real_t vg[LEG_RT_MAX_CLOSURE], warm[LEG_RT_MAX_CLOSURE], a[LEG_RT_MAX_CLOSURE];
     int i;
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return LEG_ERR_NULL;
     }
-    if (!leg_rt_all_finite(v, LEG_NV) || (q_warm != 0 && !leg_rt_all_finite(q_warm, LEG_NQ))) {
+    if (!leg_rt_all_finite(v, LEG_NV) || ((q_warm != NULL) && !leg_rt_all_finite(q_warm, LEG_NQ))) {
         return LEG_ERR_NONFINITE;
     }
     leg_rt_copy(v, v_in, LEG_NV);
@@ -254,10 +256,10 @@ int leg_virtual_to_actuated(const leg_real_t v[LEG_NV], const leg_real_t q_warm[
         vg[i] = v_in[leg_v_index_closed_chain[i]];
     }
     for (i = 0; i < 2; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[leg_q_index_closed_chain[i]] : leg_initial_q[leg_q_index_closed_chain[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[leg_q_index_closed_chain[i]] : leg_initial_q[leg_q_index_closed_chain[i]];
     }
     if (leg_rt_closure_solve(&leg_closure_a_closed_chain, vg, warm,
-                               q_warm != 0 ? 0 : leg_initial_v_closed_chain, a, 0, 0) != LEG_OK) {
+                               (q_warm != NULL) ? NULL : leg_initial_v_closed_chain, a, NULL, NULL) != LEG_OK) {
         return LEG_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
@@ -273,11 +275,11 @@ int leg_virtual_to_actuated(const leg_real_t v[LEG_NV], const leg_real_t q_warm[
 void leg_track_reset(leg_track_t *track)
 {
     int i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (i = 0; i < LEG_NUM_CLOSURES; ++i) {
-        track->solved[i] = 0;
+        track->solved[i] = LEG_RT_TRACK_UNSOLVED;
     }
 }
 
@@ -297,13 +299,13 @@ int leg_track_init(leg_track_t *track, const leg_real_t q[LEG_NQ])
 {
     leg_real_t vc[LEG_NVC], mode[1], slope[6];
     int i, status;
-    if (track == 0 || q == 0) {
+    if ((track == NULL) || (q == NULL)) {
         return LEG_ERR_NULL;
     }
     if (!leg_rt_all_finite(q, LEG_NQ)) {
         return LEG_ERR_NONFINITE;
     }
-    status = leg_solve_groups(q, 0, vc, mode, slope);
+    status = leg_solve_groups(q, NULL, vc, mode, slope);
     if (status != LEG_OK) {
         return status;
     }
@@ -330,26 +332,26 @@ static const leg_real_t leg_initial_q_a_ll_joint_fcs[3] = { 0.0, 0.0, 0.0 };
 
 
 static const leg_rt_chain_t leg_chain_a_ll_joint_fcs = {
-    3, LEG_NQ, leg_index_a_ll_joint_fcs, 1, 0,
+    3, LEG_NQ, leg_index_a_ll_joint_fcs, true, false,
     leg_actuated_lower, leg_actuated_upper,
     3, 1, 6, 1, leg_closures_a_ll_joint_fcs, leg_initial_vc_a_ll_joint_fcs, leg_initial_q_a_ll_joint_fcs,
     leg_rt_chain_closures, leg_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const leg_rt_ik_kernels_t leg_ik_kernels_a_ll_joint_fcs = {
-    leg_k_jacobian_a_ll_joint_fcs, 0
+    leg_k_jacobian_a_ll_joint_fcs, NULL
 };
 
 int leg_fk_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t pose[16])
 {
-    return leg_rt_fk(&leg_chain_a_ll_joint_fcs, leg_k_fk_a_ll_joint_fcs, q, 0, pose);
+    return leg_rt_fk(&leg_chain_a_ll_joint_fcs, leg_k_fk_a_ll_joint_fcs, q, NULL, pose);
 }
 
 int leg_jacobian_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], leg_real_t jac[6 * LEG_NQ])
 {
-    return leg_rt_jacobian(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, 0, jac);
+    return leg_rt_jacobian(&leg_chain_a_ll_joint_fcs, leg_k_jacobian_a_ll_joint_fcs, q, NULL, jac);
 }
 
 const int leg_coordinates_a_ll_joint_fcs[LEG_NQ_A_LL_JOINT_FCS] = { 0, 1, 2 };
@@ -363,7 +365,7 @@ int leg_ik_step_a_ll_joint_fcs(const leg_real_t q[LEG_NQ], const leg_real_t targ
     const leg_ik_options_t *options, leg_real_t q_next[LEG_NQ], leg_real_t residuals[3])
 {
     leg_rt_ik_settings_t s;
-    leg_settings(options, 1, &s);
+    leg_settings(options, true, &s);
     return leg_rt_ik_step(&leg_chain_a_ll_joint_fcs, &leg_ik_kernels_a_ll_joint_fcs, q, target, &s, q_next, residuals);
 }
 
@@ -372,8 +374,8 @@ int leg_ik_a_ll_joint_fcs(const leg_real_t target[16], const leg_real_t q_seed[L
 {
     leg_rt_ik_settings_t s;
     leg_rt_ik_report_t r;
-    leg_settings(options, 1, &s);
-    (void)leg_rt_ik(&leg_chain_a_ll_joint_fcs, &leg_ik_kernels_a_ll_joint_fcs, target, q_seed, &s, 0, q_out, &r);
+    leg_settings(options, true, &s);
+    (void)leg_rt_ik(&leg_chain_a_ll_joint_fcs, &leg_ik_kernels_a_ll_joint_fcs, target, q_seed, &s, NULL, q_out, &r);
     leg_report(&r, result);
     return r.status;
 }
@@ -381,7 +383,7 @@ int leg_ik_a_ll_joint_fcs(const leg_real_t target[16], const leg_real_t q_seed[L
 int leg_track_fk_a_ll_joint_fcs(leg_track_t *track, const leg_real_t q[LEG_NQ], leg_real_t pose[16])
 {
     leg_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return LEG_ERR_NULL;
     }
     t = leg_track_view(track);
@@ -393,7 +395,7 @@ int leg_track_jacobian_a_ll_joint_fcs(leg_track_t *track, const leg_real_t q[LEG
                                   leg_real_t jac[6 * LEG_NQ])
 {
     leg_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return LEG_ERR_NULL;
     }
     t = leg_track_view(track);
@@ -407,12 +409,12 @@ int leg_track_ik_a_ll_joint_fcs(leg_track_t *track, const leg_real_t target[16],
     leg_rt_ik_settings_t s;
     leg_rt_ik_report_t r;
     leg_rt_track_t t;
-    leg_settings(options, 1, &s);
-    if (track != 0) {
+    leg_settings(options, true, &s);
+    if (track != NULL) {
         t = leg_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)leg_rt_ik(&leg_chain_a_ll_joint_fcs, &leg_ik_kernels_a_ll_joint_fcs, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)leg_rt_ik(&leg_chain_a_ll_joint_fcs, &leg_ik_kernels_a_ll_joint_fcs, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     leg_report(&r, result);
     return r.status;

@@ -5,33 +5,33 @@
 
 #include "leg_rt.h"
 
-void leg_rt_call(leg_rt_eval_t kernel, const leg_rt_real_t **arg, leg_rt_real_t **res)
+void leg_rt_call(const leg_rt_eval_t kernel, const leg_rt_real_t **arg, leg_rt_real_t **res)
 {
     int iw[LEG_RT_MAX_IW > 0 ? LEG_RT_MAX_IW : 1];
     leg_rt_real_t w[LEG_RT_MAX_W > 0 ? LEG_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int leg_rt_is_rigid(const leg_rt_real_t t[16])
+bool leg_rt_is_rigid(const leg_rt_real_t t[16])
 {
     int i, j, k;
     leg_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (leg_rt_abs(t[4 * i + 3]) > LEG_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (leg_rt_abs(t[15] - LEG_RT_R(1.0)) > LEG_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? LEG_RT_R(-1.0) : LEG_RT_R(0.0);
+            dot = (i == j) ? LEG_RT_R(-1.0) : LEG_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(leg_rt_abs(dot) <= LEG_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int leg_rt_is_rigid(const leg_rt_real_t t[16])
 
 int leg_rt_ik_check(leg_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !leg_rt_all_finite(o->weights, 6)) {
         return LEG_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int leg_rt_ik_check(leg_rt_ik_settings_t *o)
             return LEG_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > LEG_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ leg_rt_real_t leg_rt_halton(int index, int dimension)
     leg_rt_real_t f = LEG_RT_R(1.0), r = LEG_RT_R(0.0);
     while (index > 0) {
         f /= (leg_rt_real_t)base;
-        r += f * (leg_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (leg_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that leg_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int leg_rt_factor(leg_rt_real_t *a, int k)
+static inline bool leg_rt_factor(leg_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int leg_rt_factor(leg_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > LEG_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > LEG_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = LEG_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int leg_rt_factor(leg_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void leg_rt_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void leg_rt_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, i
     }
 }
 
-int leg_rt_cholesky_factor(leg_rt_real_t *a, int k)
+bool leg_rt_cholesky_factor(leg_rt_real_t *a, int k)
 {
     return leg_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void leg_rt_cholesky_substitute(const leg_rt_real_t *a, leg_rt_real_t *b, int k)
     leg_rt_substitute(a, b, k);
 }
 
-int leg_rt_cholesky_solve(leg_rt_real_t *a, leg_rt_real_t *b, int k)
+bool leg_rt_cholesky_solve(leg_rt_real_t *a, leg_rt_real_t *b, int k)
 {
     if (!leg_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     leg_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

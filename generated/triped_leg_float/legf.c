@@ -4,6 +4,8 @@
  * Model hash 563750a87e87140743c52edb2f5b3f4c37b138dd04b237622e4fcd58c1aad01a. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "legf.h"
 #include "legf_kernels.h"
@@ -42,7 +44,7 @@ static const legf_real_t legf_initial_q[LEGF_NQ] = {
 void legf_ik_options_default(legf_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = LEGF_IK_DEFAULT_MAX_ITERATIONS;
@@ -60,12 +62,12 @@ void legf_ik_options_default(legf_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void legf_settings(const legf_ik_options_t *options, int position_only,
+static void legf_settings(const legf_ik_options_t *options, bool position_only,
                              legf_rt_ik_settings_t *s)
 {
     legf_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         legf_ik_options_default(&o);
@@ -88,7 +90,7 @@ static void legf_settings(const legf_ik_options_t *options, int position_only,
 
 static void legf_report(const legf_rt_ik_report_t *r, legf_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -101,7 +103,7 @@ static void legf_report(const legf_rt_ik_report_t *r, legf_ik_result_t *result)
 int legf_check_limits(const legf_real_t q[LEGF_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return LEGF_ERR_NULL;
     }
     if (!legf_rt_all_finite(q, LEGF_NQ)) {
@@ -160,29 +162,29 @@ static const legf_rt_closure_t legf_closure_a_closed_chain = {
 int legf_closed_chain_actuated_to_virtual(const legf_real_t a[2], const legf_real_t v_warm[3],
                                               legf_real_t v_out[3])
 {
-    if (a == 0 || v_out == 0) {
+    if ((a == NULL) || (v_out == NULL)) {
         return LEGF_ERR_NULL;
     }
-    if (!legf_rt_all_finite(a, 2) || (v_warm != 0 && !legf_rt_all_finite(v_warm, 3))) {
+    if (!legf_rt_all_finite(a, 2) || ((v_warm != NULL) && !legf_rt_all_finite(v_warm, 3))) {
         return LEGF_ERR_NONFINITE;
     }
     return legf_rt_closure_solve(&legf_closure_v_closed_chain, a,
-                                  v_warm != 0 ? v_warm : legf_initial_v_closed_chain,
-                                  v_warm != 0 ? 0 : legf_initial_a_closed_chain, v_out, 0, 0);
+                                  (v_warm != NULL) ? v_warm : legf_initial_v_closed_chain,
+                                  (v_warm != NULL) ? NULL : legf_initial_a_closed_chain, v_out, NULL, NULL);
 }
 
 int legf_closed_chain_virtual_to_actuated(const legf_real_t v[3], const legf_real_t a_warm[2],
                                               legf_real_t a_out[2])
 {
-    if (v == 0 || a_out == 0) {
+    if ((v == NULL) || (a_out == NULL)) {
         return LEGF_ERR_NULL;
     }
-    if (!legf_rt_all_finite(v, 3) || (a_warm != 0 && !legf_rt_all_finite(a_warm, 2))) {
+    if (!legf_rt_all_finite(v, 3) || ((a_warm != NULL) && !legf_rt_all_finite(a_warm, 2))) {
         return LEGF_ERR_NONFINITE;
     }
     return legf_rt_closure_solve(&legf_closure_a_closed_chain, v,
-                                  a_warm != 0 ? a_warm : legf_initial_a_closed_chain,
-                                  a_warm != 0 ? 0 : legf_initial_v_closed_chain, a_out, 0, 0);
+                                  (a_warm != NULL) ? a_warm : legf_initial_a_closed_chain,
+                                  (a_warm != NULL) ? NULL : legf_initial_v_closed_chain, a_out, NULL, NULL);
 }
 
 /* ---- the robot's mappings ------------------------------------------------------------------ */
@@ -191,7 +193,7 @@ static const int legf_q_index_closed_chain[2] = { 0, 1 };
 static const int legf_v_index_closed_chain[3] = { 0, 1, 2 };
 
 /* Each closure group of the robot for its share of q, from v_warm (else the generation state);
- * vc in the robot's closure order, and (where not 0) their assembly-mode signs and slopes. */
+ * vc in the robot's closure order, and (where not NULL) their assembly-mode signs and slopes. */
 static int legf_solve_groups(const legf_real_t *q, const legf_real_t *v_warm, legf_real_t *vc, legf_real_t *mode,
                                 legf_real_t *slope)
 {
@@ -201,12 +203,12 @@ static int legf_solve_groups(const legf_real_t *q, const legf_real_t *v_warm, le
         a[i] = q[legf_q_index_closed_chain[i]];
     }
     for (i = 0; i < 3; ++i) {
-        warm[i] = v_warm != 0 ? v_warm[legf_v_index_closed_chain[i]] : legf_initial_v_closed_chain[i];
+        warm[i] = (v_warm != NULL) ? v_warm[legf_v_index_closed_chain[i]] : legf_initial_v_closed_chain[i];
     }
     if (legf_rt_closure_solve(&legf_closure_v_closed_chain, a, warm,
-                               v_warm != 0 ? 0 : legf_initial_a_closed_chain, vc + 0,
-                               mode != 0 ? mode + 0 : 0,
-                               slope != 0 ? slope + 0 : 0) != LEGF_OK) {
+                               (v_warm != NULL) ? NULL : legf_initial_a_closed_chain, vc,
+                               (mode != NULL) ? mode : NULL,
+                               (slope != NULL) ? slope : NULL) != LEGF_OK) {
         return LEGF_ERR_NO_CLOSURE;
     }
     return LEGF_OK;
@@ -218,13 +220,13 @@ int legf_actuated_to_virtual(const legf_real_t q[LEGF_NQ], const legf_real_t v_w
     legf_real_t vc[3], q_in[LEGF_NQ];
     const legf_real_t *arg[2];
     legf_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return LEGF_ERR_NULL;
     }
-    if (!legf_rt_all_finite(q, LEGF_NQ) || (v_warm != 0 && !legf_rt_all_finite(v_warm, LEGF_NV))) {
+    if (!legf_rt_all_finite(q, LEGF_NQ) || ((v_warm != NULL) && !legf_rt_all_finite(v_warm, LEGF_NV))) {
         return LEGF_ERR_NONFINITE;
     }
-    if (legf_solve_groups(q, v_warm, vc, 0, 0) != LEGF_OK) {
+    if (legf_solve_groups(q, v_warm, vc, NULL, NULL) != LEGF_OK) {
         return LEGF_ERR_NO_CLOSURE;
     }
     legf_rt_copy(q, q_in, LEGF_NQ);   /* v_out may alias q */
@@ -242,10 +244,10 @@ int legf_virtual_to_actuated(const legf_real_t v[LEGF_NV], const legf_real_t q_w
     legf_real_t v_in[LEGF_NV], q_local[LEGF_NQ];   /* q_out may alias v or q_warm */
     legf_real_t vg[LEGF_RT_MAX_CLOSURE], warm[LEGF_RT_MAX_CLOSURE], a[LEGF_RT_MAX_CLOSURE];
     int i;
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return LEGF_ERR_NULL;
     }
-    if (!legf_rt_all_finite(v, LEGF_NV) || (q_warm != 0 && !legf_rt_all_finite(q_warm, LEGF_NQ))) {
+    if (!legf_rt_all_finite(v, LEGF_NV) || ((q_warm != NULL) && !legf_rt_all_finite(q_warm, LEGF_NQ))) {
         return LEGF_ERR_NONFINITE;
     }
     legf_rt_copy(v, v_in, LEGF_NV);
@@ -254,10 +256,10 @@ int legf_virtual_to_actuated(const legf_real_t v[LEGF_NV], const legf_real_t q_w
         vg[i] = v_in[legf_v_index_closed_chain[i]];
     }
     for (i = 0; i < 2; ++i) {
-        warm[i] = q_warm != 0 ? q_warm[legf_q_index_closed_chain[i]] : legf_initial_q[legf_q_index_closed_chain[i]];
+        warm[i] = (q_warm != NULL) ? q_warm[legf_q_index_closed_chain[i]] : legf_initial_q[legf_q_index_closed_chain[i]];
     }
     if (legf_rt_closure_solve(&legf_closure_a_closed_chain, vg, warm,
-                               q_warm != 0 ? 0 : legf_initial_v_closed_chain, a, 0, 0) != LEGF_OK) {
+                               (q_warm != NULL) ? NULL : legf_initial_v_closed_chain, a, NULL, NULL) != LEGF_OK) {
         return LEGF_ERR_NO_CLOSURE;
     }
     for (i = 0; i < 2; ++i) {
@@ -273,11 +275,11 @@ int legf_virtual_to_actuated(const legf_real_t v[LEGF_NV], const legf_real_t q_w
 void legf_track_reset(legf_track_t *track)
 {
     int i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (i = 0; i < LEGF_NUM_CLOSURES; ++i) {
-        track->solved[i] = 0;
+        track->solved[i] = LEGF_RT_TRACK_UNSOLVED;
     }
 }
 
@@ -297,13 +299,13 @@ int legf_track_init(legf_track_t *track, const legf_real_t q[LEGF_NQ])
 {
     legf_real_t vc[LEGF_NVC], mode[1], slope[6];
     int i, status;
-    if (track == 0 || q == 0) {
+    if ((track == NULL) || (q == NULL)) {
         return LEGF_ERR_NULL;
     }
     if (!legf_rt_all_finite(q, LEGF_NQ)) {
         return LEGF_ERR_NONFINITE;
     }
-    status = legf_solve_groups(q, 0, vc, mode, slope);
+    status = legf_solve_groups(q, NULL, vc, mode, slope);
     if (status != LEGF_OK) {
         return status;
     }
@@ -330,26 +332,26 @@ static const legf_real_t legf_initial_q_a_ll_joint_fcs[3] = { 0.0f, 0.0f, 0.0f }
 
 
 static const legf_rt_chain_t legf_chain_a_ll_joint_fcs = {
-    3, LEGF_NQ, legf_index_a_ll_joint_fcs, 1, 0,
+    3, LEGF_NQ, legf_index_a_ll_joint_fcs, true, false,
     legf_actuated_lower, legf_actuated_upper,
     3, 1, 6, 1, legf_closures_a_ll_joint_fcs, legf_initial_vc_a_ll_joint_fcs, legf_initial_q_a_ll_joint_fcs,
     legf_rt_chain_closures, legf_rt_chain_record,
-    0,
-    0, 0
+    NULL,
+    NULL, NULL
 };
 
 static const legf_rt_ik_kernels_t legf_ik_kernels_a_ll_joint_fcs = {
-    legf_k_jacobian_a_ll_joint_fcs, 0
+    legf_k_jacobian_a_ll_joint_fcs, NULL
 };
 
 int legf_fk_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t pose[16])
 {
-    return legf_rt_fk(&legf_chain_a_ll_joint_fcs, legf_k_fk_a_ll_joint_fcs, q, 0, pose);
+    return legf_rt_fk(&legf_chain_a_ll_joint_fcs, legf_k_fk_a_ll_joint_fcs, q, NULL, pose);
 }
 
 int legf_jacobian_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], legf_real_t jac[6 * LEGF_NQ])
 {
-    return legf_rt_jacobian(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, 0, jac);
+    return legf_rt_jacobian(&legf_chain_a_ll_joint_fcs, legf_k_jacobian_a_ll_joint_fcs, q, NULL, jac);
 }
 
 const int legf_coordinates_a_ll_joint_fcs[LEGF_NQ_A_LL_JOINT_FCS] = { 0, 1, 2 };
@@ -363,7 +365,7 @@ int legf_ik_step_a_ll_joint_fcs(const legf_real_t q[LEGF_NQ], const legf_real_t 
     const legf_ik_options_t *options, legf_real_t q_next[LEGF_NQ], legf_real_t residuals[3])
 {
     legf_rt_ik_settings_t s;
-    legf_settings(options, 1, &s);
+    legf_settings(options, true, &s);
     return legf_rt_ik_step(&legf_chain_a_ll_joint_fcs, &legf_ik_kernels_a_ll_joint_fcs, q, target, &s, q_next, residuals);
 }
 
@@ -372,8 +374,8 @@ int legf_ik_a_ll_joint_fcs(const legf_real_t target[16], const legf_real_t q_see
 {
     legf_rt_ik_settings_t s;
     legf_rt_ik_report_t r;
-    legf_settings(options, 1, &s);
-    (void)legf_rt_ik(&legf_chain_a_ll_joint_fcs, &legf_ik_kernels_a_ll_joint_fcs, target, q_seed, &s, 0, q_out, &r);
+    legf_settings(options, true, &s);
+    (void)legf_rt_ik(&legf_chain_a_ll_joint_fcs, &legf_ik_kernels_a_ll_joint_fcs, target, q_seed, &s, NULL, q_out, &r);
     legf_report(&r, result);
     return r.status;
 }
@@ -381,7 +383,7 @@ int legf_ik_a_ll_joint_fcs(const legf_real_t target[16], const legf_real_t q_see
 int legf_track_fk_a_ll_joint_fcs(legf_track_t *track, const legf_real_t q[LEGF_NQ], legf_real_t pose[16])
 {
     legf_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return LEGF_ERR_NULL;
     }
     t = legf_track_view(track);
@@ -393,7 +395,7 @@ int legf_track_jacobian_a_ll_joint_fcs(legf_track_t *track, const legf_real_t q[
                                   legf_real_t jac[6 * LEGF_NQ])
 {
     legf_rt_track_t t;
-    if (track == 0) {
+    if (track == NULL) {
         return LEGF_ERR_NULL;
     }
     t = legf_track_view(track);
@@ -407,12 +409,12 @@ int legf_track_ik_a_ll_joint_fcs(legf_track_t *track, const legf_real_t target[1
     legf_rt_ik_settings_t s;
     legf_rt_ik_report_t r;
     legf_rt_track_t t;
-    legf_settings(options, 1, &s);
-    if (track != 0) {
+    legf_settings(options, true, &s);
+    if (track != NULL) {
         t = legf_track_view(track);
     }
     /* a NULL track is an ERR_NULL of the runtime, like any other NULL input */
-    (void)legf_rt_ik(&legf_chain_a_ll_joint_fcs, &legf_ik_kernels_a_ll_joint_fcs, target, track != 0 ? q_seed : 0, &s, &t,
+    (void)legf_rt_ik(&legf_chain_a_ll_joint_fcs, &legf_ik_kernels_a_ll_joint_fcs, target, (track != NULL) ? q_seed : NULL, &s, &t,
                        q_out, &r);
     legf_report(&r, result);
     return r.status;

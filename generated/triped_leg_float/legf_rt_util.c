@@ -5,33 +5,33 @@
 
 #include "legf_rt.h"
 
-void legf_rt_call(legf_rt_eval_t kernel, const legf_rt_real_t **arg, legf_rt_real_t **res)
+void legf_rt_call(const legf_rt_eval_t kernel, const legf_rt_real_t **arg, legf_rt_real_t **res)
 {
     int iw[LEGF_RT_MAX_IW > 0 ? LEGF_RT_MAX_IW : 1];
     legf_rt_real_t w[LEGF_RT_MAX_W > 0 ? LEGF_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int legf_rt_is_rigid(const legf_rt_real_t t[16])
+bool legf_rt_is_rigid(const legf_rt_real_t t[16])
 {
     int i, j, k;
     legf_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (legf_rt_abs(t[4 * i + 3]) > LEGF_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (legf_rt_abs(t[15] - LEGF_RT_R(1.0)) > LEGF_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? LEGF_RT_R(-1.0) : LEGF_RT_R(0.0);
+            dot = (i == j) ? LEGF_RT_R(-1.0) : LEGF_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(legf_rt_abs(dot) <= LEGF_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int legf_rt_is_rigid(const legf_rt_real_t t[16])
 
 int legf_rt_ik_check(legf_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !legf_rt_all_finite(o->weights, 6)) {
         return LEGF_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int legf_rt_ik_check(legf_rt_ik_settings_t *o)
             return LEGF_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > LEGF_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ legf_rt_real_t legf_rt_halton(int index, int dimension)
     legf_rt_real_t f = LEGF_RT_R(1.0), r = LEGF_RT_R(0.0);
     while (index > 0) {
         f /= (legf_rt_real_t)base;
-        r += f * (legf_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (legf_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that legf_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int legf_rt_factor(legf_rt_real_t *a, int k)
+static inline bool legf_rt_factor(legf_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int legf_rt_factor(legf_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > LEGF_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > LEGF_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = LEGF_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int legf_rt_factor(legf_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void legf_rt_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void legf_rt_substitute(const legf_rt_real_t *a, legf_rt_real_t *b
     }
 }
 
-int legf_rt_cholesky_factor(legf_rt_real_t *a, int k)
+bool legf_rt_cholesky_factor(legf_rt_real_t *a, int k)
 {
     return legf_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void legf_rt_cholesky_substitute(const legf_rt_real_t *a, legf_rt_real_t *b, int
     legf_rt_substitute(a, b, k);
 }
 
-int legf_rt_cholesky_solve(legf_rt_real_t *a, legf_rt_real_t *b, int k)
+bool legf_rt_cholesky_solve(legf_rt_real_t *a, legf_rt_real_t *b, int k)
 {
     if (!legf_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     legf_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

@@ -4,6 +4,8 @@
  * Model hash c8c5a58e6d4010c8729c3b6576a0d2d2d796a26a7be920de3553793d9232a11e. No dynamic memory, no globals that change, no stdio.
  */
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "ur5f.h"
 #include "ur5f_kernels.h"
@@ -49,7 +51,7 @@ const char *const ur5f_virtual_names[UR5F_NV] = {
 void ur5f_ik_options_default(ur5f_ik_options_t *options)
 {
     int i;
-    if (options == 0) {
+    if (options == NULL) {
         return;
     }
     options->max_iterations = UR5F_IK_DEFAULT_MAX_ITERATIONS;
@@ -67,12 +69,12 @@ void ur5f_ik_options_default(ur5f_ik_options_t *options)
 
 /* The runtime's settings of an ik call: the caller's options (checked by the runtime) or the
  * defaults, position only where fewer than 6 coordinates move the end effector. */
-static void ur5f_settings(const ur5f_ik_options_t *options, int position_only,
+static void ur5f_settings(const ur5f_ik_options_t *options, bool position_only,
                              ur5f_rt_ik_settings_t *s)
 {
     ur5f_ik_options_t o;
     int i;
-    if (options != 0) {
+    if (options != NULL) {
         o = *options;
     } else {
         ur5f_ik_options_default(&o);
@@ -95,7 +97,7 @@ static void ur5f_settings(const ur5f_ik_options_t *options, int position_only,
 
 static void ur5f_report(const ur5f_rt_ik_report_t *r, ur5f_ik_result_t *result)
 {
-    if (result != 0) {
+    if (result != NULL) {
         result->status = r->status;
         result->iterations = r->iterations;
         result->restarts = r->restarts;
@@ -108,7 +110,7 @@ static void ur5f_report(const ur5f_rt_ik_report_t *r, ur5f_ik_result_t *result)
 int ur5f_check_limits(const ur5f_real_t q[UR5F_NQ])
 {
     int i;
-    if (q == 0) {
+    if (q == NULL) {
         return UR5F_ERR_NULL;
     }
     if (!ur5f_rt_all_finite(q, UR5F_NQ)) {
@@ -141,10 +143,10 @@ int ur5f_actuated_to_virtual(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t v_w
     ur5f_real_t vc[1], q_in[UR5F_NQ];
     const ur5f_real_t *arg[2];
     ur5f_real_t *res[1];
-    if (q == 0 || v_out == 0) {
+    if ((q == NULL) || (v_out == NULL)) {
         return UR5F_ERR_NULL;
     }
-    if (!ur5f_rt_all_finite(q, UR5F_NQ) || (v_warm != 0 && !ur5f_rt_all_finite(v_warm, UR5F_NV))) {
+    if (!ur5f_rt_all_finite(q, UR5F_NQ) || ((v_warm != NULL) && !ur5f_rt_all_finite(v_warm, UR5F_NV))) {
         return UR5F_ERR_NONFINITE;
     }
     vc[0] = 0.0f;
@@ -161,10 +163,10 @@ int ur5f_virtual_to_actuated(const ur5f_real_t v[UR5F_NV], const ur5f_real_t q_w
                                 ur5f_real_t q_out[UR5F_NQ])
 {
     ur5f_real_t v_in[UR5F_NV], q_local[UR5F_NQ];   /* q_out may alias v or q_warm */
-    if (v == 0 || q_out == 0) {
+    if ((v == NULL) || (q_out == NULL)) {
         return UR5F_ERR_NULL;
     }
-    if (!ur5f_rt_all_finite(v, UR5F_NV) || (q_warm != 0 && !ur5f_rt_all_finite(q_warm, UR5F_NQ))) {
+    if (!ur5f_rt_all_finite(v, UR5F_NV) || ((q_warm != NULL) && !ur5f_rt_all_finite(q_warm, UR5F_NQ))) {
         return UR5F_ERR_NONFINITE;
     }
     ur5f_rt_copy(v, v_in, UR5F_NV);
@@ -182,25 +184,25 @@ static const int ur5f_index_tool0[6] = { 0, 1, 2, 3, 4, 5 };
 
 
 static const ur5f_rt_chain_t ur5f_chain_tool0 = {
-    6, UR5F_NQ, ur5f_index_tool0, 1, 0,
+    6, UR5F_NQ, ur5f_index_tool0, true, false,
     ur5f_actuated_lower, ur5f_actuated_upper,
-    0, 0, 0, 0, 0, 0, 0, 0, 0,
-    0,
-    0, 0
+    0, 0, 0, 0, NULL, NULL, NULL, NULL, NULL,
+    NULL,
+    NULL, NULL
 };
 
 static const ur5f_rt_ik_kernels_t ur5f_ik_kernels_tool0 = {
-    ur5f_k_jacobian_tool0, 0
+    ur5f_k_jacobian_tool0, NULL
 };
 
 int ur5f_fk_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t pose[16])
 {
-    return ur5f_rt_fk(&ur5f_chain_tool0, ur5f_k_fk_tool0, q, 0, pose);
+    return ur5f_rt_fk(&ur5f_chain_tool0, ur5f_k_fk_tool0, q, NULL, pose);
 }
 
 int ur5f_jacobian_tool0(const ur5f_real_t q[UR5F_NQ], ur5f_real_t jac[6 * UR5F_NQ])
 {
-    return ur5f_rt_jacobian(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, 0, jac);
+    return ur5f_rt_jacobian(&ur5f_chain_tool0, ur5f_k_jacobian_tool0, q, NULL, jac);
 }
 
 const int ur5f_coordinates_tool0[UR5F_NQ_TOOL0] = { 0, 1, 2, 3, 4, 5 };
@@ -214,7 +216,7 @@ int ur5f_ik_step_tool0(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t target[16
     const ur5f_ik_options_t *options, ur5f_real_t q_next[UR5F_NQ], ur5f_real_t residuals[3])
 {
     ur5f_rt_ik_settings_t s;
-    ur5f_settings(options, 0, &s);
+    ur5f_settings(options, false, &s);
     return ur5f_rt_ik_step(&ur5f_chain_tool0, &ur5f_ik_kernels_tool0, q, target, &s, q_next, residuals);
 }
 
@@ -223,8 +225,8 @@ int ur5f_ik_tool0(const ur5f_real_t target[16], const ur5f_real_t q_seed[UR5F_NQ
 {
     ur5f_rt_ik_settings_t s;
     ur5f_rt_ik_report_t r;
-    ur5f_settings(options, 0, &s);
-    (void)ur5f_rt_ik(&ur5f_chain_tool0, &ur5f_ik_kernels_tool0, target, q_seed, &s, 0, q_out, &r);
+    ur5f_settings(options, false, &s);
+    (void)ur5f_rt_ik(&ur5f_chain_tool0, &ur5f_ik_kernels_tool0, target, q_seed, &s, NULL, q_out, &r);
     ur5f_report(&r, result);
     return r.status;
 }

@@ -12,6 +12,11 @@
 #define UR5F_RT_CM (UR5F_RT_MAX_MODE > 0 ? UR5F_RT_MAX_MODE : 1)
 #define UR5F_RT_CHAIN_G (UR5F_RT_MAX_CHAIN_EQUATIONS > 0 ? UR5F_RT_MAX_CHAIN_EQUATIONS : 1)
 
+/* the outcomes of a Gauss-Newton solve (ur5f_rt_gauss_newton) */
+#define UR5F_RT_GN_FAILED 0                 /* no solution in the mode, inside the limits */
+#define UR5F_RT_GN_STEPPED 1                /* a solution, after steps or a clamp */
+#define UR5F_RT_GN_AT_WARM 2                /* warm was a solution already */
+
 /* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
  * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
  * d x / d fixed at a solution). */
@@ -28,15 +33,15 @@ static ur5f_rt_real_t ur5f_rt_sign(ur5f_rt_real_t x)
     return x > UR5F_RT_R(0.0) ? UR5F_RT_R(1.0) : (x < UR5F_RT_R(0.0) ? UR5F_RT_R(-1.0) : UR5F_RT_R(0.0));
 }
 
-static int ur5f_rt_same(const ur5f_rt_real_t *a, const ur5f_rt_real_t *b, int n)
+static bool ur5f_rt_same(const ur5f_rt_real_t *a, const ur5f_rt_real_t *b, int n)
 {
     int i;
     for (i = 0; i < n; ++i) {
         if (a[i] != b[i]) {
-            return 0;
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* |g| of a residual of ng entries */
@@ -105,9 +110,9 @@ static void ur5f_rt_signs(const ur5f_rt_closure_t *c, const ur5f_rt_closure_at_t
 }
 
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
- * (the damping is relative to the problem's scale); 0 where that system is not numerically
+ * (the damping is relative to the problem's scale); false where that system is not numerically
  * positive definite. */
-static int ur5f_rt_candidate(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x,
+static bool ur5f_rt_candidate(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x,
                           const ur5f_rt_closure_at_t *at, ur5f_rt_real_t damping, ur5f_rt_real_t *out)
 {
     ur5f_rt_real_t a[UR5F_RT_CX * UR5F_RT_CX], b[UR5F_RT_CX], scale = UR5F_RT_R(1.0);
@@ -123,12 +128,12 @@ static int ur5f_rt_candidate(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x
     }
     ur5f_rt_transposed_times(c, at, at->g, b);
     if (!ur5f_rt_cholesky_solve(a, b, nx)) {
-        return 0;
+        return false;
     }
     for (i = 0; i < nx; ++i) {
         out[i] = x[i] - b[i];
     }
-    return 1;
+    return true;
 }
 
 /* The slope d x / d fixed = -(J^T J)^-1 J^T J_fixed at a solution (the implicit function
@@ -137,7 +142,8 @@ static int ur5f_rt_candidate(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x
 static void ur5f_rt_slope(const ur5f_rt_closure_t *c, const ur5f_rt_closure_at_t *at, ur5f_rt_real_t *slope)
 {
     ur5f_rt_real_t a[UR5F_RT_CX * UR5F_RT_CX];
-    int nx = c->nx, i, k, factored;
+    int nx = c->nx, i, k;
+    bool factored;
     ur5f_rt_normal_matrix(c, at, a);
     factored = ur5f_rt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
@@ -156,10 +162,11 @@ static void ur5f_rt_slope(const ur5f_rt_closure_t *c, const ur5f_rt_closure_at_t
     }
 }
 
-/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack),
- * 2 if warm was such a solution already (no step, no clamp), 0 if not.
- * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
+/* Damped Gauss-Newton from warm; UR5F_RT_GN_STEPPED if it reaches the tolerance in the assembly
+ * mode 'mode' (signs; 0 entries are not checked) inside the limits (clamped onto them within the
+ * slack), UR5F_RT_GN_AT_WARM if warm was such a solution already (no step, no clamp), else
+ * UR5F_RT_GN_FAILED. signs receives the signature's signs at the solution, and slope (if not NULL)
+ * its slope -- or,
  * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
  * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
 static int ur5f_rt_gauss_newton(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixed,
@@ -170,20 +177,21 @@ static int ur5f_rt_gauss_newton(const ur5f_rt_closure_t *c, const ur5f_rt_real_t
     ur5f_rt_closure_at_t evaluations[2];
     ur5f_rt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
     ur5f_rt_real_t damping = UR5F_RT_CLOSURE_DAMPING_START, candidate[UR5F_RT_CX];
-    int iteration, i, clamped, accepted, steps = 0;
+    int iteration, i, steps = 0;
+    bool clamped, accepted;
     ur5f_rt_copy(warm, x, c->nx);
     ur5f_rt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
         if (at->norm <= c->tolerance) {
-            if (polish == 0 || at->norm == UR5F_RT_R(0.0)) {
+            if ((polish == 0) || (at->norm == UR5F_RT_R(0.0))) {
                 break;
             }
             --polish;
         }
-        accepted = 0;
+        accepted = false;
         if (ur5f_rt_candidate(c, x, at, damping, candidate)) {
             ur5f_rt_evaluate(c, candidate, fixed, next);
-            accepted = isfinite(next->norm) && next->norm < at->norm;
+            accepted = (isfinite(next->norm) != 0) && (next->norm < at->norm);
         }
         if (accepted) {
             ++steps;
@@ -201,14 +209,14 @@ static int ur5f_rt_gauss_newton(const ur5f_rt_closure_t *c, const ur5f_rt_real_t
         }
     }
     if (!(at->norm <= c->tolerance) || !ur5f_rt_all_finite(x, c->nx)) {
-        return 0;
+        return UR5F_RT_GN_FAILED;
     }
     for (i = 0; i < c->nm; ++i) {
-        if (mode[i] != UR5F_RT_R(0.0) && ur5f_rt_sign(at->signature[i]) != mode[i]) {
-            return 0;
+        if ((mode[i] != UR5F_RT_R(0.0)) && (ur5f_rt_sign(at->signature[i]) != mode[i])) {
+            return UR5F_RT_GN_FAILED;
         }
     }
-    clamped = 0;
+    clamped = false;
     for (i = 0; i < c->nx; ++i) {
         ur5f_rt_real_t lo = c->lower[i], hi = c->upper[i];
         if (x[i] >= lo && x[i] <= hi) {
@@ -216,48 +224,50 @@ static int ur5f_rt_gauss_newton(const ur5f_rt_closure_t *c, const ur5f_rt_real_t
         }
         if (x[i] < lo - UR5F_RT_LIMIT_SLACK * (UR5F_RT_R(1.0) + ur5f_rt_abs(lo)) ||
             x[i] > hi + UR5F_RT_LIMIT_SLACK * (UR5F_RT_R(1.0) + ur5f_rt_abs(hi))) {
-            return 0;
+            return UR5F_RT_GN_FAILED;
         }
         x[i] = x[i] < lo ? lo : hi;
-        clamped = 1;
+        clamped = true;
     }
     if (clamped) {
         ++steps;
         ur5f_rt_evaluate(c, x, fixed, at);
         if (!(at->norm <= c->tolerance)) {
-            return 0;
+            return UR5F_RT_GN_FAILED;
         }
     }
     ur5f_rt_signs(c, at, signs);
-    if (slope != 0 && kept_slope != 0 && steps == 0) {
+    if ((slope != NULL) && (kept_slope != NULL) && (steps == 0)) {
         ur5f_rt_copy(kept_slope, slope, c->nx * c->nf);
-    } else if (slope != 0) {
+    } else if (slope != NULL) {
         ur5f_rt_slope(c, at, slope);
+    } else {
+        /* no slope asked for */
     }
-    return steps == 0 ? 2 : 1;
+    return steps == 0 ? UR5F_RT_GN_AT_WARM : UR5F_RT_GN_STEPPED;
 }
 
-/* 1 if x, where the residual is g and the signature 'signature', closes the equation as it is:
+/* true if x, where the residual is g and the signature 'signature', closes the equation as it is:
  * |g| within the tolerance, the signature's signs those of mode, inside the limits -- where
  * Gauss-Newton from x would stop without a step, a clamp or a new sign. */
-static int ur5f_rt_accepts(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x, const ur5f_rt_real_t *g,
-                        const ur5f_rt_real_t *signature, const ur5f_rt_real_t *mode)
+static bool ur5f_rt_accepts(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *x, const ur5f_rt_real_t *g,
+                         const ur5f_rt_real_t *signature, const ur5f_rt_real_t *mode)
 {
     int i;
     if (!(ur5f_rt_norm(c, g) <= c->tolerance)) {
-        return 0;
+        return false;
     }
     for (i = 0; i < c->nm; ++i) {
         if (ur5f_rt_sign(signature[i]) != mode[i]) {
-            return 0;
+            return false;
         }
     }
     for (i = 0; i < c->nx; ++i) {
-        if (!(isfinite(x[i]) && x[i] >= c->lower[i] && x[i] <= c->upper[i])) {
-            return 0;
+        if (!((isfinite(x[i]) != 0) && (x[i] >= c->lower[i]) && (x[i] <= c->upper[i]))) {
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* The first-order prediction at fixed of the solution warm at previous whose slope d x / d fixed
@@ -276,9 +286,9 @@ static void ur5f_rt_predict(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *wa
     }
 }
 
-/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
- * (warm_signs: its signs where known, else 0); on failure the change from previous is followed
- * in 2, 4, then 8 sub-steps. */
+/* Solve for fixed from warm (the solution at previous, if not NULL), keeping warm's assembly mode
+ * (warm_signs: its signs where known, else NULL); on failure the change from previous is followed
+ * in 2, 4, then 8 sub-steps. A ur5f_rt_gauss_newton outcome. */
 static int ur5f_rt_follow(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixed, const ur5f_rt_real_t *warm,
                        const ur5f_rt_real_t *warm_signs, const ur5f_rt_real_t *previous, int polish,
                        ur5f_rt_real_t *x, ur5f_rt_real_t *signs, ur5f_rt_real_t *slope)
@@ -286,24 +296,29 @@ static int ur5f_rt_follow(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixe
     ur5f_rt_real_t start[UR5F_RT_CX], partial[UR5F_RT_CX], y[UR5F_RT_CX], mode[UR5F_RT_CM];
     int ok, pieces, k, i;
     for (i = 0; i < c->nf; ++i) {
-        start[i] = previous != 0 ? previous[i] : fixed[i];
+        start[i] = (previous != NULL) ? previous[i] : fixed[i];
     }
-    if (warm_signs != 0) {
+    if (warm_signs != NULL) {
         ur5f_rt_copy(warm_signs, mode, c->nm);
     } else if (c->nm > 0) {
         ur5f_rt_closure_at_t at;
         ur5f_rt_evaluate(c, warm, start, &at);
         ur5f_rt_signs(c, &at, mode);
+    } else {
+        /* no assembly-mode signature */
     }
-    ok = ur5f_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
-    for (pieces = 2; !ok && previous != 0 && pieces <= UR5F_RT_CLOSURE_MAX_PIECES; pieces *= 2) {
+    ok = ur5f_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, NULL);
+    if (previous == NULL) {
+        return ok;   /* no change to follow */
+    }
+    for (pieces = 2; (ok == UR5F_RT_GN_FAILED) && (pieces <= UR5F_RT_CLOSURE_MAX_PIECES); pieces *= 2) {
         ur5f_rt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (ur5f_rt_real_t)k / (ur5f_rt_real_t)pieces;
             }
-            ok = ur5f_rt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, 0);
-            if (!ok) {
+            ok = ur5f_rt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, NULL);
+            if (ok == UR5F_RT_GN_FAILED) {
                 break;
             }
             ur5f_rt_copy(y, x, c->nx);
@@ -315,35 +330,35 @@ static int ur5f_rt_follow(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixe
 /* The solve from warm (see ur5f_rt_follow), then from the build state. With warm_slope (the slope
  * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
  * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation (then *at_prediction, if not 0, is 1). */
+ * already, and the solve costs one evaluation (then *at_prediction, if not NULL, is true). */
 static int ur5f_rt_solve(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixed, const ur5f_rt_real_t *warm,
                       const ur5f_rt_real_t *warm_signs, const ur5f_rt_real_t *warm_slope,
                       const ur5f_rt_real_t *previous, int polish, ur5f_rt_real_t *out,
-                      ur5f_rt_real_t *signs, ur5f_rt_real_t *slope, int *at_prediction)
+                      ur5f_rt_real_t *signs, ur5f_rt_real_t *slope, bool *at_prediction)
 {
     ur5f_rt_real_t x[UR5F_RT_CX], found[UR5F_RT_CM];
-    int ok = 0;
-    if (warm_slope != 0) {
+    int ok = UR5F_RT_GN_FAILED;
+    if (warm_slope != NULL) {
         ur5f_rt_real_t predicted[UR5F_RT_CX];
         ur5f_rt_predict(c, warm, warm_slope, fixed, previous, predicted);
         ok = ur5f_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
                                warm_slope);
     }
-    if (at_prediction != 0) {
-        *at_prediction = ok == 2;
+    if (at_prediction != NULL) {
+        *at_prediction = ok == UR5F_RT_GN_AT_WARM;
     }
-    if (!ok) {
+    if (ok == UR5F_RT_GN_FAILED) {
         ok = ur5f_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
     }
-    if (!ok && !(ur5f_rt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
-                 ur5f_rt_same(previous, c->fallback_f, c->nf))) {
-        ok = ur5f_rt_follow(c, fixed, c->fallback_x, 0, c->fallback_f, polish, x, found, slope);
+    if ((ok == UR5F_RT_GN_FAILED) && !(ur5f_rt_same(warm, c->fallback_x, c->nx) && (previous != NULL) &&
+                                    ur5f_rt_same(previous, c->fallback_f, c->nf))) {
+        ok = ur5f_rt_follow(c, fixed, c->fallback_x, NULL, c->fallback_f, polish, x, found, slope);
     }
-    if (!ok) {
+    if (ok == UR5F_RT_GN_FAILED) {
         return UR5F_RT_ERR_NO_CLOSURE;
     }
     ur5f_rt_copy(x, out, c->nx);
-    if (signs != 0) {
+    if (signs != NULL) {
         ur5f_rt_copy(found, signs, c->nm);
     }
     return UR5F_RT_OK;
@@ -353,8 +368,8 @@ int ur5f_rt_closure_solve(const ur5f_rt_closure_t *c, const ur5f_rt_real_t *fixe
                        const ur5f_rt_real_t *previous, ur5f_rt_real_t *out, ur5f_rt_real_t *signs,
                        ur5f_rt_real_t *slope)
 {
-    return ur5f_rt_solve(c, fixed, warm, 0, 0, previous, UR5F_RT_CLOSURE_POLISH, out, signs, slope,
-                      0);
+    return ur5f_rt_solve(c, fixed, warm, NULL, NULL, previous, UR5F_RT_CLOSURE_POLISH, out, signs,
+                      slope, NULL);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -388,19 +403,19 @@ int ur5f_rt_chain_closures(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q,
         const ur5f_rt_closure_use_t *use = &c->closures[u];
         const ur5f_rt_closure_t *side = use->virtual_side;
         ur5f_rt_real_t a[UR5F_RT_VC + UR5F_RT_N], previous[UR5F_RT_VC + UR5F_RT_N];
-        const ur5f_rt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
-        int tracked = 0, at_prediction = 0;
+        const ur5f_rt_real_t *warm, *warm_signs = NULL, *warm_slope = NULL;
+        bool tracked = false, at_prediction = false;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
-        if (vc_warm != 0) {
+        if (vc_warm != NULL) {
             warm = vc_warm + use->vc_start;
             warm_signs = vc_warm + ur5f_rt_signs_at(c, use);
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if (track != 0 && track->solved[side->group] != UR5F_RT_TRACK_UNSOLVED) {
-            tracked = 1;
+        } else if ((track != NULL) && (track->solved[side->group] != UR5F_RT_TRACK_UNSOLVED)) {
+            tracked = true;
             warm = track->vc + use->robot_vc_start;
             warm_signs = track->mode + use->robot_mode_start;
             if (track->solved[side->group] >= UR5F_RT_TRACK_SLOPED) {
@@ -420,14 +435,15 @@ int ur5f_rt_chain_closures(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q,
          * the closure state, for the next tracked solve */
         if (ur5f_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : UR5F_RT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + ur5f_rt_signs_at(c, use), track != 0 ? vc + ur5f_rt_slope_at(c, use) : 0,
+                       vc + ur5f_rt_signs_at(c, use),
+                       (track != NULL) ? (vc + ur5f_rt_slope_at(c, use)) : NULL,
                        &at_prediction) != UR5F_RT_OK) {
             return UR5F_RT_ERR_NO_CLOSURE;
         }
-        if (track != 0) {
+        if (track != NULL) {
             /* whether predictions close: a solve at the tracked q itself does not tell */
             if (tracked && ur5f_rt_same(a, previous, side->nf)) {
-                at_prediction = track->solved[side->group] == UR5F_RT_TRACK_PREDICTED;
+                at_prediction = (track->solved[side->group] == UR5F_RT_TRACK_PREDICTED);
             }
             vc[ur5f_rt_flag_at(c, u)] = at_prediction ? UR5F_RT_R(1.0) : UR5F_RT_R(0.0);
         }
@@ -440,12 +456,12 @@ int ur5f_rt_chain_closures(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q,
  * slope, and its last solve closed at its prediction (so this one likely does too; where
  * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
  * the closure state predicted from it (what ur5f_rt_chain_closures would start from), the pose
- * there, and 1 if every group closes at its prediction as it is (ur5f_rt_accepts: what
- * ur5f_rt_chain_closures would then return, without a step); else 0, and the caller solves. One
+ * there, and true if every group closes at its prediction as it is (ur5f_rt_accepts: what
+ * ur5f_rt_chain_closures would then return, without a step); else false, and the caller solves. One
  * kernel call, sharing the trigonometry of the pose and the closures. */
-int ur5f_rt_chain_predicted_fk(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk_closing,
-                            const ur5f_rt_real_t *q, const ur5f_rt_track_t *track, ur5f_rt_real_t *vc,
-                            ur5f_rt_real_t pose[16])
+bool ur5f_rt_chain_predicted_fk(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk_closing,
+                             const ur5f_rt_real_t *q, const ur5f_rt_track_t *track, ur5f_rt_real_t *vc,
+                             ur5f_rt_real_t pose[16])
 {
     ur5f_rt_real_t g[UR5F_RT_CHAIN_G], signature[UR5F_RT_VC];
     const ur5f_rt_real_t *arg[2];
@@ -456,7 +472,7 @@ int ur5f_rt_chain_predicted_fk(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk_closi
         const ur5f_rt_closure_t *side = use->virtual_side;
         ur5f_rt_real_t a[UR5F_RT_CX], previous[UR5F_RT_CX];
         if (track->solved[side->group] != UR5F_RT_TRACK_PREDICTED) {
-            return 0;
+            return false;
         }
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
@@ -480,19 +496,19 @@ int ur5f_rt_chain_predicted_fk(const ur5f_rt_chain_t *c, ur5f_rt_eval_t fk_closi
         const ur5f_rt_closure_t *side = use->virtual_side;
         if (!ur5f_rt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
                           vc + ur5f_rt_signs_at(c, use))) {
-            return 0;
+            return false;
         }
         g_start += side->ng;
     }
-    return 1;
+    return true;
 }
 
 /* Record the chain's solved closure state in the tracking state. */
 void ur5f_rt_chain_record(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, const ur5f_rt_real_t *vc,
-                       int with_slopes, ur5f_rt_track_t *track)
+                       bool with_slopes, ur5f_rt_track_t *track)
 {
     int u, i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (u = 0; u < c->n_closures; ++u) {
@@ -507,7 +523,12 @@ void ur5f_rt_chain_record(const ur5f_rt_chain_t *c, const ur5f_rt_real_t *q, con
             ur5f_rt_copy(vc + ur5f_rt_slope_at(c, use), track->slope + use->robot_slope_start,
                       side->nx * side->nf);
         }
-        track->solved[side->group] = !with_slopes ? UR5F_RT_TRACK_SOLVED
-            : (vc[ur5f_rt_flag_at(c, u)] != UR5F_RT_R(0.0) ? UR5F_RT_TRACK_PREDICTED : UR5F_RT_TRACK_SLOPED);
+        if (!with_slopes) {
+            track->solved[side->group] = UR5F_RT_TRACK_SOLVED;
+        } else if (vc[ur5f_rt_flag_at(c, u)] != UR5F_RT_R(0.0)) {
+            track->solved[side->group] = UR5F_RT_TRACK_PREDICTED;
+        } else {
+            track->solved[side->group] = UR5F_RT_TRACK_SLOPED;
+        }
     }
 }

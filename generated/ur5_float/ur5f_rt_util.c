@@ -5,33 +5,33 @@
 
 #include "ur5f_rt.h"
 
-void ur5f_rt_call(ur5f_rt_eval_t kernel, const ur5f_rt_real_t **arg, ur5f_rt_real_t **res)
+void ur5f_rt_call(const ur5f_rt_eval_t kernel, const ur5f_rt_real_t **arg, ur5f_rt_real_t **res)
 {
     int iw[UR5F_RT_MAX_IW > 0 ? UR5F_RT_MAX_IW : 1];
     ur5f_rt_real_t w[UR5F_RT_MAX_W > 0 ? UR5F_RT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int ur5f_rt_is_rigid(const ur5f_rt_real_t t[16])
+bool ur5f_rt_is_rigid(const ur5f_rt_real_t t[16])
 {
     int i, j, k;
     ur5f_rt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (ur5f_rt_abs(t[4 * i + 3]) > UR5F_RT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (ur5f_rt_abs(t[15] - UR5F_RT_R(1.0)) > UR5F_RT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? UR5F_RT_R(-1.0) : UR5F_RT_R(0.0);
+            dot = (i == j) ? UR5F_RT_R(-1.0) : UR5F_RT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(ur5f_rt_abs(dot) <= UR5F_RT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -42,7 +42,8 @@ int ur5f_rt_is_rigid(const ur5f_rt_real_t t[16])
 
 int ur5f_rt_ik_check(ur5f_rt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !ur5f_rt_all_finite(o->weights, 6)) {
         return UR5F_RT_ERR_NONFINITE;
@@ -59,7 +60,7 @@ int ur5f_rt_ik_check(ur5f_rt_ik_settings_t *o)
             return UR5F_RT_ERR_OPTIONS;
         }
         if (o->weights[i] > UR5F_RT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -86,14 +87,15 @@ ur5f_rt_real_t ur5f_rt_halton(int index, int dimension)
     ur5f_rt_real_t f = UR5F_RT_R(1.0), r = UR5F_RT_R(0.0);
     while (index > 0) {
         f /= (ur5f_rt_real_t)base;
-        r += f * (ur5f_rt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (ur5f_rt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that ur5f_rt_cholesky_solve, the IK step's call, inlines them */
-static inline int ur5f_rt_factor(ur5f_rt_real_t *a, int k)
+static inline bool ur5f_rt_factor(ur5f_rt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -101,8 +103,8 @@ static inline int ur5f_rt_factor(ur5f_rt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > UR5F_RT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > UR5F_RT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = UR5F_RT_SQRT(d);
         a[j * k + j] = d;
@@ -114,7 +116,7 @@ static inline int ur5f_rt_factor(ur5f_rt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void ur5f_rt_substitute(const ur5f_rt_real_t *a, ur5f_rt_real_t *b, int k)
@@ -136,7 +138,7 @@ static inline void ur5f_rt_substitute(const ur5f_rt_real_t *a, ur5f_rt_real_t *b
     }
 }
 
-int ur5f_rt_cholesky_factor(ur5f_rt_real_t *a, int k)
+bool ur5f_rt_cholesky_factor(ur5f_rt_real_t *a, int k)
 {
     return ur5f_rt_factor(a, k);
 }
@@ -146,11 +148,11 @@ void ur5f_rt_cholesky_substitute(const ur5f_rt_real_t *a, ur5f_rt_real_t *b, int
     ur5f_rt_substitute(a, b, k);
 }
 
-int ur5f_rt_cholesky_solve(ur5f_rt_real_t *a, ur5f_rt_real_t *b, int k)
+bool ur5f_rt_cholesky_solve(ur5f_rt_real_t *a, ur5f_rt_real_t *b, int k)
 {
     if (!ur5f_rt_factor(a, k)) {
-        return 0;
+        return false;
     }
     ur5f_rt_substitute(a, b, k);
-    return 1;
+    return true;
 }

@@ -47,7 +47,8 @@ void semihost_print_int(long value)
     unsigned long magnitude = value < 0 ? 0UL - (unsigned long)value : (unsigned long)value;
     buffer[i] = '\0';
     do {
-        buffer[--i] = (char)('0' + (int)(magnitude % 10UL));
+        unsigned long digit = magnitude % 10UL;
+        buffer[--i] = (char)('0' + (int)digit);
         magnitude /= 10UL;
     } while (magnitude != 0UL && i > 1);
     if (value < 0) {
@@ -58,7 +59,7 @@ void semihost_print_int(long value)
 
 void semihost_print_real(double value, int decimals)
 {
-    double scale = 1.0;
+    double scale = 1.0, quotient, remainder;
     unsigned long whole, fraction;
     char digits[12];
     int i;
@@ -79,13 +80,16 @@ void semihost_print_real(double value, int decimals)
         scale *= 10.0;
     }
     value = value * scale + 0.5;              /* rounded to 'decimals' digits */
-    whole = (unsigned long)(value / scale);
-    fraction = (unsigned long)(value - (double)whole * scale);
+    quotient = value / scale;
+    whole = (unsigned long)quotient;
+    remainder = value - (double)whole * scale;
+    fraction = (unsigned long)remainder;
     semihost_print_int((long)whole);
     if (decimals > 0) {
         digits[decimals] = '\0';
         for (i = decimals - 1; i >= 0; --i) {
-            digits[i] = (char)('0' + (int)(fraction % 10UL));
+            unsigned long digit = fraction % 10UL;
+            digits[i] = (char)('0' + (int)digit);
             fraction /= 10UL;
         }
         semihost_print(".");

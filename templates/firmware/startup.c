@@ -34,8 +34,9 @@ void reset_handler(void)
     while (target < &__data_end) {
         *target++ = *source++;
     }
-    for (target = &__bss_start; target < &__bss_end; ++target) {
-        *target = 0UL;
+    target = &__bss_start;
+    while (target < &__bss_end) {
+        *target++ = 0UL;
     }
 #if defined(__ARM_FP)
     /* CPACR: full access to CP10 and CP11 before the first floating-point instruction */

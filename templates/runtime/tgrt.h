@@ -14,6 +14,8 @@
 #define TGRT_H
 
 #include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
 
 #include "tgrt_config.h"
 
@@ -63,11 +65,11 @@ struct tgrt_chain {
     int n;                           /* coordinates solved (at most TGRT_MAX_N) */
     int nq;                          /* the robot's q (at most TGRT_MAX_NQ) */
     const int *index;                /* n: their positions in the robot's q */
-    int contiguous;                  /* 1 if index is 0 .. nq - 1 (n == nq) */
-    /* 1 if any entry of a result may be non-finite (explicit mappings, quaternion joints);
+    bool contiguous;                 /* index is 0 .. nq - 1 (n == nq) */
+    /* true if any entry of a result may be non-finite (explicit mappings, quaternion joints);
      * else only translations and linear rows can overflow (and, on a closed chain, the
      * Jacobian's closure terms), and only they are checked */
-    int check_all;
+    bool check_all;
     const tgrt_real_t *q_lower;      /* nq: the robot's limits */
     const tgrt_real_t *q_upper;
     /* A closed chain's closure state: its nvc closure coordinates vc, then the nmode
@@ -83,19 +85,19 @@ struct tgrt_chain {
     const tgrt_closure_use_t *closures;
     const tgrt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const tgrt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: tgrt_chain_closures and tgrt_chain_record (tgrt_closure.c); 0 on open
-     * chains, which then link no closure code */
+    /* closed chains: tgrt_chain_closures and tgrt_chain_record (tgrt_closure.c); NULL on
+     * open chains, which then link no closure code */
     int (*solve_closures)(const tgrt_chain_t *chain, const tgrt_real_t *q,
                           const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                           const tgrt_track_t *track, tgrt_real_t *vc);
     void (*record)(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
-                   int with_slopes, tgrt_track_t *track);
-    /* chains with mappings: 1 if every mapping has a value at the robot's q (then a non-finite
-     * result is an overflow, else q is outside a mapping's domain); 0 for open chains */
-    int (*mappings_defined)(const tgrt_real_t *q_full);
+                   bool with_slopes, tgrt_track_t *track);
+    /* chains with mappings: true if every mapping has a value at the robot's q (then a non-finite
+     * result is an overflow, else q is outside a mapping's domain); NULL for open chains */
+    bool (*mappings_defined)(const tgrt_real_t *q_full);
     /* where the kernels are another end effector's on the same moving frame (it carries
      * several: they share the kernels): tgrt_tool, and the end effector's pose in that one's
-     * frame (16, column-major, rigid); else 0, 0 (and tgrt_tool is not linked) */
+     * frame (16, column-major, rigid); else NULL, NULL (and tgrt_tool is not linked) */
     void (*apply_tool)(const tgrt_chain_t *chain, tgrt_real_t pose[16], tgrt_real_t *jac);
     const tgrt_real_t *tool;
 };
@@ -103,7 +105,7 @@ struct tgrt_chain {
 /* The kernels of one end effector's IK, on its own coordinates (and closure coordinates). */
 typedef struct {
     tgrt_eval_t jacobian;            /* (q[n] [, vc]) -> jac[6 n], pose[16] */
-    tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or 0 */
+    tgrt_eval_t project;             /* (q[n]) -> wrapped angles, unit quaternions; or NULL */
 } tgrt_ik_kernels_t;
 
 /* IK settings: the public options' fields, checked by tgrt_ik_check. */
@@ -146,7 +148,7 @@ struct tgrt_track {
 };
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TGRT_MAX_W, TGRT_MAX_IW). */
-void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res);
+void tgrt_call(const tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res);
 
 /* small helpers every solver calls in its loops: inline, so a copy costs its loads and stores */
 static inline void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
@@ -161,23 +163,23 @@ static inline tgrt_real_t tgrt_abs(tgrt_real_t x)
     return x < TGRT_R(0.0) ? -x : x;
 }
 
-static inline int tgrt_all_finite(const tgrt_real_t *x, int n)
+static inline bool tgrt_all_finite(const tgrt_real_t *x, int n)
 {
     while (n-- > 0) {
         if (!isfinite(*x++)) {
-            return 0;
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* TGRT_OK or the status of the first option out of range (iteration counts are capped). */
 int tgrt_ik_check(tgrt_ik_settings_t *settings);
-/* 1 if the column-major 4x4 t is a rigid transform to TGRT_RIGID_TOLERANCE. */
-int tgrt_is_rigid(const tgrt_real_t t[16]);
+/* true if the column-major 4x4 t is a rigid transform to TGRT_RIGID_TOLERANCE. */
+bool tgrt_is_rigid(const tgrt_real_t t[16]);
 
 /* Forward kinematics / Jacobian (6 x nq, zero columns for the coordinates that do not move the
- * end effector) of a chain at the robot's q; track may be 0 (closures from the generation state). */
+ * end effector) of a chain at the robot's q; track may be NULL (closures from the generation state). */
 int tgrt_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, const tgrt_real_t *q,
             tgrt_track_t *track, tgrt_real_t pose[16]);
 int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
@@ -185,10 +187,10 @@ int tgrt_jacobian(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_re
 /* The same Jacobian, 6 x n: only the columns of the chain's own coordinates (its index). */
 int tgrt_jacobian_compact(const tgrt_chain_t *chain, tgrt_eval_t jacobian, const tgrt_real_t *q,
                           tgrt_real_t *jac);
-/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or 0) to
+/* An end effector that shares its kernels: from their pose and Jacobian (jac: 6 x n, or NULL) to
  * its own, by the chain's tool. */
 void tgrt_tool(const tgrt_chain_t *chain, tgrt_real_t pose[16], tgrt_real_t *jac);
-/* tgrt_fk of a closed chain with a track (not 0): where the track's last prediction closed the
+/* tgrt_fk of a closed chain with a track (not NULL): where the track's last prediction closed the
  * chain, first fk_closing (the pose, then the residuals and signatures of its closure groups)
  * at the next prediction, which in a control loop closes as it is -- one kernel call. */
 int tgrt_track_fk(const tgrt_chain_t *chain, tgrt_eval_t fk, tgrt_eval_t fk_closing,
@@ -210,33 +212,33 @@ int tgrt_ik(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
 int tgrt_chain_closures(const tgrt_chain_t *chain, const tgrt_real_t *q,
                         const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                         const tgrt_track_t *track, tgrt_real_t *vc);
-/* Record a closed chain's solved closure state in the tracking state (track may be 0);
+/* Record a closed chain's solved closure state in the tracking state (track may be NULL);
  * with_slopes: the state holds the slopes (tgrt_chain_closures was given a track). */
 void tgrt_chain_record(const tgrt_chain_t *chain, const tgrt_real_t *q, const tgrt_real_t *vc,
-                       int with_slopes, tgrt_track_t *track);
+                       bool with_slopes, tgrt_track_t *track);
 
 /* tgrt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
- * slope, the closure state predicted from it and the pose there by fk_closing; 1 if every
- * closure closes at its prediction without a step, else 0 (then solve: tgrt_chain_closures). */
-int tgrt_chain_predicted_fk(const tgrt_chain_t *chain, tgrt_eval_t fk_closing,
+ * slope, the closure state predicted from it and the pose there by fk_closing; true if every
+ * closure closes at its prediction without a step (else solve: tgrt_chain_closures). */
+bool tgrt_chain_predicted_fk(const tgrt_chain_t *chain, tgrt_eval_t fk_closing,
                             const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
                             tgrt_real_t pose[16]);
 
-/* Solve one closure side for fixed from warm (the solution at previous, if not 0), keeping the
+/* Solve one closure side for fixed from warm (the solution at previous, if not NULL), keeping the
  * assembly mode; where that fails, again from the group's build state. TGRT_OK or
  * TGRT_ERR_NO_CLOSURE; out may alias the inputs. signs (nm) and slope (d x / d fixed, nx nf
- * column-major) receive the solution's, where not 0. */
+ * column-major) receive the solution's, where not NULL. */
 int tgrt_closure_solve(const tgrt_closure_t *closure, const tgrt_real_t *fixed,
                        const tgrt_real_t *warm, const tgrt_real_t *previous, tgrt_real_t *out,
                        tgrt_real_t *signs, tgrt_real_t *slope);
 
 /* Cholesky factor of the symmetric k x k matrix a in place (row-major, its lower triangle read
- * and overwritten); 0 if a is not numerically positive definite. */
-int tgrt_cholesky_factor(tgrt_real_t *a, int k);
+ * and overwritten); false if a is not numerically positive definite. */
+bool tgrt_cholesky_factor(tgrt_real_t *a, int k);
 /* Solve L L^T x = b in place (b becomes x) for a factored by tgrt_cholesky_factor. */
 void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k);
-/* Both: solve a x = b in place; 0 (b unchanged) if a is not numerically positive definite. */
-int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k);
+/* Both: solve a x = b in place; false (b unchanged) if a is not numerically positive definite. */
+bool tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k);
 
 /* The Halton point 'index' (>= 1) of dimension 'dimension' in [0, 1): the restart seeds. */
 tgrt_real_t tgrt_halton(int index, int dimension);

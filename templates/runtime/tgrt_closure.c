@@ -11,6 +11,11 @@
 #define TGRT_CM (TGRT_MAX_MODE > 0 ? TGRT_MAX_MODE : 1)
 #define TGRT_CHAIN_G (TGRT_MAX_CHAIN_EQUATIONS > 0 ? TGRT_MAX_CHAIN_EQUATIONS : 1)
 
+/* the outcomes of a Gauss-Newton solve (tgrt_gauss_newton) */
+#define TGRT_GN_FAILED 0                 /* no solution in the mode, inside the limits */
+#define TGRT_GN_STEPPED 1                /* a solution, after steps or a clamp */
+#define TGRT_GN_AT_WARM 2                /* warm was a solution already */
+
 /* The closure equation at one x: one kernel call gives the residual, its Jacobian (for the
  * step at any damping), the assembly-mode signature and the Jacobian in fixed (for the slope
  * d x / d fixed at a solution). */
@@ -27,15 +32,15 @@ static tgrt_real_t tgrt_sign(tgrt_real_t x)
     return x > TGRT_R(0.0) ? TGRT_R(1.0) : (x < TGRT_R(0.0) ? TGRT_R(-1.0) : TGRT_R(0.0));
 }
 
-static int tgrt_same(const tgrt_real_t *a, const tgrt_real_t *b, int n)
+static bool tgrt_same(const tgrt_real_t *a, const tgrt_real_t *b, int n)
 {
     int i;
     for (i = 0; i < n; ++i) {
         if (a[i] != b[i]) {
-            return 0;
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* |g| of a residual of ng entries */
@@ -104,9 +109,9 @@ static void tgrt_signs(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgr
 }
 
 /* The damped step's candidate x - (J^T J + damping s I)^-1 J^T g, s = max(1, max diag J^T J)
- * (the damping is relative to the problem's scale); 0 where that system is not numerically
+ * (the damping is relative to the problem's scale); false where that system is not numerically
  * positive definite. */
-static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
+static bool tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
                           const tgrt_closure_at_t *at, tgrt_real_t damping, tgrt_real_t *out)
 {
     tgrt_real_t a[TGRT_CX * TGRT_CX], b[TGRT_CX], scale = TGRT_R(1.0);
@@ -122,12 +127,12 @@ static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
     }
     tgrt_transposed_times(c, at, at->g, b);
     if (!tgrt_cholesky_solve(a, b, nx)) {
-        return 0;
+        return false;
     }
     for (i = 0; i < nx; ++i) {
         out[i] = x[i] - b[i];
     }
-    return 1;
+    return true;
 }
 
 /* The slope d x / d fixed = -(J^T J)^-1 J^T J_fixed at a solution (the implicit function
@@ -136,7 +141,8 @@ static int tgrt_candidate(const tgrt_closure_t *c, const tgrt_real_t *x,
 static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgrt_real_t *slope)
 {
     tgrt_real_t a[TGRT_CX * TGRT_CX];
-    int nx = c->nx, i, k, factored;
+    int nx = c->nx, i, k;
+    bool factored;
     tgrt_normal_matrix(c, at, a);
     factored = tgrt_cholesky_factor(a, nx);
     for (k = 0; k < c->nf; ++k) {
@@ -155,10 +161,11 @@ static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgr
     }
 }
 
-/* Damped Gauss-Newton from warm; 1 if it reaches the tolerance in the assembly mode 'mode'
- * (signs; 0 entries are not checked) inside the limits (clamped onto them within the slack),
- * 2 if warm was such a solution already (no step, no clamp), 0 if not.
- * signs receives the signature's signs at the solution, and slope (if not 0) its slope -- or,
+/* Damped Gauss-Newton from warm; TGRT_GN_STEPPED if it reaches the tolerance in the assembly
+ * mode 'mode' (signs; 0 entries are not checked) inside the limits (clamped onto them within the
+ * slack), TGRT_GN_AT_WARM if warm was such a solution already (no step, no clamp), else
+ * TGRT_GN_FAILED. signs receives the signature's signs at the solution, and slope (if not NULL)
+ * its slope -- or,
  * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
  * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
 static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
@@ -169,20 +176,21 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
     tgrt_closure_at_t evaluations[2];
     tgrt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
     tgrt_real_t damping = TGRT_CLOSURE_DAMPING_START, candidate[TGRT_CX];
-    int iteration, i, clamped, accepted, steps = 0;
+    int iteration, i, steps = 0;
+    bool clamped, accepted;
     tgrt_copy(warm, x, c->nx);
     tgrt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
         if (at->norm <= c->tolerance) {
-            if (polish == 0 || at->norm == TGRT_R(0.0)) {
+            if ((polish == 0) || (at->norm == TGRT_R(0.0))) {
                 break;
             }
             --polish;
         }
-        accepted = 0;
+        accepted = false;
         if (tgrt_candidate(c, x, at, damping, candidate)) {
             tgrt_evaluate(c, candidate, fixed, next);
-            accepted = isfinite(next->norm) && next->norm < at->norm;
+            accepted = (isfinite(next->norm) != 0) && (next->norm < at->norm);
         }
         if (accepted) {
             ++steps;
@@ -200,14 +208,14 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
         }
     }
     if (!(at->norm <= c->tolerance) || !tgrt_all_finite(x, c->nx)) {
-        return 0;
+        return TGRT_GN_FAILED;
     }
     for (i = 0; i < c->nm; ++i) {
-        if (mode[i] != TGRT_R(0.0) && tgrt_sign(at->signature[i]) != mode[i]) {
-            return 0;
+        if ((mode[i] != TGRT_R(0.0)) && (tgrt_sign(at->signature[i]) != mode[i])) {
+            return TGRT_GN_FAILED;
         }
     }
-    clamped = 0;
+    clamped = false;
     for (i = 0; i < c->nx; ++i) {
         tgrt_real_t lo = c->lower[i], hi = c->upper[i];
         if (x[i] >= lo && x[i] <= hi) {
@@ -215,48 +223,50 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
         }
         if (x[i] < lo - TGRT_LIMIT_SLACK * (TGRT_R(1.0) + tgrt_abs(lo)) ||
             x[i] > hi + TGRT_LIMIT_SLACK * (TGRT_R(1.0) + tgrt_abs(hi))) {
-            return 0;
+            return TGRT_GN_FAILED;
         }
         x[i] = x[i] < lo ? lo : hi;
-        clamped = 1;
+        clamped = true;
     }
     if (clamped) {
         ++steps;
         tgrt_evaluate(c, x, fixed, at);
         if (!(at->norm <= c->tolerance)) {
-            return 0;
+            return TGRT_GN_FAILED;
         }
     }
     tgrt_signs(c, at, signs);
-    if (slope != 0 && kept_slope != 0 && steps == 0) {
+    if ((slope != NULL) && (kept_slope != NULL) && (steps == 0)) {
         tgrt_copy(kept_slope, slope, c->nx * c->nf);
-    } else if (slope != 0) {
+    } else if (slope != NULL) {
         tgrt_slope(c, at, slope);
+    } else {
+        /* no slope asked for */
     }
-    return steps == 0 ? 2 : 1;
+    return steps == 0 ? TGRT_GN_AT_WARM : TGRT_GN_STEPPED;
 }
 
-/* 1 if x, where the residual is g and the signature 'signature', closes the equation as it is:
+/* true if x, where the residual is g and the signature 'signature', closes the equation as it is:
  * |g| within the tolerance, the signature's signs those of mode, inside the limits -- where
  * Gauss-Newton from x would stop without a step, a clamp or a new sign. */
-static int tgrt_accepts(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_real_t *g,
-                        const tgrt_real_t *signature, const tgrt_real_t *mode)
+static bool tgrt_accepts(const tgrt_closure_t *c, const tgrt_real_t *x, const tgrt_real_t *g,
+                         const tgrt_real_t *signature, const tgrt_real_t *mode)
 {
     int i;
     if (!(tgrt_norm(c, g) <= c->tolerance)) {
-        return 0;
+        return false;
     }
     for (i = 0; i < c->nm; ++i) {
         if (tgrt_sign(signature[i]) != mode[i]) {
-            return 0;
+            return false;
         }
     }
     for (i = 0; i < c->nx; ++i) {
-        if (!(isfinite(x[i]) && x[i] >= c->lower[i] && x[i] <= c->upper[i])) {
-            return 0;
+        if (!((isfinite(x[i]) != 0) && (x[i] >= c->lower[i]) && (x[i] <= c->upper[i]))) {
+            return false;
         }
     }
-    return 1;
+    return true;
 }
 
 /* The first-order prediction at fixed of the solution warm at previous whose slope d x / d fixed
@@ -275,9 +285,9 @@ static void tgrt_predict(const tgrt_closure_t *c, const tgrt_real_t *warm,
     }
 }
 
-/* Solve for fixed from warm (the solution at previous, if not 0), keeping warm's assembly mode
- * (warm_signs: its signs where known, else 0); on failure the change from previous is followed
- * in 2, 4, then 8 sub-steps. */
+/* Solve for fixed from warm (the solution at previous, if not NULL), keeping warm's assembly mode
+ * (warm_signs: its signs where known, else NULL); on failure the change from previous is followed
+ * in 2, 4, then 8 sub-steps. A tgrt_gauss_newton outcome. */
 static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
                        const tgrt_real_t *warm_signs, const tgrt_real_t *previous, int polish,
                        tgrt_real_t *x, tgrt_real_t *signs, tgrt_real_t *slope)
@@ -285,24 +295,29 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     tgrt_real_t start[TGRT_CX], partial[TGRT_CX], y[TGRT_CX], mode[TGRT_CM];
     int ok, pieces, k, i;
     for (i = 0; i < c->nf; ++i) {
-        start[i] = previous != 0 ? previous[i] : fixed[i];
+        start[i] = (previous != NULL) ? previous[i] : fixed[i];
     }
-    if (warm_signs != 0) {
+    if (warm_signs != NULL) {
         tgrt_copy(warm_signs, mode, c->nm);
     } else if (c->nm > 0) {
         tgrt_closure_at_t at;
         tgrt_evaluate(c, warm, start, &at);
         tgrt_signs(c, &at, mode);
+    } else {
+        /* no assembly-mode signature */
     }
-    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, 0);
-    for (pieces = 2; !ok && previous != 0 && pieces <= TGRT_CLOSURE_MAX_PIECES; pieces *= 2) {
+    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, NULL);
+    if (previous == NULL) {
+        return ok;   /* no change to follow */
+    }
+    for (pieces = 2; (ok == TGRT_GN_FAILED) && (pieces <= TGRT_CLOSURE_MAX_PIECES); pieces *= 2) {
         tgrt_copy(warm, x, c->nx);
         for (k = 1; k <= pieces; ++k) {
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (tgrt_real_t)k / (tgrt_real_t)pieces;
             }
-            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, 0);
-            if (!ok) {
+            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, NULL);
+            if (ok == TGRT_GN_FAILED) {
                 break;
             }
             tgrt_copy(y, x, c->nx);
@@ -314,35 +329,35 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
 /* The solve from warm (see tgrt_follow), then from the build state. With warm_slope (the slope
  * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
  * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation (then *at_prediction, if not 0, is 1). */
+ * already, and the solve costs one evaluation (then *at_prediction, if not NULL, is true). */
 static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
                       const tgrt_real_t *warm_signs, const tgrt_real_t *warm_slope,
                       const tgrt_real_t *previous, int polish, tgrt_real_t *out,
-                      tgrt_real_t *signs, tgrt_real_t *slope, int *at_prediction)
+                      tgrt_real_t *signs, tgrt_real_t *slope, bool *at_prediction)
 {
     tgrt_real_t x[TGRT_CX], found[TGRT_CM];
-    int ok = 0;
-    if (warm_slope != 0) {
+    int ok = TGRT_GN_FAILED;
+    if (warm_slope != NULL) {
         tgrt_real_t predicted[TGRT_CX];
         tgrt_predict(c, warm, warm_slope, fixed, previous, predicted);
         ok = tgrt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
                                warm_slope);
     }
-    if (at_prediction != 0) {
-        *at_prediction = ok == 2;
+    if (at_prediction != NULL) {
+        *at_prediction = ok == TGRT_GN_AT_WARM;
     }
-    if (!ok) {
+    if (ok == TGRT_GN_FAILED) {
         ok = tgrt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
     }
-    if (!ok && !(tgrt_same(warm, c->fallback_x, c->nx) && previous != 0 &&
-                 tgrt_same(previous, c->fallback_f, c->nf))) {
-        ok = tgrt_follow(c, fixed, c->fallback_x, 0, c->fallback_f, polish, x, found, slope);
+    if ((ok == TGRT_GN_FAILED) && !(tgrt_same(warm, c->fallback_x, c->nx) && (previous != NULL) &&
+                                    tgrt_same(previous, c->fallback_f, c->nf))) {
+        ok = tgrt_follow(c, fixed, c->fallback_x, NULL, c->fallback_f, polish, x, found, slope);
     }
-    if (!ok) {
+    if (ok == TGRT_GN_FAILED) {
         return TGRT_ERR_NO_CLOSURE;
     }
     tgrt_copy(x, out, c->nx);
-    if (signs != 0) {
+    if (signs != NULL) {
         tgrt_copy(found, signs, c->nm);
     }
     return TGRT_OK;
@@ -352,8 +367,8 @@ int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
                        const tgrt_real_t *previous, tgrt_real_t *out, tgrt_real_t *signs,
                        tgrt_real_t *slope)
 {
-    return tgrt_solve(c, fixed, warm, 0, 0, previous, TGRT_CLOSURE_POLISH, out, signs, slope,
-                      0);
+    return tgrt_solve(c, fixed, warm, NULL, NULL, previous, TGRT_CLOSURE_POLISH, out, signs,
+                      slope, NULL);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -387,19 +402,19 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
-        const tgrt_real_t *warm, *warm_signs = 0, *warm_slope = 0;
-        int tracked = 0, at_prediction = 0;
+        const tgrt_real_t *warm, *warm_signs = NULL, *warm_slope = NULL;
+        bool tracked = false, at_prediction = false;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
         }
-        if (vc_warm != 0) {
+        if (vc_warm != NULL) {
             warm = vc_warm + use->vc_start;
             warm_signs = vc_warm + tgrt_signs_at(c, use);
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if (track != 0 && track->solved[side->group] != TGRT_TRACK_UNSOLVED) {
-            tracked = 1;
+        } else if ((track != NULL) && (track->solved[side->group] != TGRT_TRACK_UNSOLVED)) {
+            tracked = true;
             warm = track->vc + use->robot_vc_start;
             warm_signs = track->mode + use->robot_mode_start;
             if (track->solved[side->group] >= TGRT_TRACK_SLOPED) {
@@ -419,14 +434,15 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
          * the closure state, for the next tracked solve */
         if (tgrt_solve(side, a, warm, warm_signs, warm_slope, previous,
                        tracked ? 0 : TGRT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + tgrt_signs_at(c, use), track != 0 ? vc + tgrt_slope_at(c, use) : 0,
+                       vc + tgrt_signs_at(c, use),
+                       (track != NULL) ? (vc + tgrt_slope_at(c, use)) : NULL,
                        &at_prediction) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
         }
-        if (track != 0) {
+        if (track != NULL) {
             /* whether predictions close: a solve at the tracked q itself does not tell */
             if (tracked && tgrt_same(a, previous, side->nf)) {
-                at_prediction = track->solved[side->group] == TGRT_TRACK_PREDICTED;
+                at_prediction = (track->solved[side->group] == TGRT_TRACK_PREDICTED);
             }
             vc[tgrt_flag_at(c, u)] = at_prediction ? TGRT_R(1.0) : TGRT_R(0.0);
         }
@@ -439,12 +455,12 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
  * slope, and its last solve closed at its prediction (so this one likely does too; where
  * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
  * the closure state predicted from it (what tgrt_chain_closures would start from), the pose
- * there, and 1 if every group closes at its prediction as it is (tgrt_accepts: what
- * tgrt_chain_closures would then return, without a step); else 0, and the caller solves. One
+ * there, and true if every group closes at its prediction as it is (tgrt_accepts: what
+ * tgrt_chain_closures would then return, without a step); else false, and the caller solves. One
  * kernel call, sharing the trigonometry of the pose and the closures. */
-int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
-                            const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
-                            tgrt_real_t pose[16])
+bool tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
+                             const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
+                             tgrt_real_t pose[16])
 {
     tgrt_real_t g[TGRT_CHAIN_G], signature[TGRT_VC];
     const tgrt_real_t *arg[2];
@@ -455,7 +471,7 @@ int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_CX], previous[TGRT_CX];
         if (track->solved[side->group] != TGRT_TRACK_PREDICTED) {
-            return 0;
+            return false;
         }
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
@@ -479,19 +495,19 @@ int tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
         const tgrt_closure_t *side = use->virtual_side;
         if (!tgrt_accepts(side, vc + use->vc_start, g + g_start, signature + use->mode_start,
                           vc + tgrt_signs_at(c, use))) {
-            return 0;
+            return false;
         }
         g_start += side->ng;
     }
-    return 1;
+    return true;
 }
 
 /* Record the chain's solved closure state in the tracking state. */
 void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
-                       int with_slopes, tgrt_track_t *track)
+                       bool with_slopes, tgrt_track_t *track)
 {
     int u, i;
-    if (track == 0) {
+    if (track == NULL) {
         return;
     }
     for (u = 0; u < c->n_closures; ++u) {
@@ -506,7 +522,12 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
             tgrt_copy(vc + tgrt_slope_at(c, use), track->slope + use->robot_slope_start,
                       side->nx * side->nf);
         }
-        track->solved[side->group] = !with_slopes ? TGRT_TRACK_SOLVED
-            : (vc[tgrt_flag_at(c, u)] != TGRT_R(0.0) ? TGRT_TRACK_PREDICTED : TGRT_TRACK_SLOPED);
+        if (!with_slopes) {
+            track->solved[side->group] = TGRT_TRACK_SOLVED;
+        } else if (vc[tgrt_flag_at(c, u)] != TGRT_R(0.0)) {
+            track->solved[side->group] = TGRT_TRACK_PREDICTED;
+        } else {
+            track->solved[side->group] = TGRT_TRACK_SLOPED;
+        }
     }
 }

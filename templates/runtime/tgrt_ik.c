@@ -28,14 +28,14 @@ static int tgrt_closures(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt
                          const tgrt_real_t *q_previous, const tgrt_track_t *track,
                          tgrt_real_t *vc)
 {
-    return c->solve_closures == 0 ? TGRT_OK
+    return (c->solve_closures == NULL) ? TGRT_OK
                                   : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
 }
 
 static void tgrt_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
-                        int with_slopes, tgrt_track_t *track)
+                        bool with_slopes, tgrt_track_t *track)
 {
-    if (c->record != 0) {
+    if (c->record != NULL) {
         c->record(c, q, vc, with_slopes, track);
     }
 }
@@ -44,13 +44,13 @@ static void tgrt_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_
  * overflow of the real type. */
 static int tgrt_nonfinite(const tgrt_chain_t *c, const tgrt_real_t *q)
 {
-    if (c->mappings_defined != 0 && !c->mappings_defined(q)) {
+    if ((c->mappings_defined != NULL) && !c->mappings_defined(q)) {
         return TGRT_ERR_NO_CLOSURE;
     }
     return TGRT_ERR_NONFINITE;
 }
 
-static void tgrt_kernel(tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_real_t *q,
+static void tgrt_kernel(const tgrt_eval_t kernel, const tgrt_chain_t *c, const tgrt_real_t *q,
                         const tgrt_real_t *vc, const tgrt_real_t *target, tgrt_real_t *out0,
                         tgrt_real_t *out1)
 {
@@ -90,7 +90,10 @@ void tgrt_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
         }
         pose[12 + i] += lever[i];
     }
-    for (k = 0; jac != 0 && k < c->n; ++k) {
+    if (jac == NULL) {
+        return;
+    }
+    for (k = 0; k < c->n; ++k) {
         tgrt_real_t *v = jac + 6 * k, *w = v + 3;
         v[0] += w[1] * lever[2] - w[2] * lever[1];
         v[1] += w[2] * lever[0] - w[0] * lever[2];
@@ -101,15 +104,15 @@ void tgrt_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
 /* the chain's tool, where it has one (images without tools do not link tgrt_tool) */
 static void tgrt_apply_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], tgrt_real_t *jac)
 {
-    if (c->apply_tool != 0) {
+    if (c->apply_tool != NULL) {
         c->apply_tool(c, pose, jac);
     }
 }
 
 /* ---- forward kinematics and Jacobians ----------------------------------------------------- */
 
-/* tgrt_chain_predicted_fk, or 0 */
-typedef int (*tgrt_shortcut_t)(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q,
+/* tgrt_chain_predicted_fk, or NULL */
+typedef bool (*tgrt_shortcut_t)(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q,
                                const tgrt_track_t *track, tgrt_real_t *vc, tgrt_real_t pose[16]);
 
 /* tgrt_fk, first by the shortcut with its kernel where one is given (a reference to it links
@@ -123,20 +126,20 @@ static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t sho
      * result: a shortcut that missed, a translation that overflowed) */
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], out[16];
     tgrt_real_t *result = c->check_all ? out : pose;
-    if (q == 0 || pose == 0) {
+    if ((q == NULL) || (pose == NULL)) {
         return TGRT_ERR_NULL;
     }
     if (!tgrt_all_finite(q, c->nq)) {
         return TGRT_ERR_NONFINITE;
     }
     tgrt_gather(c, q, local);   /* the kernel reads local only: pose may alias q */
-    if (shortcut == 0 || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
-        if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    if ((shortcut == NULL) || !shortcut(c, shortcut_kernel, local, track, vc, result)) {
+        if (tgrt_closures(c, local, NULL, NULL, track, vc) != TGRT_OK) {
             return TGRT_ERR_NO_CLOSURE;
         }
-        tgrt_kernel(fk, c, local, vc, 0, result, 0);
+        tgrt_kernel(fk, c, local, vc, NULL, result, NULL);
     }
-    tgrt_apply_tool(c, result, 0);
+    tgrt_apply_tool(c, result, NULL);
     if (!c->check_all) {
         /* a product of rotations about axes is finite: only the translation can overflow */
         if (!tgrt_all_finite(result + 12, 3)) {
@@ -144,24 +147,26 @@ static int tgrt_fk_by(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_shortcut_t sho
         }
     } else if (!tgrt_all_finite(out, 16)) {
         return tgrt_nonfinite(c, q);
+    } else {
+        /* every entry finite */
     }
     if (result == out) {
         tgrt_copy(out, pose, 16);
     }
-    tgrt_record(c, local, vc, 1, track);
+    tgrt_record(c, local, vc, true, track);
     return TGRT_OK;
 }
 
 int tgrt_fk(const tgrt_chain_t *c, tgrt_eval_t fk, const tgrt_real_t *q, tgrt_track_t *track,
             tgrt_real_t pose[16])
 {
-    return tgrt_fk_by(c, fk, 0, 0, q, track, pose);
+    return tgrt_fk_by(c, fk, NULL, NULL, q, track, pose);
 }
 
 int tgrt_track_fk(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_eval_t fk_closing,
                   const tgrt_real_t *q, tgrt_track_t *track, tgrt_real_t pose[16])
 {
-    if (track == 0) {
+    if (track == NULL) {
         return TGRT_ERR_NULL;
     }
     return tgrt_fk_by(c, fk, tgrt_chain_predicted_fk, fk_closing, q, track, pose);
@@ -170,33 +175,34 @@ int tgrt_track_fk(const tgrt_chain_t *c, tgrt_eval_t fk, tgrt_eval_t fk_closing,
 /* The Jacobian of a chain: 6 x nq (zero columns for coordinates that do not move it), or with
  * compact 6 x n, the chain's own columns in the order of its index. */
 static int tgrt_jacobian_of(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
-                            tgrt_track_t *track, int compact, tgrt_real_t *jac)
+                            tgrt_track_t *track, bool compact, tgrt_real_t *jac)
 {
     tgrt_real_t local[TGRT_N], vc[TGRT_VC], scattered[6 * TGRT_N], pose[16];
     /* straight into jac where the columns are all of q and a failure cannot need q after */
-    tgrt_real_t *out = c->contiguous && !c->check_all && !compact ? jac : scattered;
-    int i, r, finite = 1;
-    if (q == 0 || jac == 0) {
+    tgrt_real_t *out = (c->contiguous && !c->check_all && !compact) ? jac : scattered;
+    int i, r;
+    bool finite = true;
+    if ((q == NULL) || (jac == NULL)) {
         return TGRT_ERR_NULL;
     }
     if (!tgrt_all_finite(q, c->nq)) {
         return TGRT_ERR_NONFINITE;
     }
     tgrt_gather(c, q, local);   /* the kernel reads local only: jac may alias q */
-    if (tgrt_closures(c, local, 0, 0, track, vc) != TGRT_OK) {
+    if (tgrt_closures(c, local, NULL, NULL, track, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
-    tgrt_kernel(jacobian, c, local, vc, 0, out, c->apply_tool != 0 ? pose : 0);
+    tgrt_kernel(jacobian, c, local, vc, NULL, out, (c->apply_tool != NULL) ? pose : NULL);
     tgrt_apply_tool(c, pose, out);
     /* on an open chain without check_all the angular rows are unit axes and only the linear
      * rows can overflow; a closure's rows hold d vc / d q, which may not be finite */
-    for (i = 0; i < c->n && finite; ++i) {
-        finite = tgrt_all_finite(out + 6 * i, c->check_all || c->nvc > 0 ? 6 : 3);
+    for (i = 0; (i < c->n) && finite; ++i) {
+        finite = tgrt_all_finite(out + 6 * i, (c->check_all || (c->nvc > 0)) ? 6 : 3);
     }
     if (!finite) {
         return tgrt_nonfinite(c, q);
     }
-    tgrt_record(c, local, vc, 1, track);
+    tgrt_record(c, local, vc, true, track);
     if (out == jac) {
         return TGRT_OK;
     }
@@ -218,13 +224,13 @@ static int tgrt_jacobian_of(const tgrt_chain_t *c, tgrt_eval_t jacobian, const t
 int tgrt_jacobian(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
                   tgrt_track_t *track, tgrt_real_t *jac)
 {
-    return tgrt_jacobian_of(c, jacobian, q, track, 0, jac);
+    return tgrt_jacobian_of(c, jacobian, q, track, false, jac);
 }
 
 int tgrt_jacobian_compact(const tgrt_chain_t *c, tgrt_eval_t jacobian, const tgrt_real_t *q,
                           tgrt_real_t *jac)
 {
-    return tgrt_jacobian_of(c, jacobian, q, 0, 1, jac);
+    return tgrt_jacobian_of(c, jacobian, q, NULL, true, jac);
 }
 
 /* ---- the step -------------------------------------------------------------------------------- */
@@ -354,7 +360,7 @@ static void tgrt_project(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels
     tgrt_real_t projected[TGRT_N];
     const tgrt_real_t *arg[1];
     tgrt_real_t *res[1];
-    if (kernels->project == 0) {
+    if (kernels->project == NULL) {
         return;
     }
     arg[0] = q;
@@ -413,8 +419,13 @@ static void tgrt_pose_error(const tgrt_real_t pose[16], const tgrt_real_t target
     for (i = 0; i < 3; ++i) {
         diagonal[i] = m[4 * i] - c;
     }
-    k = diagonal[0] >= diagonal[1] && diagonal[0] >= diagonal[2] ? 0
-        : (diagonal[1] >= diagonal[2] ? 1 : 2);
+    if ((diagonal[0] >= diagonal[1]) && (diagonal[0] >= diagonal[2])) {
+        k = 0;
+    } else if (diagonal[1] >= diagonal[2]) {
+        k = 1;
+    } else {
+        k = 2;
+    }
     d = (TGRT_R(1.0) - c) * diagonal[k];
     d = TGRT_SQRT(d > TGRT_R(1e-12) ? d : TGRT_R(1e-12));
     for (i = 0; i < 3; ++i) {
@@ -438,7 +449,7 @@ static void tgrt_terms(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, 
                        tgrt_real_t err[6], tgrt_real_t *jac, tgrt_real_t residuals[3])
 {
     tgrt_real_t pose[16];
-    tgrt_kernel(kernels->jacobian, c, q, vc, 0, jac, pose);
+    tgrt_kernel(kernels->jacobian, c, q, vc, NULL, jac, pose);
     tgrt_apply_tool(c, pose, jac);
     if (w[3] > TGRT_R(0.0) || w[4] > TGRT_R(0.0) || w[5] > TGRT_R(0.0)) {
         tgrt_pose_error(pose, target, err);
@@ -475,7 +486,7 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const 
     tgrt_real_t local[TGRT_N], next[TGRT_N], lower[TGRT_N], upper[TGRT_N], vc[TGRT_VC];
     tgrt_real_t t[16], res[3];
     int i, status;
-    if (q == 0 || target == 0 || q_next == 0 || residuals == 0) {
+    if ((q == NULL) || (target == NULL) || (q_next == NULL) || (residuals == NULL)) {
         return TGRT_ERR_NULL;
     }
     s = *settings;
@@ -486,7 +497,7 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const 
     tgrt_copy(target, t, 16);   /* the outputs may alias the inputs */
     tgrt_gather(c, q, local);
     tgrt_limits(c, lower, upper);
-    if (tgrt_closures(c, local, 0, 0, 0, vc) != TGRT_OK) {
+    if (tgrt_closures(c, local, NULL, NULL, NULL, vc) != TGRT_OK) {
         return TGRT_ERR_NO_CLOSURE;
     }
     {
@@ -548,9 +559,9 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     tgrt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
     tgrt_real_t residuals[3], best_residuals[3], stall_best, t[16];
     tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC], err[6], jac[6 * TGRT_N];
-    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0;
-    int have_best = 0, best_is_q = 0, converged = 0, overflow = 0, halving, closed;
-    if (target == 0 || q_seed == 0 || q_out == 0) {
+    int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0, halving;
+    bool have_best = false, best_is_q = false, converged = false, overflow = false, closed;
+    if ((target == NULL) || (q_seed == NULL) || (q_out == NULL)) {
         tgrt_report_error(report, TGRT_ERR_NULL);
         return TGRT_ERR_NULL;
     }
@@ -569,53 +580,57 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     tgrt_limits(c, lower, upper);
     best_residuals[0] = best_residuals[1] = best_residuals[2] = TGRT_HUGE;
     residuals[0] = residuals[1] = residuals[2] = TGRT_HUGE;
-    for (attempt = 0; attempt <= o.max_restarts && !converged; ++attempt) {
+    for (attempt = 0; (attempt <= o.max_restarts) && !converged; ++attempt) {
         if (attempt > 0) {
             ++restarts;
             if (best_is_q) {   /* keep the best state: the seed goes into another buffer */
                 spare = best;
                 best = q;
                 q = spare;
-                best_is_q = 0;
+                best_is_q = false;
             }
             tgrt_restart_seed(c->n, attempt, lower, upper, q);
         }
         tgrt_project(c, kernels, q);
         /* the first attempt starts from the tracking state where there is one */
-        if (tgrt_closures(c, q, 0, 0, attempt == 0 ? track : 0, vc) != TGRT_OK) {
+        if (tgrt_closures(c, q, NULL, NULL, (attempt == 0) ? track : NULL, vc) != TGRT_OK) {
             continue;
         }
         stall_best = TGRT_HUGE;
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
             tgrt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
-            if (!isfinite(residuals[2])) {
+            if (isfinite(residuals[2]) == 0) {
                 /* an overflow if the mechanism takes q, else outside a mapping's domain */
-                if (iteration == 0 && !overflow) {
+                if ((iteration == 0) && !overflow) {
                     tgrt_real_t full[TGRT_NQ];
                     tgrt_copy(q_out, full, c->nq);
                     for (i = 0; i < c->n; ++i) {
                         full[c->index[i]] = q[i];
                     }
-                    overflow = tgrt_nonfinite(c, full) == TGRT_ERR_NONFINITE;
+                    overflow = (tgrt_nonfinite(c, full) == TGRT_ERR_NONFINITE);
                 }
                 break;
             }
-            if (!have_best || residuals[2] < best_residuals[2]) {
-                have_best = 1;
-                best_is_q = 1;
+            if (!have_best || (residuals[2] < best_residuals[2])) {
+                have_best = true;
+                best_is_q = true;
                 tgrt_copy(vc, best_vc, c->nvc + c->nmode);
                 tgrt_copy(residuals, best_residuals, 3);
             }
-            if (residuals[0] <= o.tolerance_position && residuals[1] <= o.tolerance_orientation) {
-                converged = 1;
+            if ((residuals[0] <= o.tolerance_position) &&
+                (residuals[1] <= o.tolerance_orientation)) {
+                converged = true;
                 break;
             }
             if (residuals[2] < (TGRT_R(1.0) - o.stall_ratio) * stall_best) {
                 stall_best = residuals[2];
                 stall_count = 0;
-            } else if (++stall_count >= o.stall_iterations) {
-                break;
+            } else {
+                ++stall_count;
+                if (stall_count >= o.stall_iterations) {
+                    break;
+                }
             }
             if (iteration == o.max_iterations) {
                 break;
@@ -626,10 +641,10 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
             tgrt_project(c, kernels, next);
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
-                closed = 0;
+                closed = false;
                 for (halving = 0; halving <= o.max_halvings; ++halving) {
-                    if (tgrt_closures(c, next, vc, q, 0, vc_next) == TGRT_OK) {
-                        closed = 1;
+                    if (tgrt_closures(c, next, vc, q, NULL, vc_next) == TGRT_OK) {
+                        closed = true;
                         break;
                     }
                     for (i = 0; i < c->n; ++i) {
@@ -644,7 +659,7 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
             spare = best_is_q ? best : q;
             if (best_is_q) {
                 best = q;
-                best_is_q = 0;
+                best_is_q = false;
             }
             q = next;
             next = spare;
@@ -653,7 +668,11 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     if (!have_best) {
         /* the weighted error overflows, or no seed the mechanism can take: q_out holds the
          * clamped seed */
-        status = overflow ? TGRT_ERR_NONFINITE : TGRT_ERR_NO_CLOSURE;
+        if (overflow) {
+            status = TGRT_ERR_NONFINITE;
+        } else {
+            status = TGRT_ERR_NO_CLOSURE;
+        }
         tgrt_report_error(report, status);
         return status;
     }
@@ -663,22 +682,28 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
         tgrt_copy(residuals, best_residuals, 3);
     } else if (best_is_q) {
         best = q;
+    } else {
+        /* best is the best state already */
     }
     for (i = 0; i < c->n; ++i) {
         q_out[c->index[i]] = best[i];
     }
     /* an IK's closure state holds no slopes: the next tracked solve finds them */
-    tgrt_record(c, best, best_vc, 0, track);
-    status = converged ? TGRT_OK : TGRT_ERR_NOT_CONVERGED;
+    tgrt_record(c, best, best_vc, false, track);
+    if (converged) {
+        status = TGRT_OK;
+    } else {
+        status = TGRT_ERR_NOT_CONVERGED;
+    }
     report->status = status;
     report->iterations = iterations;
     report->restarts = restarts;
     report->position_error = best_residuals[0];
     report->orientation_error = best_residuals[1];
     report->active_limits = 0UL;
-    for (i = 0; i < c->nq && i < 32; ++i) {
-        if (q_out[i] <= c->q_lower[i] || q_out[i] >= c->q_upper[i]) {
-            report->active_limits |= 1UL << i;
+    for (i = 0; (i < c->nq) && (i < 32); ++i) {
+        if ((q_out[i] <= c->q_lower[i]) || (q_out[i] >= c->q_upper[i])) {
+            report->active_limits |= 1UL << (unsigned int)i;
         }
     }
     return status;

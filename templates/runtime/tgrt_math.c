@@ -37,15 +37,17 @@ static const unsigned long tgrt_two_over_pi[8] = {
 static unsigned long long tgrt_window(int s)
 {
     unsigned long long hi;
-    int j, o;
+    int j, o, back = 1 - s, rest;
     if (s < 1) {
         hi = ((unsigned long long)tgrt_two_over_pi[0] << 32) | tgrt_two_over_pi[1];
-        return 1 - s >= 64 ? 0ULL : hi >> (1 - s);
+        return (back >= 64) ? 0ULL : (hi >> (unsigned int)back);
     }
     j = (s - 1) / 32;
     o = (s - 1) % 32;
+    rest = 32 - o;
     hi = ((unsigned long long)tgrt_two_over_pi[j] << 32) | tgrt_two_over_pi[j + 1];
-    return o == 0 ? hi : (hi << o) | (tgrt_two_over_pi[j + 2] >> (32 - o));
+    return (o == 0) ? hi
+                    : ((hi << (unsigned int)o) | (tgrt_two_over_pi[j + 2] >> (unsigned int)rest));
 }
 
 /* x = k pi/2 + r with |r| <= pi/4 for large |x|: r, and k in *quadrant; x finite */
@@ -57,6 +59,7 @@ TGRT_COLD float tgrt_reduce_large(float x, int *quadrant)
     } bits;
     unsigned long long product, fraction;
     unsigned long mantissa;
+    unsigned int biased;
     int exponent, q;
     float r;
     /* |x| = mantissa 2^exponent; x 2/pi mod 4 = mantissa (bits from exponent - 1) 2^-62,
@@ -66,7 +69,8 @@ TGRT_COLD float tgrt_reduce_large(float x, int *quadrant)
         *quadrant = 0;
         return x - x;
     }
-    exponent = (int)((bits.u >> 23) & 0xFFu) - 150;
+    biased = (bits.u >> 23) & 0xFFu;
+    exponent = (int)biased - 150;
     mantissa = (bits.u & 0x7FFFFFu) | 0x800000u;
     product = (unsigned long long)mantissa * tgrt_window(exponent - 1);
     q = (int)(product >> 62);
@@ -89,12 +93,15 @@ TGRT_COLD float tgrt_reduce_large(float x, int *quadrant)
 /* x = k pi/2 + r with |r| <= pi/4: r, and k (its low two bits: k mod 4) in *quadrant */
 TGRT_HOT float tgrt_reduce(float x, int *quadrant)
 {
-    float k;
-    if (!(x <= TGRT_TRIG_LIMIT && x >= -TGRT_TRIG_LIMIT)) {
+    float k, shifted;
+    int whole;
+    if (!((x <= TGRT_TRIG_LIMIT) && (x >= -TGRT_TRIG_LIMIT))) {
         return tgrt_reduce_large(x, quadrant);
     }
-    k = (float)(int)(x * 0.636619772f + (x >= 0.0f ? 0.5f : -0.5f));
-    *quadrant = (int)k;
+    shifted = x * 0.636619772f + ((x >= 0.0f) ? 0.5f : -0.5f);
+    whole = (int)shifted;   /* rounded half away from zero */
+    k = (float)whole;
+    *quadrant = whole;
     return ((x - k * 1.5703125f) - k * 4.837512969970703e-4f) - k * 7.549790126404332e-8f;
 }
 
@@ -111,13 +118,14 @@ TGRT_HOT float tgrt_cos_poly(float r2)
 }
 
 /* sin(x + shift pi/2): sin or cos of the reduced r by the quadrant k + shift */
-static float tgrt_trig(float x, int shift)
+static float tgrt_trig(float x, unsigned int shift)
 {
     int quadrant;
     float r = tgrt_reduce(x, &quadrant), r2 = r * r, y;
-    quadrant += shift;   /* its low two bits are the quadrant mod 4 */
-    y = (quadrant & 1) ? tgrt_cos_poly(r2) : tgrt_sin_poly(r, r2);
-    return (quadrant & 2) ? -y : y;
+    /* the low two bits of k + shift (two's complement) are the quadrant mod 4 */
+    unsigned int turns = (unsigned int)quadrant + shift;
+    y = ((turns & 1u) != 0u) ? tgrt_cos_poly(r2) : tgrt_sin_poly(r, r2);
+    return ((turns & 2u) != 0u) ? -y : y;
 }
 
 /* sin and cos of one x, one reduction for both: the kernels' call where both are needed */
@@ -126,16 +134,16 @@ void tgrt_sincos(float x, float *s, float *c)
     int quadrant;
     float r = tgrt_reduce(x, &quadrant), r2 = r * r;
     float sin_r = tgrt_sin_poly(r, r2), cos_r = tgrt_cos_poly(r2);
-    switch (quadrant & 3) {
-    case 0:
+    switch ((unsigned int)quadrant & 3u) {
+    case 0u:
         *s = sin_r;
         *c = cos_r;
         break;
-    case 1:
+    case 1u:
         *s = cos_r;
         *c = -sin_r;
         break;
-    case 2:
+    case 2u:
         *s = -sin_r;
         *c = -cos_r;
         break;
@@ -152,7 +160,7 @@ void tgrt_sincos(float x, float *s, float *c)
 float tgrt_atan2(float y, float x)
 {
     float ay = y < 0.0f ? -y : y, ax = x < 0.0f ? -x : x, z, z2, a, base = 0.0f;
-    int swap;
+    bool swap;
     if (x != x || y != y) {
         return x + y;   /* NaN */
     }
@@ -165,7 +173,7 @@ float tgrt_atan2(float y, float x)
     if (ay == 0.0f && ax == 0.0f) {   /* the signed zeros: 0 or pi, with y's sign */
         return copysignf(signbit(x) ? 3.1415927f : 0.0f, y);
     }
-    swap = ay > ax;
+    swap = (ay > ax);
     z = swap ? ax / ay : ay / ax;
     if (z > 0.41421356f) {
         z = (z - 1.0f) / (z + 1.0f);
@@ -187,12 +195,12 @@ float tgrt_atan2(float y, float x)
 
 float tgrt_sin(float x)
 {
-    return tgrt_trig(x, 0);
+    return tgrt_trig(x, 0u);
 }
 
 float tgrt_cos(float x)
 {
-    return tgrt_trig(x, 1);
+    return tgrt_trig(x, 1u);
 }
 
 #else

@@ -4,33 +4,33 @@
 
 #include "tgrt.h"
 
-void tgrt_call(tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res)
+void tgrt_call(const tgrt_eval_t kernel, const tgrt_real_t **arg, tgrt_real_t **res)
 {
     int iw[TGRT_MAX_IW > 0 ? TGRT_MAX_IW : 1];
     tgrt_real_t w[TGRT_MAX_W > 0 ? TGRT_MAX_W : 1];
     (void)kernel(arg, res, iw, w, 0);
 }
 
-int tgrt_is_rigid(const tgrt_real_t t[16])
+bool tgrt_is_rigid(const tgrt_real_t t[16])
 {
     int i, j, k;
     tgrt_real_t dot, det;
     for (i = 0; i < 3; ++i) {
         if (tgrt_abs(t[4 * i + 3]) > TGRT_RIGID_TOLERANCE) {
-            return 0;
+            return false;
         }
     }
     if (tgrt_abs(t[15] - TGRT_R(1.0)) > TGRT_RIGID_TOLERANCE) {
-        return 0;
+        return false;
     }
     for (i = 0; i < 3; ++i) {
         for (j = i; j < 3; ++j) {
-            dot = i == j ? TGRT_R(-1.0) : TGRT_R(0.0);
+            dot = (i == j) ? TGRT_R(-1.0) : TGRT_R(0.0);
             for (k = 0; k < 3; ++k) {
                 dot += t[4 * i + k] * t[4 * j + k];
             }
             if (!(tgrt_abs(dot) <= TGRT_RIGID_TOLERANCE)) {
-                return 0;
+                return false;
             }
         }
     }
@@ -41,7 +41,8 @@ int tgrt_is_rigid(const tgrt_real_t t[16])
 
 int tgrt_ik_check(tgrt_ik_settings_t *o)
 {
-    int i, any = 0;
+    int i;
+    bool any = false;
     if (!isfinite(o->tolerance_position) || !isfinite(o->tolerance_orientation) ||
         !isfinite(o->damping) || !isfinite(o->stall_ratio) || !tgrt_all_finite(o->weights, 6)) {
         return TGRT_ERR_NONFINITE;
@@ -58,7 +59,7 @@ int tgrt_ik_check(tgrt_ik_settings_t *o)
             return TGRT_ERR_OPTIONS;
         }
         if (o->weights[i] > TGRT_R(0.0)) {
-            any = 1;
+            any = true;
         }
     }
     if (!any) {
@@ -85,14 +86,15 @@ tgrt_real_t tgrt_halton(int index, int dimension)
     tgrt_real_t f = TGRT_R(1.0), r = TGRT_R(0.0);
     while (index > 0) {
         f /= (tgrt_real_t)base;
-        r += f * (tgrt_real_t)(index % base);
+        int digit = index % base;
+        r += f * (tgrt_real_t)digit;
         index /= base;
     }
     return r;
 }
 
 /* the two halves, static so that tgrt_cholesky_solve, the IK step's call, inlines them */
-static inline int tgrt_factor(tgrt_real_t *a, int k)
+static inline bool tgrt_factor(tgrt_real_t *a, int k)
 {
     int i, j, l;
     for (j = 0; j < k; ++j) {
@@ -100,8 +102,8 @@ static inline int tgrt_factor(tgrt_real_t *a, int k)
         for (l = 0; l < j; ++l) {
             d -= a[j * k + l] * a[j * k + l];
         }
-        if (!(d > TGRT_R(0.0)) || !isfinite(d)) {
-            return 0;
+        if (!(d > TGRT_R(0.0)) || (isfinite(d) == 0)) {
+            return false;
         }
         d = TGRT_SQRT(d);
         a[j * k + j] = d;
@@ -113,7 +115,7 @@ static inline int tgrt_factor(tgrt_real_t *a, int k)
             a[i * k + j] = s / d;
         }
     }
-    return 1;
+    return true;
 }
 
 static inline void tgrt_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
@@ -135,7 +137,7 @@ static inline void tgrt_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
     }
 }
 
-int tgrt_cholesky_factor(tgrt_real_t *a, int k)
+bool tgrt_cholesky_factor(tgrt_real_t *a, int k)
 {
     return tgrt_factor(a, k);
 }
@@ -145,11 +147,11 @@ void tgrt_cholesky_substitute(const tgrt_real_t *a, tgrt_real_t *b, int k)
     tgrt_substitute(a, b, k);
 }
 
-int tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
+bool tgrt_cholesky_solve(tgrt_real_t *a, tgrt_real_t *b, int k)
 {
     if (!tgrt_factor(a, k)) {
-        return 0;
+        return false;
     }
     tgrt_substitute(a, b, k);
-    return 1;
+    return true;
 }

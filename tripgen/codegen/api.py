@@ -8,11 +8,12 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__
-from ..constants import (CLOSURE_SOLVE, IK_DEFAULTS, LIMIT_SLACK, MAX_WEIGHT,
-                         MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, SAMPLING_BOUND, STATUS_MEANINGS,
-                         Status)
+from ..constants import (CLOSURE_SOLVE, FULL_POSE_COORDINATES, IK_DEFAULTS, LIMIT_SLACK,
+                         MAX_WEIGHT, MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, SAMPLING_BOUND,
+                         STATUS_MEANINGS, Status)
 from ..errors import ModelError
 from ..frames import rigid_inverse
+from ..progress import silent
 from ..symbolic.codegen_functions import KernelSet
 from ..symbolic.kinematics import moving_frame
 from . import emit, fit, ir
@@ -40,8 +41,10 @@ def _kernel_specs(function_set, functions):
     return tuple(specs)
 
 
-def build_spec(robot, name, endeffectors=None, real="double", model=""):
-    """The IR and the casadi Functions of the kernels (``model``: the label for the banner)."""
+def build_spec(robot, name, endeffectors=None, real="double", model="", progress=None):
+    """The IR and the casadi Functions of the kernels (``model``: the label for the banner;
+    ``progress``: a :class:`tripgen.progress.Progress` stepped per group and end effector)."""
+    progress = progress or silent()
     if real not in REALS:
         raise ModelError(f"real type must be 'float' or 'double', got {real!r}")
     endeffectors = list(endeffectors or default_endeffectors(robot))
@@ -65,6 +68,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
     actuated = robot.get_actuated_state()
     virtual = robot.get_virtual_state()
     functions = []
+    progress.add(sum(g.kind in ("closure", "mapped") for g in kernels.groups)
+                 + len(endeffectors) + 1)
     group_specs, vc_offsets, offset, number = [], {}, 0, 0
     mode_offsets, mode_offset, slope_offsets, slope_offset = {}, 0, {}, 0
     for g in kernels.groups:
@@ -99,6 +104,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             number=number if g.kind == "closure" else -1,
             mode_start=mode_offsets.get(g.get_name(), -1),
             slope_start=slope_offsets.get(g.get_name(), -1)))
+        progress.step(f"group {g.get_name()}")
         if g.kind == "closure":
             offset += len(g.virtual_keys)
             mode_offset += _signature_size(g, "virtual")
@@ -138,7 +144,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
-            position_only_default=len(problem.names) < 6,
+            position_only_default=len(problem.names) < FULL_POSE_COORDINATES,
             has_project=any(k.kind == "project" for k in ee_kernels), kernels=ee_kernels,
             tool=tool, shares=shares,
             nvc=int(problem.vc.numel()), nmode=nmode, nslope=nslope, closures=tuple(closures),
@@ -148,7 +154,9 @@ def build_spec(robot, name, endeffectors=None, real="double", model=""):
             contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names))),
             explicit_mappings=problem.explicit_mappings,
             check_all=problem.explicit_mappings or bool(problem.quaternions)))
+        progress.step(f"end effector {ee}")
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
+    progress.step("mappings")
     spec = ir.GenSpec(
         prefix=names.prefix, macro=names.macro, real=real, model=model_label(model),
         nq=len(kernels.names),
@@ -247,16 +255,20 @@ def _dense(function):
 
 
 def generate(robot, name, endeffectors=None, real="double", model="", model_reference=None,
-             model_args=()):
+             model_args=(), progress=None):
     """``{relative path: text}`` of the generated C for ``robot`` under the prefix ``name``.
 
     ``model`` is how the model was named; ``model_reference`` how ``tripgen validate`` finds it
-    again, recorded in ``tripgen.json`` (file models relative to the output directory).
+    again, recorded in ``tripgen.json`` (file models relative to the output directory);
+    ``progress``: a :class:`tripgen.progress.Progress` (default: silent).
     """
-    spec, functions = build_spec(robot, name, endeffectors, real, model)
+    progress = progress or silent()
+    progress.add(2)
+    spec, functions = build_spec(robot, name, endeffectors, real, model, progress)
     files = dict(spec.files)
     source, header = emit.casadi_sources(functions, spec.prefix, real,
                                          files["kernels"][:-2])
+    progress.step("casadi code generation")
     fit.check_kernel_literals(source, real, f"{files['kernels']} (from the model's mappings or "
                                             f"closure equations)")
     banner = (f"/* {files['kernels']}: kernels of {spec.prefix}.h, generated by tripgen "
@@ -264,14 +276,14 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
               # a firmware-wide -Dcasadi_real or CASADI_CODEGEN_PREFIX must not change this file
               f"#undef CASADI_CODEGEN_PREFIX\n#undef casadi_real\n#define casadi_real {real}\n"
               f"#undef casadi_int\n#define casadi_int int\n")
+    # the kernels' entry points declared before their definitions (MISRA 8.4)
+    source_banner = banner + f'#include "{files["kernels_header"]}"\n'
     if real == "float":
-        # the runtime's float sine, cosine and atan2 (tgrt_math.c) in place of libm's
+        # the runtime's float sine, cosine and atan2 (tgrt_math.c) in place of libm's, declared
+        # in the runtime's header only (MISRA 8.5: one declaration)
         source = emit.share_sincos(re.sub(r"\b(sin|cos|atan2)f\(", rf"{spec.prefix}_rt_\1(",
                                           source), spec.prefix)
-        banner += (f"float {spec.prefix}_rt_sin(float x);\n"
-                   f"float {spec.prefix}_rt_cos(float x);\n"
-                   f"void {spec.prefix}_rt_sincos(float x, float *s, float *c);\n"
-                   f"float {spec.prefix}_rt_atan2(float y, float x);\n")
+        source_banner += f'#include "{files["runtime:tgrt.h"]}"\n'
     runtime_banner = (f"/* Part of the C runtime of tripgen {spec.tripgen_version}, copied for "
                       f"{spec.prefix}.h with its prefix. Do not edit. */\n")
     output = {
@@ -279,19 +291,25 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
         files["runtime_config"]: emit.render("c/PREFIX_rt_config.h.j2", spec),
         files["header"]: emit.render("c/PREFIX.h.j2", spec),
         files["source"]: emit.render("c/PREFIX.c.j2", spec),
-        files["kernels"]: banner + source,
+        files["kernels"]: source_banner + source,
         files["kernels_header"]: banner + header,
         "tripgen.json": json.dumps({"name": spec.prefix,
                                     "model": model if model_reference is None else model_reference,
                                     **({"model_args": list(model_args)} if model_args else {}),
                                     "real": real, "files": sorted(files.values()),
                                     "endeffectors": [e.name for e in spec.endeffectors],
+                                    # the C identifiers of the names (tripgen.load calls by them)
+                                    "c_names": {"endeffectors": {e.name: e.ident for e in
+                                                                 spec.endeffectors},
+                                                "groups": {g.name: g.ident for g in
+                                                           spec.groups}},
                                     "model_hash": spec.model_hash,
                                     "tripgen": spec.tripgen_version,
                                     "casadi": spec.casadi_version}, indent=2,
                                    sort_keys=True) + "\n",
     }
     fit.check_lines(output)
+    progress.step("rendered")
     return output
 
 

@@ -111,6 +111,11 @@ def c_real(value, real):
     return text + ("f" if real == "float" else "")
 
 
+def c_plus(pointer, offset):
+    """``pointer + offset`` in C, or the pointer alone at offset 0 (MISRA 2.2: no `+ 0`)."""
+    return f"{pointer} + {offset}" if offset else pointer
+
+
 def environment():
     loader = jinja2.FileSystemLoader(str(resources.files("tripgen.templates")))
     env = jinja2.Environment(loader=loader, undefined=jinja2.StrictUndefined,
@@ -118,6 +123,7 @@ def environment():
                              autoescape=False)
     env.filters["c_string"] = c_string
     env.filters["c_comment"] = c_comment
+    env.filters["c_plus"] = c_plus
     return env
 
 

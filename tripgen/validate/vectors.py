@@ -13,7 +13,7 @@ from ..codegen.api import build_spec
 from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from .build import read_manifest
-from .compare import fresh_robot, sample_states
+from .compare import fresh_robot, require_current, sample_states
 
 STATES, IK_TARGETS = 6, 4
 TOLERANCE = {"double": 1e-9, "float": 1e-4}
@@ -28,6 +28,7 @@ def reference_vectors(directory, seed=7, robot=None):
                            manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
+    require_current(directory, manifest, spec)   # vectors of another model would mislead
     pristine = copy.deepcopy(robot)
     rng = np.random.default_rng(seed)
     random_states, degenerate = sample_states(spec, rng, 4 * STATES)
