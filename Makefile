@@ -5,12 +5,13 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: demo test venv clean generate check-generated firmware fuzz budget misra bench bench-smoke
+.PHONY: demo test test-quick venv clean generate check-generated firmware fuzz budget misra bench bench-smoke
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	@# setuptools' note that an install is editable is information, not a warning about the project
+	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -22,6 +23,10 @@ demo: $(STAMP)
 # one worker per core: the firmware, fuzz and validation tests are independent compiles
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -n auto
+
+# the quick tier: every test not marked slow (no firmware builds, qemu, cppcheck, wheels, corpora)
+test-quick: $(STAMP)
+	$(BIN)/python -m pytest -q -n auto -m "not slow"
 
 # regenerate the committed C of the example robots / fail if it is stale
 generate: $(STAMP)
@@ -42,26 +47,29 @@ fuzz: $(STAMP)
 budget: $(STAMP)
 	cd firmware_tests && ../$(BIN)/python budget.py
 
-# cppcheck's MISRA C:2012 addon on generated/ -> firmware_tests/MISRA.md (apt-get install cppcheck)
+# cppcheck's MISRA C:2012 addon on generated/ and the firmware kit -> firmware_tests/MISRA.md
+# (apt-get install cppcheck; the tests run it with --check)
 misra: $(STAMP)
 	$(BIN)/python firmware_tests/misra.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info
 
-# tripgen beside TriP 1.0.4, ikpy and Pinocchio -> benchmarks/RESULTS.md and benchmarks/ik_times.png,
+# tripgen beside TriP 1.0.4, ikpy and Pinocchio -> benchmarks/RESULTS.md, benchmarks/ik_times.png and
+# benchmarks/python_side.md (FK and Jacobian calls from Python),
 # in a separate venv (the peers never enter tripgen's own dependencies; trip-kinematics pins an
 # old numpy, hence --no-deps plus the two packages it really imports)
 BENCH_VENV ?= .venv-bench
 BENCH_SETUP = $(PYTHON) -m venv $(BENCH_VENV) \
 	&& $(BENCH_VENV)/bin/python -m pip install --quiet --upgrade pip \
-	&& $(BENCH_VENV)/bin/python -m pip install --quiet -e '.[bench]' \
+	&& PYTHONWARNINGS="ignore:Editable installation" $(BENCH_VENV)/bin/python -m pip install --quiet -e '.[bench]' \
 	&& $(BENCH_VENV)/bin/python -m pip install --quiet --no-deps trip-kinematics==1.0.4 \
 	&& $(BENCH_VENV)/bin/python -m pip install --quiet importlib_metadata defusedxml
 
 bench:
 	$(BENCH_SETUP)
 	$(BENCH_VENV)/bin/python benchmarks/peers.py --out benchmarks/RESULTS.md --plot benchmarks/ik_times.png
+	$(BENCH_VENV)/bin/python benchmarks/python_side.py --out benchmarks/python_side.md
 
 # the same with tiny counts, into a temporary folder (figures meaningless; for CI)
 bench-smoke:

@@ -9,7 +9,8 @@ Run (from the repository root, in a venv with tripgen installed):
 For every solver (NewtonSolver, CCDSolver, SimpleInvKinSolver), robot / end effector and target
 kind (``position``; ``pose`` for the serial arms, with the solver built ``orientation=True`` and
 given the 4×4 pose) it draws N actuated states uniformly inside ``robot.actuated_limits``
-(``[-π, π]`` where unbounded), takes their forward kinematics on a second robot instance as the
+(``[-π, π]`` where unbounded; states a closed chain cannot take are drawn again), takes their
+forward kinematics on a second robot instance as the
 targets (so every target is reachable), and solves each from the one fixed seed ``seed=None``
 (zeros clamped into the limits).  The targets depend only on ``--seed`` and the robot, not on
 which solvers or robots are selected.
@@ -40,7 +41,7 @@ import casadi
 import numpy as np
 
 import tripgen
-from tripgen import (CCDSolver, NewtonSolver, SimpleInvKinSolver, Transformation,
+from tripgen import (CCDSolver, ClosureError, NewtonSolver, SimpleInvKinSolver, Transformation,
                      forward_kinematics)
 from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 
@@ -88,10 +89,13 @@ def make_targets(name, n, seed):
     names, lo, hi = sampling_bounds(pristine)
     rng = np.random.default_rng([seed, zlib.crc32(name.encode())])
     targets = []
-    for _ in range(n):
+    while len(targets) < n:
         state = dict(zip(names, (float(v) for v in rng.uniform(lo, hi))))
         robot = copy.deepcopy(pristine)
-        robot.set_actuated_state(state)
+        try:
+            robot.set_actuated_state(state)
+        except ClosureError:   # a state of the limits box the mechanism cannot take: no target
+            continue
         targets.append((state, np.array(forward_kinematics(robot, ee), dtype=float)))
     return targets
 
@@ -242,8 +246,11 @@ def main(argv=None):
                         help=f"comma-separated subset of {','.join(SOLVERS)}")
     parser.add_argument("--robots", default=",".join(ROBOTS),
                         help=f"comma-separated subset of {','.join(ROBOTS)}")
+    parser.add_argument("--rows", help="comma-separated solver:kind pairs to run (e.g. "
+                                       "simple:pose,ccd:position); default: every pair")
     parser.add_argument("--out", help="also write the report to this Markdown file")
     args = parser.parse_args(argv)
+    chosen = {tuple(r.strip().split(":", 1)) for r in args.rows.split(",")} if args.rows else None
     solvers = [s.strip() for s in args.solvers.split(",") if s.strip()]
     robots = [r.strip() for r in args.robots.split(",") if r.strip()]
     unknown = [s for s in solvers if s not in SOLVERS] + [r for r in robots if r not in ROBOTS]
@@ -262,6 +269,8 @@ def main(argv=None):
         targets = make_targets(robot_name, args.n, args.seed)
         for kind in ROBOTS[robot_name][2]:
             for solver_name in solvers:
+                if chosen is not None and (solver_name, kind) not in chosen:
+                    continue
                 row = run_row(solver_name, robot_name, kind, targets)
                 rows.append(row)
                 table.append(fmt_row(row))

@@ -27,3 +27,16 @@ def hom(rotation=np.eye(3), translation=(0, 0, 0)):
 @pytest.fixture
 def rng():
     return np.random.default_rng(20261212)
+
+
+# the full suite is `make test` (CI); `make test-quick` leaves out what builds firmware, runs
+# qemu, cppcheck, installs wheels or generates and validates whole corpora: tests marked slow,
+# by module here or one by one with @pytest.mark.slow
+SLOW_MODULES = {"test_firmware", "test_firmware_kit", "test_misra", "test_bench_smoke",
+                "test_build_glue", "test_corpus", "test_xacro", "test_mjcf", "test_dh"}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
+            item.add_marker(pytest.mark.slow)

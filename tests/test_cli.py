@@ -1,4 +1,5 @@
 """The command line: info output, exit codes and one-line errors."""
+import os
 import subprocess
 import sys
 
@@ -71,3 +72,14 @@ def test_python_dash_m_is_the_same_program():
                             capture_output=True, text=True, check=False)
     assert result.returncode == 0, result.stderr
     assert "a_1" in result.stdout and "link_2" in result.stdout
+
+
+def test_glue_deps_lists_every_file_that_shapes_the_output(capsys):
+    """A build regenerates when any of them changes: the Python, the templates and the C
+    runtime copied into every folder."""
+    assert main(["glue", "deps"]) == 0
+    listed = {os.path.relpath(p, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+              for p in capsys.readouterr().out.split()}
+    for path in ("tripgen/codegen/api.py", "templates/c/PREFIX.c.j2",
+                 "templates/runtime/tgrt_ik.c", "templates/runtime/tgrt.h"):
+        assert path in listed, path

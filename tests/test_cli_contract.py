@@ -212,6 +212,7 @@ def test_a_python_model_listed_leaf_first_loads(tmp_path):
 
 
 # --- concurrent and interrupted generation -------------------------------------------------------
+@pytest.mark.slow
 def test_two_generations_into_one_folder_take_turns(tmp_path):
     model = str(urdf(tmp_path))
     for round in range(6):        # without the lock, a mix showed in about 1 of 100 rounds

@@ -114,6 +114,7 @@ int main(void) {
                                 forward_kinematics(franka, "panda_hand_tcp")[2, 3]], atol=1e-14)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("folder", ["ur5", "ur5_float", "panda", "excavator", "excavator_closure",
                                     "triped_leg", "triped_leg_float", "triped"])
 def test_validation_of_examples_passes(folder, tmp_path):

@@ -199,6 +199,7 @@ COLD_CASES = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("build,ee,full,count,rate", COLD_CASES)
 def test_newton_cold_starts(build, ee, full, count, rate):
     rng = np.random.default_rng(7)

@@ -100,6 +100,7 @@ def tripgen(*argv):
     return subprocess.run([sys.executable, "-m", "tripgen", *argv], capture_output=True, text=True)
 
 
+@pytest.mark.slow
 def test_a_urdf_whose_joints_share_their_links_names_generates_and_validates(tmp_path):
     model = shared_names_arm(tmp_path)
     result = tripgen("generate", str(model), "--name", "arm", "--out", str(tmp_path / "gen"),

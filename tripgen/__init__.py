@@ -7,6 +7,7 @@ from .solvers import CCDSolver, IKResult, IKSolution, NewtonSolver, SimpleInvKin
 from .dh import from_dh
 from .mjcf import from_mjcf
 from .urdf import from_urdf
+from .validate.compiled import BatchIKResult, CompiledRobot, load
 from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
                       hom_translation_matrix, identity_transformation, quat_rotation_matrix,
                       x_axis_rotation_matrix, y_axis_rotation_matrix, z_axis_rotation_matrix)
@@ -14,7 +15,7 @@ from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
 __version__ = "0.1.0"
 
 __all__ = [
-    "CCDSolver", "IKResult", "IKSolution", "NewtonSolver", "SimpleInvKinSolver", "ClosureEquation", "ClosureError", "KinematicGroup", "MimicGroup", "ModelError",
+    "BatchIKResult", "CompiledRobot", "load", "CCDSolver", "IKResult", "IKSolution", "NewtonSolver", "SimpleInvKinSolver", "ClosureEquation", "ClosureError", "KinematicGroup", "MimicGroup", "ModelError",
     "ModelWarning", "NotTraceableError", "OpenKinematicGroup", "Robot", "Rotation",
     "Transformation", "TripgenError", "URDFError", "array_find", "forward_kinematics",
     "from_dh", "from_mjcf", "from_urdf", "get_rotation", "get_translation", "hom_rotation", "hom_translation_matrix",

@@ -62,6 +62,44 @@ def _info(args):
     return EXIT_OK
 
 
+def _state_arguments(words, robot):
+    """``--state NAME=VALUE ...`` as an actuated state of ``robot``."""
+    state = {}
+    for word in words or ():
+        name, equals, value = word.partition("=")
+        if not equals:
+            raise UsageError(f"--state takes NAME=VALUE, got {word!r}")
+        if name not in robot.actuated_names:
+            raise UsageError(f"--state {word}: {name!r} is not an actuated coordinate; they are "
+                             f"{', '.join(robot.actuated_names)}")
+        if name in state:
+            raise UsageError(f"--state gives {name!r} twice")
+        try:
+            state[name] = float(value)
+        except ValueError:
+            raise UsageError(f"--state {word}: {value!r} is not a number") from None
+    return state
+
+
+def _plot(args):
+    from .plot import PlotError, check_output, save_tree
+    try:
+        check_output(args.output)
+    except PlotError as exc:
+        raise UsageError(str(exc)) from None
+    robot = load_robot(args.model, args.model_args)
+    state = _state_arguments(args.state, robot)
+    robot.set_actuated_state(state)
+    label = ", ".join(f"{k}={v:g}" for k, v in state.items()) or "its initial state"
+    try:
+        what = save_tree(robot, args.output, f"{args.model} at {label}")
+    except PlotError as exc:
+        raise UsageError(str(exc)) from None
+    print(f"tripgen: {args.output}: {what['segments']} links, {what['joint_axes']} joint axes, "
+          f"{what['triads']} frames drawn")
+    return EXIT_OK
+
+
 class UsageError(TripgenError):
     """A command-line argument is wrong."""
 
@@ -78,11 +116,17 @@ def _render(args):
         print(f"tripgen: note: generating all {len(robot.leaf_frames)} leaf frames as end "
               f"effectors ({', '.join(robot.leaf_frames)}); pick fewer with --endeffector EE ...",
               file=sys.stderr)
-    return generate(robot, args.name, endeffectors, args.real, args.model,
-                    reference_from(args.model, args.out), model_args=args.model_args)
+    from .progress import Progress
+    # check runs the same generation, silently: its output is the list of stale files
+    with Progress(f"generating {args.name}", show=None if args.verb == "generate" else False) \
+            as progress:
+        return generate(robot, args.name, endeffectors, args.real, args.model,
+                        reference_from(args.model, args.out), model_args=args.model_args,
+                        progress=progress)
 
 
 def _generate(args):
+    _check_sampling(args)
     files = _render(args)
     changed = write_files(files, args.out)
     written = [f for f in changed if f in files]
@@ -91,7 +135,7 @@ def _generate(args):
           + (f" ({', '.join(written)})" if written else ", all up to date")
           + (f"; removed {', '.join(removed)} of an earlier generation" if removed else ""))
     if args.validate:
-        return _run_validation(args.out, args.model, model_args=args.model_args)
+        return _run_validation(args.out, args, args.model, model_args=args.model_args)
     return EXIT_OK
 
 
@@ -108,20 +152,57 @@ def _check(args):
 
 
 def _validate(args):
-    if args.samples < 1:
-        raise UsageError(f"--samples must be at least 1, got {args.samples}")
+    _check_sampling(args)
     model_args = None
     if args.model and args.model.lower().endswith(".xacro"):   # the arguments it was generated with
         from .validate.build import read_manifest
         model_args = read_manifest(args.directory).get("model_args")
-    return _run_validation(args.directory, args.model, args.samples, model_args)
+    return _run_validation(args.directory, args, args.model, model_args)
 
 
-def _run_validation(directory, model=None, samples=200, model_args=None):
+def _check_sampling(args):
+    """The sampling options, their defaults filled in from the validation's own."""
+    from .validate import compare
+    given = [o for o, v in (("--samples", args.samples), ("--ik-samples", args.ik_samples),
+                            ("--min-ik-rate", args.min_ik_rate)) if v is not None]
+    if given and not getattr(args, "validate", True):
+        raise UsageError(f"{', '.join(given)} only take effect with --validate")
+    if args.samples is None:
+        args.samples = compare.SAMPLES
+    if args.ik_samples is None:
+        args.ik_samples = compare.IK_SAMPLES
+    if args.min_ik_rate is None:
+        args.min_ik_rate = 100.0 * compare.MIN_IK_RATE
+    for option, value in (("--samples", args.samples), ("--ik-samples", args.ik_samples)):
+        if value < 1:
+            raise UsageError(f"{option} must be at least 1, got {value}")
+    if not 0.0 <= args.min_ik_rate <= 100.0:
+        raise UsageError(f"--min-ik-rate is a percentage within [0, 100], got "
+                         f"{args.min_ik_rate:g}")
+    if getattr(args, "plot", None):   # before the work, not after it
+        from .plot import PlotError, check_matplotlib
+        try:
+            check_matplotlib()
+        except PlotError as exc:
+            raise UsageError(str(exc)) from None
+
+
+def _run_validation(directory, args, model=None, model_args=None):
+    from .progress import Progress
     from .validate.compare import validate_directory
     robot = load_robot(model, model_args) if model else None
-    report = validate_directory(directory, robot=robot, samples=samples)
+    with Progress(f"validating {directory}") as progress:
+        report = validate_directory(directory, robot=robot, samples=args.samples,
+                                    ik_samples=args.ik_samples,
+                                    min_ik_rate=args.min_ik_rate / 100.0, progress=progress)
     print(report.table())
+    if getattr(args, "plot", None):
+        from .plot import PlotError, validation
+        try:
+            written = validation(report, args.plot)
+        except PlotError as exc:
+            raise UsageError(str(exc)) from None
+        print(f"tripgen: histograms in {', '.join(written)}")
     return EXIT_OK if report.passed else EXIT_STALE
 
 
@@ -135,7 +216,7 @@ def _glue(args):
         for root in roots:
             for folder, _, names in os.walk(root):
                 paths.update(os.path.join(folder, n) for n in names
-                             if n.endswith((".py", ".j2", ".urdf", ".cmake", ".mk")))
+                             if n.endswith((".py", ".j2", ".urdf", ".cmake", ".mk", ".c", ".h")))
         print("\n".join(sorted(paths)))
     elif args.what == "cmake-dir":
         print(_cmake_package_dir())
@@ -239,6 +320,16 @@ def _add_model_arguments(parser):
                         help="arguments of a .xacro model")
 
 
+def _add_sampling_arguments(parser):
+    # defaults None: the validation's own (tripgen.validate.compare), filled in by _check_sampling
+    parser.add_argument("--samples", type=int,
+                        help="random states per FK, Jacobian and mapping check (default 200)")
+    parser.add_argument("--ik-samples", type=int, help="targets per IK check (default 100)")
+    parser.add_argument("--min-ik-rate", type=float, metavar="PERCENT",
+                        help="an IK check fails below this share of converged targets "
+                             "(default 95)")
+
+
 def _add_generation_arguments(parser):
     _add_model_arguments(parser)
     parser.add_argument("--name", required=True, help="C prefix <p>: a lower-case C identifier")
@@ -261,6 +352,7 @@ def build_parser():
     _add_generation_arguments(gen)
     gen.add_argument("--validate", action="store_true",
                      help="then build the output through cffi and compare it with the model")
+    _add_sampling_arguments(gen)
     gen.set_defaults(run=_generate)
     check = verbs.add_parser("check", help="exit 1, listing the files, if generate would change "
                                            "the output directory")
@@ -271,8 +363,19 @@ def build_parser():
     validate.add_argument("directory")
     validate.add_argument("--model", help="the model (default: the one recorded in "
                                           "DIR/tripgen.json)")
-    validate.add_argument("--samples", type=int, default=200, help="random states per function")
+    _add_sampling_arguments(validate)
+    validate.add_argument("--plot", metavar="DIR",
+                          help="also write histograms of the errors and IK iterations into DIR "
+                               "(needs matplotlib: pip install 'tripgen[plot]')")
     validate.set_defaults(run=_validate)
+    plot = verbs.add_parser("plot", help="draw the kinematic tree with frames and joint axes "
+                                         "(needs matplotlib: pip install 'tripgen[plot]')")
+    _add_model_arguments(plot)
+    plot.add_argument("--state", nargs="+", action="extend", metavar="NAME=VALUE",
+                      help="actuated coordinates to draw the robot at (radians, metres)")
+    plot.add_argument("-o", "--output", required=True, metavar="FILE",
+                      help="the picture (.png, .svg or .pdf)")
+    plot.set_defaults(run=_plot)
     init = verbs.add_parser("init", help="write a project around a robot's generated C: "
                                          "'firmware', a CMake project for a microcontroller")
     init.add_argument("kind", choices=("firmware",))

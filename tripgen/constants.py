@@ -17,6 +17,14 @@ IK_DEFAULTS = {
               "stall_ratio": 0.01, "max_halvings": 8},
 }
 
+# an end effector moved by at least this many coordinates is solved for its full pose by default
+# (NewtonSolver with orientation None, the generated C with options NULL); fewer: position only
+FULL_POSE_COORDINATES = 6
+
+# SimpleInvKinSolver and CCDSolver finish an attempt that ends outside the tolerances with at most
+# this many Newton steps (NewtonSolver's step, no restarts) from where it ended
+FINISH_ITERATIONS = 30
+
 # a target pose is rigid when |RᵀR − I| and |det R − 1| are at most this (each entry), and its
 # last row is 0 0 0 1 to the same tolerance; float targets carry about 1e-6 of rounding
 RIGID_TOLERANCE = {"double": 1e-6, "float": 1e-4}

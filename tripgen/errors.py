@@ -68,3 +68,12 @@ class MJCFError(FileModelError):
 
 class MJCFSyntaxError(MJCFError, ParseError):
     """An MJCF file is not well-formed XML; also ElementTree's ParseError."""
+
+
+class GeneratedCError(TripgenError):
+    """A call into generated C (``tripgen.load``) returned an error status; ``status`` is its
+    :class:`tripgen.constants.Status`."""
+
+    def __init__(self, message, status):
+        super().__init__(message)
+        self.status = status

@@ -1,4 +1,4 @@
-"""Numeric frame helpers the importers (URDF, MJCF, DH) and the CCD solver share."""
+"""Numeric frame helpers the importers (URDF, MJCF, DH), the CCD solver and the plots share."""
 import math
 
 import numpy as np
@@ -23,6 +23,20 @@ def align_z_to(axis):
     v = np.cross(z, axis)
     s = np.linalg.norm(v)
     return axis_rotation(v / s, math.atan2(s, c))
+
+
+def euler_axis(values, key, parent_rotation):
+    """World axis of the Euler coordinate ``key`` (rx, ry, rz) of a transformation whose rotation
+    is ``Rx·Ry·Rz`` with ``values`` (its constants and state), after ``parent_rotation`` (3×3)."""
+    rx, ry = values.get("rx", 0.0), values.get("ry", 0.0)
+    if key == "rx":
+        return parent_rotation[:, 0]
+    cx, sx = math.cos(rx), math.sin(rx)
+    after_x = parent_rotation @ np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    if key == "ry":
+        return after_x[:, 1]
+    cy, sy = math.cos(ry), math.sin(ry)
+    return (after_x @ np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]]))[:, 2]
 
 
 def rigid_inverse(pose):

@@ -311,15 +311,27 @@ class Robot:
         return kinematics.cached(self, "virtual_symbols", lambda: kinematics.symbols(
             [f"{t}.{k}" for t, k in self.virtual_keys]))
 
-    def jacobian(self, endeffector, coordinates="actuated", kind="geometric"):
+    def jacobian(self, endeffector, coordinates="actuated", kind="geometric", q=None):
         """Jacobian of ``endeffector`` at the current state (numpy float64).
 
         ``kind='geometric'``: 6×N, rows (vx, vy, vz, wx, wy, wz) in the base frame;
         ``kind='position'``: 3×N.  ``coordinates='actuated'`` (N = len(actuated_names)) or
-        ``'virtual'`` (N = len(virtual_keys)).
+        ``'virtual'`` (N = len(virtual_keys)).  With ``q`` (actuated coordinates: a vector in
+        ``actuated_names`` order, or a dict of some of them): at that state instead, leaving the
+        robot's own as it is -- the quick path for loops (``tripgen.symbolic.evaluate``).
         """
+        if q is not None:
+            if coordinates != "actuated" or kind not in ("geometric", "position"):
+                raise ModelError(f"jacobian: with q, coordinates must be 'actuated' and kind "
+                                 f"'geometric' or 'position', got {coordinates!r}, {kind!r}")
+            jac = _evaluate().jacobian_at(self, endeffector, q)
+            return jac[:3] if kind == "position" else jac
         from ..symbolic import kinematics
         return kinematics.numeric_jacobian(self, endeffector, coordinates, kind)
+
+    def actuated_owner(self):
+        """``{actuated coordinate: name of the group it belongs to}``."""
+        return dict(self._actuated_owner)
 
     def actuated_vector(self, state=None):
         """The actuated state as a numpy vector in model order."""
@@ -340,17 +352,35 @@ class Robot:
         return f"Robot(actuated={self.actuated_names})"
 
 
-def forward_kinematics(robot, endeffector):
-    """Pose of ``endeffector`` in the base frame at the robot's current state.
+def forward_kinematics(robot, endeffector, q=None):
+    """Pose of ``endeffector`` in the base frame at the robot's current state -- or, with ``q``
+    (actuated coordinates: a vector in ``actuated_names`` order, or a dict of some of them), at
+    that state, leaving the robot's own as it is (the quick path for loops: one compiled casadi
+    call, ``q`` validated once; ``tripgen.symbolic.evaluate``).
 
     Returns a numpy (4, 4) float64 homogeneous matrix ``[[R, t], [0, 0, 0, 1]]``.
     """
     if not isinstance(robot, Robot):
         raise ModelError(f"forward_kinematics: expected a Robot, got {robot!r}")
+    if q is not None:
+        return _evaluate().pose_at(robot, endeffector, q)
     pose = np.eye(4)
     for trafo in robot.chain_to(endeffector):
         pose = pose @ trafo.get_transformation_matrix()
     return pose
+
+
+def _evaluate():
+    """tripgen.symbolic.evaluate, imported on first use (the model does not import symbolic code
+    at import time; a loop then pays no import statement per call)."""
+    global _EVALUATE
+    if _EVALUATE is None:
+        from ..symbolic import evaluate
+        _EVALUATE = evaluate
+    return _EVALUATE
+
+
+_EVALUATE = None
 
 
 def _copy_items(items):

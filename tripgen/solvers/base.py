@@ -4,13 +4,13 @@ import math
 
 import numpy as np
 
-from ..constants import MAX_WEIGHT
+from ..constants import FINISH_ITERATIONS, MAX_WEIGHT
 from ..errors import ModelError
 from ..model import Robot
 from ..symbolic.ik import IKFunctions
 from . import dls
 from .result import IKResult, IKSolution, active_limits
-from .targets import parse_seed, parse_target, parse_weights
+from .targets import box_point, halton, parse_seed, parse_target, parse_weights, sampling_box
 
 
 class Solver:
@@ -26,6 +26,9 @@ class Solver:
     """
 
     name = "solver"
+    # solvers whose _solve is one attempt: solve restarts them from the Newton solver's seeds
+    # and finishes each attempt with Newton steps (the Newton solver restarts by itself)
+    restarts = False
 
     def __init__(self, robot, endeffector, orientation=False, update_robot=False, options=None,
                  weights=None):
@@ -116,7 +119,10 @@ class Solver:
         if not has_orientation:
             weights[3:] = 0.0
         seed = parse_seed(seed, functions.names, self.owner)
-        result = self._solve(functions, pose, weights, seed)
+        if self.restarts:
+            result = self._restarting_solve(functions, pose, weights, seed)
+        else:
+            result = self._solve(functions, pose, weights, seed)
         self.last_result = result
         if self.update_robot and result.status != "unreachable_seed":
             self._apply(result)
@@ -158,20 +164,51 @@ class Solver:
             self._apply(result)
         return result
 
+    def _restarting_solve(self, functions, target, weights, seed):
+        """Attempts from ``seed``, then from the Newton solver's restart seeds (Halton points of
+        the limits box), up to the ``max_restarts`` option; each attempt that ends outside the
+        tolerances is finished by Newton steps from where it ended (closures re-solved from the
+        mechanism's state, so in its own assembly mode). The first converged attempt, else the
+        closest one, with the iterations of all."""
+        box_lo, box_hi = sampling_box(functions.lower, functions.upper)
+        best, iterations, finisher = None, 0, None
+        for attempt in range(int(self.options.get("max_restarts", 0)) + 1):
+            start = seed if attempt == 0 else box_point(box_lo, box_hi,
+                                                        halton(attempt, len(functions.lower)))
+            result = self._solve(functions, target, weights, start)
+            iterations += result.iterations
+            if not result.converged and result.status != "unreachable_seed":
+                finisher = finisher or self._finisher()
+                finished = finisher._solve(functions, target, weights, result.vector)
+                iterations += finished.iterations
+                if finished.converged or _closer(finished, result):
+                    finished.solver = f"{self.name}+newton"
+                    result = finished
+            if best is None or result.converged or _closer(result, best):
+                best = result
+            if result.converged:
+                break
+        best.iterations, best.restarts = iterations, attempt
+        return best
+
+    def _finisher(self):
+        """Newton steps that finish an attempt: no restarts, FINISH_ITERATIONS at most."""
+        return self._polisher({"max_restarts": 0, "max_iterations": FINISH_ITERATIONS})
+
     def _virtual_solve(self, functions, target, weights, seed):
         """This solver on the virtual chain: ``(q, iterations)``."""
         result = self._solve(functions, target, weights, seed)
         return np.array([result.q[n] for n in functions.names]), result.iterations
 
-    def _polisher(self):
+    def _polisher(self, options=None):
         """The Newton solver that finishes ``_solve_through_virtual``, with this solver's current
-        tolerances and weights; it shares this solver's casadi Functions (what a solve costs to
-        set up)."""
+        tolerances and weights (and ``options``); it shares this solver's casadi Functions (what
+        a solve costs to set up)."""
         from .newton import NewtonSolver   # (newton imports this module)
         tol_p, tol_o = self.tolerances()
         polish = NewtonSolver(self.robot, self.endeffector, self.orientation, weights=self.weights,
                               options={"tolerance_position": tol_p,
-                                       "tolerance_orientation": tol_o})
+                                       "tolerance_orientation": tol_o, **(options or {})})
         polish._functions = self._functions
         return polish
 
@@ -207,7 +244,8 @@ class Solver:
                         iterations=int(iterations), restarts=int(restarts),
                         active_limits=active_limits(functions.names, q, functions.lower,
                                                     functions.upper),
-                        quaternions_normalised=quaternions, message=message, solver=self.name)
+                        quaternions_normalised=quaternions, message=message, solver=self.name,
+                        vector=np.array(q, dtype=float))
 
     def tolerances(self):
         return self.options.get("tolerance_position", 1e-9), \
@@ -230,6 +268,15 @@ class Solver:
             if robot.group_of(trafo) in functions.groups:
                 virtual[trafo][key] = float(value)
         return actuated, virtual
+
+
+def _closer(result, other):
+    """Whether ``result`` is nearer its target than ``other`` (position plus orientation error)."""
+    if other.status == "unreachable_seed":
+        return result.status != "unreachable_seed"
+    return result.status != "unreachable_seed" and \
+        result.position_error + result.orientation_error < \
+        other.position_error + other.orientation_error
 
 
 def _nested(names, values):

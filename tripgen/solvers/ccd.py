@@ -17,6 +17,10 @@ result to actuated coordinates and refines it with the Newton solver in actuated
 it lands on the target rather than near it; the result's ``solver`` says ``"ccd+newton"``
 (``Solver._solve_through_virtual``).
 
+Each attempt that ends outside the tolerances is finished by Newton steps from where it ended
+(CCD creeps near a solution it cannot quite reach), and where that does not land either the next
+attempt starts from the Newton solver's next restart seed.
+
 Options: ``max_iterations`` (sweeps per attempt, 200), ``max_restarts`` (attempts after the first,
 from deterministic Halton points of the limits box, 5), ``precision`` (an attempt has stalled when a
 sweep changes the coordinates by less than this in total, 1e-12, or ``stall_sweeps`` sweeps in a row
@@ -28,17 +32,17 @@ import math
 
 import numpy as np
 
-from ..frames import axis_rotation
+from ..frames import axis_rotation, euler_axis
 from ..utility import Rotation
 from .base import Solver
 from .newton import NewtonSolver
-from .targets import box_point, halton, sampling_box
 
 
 class CCDSolver(Solver):
     """Cyclic coordinate descent with closed-form joint updates and limits."""
 
     name = "ccd"
+    restarts = True
     default_options = {"max_iterations": 200, "max_restarts": 5, "precision": 1e-12,
                        "stall_sweeps": 20, "stepsize": 1.0,
                        "orientation_weight": 1.0, "tolerance_position": 1e-9,
@@ -51,8 +55,7 @@ class CCDSolver(Solver):
         return self._solve_through_virtual(target, seed)
 
     def _virtual_solve(self, functions, target, weights, seed):
-        q, sweeps, _ = self._ccd(functions, target, weights, seed)
-        return q, sweeps
+        return self._ccd(functions, target, weights, seed)
 
     def _solve(self, functions, target, weights, seed):
         if functions.coordinates == "actuated":
@@ -61,18 +64,17 @@ class CCDSolver(Solver):
             order = [virtual.names.index(_virtual_name(functions, n)) for n in functions.names]
             vseed = np.zeros(len(virtual.names))
             vseed[order] = seed
-            q, sweeps, restarts = self._ccd(virtual, target, weights, vseed)
+            q, sweeps = self._ccd(virtual, target, weights, vseed)
             return self.make_result(functions, q[order], functions.initial_vc(), target, weights,
-                                    sweeps, restarts, "done", bool(virtual.quaternions))
-        q, sweeps, restarts = self._ccd(functions, target, weights, seed)
+                                    sweeps, 0, "done", bool(virtual.quaternions))
+        q, sweeps = self._ccd(functions, target, weights, seed)
         return self.make_result(functions, q, functions.initial_vc(), target, weights, sweeps,
-                                restarts, "done", bool(functions.quaternions))
+                                0, "done", bool(functions.quaternions))
 
     # --- the sweeps -----------------------------------------------------------------------------
     def _ccd(self, functions, target, weights, seed):
-        """Sweeps from the seed; a stalled attempt (stuck at a limit, or converging too slowly)
-        restarts from the next Halton point of the limits box, as the Newton solver does.
-        Returns the best state found, the total number of sweeps and the number of restarts."""
+        """One attempt: sweeps from the seed until the tolerances, or until it stalls (stuck at
+        a limit, or converging too slowly). Returns the best state found and the sweeps."""
         opts = self.options
         chain = self.robot.chain_to(self.endeffector)
         index = {name: i for i, name in enumerate(functions.names)}
@@ -80,49 +82,46 @@ class CCDSolver(Solver):
         w_orientation = opts["orientation_weight"] * float(np.mean(weights[3:]))
         tol_p, tol_o = self.tolerances()
         joints = [(i, t) for i, t in enumerate(chain) if t.state_variables]
-        box_lo, box_hi = sampling_box(functions.lower, functions.upper)
         best, sweeps = (math.inf, None), 0
-        for attempt in range(int(opts["max_restarts"]) + 1):
-            start = seed if attempt == 0 else box_point(box_lo, box_hi, halton(attempt, seed.size))
-            q = NewtonSolver._project(functions, np.clip(start, functions.lower, functions.upper))
-            stall_best, stall_count = math.inf, 0
-            for _ in range(int(opts["max_iterations"])):
-                sweeps += 1
-                change = 0.0
-                # joints nearer the base do not move the frames before the ones already updated,
-                # so one forward pass gives every parent frame; the end effector follows each
-                # update by the same rigid motion
-                parents = self._prefixes(chain, q, index)
-                pose = parents[-1]
-                for position, trafo in reversed(joints):
-                    for key in trafo.state_variables:
-                        if key in ("qx", "qy", "qz"):
-                            continue
-                        moved, pose = self._update(parents[position], trafo, key, q, index,
-                                                   functions, pose, target, w_position,
-                                                   w_orientation)
-                        change += moved
-                q = NewtonSolver._project(functions, q)
-                pose = self._prefixes(chain, q, index)[-1]
-                p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
-                o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
-                                       .as_rotvec()) if w_orientation else 0.0
-                score = p_err + o_err
-                if score < best[0]:
-                    best = (score, q.copy())
-                if p_err <= tol_p and o_err <= tol_o:
-                    return q, sweeps, attempt
-                if change < opts["precision"]:
+        q = NewtonSolver._project(functions, np.clip(seed, functions.lower, functions.upper))
+        stall_best, stall_count = math.inf, 0
+        for _ in range(int(opts["max_iterations"])):
+            sweeps += 1
+            change = 0.0
+            # joints nearer the base do not move the frames before the ones already updated,
+            # so one forward pass gives every parent frame; the end effector follows each
+            # update by the same rigid motion
+            parents = self._prefixes(chain, q, index)
+            pose = parents[-1]
+            for position, trafo in reversed(joints):
+                for key in trafo.state_variables:
+                    if key in ("qx", "qy", "qz"):
+                        continue
+                    moved, pose = self._update(parents[position], trafo, key, q, index,
+                                               functions, pose, target, w_position,
+                                               w_orientation)
+                    change += moved
+            q = NewtonSolver._project(functions, q)
+            pose = self._prefixes(chain, q, index)[-1]
+            p_err = np.linalg.norm(target[:3, 3] - pose[:3, 3]) if w_position else 0.0
+            o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
+                                   .as_rotvec()) if w_orientation else 0.0
+            score = p_err + o_err
+            if score < best[0]:
+                best = (score, q.copy())
+            if p_err <= tol_p and o_err <= tol_o:
+                return q, sweeps
+            if change < opts["precision"]:
+                break
+            # CCD creeps near a solution it cannot reach: give up after stall_sweeps sweeps
+            # that do not cut the error by 1 %
+            if score < 0.99 * stall_best:
+                stall_best, stall_count = score, 0
+            else:
+                stall_count += 1
+                if stall_count >= opts["stall_sweeps"]:
                     break
-                # CCD creeps near a solution it cannot reach: give up after stall_sweeps sweeps
-                # that do not cut the error by 1 %
-                if score < 0.99 * stall_best:
-                    stall_best, stall_count = score, 0
-                else:
-                    stall_count += 1
-                    if stall_count >= opts["stall_sweeps"]:
-                        break
-        return best[1], sweeps, attempt
+        return (best[1] if best[1] is not None else q), sweeps
 
     @staticmethod
     def _values(trafo, q, index):
@@ -154,7 +153,7 @@ class CCDSolver(Solver):
             axis = parent[:3, :3][:, "xyz".index(key[1])]
             delta = step * float(axis @ (target[:3, 3] - pose[:3, 3])) if wp else 0.0
         else:
-            axis = self._rotation_axis(trafo, key, values, parent)
+            axis = euler_axis({**trafo.constants, **values}, key, parent[:3, :3])
             a = b = 0.0
             if wp:
                 u, v = target[:3, 3] - origin, pose[:3, 3] - origin
@@ -175,21 +174,6 @@ class CCDSolver(Solver):
             turn = axis_rotation(axis, moved)
             motion[:3, :3], motion[:3, 3] = turn, origin - turn @ origin
         return abs(moved), motion @ pose
-
-    @staticmethod
-    def _rotation_axis(trafo, key, values, parent):
-        """World axis of Euler coordinate ``key`` in ``R = Rx·Ry·Rz`` after ``parent``."""
-        full = {**trafo.constants, **values}
-        rx, ry = full.get("rx", 0.0), full.get("ry", 0.0)
-        base = parent[:3, :3]
-        if key == "rx":
-            return base[:, 0]
-        cx, sx = math.cos(rx), math.sin(rx)
-        after_x = base @ np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-        if key == "ry":
-            return after_x[:, 1]
-        cy, sy = math.cos(ry), math.sin(ry)
-        return (after_x @ np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]]))[:, 2]
 
     def _update_ball(self, trafo, q, index, parent, origin, pose, target, wp, wo):
         pairs = []

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from ..constants import IK_DEFAULTS
+from ..constants import FULL_POSE_COORDINATES, IK_DEFAULTS
 from ..errors import ModelError
 from ..model import Robot
 from ..symbolic.ik import actuated_coordinates, groups_on_chain
@@ -45,8 +45,8 @@ class NewtonSolver(Solver):
         """``orientation`` None (the default): as the generated C with ``options`` NULL -- the
         full pose where six or more coordinates move the end effector, else position only."""
         if orientation is None and isinstance(robot, Robot):
-            orientation = len(actuated_coordinates(robot, groups_on_chain(robot,
-                                                                          endeffector))) >= 6
+            orientation = len(actuated_coordinates(robot, groups_on_chain(
+                robot, endeffector))) >= FULL_POSE_COORDINATES
         super().__init__(robot, endeffector, bool(orientation), update_robot, options, weights)
 
     def _solve(self, functions, target, weights, seed):

@@ -1,6 +1,6 @@
 """The honest outcome of an inverse-kinematics solve."""
 from dataclasses import dataclass, field
-from typing import Dict
+from typing import Dict, Optional
 
 import numpy as np
 
@@ -24,6 +24,8 @@ class IKResult:
         active_limits: ``{name: "lower" | "upper"}`` of coordinates at a limit.
         quaternions_normalised: True if quaternion joints were kept unit during the solve.
         message: a sentence saying what happened.
+        vector: the values of ``q`` as a numpy array, in its order (``tripgen.load``: the
+            robot's whole q, in the order of ``<p>_actuated_names``).
     """
 
     converged: bool
@@ -41,6 +43,7 @@ class IKResult:
     quaternions_normalised: bool = False
     message: str = ""
     solver: str = ""
+    vector: Optional[np.ndarray] = None
 
     def __bool__(self):
         return self.converged

@@ -3,7 +3,9 @@
 Unlike TriP it bounds the coordinates by their limits, supports orientation and 4×4 targets,
 couples closure equations as equality constraints (so ``solve_actuated`` on a closed chain lands
 on the target instead of solving the virtual chain and projecting), keeps quaternion joints unit by
-a constraint, wraps unbounded angles, and reports whether it reached the target.  No restarts.
+a constraint, wraps unbounded angles, and reports whether it reached the target.  Where a solve
+ends outside the tolerances it is finished by Newton steps, and where that does not land either,
+IPOPT starts again from the Newton solver's restart seeds (``max_restarts``).
 Where a group's mapping runs only on numbers (it cannot be traced on casadi symbols, so it cannot
 enter the NLP), ``solve_actuated`` is TriP's sequential solve -- the virtual chain, then the
 mapping -- finished by Newton steps in actuated coordinates (``solver`` ``"ipopt+newton"``).
@@ -18,12 +20,17 @@ from .newton import NewtonSolver
 class SimpleInvKinSolver(Solver):
     """IPOPT on ``Σ (w_i Δp_i)² + ½ Σ_j w_{3+j}² ‖(R_target − R) e_j‖²`` within the limits.
 
-    Options: ``max_iterations`` (IPOPT iterations, 300), ``tolerance_position`` (1e-9 m),
-    ``tolerance_orientation`` (1e-9 rad).
+    Options: ``max_iterations`` (IPOPT iterations per attempt, 300), ``max_restarts`` (attempts
+    after the first, from deterministic Halton points of the limits box as the Newton solver's,
+    10; 0: one attempt, as TriP's, still finished by Newton steps), ``tolerance_position``
+    (1e-9 m), ``tolerance_orientation`` (1e-9 rad). An attempt outside the tolerances is finished by at most
+    ``tripgen.constants.FINISH_ITERATIONS`` Newton steps (``solver`` then reads
+    ``"ipopt+newton"``).
     """
 
     name = "ipopt"
-    default_options = {"max_iterations": 300, "tolerance_position": 1e-9,
+    restarts = True
+    default_options = {"max_iterations": 300, "max_restarts": 10, "tolerance_position": 1e-9,
                        "tolerance_orientation": 1e-9}
 
     def solve(self, target, seed=None, coordinates="actuated"):

@@ -1,13 +1,27 @@
 """Build a generated directory into a Python extension with cffi (API mode, out of line).
 
-The extension is compiled in a temporary directory (or one the caller names), never in the
-generated directory or the source tree, and loaded from there.
+The extension is compiled into a cache keyed by everything it is built from (the folder's files,
+the binding, tripgen's, cffi's and Python's versions): a folder built once loads again at once,
+and a changed folder builds anew. Only the extension stays in the cache; the compiler's
+intermediate files go with the scratch folder it ran in. Never in the generated directory or the
+source tree.
+
+The binding is the folder's own public header (preprocessed by the C compiler: the declarations
+with their sizes as numbers, plus its integer macros), and loops over many states
+(templates/cffi/PREFIX_batch.c.j2) for tripgen.load's batch calls.
 """
 import contextlib
+import glob
+import hashlib
 import importlib.util
 import json
 import os
+import re
+import shlex
+import shutil
+import subprocess
 import sys
+import sysconfig
 import tempfile
 
 from ..errors import TripgenError
@@ -54,36 +68,187 @@ def read_manifest(directory):
     return manifest
 
 
-def build(directory, cdef, build_dir=None):
-    """Compile ``directory``'s C files with cffi; returns the loaded module (``.lib``, ``.ffi``)."""
-    import cffi
+COMPILE_ARGS = ["-std=c99", "-O2"]
+INTEGER_MACRO = re.compile(r"^#define ([A-Z][A-Z0-9_]*) (-?[0-9]+)(?=[ \t]|$)", re.M)
 
+
+def cache_root(cache_dir=None):
+    """The folder of built extensions: ``cache_dir``, else $TRIPGEN_CACHE_DIR, else
+    $XDG_CACHE_HOME/tripgen, else ~/.cache/tripgen."""
+    if cache_dir:
+        return os.path.abspath(cache_dir)
+    if os.environ.get("TRIPGEN_CACHE_DIR"):
+        return os.path.abspath(os.environ["TRIPGEN_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(base, "tripgen")
+
+
+def _compiler():
+    return shlex.split(os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc")
+
+
+def _header_text(directory, prefix):
+    path = os.path.join(directory, f"{prefix}.h")
+    try:
+        with open(path, encoding="utf-8") as handle:
+            return handle.read()
+    except OSError:
+        raise ValidationError(f"{directory}: {prefix}.h is missing or unreadable") from None
+
+
+def header_cdef(directory, prefix):
+    """cffi declarations of ``<prefix>.h``: the preprocessed header and its integer macros."""
+    header = os.path.join(directory, f"{prefix}.h")
+    text = _header_text(directory, prefix)
+    try:
+        result = subprocess.run(_compiler() + ["-E", "-P", "-x", "c", header],
+                                capture_output=True, text=True, check=False)
+    except FileNotFoundError as exc:
+        raise ValidationError(f"{directory}: no C compiler ({exc.filename}) to build its C; "
+                              f"install gcc or set CC") from None
+    if result.returncode != 0:
+        detail = (result.stderr.strip().splitlines() or [""])[0]
+        raise BuildError(f"{header}: the C compiler cannot read it: {detail}")
+    macros = "".join(f"#define {name} {value}\n" for name, value in INTEGER_MACRO.findall(text))
+    return result.stdout + macros
+
+
+def _folder_digest(directory, binding):
+    """What the extension is built from: every C file and header of the folder, its manifest,
+    the binding, and tripgen's, cffi's, Python's and the build's settings."""
+    digest = hashlib.sha256()
+    from .. import __version__
+    import cffi
+    for part in (__version__, cffi.__version__, sys.version, sysconfig.get_platform(),
+                 " ".join(_compiler() + COMPILE_ARGS), os.environ.get("CFLAGS", ""),
+                 os.environ.get("LDFLAGS", ""), binding):
+        digest.update(part.encode() + b"\0")
+    names = sorted(n for n in os.listdir(directory)
+                   if n.endswith((".c", ".h")) or n == "tripgen.json")
+    for name in names:
+        digest.update(name.encode() + b"\0")
+        try:
+            with open(os.path.join(directory, name), "rb") as handle:
+                digest.update(handle.read())
+        except OSError as exc:
+            raise ValidationError(f"{directory}: {name} cannot be read ({exc.strerror})") \
+                from None
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def build(directory, cdef, build_dir=None, source=""):
+    """Compile ``directory``'s C files with cffi, or take them from the cache; returns the loaded
+    module (``.lib``, ``.ffi``). ``cdef``: the declarations to bind (or a function making them,
+    called only where the cache has no build: they follow from the folder's header); ``source``:
+    C added to the extension (after ``#include "<prefix>.h"``); ``build_dir``: the cache folder
+    (default: :func:`cache_root`)."""
     from ..codegen.naming import c_sources
 
     manifest = read_manifest(directory)
     prefix = manifest["name"]
     directory = os.path.abspath(directory)
     sources = [os.path.join(directory, f) for f in c_sources(prefix)]
-    for source in sources:
-        if not os.path.isfile(source):
-            raise ValidationError(f"{directory}: {os.path.basename(source)} is missing")
-    build_dir = build_dir or tempfile.mkdtemp(prefix=f"tripgen_{prefix}_")
-    module_name = f"_tripgen_validate_{prefix}_{manifest['model_hash'][:12]}_{manifest['real']}"
-    with tempfile.TemporaryFile(mode="w+") as compiler_output:
-        try:
-            ffi = cffi.FFI()
-            ffi.cdef(cdef)
-            ffi.set_source(module_name, f'#include "{prefix}.h"', sources=sources,
-                           include_dirs=[directory], extra_compile_args=["-std=c99", "-O2"])
-            with _captured_stderr(compiler_output):
-                library = ffi.compile(tmpdir=build_dir, verbose=False)
-        except Exception as exc:   # a compiler failure: name the directory and the first error
-            compiler_output.seek(0)
-            errors = [line.strip() for line in compiler_output if "error" in line]
-            detail = errors[0] if errors else (str(exc).splitlines() or [""])[0]
-            raise BuildError(f"{directory}: the generated C does not build: {detail}") from None
+    for path in sources:
+        if not os.path.isfile(path):
+            raise ValidationError(f"{directory}: {os.path.basename(path)} is missing")
+    key = _folder_digest(directory, (cdef if isinstance(cdef, str) else "header") + "\0" + source)
+    module_name = f"_tripgen_{prefix}_{manifest['real']}_{key[:16]}"
+    root = cache_root(build_dir)
+    final = os.path.join(root, module_name)
+    library = _cached(final, module_name)
+    if library is None:
+        library = _compile(directory, prefix, cdef if isinstance(cdef, str) else cdef(),
+                           source, sources, root, final, module_name)
+    if module_name in sys.modules:
+        return sys.modules[module_name]
     spec = importlib.util.spec_from_file_location(module_name, library)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    sys.modules.setdefault(module_name, module)
+    sys.modules[module_name] = module
     return module
+
+
+def _cached(folder, module_name):
+    found = glob.glob(os.path.join(folder, module_name + "*" +
+                                   (sysconfig.get_config_var("EXT_SUFFIX") or ".so")))
+    return found[0] if found else None
+
+
+def _compile(directory, prefix, cdef, source, sources, root, final, module_name):
+    import cffi
+
+    try:
+        os.makedirs(root, exist_ok=True)
+        scratch = tempfile.mkdtemp(prefix=f".build-{prefix}-", dir=root)
+    except OSError as exc:
+        raise ValidationError(f"{root}: cannot create the build cache there ({exc.strerror}); "
+                              f"set TRIPGEN_CACHE_DIR to a writable folder") from None
+    try:
+        with tempfile.TemporaryFile(mode="w+") as compiler_output:
+            try:
+                ffi = cffi.FFI()
+                ffi.cdef(cdef)
+                ffi.set_source(module_name,
+                               f'#include <stddef.h>\n#include "{prefix}.h"\n{source}',
+                               sources=sources, include_dirs=[directory],
+                               extra_compile_args=COMPILE_ARGS)
+                with _captured_stderr(compiler_output):
+                    built = ffi.compile(tmpdir=os.path.join(scratch, "work"), verbose=False)
+            except Exception as exc:   # a compiler failure: name the directory, the first error
+                compiler_output.seek(0)
+                errors = [line.strip() for line in compiler_output if "error" in line]
+                detail = errors[0] if errors else (str(exc).splitlines() or [""])[0]
+                raise BuildError(f"{directory}: the generated C does not build: {detail}") \
+                    from None
+        staged = os.path.join(scratch, "done")
+        os.makedirs(staged)
+        os.replace(built, os.path.join(staged, os.path.basename(built)))
+        try:
+            os.rename(staged, final)
+        except OSError:   # another process cached it first: use that one
+            if _cached(final, module_name) is None:
+                raise
+        return _cached(final, module_name)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def binding_source(directory):
+    """``(cdef, source)`` of a generated folder: a function making its header's declarations
+    (the batch loops' with them), and the batch loops."""
+    from ..codegen import emit
+
+    manifest = read_manifest(directory)
+    prefix = manifest["name"]
+    macros = dict(INTEGER_MACRO.findall(_header_text(directory, prefix)))
+    nq, nv = (_macro(macros, f"{prefix.upper()}_{name}", directory) for name in ("NQ", "NV"))
+    idents = list(c_names(manifest)["endeffectors"].values())
+    context = {"p": prefix, "P": prefix.upper(), "R": f"{prefix}_real_t", "nq": nq, "nv": nv,
+               "endeffectors": idents}
+    source = emit.environment().get_template("cffi/PREFIX_batch.c.j2").render(**context)
+    declarations = "".join(f"int {name}({' '.join(arguments.split())});\n" for name, arguments
+                           in re.findall(r"^static int (\w+)\(([^)]*)\)", source, re.M))
+    return (lambda: header_cdef(directory, prefix) + declarations), source
+
+
+def _macro(macros, name, directory):
+    if name not in macros:
+        raise ValidationError(f"{directory}: its header defines no {name}: not a header "
+                              f"tripgen generated")
+    return int(macros[name])
+
+
+def c_names(manifest):
+    """``{"endeffectors": {name: ident}, "groups": {name: ident}}`` of a manifest."""
+    names = manifest.get("c_names")
+    if not isinstance(names, dict) or not isinstance(names.get("endeffectors"), dict):
+        raise ValidationError(f"{manifest.get('name', '?')}: tripgen.json has no c_names: the "
+                              f"folder was generated by an older tripgen; regenerate it")
+    return names
+
+
+def build_folder(directory, build_dir=None):
+    """The cffi module of a generated folder with its batch loops, built or from the cache."""
+    cdef, source = binding_source(directory)
+    return build(directory, cdef, build_dir, source)

@@ -6,22 +6,29 @@ algorithm: in double the same iterations and the same answer), and the status co
 """
 import copy
 import math
-import tempfile
+import textwrap
 from dataclasses import dataclass, field
 from typing import List
 
 import numpy as np
 
-from ..codegen import emit
 from ..codegen.api import build_spec
 from ..errors import ClosureError
 from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
+from ..progress import silent
 from ..solvers import NewtonSolver
 from ..utility import Rotation
-from .build import BuildError, build, read_manifest
+from .build import BuildError, read_manifest
+from .compiled import CompiledRobot
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
+# random states per FK, Jacobian and mapping check; targets per IK check
+SAMPLES, IK_SAMPLES = 200, 100
+# an IK check fails below this share of converged targets (sampled within the limits, zero seed)
+MIN_IK_RATE = 0.95
+# a float IK answer is claimed within this multiple of its tolerances (float rounding of the check)
+FLOAT_IK_SLACK = 10.0
 MAX_CONDITION_SCALE = 100.0   # how far a closure's ill-conditioning may widen the FK tolerance
 IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
 
@@ -34,6 +41,8 @@ class Check:
     tolerance: float
     passed: bool
     note: str = ""
+    errors: List[float] = field(default_factory=list)       # per case (for the histograms)
+    iterations: List[int] = field(default_factory=list)     # IK: Newton steps per target
 
 
 @dataclass
@@ -41,20 +50,37 @@ class Report:
     directory: str
     real: str
     checks: List[Check] = field(default_factory=list)
+    min_ik_rate: float = MIN_IK_RATE
 
     @property
     def passed(self):
         return all(c.passed for c in self.checks)
 
+    def pass_rule(self):
+        """What each row must meet to pass, in words."""
+        reference = ("the same iterations and state (1e-9 rad) as the Python reference"
+                     if self.real == "double" else
+                     f"every claimed answer within {FLOAT_IK_SLACK:g}x the tolerances")
+        return (f"pass rule: FK, Jacobians and mappings: max error <= tolerance (absolute up "
+                f"to 1, relative beyond; FK and Jacobians near a closure singularity scaled by "
+                f"its conditioning, at most x{MAX_CONDITION_SCALE:g}) and every status as "
+                f"specified; IK: at least {100 * self.min_ik_rate:g}% of sampled targets "
+                f"converged from a zero seed, no false claims (a converged status outside the "
+                f"tolerances or a state outside the limits), {reference}; bad input: every "
+                f"status as specified")
+
     def table(self):
+        width = max([len("function")] + [len(c.function) for c in self.checks])
         lines = [f"validation of {self.directory} ({self.real})",
-                 f"{'function':<34} {'cases':>6} {'max error':>11} {'tolerance':>10}  result",
-                 "-" * 78]
+                 f"{'function':<{width}} {'cases':>6} {'max error':>11} {'tolerance':>10}  "
+                 f"result", "-" * (width + 38)]
         for c in self.checks:
-            lines.append(f"{c.function:<34} {c.cases:>6} {c.max_error:>11.3g} {c.tolerance:>10.3g}  "
-                         f"{'ok' if c.passed else 'FAIL'}{'  ' + c.note if c.note else ''}")
+            lines.append(f"{c.function:<{width}} {c.cases:>6} {c.max_error:>11.3g} "
+                         f"{c.tolerance:>10.3g}  {'ok' if c.passed else 'FAIL'}"
+                         f"{'  ' + c.note if c.note else ''}")
         lines.append(f"{sum(c.passed for c in self.checks)} passed, "
                      f"{sum(not c.passed for c in self.checks)} failed")
+        lines.append(textwrap.fill(self.pass_rule(), width=max(width + 38, 100)))
         return "\n".join(lines)
 
 
@@ -63,8 +89,10 @@ class Generated:
 
     def __init__(self, directory, spec, build_dir=None):
         self.spec = spec
-        module = build(directory, emit.render("cffi/PREFIX_cdef.h.j2", spec), build_dir)
-        self.ffi, self.lib = module.ffi, module.lib
+        # the object tripgen.load returns: validation loads the generated C as users do; the
+        # calls below keep C's statuses and pointers (NULL, aliasing) for the checks
+        self.compiled = CompiledRobot(directory, build_dir)
+        self.ffi, self.lib = self.compiled.ffi, self.compiled.lib
         self.real = spec.real
         self.ctype = spec.real
         self.p = spec.prefix
@@ -133,42 +161,61 @@ def sample_states(spec, rng, count):
     return states, degenerate
 
 
-def validate_directory(directory, robot=None, samples=200, ik_samples=100, seed=0,
-                       build_dir=None):
+def validate_directory(directory, robot=None, samples=SAMPLES, ik_samples=IK_SAMPLES, seed=0,
+                       build_dir=None, min_ik_rate=MIN_IK_RATE, progress=None):
     """Build ``directory`` and compare it with its model; returns a :class:`Report`.
 
-    The reference for every sample is a fresh copy of the model in the state it was generated in,
-    which is where the generated closure solves start from too.
+    ``samples``: random states per FK/Jacobian and mapping check (plus degenerate ones);
+    ``ik_samples``: targets per IK check, which fails below ``min_ik_rate`` converged;
+    ``progress``: a :class:`tripgen.progress.Progress` (default: silent). The reference for every
+    sample is a fresh copy of the model in the state it was generated in, which is where the
+    generated closure solves start from too.
     """
+    if samples < 1 or ik_samples < 1:
+        raise BuildError(f"{directory}: samples and ik_samples must be at least 1, got "
+                         f"{samples} and {ik_samples}")
+    if not 0.0 <= min_ik_rate <= 1.0:
+        raise BuildError(f"{directory}: min_ik_rate must be within [0, 1], got {min_ik_rate}")
+    progress = progress or silent()
     manifest = read_manifest(directory)
     if robot is None:
         robot = load_robot(resolve_reference(manifest["model"], directory),
                        manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
+    require_current(directory, manifest, spec)
+    # built into the cache (build_dir, else tripgen.validate.build.cache_root()): a folder
+    # validated again loads without a compile
+    return _validate(directory, robot, spec, samples, ik_samples, seed, build_dir, min_ik_rate,
+                     progress)
+
+
+def require_current(directory, manifest, spec):
+    """A folder generated from another model (or an edited one) is stale: say so, not compare."""
     if spec.model_hash != manifest["model_hash"]:
         raise BuildError(f"{directory}: the generated code is stale: it was generated from a "
-                              f"different model (hash {manifest['model_hash'][:12]}, the model "
-                              f"now hashes to {spec.model_hash[:12]}); regenerate it")
-    if build_dir is None:
-        with tempfile.TemporaryDirectory(prefix=f"tripgen_{spec.prefix}_") as scratch:
-            return _validate(directory, robot, spec, samples, ik_samples, seed, scratch)
-    return _validate(directory, robot, spec, samples, ik_samples, seed, build_dir)
+                         f"different model (hash {manifest['model_hash'][:12]}, the model "
+                         f"now hashes to {spec.model_hash[:12]}); regenerate it")
 
 
-def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir):
-    generated = Generated(directory, spec, build_dir)
-    report = Report(directory, spec.real)
+def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir, min_ik_rate,
+              progress):
     rng = np.random.default_rng(seed)
     states, degenerate = sample_states(spec, rng, samples)
+    progress.add(1 + len(spec.endeffectors) * (len(states) + len(degenerate) + ik_samples + 1)
+                 + len(states))
+    generated = Generated(directory, spec, build_dir)
+    progress.step("built")
+    report = Report(directory, spec.real, min_ik_rate=min_ik_rate)
     tolerance = TOLERANCE[spec.real]
     pristine = copy.deepcopy(robot)
     for ee in spec.endeffectors:
         _check_fk_and_jacobian(report, generated, pristine, spec, ee, states + degenerate,
-                               tolerance)
-        _check_ik(report, generated, pristine, spec, ee, rng, ik_samples)
+                               tolerance, progress)
+        _check_ik(report, generated, pristine, spec, ee, rng, ik_samples, min_ik_rate, progress)
         _check_bad_input(report, generated, spec, ee)
-    _check_mappings(report, generated, pristine, spec, states, tolerance)
+        progress.step(f"{ee.name}: bad input")
+    _check_mappings(report, generated, pristine, spec, states, tolerance, progress)
     return report
 
 
@@ -206,13 +253,15 @@ def closure_condition(robot, frame):
     return condition
 
 
-def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolerance):
+def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolerance, progress):
     columns = [pristine.actuated_names.index(n) for n in spec.actuated_names]
     fk_error = jac_error = 0.0
+    fk_errors, jac_errors = [], []
     wrong_status = 0
     reference_condition = closure_condition(pristine, ee.frame)
     widest = fk_ok = jac_ok = 1.0
     for q in states:
+        progress.step(f"{ee.name}: FK and Jacobian")
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)   # compare at the inputs C really sees
         robot = fresh_robot(pristine, spec, q, ee.indices)
@@ -234,16 +283,19 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
         widest = max(widest, scale)
         error = _relative(pose, forward_kinematics(robot, ee.frame))
         fk_error, fk_ok = np.fmax(fk_error, error), _worse(fk_ok, error / (tolerance * scale))
+        fk_errors.append(error)
         error = _relative(jac, robot.jacobian(ee.frame)[:, columns])
         jac_error, jac_ok = np.fmax(jac_error, error), _worse(jac_ok, error / (tolerance * scale))
+        jac_errors.append(error)
     notes = [f"{wrong_status} wrong statuses"] if wrong_status else []
     if widest > 1.0:
         notes.append(f"tolerance scaled by closure conditioning, up to x{widest:.3g}")
     note = "; ".join(notes)
     report.checks.append(Check(f"{spec.prefix}_fk_{ee.ident}", len(states), fk_error, tolerance,
-                               not wrong_status and fk_ok <= 1.0, note))
+                               not wrong_status and fk_ok <= 1.0, note, errors=fk_errors))
     report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
-                               tolerance, not wrong_status and jac_ok <= 1.0, note))
+                               tolerance, not wrong_status and jac_ok <= 1.0, note,
+                               errors=jac_errors))
 
 
 def _worse(ratio, new):
@@ -257,11 +309,13 @@ def _relative(actual, reference):
     return float(np.max(np.abs(actual - reference) / scale))
 
 
-def _check_mappings(report, generated, pristine, spec, states, tolerance):
+def _check_mappings(report, generated, pristine, spec, states, tolerance, progress):
     """actuated_to_virtual and virtual_to_actuated against the model, and a→v→a round trips."""
     error = round_trip = 0.0
     wrong = cases = 0
+    errors, round_trips = [], []
     for q in states:
+        progress.step("mappings")
         if spec.real == "float":
             q = q.astype(np.float32).astype(float)
         robot = fresh_robot(pristine, spec, q)
@@ -276,20 +330,23 @@ def _check_mappings(report, generated, pristine, spec, states, tolerance):
         state = robot.get_virtual_state()
         reference = np.array([state[t][k] for t, k in (n.rsplit(".", 1)
                                                        for n in spec.virtual_names)])
-        error = max(error, _relative(v, reference))
+        errors.append(_relative(v, reference))
+        error = max(error, errors[-1])
         status, back = generated.virtual_to_actuated(v)
         wrong += status != 0
         if status == 0:
-            round_trip = max(round_trip, float(np.max(np.abs(back - q))))
+            round_trips.append(float(np.max(np.abs(back - q))))
+            round_trip = max(round_trip, round_trips[-1])
     tolerance_v = 1e-9 if spec.real == "double" else 1e-4
     report.checks.append(Check(f"{spec.prefix}_actuated_to_virtual", cases, error, tolerance_v,
                                wrong == 0 and error <= tolerance_v,
-                               f"{wrong} wrong statuses" if wrong else ""))
+                               f"{wrong} wrong statuses" if wrong else "", errors=errors))
     report.checks.append(Check(f"{spec.prefix}_virtual_to_actuated (a->v->a)", cases, round_trip,
-                               tolerance_v, wrong == 0 and round_trip <= tolerance_v))
+                               tolerance_v, wrong == 0 and round_trip <= tolerance_v,
+                               errors=round_trips))
 
 
-def _check_ik(report, generated, pristine, spec, ee, rng, count):
+def _check_ik(report, generated, pristine, spec, ee, rng, count, min_rate, progress):
     options = dict(spec.defaults)
     full = not ee.position_only_default
     solver = NewtonSolver(copy.deepcopy(pristine), ee.frame, orientation=full,
@@ -299,8 +356,10 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
     seed = np.zeros(spec.nq)
     converged = false_claims = tried = 0
     iteration_mismatch = 0
-    state_error = 0.0
+    state_error = claimed_error = 0.0
+    iterations = []
     tol_p, tol_o = options["tolerance_position"], options["tolerance_orientation"]
+    slack = FLOAT_IK_SLACK if spec.real == "float" else 1.0 + 1e-6
     for q in states:
         robot = fresh_robot(pristine, spec, q)
         if robot is None:           # not a state of the mechanism: no target from it
@@ -308,8 +367,10 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
         tried += 1
         if tried > count:
             break
+        progress.step(f"{ee.name}: IK")
         target = forward_kinematics(robot, ee.frame)
         status, q_out, result = generated.ik(ee.ident, target, seed)
+        iterations.append(int(result.iterations))
         ok = status == 0
         converged += ok
         check = fresh_robot(pristine, spec, q_out)
@@ -320,9 +381,11 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
             position = np.linalg.norm(pose[:3, 3] - target[:3, 3])
             orientation = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T)
                                          .as_rotvec()) if full else 0.0
-            slack = 10.0 if spec.real == "float" else 1.0 + 1e-6
-            if ok and (position > slack * tol_p or orientation > slack * tol_o):
-                false_claims += 1
+            if ok:
+                # the claimed answer's error, as a share of its tolerance, in metres
+                claimed_error = max(claimed_error, position, orientation * tol_p / tol_o)
+                if position > slack * tol_p or orientation > slack * tol_o:
+                    false_claims += 1
         if not _within_limits(spec, q_out, np.float32 if spec.real == "float" else float):
             false_claims += 1
         if spec.real == "double":
@@ -333,16 +396,23 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count):
             if ee.indices:   # a frame fixed to the base has no coordinates to compare
                 state_error = max(state_error, float(np.max(np.abs(
                     q_out[list(ee.indices)] - np.array(list(reference.q.values()))))))
+    progress.step(steps=count - min(tried, count))   # targets the mechanism could not take
     count = min(tried, count)
     rate = converged / max(count, 1)
-    note = f"{100 * rate:.1f}% converged, {false_claims} false claims"
+    note = (f"{100 * rate:.1f}% converged (at least {100 * min_rate:g}%), "
+            f"{false_claims} false claims")
     if spec.real == "double":
+        # the row's error: the state against the Python reference's
         note += f", {iteration_mismatch} iteration mismatches vs Python"
-    tolerance = IK_STATE_TOLERANCE[spec.real]
-    passed = count > 0 and false_claims == 0 and \
-        (tolerance is None or (state_error <= tolerance and iteration_mismatch == 0))
-    report.checks.append(Check(f"{spec.prefix}_ik_{ee.ident}", count, state_error,
-                               tolerance if tolerance is not None else math.nan, passed, note))
+        error, tolerance = state_error, IK_STATE_TOLERANCE["double"]
+        passed = state_error <= tolerance and iteration_mismatch == 0
+    else:
+        # the row's error: the claimed answers' pose error (orientation scaled to metres by
+        # the tolerances' ratio) against the claim's bound
+        error, tolerance, passed = claimed_error, slack * tol_p, True
+    passed = passed and count > 0 and false_claims == 0 and rate >= min_rate
+    report.checks.append(Check(f"{spec.prefix}_ik_{ee.ident}", count, error, tolerance, passed,
+                               note, iterations=iterations))
 
 
 def _within_limits(spec, q, real):

@@ -1,0 +1,188 @@
+"""tripgen.load: the generated C of a folder as a Python object, against the Python model."""
+import os
+import shutil
+
+import numpy as np
+import pytest
+
+import tripgen
+from tripgen import forward_kinematics
+from tripgen.constants import Status
+from tripgen.errors import GeneratedCError, ModelKeyError, TripgenError
+from tripgen.robots import EXAMPLES
+from tripgen.validate.build import BuildError, ValidationError
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GENERATED = os.path.join(ROOT, "generated")
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    return str(tmp_path_factory.mktemp("cache"))
+
+
+def at(robot, names, q):
+    robot.set_actuated_state(dict(zip(names, (float(v) for v in q))))
+    return robot
+
+
+def test_fk_jacobian_and_batches_equal_the_model(cache):
+    arm = tripgen.load(os.path.join(GENERATED, "ur5"), cache)
+    model = EXAMPLES["ur5"]()
+    columns = [model.actuated_names.index(n) for n in arm.actuated_names]
+    rng = np.random.default_rng(3)
+    states = rng.uniform(-2.0, 2.0, (20, arm.nq))
+    for q in states[:5]:
+        at(model, arm.actuated_names, q)
+        np.testing.assert_allclose(arm.fk("tool0", q), forward_kinematics(model, "tool0"),
+                                   atol=1e-12)
+        np.testing.assert_allclose(arm.jacobian("tool0", list(q)),
+                                   model.jacobian("tool0")[:, columns], atol=1e-12)
+    poses, statuses = arm.fk_batch("tool0", states, statuses=True)
+    assert poses.shape == (20, 4, 4) and not statuses.any()
+    jacobians = arm.jacobian_batch("tool0", states)
+    for i in (0, 7, 19):
+        assert np.array_equal(poses[i], arm.fk("tool0", states[i]))
+        assert np.array_equal(jacobians[i], arm.jacobian("tool0", states[i]))
+    assert np.array_equal(arm.jacobian_compact("tool0", states[0]),
+                          arm.jacobian("tool0", states[0])[:, list(arm.coordinates("tool0"))])
+    assert arm.ident("tool0") == "tool0" and arm.endeffectors == ("tool0",)
+    assert arm.check_limits(states[0]) and not arm.check_limits(np.full(arm.nq, 10.0))
+
+
+def test_ik_single_and_batch(cache):
+    arm = tripgen.load(os.path.join(GENERATED, "ur5"), cache)
+    rng = np.random.default_rng(5)
+    q = rng.uniform(-1.0, 1.0, arm.nq)
+    target = arm.fk("tool0", q)
+    result = arm.ik("tool0", target, seed=q + 0.05)
+    assert result.converged and result.status == "converged" and result.vector.shape == (6,)
+    assert np.abs(arm.fk("tool0", result.vector) - target).max() < 1e-8
+    assert list(result.q) == list(arm.actuated_names)
+    short = arm.ik("tool0", target, seed=q + 0.5, max_iterations=1, max_restarts=0)
+    assert not short.converged and short.status == "not_converged" and short.iterations == 1
+    states = rng.uniform(-1.0, 1.0, (8, arm.nq))
+    batch = arm.ik_batch("tool0", arm.fk_batch("tool0", states), seeds=states + 0.02)
+    assert batch.converged.all() and batch.q.shape == (8, 6)
+    one = arm.ik("tool0", arm.fk("tool0", states[3]), seed=states[3] + 0.02)
+    assert np.array_equal(batch.q[3], one.vector) and batch.iterations[3] == one.iterations
+    # the C's defaults, as values: the same as an IK without options
+    assert arm.ik_options("tool0")["max_iterations"] == \
+        getattr(arm.lib, "UR5_IK_DEFAULT_MAX_ITERATIONS")
+    same = arm.ik("tool0", target, seed=q + 0.05, **arm.ik_options("tool0"))
+    assert np.array_equal(same.vector, result.vector)
+
+
+def test_float_robot_gives_float64_of_the_float_results(cache):
+    arm = tripgen.load(os.path.join(GENERATED, "ur5_float"), cache)
+    q = np.linspace(-1.0, 1.0, arm.nq)
+    pose = arm.fk("tool0", q)
+    assert pose.dtype == np.float64 and arm.real == "float"
+    np.testing.assert_allclose(pose, forward_kinematics(at(EXAMPLES["ur5"](), arm.actuated_names,
+                                                           q), "tool0"), atol=1e-5)
+    assert arm.fk_batch("tool0", q[None, :])[0].tolist() == pose.tolist()
+
+
+def test_closed_chain_mappings_and_failed_rows(cache):
+    leg = tripgen.load(os.path.join(GENERATED, "triped_leg"), cache)
+    q = np.array([0.1, -0.1, 0.2])
+    v = leg.actuated_to_virtual(q)
+    np.testing.assert_allclose(leg.virtual_to_actuated(v), q, atol=1e-9)
+    group = leg.groups[0]
+    a = q[:2]   # the closure's actuated coordinates: the two swing joints
+    group_v = leg.group_actuated_to_virtual(group, a)
+    np.testing.assert_allclose(leg.group_virtual_to_actuated(group, group_v), a, atol=1e-9)
+    # a state the mechanism cannot take: an error for one call, a NaN row in a batch
+    far = np.array([20.0, -20.0, 0.0])
+    with pytest.raises(GeneratedCError) as error:
+        leg.fk(leg.endeffectors[0], far)
+    assert error.value.status == Status.ERR_NO_CLOSURE and "ERR_NO_CLOSURE" in str(error.value)
+    poses, statuses = leg.fk_batch(leg.endeffectors[0], np.stack([q, far]), statuses=True)
+    assert statuses.tolist() == [0, 5] and np.isnan(poses[1]).all()
+    assert np.array_equal(poses[0], leg.fk(leg.endeffectors[0], q))
+    np.testing.assert_allclose(leg.actuated_to_virtual_batch(q[None, :])[0], v)
+
+
+def test_bad_input_names_what_is_wrong(cache):
+    arm = tripgen.load(os.path.join(GENERATED, "ur5"), cache)
+    with pytest.raises(TripgenError, match=r"ur5_fk_tool0: q must hold 6 values"):
+        arm.fk("tool0", [0.0, 1.0])
+    with pytest.raises(ModelKeyError, match="no end effector 'tool'; it has tool0"):
+        arm.fk("tool", np.zeros(6))
+    with pytest.raises(GeneratedCError, match="ERR_NONFINITE"):
+        arm.jacobian("tool0", np.full(6, np.nan))
+    with pytest.raises(GeneratedCError, match="ERR_NOT_RIGID") as error:
+        arm.ik("tool0", np.ones((4, 4)))
+    assert error.value.status == Status.ERR_NOT_RIGID
+    with pytest.raises(TripgenError, match="unknown IK option max_iteration"):
+        arm.ik("tool0", np.eye(4), max_iteration=3)
+    with pytest.raises(GeneratedCError, match="ERR_OPTIONS"):
+        arm.ik("tool0", np.eye(4), max_iterations=-1)
+    with pytest.raises(GeneratedCError, match=r"target 1: ERR_NOT_RIGID"):
+        arm.ik_batch("tool0", np.stack([np.eye(4), np.ones((4, 4))]))
+    with pytest.raises(TripgenError, match=r"the states must be an \(N, 6\) array"):
+        arm.fk_batch("tool0", np.zeros(6))
+
+
+def test_cache_is_keyed_by_content_and_keeps_no_scratch(tmp_path):
+    folder = tmp_path / "arm"
+    shutil.copytree(os.path.join(GENERATED, "ur5"), folder)
+    cache = tmp_path / "cache"
+    tripgen.load(str(folder), str(cache))
+    assert len(os.listdir(cache)) == 1
+    tripgen.load(str(folder), str(cache))            # from the cache
+    assert len(os.listdir(cache)) == 1
+    source = folder / "ur5.c"
+    source.write_text(source.read_text() + "\n/* changed */\n")
+    tripgen.load(str(folder), str(cache))            # a changed folder: built anew
+    entries = sorted(os.listdir(cache))
+    assert len(entries) == 2 and not [e for e in entries if e.startswith(".build")]
+    assert all(len(os.listdir(cache / e)) == 1 for e in entries)   # the extension alone
+    # a folder that does not build: a clear error, and no scratch folder left behind
+    source.write_text(source.read_text() + "\nthis is not C;\n")
+    with pytest.raises(BuildError, match="the generated C does not build"):
+        tripgen.load(str(folder), str(cache))
+    assert sorted(os.listdir(cache)) == entries
+
+
+def test_folder_from_an_older_tripgen_says_regenerate(tmp_path):
+    folder = tmp_path / "arm"
+    shutil.copytree(os.path.join(GENERATED, "ur5"), folder)
+    manifest = (folder / "tripgen.json").read_text()
+    start = manifest.index('  "c_names"')
+    end = manifest.index("\n  },\n", start) + len("\n  },\n")
+    (folder / "tripgen.json").write_text(manifest[:start] + manifest[end:])
+    with pytest.raises(ValidationError, match="generated by an older tripgen; regenerate it"):
+        tripgen.load(str(folder), str(tmp_path / "cache"))
+    with pytest.raises(ValidationError, match="no tripgen.json"):
+        tripgen.load(str(tmp_path), str(tmp_path / "cache"))
+
+
+def test_closed_chain_ik_ik_step_and_mappings_against_the_model(cache):
+    leg = tripgen.load(os.path.join(GENERATED, "triped_leg"), cache)
+    ee = leg.endeffectors[0]
+    model = EXAMPLES["triped_leg"]()
+    q = np.array([0.1, -0.1, 0.2])
+    target = leg.fk(ee, q)
+    result = leg.ik(ee, target)
+    assert result.converged and np.abs(leg.fk(ee, result.vector) - target)[:3, 3].max() < 1e-9
+    # the virtual state is the model's at the answer
+    at(model, leg.actuated_names, result.vector)
+    state = model.get_virtual_state()
+    for transformation, values in result.virtual_state.items():
+        for key, value in values.items():
+            assert abs(value - state[transformation][key]) < 1e-9
+    q_next, residuals = leg.ik_step(ee, q + 0.05, target)
+    assert residuals[0] > 0 and np.linalg.norm(leg.fk(ee, q_next)[:3, 3] - target[:3, 3]) < \
+        residuals[0]
+    # the group's mappings, against the model's virtual state
+    at(model, leg.actuated_names, q)
+    group = leg.groups[0]
+    names = model.get_groups()[group].virtual_keys
+    reference = [model.get_virtual_state()[t][k] for t, k in names]
+    np.testing.assert_allclose(leg.group_actuated_to_virtual(group, q[:2]), reference,
+                               atol=1e-9)
+    v = leg.actuated_to_virtual_batch(np.stack([q, q + 0.01]))
+    back, statuses = leg.virtual_to_actuated_batch(v, statuses=True)
+    assert not statuses.any()
+    np.testing.assert_allclose(back, np.stack([q, q + 0.01]), atol=1e-9)

@@ -1,0 +1,433 @@
+"""``tripgen.load``: the generated C of a folder as a Python object, numpy in and numpy out.
+
+    arm = tripgen.load("gen/arm")          # built through cffi once, then from the cache
+    pose = arm.fk("tool0", q)              # 4x4, q in the order of arm.actuated_names
+    poses = arm.fk_batch("tool0", qs)      # (N, 4, 4): one Python call, N C calls
+
+Every call is the generated C function of the same name (``<p>_fk_<ee>`` ...); an error status
+raises :class:`tripgen.errors.GeneratedCError` naming the function and the status, except where
+a status is an answer (IK that does not converge: ``IKResult.converged`` is False). Results are
+float64 arrays also for float robots (their values are the C's floats). The build cache:
+:func:`tripgen.validate.build.cache_root`.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..constants import FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
+from ..errors import GeneratedCError, ModelKeyError, TripgenError
+from ..solvers.result import IKResult, active_limits
+from .build import build_folder, c_names, read_manifest
+
+OPTION_NAMES = ("max_iterations", "max_restarts", "tolerance_position", "tolerance_orientation",
+                "weights", "damping", "stall_iterations", "stall_ratio", "max_halvings")
+IK_ANSWERS = (Status.OK, Status.ERR_NOT_CONVERGED, Status.ERR_NO_CLOSURE)
+
+
+def load(directory, cache_dir=None):
+    """The generated C of ``directory`` (a folder ``tripgen generate`` wrote) as a
+    :class:`CompiledRobot`. It is compiled with the host's C compiler through cffi into
+    ``cache_dir`` (default: $TRIPGEN_CACHE_DIR, else ~/.cache/tripgen), keyed by the folder's
+    content: loading it again costs no compile; a changed folder is built anew."""
+    return CompiledRobot(directory, cache_dir)
+
+
+@dataclass
+class BatchIKResult:
+    """IK of many targets: row i is target i. ``q``: (N, NQ) in the order of
+    ``actuated_names``; ``status``: each call's :class:`Status` code; ``converged``: status OK."""
+    q: np.ndarray
+    status: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+    restarts: np.ndarray
+    position_error: np.ndarray
+    orientation_error: np.ndarray
+
+
+class CompiledRobot:
+    """The generated C of one folder, loaded. Attributes: ``name`` (the C prefix), ``real``,
+    ``nq``, ``nv``, ``actuated_names``, ``virtual_names``, ``lower``/``upper`` (the limits,
+    ±inf where unbounded), ``endeffectors`` (model names, as the C functions' ``<ee>`` by
+    :meth:`ident`), ``groups`` (mapped and closure groups with their own mappings), and ``ffi``
+    and ``lib``: the cffi module itself, for functions this class does not wrap (tracking)."""
+
+    def __init__(self, directory, cache_dir=None):
+        manifest = read_manifest(directory)
+        module = build_folder(directory, cache_dir)
+        self.directory = directory
+        self.ffi, self.lib = module.ffi, module.lib
+        self.name = p = manifest["name"]
+        self.real = manifest["real"]
+        self._dtype = np.float32 if self.real == "float" else np.float64
+        self._cdecl = f"{self.real}[]"
+        lib, ffi = self.lib, self.ffi
+        self.nq = getattr(lib, f"{p.upper()}_NQ")
+        self.nv = getattr(lib, f"{p.upper()}_NV")
+        self.actuated_names = tuple(ffi.string(s).decode() for s in
+                                    getattr(lib, f"{p}_actuated_names"))
+        self.virtual_names = tuple(ffi.string(s).decode() for s in
+                                   getattr(lib, f"{p}_virtual_names"))
+        self.lower = np.array(list(getattr(lib, f"{p}_actuated_lower")), dtype=float)
+        self.upper = np.array(list(getattr(lib, f"{p}_actuated_upper")), dtype=float)
+        names = c_names(manifest)
+        self.endeffectors = tuple(names["endeffectors"])
+        self.groups = tuple(names.get("groups", {}))
+        self._idents = {**{i: i for i in names["endeffectors"].values()},
+                        **names["endeffectors"]}
+        self._group_idents = {**{i: i for i in names.get("groups", {}).values()},
+                              **names.get("groups", {})}
+        self._functions = {}
+        self._fk, self._jacobian = ({**{name: self._function(kind, name) for name in
+                                        self.endeffectors},
+                                     **{i: self._function(kind, i) for i in
+                                        names["endeffectors"].values()}}
+                                    for kind in ("fk", "jacobian"))
+        self._q_shape = (self.nq,)
+
+    def __repr__(self):
+        return (f"<CompiledRobot {self.name} ({self.real}) from {self.directory}: "
+                f"{self.nq} coordinates, end effectors {', '.join(self.endeffectors)}>")
+
+    # ---- names ---------------------------------------------------------------------------
+
+    def ident(self, endeffector):
+        """The C identifier of an end effector (its model name or the identifier itself)."""
+        try:
+            return self._idents[endeffector]
+        except (KeyError, TypeError):
+            raise ModelKeyError(f"{self.name}: no end effector {endeffector!r}; it has "
+                                f"{', '.join(self.endeffectors)}") from None
+
+    def _function(self, kind, endeffector):
+        key = (kind, self.ident(endeffector))
+        function = self._functions.get(key)
+        if function is None:
+            function = getattr(self.lib, f"{self.name}_{kind}_{key[1]}")
+            self._functions[key] = function
+        return function
+
+    def coordinates(self, endeffector):
+        """The indices into q of the coordinates that move ``endeffector``
+        (``<p>_coordinates_<ee>``)."""
+        ident = self.ident(endeffector)
+        count = getattr(self.lib, f"{self.name.upper()}_NQ_{ident.upper()}")
+        return tuple(getattr(self.lib, f"{self.name}_coordinates_{ident}")) if count else ()
+
+    # ---- conversions -----------------------------------------------------------------------
+
+    def _array(self, values, what, function, dtype=None):
+        try:
+            return np.asarray(values, dtype=dtype or self._dtype)
+        except (TypeError, ValueError):
+            raise TripgenError(f"{function}: {what} must be numbers, got {values!r}") from None
+
+    def _vector(self, values, size, what, function):
+        array = self._array(values, what, function)
+        if array.shape != (size,):
+            raise TripgenError(f"{function}: {what} must hold {size} values, got shape "
+                               f"{array.shape}")
+        return array if array.flags.c_contiguous else np.ascontiguousarray(array)
+
+    def _rows(self, values, size, what, function):
+        array = self._array(values, what, function)
+        if array.ndim != 2 or array.shape[1] != size:
+            raise TripgenError(f"{function}: {what} must be an (N, {size}) array, got shape "
+                               f"{array.shape}")
+        return np.ascontiguousarray(array)
+
+    def _targets(self, targets, function):
+        array = self._array(targets, "targets", function, float)
+        if array.ndim != 3 or array.shape[1:] != (4, 4):
+            raise TripgenError(f"{function}: targets must be an (N, 4, 4) array, got shape "
+                               f"{array.shape}")
+        # the C reads each 4x4 column-major
+        return np.ascontiguousarray(array.transpose(0, 2, 1), dtype=self._dtype)
+
+    def _buffer(self, array):
+        return self.ffi.from_buffer(self._cdecl, array)
+
+    def _out(self, array):
+        return array if self._dtype is np.float64 else array.astype(np.float64)
+
+    def _check(self, status, function):
+        if status != Status.OK:
+            status = Status(status)
+            raise GeneratedCError(f"{function}: {status.name} ({STATUS_MEANINGS[status]})",
+                                  status)
+
+    # ---- forward kinematics and Jacobians ---------------------------------------------------
+
+    def _lookup(self, table, kind, endeffector):
+        try:
+            function = table.get(endeffector)
+        except TypeError:   # not a name at all (a list ...): ident says so
+            function = None
+        return function or self._function(kind, endeffector)
+
+    def _fast_vector(self, q, function):
+        try:
+            q = np.ascontiguousarray(q, dtype=self._dtype)
+        except (TypeError, ValueError):
+            raise TripgenError(f"{function.__name__}: q must be numbers, got {q!r}") from None
+        if q.shape != self._q_shape:
+            self._vector(q, self.nq, "q", function.__name__)
+        return q
+
+    # the two calls a validation loop makes most: every step costs (C writes column-major, so
+    # the result is the transpose of a C-ordered buffer)
+    def fk(self, endeffector, q):
+        """``<p>_fk_<ee>``: the 4x4 pose of ``endeffector`` at ``q`` (NQ actuated coordinates)."""
+        function = self._lookup(self._fk, "fk", endeffector)
+        q = self._fast_vector(q, function)
+        pose = np.empty((4, 4), dtype=self._dtype)
+        status = function(self.ffi.from_buffer(self._cdecl, q),
+                          self.ffi.from_buffer(self._cdecl, pose))
+        if status:
+            self._check(status, function.__name__)
+        return pose.T if self._dtype is np.float64 else pose.T.astype(np.float64)
+
+    def jacobian(self, endeffector, q):
+        """``<p>_jacobian_<ee>``: 6 x NQ, rows (vx, vy, vz, wx, wy, wz) in the base frame."""
+        function = self._lookup(self._jacobian, "jacobian", endeffector)
+        q = self._fast_vector(q, function)
+        jac = np.empty((self.nq, 6), dtype=self._dtype)
+        status = function(self.ffi.from_buffer(self._cdecl, q),
+                          self.ffi.from_buffer(self._cdecl, jac))
+        if status:
+            self._check(status, function.__name__)
+        return jac.T if self._dtype is np.float64 else jac.T.astype(np.float64)
+
+    def jacobian_compact(self, endeffector, q):
+        """``<p>_jacobian_compact_<ee>``: 6 x n, the columns of :meth:`coordinates` only."""
+        n = len(self.coordinates(endeffector))
+        if n == 0:
+            return np.zeros((6, 0))
+        function = self._function("jacobian_compact", endeffector)
+        q = self._vector(q, self.nq, "q", function.__name__)
+        jac = np.empty(6 * n, dtype=self._dtype)
+        self._check(function(self._buffer(q), self._buffer(jac)), function.__name__)
+        return self._out(jac.reshape(6, n, order="F"))
+
+    def check_limits(self, q):
+        """True if ``q`` is within the limits (``<p>_check_limits``)."""
+        function = getattr(self.lib, f"{self.name}_check_limits")
+        status = function(self._buffer(self._vector(q, self.nq, "q", function.__name__)))
+        if status == Status.ERR_LIMITS:
+            return False
+        self._check(status, function.__name__)
+        return True
+
+    # ---- batches ------------------------------------------------------------------------------
+
+    def _batch(self, kind, endeffector, rows, width, shape, statuses):
+        name = f"{self.name}_batch_{kind}" + (f"_{self.ident(endeffector)}" if endeffector
+                                              is not None else "")
+        function = getattr(self.lib, name)
+        size = self.nq if kind != "virtual_to_actuated" else self.nv
+        rows = self._rows(rows, size, "the states", name)
+        n = rows.shape[0]
+        out = np.empty(n * width, dtype=self._dtype)
+        status = np.empty(n, dtype=np.intc)
+        function(n, self._buffer(rows), self._buffer(out),
+                 self.ffi.from_buffer("int[]", status))
+        out = self._out(out.reshape((n,) + shape[::-1]).transpose(
+            (0,) + tuple(range(len(shape), 0, -1))))
+        out[status != Status.OK] = np.nan
+        return (out, status) if statuses else out
+
+    def fk_batch(self, endeffector, q, statuses=False):
+        """FK of each row of ``q`` (N x NQ): (N, 4, 4); rows whose call failed are NaN (with
+        ``statuses=True`` also each call's status, an (N,) int array)."""
+        return self._batch("fk", endeffector, q, 16, (4, 4), statuses)
+
+    def jacobian_batch(self, endeffector, q, statuses=False):
+        """The Jacobian of each row of ``q``: (N, 6, NQ); failed rows NaN (see fk_batch)."""
+        return self._batch("jacobian", endeffector, q, 6 * self.nq, (6, self.nq), statuses)
+
+    def actuated_to_virtual_batch(self, q, statuses=False):
+        """v of each row of ``q``: (N, NV), from the generation state; failed rows NaN."""
+        return self._batch("actuated_to_virtual", None, q, self.nv, (self.nv,), statuses)
+
+    def virtual_to_actuated_batch(self, v, statuses=False):
+        """q of each row of ``v``: (N, NQ), from the generation state; failed rows NaN."""
+        return self._batch("virtual_to_actuated", None, v, self.nq, (self.nq,), statuses)
+
+    # ---- mappings -------------------------------------------------------------------------------
+
+    def _map(self, name, values, size_in, warm, size_out):
+        function = getattr(self.lib, name)
+        values = self._vector(values, size_in, "the input", name)
+        warm = self.ffi.NULL if warm is None else self._buffer(
+            self._vector(warm, size_out, "the warm start", name))
+        out = np.empty(size_out, dtype=self._dtype)
+        self._check(function(self._buffer(values), warm, self._buffer(out)), name)
+        return self._out(out)
+
+    def actuated_to_virtual(self, q, v_warm=None):
+        """``<p>_actuated_to_virtual``: v (NV, in the order of ``virtual_names``) at ``q``."""
+        return self._map(f"{self.name}_actuated_to_virtual", q, self.nq, v_warm, self.nv)
+
+    def virtual_to_actuated(self, v, q_warm=None):
+        """``<p>_virtual_to_actuated``: q at the virtual state ``v``."""
+        return self._map(f"{self.name}_virtual_to_actuated", v, self.nv, q_warm, self.nq)
+
+    def _group(self, group):
+        """A group's C identifier and its sizes (actuated, virtual coordinates)."""
+        try:
+            g = self._group_idents[group]
+        except (KeyError, TypeError):
+            raise ModelKeyError(f"{self.name}: no group {group!r} with its own mappings; it has "
+                                f"{', '.join(self.groups) or 'none'}") from None
+        na, nv = (getattr(self.lib, f"{self.name.upper()}_{g.upper()}_{k}") for k in ("NA", "NV"))
+        return g, na, nv
+
+    def group_actuated_to_virtual(self, group, a, v_warm=None):
+        """``<p>_<group>_actuated_to_virtual``: the group's virtual coordinates at its actuated
+        ones ``a``."""
+        g, na, nv = self._group(group)
+        return self._map(f"{self.name}_{g}_actuated_to_virtual", a, na, v_warm, nv)
+
+    def group_virtual_to_actuated(self, group, v, a_warm=None):
+        """``<p>_<group>_virtual_to_actuated``: the group's actuated coordinates at ``v``."""
+        g, na, nv = self._group(group)
+        return self._map(f"{self.name}_{g}_virtual_to_actuated", v, nv, a_warm, na)
+
+    # ---- inverse kinematics ---------------------------------------------------------------------
+
+    def ik_options(self, endeffector=None):
+        """The options an IK call uses without any given (``<p>_ik_options_default``; position
+        only for an end effector that fewer than 6 coordinates move), as a dict."""
+        options = self.ffi.new(f"{self.name}_ik_options_t *")
+        getattr(self.lib, f"{self.name}_ik_options_default")(options)
+        values = {name: getattr(options, name) for name in OPTION_NAMES}
+        values["weights"] = [float(w) for w in options.weights]
+        if endeffector is not None and \
+                len(self.coordinates(endeffector)) < FULL_POSE_COORDINATES:
+            values["weights"][3:] = [0.0, 0.0, 0.0]
+        return values
+
+    def _options(self, endeffector, overrides):
+        if not overrides:
+            return self.ffi.NULL
+        unknown = sorted(set(overrides) - set(OPTION_NAMES))
+        if unknown:
+            raise TripgenError(f"{self.name}: unknown IK option {', '.join(unknown)}; the options "
+                               f"are {', '.join(OPTION_NAMES)}")
+        values = {**self.ik_options(endeffector), **overrides}
+        options = self.ffi.new(f"{self.name}_ik_options_t *")
+        for name in OPTION_NAMES:
+            if name == "weights":
+                weights = self._array(values[name], "weights", self.name, float)
+                if weights.shape != (6,):
+                    raise TripgenError(f"{self.name}: weights must hold 6 values (vx vy vz wx "
+                                       f"wy wz), got shape {weights.shape}")
+                options.weights = list(weights)
+                continue
+            try:
+                setattr(options, name, values[name])
+            except (TypeError, OverflowError):
+                kind = "an int" if isinstance(getattr(options, name), int) else "a number"
+                raise TripgenError(f"{self.name}: IK option {name} must be {kind} the C's "
+                                   f"type holds, got {values[name]!r}") from None
+        return options
+
+    def _seed(self, seed, function):
+        if seed is None:   # zero, clamped into the limits (as the C clamps any seed)
+            return np.ascontiguousarray(np.clip(np.zeros(self.nq), self.lower, self.upper),
+                                        dtype=self._dtype)
+        return self._vector(seed, self.nq, "seed", function)
+
+    def _target(self, target, function):
+        target = np.asarray(target, dtype=float)
+        if target.shape != (4, 4):
+            raise TripgenError(f"{function}: target must be a 4x4 pose, got shape "
+                               f"{target.shape}")
+        return np.ascontiguousarray(target.ravel(order="F"), dtype=self._dtype)
+
+    def ik(self, endeffector, target, seed=None, **options):
+        """``<p>_ik_<ee>``: q with ``endeffector`` at the 4x4 ``target`` from ``seed`` (default
+        0, clamped into the limits); ``options`` by name (see :meth:`ik_options`). Returns an
+        :class:`IKResult` whose ``vector`` is the robot's whole q; not converging is an answer
+        (``converged`` False, the best state found), bad input raises GeneratedCError."""
+        function = self._function("ik", endeffector)
+        name = function.__name__
+        target_c = self._target(target, name)
+        seed = self._seed(seed, name)
+        q_out = np.empty(self.nq, dtype=self._dtype)
+        result = self.ffi.new(f"{self.name}_ik_result_t *")
+        status = function(self._buffer(target_c), self._buffer(seed),
+                          self._options(endeffector, options), self._buffer(q_out), result)
+        if status not in IK_ANSWERS:
+            self._check(status, name)
+        q = self._out(q_out)
+        outcome = {Status.OK: "converged", Status.ERR_NOT_CONVERGED: "not_converged",
+                   Status.ERR_NO_CLOSURE: "unreachable_seed"}[Status(status)]
+        pose = self.fk(endeffector, q) if status != Status.ERR_NO_CLOSURE else \
+            np.full((4, 4), np.nan)
+        limits = active_limits(self.actuated_names, q, self.lower, self.upper)
+        try:   # the virtual state at the answer, as the Python solvers report it
+            v = self.actuated_to_virtual(q) if status != Status.ERR_NO_CLOSURE else None
+        except GeneratedCError:
+            v = None
+        virtual = {}
+        for name, value in zip(self.virtual_names, v if v is not None else ()):
+            transformation, key = name.rsplit(".", 1)
+            virtual.setdefault(transformation, {})[key] = float(value)
+        message = {"converged": "reached the target within the tolerances",
+                   "not_converged": f"did not reach the target: closest pose found is "
+                                    f"{result.position_error:.3g} m / "
+                                    f"{result.orientation_error:.3g} rad away",
+                   "unreachable_seed": "no seed the mechanism can take was found"}[outcome]
+        state = dict(zip(self.actuated_names, (float(v) for v in q)))
+        return IKResult(converged=status == Status.OK, status=outcome, coordinates="actuated",
+                        q=state, actuated_state=dict(state), virtual_state=virtual, pose=pose,
+                        position_error=float(result.position_error),
+                        orientation_error=float(result.orientation_error),
+                        iterations=int(result.iterations), restarts=int(result.restarts),
+                        active_limits=limits, message=message, solver=f"C {name}", vector=q)
+
+    def ik_step(self, endeffector, q, target, **options):
+        """``<p>_ik_step_<ee>``: one damped Newton step from ``q``; returns (q_next, residuals
+        (position error, orientation error, |weighted error|) at ``q``)."""
+        function = self._function("ik_step", endeffector)
+        name = function.__name__
+        q = self._vector(q, self.nq, "q", name)
+        q_next = np.empty(self.nq, dtype=self._dtype)
+        residuals = np.empty(3, dtype=self._dtype)
+        self._check(function(self._buffer(q), self._buffer(self._target(target, name)),
+                             self._options(endeffector, options), self._buffer(q_next),
+                             self._buffer(residuals)), name)
+        return self._out(q_next), self._out(residuals)
+
+    def ik_batch(self, endeffector, targets, seeds=None, **options):
+        """IK of each target (N, 4, 4), from the row of ``seeds`` (N, NQ) or one seed for all
+        (NQ,) (default 0, clamped); a :class:`BatchIKResult`. Bad input (a target that is not
+        rigid, options out of range) raises, naming the first row at fault."""
+        name = f"{self.name}_batch_ik_{self.ident(endeffector)}"
+        function = getattr(self.lib, name)
+        targets = self._targets(targets, name)
+        n = targets.shape[0]
+        if seeds is None or np.ndim(seeds) == 1:
+            seeds, stride = self._seed(seeds, name), 0
+        else:
+            seeds, stride = self._rows(seeds, self.nq, "seeds", name), self.nq
+            if seeds.shape[0] != n:
+                raise TripgenError(f"{name}: {seeds.shape[0]} seeds for {n} targets")
+        q = np.empty(n * self.nq, dtype=self._dtype)
+        status, iterations, restarts = (np.empty(n, dtype=np.intc) for _ in range(3))
+        errors = [np.empty(n, dtype=self._dtype) for _ in range(2)]
+        ints = lambda a: self.ffi.from_buffer("int[]", a)   # noqa: E731
+        function(n, self._buffer(targets), self._buffer(seeds), stride,
+                 self._options(endeffector, options), self._buffer(q), ints(status),
+                 ints(iterations), ints(restarts), self._buffer(errors[0]),
+                 self._buffer(errors[1]))
+        bad = np.flatnonzero(~np.isin(status, [int(s) for s in IK_ANSWERS]))
+        if bad.size:
+            first = Status(int(status[bad[0]]))
+            raise GeneratedCError(f"{name}: target {int(bad[0])}: {first.name} "
+                                  f"({STATUS_MEANINGS[first]})", first)
+        return BatchIKResult(q=self._out(q.reshape(n, self.nq)), status=status,
+                             converged=status == Status.OK, iterations=iterations,
+                             restarts=restarts, position_error=self._out(errors[0]),
+                             orientation_error=self._out(errors[1]))
