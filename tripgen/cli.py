@@ -48,6 +48,20 @@ def describe(robot, title):
         lines.append(f"    {name:<28} = {state[name]: .6f}   limits [{_bound(lower)}, "
                      f"{_bound(upper)}]")
     lines.append(f"  end effectors (leaf frames): {', '.join(robot.leaf_frames)}")
+    from . import families
+    lines.append(f"  closed-form IK (axes parallel within {families.ANGLE_TOLERANCE:g} rad, "
+                 f"meeting within {families.DISTANCE_TOLERANCE:g} m per metre of the chain):")
+    for ee in robot.leaf_frames:
+        family = families.classify(robot, ee)
+        text = family.describe()
+        if family.closed_form and family.name in ("three parallel axes", "spherical wrist"):
+            from .solvers.closed_form import ClosedFormSolver
+            try:
+                ClosedFormSolver(robot, ee)
+                text += "; every solution in Python: tripgen.ClosedFormSolver"
+            except TripgenError:
+                text += "; its subproblems couple (no solver here yet)"
+        lines.append(f"    {ee}: {text}")
     lines.append(f"  all frames: {len(robot.get_endeffectors())}")
     for ee in robot.leaf_frames:
         pose = np.round(forward_kinematics(robot, ee), 6) + 0.0   # + 0.0 turns -0.0 into 0.0

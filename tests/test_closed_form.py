@@ -1,0 +1,98 @@
+"""Closed-form IK in Python (issue 16's reference): the subproblems against constructed answers,
+and every solution of three arm shapes against FK and a dense numeric search."""
+import math
+
+import numpy as np
+import pytest
+
+from test_families import spherical_wrist_arm, wall_arm
+from tripgen import NewtonSolver, forward_kinematics
+from tripgen.errors import ModelError
+from tripgen.families import classify
+from tripgen.robots import EXAMPLES
+from tripgen.solvers.closed_form import ClosedFormSolver
+from tripgen.solvers.subproblems import rotation, sp1, sp2, sp3, sp4
+
+
+def unit(v):
+    return v / np.linalg.norm(v)
+
+
+def close_angle(a, b):
+    return abs(math.atan2(math.sin(a - b), math.cos(a - b))) < 1e-9
+
+
+def test_subproblems_recover_constructed_angles():
+    rng = np.random.default_rng(8)
+    for _ in range(50):
+        k, k2 = unit(rng.normal(size=3)), unit(rng.normal(size=3))
+        p, h = rng.normal(size=3), unit(rng.normal(size=3))
+        theta, theta2 = rng.uniform(-math.pi, math.pi, 2)
+        found, exact = sp1(p, rotation(k, theta) @ p, k)
+        assert exact and close_angle(found, theta)
+        angles, exact = sp4(h, p, k, float(h @ rotation(k, theta) @ p))
+        assert exact and any(close_angle(a, theta) for a in angles)
+        assert all(abs(h @ rotation(k, a) @ p - h @ rotation(k, theta) @ p) < 1e-9 for a in angles)
+        q = rng.normal(size=3)
+        d = float(np.linalg.norm(rotation(k, theta) @ p - q))
+        angles, exact = sp3(p, q, k, d)
+        assert exact and any(close_angle(a, theta) for a in angles)
+        x = rotation(k, theta) @ p
+        pairs, exact = sp2(p, rotation(k2, -theta2) @ x, k, k2)
+        assert exact and any(close_angle(a, theta) and close_angle(b, theta2) for a, b in pairs)
+    # out of reach: the least-squares angle, marked inexact
+    angles, exact = sp4(np.array([0.0, 0, 1]), np.array([1.0, 0, 0]), np.array([0.0, 0, 1]), 2.0)
+    assert not exact and len(angles) == 1
+    assert not sp1(np.array([1.0, 0, 0]), np.array([2.0, 0, 0]), np.array([0.0, 0, 1]))[1]
+
+
+ARMS = {"ur5": lambda tmp: (EXAMPLES["ur5"](), "tool0"),
+        "spherical wrist": lambda tmp: (spherical_wrist_arm(tmp), "flange"),
+        "wall, an axis reversed": lambda tmp: (wall_arm(tmp, third_axis="0 -1 0"), "tcp")}
+
+
+def wrapped_distance(a, b):
+    return float(np.max(np.abs(np.angle(np.exp(1j * (np.asarray(a) - np.asarray(b)))))))
+
+
+@pytest.mark.parametrize("arm", sorted(ARMS))
+def test_every_solution_lands_and_none_is_missed(arm, tmp_path):
+    robot, ee = ARMS[arm](tmp_path)
+    solver = ClosedFormSolver(robot, ee)
+    newton = NewtonSolver(robot, ee, orientation=True, options={"max_restarts": 0})
+    lower = np.array([robot.actuated_limits[n][0] for n in solver.names])
+    upper = np.array([robot.actuated_limits[n][1] for n in solver.names])
+    rng = np.random.default_rng(21)
+    for _ in range(4):
+        q = rng.uniform(np.maximum(lower, -2.5), np.minimum(upper, 2.5))
+        target = forward_kinematics(robot, ee, q)
+        solutions = solver.solve_all(target)
+        assert any(wrapped_distance(s, q) < 1e-8 for s in solutions)
+        for s in solutions:
+            assert np.all(s >= lower) and np.all(s <= upper)
+            pose = forward_kinematics(robot, ee, s)
+            assert np.abs(pose[:3, 3] - target[:3, 3]).max() < 1e-10
+            assert np.abs(pose[:3, :3] - target[:3, :3]).max() < 1e-10
+        assert all(wrapped_distance(a, b) > 1e-6 for i, a in enumerate(solutions)
+                   for b in solutions[i + 1:])                       # distinct
+        # a dense numeric search from random seeds finds no solution the closed form lacks
+        for _ in range(25):
+            found = newton.solve(target, rng.uniform(lower, upper))
+            if found.converged:
+                assert any(wrapped_distance(found.vector, s) < 1e-6 for s in solutions)
+
+
+def test_out_of_reach_and_unsupported_arms(tmp_path):
+    robot = EXAMPLES["ur5"]()
+    far = np.eye(4)
+    far[:3, 3] = [3.0, 0.0, 0.0]
+    assert ClosedFormSolver(robot, "tool0").solve_all(far) == []
+    with pytest.raises(ModelError, match="no closed form: none: a 7R arm is redundant"):
+        ClosedFormSolver(EXAMPLES["panda"](), "panda_hand_tcp")
+    with pytest.raises(ModelError, match="closure group"):
+        ClosedFormSolver(EXAMPLES["triped_leg"](), "A_LL_Joint_FCS")
+    # a spherical wrist after axes 2 and 3 that are not parallel: its subproblems couple
+    skew = spherical_wrist_arm(tmp_path, third_axis="0 0 1")
+    assert classify(skew, "flange").name == "spherical wrist"
+    with pytest.raises(ModelError, match="its subproblems couple"):
+        ClosedFormSolver(skew, "flange")

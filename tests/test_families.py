@@ -1,0 +1,138 @@
+"""Closed-form families (issue 16, item 1): which end effectors have a closed-form inverse, from
+the joint axes at the zero state, on arms shaped like published ones."""
+import re
+
+import numpy as np
+import pytest
+
+from tripgen import Robot, Transformation, from_urdf
+from tripgen.cli import main
+from tripgen.families import DISTANCE_TOLERANCE, classify
+from tripgen.robots import EXAMPLES, urdf_path
+
+
+def urdf(tmp_path, joints, name="arm"):
+    """A serial URDF: joints (name, origin xyz, rpy, axis, type), each moving joint's child link
+    named <joint>_link and, as published arms often do, a fixed tool joint sharing its name with
+    its child link."""
+    parts = [f'<robot name="{name}">', '<link name="base"/>']
+    parent = "base"
+    for joint, xyz, rpy, axis, kind in joints:
+        child = joint if kind == "fixed" else f"{joint}_link"
+        parts.append(f'<link name="{child}"/>')
+        limit = '<limit lower="-3" upper="3" effort="1" velocity="1"/>' if kind != "fixed" else ""
+        parts.append(f'<joint name="{joint}" type="{kind}"><parent link="{parent}"/>'
+                     f'<child link="{child}"/><origin xyz="{xyz}" rpy="{rpy}"/>'
+                     f'<axis xyz="{axis}"/>{limit}</joint>')
+        parent = child
+    parts.append("</robot>")
+    path = tmp_path / f"{name}.urdf"
+    path.write_text("\n".join(parts))
+    return Robot(from_urdf(str(path)))
+
+
+def spherical_wrist_arm(tmp_path, wrist_offset=0.0, third_axis="0 1 0"):
+    """KUKA-KR-like: shoulder offset, elbow offset, a wrist whose roll axes are collinear at the
+    zero state (and an odd tilted base); ``third_axis`` other than the second's: axes 2 and 3
+    not parallel."""
+    return urdf(tmp_path, [
+        ("a1", "0 0 0.4", "0 0 0", "0 0 1", "revolute"),
+        ("a2", "0.025 0 0", "0 0 0", "0 1 0", "revolute"),
+        ("a3", "0 0 0.455", "0 0 0", third_axis, "revolute"),
+        ("a4", "0.1 0 0.035", "0 0 0", "1 0 0", "revolute"),
+        ("a5", f"0.42 0 {wrist_offset}", "0 0 0", "0 1 0", "revolute"),
+        ("a6", "0.08 0 0", "0 0 0", "1 0 0", "revolute"),
+        ("flange", "0.02 0 0", "0 1.5708 0", "1 0 0", "fixed"),
+    ], "kr")
+
+
+def test_the_shipped_arm_has_three_parallel_axes():
+    family = classify(EXAMPLES["ur5"](), "tool0")
+    assert family.name == "three parallel axes"
+    assert family.joints == ("shoulder_lift_joint", "elbow_joint", "wrist_1_joint")
+
+
+def test_a_spherical_wrist_is_found_and_a_near_miss_is_not(tmp_path):
+    family = classify(spherical_wrist_arm(tmp_path), "flange")
+    assert family.name == "spherical wrist" and family.joints == ("a4", "a5", "a6")
+    offset = 1e-6   # a millionth of a metre off: no closed form, and the reason says how far
+    near = classify(spherical_wrist_arm(tmp_path, offset), "flange")
+    miss = re.search(r"do not meet in one point \(closest ([\d.e+-]+) m apart\)", near.reason)
+    assert near.name == "none" and miss and 1e-7 < float(miss.group(1)) <= offset
+    assert offset > 100 * DISTANCE_TOLERANCE
+
+
+def wall_arm(tmp_path, third_axis="0 1 0"):
+    """Parallel axes 2-4 tilted off the vertical (a wall-mounted arm), with wrist offsets and a
+    tilted tool; ``third_axis`` "0 -1 0": the third axis parallel but reversed."""
+    return urdf(tmp_path, [
+        ("j1", "0 0 0.2", "0.3 0 0", "0 0 1", "revolute"),
+        ("j2", "0 0.13 0", "0 0 0", "0 1 0", "revolute"),
+        ("j3", "0.6 0 0", "0 0 0", third_axis, "revolute"),
+        ("j4", "0.57 -0.11 0", "0 0 0", "0 1 0", "revolute"),
+        ("j5", "0 0.11 0.1", "0 0 0", "0 0 1", "revolute"),
+        ("j6", "0 0 0.09", "0 0 0", "0 1 0", "revolute"),
+        ("tcp", "0 0.08 0.05", "0.2 0 0", "1 0 0", "fixed"),
+    ], "wall")
+
+
+def test_another_three_parallel_axes_arm(tmp_path):
+    family = classify(wall_arm(tmp_path), "tcp")
+    assert family.name == "three parallel axes" and family.joints == ("j2", "j3", "j4")
+
+
+def test_planar_scara_and_none():
+    j1 = Transformation("j1", {"rz": 0.0}, ["rz"])
+    l1 = Transformation("l1", {"tx": 0.5}, parent=j1)
+    j2 = Transformation("j2", {"rz": 0.0}, ["rz"], parent=l1)
+    l2 = Transformation("l2", {"tx": 0.4, "rx": 0.0}, parent=j2)
+    tip = Transformation("tip", {"tx": 0.1}, parent=l2)
+    assert classify(Robot([j1, l1, j2, l2, tip]), "tip").name == "planar"
+    s1 = Transformation("s1", {"rz": 0.0}, ["rz"])
+    s2 = Transformation("s2", {"tx": 0.4, "rz": 0.0}, ["rz"], parent=s1)
+    s3 = Transformation("s3", {"tx": 0.3, "tz": 0.0}, ["tz"], parent=s2)
+    s4 = Transformation("s4", {"rz": 0.0}, ["rz"], parent=s3)
+    assert classify(Robot([s1, s2, s3, s4]), "s4").name == "SCARA"
+    k1 = Transformation("k1", {"rz": 0.0}, ["rz"])
+    k2 = Transformation("k2", {"tx": 0.4, "ry": 0.0}, ["ry"], parent=k1)
+    bent = classify(Robot([k1, k2]), "k2")
+    assert bent.name == "none" and "not all parallel" in bent.reason
+
+
+def test_closed_chains_and_redundant_arms_say_why():
+    leg = classify(EXAMPLES["triped_leg"](), "A_LL_Joint_FCS")
+    assert leg.name == "none" and "closure group" in leg.reason
+    panda = classify(EXAMPLES["panda"](), "panda_hand_tcp")
+    assert panda.name == "none" and "redundant" in panda.reason and panda.given == []
+
+
+def test_a_7r_arm_with_a_wrist_has_a_closed_form_with_one_joint_given(tmp_path):
+    """iiwa-like: a spherical shoulder and wrist; held, any joint before the wrist leaves a 6R
+    arm with a spherical wrist (the wrist's own joints do not)."""
+    arm = urdf(tmp_path, [
+        ("a1", "0 0 0.34", "0 0 0", "0 0 1", "revolute"),
+        ("a2", "0 0 0", "0 0 0", "0 1 0", "revolute"),
+        ("a3", "0 0 0.4", "0 0 0", "0 0 1", "revolute"),
+        ("a4", "0 0 0", "0 0 0", "0 -1 0", "revolute"),
+        ("a5", "0 0 0.4", "0 0 0", "0 0 1", "revolute"),
+        ("a6", "0 0 0", "0 0 0", "0 1 0", "revolute"),
+        ("a7", "0 0 0.126", "0 0 0", "0 0 1", "revolute"),
+    ], "iiwa")
+    family = classify(arm, "a7_link")   # (no tool: the last link is the end effector)
+    assert family.name == "none" and family.given[:4] == ["a1", "a2", "a3", "a4"]
+    assert "a6" not in family.given
+
+
+def test_info_reports_the_family(capsys, tmp_path):
+    assert main(["info", str(urdf_path("ur5"))]) == 0
+    out = capsys.readouterr().out
+    assert "closed-form IK (axes parallel within 1e-09 rad" in out
+    assert ("tool0: three parallel axes (shoulder_lift_joint, elbow_joint, wrist_1_joint); every "
+            "solution in Python: tripgen.ClosedFormSolver") in out
+
+
+@pytest.mark.parametrize("q", [np.zeros(6), np.full(6, 0.7)])
+def test_the_family_does_not_depend_on_the_state(tmp_path, q):
+    arm = spherical_wrist_arm(tmp_path)
+    arm.set_actuated_state(dict(zip(arm.actuated_names, q)))
+    assert classify(arm, "flange").name == "spherical wrist"
