@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from test_families import spherical_wrist_arm, wall_arm
+from test_families import iiwa_arm, spherical_wrist_arm, wall_arm
 from tripgen import NewtonSolver, forward_kinematics
 from tripgen.errors import ModelError
 from tripgen.families import classify
@@ -87,8 +87,10 @@ def test_out_of_reach_and_unsupported_arms(tmp_path):
     far = np.eye(4)
     far[:3, 3] = [3.0, 0.0, 0.0]
     assert ClosedFormSolver(robot, "tool0").solve_all(far) == []
-    with pytest.raises(ModelError, match="no closed form: none: a 7R arm is redundant"):
-        ClosedFormSolver(EXAMPLES["panda"](), "panda_hand_tcp")
+    with pytest.raises(ModelError, match="no closed-form IK: none: neither the last three"):
+        ClosedFormSolver(spherical_wrist_arm(tmp_path, 1e-6), "flange")
+    with pytest.raises(ModelError, match="'panda_joint3' is not a joint that, held, leaves"):
+        ClosedFormSolver(EXAMPLES["panda"](), "panda_hand_tcp", given="panda_joint3")
     with pytest.raises(ModelError, match="closure group"):
         ClosedFormSolver(EXAMPLES["triped_leg"](), "A_LL_Joint_FCS")
     # a spherical wrist after axes 2 and 3 that are not parallel: its subproblems couple
@@ -96,3 +98,34 @@ def test_out_of_reach_and_unsupported_arms(tmp_path):
     assert classify(skew, "flange").name == "spherical wrist"
     with pytest.raises(ModelError, match="its subproblems couple"):
         ClosedFormSolver(skew, "flange")
+
+
+SEVEN = {"panda": lambda tmp: (EXAMPLES["panda"](), "panda_hand_tcp", ["panda_joint7"]),
+         "iiwa": lambda tmp: (iiwa_arm(tmp), "a7_link", ["a1", "a3", "a5", "a7"])}
+
+
+@pytest.mark.parametrize("arm", sorted(SEVEN))
+def test_a_7r_arm_with_each_joint_given_that_leaves_a_closed_form(arm, tmp_path):
+    """Every joint that can be given (in the middle: the joints after it turn with it; at either
+    end: the arm seen from its tool), on random targets: the state the target came from is among
+    the solutions, each lands on the target with the given joint at its angle."""
+    robot, ee, given = SEVEN[arm](tmp_path)
+    rng = np.random.default_rng(4)
+    for name in given:
+        solver = ClosedFormSolver(robot, ee, given=name)
+        assert solver.given_name == name and len(solver.names) == 7
+        lower = np.array([robot.actuated_limits[n][0] for n in solver.names])
+        upper = np.array([robot.actuated_limits[n][1] for n in solver.names])
+        k = solver.names.index(name)
+        for _ in range(5):
+            q = rng.uniform(np.maximum(lower, -2.5), np.minimum(upper, 2.5))
+            target = forward_kinematics(robot, ee, q)
+            solutions = solver.solve_all(target, given=q[k])
+            assert any(wrapped_distance(s, q) < 1e-8 for s in solutions), name
+            for s in solutions:
+                assert s[k] == q[k] and np.all(s >= lower) and np.all(s <= upper)
+                assert np.abs(forward_kinematics(robot, ee, s) - target).max() < 1e-10
+    with pytest.raises(ValueError, match="is given: pass its angle"):
+        solver.solve_all(target)
+    with pytest.raises(ValueError, match="outside its limits"):
+        solver.solve_all(target, given=upper[k] + 0.1)

@@ -256,8 +256,9 @@ def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):
     assert "old.c" in capsys.readouterr().out
     assert main(["generate", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 0
     assert sorted(os.listdir(out)) == ["new.c", "new.h", "new_kernels.c", "new_kernels.h",
-                                       "new_rt.h", "new_rt_closure.c", "new_rt_config.h",
-                                       "new_rt_ik.c", "new_rt_math.c", "new_rt_util.c",
+                                       "new_rt.h", "new_rt_closed.c", "new_rt_closure.c",
+                                       "new_rt_config.h", "new_rt_ik.c", "new_rt_math.c",
+                                       "new_rt_util.c",
                                        "tripgen.json"]
 
 

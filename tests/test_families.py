@@ -57,7 +57,8 @@ def test_a_spherical_wrist_is_found_and_a_near_miss_is_not(tmp_path):
     assert family.name == "spherical wrist" and family.joints == ("a4", "a5", "a6")
     offset = 1e-6   # a millionth of a metre off: no closed form, and the reason says how far
     near = classify(spherical_wrist_arm(tmp_path, offset), "flange")
-    miss = re.search(r"do not meet in one point \(closest ([\d.e+-]+) m apart\)", near.reason)
+    miss = re.search(r"meet in one point \(closest ([\d.e+-]+) m and [\d.e+-]+ m apart\)",
+                     near.reason)
     assert near.name == "none" and miss and 1e-7 < float(miss.group(1)) <= offset
     assert offset > 100 * DISTANCE_TOLERANCE
 
@@ -103,13 +104,13 @@ def test_closed_chains_and_redundant_arms_say_why():
     leg = classify(EXAMPLES["triped_leg"](), "A_LL_Joint_FCS")
     assert leg.name == "none" and "closure group" in leg.reason
     panda = classify(EXAMPLES["panda"](), "panda_hand_tcp")
-    assert panda.name == "none" and "redundant" in panda.reason and panda.given == []
+    # held, the Panda's last joint leaves a spherical shoulder and two meeting wrist axes
+    assert panda.name == "none" and "redundant" in panda.reason and panda.given == ["panda_joint7"]
 
 
-def test_a_7r_arm_with_a_wrist_has_a_closed_form_with_one_joint_given(tmp_path):
-    """iiwa-like: a spherical shoulder and wrist; held, any joint before the wrist leaves a 6R
-    arm with a spherical wrist (the wrist's own joints do not)."""
-    arm = urdf(tmp_path, [
+def iiwa_arm(tmp_path):
+    """KUKA-iiwa-shaped: a spherical shoulder (a1-a3) and wrist (a5-a7), the elbow a4 between."""
+    return urdf(tmp_path, [
         ("a1", "0 0 0.34", "0 0 0", "0 0 1", "revolute"),
         ("a2", "0 0 0", "0 0 0", "0 1 0", "revolute"),
         ("a3", "0 0 0.4", "0 0 0", "0 0 1", "revolute"),
@@ -118,9 +119,16 @@ def test_a_7r_arm_with_a_wrist_has_a_closed_form_with_one_joint_given(tmp_path):
         ("a6", "0 0 0", "0 0 0", "0 1 0", "revolute"),
         ("a7", "0 0 0.126", "0 0 0", "0 0 1", "revolute"),
     ], "iiwa")
-    family = classify(arm, "a7_link")   # (no tool: the last link is the end effector)
-    assert family.name == "none" and family.given[:4] == ["a1", "a2", "a3", "a4"]
-    assert "a6" not in family.given
+
+
+def test_a_7r_arm_with_a_wrist_has_a_closed_form_with_one_joint_given(tmp_path):
+    """iiwa-like: a spherical shoulder and wrist. Held, a1 or a3 leaves a spherical wrist after
+    two meeting axes; a5 and a7 the same seen from the tool. a2 and a6 would split the relations
+    the closed forms rest on (a1 and a3 collinear only at a2 = 0); a4 held leaves a shoulder and a
+    wrist at a fixed distance, which turn together about the line between them (no closed form:
+    a continuum)."""
+    family = classify(iiwa_arm(tmp_path), "a7_link")   # (no tool: the last link is the end effector)
+    assert family.name == "none" and family.given == ["a1", "a3", "a5", "a7"]
 
 
 def test_info_reports_the_family(capsys, tmp_path):
@@ -128,7 +136,21 @@ def test_info_reports_the_family(capsys, tmp_path):
     out = capsys.readouterr().out
     assert "closed-form IK (axes parallel within 1e-09 rad" in out
     assert ("tool0: three parallel axes (shoulder_lift_joint, elbow_joint, wrist_1_joint); every "
-            "solution in Python: tripgen.ClosedFormSolver") in out
+            "solution in closed form: <p>_ik_all_<ee> in the generated C") in out
+    assert main(["info", str(urdf_path("panda"))]) == 0
+    assert ("with one of panda_joint7 given: a closed form; every solution with panda_joint7 "
+            "given in closed form") in capsys.readouterr().out
+    near = tmp_path / "near"
+    near.mkdir()
+    spherical_wrist_arm(near, 1e-6)
+    assert main(["info", str(near / "kr.urdf")]) == 0
+    assert "(the generated C solves it numerically)" in capsys.readouterr().out
+    skew = tmp_path / "skew"
+    skew.mkdir()
+    spherical_wrist_arm(skew, third_axis="0 0 1")
+    assert main(["info", str(skew / "kr.urdf")]) == 0
+    assert "its subproblems couple: the generated C solves it numerically" in \
+        capsys.readouterr().out
 
 
 @pytest.mark.parametrize("q", [np.zeros(6), np.full(6, 0.7)])

@@ -54,13 +54,16 @@ def describe(robot, title):
     for ee in robot.leaf_frames:
         family = families.classify(robot, ee)
         text = family.describe()
-        if family.closed_form and family.name in ("three parallel axes", "spherical wrist"):
-            from .solvers.closed_form import ClosedFormSolver
+        if family.closed_form or family.given:
             try:
-                ClosedFormSolver(robot, ee)
-                text += "; every solution in Python: tripgen.ClosedFormSolver"
-            except TripgenError:
-                text += "; its subproblems couple (no solver here yet)"
+                g = families.closed_form_geometry(robot, ee)
+                given = f" with {g.names[g.given]} given" if g.given >= 0 else ""
+                text += (f"; every solution{given} in closed form: <p>_ik_all_<ee> in the "
+                         f"generated C, tripgen.ClosedFormSolver in Python")
+            except families.NoClosedForm:
+                text += "; its subproblems couple: the generated C solves it numerically"
+        else:
+            text += " (the generated C solves it numerically)"
         lines.append(f"    {ee}: {text}")
     lines.append(f"  all frames: {len(robot.get_endeffectors())}")
     for ee in robot.leaf_frames:

@@ -52,6 +52,13 @@ REAL_MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.175494350822287
 SAMPLING_BOUND = 1e3
 
 
+# closed-form IK (tgrt_closed.c and tripgen.solvers.closed_form): a subproblem's residual below
+# "exact" (relative to the arm's size) solves it; each branch solution is polished by at most
+# "polish" Newton steps to the numeric IK's tolerances (IK_DEFAULTS); a 6R arm's decoupled cases
+# have at most "max_solutions" (<P>_IK_ALL_MAX)
+CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "polish": 2, "max_solutions": 8}
+
+
 class Status(IntEnum):
     """The status codes every generated C function returns (``<P>_OK``, ``<P>_ERR_*``)."""
     OK = 0
@@ -62,6 +69,7 @@ class Status(IntEnum):
     ERR_NO_CLOSURE = 5
     ERR_OPTIONS = 6
     ERR_NOT_RIGID = 7
+    ERR_UNREACHABLE = 8
 
 
 STATUS_MEANINGS = {
@@ -73,4 +81,5 @@ STATUS_MEANINGS = {
     Status.ERR_NO_CLOSURE: "a closed chain cannot close",
     Status.ERR_OPTIONS: "an IK option is out of range",
     Status.ERR_NOT_RIGID: "an IK target is not a rigid transform",
+    Status.ERR_UNREACHABLE: "closed-form IK: no solution within the limits reaches the target",
 }

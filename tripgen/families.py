@@ -2,18 +2,20 @@
 joint axes at the zero state.
 
 The families are the ones the subproblem-decomposition solvers (Paden-Kahan, IK-Geo, EAIK) solve
-in closed form: a 6R arm whose last three axes meet in one point (a spherical wrist), a 6R arm
-with three consecutive parallel axes (UR-type), and planar chains (2R, 3R; SCARA: parallel
+in closed form: a 6R arm whose last three axes meet in one point (a spherical wrist) or whose
+first three do (a spherical shoulder: the wrist of the arm seen from its tip), a 6R arm with
+three consecutive parallel axes (UR-type), and planar chains (2R, 3R; SCARA: parallel
 revolute axes and a prismatic joint along them). A 7R arm is reported per joint that, held
 fixed, leaves a 6R arm of one of those families (its closed form takes that joint as given).
 Numbers only: the model's matrices at the zero state, compared within stated tolerances.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import List, Tuple
 
 import numpy as np
 
-from .frames import euler_axis
+from .errors import ModelError
+from .frames import euler_axis, rigid_inverse
 
 ANGLE_TOLERANCE = 1e-9      # rad: axes this close to parallel are parallel
 DISTANCE_TOLERANCE = 1e-9   # m (times the chain's size, at least 1 m): lines this close meet
@@ -29,8 +31,9 @@ class Joint:
 
 @dataclass
 class Family:
-    """An end effector's family: ``name`` ("spherical wrist", "three parallel axes", "planar",
-    "SCARA", or "none"), the joints it rests on, and why (always: for "none", what fails)."""
+    """An end effector's family: ``name`` ("spherical wrist", "spherical shoulder", "three
+    parallel axes", "planar", "SCARA", or "none"), the joints it rests on, and why (always: for
+    "none", what fails)."""
     endeffector: str
     name: str
     joints: Tuple[str, ...] = ()
@@ -123,8 +126,12 @@ def _six(joints, scale):
         trio = joints[start:start + 3]
         if parallel(trio[0], trio[1]) and parallel(trio[1], trio[2]):
             return "three parallel axes", tuple(names[start:start + 3]), ""
-    return "none", (), (f"the last three axes do not meet in one point (closest {miss:.3g} m "
-                        f"apart) and no three consecutive axes are parallel")
+    shoulder, first_miss = _meet(joints[:3], scale)
+    if shoulder:
+        return "spherical shoulder", tuple(names[:3]), ""
+    return "none", (), (f"neither the last three axes nor the first three meet in one point "
+                        f"(closest {miss:.3g} m and {first_miss:.3g} m apart) and no three "
+                        f"consecutive axes are parallel")
 
 
 def classify(robot, endeffector):
@@ -145,15 +152,10 @@ def classify(robot, endeffector):
         name, used, why = _six(joints, scale)
         return Family(endeffector, name, used, why)
     if n == 7 and len(revolute) == 7:
-        # a joint held at any value leaves a family only where the joints the family rests on
-        # all lie on one side of it (they then move rigidly together)
-        given = []
-        for i in range(7):
-            rest = joints[:i] + joints[i + 1:]
-            family, used, _ = _six(rest, scale)
-            sides = {names.index(u) < i for u in used}
-            if family != "none" and len(sides) == 1:
-                given.append(joints[i].name)
+        # a joint whose holding leaves a decoupled closed form, from either end (the relations
+        # between axes do not depend on the end the chain is seen from)
+        given = [joints[i].name for i in range(7)
+                 if _held_method(joints, i, scale) or _held_method(joints[::-1], 6 - i, scale)]
         return Family(endeffector, "none", reason="a 7R arm is redundant: no closed form of "
                       "all its joints", given=given)
     if n == 0:
@@ -165,3 +167,192 @@ def classify(robot, endeffector):
                   reason=f"{n} joint{'s' if n != 1 else ''} ({len(revolute)} revolute) match no "
                          f"closed-form family (planar 2R/3R, SCARA, 6R with a spherical wrist or "
                          f"three parallel axes)")
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """An arm's geometry for its closed-form IK at the zero state, as tgrt_closed_form_t holds it:
+    ``method`` ("three_parallel", "spherical_wrist" or "spherical_wrist_meet"), the joints'
+    ``names`` in the descriptor's order (base to tip; tip to base where ``reversed``: the arm's
+    inverse is solved for the target's inverse), unit axes ``h`` (n x 3), the offsets ``p01``
+    (base to joint 1's point), ``p`` (n - 1 x 3: joint i's point to joint i + 1's) and ``p6t``
+    (the last joint's point to the tool), the tool's rotation, the wrist ``centre`` and the point
+    where axes 1 and 2 ``meet`` (where the method uses them; else zeros), the signs of h3.h2 and
+    h4.h2, and the limits. A 7R arm (n = 7) has ``given``, the position in ``names`` of the joint
+    the caller gives; ``centre_moves``/``meet_moves``: that joint lies before those points' joints
+    (they turn with it)."""
+    method: str
+    family: str
+    names: Tuple[str, ...]
+    h: np.ndarray
+    p01: np.ndarray
+    p: np.ndarray
+    p6t: np.ndarray
+    tool_rotation: np.ndarray
+    centre: np.ndarray
+    sign3: float
+    sign4: float
+    lower: np.ndarray
+    upper: np.ndarray
+    reversed: bool = False
+    given: int = -1
+    meet: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    centre_moves: bool = False
+    meet_moves: bool = False
+
+    @property
+    def points(self):
+        """The joints' points (base frame of the descriptor), n x 3."""
+        return self.p01 + np.concatenate([np.zeros((1, 3)), np.cumsum(self.p, axis=0)])
+
+
+class NoClosedForm(ModelError):
+    """An end effector without a closed-form IK; ``why`` says why in a phrase."""
+
+    def __init__(self, endeffector, why):
+        super().__init__(f"{endeffector!r}: no closed-form IK: {why}")
+        self.why = why
+
+
+DECOUPLED = ("the closed forms here decouple three parallel axes 2-4 with joint 6's point on "
+             "axis 5, and a spherical wrist after parallel axes 2 and 3 or after axes 1 and 2 "
+             "that meet, from either end of the arm")
+
+
+def _lines_meet(a, b, scale):
+    """Whether two joints' axes cross in one point (not parallel)."""
+    return not parallel(a, b) and common_point([a, b])[1] <= DISTANCE_TOLERANCE * scale
+
+
+def _methods(joints, scale):
+    """The decoupled closed forms of a 6R list of joints (descriptor order), each with the groups
+    of joints (positions in the list) whose relations it rests on."""
+    p45 = joints[5].point - joints[4].point
+    h5 = joints[4].axis
+    found = []
+    if (parallel(joints[1], joints[2]) and parallel(joints[2], joints[3])
+            and np.linalg.norm(p45 - np.dot(p45, h5) * h5) <= DISTANCE_TOLERANCE * scale):
+        found.append(("three_parallel", ((1, 2, 3), (4, 5))))
+    if _meet(joints[3:], scale)[0]:
+        centre = common_point(joints[3:])[0]
+        # (q3 must move the centre: else its distance from the shoulder fixes nothing, and the
+        # arm has a self-motion, as a 7R arm with its elbow held does)
+        moves = _off_axis(centre, joints[2], scale)
+        if parallel(joints[1], joints[2]) and moves:
+            found.append(("spherical_wrist", ((3, 4, 5), (1, 2))))
+        if _lines_meet(joints[0], joints[1], scale) and moves and \
+                _off_axis(common_point(joints[:2])[0], joints[2], scale):
+            found.append(("spherical_wrist_meet", ((3, 4, 5), (0, 1))))
+    return found
+
+
+def _off_axis(point, joint, scale):
+    """Whether a point lies off a joint's axis (farther than the tolerance)."""
+    d = point - joint.point
+    return np.linalg.norm(d - np.dot(d, joint.axis) * joint.axis) > DISTANCE_TOLERANCE * scale
+
+
+def _held_method(chain, k, scale):
+    """The decoupled closed form of ``chain`` (6R, k = -1; or 7R with joint k held), or None."""
+    keep = [i for i in range(len(chain)) if i != k]
+    if len(keep) != 6 or any(chain[i].kind != "revolute" for i in keep):
+        return None
+    for method, groups in _methods([chain[i] for i in keep], scale):
+        # a held joint at any angle keeps a relation only among joints on one side of it
+        if all(len({keep[i] < k for i in group}) == 1 for group in groups):
+            return method
+    return None
+
+
+def _reversed(joints, tool):
+    """The arm from tip to base: its joints in the tool's frame at the zero state, axes negated
+    (pose(q)^-1 is their product of exponentials, with the same angles), and the base's pose."""
+    r, t = tool[:3, :3], tool[:3, 3]
+    return ([Joint(j.name, j.kind, r.T @ (j.point - t), -(r.T @ j.axis)) for j in reversed(joints)],
+            rigid_inverse(tool))
+
+
+def closed_form_geometry(robot, endeffector, given=None):
+    """The :class:`Geometry` of ``endeffector``'s closed-form IK; :class:`NoClosedForm` saying why
+    where it has none: no family, or a family whose subproblems couple. A 7R arm takes as given
+    ``given`` (a joint name), else the joint of its family's ``given`` list nearest the arm's
+    middle."""
+    from .model import forward_kinematics   # the model's FK: numbers at the zero state
+    family = classify(robot, endeffector)
+    joints, _ = chain_joints(robot, endeffector)
+    if joints is None or not (family.closed_form or family.given):
+        raise NoClosedForm(endeffector, family.describe())
+    if given is not None and given not in family.given:
+        raise NoClosedForm(endeffector, f"{given!r} is not a joint that, held, leaves a closed "
+                           f"form ({family.describe()})")
+    scale = chain_scale(joints)
+    tool = forward_kinematics(robot, endeffector, {n: 0.0 for n in robot.actuated_names})
+    # a 7R arm: the joint nearest the middle of the arm first (the fewest joints turn with it on
+    # the shorter side; the iiwa's A3, as its 6R reduction is usually done), the nearer the base
+    # on a tie
+    position = {j.name: i for i, j in enumerate(joints)}
+    held = [None] if len(joints) == 6 else sorted(
+        (n for n in family.given if given is None or n == given),
+        key=lambda n: (abs(position[n] - 3), position[n]))
+    for name in held:
+        for reverse in (False, True):
+            chain, pose = _reversed(joints, tool) if reverse else (joints, tool)
+            k = -1 if name is None else [j.name for j in chain].index(name)
+            method = _held_method(chain, k, scale)
+            if method is not None:
+                six = [j for i, j in enumerate(chain) if i != k]
+                return _geometry(robot, family, method, chain, pose, k, reverse, six)
+    raise NoClosedForm(endeffector, f"{family.describe()}, but its subproblems couple "
+                       f"({DECOUPLED})")
+
+
+def _geometry(robot, family, method, chain, pose, k, reverse, six):
+    h = np.array([j.axis / np.linalg.norm(j.axis) for j in chain])
+    points = np.array([j.point for j in chain])
+    centre = common_point(six[3:])[0] if method != "three_parallel" else np.zeros(3)
+    meet = common_point(six[:2])[0] if method == "spherical_wrist_meet" else np.zeros(3)
+    names = tuple(j.name for j in chain)
+    # the joints the points rest on, by their positions in chain
+    position = {j.name: i for i, j in enumerate(chain)}
+    limits = robot.actuated_limits
+    return Geometry(
+        method=method, family=family.name if family.closed_form else
+        f"{_method_family(method, reverse)} with {chain[k].name} given",
+        names=names, h=h, p01=points[0].copy(), p=np.diff(points, axis=0),
+        p6t=pose[:3, 3] - points[-1], tool_rotation=pose[:3, :3].copy(), centre=centre,
+        sign3=float(np.copysign(1.0, six[1].axis @ six[2].axis)),
+        sign4=float(np.copysign(1.0, six[1].axis @ six[3].axis)),
+        lower=np.array([limits[n][0] for n in names], float),
+        upper=np.array([limits[n][1] for n in names], float),
+        reversed=reverse, given=k, meet=meet,
+        centre_moves=k >= 0 and k < position[six[3].name],
+        meet_moves=k >= 0 and k < position[six[0].name])
+
+
+def _method_family(method, reverse):
+    if method == "three_parallel":
+        return "three parallel axes"
+    return "spherical shoulder" if reverse else "spherical wrist"
+
+
+def hold(g, theta):
+    """The 6R :class:`Geometry` of a 7R one with its given joint at ``theta``: the joints after it
+    (and the points resting on them, and the tool) turned about its axis."""
+    from .solvers.subproblems import rotation
+    k = g.given
+    turn = rotation(g.h[k], theta)
+    points = g.points
+    tool = points[-1] + g.p6t
+    moved = lambda x: points[k] + turn @ (x - points[k])   # noqa: E731
+    keep = [i for i in range(len(g.names)) if i != k]
+    new_points = np.array([points[i] if i < k else moved(points[i]) for i in keep])
+    h = np.array([g.h[i] if i < k else turn @ g.h[i] for i in keep])
+    tool_point = moved(tool)
+    return replace(
+        g, names=tuple(g.names[i] for i in keep), h=h, p01=new_points[0].copy(),
+        p=np.diff(new_points, axis=0), p6t=tool_point - new_points[-1],
+        tool_rotation=turn @ g.tool_rotation,
+        centre=moved(g.centre) if g.centre_moves else g.centre,
+        meet=moved(g.meet) if g.meet_moves else g.meet,
+        lower=g.lower[keep], upper=g.upper[keep], given=-1,
+        centre_moves=False, meet_moves=False)

@@ -520,6 +520,60 @@ int excavator_rt_ik_step(const excavator_rt_chain_t *c, const excavator_rt_ik_ke
     return EXCAVATOR_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void excavator_rt_pose_residuals(const excavator_rt_real_t pose[16], const excavator_rt_real_t target[16],
+                                const excavator_rt_real_t w[6], excavator_rt_real_t res[3])
+{
+    excavator_rt_real_t err[6];
+    excavator_rt_pose_error(pose, target, err);
+    excavator_rt_residuals(err, w, res);
+}
+
+bool excavator_rt_polish(const excavator_rt_chain_t *c, const excavator_rt_ik_kernels_t *kernels, excavator_rt_eval_t fk,
+                 const excavator_rt_real_t target[16], const excavator_rt_ik_settings_t *settings, int max_steps,
+                 int held, excavator_rt_real_t *q, excavator_rt_real_t residuals[2])
+{
+    excavator_rt_real_t local[EXCAVATOR_RT_N], next[EXCAVATOR_RT_N], lower[EXCAVATOR_RT_N], upper[EXCAVATOR_RT_N], vc[EXCAVATOR_RT_VC];
+    excavator_rt_real_t err[6], jac[6 * EXCAVATOR_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    excavator_rt_gather(c, q, local);
+    vc[0] = EXCAVATOR_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    excavator_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    excavator_rt_apply_tool(c, pose, NULL);
+    excavator_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = excavator_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    excavator_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        excavator_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = EXCAVATOR_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        excavator_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        excavator_rt_project(c, kernels, next);
+        excavator_rt_copy(next, local, c->n);
+        excavator_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        excavator_rt_apply_tool(c, pose, NULL);
+        excavator_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = excavator_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void excavator_rt_report_error(excavator_rt_ik_report_t *report, int status)

@@ -520,6 +520,60 @@ int panda_rt_ik_step(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *ker
     return PANDA_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void panda_rt_pose_residuals(const panda_rt_real_t pose[16], const panda_rt_real_t target[16],
+                                const panda_rt_real_t w[6], panda_rt_real_t res[3])
+{
+    panda_rt_real_t err[6];
+    panda_rt_pose_error(pose, target, err);
+    panda_rt_residuals(err, w, res);
+}
+
+bool panda_rt_polish(const panda_rt_chain_t *c, const panda_rt_ik_kernels_t *kernels, panda_rt_eval_t fk,
+                 const panda_rt_real_t target[16], const panda_rt_ik_settings_t *settings, int max_steps,
+                 int held, panda_rt_real_t *q, panda_rt_real_t residuals[2])
+{
+    panda_rt_real_t local[PANDA_RT_N], next[PANDA_RT_N], lower[PANDA_RT_N], upper[PANDA_RT_N], vc[PANDA_RT_VC];
+    panda_rt_real_t err[6], jac[6 * PANDA_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    panda_rt_gather(c, q, local);
+    vc[0] = PANDA_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    panda_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    panda_rt_apply_tool(c, pose, NULL);
+    panda_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = panda_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    panda_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        panda_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = PANDA_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        panda_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        panda_rt_project(c, kernels, next);
+        panda_rt_copy(next, local, c->n);
+        panda_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        panda_rt_apply_tool(c, pose, NULL);
+        panda_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = panda_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void panda_rt_report_error(panda_rt_ik_report_t *report, int status)

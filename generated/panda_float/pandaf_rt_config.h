@@ -11,6 +11,8 @@
 typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_R(x) x##f
 #define PANDAF_RT_SQRT sqrtf
+#define PANDAF_RT_CEIL ceilf
+#define PANDAF_RT_FLOOR floorf
 #define PANDAF_RT_ATAN2 pandaf_rt_atan2
 #define PANDAF_RT_HUGE HUGE_VALF
 #define PANDAF_RT_FAST_TRIG 1  /* the kernels call pandaf_rt_sin and _cos (pandaf_rt_math.c) */
@@ -33,6 +35,7 @@ typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_ERR_NO_CLOSURE PANDAF_ERR_NO_CLOSURE
 #define PANDAF_RT_ERR_OPTIONS PANDAF_ERR_OPTIONS
 #define PANDAF_RT_ERR_NOT_RIGID PANDAF_ERR_NOT_RIGID
+#define PANDAF_RT_ERR_UNREACHABLE PANDAF_ERR_UNREACHABLE
 
 #define PANDAF_RT_MAX_ITERATIONS PANDAF_MAX_ITERATIONS
 #define PANDAF_RT_MAX_RESTARTS PANDAF_MAX_RESTARTS
@@ -40,6 +43,9 @@ typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_MAX_WEIGHT PANDAF_MAX_WEIGHT
 #define PANDAF_RT_LIMIT_SLACK 1e-05f
 #define PANDAF_RT_SAMPLING_BOUND 1000.0f
+#define PANDAF_RT_CLOSED_EXACT 0.0001f
+#define PANDAF_RT_CLOSED_POLISH 2
+#define PANDAF_RT_CLOSED_MAX PANDAF_IK_ALL_MAX
 #define PANDAF_RT_CLOSURE_DAMPING_START 1e-09f
 #define PANDAF_RT_CLOSURE_DAMPING_DOWN 0.1f
 #define PANDAF_RT_CLOSURE_DAMPING_MIN 1e-12f

@@ -520,6 +520,60 @@ int pandaf_rt_ik_step(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *
     return PANDAF_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void pandaf_rt_pose_residuals(const pandaf_rt_real_t pose[16], const pandaf_rt_real_t target[16],
+                                const pandaf_rt_real_t w[6], pandaf_rt_real_t res[3])
+{
+    pandaf_rt_real_t err[6];
+    pandaf_rt_pose_error(pose, target, err);
+    pandaf_rt_residuals(err, w, res);
+}
+
+bool pandaf_rt_polish(const pandaf_rt_chain_t *c, const pandaf_rt_ik_kernels_t *kernels, pandaf_rt_eval_t fk,
+                 const pandaf_rt_real_t target[16], const pandaf_rt_ik_settings_t *settings, int max_steps,
+                 int held, pandaf_rt_real_t *q, pandaf_rt_real_t residuals[2])
+{
+    pandaf_rt_real_t local[PANDAF_RT_N], next[PANDAF_RT_N], lower[PANDAF_RT_N], upper[PANDAF_RT_N], vc[PANDAF_RT_VC];
+    pandaf_rt_real_t err[6], jac[6 * PANDAF_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    pandaf_rt_gather(c, q, local);
+    vc[0] = PANDAF_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    pandaf_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    pandaf_rt_apply_tool(c, pose, NULL);
+    pandaf_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = pandaf_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    pandaf_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        pandaf_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = PANDAF_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        pandaf_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        pandaf_rt_project(c, kernels, next);
+        pandaf_rt_copy(next, local, c->n);
+        pandaf_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        pandaf_rt_apply_tool(c, pose, NULL);
+        pandaf_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = pandaf_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void pandaf_rt_report_error(pandaf_rt_ik_report_t *report, int status)

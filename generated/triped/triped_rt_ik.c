@@ -520,6 +520,60 @@ int triped_rt_ik_step(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *
     return TRIPED_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void triped_rt_pose_residuals(const triped_rt_real_t pose[16], const triped_rt_real_t target[16],
+                                const triped_rt_real_t w[6], triped_rt_real_t res[3])
+{
+    triped_rt_real_t err[6];
+    triped_rt_pose_error(pose, target, err);
+    triped_rt_residuals(err, w, res);
+}
+
+bool triped_rt_polish(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *kernels, triped_rt_eval_t fk,
+                 const triped_rt_real_t target[16], const triped_rt_ik_settings_t *settings, int max_steps,
+                 int held, triped_rt_real_t *q, triped_rt_real_t residuals[2])
+{
+    triped_rt_real_t local[TRIPED_RT_N], next[TRIPED_RT_N], lower[TRIPED_RT_N], upper[TRIPED_RT_N], vc[TRIPED_RT_VC];
+    triped_rt_real_t err[6], jac[6 * TRIPED_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    triped_rt_gather(c, q, local);
+    vc[0] = TRIPED_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    triped_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    triped_rt_apply_tool(c, pose, NULL);
+    triped_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = triped_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    triped_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        triped_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = TRIPED_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        triped_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        triped_rt_project(c, kernels, next);
+        triped_rt_copy(next, local, c->n);
+        triped_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        triped_rt_apply_tool(c, pose, NULL);
+        triped_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = triped_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void triped_rt_report_error(triped_rt_ik_report_t *report, int status)

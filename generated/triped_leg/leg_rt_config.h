@@ -11,6 +11,8 @@
 typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_R(x) x
 #define LEG_RT_SQRT sqrt
+#define LEG_RT_CEIL ceil
+#define LEG_RT_FLOOR floor
 #define LEG_RT_ATAN2 atan2
 #define LEG_RT_HUGE HUGE_VAL
 #define LEG_RT_FAST_TRIG 0
@@ -33,6 +35,7 @@ typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_ERR_NO_CLOSURE LEG_ERR_NO_CLOSURE
 #define LEG_RT_ERR_OPTIONS LEG_ERR_OPTIONS
 #define LEG_RT_ERR_NOT_RIGID LEG_ERR_NOT_RIGID
+#define LEG_RT_ERR_UNREACHABLE LEG_ERR_UNREACHABLE
 
 #define LEG_RT_MAX_ITERATIONS LEG_MAX_ITERATIONS
 #define LEG_RT_MAX_RESTARTS LEG_MAX_RESTARTS
@@ -40,6 +43,9 @@ typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_MAX_WEIGHT LEG_MAX_WEIGHT
 #define LEG_RT_LIMIT_SLACK 1e-09
 #define LEG_RT_SAMPLING_BOUND 1000.0
+#define LEG_RT_CLOSED_EXACT 1e-09
+#define LEG_RT_CLOSED_POLISH 2
+#define LEG_RT_CLOSED_MAX LEG_IK_ALL_MAX
 #define LEG_RT_CLOSURE_DAMPING_START 1e-09
 #define LEG_RT_CLOSURE_DAMPING_DOWN 0.1
 #define LEG_RT_CLOSURE_DAMPING_MIN 1e-12

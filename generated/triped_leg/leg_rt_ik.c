@@ -520,6 +520,60 @@ int leg_rt_ik_step(const leg_rt_chain_t *c, const leg_rt_ik_kernels_t *kernels, 
     return LEG_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void leg_rt_pose_residuals(const leg_rt_real_t pose[16], const leg_rt_real_t target[16],
+                                const leg_rt_real_t w[6], leg_rt_real_t res[3])
+{
+    leg_rt_real_t err[6];
+    leg_rt_pose_error(pose, target, err);
+    leg_rt_residuals(err, w, res);
+}
+
+bool leg_rt_polish(const leg_rt_chain_t *c, const leg_rt_ik_kernels_t *kernels, leg_rt_eval_t fk,
+                 const leg_rt_real_t target[16], const leg_rt_ik_settings_t *settings, int max_steps,
+                 int held, leg_rt_real_t *q, leg_rt_real_t residuals[2])
+{
+    leg_rt_real_t local[LEG_RT_N], next[LEG_RT_N], lower[LEG_RT_N], upper[LEG_RT_N], vc[LEG_RT_VC];
+    leg_rt_real_t err[6], jac[6 * LEG_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    leg_rt_gather(c, q, local);
+    vc[0] = LEG_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    leg_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    leg_rt_apply_tool(c, pose, NULL);
+    leg_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = leg_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    leg_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        leg_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = LEG_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        leg_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        leg_rt_project(c, kernels, next);
+        leg_rt_copy(next, local, c->n);
+        leg_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        leg_rt_apply_tool(c, pose, NULL);
+        leg_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = leg_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void leg_rt_report_error(leg_rt_ik_report_t *report, int status)

@@ -11,6 +11,8 @@
 typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_R(x) x##f
 #define LEGF_RT_SQRT sqrtf
+#define LEGF_RT_CEIL ceilf
+#define LEGF_RT_FLOOR floorf
 #define LEGF_RT_ATAN2 legf_rt_atan2
 #define LEGF_RT_HUGE HUGE_VALF
 #define LEGF_RT_FAST_TRIG 1  /* the kernels call legf_rt_sin and _cos (legf_rt_math.c) */
@@ -33,6 +35,7 @@ typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_ERR_NO_CLOSURE LEGF_ERR_NO_CLOSURE
 #define LEGF_RT_ERR_OPTIONS LEGF_ERR_OPTIONS
 #define LEGF_RT_ERR_NOT_RIGID LEGF_ERR_NOT_RIGID
+#define LEGF_RT_ERR_UNREACHABLE LEGF_ERR_UNREACHABLE
 
 #define LEGF_RT_MAX_ITERATIONS LEGF_MAX_ITERATIONS
 #define LEGF_RT_MAX_RESTARTS LEGF_MAX_RESTARTS
@@ -40,6 +43,9 @@ typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_MAX_WEIGHT LEGF_MAX_WEIGHT
 #define LEGF_RT_LIMIT_SLACK 1e-05f
 #define LEGF_RT_SAMPLING_BOUND 1000.0f
+#define LEGF_RT_CLOSED_EXACT 0.0001f
+#define LEGF_RT_CLOSED_POLISH 2
+#define LEGF_RT_CLOSED_MAX LEGF_IK_ALL_MAX
 #define LEGF_RT_CLOSURE_DAMPING_START 1e-09f
 #define LEGF_RT_CLOSURE_DAMPING_DOWN 0.1f
 #define LEGF_RT_CLOSURE_DAMPING_MIN 1e-12f

@@ -520,6 +520,60 @@ int legf_rt_ik_step(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernel
     return LEGF_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void legf_rt_pose_residuals(const legf_rt_real_t pose[16], const legf_rt_real_t target[16],
+                                const legf_rt_real_t w[6], legf_rt_real_t res[3])
+{
+    legf_rt_real_t err[6];
+    legf_rt_pose_error(pose, target, err);
+    legf_rt_residuals(err, w, res);
+}
+
+bool legf_rt_polish(const legf_rt_chain_t *c, const legf_rt_ik_kernels_t *kernels, legf_rt_eval_t fk,
+                 const legf_rt_real_t target[16], const legf_rt_ik_settings_t *settings, int max_steps,
+                 int held, legf_rt_real_t *q, legf_rt_real_t residuals[2])
+{
+    legf_rt_real_t local[LEGF_RT_N], next[LEGF_RT_N], lower[LEGF_RT_N], upper[LEGF_RT_N], vc[LEGF_RT_VC];
+    legf_rt_real_t err[6], jac[6 * LEGF_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    legf_rt_gather(c, q, local);
+    vc[0] = LEGF_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    legf_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    legf_rt_apply_tool(c, pose, NULL);
+    legf_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = legf_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    legf_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        legf_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = LEGF_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        legf_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        legf_rt_project(c, kernels, next);
+        legf_rt_copy(next, local, c->n);
+        legf_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        legf_rt_apply_tool(c, pose, NULL);
+        legf_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = legf_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void legf_rt_report_error(legf_rt_ik_report_t *report, int status)

@@ -520,6 +520,60 @@ int ur5_rt_ik_step(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, 
     return UR5_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void ur5_rt_pose_residuals(const ur5_rt_real_t pose[16], const ur5_rt_real_t target[16],
+                                const ur5_rt_real_t w[6], ur5_rt_real_t res[3])
+{
+    ur5_rt_real_t err[6];
+    ur5_rt_pose_error(pose, target, err);
+    ur5_rt_residuals(err, w, res);
+}
+
+bool ur5_rt_polish(const ur5_rt_chain_t *c, const ur5_rt_ik_kernels_t *kernels, ur5_rt_eval_t fk,
+                 const ur5_rt_real_t target[16], const ur5_rt_ik_settings_t *settings, int max_steps,
+                 int held, ur5_rt_real_t *q, ur5_rt_real_t residuals[2])
+{
+    ur5_rt_real_t local[UR5_RT_N], next[UR5_RT_N], lower[UR5_RT_N], upper[UR5_RT_N], vc[UR5_RT_VC];
+    ur5_rt_real_t err[6], jac[6 * UR5_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    ur5_rt_gather(c, q, local);
+    vc[0] = UR5_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    ur5_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    ur5_rt_apply_tool(c, pose, NULL);
+    ur5_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = ur5_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    ur5_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        ur5_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = UR5_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        ur5_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        ur5_rt_project(c, kernels, next);
+        ur5_rt_copy(next, local, c->n);
+        ur5_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        ur5_rt_apply_tool(c, pose, NULL);
+        ur5_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = ur5_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void ur5_rt_report_error(ur5_rt_ik_report_t *report, int status)

@@ -207,6 +207,50 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels
             const ur5f_rt_ik_settings_t *settings, ur5f_rt_track_t *track, ur5f_rt_real_t *q_out,
             ur5f_rt_ik_report_t *report);
 
+/* Newton steps (at most max_steps, from the robot's q, overwritten) until q reaches target within
+ * the settings' tolerances, checked by the FK kernel fk: true if it does; residuals (position,
+ * orientation) at the final q. q[held] (held >= 0, a position in the robot's q) stays. Open
+ * chains (no closures). */
+bool ur5f_rt_polish(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels, ur5f_rt_eval_t fk,
+                 const ur5f_rt_real_t target[16], const ur5f_rt_ik_settings_t *settings, int max_steps,
+                 int held, ur5f_rt_real_t *q, ur5f_rt_real_t residuals[2]);
+
+/* The closed-form families of ur5f_rt_closed.c (UR5F_RT_CLOSED_MAX: most branch solutions, 8) */
+#define UR5F_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
+#define UR5F_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
+#define UR5F_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */
+
+/* A 6R arm's geometry at the zero state (base frame): unit joint axes, the offsets between the
+ * joints' points, the tool's rotation and the points the method rests on. reversed: the arm seen
+ * from its tool (joints tip to base, axes negated: the target's inverse is solved). A 7R arm
+ * (given >= 0) holds its joint[given] at the caller's angle: the joints after it turn with it. */
+typedef struct {
+    int method;                      /* UR5F_RT_CLOSED_* */
+    bool reversed;
+    int given;                       /* -1, or 7R: the position in joint[] of the given joint */
+    int joint[7];                    /* the joints' positions in the robot's q, in order */
+    ur5f_rt_real_t h[7][3];             /* axes */
+    ur5f_rt_real_t p01[3];              /* base origin to joint 1's point */
+    ur5f_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
+    ur5f_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
+    ur5f_rt_real_t tool_rotation[9];    /* the tool's rotation at the zero state, row-major */
+    ur5f_rt_real_t centre[3];           /* spherical wrist: the point axes 4, 5, 6 meet in */
+    ur5f_rt_real_t meet[3];             /* _SPHERICAL_WRIST_MEET: the point axes 1 and 2 meet in */
+    bool centre_moves, meet_moves;   /* 7R: the given joint comes before those points' joints */
+    ur5f_rt_real_t sign3, sign4;        /* three parallel axes: sign of h3.h2 and of h4.h2 */
+} ur5f_rt_closed_form_t;
+
+/* Every solution of a 6R arm's IK within the limits (ur5f_rt_closed.c): at most max_solutions
+ * robot q (row after row in solutions), the others of each from q_rest (NULL: zero clamped into
+ * the limits; a 7R arm's given joint: q_rest's, required within its limits, else
+ * UR5F_RT_ERR_NULL or UR5F_RT_ERR_LIMITS); with q_near (not NULL) only the one nearest to it. UR5F_RT_OK with *count written;
+ * UR5F_RT_ERR_UNREACHABLE with *count 0 and, where a branch gives one, the least-squares closest
+ * pose in solutions[0]. */
+int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels, ur5f_rt_eval_t fk,
+                const ur5f_rt_closed_form_t *geometry, const ur5f_rt_ik_settings_t *settings,
+                const ur5f_rt_real_t target[16], const ur5f_rt_real_t *q_rest,
+                const ur5f_rt_real_t *q_near, ur5f_rt_real_t *solutions, int max_solutions, int *count);
+
 /* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
  * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
  * where that has it, and from the generation state where neither is given. */

@@ -11,6 +11,8 @@
 typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_R(x) x##f
 #define UR5F_RT_SQRT sqrtf
+#define UR5F_RT_CEIL ceilf
+#define UR5F_RT_FLOOR floorf
 #define UR5F_RT_ATAN2 ur5f_rt_atan2
 #define UR5F_RT_HUGE HUGE_VALF
 #define UR5F_RT_FAST_TRIG 1  /* the kernels call ur5f_rt_sin and _cos (ur5f_rt_math.c) */
@@ -33,6 +35,7 @@ typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_ERR_NO_CLOSURE UR5F_ERR_NO_CLOSURE
 #define UR5F_RT_ERR_OPTIONS UR5F_ERR_OPTIONS
 #define UR5F_RT_ERR_NOT_RIGID UR5F_ERR_NOT_RIGID
+#define UR5F_RT_ERR_UNREACHABLE UR5F_ERR_UNREACHABLE
 
 #define UR5F_RT_MAX_ITERATIONS UR5F_MAX_ITERATIONS
 #define UR5F_RT_MAX_RESTARTS UR5F_MAX_RESTARTS
@@ -40,6 +43,9 @@ typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_MAX_WEIGHT UR5F_MAX_WEIGHT
 #define UR5F_RT_LIMIT_SLACK 1e-05f
 #define UR5F_RT_SAMPLING_BOUND 1000.0f
+#define UR5F_RT_CLOSED_EXACT 0.0001f
+#define UR5F_RT_CLOSED_POLISH 2
+#define UR5F_RT_CLOSED_MAX UR5F_IK_ALL_MAX
 #define UR5F_RT_CLOSURE_DAMPING_START 1e-09f
 #define UR5F_RT_CLOSURE_DAMPING_DOWN 0.1f
 #define UR5F_RT_CLOSURE_DAMPING_MIN 1e-12f

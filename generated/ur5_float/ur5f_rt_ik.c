@@ -520,6 +520,60 @@ int ur5f_rt_ik_step(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernel
     return UR5F_RT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void ur5f_rt_pose_residuals(const ur5f_rt_real_t pose[16], const ur5f_rt_real_t target[16],
+                                const ur5f_rt_real_t w[6], ur5f_rt_real_t res[3])
+{
+    ur5f_rt_real_t err[6];
+    ur5f_rt_pose_error(pose, target, err);
+    ur5f_rt_residuals(err, w, res);
+}
+
+bool ur5f_rt_polish(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, ur5f_rt_eval_t fk,
+                 const ur5f_rt_real_t target[16], const ur5f_rt_ik_settings_t *settings, int max_steps,
+                 int held, ur5f_rt_real_t *q, ur5f_rt_real_t residuals[2])
+{
+    ur5f_rt_real_t local[UR5F_RT_N], next[UR5F_RT_N], lower[UR5F_RT_N], upper[UR5F_RT_N], vc[UR5F_RT_VC];
+    ur5f_rt_real_t err[6], jac[6 * UR5F_RT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    ur5f_rt_gather(c, q, local);
+    vc[0] = UR5F_RT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    ur5f_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    ur5f_rt_apply_tool(c, pose, NULL);
+    ur5f_rt_pose_residuals(pose, target, settings->weights, res);
+    reached = ur5f_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    ur5f_rt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        ur5f_rt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = UR5F_RT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        ur5f_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        ur5f_rt_project(c, kernels, next);
+        ur5f_rt_copy(next, local, c->n);
+        ur5f_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        ur5f_rt_apply_tool(c, pose, NULL);
+        ur5f_rt_pose_residuals(pose, target, settings->weights, res);
+        reached = ur5f_rt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void ur5f_rt_report_error(ur5f_rt_ik_report_t *report, int status)

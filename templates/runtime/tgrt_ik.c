@@ -519,6 +519,60 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const 
     return TGRT_OK;
 }
 
+/* (position error, orientation error) of pose from target over the axes of weight */
+static void tgrt_pose_residuals(const tgrt_real_t pose[16], const tgrt_real_t target[16],
+                                const tgrt_real_t w[6], tgrt_real_t res[3])
+{
+    tgrt_real_t err[6];
+    tgrt_pose_error(pose, target, err);
+    tgrt_residuals(err, w, res);
+}
+
+bool tgrt_polish(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, tgrt_eval_t fk,
+                 const tgrt_real_t target[16], const tgrt_ik_settings_t *settings, int max_steps,
+                 int held, tgrt_real_t *q, tgrt_real_t residuals[2])
+{
+    tgrt_real_t local[TGRT_N], next[TGRT_N], lower[TGRT_N], upper[TGRT_N], vc[TGRT_VC];
+    tgrt_real_t err[6], jac[6 * TGRT_N], res[3], pose[16];
+    int i, step;
+    bool reached;
+    tgrt_gather(c, q, local);
+    vc[0] = TGRT_R(0.0);
+    /* first the check alone (the FK kernel): a closed-form solution mostly needs no step */
+    tgrt_kernel(fk, c, local, vc, NULL, pose, NULL);
+    tgrt_apply_tool(c, pose, NULL);
+    tgrt_pose_residuals(pose, target, settings->weights, res);
+    reached = tgrt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+              (res[1] <= settings->tolerance_orientation);
+    tgrt_limits(c, lower, upper);
+    for (step = 0; !reached && (step < max_steps); ++step) {
+        tgrt_terms(c, kernels, local, vc, target, settings->weights, err, jac, res);
+        for (i = 0; i < c->n; ++i) {
+            if (c->index[i] == held) {
+                int r;
+                for (r = 0; r < 6; ++r) {
+                    jac[(6 * i) + r] = TGRT_R(0.0);   /* its column: it takes no step */
+                }
+            }
+        }
+        tgrt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
+                      next);
+        tgrt_project(c, kernels, next);
+        tgrt_copy(next, local, c->n);
+        tgrt_kernel(fk, c, local, vc, NULL, pose, NULL);
+        tgrt_apply_tool(c, pose, NULL);
+        tgrt_pose_residuals(pose, target, settings->weights, res);
+        reached = tgrt_all_finite(res, 2) && (res[0] <= settings->tolerance_position) &&
+                  (res[1] <= settings->tolerance_orientation);
+    }
+    for (i = 0; i < c->n; ++i) {
+        q[c->index[i]] = local[i];
+    }
+    residuals[0] = res[0];
+    residuals[1] = res[1];
+    return reached;
+}
+
 /* ---- the IK loop ----------------------------------------------------------------------------- */
 
 static void tgrt_report_error(tgrt_ik_report_t *report, int status)

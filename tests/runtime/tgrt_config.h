@@ -8,6 +8,8 @@
 typedef double tgrt_real_t;
 #define TGRT_R(x) x
 #define TGRT_SQRT sqrt
+#define TGRT_CEIL ceil
+#define TGRT_FLOOR floor
 #define TGRT_ATAN2 atan2
 #define TGRT_HUGE HUGE_VAL
 #define TGRT_FAST_TRIG 0
@@ -30,6 +32,7 @@ typedef double tgrt_real_t;
 #define TGRT_ERR_NO_CLOSURE 5
 #define TGRT_ERR_OPTIONS 6
 #define TGRT_ERR_NOT_RIGID 7
+#define TGRT_ERR_UNREACHABLE 8
 
 #define TGRT_MAX_ITERATIONS 1000
 #define TGRT_MAX_RESTARTS 32
@@ -37,6 +40,9 @@ typedef double tgrt_real_t;
 #define TGRT_MAX_WEIGHT 1000000.0
 #define TGRT_LIMIT_SLACK 1e-09
 #define TGRT_SAMPLING_BOUND 1000.0
+#define TGRT_CLOSED_EXACT 1e-09
+#define TGRT_CLOSED_POLISH 2
+#define TGRT_CLOSED_MAX 8
 #define TGRT_CLOSURE_DAMPING_START 1e-09
 #define TGRT_CLOSURE_DAMPING_DOWN 0.1
 #define TGRT_CLOSURE_DAMPING_MIN 1e-12

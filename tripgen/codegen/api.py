@@ -7,10 +7,10 @@ from dataclasses import replace
 
 import casadi
 
-from .. import __version__
-from ..constants import (CLOSURE_SOLVE, FULL_POSE_COORDINATES, IK_DEFAULTS, LIMIT_SLACK,
-                         MAX_WEIGHT, MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, SAMPLING_BOUND,
-                         STATUS_MEANINGS, Status)
+from .. import __version__, families
+from ..constants import (CLOSED_FORM, CLOSURE_SOLVE, FULL_POSE_COORDINATES, IK_DEFAULTS,
+                         LIMIT_SLACK, MAX_WEIGHT, MODEL_FILE_SUFFIXES, RIGID_TOLERANCE,
+                         SAMPLING_BOUND, STATUS_MEANINGS, Status)
 from ..errors import ModelError
 from ..frames import rigid_inverse
 from ..progress import silent
@@ -153,7 +153,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
             mapped=problem.mapped,
             contiguous=list(kernels.indices(ee)) == list(range(len(kernels.names))),
             explicit_mappings=problem.explicit_mappings,
-            check_all=problem.explicit_mappings or bool(problem.quaternions)))
+            check_all=problem.explicit_mappings or bool(problem.quaternions),
+            **_closed_form(robot, ee, kernels.names, problem)))
         progress.step(f"end effector {ee}")
     robot_kernels = _kernel_specs(kernels.robot_functions(names.robot_kernel), functions)
     progress.step("mappings")
@@ -173,6 +174,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
         limit_slack=LIMIT_SLACK[real], sampling_bound=SAMPLING_BOUND,
+        closed_exact=CLOSED_FORM["exact"][real], closed_polish=CLOSED_FORM["polish"],
+        closed_max=CLOSED_FORM["max_solutions"],
         closure_solve=tuple(CLOSURE_SOLVE.items()),
         runtime=_runtime_bounds(ee_specs, group_specs, len(kernels.names), functions),
         runtime_files=tuple(c_sources(names.prefix)),
@@ -181,6 +184,34 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
     # the hash names what is generated, not how the model was spelled on the command line
     digest = ir.model_hash(replace(spec, model="").to_json(), [f.serialize() for f in functions])
     return replace(spec, model_hash=digest), functions
+
+
+def _closed_form(robot, endeffector, names, problem):
+    """The end effector's closed-form IK fields: its geometry (``closed_form``), or why it has
+    none (``no_closed_form``)."""
+    if problem.mapped or int(problem.vc.numel()) > 0:
+        return {"no_closed_form": "a mapping or closure on its chain (the closed forms here are "
+                                  "of serial chains)"}
+    try:
+        g = families.closed_form_geometry(robot, endeffector)
+    except families.NoClosedForm as error:
+        return {"no_closed_form": error.why}
+    rows = lambda m, n: tuple(tuple(float(x) for x in row) for row in m) + \
+        ((0.0, 0.0, 0.0),) * (n - len(m))  # noqa: E731
+    vector = lambda v: tuple(float(x) for x in v)  # noqa: E731
+    joint = tuple(names.index(n) for n in g.names)
+    six = [n for i, n in enumerate(g.names) if i != g.given]
+    order = {"three_parallel": (0, 4, 2), "spherical_wrist": (0, 2, 4),
+             "spherical_wrist_meet": (2, 1, 4)}[g.method]
+    return {"closed_form": ir.ClosedFormSpec(
+        method=g.method, family=g.family, reversed=g.reversed, given=g.given,
+        joint=joint + (-1,) * (7 - len(joint)), h=rows(g.h, 7), p01=vector(g.p01),
+        p=rows(g.p, 6), p6t=vector(g.p6t),
+        tool_rotation=vector(g.tool_rotation.reshape(-1)), centre=vector(g.centre),
+        meet=vector(g.meet), centre_moves=g.centre_moves, meet_moves=g.meet_moves,
+        sign3=g.sign3, sign4=g.sign4, order=tuple(six[i] for i in order),
+        given_name=g.names[g.given] if g.given >= 0 else "",
+        given_index=joint[g.given] if g.given >= 0 else -1)}
 
 
 def _runtime_bounds(ee_specs, group_specs, nq, functions):

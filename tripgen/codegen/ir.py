@@ -70,6 +70,31 @@ class GroupSpec:
 
 
 @dataclass(frozen=True)
+class ClosedFormSpec:
+    """An arm's geometry for the closed-form IK (tgrt_closed_form_t), at the zero state; 6R
+    arms' rows padded with zeros to the 7 of a 7R arm."""
+    method: str                    # "three_parallel", "spherical_wrist", "spherical_wrist_meet"
+    family: str                    # tripgen.families' name, for the header's comment
+    reversed: bool                 # the arm seen from its tool (joints tip to base)
+    given: int                     # 7R: the given joint's position in joint; else -1
+    joint: Tuple[int, ...]         # 7: the joints' positions in q, in the descriptor's order
+    h: Tuple[Tuple[float, ...], ...]      # 7 unit axes
+    p01: Tuple[float, ...]
+    p: Tuple[Tuple[float, ...], ...]      # 6 offsets between the joints' points
+    p6t: Tuple[float, ...]
+    tool_rotation: Tuple[float, ...]      # 9, row-major
+    centre: Tuple[float, ...]
+    meet: Tuple[float, ...]
+    centre_moves: bool
+    meet_moves: bool
+    sign3: float
+    sign4: float
+    order: Tuple[str, ...]         # the joints whose branches order the solutions, outer first
+    given_name: str = ""           # 7R: the given joint's name
+    given_index: int = -1          # 7R: its position in q
+
+
+@dataclass(frozen=True)
 class EndEffectorSpec:
     name: str                      # model name
     ident: str                     # C identifier
@@ -93,6 +118,9 @@ class EndEffectorSpec:
     # pose in that one's frame (4x4 column-major)
     shares: str = ""
     tool: Tuple[float, ...] = ()
+    closed_form: Optional[ClosedFormSpec] = None   # a 6R family with every solution in closed form
+    # why it has no closed-form IK (tripgen.families' words), for the header
+    no_closed_form: str = ""
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -125,6 +153,9 @@ class GenSpec:
     max_weight: float = 0.0
     limit_slack: float = 0.0
     sampling_bound: float = 0.0
+    closed_exact: float = 0.0      # closed-form IK: a subproblem's exactness threshold
+    closed_polish: int = 0         # ... and its Newton steps per solution
+    closed_max: int = 0            # ... and its most solutions
     closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve
     runtime: Tuple[Tuple[str, int], ...] = ()   # the runtime's array bounds (MAX_N, MAX_W, ...)
     runtime_files: Tuple[str, ...] = ()          # the runtime's files in the folder

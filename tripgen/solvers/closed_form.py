@@ -1,155 +1,202 @@
-"""Every inverse-kinematics solution of a 6R arm, in closed form, from the geometric subproblems
-(``tripgen.solvers.subproblems``): the Python reference of the closed-form family of
-``tripgen.families``, for the two decoupled cases most arms have.
+"""Every inverse-kinematics solution of a 6R arm (or a 7R arm with one joint given), in closed
+form, from the geometric subproblems (``tripgen.solvers.subproblems``): the Python reference of
+tgrt_closed.c, for the decoupled cases most arms have.
 
 * three parallel axes 2, 3, 4 with the offset from joint 5 to joint 6 along axis 5 (UR-type):
   θ1 and θ5 by subproblem 4 (the components along the parallel axes), θ6 by 1, the planar
   θ2, θ3, θ4 by 3 and 1 -- up to 8 solutions;
 * a spherical wrist (axes 4, 5, 6 meet in one point) after parallel axes 2 and 3: the wrist
   centre's position gives θ1 (subproblem 4), θ3 (3), θ2 (1); its orientation θ5 (4), θ4 and θ6
-  (1) -- up to 8.
+  (1) -- up to 8;
+* a spherical wrist after axes 1 and 2 that meet: θ3 (3), then θ2 and θ1 (2, as 4 and 1), then
+  the orientation -- up to 8.
 
-Joint axes and offsets are the model's at the zero state (product of exponentials: the pose at q
-is R(h1, q1)...R(h6, q6) applied to the zero-state chain). Each solution is wrapped into the joint
-limits (by whole turns) or dropped where no turn fits; the order is fixed (the branches' signs,
-nested). Other geometries (no family, or a family whose subproblems couple, which needs the
-quartic subproblems 5 and 6) raise a ModelError saying which.
+Each case also from the arm's tip (a spherical shoulder is the wrist of the arm seen from its
+tool: the pose's inverse is the product of exponentials of the joints in reverse order, axes
+negated, same angles). A 7R arm's given joint turns the joints after it rigidly
+(``tripgen.families.hold``). Joint axes and offsets are the model's at the zero state. Each
+solution is wrapped into the joint limits (by whole turns) or dropped where no turn fits; the
+order is fixed (the branches' signs, nested). Other geometries raise a ModelError saying which.
 """
 import math
 
 import numpy as np
 
 from ..errors import ModelError
-from ..families import (DISTANCE_TOLERANCE, chain_joints, chain_scale, classify, common_point,
-                        parallel)
-from ..model import forward_kinematics
+from ..families import classify, closed_form_geometry, hold
+from ..frames import rigid_inverse
 from .subproblems import rotation, sp1, sp3, sp4
 
 
 class ClosedFormSolver:
     """All solutions of ``endeffector``'s IK: ``solve_all(target)`` -> list of q vectors in
-    ``names`` order (the six joints, base to tip)."""
+    ``names`` order (the chain's joints, base to tip). A 7R arm takes one joint as given
+    (``given_name``; ``solve_all(target, given=angle)``), ``given`` names it at construction."""
 
-    def __init__(self, robot, endeffector):
+    def __init__(self, robot, endeffector, given=None):
         self.robot = robot
         self.family = classify(robot, endeffector)
-        joints, why = chain_joints(robot, endeffector)
-        if not self.family.closed_form or len(joints) != 6:
-            raise ModelError(f"ClosedFormSolver({endeffector!r}): no closed form: "
-                             f"{self.family.describe()}")
-        self.names = [j.name for j in joints]
-        self.h = [j.axis / np.linalg.norm(j.axis) for j in joints]
-        points = [j.point for j in joints]
-        zero = {name: 0.0 for name in robot.actuated_names}
-        tool = forward_kinematics(robot, endeffector, zero)
-        self.tool_rotation, tool_point = tool[:3, :3], tool[:3, 3]
-        self.p01 = points[0]
-        self.p = [points[i + 1] - points[i] for i in range(5)]   # p12 ... p56
-        self.p6t = tool_point - points[5]
-        self.wrist_centre = None
-        limits = robot.actuated_limits
-        self.lower = np.array([limits[n][0] for n in self.names])
-        self.upper = np.array([limits[n][1] for n in self.names])
-        scale = chain_scale(joints)
-        if self.family.name == "three parallel axes" and \
-                self.family.joints == tuple(self.names[1:4]) and self._along(4, 4, scale):
-            self.method = self._three_parallel
-        elif self.family.name == "spherical wrist" and parallel(joints[1], joints[2]):
-            self.method = self._spherical_wrist
-            self.wrist_centre = common_point(joints[3:])[0]
-        else:
-            raise ModelError(f"ClosedFormSolver({endeffector!r}): {self.family.describe()}, but "
-                             f"its subproblems couple (this solver decouples three parallel "
-                             f"axes 2-4 with joint 6 on axis 5, and a spherical wrist after "
-                             f"parallel axes 2 and 3)")
+        try:
+            g = closed_form_geometry(robot, endeffector, given)
+        except ModelError as error:
+            raise ModelError(f"ClosedFormSolver: {error}") from None
+        self.geometry = g
+        self.names = list(reversed(g.names)) if g.reversed else list(g.names)
+        self.given_name = g.names[g.given] if g.given >= 0 else None
 
-    def _along(self, i, offset, scale):
-        """Whether the offset p[offset] (p[4]: joint 5 to joint 6) lies along axis i."""
-        v = self.p[offset]
-        return np.linalg.norm(v - np.dot(v, self.h[i]) * self.h[i]) <= DISTANCE_TOLERANCE * scale
-
-    def solve_all(self, target):
+    def solve_all(self, target, given=None):
         """Every solution for the 4x4 ``target`` within the limits (q vectors, ``names``
-        order); [] where the target is out of reach."""
-        target = np.asarray(target, dtype=float)
-        r06 = target[:3, :3] @ self.tool_rotation.T    # R(h1, q1) ... R(h6, q6)
+        order); [] where the target is out of reach. ``given``: the given joint's angle (7R)."""
+        six, r06, position = self._problem(target, given)
         solutions = []
-        for q in self.method(r06, target[:3, 3]):
-            wrapped = self._wrap(q)
-            if wrapped is not None and self._reaches(wrapped, r06, target[:3, 3]):
-                solutions.append(wrapped)
+        for q in _METHODS[six.method](six, r06, position):
+            wrapped = _wrap(six, q)
+            if wrapped is not None and _reaches(six, wrapped, r06, position):
+                solutions.append(self._in_names_order(six, wrapped, given))
         return solutions
 
-    def _reaches(self, q, r06, position):
-        """The solution's own pose check (a branch through a tangent or a rounding edge can
-        miss): the product of the joint rotations and the position it gives."""
-        rotations, point, reached = np.eye(3), self.p01.copy(), None
-        for i in range(6):
-            rotations = rotations @ rotation(self.h[i], q[i])
-            if i < 5:
-                point = point + rotations @ self.p[i]
-        reached = point + rotations @ self.p6t
-        scale = max(1.0, float(np.linalg.norm(position)))
-        return np.abs(rotations - r06).max() <= 1e-8 and \
-            np.linalg.norm(reached - position) <= 1e-8 * scale
+    def branches(self, target, given=None):
+        """Every solution the subproblems' branches give, before the limits and the check
+        (``names`` order)."""
+        six, r06, position = self._problem(target, given)
+        return [self._in_names_order(six, q, given)
+                for q in _METHODS[six.method](six, r06, position)]
 
-    def _wrap(self, q):
-        """q with each angle moved by whole turns into its limits (the lowest such value), or
-        None where a joint's range holds no turn of it."""
-        out = np.array(q, dtype=float)
-        turn = 2 * math.pi
-        for i, value in enumerate(out):
-            lower, upper = self.lower[i], self.upper[i]
-            if math.isfinite(lower):
-                value += turn * math.ceil((lower - value) / turn - 1e-12)
-            elif math.isfinite(upper):
-                value -= turn * math.ceil((value - upper) / turn - 1e-12)
-            if value > upper + 1e-12 or value < lower - 1e-12:
-                return None
-            out[i] = value
-        return out
+    def _problem(self, target, given):
+        """The 6R geometry, R(h1, q1) ... R(h6, q6) and the position to solve for."""
+        g = self.geometry
+        if g.given >= 0:
+            if given is None or not math.isfinite(given):
+                raise ValueError(f"solve_all: {self.given_name!r} is given: pass its angle as "
+                                 f"given=")
+            if not g.lower[g.given] <= given <= g.upper[g.given]:
+                raise ValueError(f"solve_all: given {self.given_name!r} = {given} is outside "
+                                 f"its limits [{g.lower[g.given]}, {g.upper[g.given]}]")
+            six = hold(g, given)
+        elif given is not None:
+            raise ValueError("solve_all: this arm has no given joint")
+        else:
+            six = g
+        target = np.asarray(target, dtype=float)
+        if g.reversed:
+            target = rigid_inverse(target)
+        return six, target[:3, :3] @ six.tool_rotation.T, target[:3, 3]
 
-    # --- the two decoupled cases ------------------------------------------------------------
-    def _three_parallel(self, r06, position):
-        h, p = self.h, self.p
-        p16 = position - self.p01 - r06 @ self.p6t
-        along = float(np.dot(h[1], p[0] + p[1] + p[2] + p[3] + p[4]))
-        for minus_q1 in _exact(sp4(h[1], p16, h[0], along)):
-            q1 = -minus_q1
-            r1 = rotation(h[0], q1)
-            for q5 in _exact(sp4(h[1], h[5], h[4], float(h[1] @ r1.T @ r06 @ h[5]))):
-                r5 = rotation(h[4], q5)
-                q6 = -sp1(r5.T @ h[1], r06.T @ r1 @ h[1], h[5])[0]
-                r234 = r1.T @ r06 @ rotation(h[5], q6).T @ r5.T
-                x = _perpendicular(h[1])
-                q234 = sp1(x, r234 @ x, h[1])[0]
-                v = r1.T @ p16 - p[0] - r234 @ (p[3] + r5 @ p[4])
-                for q3 in _exact(sp3(p[2], -p[1], h[2], float(np.linalg.norm(v)))):
-                    q2 = sp1(p[1] + rotation(h[2], q3) @ p[2], v, h[1])[0]
-                    # axes 3 and 4 are parallel to axis 2, maybe opposite: R(h2, q234) =
-                    # R(h2, q2 + s3 q3 + s4 q4)
-                    s3, s4 = (math.copysign(1.0, float(np.dot(h[1], h[i]))) for i in (2, 3))
-                    yield [q1, q2, q3, _angle(s4 * (q234 - q2 - s3 * q3)), q5, q6]
+    def _in_names_order(self, six, q, given):
+        value = dict(zip(six.names, q))
+        if self.given_name is not None:
+            value[self.given_name] = given
+        return np.array([value[n] for n in self.names])
 
-    def _spherical_wrist(self, r06, position):
-        h, p = self.h, self.p
-        p3w = self.wrist_centre - (self.p01 + p[0] + p[1])     # from joint 3 to the centre
-        tool = self.p6t + (self.p01 + p[0] + p[1] + p[2] + p[3] + p[4]) - self.wrist_centre
-        w = position - self.p01 - r06 @ tool                    # the centre, at the target
-        along = float(np.dot(h[1], p[0] + p[1] + p3w))
-        for minus_q1 in _exact(sp4(h[1], w, h[0], along)):
-            q1 = -minus_q1
-            r1 = rotation(h[0], q1)
-            v = r1.T @ w - p[0]
-            for q3 in _exact(sp3(p3w, -p[1], h[2], float(np.linalg.norm(v)))):
-                r3 = rotation(h[2], q3)
-                q2 = sp1(p[1] + r3 @ p3w, v, h[1])[0]
-                r36 = (r1 @ rotation(h[1], q2) @ r3).T @ r06    # R(h4, q4) R(h5, q5) R(h6, q6)
-                for q5 in _exact(sp4(h[3], h[5], h[4], float(h[3] @ r36 @ h[5]))):
-                    r5 = rotation(h[4], q5)
-                    q4 = sp1(r5 @ h[5], r36 @ h[5], h[3])[0]
-                    q6 = -sp1(r5.T @ h[3], r36.T @ h[3], h[5])[0]
-                    yield [q1, q2, q3, q4, q5, q6]
+
+def _reaches(g, q, r06, position):
+    """The solution's own pose check (a branch through a tangent or a rounding edge can miss):
+    the product of the joint rotations and the position it gives."""
+    rotations, point = np.eye(3), g.p01.copy()
+    for i in range(6):
+        rotations = rotations @ rotation(g.h[i], q[i])
+        if i < 5:
+            point = point + rotations @ g.p[i]
+    reached = point + rotations @ g.p6t
+    scale = max(1.0, float(np.linalg.norm(position)))
+    return np.abs(rotations - r06).max() <= 1e-8 and \
+        np.linalg.norm(reached - position) <= 1e-8 * scale
+
+
+def _wrap(g, q):
+    """q with each angle in [-π, π) where that lies within its limits, else moved by whole turns
+    to the nearest value within them; None where a joint's range holds no turn of it
+    (tgrt_closed.c's rule)."""
+    out = np.array(q, dtype=float)
+    turn = 2 * math.pi
+    for i, value in enumerate(out):
+        lower, upper = g.lower[i], g.upper[i]
+        if not -math.pi <= value < math.pi:
+            value -= turn * math.floor((value + math.pi) / turn)
+        if value < lower:
+            value += turn * math.ceil((lower - value) / turn)
+        elif value > upper:
+            value -= turn * math.ceil((value - upper) / turn)
+        if value < lower or value > upper:
+            return None
+        out[i] = value
+    return out
+
+
+# --- the decoupled cases --------------------------------------------------------------------
+def _three_parallel(g, r06, position):
+    h, p = g.h, g.p
+    p16 = position - g.p01 - r06 @ g.p6t
+    along = float(np.dot(h[1], p[0] + p[1] + p[2] + p[3] + p[4]))
+    for minus_q1 in _exact(sp4(h[1], p16, h[0], along)):
+        q1 = -minus_q1
+        r1 = rotation(h[0], q1)
+        for q5 in _exact(sp4(h[1], h[5], h[4], float(h[1] @ r1.T @ r06 @ h[5]))):
+            r5 = rotation(h[4], q5)
+            q6 = -sp1(r5.T @ h[1], r06.T @ r1 @ h[1], h[5])[0]
+            r234 = r1.T @ r06 @ rotation(h[5], q6).T @ r5.T
+            x = _perpendicular(h[1])
+            q234 = sp1(x, r234 @ x, h[1])[0]
+            v = r1.T @ p16 - p[0] - r234 @ (p[3] + r5 @ p[4])
+            for q3 in _exact(sp3(p[2], -p[1], h[2], float(np.linalg.norm(v)))):
+                q2 = sp1(p[1] + rotation(h[2], q3) @ p[2], v, h[1])[0]
+                # axes 3 and 4 are parallel to axis 2, maybe opposite: R(h2, q234) =
+                # R(h2, q2 + s3 q3 + s4 q4)
+                s3, s4 = g.sign3, g.sign4
+                yield [q1, q2, q3, _angle(s4 * (q234 - q2 - s3 * q3)), q5, q6]
+
+
+def _wrist_centre(g, r06, position):
+    """The wrist centre at the target (base frame)."""
+    tool = g.p6t + g.points[-1] - g.centre
+    return position - r06 @ tool
+
+
+def _wrist_orientation(g, r13, r06):
+    """q4, q5, q6 of a spherical wrist after the first three joints' rotation r13."""
+    h = g.h
+    r36 = r13.T @ r06    # R(h4, q4) R(h5, q5) R(h6, q6)
+    for q5 in _exact(sp4(h[3], h[5], h[4], float(h[3] @ r36 @ h[5]))):
+        r5 = rotation(h[4], q5)
+        q4 = sp1(r5 @ h[5], r36 @ h[5], h[3])[0]
+        q6 = -sp1(r5.T @ h[3], r36.T @ h[3], h[5])[0]
+        yield q4, q5, q6
+
+
+def _spherical_wrist(g, r06, position):
+    h, p = g.h, g.p
+    p3w = g.centre - (g.p01 + p[0] + p[1])     # from joint 3 to the centre
+    w = _wrist_centre(g, r06, position) - g.p01
+    along = float(np.dot(h[1], p[0] + p[1] + p3w))
+    for minus_q1 in _exact(sp4(h[1], w, h[0], along)):
+        q1 = -minus_q1
+        r1 = rotation(h[0], q1)
+        v = r1.T @ w - p[0]
+        for q3 in _exact(sp3(p3w, -p[1], h[2], float(np.linalg.norm(v)))):
+            r3 = rotation(h[2], q3)
+            q2 = sp1(p[1] + r3 @ p3w, v, h[1])[0]
+            for q4, q5, q6 in _wrist_orientation(g, r1 @ rotation(h[1], q2) @ r3, r06):
+                yield [q1, q2, q3, q4, q5, q6]
+
+
+def _spherical_wrist_meet(g, r06, position):
+    """Axes 1 and 2 meet in a point o: |centre - o| gives q3 (subproblem 3), the direction to
+    the centre q2 (4) and q1 (1) -- subproblem 2 -- then the wrist's orientation."""
+    h = g.h
+    joint3 = g.points[2]
+    u = _wrist_centre(g, r06, position) - g.meet    # R1 R2 (joint3 - o + R3 (centre - joint3))
+    for q3 in _exact(sp3(g.centre - joint3, g.meet - joint3, h[2], float(np.linalg.norm(u)))):
+        r3 = rotation(h[2], q3)
+        v = joint3 - g.meet + r3 @ (g.centre - joint3)
+        for q2 in _exact(sp4(h[0], v, h[1], float(h[0] @ u))):
+            r2 = rotation(h[1], q2)
+            q1 = sp1(r2 @ v, u, h[0])[0]
+            for q4, q5, q6 in _wrist_orientation(g, rotation(h[0], q1) @ r2 @ r3, r06):
+                yield [q1, q2, q3, q4, q5, q6]
+
+
+_METHODS = {"three_parallel": _three_parallel, "spherical_wrist": _spherical_wrist,
+            "spherical_wrist_meet": _spherical_wrist_meet}
 
 
 def _exact(solution):
@@ -165,4 +212,5 @@ def _perpendicular(axis):
 
 
 def _angle(value):
-    return math.atan2(math.sin(value), math.cos(value))
+    # [-π, π) by whole turns, as tgrt_closed.c wraps it
+    return value - 2 * math.pi * math.floor((value + math.pi) / (2 * math.pi))

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..constants import FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
+from ..constants import CLOSED_FORM, FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
 from ..errors import GeneratedCError, ModelKeyError, TripgenError
 from ..solvers.result import IKResult, active_limits
 from .build import build_folder, c_names, read_manifest
@@ -386,6 +386,72 @@ class CompiledRobot:
                         orientation_error=float(result.orientation_error),
                         iterations=int(result.iterations), restarts=int(result.restarts),
                         active_limits=limits, message=message, solver=f"C {name}", vector=q)
+
+    # ---- closed-form IK ----------------------------------------------------------------------
+
+    def has_closed_form(self, endeffector):
+        """Whether ``endeffector`` has the closed-form ``<p>_ik_all_<ee>`` (a 6R family)."""
+        return hasattr(self.lib, f"{self.name}_ik_all_{self.ident(endeffector)}")
+
+    def _closed_form(self, kind, endeffector):
+        if not self.has_closed_form(endeffector):
+            raise ModelKeyError(f"{self.name}: end effector {endeffector!r} has no closed-form "
+                                f"IK (its header says why)")
+        return self._function(kind, endeffector)
+
+    def closed_form_given(self, endeffector):
+        """The position in q of the joint ``<p>_ik_all_<ee>`` takes as given (a 7R arm), or
+        None."""
+        function = self._closed_form("ik_all", endeffector)
+        if len(self.ffi.typeof(function).args) == 4:
+            return None
+        return int(getattr(self.lib, f"{self.name.upper()}_IK_ALL_GIVEN_"
+                                     f"{self.ident(endeffector).upper()}"))
+
+    def ik_all(self, endeffector, target, max_solutions=CLOSED_FORM["max_solutions"], closest=False,
+               given=None):
+        """``<p>_ik_all_<ee>``: every closed-form solution within the limits, a (count, NQ)
+        array in the C's order (count 0 where none reaches the target); ``given``: a 7R arm's
+        given joint's angle (:meth:`closed_form_given` says which). With ``closest``,
+        (solutions, closest pose's q or None): where none reaches, the least-squares closest
+        one the C gives."""
+        function = self._closed_form("ik_all", endeffector)
+        name = function.__name__
+        held = self.closed_form_given(endeffector)
+        if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
+            raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
+                               f"{max_solutions!r}")
+        if (held is None) != (given is None):
+            raise TripgenError(f"{name}: " + ("this arm has no given joint" if held is None else
+                               f"q[{held}] is given: pass its angle as given="))
+        target_c = self._target(target, name)
+        solutions = np.full((max(int(max_solutions), 1), self.nq), np.nan, dtype=self._dtype)
+        count = self.ffi.new("int *")
+        rows = self.ffi.from_buffer(f"{self._cdecl[:-2]}(*)[{self.nq}]", solutions)
+        head = (self._buffer(target_c),) if held is None else \
+            (self._buffer(target_c), float(self._vector([given], 1, "given", name)[0]))
+        status = function(*head, rows, int(max_solutions), count)
+        if status not in (Status.OK, Status.ERR_UNREACHABLE):
+            self._check(status, name)
+        found = self._out(solutions[:count[0]].copy())
+        if not closest:
+            return found
+        least = self._out(solutions[0].copy()) if status == Status.ERR_UNREACHABLE and \
+            max_solutions > 0 and np.all(np.isfinite(solutions[0])) else None
+        return found, least
+
+    def ik_nearest(self, endeffector, target, q_near):
+        """``<p>_ik_nearest_<ee>``: (q, reached): the closed-form solution nearest to
+        ``q_near``; where none reaches, (the least-squares closest pose or q_near, False)."""
+        function = self._closed_form("ik_nearest", endeffector)
+        name = function.__name__
+        target_c = self._target(target, name)
+        near = self._vector(q_near, self.nq, "q_near", name)
+        q_out = np.empty(self.nq, dtype=self._dtype)
+        status = function(self._buffer(target_c), self._buffer(near), self._buffer(q_out))
+        if status not in (Status.OK, Status.ERR_UNREACHABLE):
+            self._check(status, name)
+        return self._out(q_out), status == Status.OK
 
     def ik_step(self, endeffector, q, target, **options):
         """``<p>_ik_step_<ee>``: one damped Newton step from ``q``; returns (q_next, residuals

@@ -1,0 +1,212 @@
+"""Closed-form IK in the generated C (<p>_ik_all_<ee>) beside the numeric IK (<p>_ik_<ee>), side by
+side in one C program per arm, on the shipped UR5 and two arms shaped like published ones.
+
+Run: python benchmarks/closed_form_c.py [--n 10000] [--dense 1000] [--out benchmarks/closed_form_c.md]
+
+Per arm, N random reachable targets (FK of uniform random states within the limits, capped at
+±π; fixed seed). Checked through tripgen.load (the generated C from Python):
+- solved: at least one solution, and the state the target came from among them (up to turns);
+- every solution's FK (the generated FK) against the target: position and rotation-matrix error;
+- completeness: for the first --dense targets, a dense numeric search (the generated numeric IK
+  from 32 random seeds each, no restarts) -- every solution it converges to must be in the set.
+Timed in a C loop (CLOCK_MONOTONIC around each call, gcc -O2): every solution per call, and the
+numeric IK from the zero seed (options NULL: full pose), alternating call by call so that the
+machine's noise hits both alike; instructions per call counted by valgrind's callgrind (exact,
+repeatable) on the first 1,000 targets. Figures are printed, not asserted.
+"""
+import argparse
+import math
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+import casadi
+import tripgen
+from tripgen.codegen.api import generate
+from tripgen.codegen.naming import c_sources
+from tripgen.codegen.write import write_files
+from tripgen.robots import ur5
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ARMS_DIR = os.path.join(os.path.dirname(HERE), "tests", "data", "arms")
+ARMS = [("ur5", lambda: ur5(), "tool0"),
+        ("kr6_r900", lambda: tripgen.Robot(tripgen.from_urdf(os.path.join(ARMS_DIR, "kr6_r900.urdf"))),
+         "tool0"),
+        ("wall_cobot", lambda: tripgen.Robot(tripgen.from_urdf(os.path.join(ARMS_DIR,
+                                                                             "wall_cobot.urdf"))),
+         "tcp")]
+COUNTED = 1000   # targets under callgrind
+
+HARNESS = r"""
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+#include "arm.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* kept out of line: callgrind counts the instructions inside each */
+__attribute__((noinline)) void run_all(const double *targets, int n, double (*out)[ARM_NQ])
+{
+    int k, count;
+    for (k = 0; k < n; ++k) {
+        (void)arm_ik_all_EE(targets + 16 * k, out, ARM_IK_ALL_MAX, &count);
+    }
+}
+
+__attribute__((noinline)) void run_numeric(const double *targets, int n, double *q)
+{
+    static const double seed[ARM_NQ] = {0};
+    int k;
+    for (k = 0; k < n; ++k) {
+        (void)arm_ik_EE(targets + 16 * k, seed, NULL, q, NULL);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");
+    int n = atoi(argv[3]), counted = argc > 4, k;
+    double *targets = malloc(sizeof(double) * 16 * (size_t)n), solutions[ARM_IK_ALL_MAX][ARM_NQ];
+    double q[ARM_NQ], times[2], t0;
+    if (in == NULL || out == NULL || targets == NULL ||
+        fread(targets, sizeof(double), 16 * (size_t)n, in) != 16 * (size_t)n) {
+        return 2;
+    }
+    if (counted) {
+        run_all(targets, n, solutions);
+        run_numeric(targets, n, q);
+        return 0;
+    }
+    for (k = 0; k < n; ++k) {
+        t0 = now();
+        run_all(targets + 16 * k, 1, solutions);
+        times[0] = now() - t0;
+        t0 = now();
+        run_numeric(targets + 16 * k, 1, q);
+        times[1] = now() - t0;
+        fwrite(times, sizeof(double), 2, out);
+    }
+    fclose(out);
+    return 0;
+}
+"""
+
+
+def sample_targets(arm, ee, n, rng):
+    lower, upper = np.maximum(arm.lower, -math.pi), np.minimum(arm.upper, math.pi)
+    states = rng.uniform(lower, upper, size=(n, arm.nq))
+    return states, np.array([arm.fk(ee, q) for q in states])
+
+
+def wrapped(a, b):
+    d = np.asarray(a) - np.asarray(b)
+    return np.max(np.abs(np.arctan2(np.sin(d), np.cos(d))), axis=-1)
+
+
+def check(arm, ee, states, targets, dense, rng):
+    solved = missing = counts = 0
+    worst_position = worst_rotation = 0.0
+    for k, (q, target) in enumerate(zip(states, targets)):
+        solutions = arm.ik_all(ee, target)
+        counts += len(solutions)
+        if len(solutions) and wrapped(solutions, q).min() < 1e-6:
+            solved += 1
+        for s in solutions:
+            pose = arm.fk(ee, s)
+            worst_position = max(worst_position, float(np.abs(pose[:3, 3] - target[:3, 3]).max()))
+            worst_rotation = max(worst_rotation, float(np.abs(pose[:3, :3] -
+                                                              target[:3, :3]).max()))
+        if k < dense:
+            seeds = rng.uniform(np.maximum(arm.lower, -7), np.minimum(arm.upper, 7),
+                                size=(32, arm.nq))
+            for seed in seeds:
+                found = arm.ik(ee, target, seed=seed, max_restarts=0)
+                if found.converged and (not len(solutions) or
+                                        wrapped(solutions, found.vector).min() > 1e-6):
+                    missing += 1
+    return solved, counts, worst_position, worst_rotation, missing
+
+
+def timed(folder, targets, workdir):
+    files = [os.path.join(folder, f) for f in c_sources("arm")]
+    harness = os.path.join(workdir, "harness.c")
+    ee = re.search(r"int arm_ik_all_(\w+)\(", open(os.path.join(folder, "arm.h")).read()).group(1)
+    with open(harness, "w") as f:
+        f.write(HARNESS.replace("_EE", "_" + ee))
+    exe = os.path.join(workdir, "harness")
+    subprocess.run(["gcc", "-std=c99", "-O2", "-I", folder, harness, *files, "-lm", "-o", exe],
+                   check=True)
+    data, times_file = os.path.join(workdir, "targets.bin"), os.path.join(workdir, "times.bin")
+    np.ascontiguousarray(targets.transpose(0, 2, 1)).astype(np.float64).tofile(data)
+    subprocess.run([exe, data, times_file, str(len(targets))], check=True)
+    times = np.fromfile(times_file).reshape(-1, 2) * 1e6
+    counts = {}
+    for function in ("run_all", "run_numeric"):
+        log = os.path.join(workdir, f"{function}.out")
+        subprocess.run(["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
+                        f"--callgrind-out-file={log}", exe, data, times_file,
+                        str(min(COUNTED, len(targets))), "count"], check=True,
+                       capture_output=True)
+        summary = next(line for line in open(log) if line.startswith("summary:"))
+        counts[function] = int(summary.split()[1]) / min(COUNTED, len(targets))
+    return times, counts
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=10000)
+    parser.add_argument("--dense", type=int, default=1000)
+    parser.add_argument("--out", help="write the table (markdown) here too")
+    args = parser.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory() as workdir:
+        for name, build, ee in ARMS:
+            robot = build()
+            folder = os.path.join(workdir, name)
+            write_files(generate(robot, "arm", [ee], "double"), folder)
+            arm = tripgen.load(folder, os.path.join(workdir, "cache"))
+            rng = np.random.default_rng(16)
+            states, targets = sample_targets(arm, ee, args.n, rng)
+            solved, counts, position, rotation, missing = check(arm, ee, states, targets,
+                                                                min(args.dense, args.n), rng)
+            times, instructions = timed(folder, targets, os.path.join(workdir, name))
+            median_all, median_numeric = np.median(times, axis=0)
+            rows.append((name, ee, args.n, 100.0 * solved / args.n, counts / args.n, position,
+                         rotation, min(args.dense, args.n), missing, median_all,
+                         float(np.percentile(times[:, 0], 95)), median_numeric,
+                         float(np.percentile(times[:, 1], 95)), median_numeric / median_all,
+                         instructions["run_all"], instructions["run_numeric"]))
+            print(f"{name}: done", file=sys.stderr)
+    header = (f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2, double; python "
+              f"{platform.python_version()}, casadi {casadi.__version__}\n\n"
+              "| arm | ee | targets | solved % | solutions per target | max FK error m | "
+              "max FK error (rotation) | dense-search targets | missed branches | all solutions "
+              "median µs | p95 µs | numeric IK median µs | p95 µs | numeric / closed form | "
+              "instructions, all solutions | instructions, numeric IK |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    lines = [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.2f} | {r[4]:.2f} | {r[5]:.1e} | {r[6]:.1e} | "
+             f"{r[7]} | {r[8]} | {r[9]:.2f} | {r[10]:.2f} | {r[11]:.2f} | {r[12]:.2f} | "
+             f"{r[13]:.1f}× | {r[14]:,.0f} | {r[15]:,.0f} |" for r in rows]
+    text = header + "\n".join(lines) + "\n"
+    print(text)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write("# Closed-form IK beside the numeric IK, generated C on the host\n\n"
+                    f"Generated by `python benchmarks/closed_form_c.py --n {args.n} --dense "
+                    f"{args.dense}` (method: its docstring).\n\n" + text)
+
+
+if __name__ == "__main__":
+    main()

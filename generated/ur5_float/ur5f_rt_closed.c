@@ -1,0 +1,812 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5f.h with its prefix. Do not edit. */
+/* ur5f_rt_closed.c: every inverse-kinematics solution of a 6R arm in closed form, from the canonical
+ * geometric subproblems (Paden-Kahan, numbered as IK-Geo's), for the two decoupled cases most
+ * arms have -- written once against a geometry descriptor (ur5f_rt_closed_form_t) that the generator
+ * fills with the arm's joint axes and offsets at the zero state:
+ *
+ *   three parallel axes 2, 3, 4 with joint 6's point on axis 5 (UR-type): q1 and q5 by
+ *     subproblem 4, q6 by 1, the planar q2, q3, q4 by 3 and 1; order: q1, q5, q3 branches;
+ *   a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3: the wrist centre gives
+ *     q1 (4), q3 (3), q2 (1); the orientation q5 (4), q4 and q6 (1); order: q1, q3, q5 branches;
+ *
+ * each branch's first solution the angle base + spread, its second base - spread; each angle in
+ * [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles travel
+ * with their sine and cosine, which the subproblems give algebraically, so rotations cost no
+ * trigonometry. Every branch solution is wrapped into the joint limits by whole turns and checked
+ * by the arm's product of exponentials against the target; one outside the IK's tolerances (a
+ * branch through a tangent, rounding at the workspace's edge) is checked and polished with the
+ * chain's own kernels (ur5f_rt_polish, at most UR5F_RT_CLOSED_POLISH Newton steps) or dropped.
+ * tripgen.solvers.closed_form is the Python reference, branch for branch. */
+#include <math.h>
+
+#include "ur5f_rt.h"
+
+#define UR5F_RT_CF_PI UR5F_RT_R(3.14159265358979323846)
+
+/* an angle with its sine and cosine */
+typedef struct {
+    ur5f_rt_real_t theta, s, c;
+} ur5f_rt_angle_t;
+
+/* ---- 3-vectors and rotations (row-major 3 x 3) ---------------------------------------------- */
+
+static ur5f_rt_real_t ur5f_rt_cf_dot(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3])
+{
+    return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
+}
+
+static void ur5f_rt_cf_cross(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3], ur5f_rt_real_t out[3])
+{
+    out[0] = (a[1] * b[2]) - (a[2] * b[1]);
+    out[1] = (a[2] * b[0]) - (a[0] * b[2]);
+    out[2] = (a[0] * b[1]) - (a[1] * b[0]);
+}
+
+static ur5f_rt_real_t ur5f_rt_cf_norm(const ur5f_rt_real_t a[3])
+{
+    return UR5F_RT_SQRT(ur5f_rt_cf_dot(a, a));
+}
+
+/* out = m v (transpose: m^T v) */
+static void ur5f_rt_cf_apply(const ur5f_rt_real_t m[9], bool transpose, const ur5f_rt_real_t v[3],
+                          ur5f_rt_real_t out[3])
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        out[i] = transpose ? ((m[i] * v[0]) + (m[3 + i] * v[1]) + (m[6 + i] * v[2]))
+                           : ((m[3 * i] * v[0]) + (m[(3 * i) + 1] * v[1]) + (m[(3 * i) + 2] * v[2]));
+    }
+}
+
+/* out = a b, a^T b and a b^T (row-major 3 x 3) */
+static void ur5f_rt_cf_product(const ur5f_rt_real_t a[9], const ur5f_rt_real_t b[9], ur5f_rt_real_t out[9])
+{
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            out[(3 * i) + j] = (a[3 * i] * b[j]) + (a[(3 * i) + 1] * b[3 + j]) +
+                               (a[(3 * i) + 2] * b[6 + j]);
+        }
+    }
+}
+
+static void ur5f_rt_cf_product_tn(const ur5f_rt_real_t a[9], const ur5f_rt_real_t b[9], ur5f_rt_real_t out[9])
+{
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            out[(3 * i) + j] = (a[i] * b[j]) + (a[3 + i] * b[3 + j]) + (a[6 + i] * b[6 + j]);
+        }
+    }
+}
+
+static void ur5f_rt_cf_product_nt(const ur5f_rt_real_t a[9], const ur5f_rt_real_t b[9], ur5f_rt_real_t out[9])
+{
+    int i, j;
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            out[(3 * i) + j] = (a[3 * i] * b[3 * j]) + (a[(3 * i) + 1] * b[(3 * j) + 1]) +
+                               (a[(3 * i) + 2] * b[(3 * j) + 2]);
+        }
+    }
+}
+
+/* R(k, a) for the unit axis k (Rodrigues: I + sin K + (1 - cos) K^2) */
+static void ur5f_rt_cf_rotation(const ur5f_rt_real_t k[3], const ur5f_rt_angle_t *a, ur5f_rt_real_t r[9])
+{
+    ur5f_rt_real_t s = a->s, c = a->c, v = UR5F_RT_R(1.0) - a->c;
+    r[0] = c + (v * k[0] * k[0]);
+    r[1] = (v * k[0] * k[1]) - (s * k[2]);
+    r[2] = (v * k[0] * k[2]) + (s * k[1]);
+    r[3] = (v * k[1] * k[0]) + (s * k[2]);
+    r[4] = c + (v * k[1] * k[1]);
+    r[5] = (v * k[1] * k[2]) - (s * k[0]);
+    r[6] = (v * k[2] * k[0]) - (s * k[1]);
+    r[7] = (v * k[2] * k[1]) + (s * k[0]);
+    r[8] = c + (v * k[2] * k[2]);
+}
+
+static ur5f_rt_angle_t ur5f_rt_cf_negated(ur5f_rt_angle_t a)
+{
+    ur5f_rt_angle_t out;
+    out.theta = -a.theta;
+    out.s = -a.s;
+    out.c = a.c;
+    return out;
+}
+
+static ur5f_rt_real_t ur5f_rt_cf_max(ur5f_rt_real_t a, ur5f_rt_real_t b)
+{
+    return (a > b) ? a : b;
+}
+
+/* ---- the subproblems ------------------------------------------------------------------------ */
+
+/* Subproblem 1: the angle with R(k, theta) p1 closest to p2. */
+static ur5f_rt_angle_t ur5f_rt_sp1(const ur5f_rt_real_t p1[3], const ur5f_rt_real_t p2[3], const ur5f_rt_real_t k[3])
+{
+    ur5f_rt_real_t a[3], b[3], kxa[3], d1 = ur5f_rt_cf_dot(k, p1), d2 = ur5f_rt_cf_dot(k, p2), x, y, n;
+    ur5f_rt_angle_t out;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        a[i] = p1[i] - (d1 * k[i]);
+        b[i] = p2[i] - (d2 * k[i]);
+    }
+    ur5f_rt_cf_cross(a, b, kxa);
+    y = ur5f_rt_cf_dot(k, kxa);
+    x = ur5f_rt_cf_dot(a, b);
+    n = UR5F_RT_SQRT((x * x) + (y * y));
+    out.theta = UR5F_RT_ATAN2(y, x);
+    out.s = (n > UR5F_RT_R(0.0)) ? (y / n) : UR5F_RT_R(0.0);
+    out.c = (n > UR5F_RT_R(0.0)) ? (x / n) : UR5F_RT_R(1.0);
+    return out;
+}
+
+/* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d; the count, and
+ * in *exact whether they solve it (else the one angle nearest to it). */
+static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], const ur5f_rt_real_t k[3],
+                    ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
+{
+    ur5f_rt_real_t kp = ur5f_rt_cf_dot(k, p), perpendicular[3], kxp[3], a, b, c, r, rest, base, scale;
+    ur5f_rt_real_t cb, sb, cs, ss, spread;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        perpendicular[i] = p[i] - (kp * k[i]);
+    }
+    ur5f_rt_cf_cross(k, p, kxp);
+    a = ur5f_rt_cf_dot(h, perpendicular);
+    b = ur5f_rt_cf_dot(h, kxp);
+    c = ur5f_rt_cf_dot(h, k) * kp;
+    r = UR5F_RT_SQRT((a * a) + (b * b));
+    rest = d - c;
+    scale = ur5f_rt_cf_max(UR5F_RT_R(1.0), ur5f_rt_cf_max(ur5f_rt_abs(d), r + ur5f_rt_abs(c)));
+    if (r <= (UR5F_RT_CLOSED_EXACT * scale)) {
+        theta[0].theta = UR5F_RT_R(0.0);
+        theta[0].s = UR5F_RT_R(0.0);
+        theta[0].c = UR5F_RT_R(1.0);
+        *exact = ur5f_rt_abs(rest) <= (UR5F_RT_CLOSED_EXACT * scale);
+        return 1;
+    }
+    base = UR5F_RT_ATAN2(b, a);
+    cb = a / r;
+    sb = b / r;
+    if (ur5f_rt_abs(rest) >= r) {
+        bool positive = rest > UR5F_RT_R(0.0);
+        theta[0].theta = positive ? base : (base + UR5F_RT_CF_PI);
+        theta[0].s = positive ? sb : -sb;
+        theta[0].c = positive ? cb : -cb;
+        *exact = (ur5f_rt_abs(rest) - r) <= (UR5F_RT_CLOSED_EXACT * scale);
+        return 1;
+    }
+    *exact = true;
+    /* acos(rest / r) = atan2(sqrt(r^2 - rest^2), rest) */
+    ss = UR5F_RT_SQRT((r - rest) * (r + rest));
+    spread = UR5F_RT_ATAN2(ss, rest);
+    cs = rest / r;
+    ss = ss / r;
+    if (spread <= UR5F_RT_CLOSED_EXACT) {
+        theta[0].theta = base;
+        theta[0].s = sb;
+        theta[0].c = cb;
+        return 1;
+    }
+    theta[0].theta = base + spread;
+    theta[0].s = (sb * cs) + (cb * ss);
+    theta[0].c = (cb * cs) - (sb * ss);
+    theta[1].theta = base - spread;
+    theta[1].s = (sb * cs) - (cb * ss);
+    theta[1].c = (cb * cs) + (sb * ss);
+    return 2;
+}
+
+/* Subproblem 3: the angles with |R(k, theta) p1 - p2| = d, as subproblem 4 of
+ * p2^T R p1 = (|p1|^2 + |p2|^2 - d^2) / 2. */
+static int ur5f_rt_sp3(const ur5f_rt_real_t p1[3], const ur5f_rt_real_t p2[3], const ur5f_rt_real_t k[3],
+                    ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
+{
+    return ur5f_rt_sp4(p2, p1, k, UR5F_RT_R(0.5) * ((ur5f_rt_cf_dot(p1, p1) + ur5f_rt_cf_dot(p2, p2)) - (d * d)),
+                    theta, exact);
+}
+
+/* ---- the two decoupled cases: their branch solutions, in joint order ----------------------- */
+
+typedef struct {
+    ur5f_rt_angle_t q[UR5F_RT_CLOSED_MAX][6];
+    bool exact[UR5F_RT_CLOSED_MAX];     /* its subproblems solved exactly */
+    bool lands[UR5F_RT_CLOSED_MAX];     /* its product of exponentials reaches the target */
+    int count;
+    const ur5f_rt_ik_settings_t *settings;   /* the tolerances of lands */
+} ur5f_rt_cf_branches_t;
+
+/* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
+ * f -- the tool's offset from joint f - 1's point (f = 0: the base's origin) and two columns of
+ * the rotation, in the frame after the joints before f -- against the target in that frame. The
+ * joints before f rotate it rigidly, so it is the whole check; the solvers share the tip's part
+ * between branches that share those angles. |dx|^2 + |dy|^2 >= (2 sin(angle/2))^2 bounds the
+ * rotation error's angle from above. */
+typedef struct {
+    ur5f_rt_real_t point[3], x[3], y[3];
+} ur5f_rt_cf_frame_t;
+
+static void ur5f_rt_cf_tip(const ur5f_rt_closed_form_t *g, ur5f_rt_cf_frame_t *t)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        t->point[i] = g->p6t[i];
+        t->x[i] = (i == 0) ? UR5F_RT_R(1.0) : UR5F_RT_R(0.0);
+        t->y[i] = (i == 1) ? UR5F_RT_R(1.0) : UR5F_RT_R(0.0);
+    }
+}
+
+/* v rotated about the unit axis k by a: v c + (k x v) s + k (k.v)(1 - c) */
+static void ur5f_rt_cf_rotate(const ur5f_rt_real_t k[3], const ur5f_rt_angle_t *a, ur5f_rt_real_t v[3])
+{
+    ur5f_rt_real_t kxv[3], along = ur5f_rt_cf_dot(k, v) * (UR5F_RT_R(1.0) - a->c);
+    int i;
+    ur5f_rt_cf_cross(k, v, kxv);
+    for (i = 0; i < 3; ++i) {
+        v[i] = (v[i] * a->c) + (kxv[i] * a->s) + (k[i] * along);
+    }
+}
+
+/* t through joints last down to first: each rotates it, then its offset from the joint before */
+static void ur5f_rt_cf_tail(const ur5f_rt_closed_form_t *g, const ur5f_rt_angle_t q[6], int last, int first,
+                         ur5f_rt_cf_frame_t *t)
+{
+    int i, j;
+    for (i = last; i >= first; --i) {
+        ur5f_rt_cf_rotate(g->h[i], &q[i], t->point);
+        ur5f_rt_cf_rotate(g->h[i], &q[i], t->x);
+        ur5f_rt_cf_rotate(g->h[i], &q[i], t->y);
+        for (j = 0; j < 3; ++j) {
+            t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
+        }
+    }
+}
+
+/* the target in the frame after the joints before f: rotation rpre (row-major) of theirs, origin
+ * joint f - 1's point */
+static void ur5f_rt_cf_expect(const ur5f_rt_real_t rpre[9], const ur5f_rt_real_t origin[3],
+                           const ur5f_rt_real_t r06[9], const ur5f_rt_real_t position[3],
+                           ur5f_rt_cf_frame_t *want)
+{
+    ur5f_rt_real_t d[3], cx[3], cy[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        d[i] = position[i] - origin[i];
+        cx[i] = r06[3 * i];
+        cy[i] = r06[(3 * i) + 1];
+    }
+    ur5f_rt_cf_apply(rpre, true, d, want->point);
+    ur5f_rt_cf_apply(rpre, true, cx, want->x);
+    ur5f_rt_cf_apply(rpre, true, cy, want->y);
+}
+
+static bool ur5f_rt_cf_lands(const ur5f_rt_cf_frame_t *got, const ur5f_rt_cf_frame_t *want,
+                          const ur5f_rt_ik_settings_t *settings)
+{
+    ur5f_rt_real_t e = UR5F_RT_R(0.0), d = UR5F_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        ur5f_rt_real_t dp = got->point[j] - want->point[j], dx = got->x[j] - want->x[j];
+        ur5f_rt_real_t dy = got->y[j] - want->y[j];
+        d += dp * dp;
+        e += (dx * dx) + (dy * dy);
+    }
+    return (UR5F_RT_SQRT(d) <= settings->tolerance_position) &&
+           (UR5F_RT_SQRT(e) <= settings->tolerance_orientation);
+}
+
+static void ur5f_rt_cf_add(ur5f_rt_cf_branches_t *out, const ur5f_rt_angle_t q[6], bool exact, bool lands)
+{
+    int i;
+    if (out->count < UR5F_RT_CLOSED_MAX) {
+        for (i = 0; i < 6; ++i) {
+            out->q[out->count][i] = q[i];
+        }
+        out->exact[out->count] = exact;
+        out->lands[out->count] = lands;
+        ++out->count;
+    }
+}
+
+/* a - b */
+static ur5f_rt_angle_t ur5f_rt_cf_difference(ur5f_rt_angle_t a, ur5f_rt_angle_t b)
+{
+    ur5f_rt_angle_t out;
+    out.theta = a.theta - b.theta;
+    out.s = (a.s * b.c) - (a.c * b.s);
+    out.c = (a.c * b.c) + (a.s * b.s);
+    return out;
+}
+
+/* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
+static ur5f_rt_angle_t ur5f_rt_cf_signed(ur5f_rt_real_t sign, ur5f_rt_angle_t a)
+{
+    const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
+    ur5f_rt_angle_t out;
+    out.theta = sign * a.theta;
+    out.theta -= turn * UR5F_RT_FLOOR((out.theta + UR5F_RT_CF_PI) / turn);
+    out.s = sign * a.s;
+    out.c = a.c;
+    return out;
+}
+
+static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
+                                   const ur5f_rt_real_t p16[3], const ur5f_rt_real_t p16_target[3],
+                                   ur5f_rt_cf_branches_t *out)
+{
+    ur5f_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
+    ur5f_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], m[9], r234[9], v[3], w[3], u[3], x[3], rx[3];
+    ur5f_rt_real_t sum[3], p2[3], along, d;
+    ur5f_rt_cf_frame_t want, wrist, t;
+    bool e1, e5, e3;
+    int i, n1, n5, n3, b1, b5, b3;
+    for (i = 0; i < 3; ++i) {
+        sum[i] = g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] + g->p[4][i];
+        p2[i] = -g->p[1][i];
+    }
+    along = ur5f_rt_cf_dot(g->h[1], sum);
+    /* a vector perpendicular to h2 */
+    x[0] = (ur5f_rt_abs(g->h[1][0]) < UR5F_RT_R(0.9)) ? UR5F_RT_R(1.0) : UR5F_RT_R(0.0);
+    x[1] = UR5F_RT_R(1.0) - x[0];
+    x[2] = UR5F_RT_R(0.0);
+    d = ur5f_rt_cf_dot(x, g->h[1]);
+    for (i = 0; i < 3; ++i) {
+        x[i] -= d * g->h[1][i];
+    }
+    /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
+    n1 = ur5f_rt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
+    for (b1 = 0; b1 < n1; ++b1) {
+        q[0] = ur5f_rt_cf_negated(t1[b1]);
+        ur5f_rt_cf_rotation(g->h[0], &q[0], r1);
+        ur5f_rt_cf_product_tn(r1, r06, r1_r06);
+        ur5f_rt_cf_expect(r1, g->p01, r06, p16_target, &want);
+        /* h2^T R(h5, q5) h6 = h2^T R1^T R06 h6 */
+        ur5f_rt_cf_apply(r1_r06, false, g->h[5], w);
+        n5 = ur5f_rt_sp4(g->h[1], g->h[5], g->h[4], ur5f_rt_cf_dot(g->h[1], w), t5, &e5);
+        for (b5 = 0; b5 < n5; ++b5) {
+            q[4] = t5[b5];
+            ur5f_rt_cf_rotation(g->h[4], &q[4], r5);
+            /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
+            ur5f_rt_cf_apply(r5, true, g->h[1], v);
+            ur5f_rt_cf_apply(r1_r06, true, g->h[1], u);
+            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(v, u, g->h[5]));
+            /* R(h2, q234) = R1^T R06 R6^T R5^T */
+            ur5f_rt_cf_rotation(g->h[5], &q[5], r6);
+            ur5f_rt_cf_tip(g, &wrist);
+            ur5f_rt_cf_tail(g, q, 5, 4, &wrist);     /* shared by the q3 branches */
+            ur5f_rt_cf_product_nt(r1_r06, r6, m);
+            ur5f_rt_cf_product_nt(m, r5, r234);
+            ur5f_rt_cf_apply(r234, false, x, rx);
+            q234 = ur5f_rt_sp1(x, rx, g->h[1]);
+            /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
+            ur5f_rt_cf_apply(r5, false, g->p[4], v);
+            for (i = 0; i < 3; ++i) {
+                v[i] += g->p[3][i];
+            }
+            ur5f_rt_cf_apply(r234, false, v, w);
+            ur5f_rt_cf_apply(r1, true, p16, v);
+            for (i = 0; i < 3; ++i) {
+                v[i] -= g->p[0][i] + w[i];
+            }
+            n3 = ur5f_rt_sp3(g->p[2], p2, g->h[2], ur5f_rt_cf_norm(v), t3, &e3);
+            for (b3 = 0; b3 < n3; ++b3) {
+                ur5f_rt_real_t r3[9], a[3];
+                q[2] = t3[b3];
+                ur5f_rt_cf_rotation(g->h[2], &q[2], r3);
+                ur5f_rt_cf_apply(r3, false, g->p[2], a);
+                for (i = 0; i < 3; ++i) {
+                    a[i] += g->p[1][i];
+                }
+                q[1] = ur5f_rt_sp1(a, v, g->h[1]);
+                /* axes 3 and 4 parallel to axis 2, maybe opposite: q234 = q2 + s3 q3 + s4 q4 */
+                q[3] = ur5f_rt_cf_signed(g->sign4,
+                                      ur5f_rt_cf_difference(ur5f_rt_cf_difference(q234, q[1]),
+                                                         ur5f_rt_cf_signed(g->sign3, q[2])));
+                /* (the s3 q3 above wraps q3 by turns: sine and cosine, which carry the angle,
+                 * are the same) */
+                t = wrist;
+                ur5f_rt_cf_tail(g, q, 3, 1, &t);
+                ur5f_rt_cf_add(out, q, e1 && e5 && e3, ur5f_rt_cf_lands(&t, &want, out->settings));
+            }
+        }
+    }
+}
+
+/* q4, q5, q6 of a spherical wrist after the first three joints' rotation r13 (q[0..2] set):
+ * q5 by subproblem 4, q4 and q6 by 1; each branch added. */
+static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r1[9],
+                          const ur5f_rt_real_t r12[9], const ur5f_rt_real_t r13[9],
+                          const ur5f_rt_real_t r06[9], const ur5f_rt_real_t position[3],
+                          ur5f_rt_angle_t q[6], bool exact, ur5f_rt_cf_branches_t *out)
+{
+    ur5f_rt_angle_t t5[2];
+    ur5f_rt_real_t r36[9], r5[9], h6[3], u[3], b[3], joint3[3], a[3], c[3];
+    ur5f_rt_cf_frame_t want, t;
+    bool e5;
+    int i, n5, b5;
+    /* joint 3's point at these angles, and the target in the frame after joint 3 */
+    ur5f_rt_cf_apply(r1, false, g->p[0], a);
+    ur5f_rt_cf_apply(r12, false, g->p[1], c);
+    for (i = 0; i < 3; ++i) {
+        joint3[i] = g->p01[i] + a[i] + c[i];
+    }
+    ur5f_rt_cf_expect(r13, joint3, r06, position, &want);
+    /* R36 = R13^T R06 = R(h4, q4) R(h5, q5) R(h6, q6) */
+    ur5f_rt_cf_product_tn(r13, r06, r36);
+    ur5f_rt_cf_apply(r36, false, g->h[5], h6);
+    ur5f_rt_cf_apply(r36, true, g->h[3], u);
+    n5 = ur5f_rt_sp4(g->h[3], g->h[5], g->h[4], ur5f_rt_cf_dot(g->h[3], h6), t5, &e5);
+    for (b5 = 0; b5 < n5; ++b5) {
+        q[4] = t5[b5];
+        ur5f_rt_cf_rotation(g->h[4], &q[4], r5);
+        ur5f_rt_cf_apply(r5, false, g->h[5], b);
+        q[3] = ur5f_rt_sp1(b, h6, g->h[3]);
+        ur5f_rt_cf_apply(r5, true, g->h[3], b);
+        q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(b, u, g->h[5]));
+        ur5f_rt_cf_tip(g, &t);
+        ur5f_rt_cf_tail(g, q, 5, 3, &t);
+        ur5f_rt_cf_add(out, q, exact && e5, ur5f_rt_cf_lands(&t, &want, out->settings));
+    }
+}
+
+/* the wrist centre at the target: position - R06 (the tool's offset from the centre) */
+static void ur5f_rt_cf_centre(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
+                           const ur5f_rt_real_t position[3], ur5f_rt_real_t wc[3])
+{
+    ur5f_rt_real_t tool[3], v[3];
+    int i;
+    for (i = 0; i < 3; ++i) {
+        tool[i] = (g->p6t[i] + g->p01[i] + g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] +
+                   g->p[4][i]) - g->centre[i];
+    }
+    ur5f_rt_cf_apply(r06, false, tool, v);
+    for (i = 0; i < 3; ++i) {
+        wc[i] = position[i] - v[i];
+    }
+}
+
+static void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
+                                    const ur5f_rt_real_t position[3], ur5f_rt_cf_branches_t *out)
+{
+    ur5f_rt_angle_t t1[2], t3[2], q[6];
+    ur5f_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    ur5f_rt_real_t p3w[3], wc[3], v[3], a[3], p2[3], along;
+    bool e1, e3;
+    int i, n1, n3, b1, b3;
+    ur5f_rt_cf_centre(g, r06, position, wc);
+    for (i = 0; i < 3; ++i) {
+        /* from joint 3 to the centre */
+        p3w[i] = g->centre[i] - (g->p01[i] + g->p[0][i] + g->p[1][i]);
+        p2[i] = -g->p[1][i];
+        wc[i] -= g->p01[i];
+        a[i] = g->p[0][i] + g->p[1][i] + p3w[i];
+    }
+    along = ur5f_rt_cf_dot(g->h[1], a);
+    n1 = ur5f_rt_sp4(g->h[1], wc, g->h[0], along, t1, &e1);
+    for (b1 = 0; b1 < n1; ++b1) {
+        q[0] = ur5f_rt_cf_negated(t1[b1]);
+        ur5f_rt_cf_rotation(g->h[0], &q[0], r1);
+        ur5f_rt_cf_apply(r1, true, wc, v);
+        for (i = 0; i < 3; ++i) {
+            v[i] -= g->p[0][i];
+        }
+        n3 = ur5f_rt_sp3(p3w, p2, g->h[2], ur5f_rt_cf_norm(v), t3, &e3);
+        for (b3 = 0; b3 < n3; ++b3) {
+            q[2] = t3[b3];
+            ur5f_rt_cf_rotation(g->h[2], &q[2], r3);
+            ur5f_rt_cf_apply(r3, false, p3w, a);
+            for (i = 0; i < 3; ++i) {
+                a[i] += g->p[1][i];
+            }
+            q[1] = ur5f_rt_sp1(a, v, g->h[1]);
+            ur5f_rt_cf_rotation(g->h[1], &q[1], r2);
+            ur5f_rt_cf_product(r1, r2, r12);
+            ur5f_rt_cf_product(r12, r3, r13);
+            ur5f_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
+        }
+    }
+}
+
+/* Axes 1 and 2 meet in a point o: |centre - o| gives q3 (subproblem 3); the direction to the
+ * centre q2 (4) and q1 (1), subproblem 2; then the wrist. Order: q3, q2, q5 branches. */
+static void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
+                                         const ur5f_rt_real_t position[3], ur5f_rt_cf_branches_t *out)
+{
+    ur5f_rt_angle_t t3[2], t2[2], q[6];
+    ur5f_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    ur5f_rt_real_t u[3], v[3], w[3], to_centre[3], to_meet[3];
+    bool e3, e2;
+    int i, n3, n2, b3, b2;
+    ur5f_rt_cf_centre(g, r06, position, u);
+    for (i = 0; i < 3; ++i) {
+        ur5f_rt_real_t joint3 = g->p01[i] + g->p[0][i] + g->p[1][i];
+        u[i] -= g->meet[i];      /* R1 R2 (joint 3 - o + R3 (centre - joint 3)) */
+        to_centre[i] = g->centre[i] - joint3;
+        to_meet[i] = g->meet[i] - joint3;
+    }
+    n3 = ur5f_rt_sp3(to_centre, to_meet, g->h[2], ur5f_rt_cf_norm(u), t3, &e3);
+    for (b3 = 0; b3 < n3; ++b3) {
+        q[2] = t3[b3];
+        ur5f_rt_cf_rotation(g->h[2], &q[2], r3);
+        ur5f_rt_cf_apply(r3, false, to_centre, v);
+        for (i = 0; i < 3; ++i) {
+            v[i] -= to_meet[i];
+        }
+        /* R1 R2 v = u: h1^T R2 v = h1^T u, then R1 (R2 v) = u */
+        n2 = ur5f_rt_sp4(g->h[0], v, g->h[1], ur5f_rt_cf_dot(g->h[0], u), t2, &e2);
+        for (b2 = 0; b2 < n2; ++b2) {
+            q[1] = t2[b2];
+            ur5f_rt_cf_rotation(g->h[1], &q[1], r2);
+            ur5f_rt_cf_apply(r2, false, v, w);
+            q[0] = ur5f_rt_sp1(w, u, g->h[0]);
+            ur5f_rt_cf_rotation(g->h[0], &q[0], r1);
+            ur5f_rt_cf_product(r1, r2, r12);
+            ur5f_rt_cf_product(r12, r3, r13);
+            ur5f_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e2, out);
+        }
+    }
+}
+
+/* ---- a 7R arm's given joint; an arm seen from its tool -------------------------------------- */
+
+/* The 6R geometry of the 7R one g with its joint g->given at theta: the joints after it, the
+ * points resting on them and the tool turned about its axis (through its point). */
+static void ur5f_rt_cf_hold(const ur5f_rt_closed_form_t *g, ur5f_rt_real_t theta, ur5f_rt_closed_form_t *out)
+{
+    ur5f_rt_angle_t a;
+    ur5f_rt_real_t r[9], points[8][3], kept[6][3], v[3];
+    int k = g->given, i, j, n = 0;
+    a.theta = theta;
+#if UR5F_RT_FAST_TRIG
+    ur5f_rt_sincos(theta, &a.s, &a.c);
+#else
+    a.s = sin(theta);
+    a.c = cos(theta);
+#endif
+    ur5f_rt_cf_rotation(g->h[k], &a, r);
+    /* the joints' points and the tool's origin, absolute; those after joint k turned */
+    ur5f_rt_copy(g->p01, points[0], 3);
+    for (i = 1; i < 8; ++i) {
+        for (j = 0; j < 3; ++j) {
+            points[i][j] = points[i - 1][j] + ((i < 7) ? g->p[i - 1][j] : g->p6t[j]);
+        }
+    }
+    *out = *g;
+    out->given = -1;
+    for (i = 0; i < 8; ++i) {
+        if (i > k) {
+            for (j = 0; j < 3; ++j) {
+                v[j] = points[i][j] - points[k][j];
+            }
+            ur5f_rt_cf_apply(r, false, v, points[i]);
+            for (j = 0; j < 3; ++j) {
+                points[i][j] += points[k][j];
+            }
+        }
+        if ((i < 7) && (i != k)) {
+            out->joint[n] = g->joint[i];
+            if (i > k) {
+                ur5f_rt_cf_apply(r, false, g->h[i], out->h[n]);
+            } else {
+                ur5f_rt_copy(g->h[i], out->h[n], 3);
+            }
+            ur5f_rt_copy(points[i], kept[n], 3);
+            ++n;
+        }
+    }
+    ur5f_rt_copy(kept[0], out->p01, 3);
+    for (j = 0; j < 3; ++j) {
+        for (i = 0; i < 5; ++i) {
+            out->p[i][j] = kept[i + 1][j] - kept[i][j];
+        }
+        out->p6t[j] = points[7][j] - kept[5][j];
+        v[j] = g->centre[j] - points[k][j];
+    }
+    ur5f_rt_cf_product(r, g->tool_rotation, out->tool_rotation);
+    if (g->centre_moves) {
+        ur5f_rt_cf_apply(r, false, v, out->centre);
+        for (j = 0; j < 3; ++j) {
+            out->centre[j] += points[k][j];
+        }
+    }
+    if (g->meet_moves) {
+        for (j = 0; j < 3; ++j) {
+            v[j] = g->meet[j] - points[k][j];
+        }
+        ur5f_rt_cf_apply(r, false, v, out->meet);
+        for (j = 0; j < 3; ++j) {
+            out->meet[j] += points[k][j];
+        }
+    }
+}
+
+/* ---- limits, checks and the entry point ----------------------------------------------------- */
+
+/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
+ * nearest value within them; false if no turn of it lies there. */
+static bool ur5f_rt_cf_wrap(ur5f_rt_real_t *value, ur5f_rt_real_t lower, ur5f_rt_real_t upper)
+{
+    const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
+    ur5f_rt_real_t x = *value;
+    if ((x < -UR5F_RT_CF_PI) || (x >= UR5F_RT_CF_PI)) {
+        x -= turn * UR5F_RT_FLOOR((x + UR5F_RT_CF_PI) / turn);
+    }
+    if (x < lower) {
+        x += turn * UR5F_RT_CEIL((lower - x) / turn);
+    } else if (x > upper) {
+        x -= turn * UR5F_RT_CEIL((x - upper) / turn);
+    } else {
+        /* within */
+    }
+    if ((x < lower) || (x > upper)) {
+        return false;
+    }
+    *value = x;
+    return true;
+}
+
+/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+static bool ur5f_rt_cf_wrap_near(ur5f_rt_real_t *value, ur5f_rt_real_t lower, ur5f_rt_real_t upper,
+                              ur5f_rt_real_t near)
+{
+    const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
+    ur5f_rt_real_t x = *value + (turn * UR5F_RT_FLOOR(((near - *value) / turn) + UR5F_RT_R(0.5)));
+    if ((x >= lower) && (x <= upper)) {
+        *value = x;
+        return true;
+    }
+    return ur5f_rt_cf_wrap(value, lower, upper);
+}
+
+static ur5f_rt_real_t ur5f_rt_cf_distance(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t *a,
+                                    const ur5f_rt_real_t *b)
+{
+    ur5f_rt_real_t s = UR5F_RT_R(0.0);
+    int i;
+    for (i = 0; i < 6; ++i) {
+        ur5f_rt_real_t d = a[g->joint[i]] - b[g->joint[i]];
+        s += d * d;
+    }
+    return s;
+}
+
+/* The robot's q of a branch solution: rest (its other coordinates) with the angles wrapped into
+ * the limits (to the turn nearest q_near where given); false if an angle has no turn within its
+ * limits. */
+static bool ur5f_rt_cf_place(const ur5f_rt_chain_t *chain, const ur5f_rt_closed_form_t *g,
+                          const ur5f_rt_angle_t angles[6], const ur5f_rt_real_t *rest,
+                          const ur5f_rt_real_t *q_near, ur5f_rt_real_t *q)
+{
+    bool inside = true;
+    int i;
+    ur5f_rt_copy(rest, q, chain->nq);
+    for (i = 0; (i < 6) && inside; ++i) {
+        int k = g->joint[i];
+        q[k] = angles[i].theta;
+        inside = (q_near != NULL) ? ur5f_rt_cf_wrap_near(&q[k], chain->q_lower[k], chain->q_upper[k],
+                                                      q_near[k])
+                                  : ur5f_rt_cf_wrap(&q[k], chain->q_lower[k], chain->q_upper[k]);
+    }
+    return inside && isfinite(q[g->joint[0]]) && isfinite(q[g->joint[1]]) &&
+           isfinite(q[g->joint[2]]) && isfinite(q[g->joint[3]]) && isfinite(q[g->joint[4]]) &&
+           isfinite(q[g->joint[5]]);
+}
+
+int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels, ur5f_rt_eval_t fk,
+                const ur5f_rt_closed_form_t *geometry, const ur5f_rt_ik_settings_t *settings,
+                const ur5f_rt_real_t target[16], const ur5f_rt_real_t *q_rest,
+                const ur5f_rt_real_t *q_near, ur5f_rt_real_t *solutions, int max_solutions, int *count)
+{
+    ur5f_rt_cf_branches_t branches;
+    ur5f_rt_closed_form_t held;
+    const ur5f_rt_closed_form_t *g = geometry;
+    ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[UR5F_RT_NQ], rest[UR5F_RT_NQ], residuals[2];
+    ur5f_rt_real_t best_distance = UR5F_RT_HUGE, best_error = UR5F_RT_HUGE;
+    int i, j, b, nq = chain->nq, found = 0, missed[UR5F_RT_CLOSED_MAX], n_missed = 0, given = -1;
+    bool keep_nearest = q_near != NULL, reachable = false;
+    if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
+        ((geometry->given >= 0) && (q_rest == NULL))) {
+        return UR5F_RT_ERR_NULL;
+    }
+    *count = 0;
+    if (max_solutions < 0) {
+        return UR5F_RT_ERR_OPTIONS;
+    }
+    if (!ur5f_rt_all_finite(target, 16) || ((q_rest != NULL) && !ur5f_rt_all_finite(q_rest, nq)) ||
+        (keep_nearest && !ur5f_rt_all_finite(q_near, nq))) {
+        return UR5F_RT_ERR_NONFINITE;
+    }
+    if (!ur5f_rt_is_rigid(target)) {
+        return UR5F_RT_ERR_NOT_RIGID;
+    }
+    if (geometry->given >= 0) {
+        given = geometry->joint[geometry->given];
+        if ((q_rest[given] < chain->q_lower[given]) || (q_rest[given] > chain->q_upper[given])) {
+            return UR5F_RT_ERR_LIMITS;
+        }
+        ur5f_rt_cf_hold(geometry, q_rest[given], &held);
+        g = &held;
+    }
+    ur5f_rt_copy(target, t, 16);   /* solutions may alias the inputs */
+    /* the other coordinates: q_rest's, else zero, clamped into the limits */
+    for (i = 0; i < nq; ++i) {
+        ur5f_rt_real_t x = (q_rest != NULL) ? q_rest[i] : UR5F_RT_R(0.0);
+        ur5f_rt_real_t lo = chain->q_lower[i], hi = chain->q_upper[i];
+        rest[i] = (x < lo) ? lo : ((x > hi) ? hi : x);
+    }
+    /* the rotation (row-major; t is column-major) and position solved for: the target's, or
+     * its inverse's (R^T, -R^T p) */
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            rt[(3 * i) + j] = g->reversed ? t[(4 * i) + j] : t[(4 * j) + i];
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        position[i] = g->reversed ? -((rt[(3 * i)] * t[12]) + (rt[(3 * i) + 1] * t[13]) +
+                                      (rt[(3 * i) + 2] * t[14]))
+                                  : t[12 + i];
+    }
+    /* R(h1, q1) ... R(h6, q6) = R_target R_tool^T, the zero state's tool rotation taken off */
+    ur5f_rt_cf_product_nt(rt, g->tool_rotation, r06);
+    branches.count = 0;
+    branches.settings = settings;
+    if (g->method == UR5F_RT_CLOSED_THREE_PARALLEL) {
+        ur5f_rt_cf_apply(r06, false, g->p6t, v);
+        for (i = 0; i < 3; ++i) {
+            v[i] = position[i] - g->p01[i] - v[i];
+        }
+        ur5f_rt_cf_three_parallel(g, r06, v, position, &branches);
+    } else if (g->method == UR5F_RT_CLOSED_SPHERICAL_WRIST) {
+        ur5f_rt_cf_spherical_wrist(g, r06, position, &branches);
+    } else {
+        ur5f_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
+    }
+    for (b = 0; b < branches.count; ++b) {
+        bool duplicate = false;
+        if (!ur5f_rt_cf_place(chain, g, branches.q[b], rest, q_near, q)) {
+            continue;
+        }
+        /* the check by the geometry, else by the kernels with their polish; a branch that
+         * misses is kept for an unreachable target's closest pose */
+        if (!branches.exact[b] ||
+            (!branches.lands[b] &&
+             !ur5f_rt_polish(chain, kernels, fk, t, settings, UR5F_RT_CLOSED_POLISH, given, q,
+                          residuals))) {
+            missed[n_missed++] = b;
+            continue;
+        }
+        if (keep_nearest) {
+            ur5f_rt_real_t d = ur5f_rt_cf_distance(g, q, q_near);
+            if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
+                best_distance = d;
+                ur5f_rt_copy(q, solutions, nq);
+                found = 1;
+            }
+            reachable = true;
+            continue;
+        }
+        reachable = true;
+        /* two branches that meet (a tangent, a singular wrist) give one solution */
+        for (j = 0; (j < found) && !duplicate; ++j) {
+            duplicate = ur5f_rt_cf_distance(g, q, solutions + (j * nq)) <=
+                        (UR5F_RT_CLOSED_EXACT * UR5F_RT_CLOSED_EXACT);
+        }
+        if (!duplicate && (found < max_solutions)) {
+            ur5f_rt_copy(q, solutions + (found * nq), nq);
+            ++found;
+        }
+    }
+    /* unreachable: the least-squares closest of the branches that missed, by its position error */
+    for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
+        (void)ur5f_rt_cf_place(chain, g, branches.q[missed[i]], rest, q_near, q);
+        (void)ur5f_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
+        if (residuals[0] < best_error) {
+            best_error = residuals[0];
+            ur5f_rt_copy(q, solutions, nq);
+        }
+    }
+    *count = found;
+    return reachable ? UR5F_RT_OK : UR5F_RT_ERR_UNREACHABLE;
+}

@@ -1,0 +1,264 @@
+"""The generated closed-form IK (<p>_ik_all_<ee>, <p>_ik_nearest_<ee>) through cffi: every
+solution's FK (the generated FK) equals the target, the set equals the Python reference's
+branch for branch and holds every solution a dense numeric search finds, within the limits,
+and the statuses of unreachable, singular and bad targets."""
+import math
+import os
+import re
+
+import numpy as np
+import pytest
+
+import tripgen
+from tripgen import NewtonSolver
+from tripgen.cli import main
+from tripgen.constants import Status
+from tripgen.errors import GeneratedCError, ModelKeyError
+from tripgen.robots import EXAMPLES
+from tripgen.solvers.closed_form import ClosedFormSolver
+from test_families import spherical_wrist_arm
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ARMS_DIR = os.path.join(ROOT, "tests", "data", "arms")
+# (model, end effector, real): the shipped UR5 in both precisions and two arms shaped like
+# published ones (a spherical wrist with negative axes; a wall-mounted arm with a reversed elbow
+# and joints that span two turns)
+ARMS = {"ur5": ("tripgen.robots:ur5", "tool0", "double"),
+        "ur5 float": ("tripgen.robots:ur5", "tool0", "float"),
+        "kr6": (os.path.join(ARMS_DIR, "kr6_r900.urdf"), "tool0", "double"),
+        "wall cobot": (os.path.join(ARMS_DIR, "wall_cobot.urdf"), "tcp", "double"),
+        # 7R arms with one joint given: the Panda (its last; seen from the tool) in both
+        # precisions, an iiwa-shaped arm (its A3, in the middle)
+        "panda": ("tripgen.robots:panda", "panda_hand_tcp", "double"),
+        "panda float": ("tripgen.robots:panda", "panda_hand_tcp", "float"),
+        "iiwa": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "double")}
+SIX = ["kr6", "ur5", "ur5 float", "wall cobot"]
+SEVEN = {"panda": "panda_joint7", "panda float": "panda_joint7", "iiwa": "iiwa_joint_3"}
+TOLERANCE = {"double": 1e-10, "float": 1e-4}
+
+
+def robot_of(model):
+    if model.startswith("tripgen.robots:"):
+        return EXAMPLES[model.split(":")[1]]()
+    return tripgen.Robot(tripgen.from_urdf(model))
+
+
+@pytest.fixture(scope="module")
+def compiled(tmp_path_factory):
+    built = {}
+
+    def build(arm):
+        if arm not in built:
+            model, ee, real = ARMS[arm]
+            out = tmp_path_factory.mktemp("cf") / arm.replace(" ", "_")
+            assert main(["generate", model, "--out", str(out), "--name", "arm",
+                         "--real", real]) == 0
+            built[arm] = tripgen.load(str(out)), robot_of(model), ee, real
+        return built[arm]
+    return build
+
+
+def wrapped(a, b):
+    d = np.asarray(a) - np.asarray(b)
+    return float(np.max(np.abs(np.arctan2(np.sin(d), np.cos(d)))))
+
+
+def sample(arm, robot, rng):
+    lower = np.maximum(arm.lower, -math.pi)
+    upper = np.minimum(arm.upper, math.pi)
+    return rng.uniform(lower, upper)
+
+
+def pose_error(arm, ee, q, target):
+    pose = arm.fk(ee, q)
+    return max(np.abs(pose[:3, 3] - target[:3, 3]).max(), np.abs(pose[:3, :3] -
+                                                              target[:3, :3]).max())
+
+
+@pytest.mark.parametrize("name", SIX)
+def test_every_solution_reaches_the_target_and_the_original_is_among_them(name, compiled):
+    arm, robot, ee, real = compiled(name)
+    assert arm.has_closed_form(ee)
+    reference = ClosedFormSolver(robot, ee)
+    rng = np.random.default_rng(16)
+    counts = []
+    for _ in range(150):
+        q = sample(arm, robot, rng)
+        target = arm.fk(ee, q)
+        solutions = arm.ik_all(ee, target)
+        counts.append(len(solutions))
+        assert len(solutions) >= 1
+        for s in solutions:
+            assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
+            assert pose_error(arm, ee, s, target) < TOLERANCE[real] * 10
+        assert any(wrapped(s, q) < (1e-6 if real == "double" else 1e-2) for s in solutions)
+        if real == "double":
+            # the Python reference, branch for branch (same order, same turns)
+            python = np.array(reference.solve_all(target))
+            assert python.shape == solutions.shape
+            assert np.abs(python - solutions).max() < 1e-9
+        # the nearest solution to the state the target came from is that state
+        nearest, reached = arm.ik_nearest(ee, target, q)
+        assert reached and np.abs(nearest - q).max() < (1e-7 if real == "double" else 1e-2)
+    assert max(counts) >= 4   # the arms have several branches over their workspace
+
+
+@pytest.mark.parametrize("name", ["ur5", "kr6", "wall cobot"])
+def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, compiled):
+    arm, robot, ee, _ = compiled(name)
+    rng = np.random.default_rng(3)
+    for _ in range(6):
+        target = arm.fk(ee, sample(arm, robot, rng))
+        solutions = arm.ik_all(ee, target)
+        for _ in range(40):
+            found = arm.ik(ee, target, seed=rng.uniform(np.maximum(arm.lower, -7),
+                                                        np.minimum(arm.upper, 7)),
+                           max_restarts=0)
+            if found.converged:
+                assert min(wrapped(found.vector, s) for s in solutions) < 1e-6
+
+
+def held_robot(model, joint, value, tmp_path):
+    """The model with ``joint``'s limits closed at ``value``: the numeric IK then holds it."""
+    path = model if not model.startswith("tripgen.robots:") else \
+        os.path.join(ROOT, "tripgen", "robots", model.split(":")[1] + ".urdf")
+    text = open(path).read()
+    start = text.index(f'<joint name="{joint}"')
+    end = text.index("</joint>", start)
+    block = re.sub(r'(lower|upper)="[^"]*"', rf'\1="{value!r}"', text[start:end])
+    held = tmp_path / os.path.basename(path)
+    held.write_text(text[:start] + block + text[end:])
+    return tripgen.Robot(tripgen.from_urdf(str(held)))
+
+
+@pytest.mark.parametrize("name", sorted(SEVEN))
+def test_a_7r_arm_with_its_given_joint(name, compiled, tmp_path):
+    """Every solution lands with the given joint at its angle, the state the target came from is
+    among them, the set is the Python reference's branch for branch, the nearest is that state;
+    and a dense numeric search with that joint held finds nothing the set lacks."""
+    arm, robot, ee, real = compiled(name)
+    held = arm.closed_form_given(ee)
+    assert robot.actuated_names[held] == SEVEN[name]
+    reference = ClosedFormSolver(robot, ee)
+    assert reference.given_name == SEVEN[name]
+    rng = np.random.default_rng(12)
+    counts = []
+    for _ in range(120):
+        q = sample(arm, robot, rng)
+        target = arm.fk(ee, q)
+        solutions = arm.ik_all(ee, target, given=q[held])
+        counts.append(len(solutions))
+        assert len(solutions) >= 1
+        for s in solutions:
+            assert s[held] == arm._out(np.array([q[held]], arm._dtype))[0]
+            assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
+            assert pose_error(arm, ee, s, target) < TOLERANCE[real] * 10
+        assert any(wrapped(s, q) < (1e-6 if real == "double" else 1e-2) for s in solutions)
+        if real == "double":
+            python = np.array(reference.solve_all(target, given=q[held]))
+            assert python.shape == solutions.shape and np.abs(python - solutions).max() < 1e-9
+        nearest, reached = arm.ik_nearest(ee, target, q)
+        assert reached and np.abs(nearest - q).max() < (1e-7 if real == "double" else 1e-2)
+    assert max(counts) >= 4
+    with pytest.raises(GeneratedCError) as error:
+        arm.ik_all(ee, target, given=arm.upper[held] + 0.1)
+    assert error.value.status == Status.ERR_LIMITS
+    with pytest.raises(tripgen.TripgenError, match="is given: pass its angle"):
+        arm.ik_all(ee, target)
+    if real == "double":
+        value = 0.7
+        model = ARMS[name][0]
+        newton = NewtonSolver(held_robot(model, SEVEN[name], value, tmp_path), ee,
+                              orientation=True, options={"max_restarts": 0})
+        for _ in range(4):
+            q = sample(arm, robot, rng)
+            q[held] = value
+            target = arm.fk(ee, q)
+            solutions = arm.ik_all(ee, target, given=value)
+            for _ in range(25):
+                found = newton.solve(target, rng.uniform(arm.lower, arm.upper))
+                if found.converged:
+                    assert min(wrapped(found.vector, s) for s in solutions) < 1e-6
+
+
+def test_limits_narrower_than_a_turn_drop_the_branches_outside(compiled):
+    arm, robot, ee, _ = compiled("kr6")
+    rng = np.random.default_rng(5)
+    dropped = 0
+    reference = ClosedFormSolver(robot, ee)
+    for _ in range(100):
+        target = arm.fk(ee, sample(arm, robot, rng))
+        solutions = arm.ik_all(ee, target)
+        # every branch the subproblems give, before the limits
+        branches = reference.branches(target)
+        dropped += len(branches) - len(solutions)
+        for s in solutions:
+            assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
+    assert dropped > 0   # the KR6's A2, A3 and A5 ranges do cut branches
+
+
+def test_the_order_is_fixed_and_max_solutions_truncates_it(compiled):
+    arm, _, ee, _ = compiled("ur5")
+    target = arm.fk(ee, np.array([0.3, -1.1, 1.2, -0.4, 0.9, 0.2]))
+    every = arm.ik_all(ee, target)
+    assert len(every) == 8
+    assert np.array_equal(arm.ik_all(ee, target, max_solutions=3), every[:3])
+    assert arm.ik_all(ee, target, max_solutions=0).shape == (0, arm.nq)
+    with pytest.raises(tripgen.TripgenError, match="max_solutions"):
+        arm.ik_all(ee, target, max_solutions=-1)
+
+
+def test_unreachable_targets_give_the_status_and_the_closest_pose(compiled):
+    arm, _, ee, _ = compiled("ur5")
+    far = np.eye(4)
+    far[:3, 3] = [3.0, 0.5, 0.2]
+    solutions, closest = arm.ik_all(ee, far, closest=True)
+    assert solutions.shape == (0, arm.nq)
+    assert closest is not None and np.all(np.isfinite(closest))
+    reached = arm.fk(ee, closest)[:3, 3]
+    # stretched towards the target: nearer to it than any random state
+    assert np.linalg.norm(reached - far[:3, 3]) < 3.0 - 0.8
+    q, ok = arm.ik_nearest(ee, far, np.zeros(arm.nq))
+    assert not ok and np.all(np.isfinite(q))
+
+
+def test_singular_targets_have_finite_solutions(compiled):
+    arm, _, ee, _ = compiled("ur5")
+    # wrist 2 at zero (axes 4 and 6 parallel), shoulder over the wrist, elbow stretched
+    for q in ([0.4, -1.0, 1.1, 0.3, 0.0, 0.5], [0.0, -1.5707963, 0.0, 0.0, 1.0, 0.0],
+              [0.2, -0.8, 0.0, -0.6, 0.7, 1.0]):
+        target = arm.fk(ee, np.array(q))
+        solutions = arm.ik_all(ee, target)
+        assert len(solutions) >= 1 and np.all(np.isfinite(solutions))
+        for s in solutions:
+            assert pose_error(arm, ee, s, target) < 1e-9
+
+
+def test_bad_targets_are_errors_with_their_status(compiled):
+    arm, _, ee, _ = compiled("ur5")
+    skew = np.eye(4)
+    skew[0, 1] = 0.3
+    with pytest.raises(GeneratedCError) as error:
+        arm.ik_all(ee, skew)
+    assert error.value.status == Status.ERR_NOT_RIGID
+    nan = np.eye(4)
+    nan[0, 3] = np.nan
+    with pytest.raises(GeneratedCError) as error:
+        arm.ik_all(ee, nan)
+    assert error.value.status == Status.ERR_NONFINITE
+    with pytest.raises(GeneratedCError) as error:
+        arm.ik_nearest(ee, np.eye(4), np.full(arm.nq, np.inf))
+    assert error.value.status == Status.ERR_NONFINITE
+
+
+def test_arms_without_a_closed_form_say_why_and_keep_the_numeric_ik(tmp_path):
+    spherical_wrist_arm(tmp_path, 1e-6)     # the wrist's axes a micrometre apart
+    out = tmp_path / "near"
+    assert main(["generate", str(tmp_path / "kr.urdf"), "--out", str(out), "--name", "p6"]) == 0
+    header = (out / "p6.h").read_text()
+    assert "No closed-form IK: none: neither the last three axes nor the first three meet" in header
+    assert "p6_ik_all_" not in header and "p6_ik_flange(" in header
+    near = tripgen.load(str(out))
+    assert not near.has_closed_form("flange")
+    with pytest.raises(ModelKeyError, match="no closed-form IK"):
+        near.ik_all("flange", np.eye(4))
