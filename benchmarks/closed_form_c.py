@@ -1,18 +1,23 @@
 """Closed-form IK in the generated C (<p>_ik_all_<ee>) beside the numeric IK (<p>_ik_<ee>), side by
-side in one C program per arm, on the shipped UR5 and two arms shaped like published ones.
+side in one C program per arm, on the shipped UR5, two 6R arms shaped like published ones, and two
+7R arms with one joint given (the shipped Panda; an iiwa-shaped arm).
 
 Run: python benchmarks/closed_form_c.py [--n 10000] [--dense 1000] [--out benchmarks/closed_form_c.md]
 
 Per arm, N random reachable targets (FK of uniform random states within the limits, capped at
-±π; fixed seed). Checked through tripgen.load (the generated C from Python):
+±π; fixed seed); a 7R arm's given joint at the target's state. Checked through tripgen.load (the
+generated C from Python):
 - solved: at least one solution, and the state the target came from among them (up to turns);
 - every solution's FK (the generated FK) against the target: position and rotation-matrix error;
-- completeness: for the first --dense targets, a dense numeric search (the generated numeric IK
-  from 32 random seeds each, no restarts) -- every solution it converges to must be in the set.
+- completeness: for --dense targets, a dense numeric search (the generated numeric IK from 32
+  random seeds each, no restarts) -- every solution it converges to must be in the set. A 7R arm
+  draws these targets with its given joint at HELD and searches with the generated IK of the model
+  whose limits for that joint are closed there (it then holds the joint).
 Timed in a C loop (CLOCK_MONOTONIC around each call, gcc -O2): every solution per call, and the
-numeric IK from the zero seed (options NULL: full pose), alternating call by call so that the
-machine's noise hits both alike; instructions per call counted by valgrind's callgrind (exact,
-repeatable) on the first 1,000 targets. Figures are printed, not asserted.
+numeric IK from the zero seed (options NULL: full pose; on a 7R arm all seven joints free),
+alternating call by call so that the machine's noise hits both alike; instructions per call
+counted by valgrind's callgrind (exact, repeatable) on the first 1,000 targets. Figures are
+printed, not asserted.
 """
 import argparse
 import math
@@ -34,12 +39,19 @@ from tripgen.robots import ur5
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ARMS_DIR = os.path.join(os.path.dirname(HERE), "tests", "data", "arms")
+PANDA = os.path.join(os.path.dirname(HERE), "tripgen", "robots", "panda.urdf")
+IIWA = os.path.join(ARMS_DIR, "iiwa14.urdf")
 ARMS = [("ur5", lambda: ur5(), "tool0"),
         ("kr6_r900", lambda: tripgen.Robot(tripgen.from_urdf(os.path.join(ARMS_DIR, "kr6_r900.urdf"))),
          "tool0"),
         ("wall_cobot", lambda: tripgen.Robot(tripgen.from_urdf(os.path.join(ARMS_DIR,
                                                                              "wall_cobot.urdf"))),
-         "tcp")]
+         "tcp"),
+        # 7R arms with one joint given (the generator's choice: the Panda's joint 7, the iiwa's
+        # A3), each target's at the state it came from
+        ("panda", lambda: tripgen.Robot(tripgen.from_urdf(PANDA)), "panda_hand_tcp"),
+        ("iiwa14", lambda: tripgen.Robot(tripgen.from_urdf(IIWA)), "iiwa_link_ee")]
+HELD = 0.7   # rad: a 7R arm's given joint in the dense search (its limits closed there)
 COUNTED = 1000   # targets under callgrind
 
 HARNESS = r"""
@@ -57,11 +69,13 @@ static double now(void)
 }
 
 /* kept out of line: callgrind counts the instructions inside each */
-__attribute__((noinline)) void run_all(const double *targets, int n, double (*out)[ARM_NQ])
+__attribute__((noinline)) void run_all(const double *targets, const double *given, int n,
+                                       double (*out)[ARM_NQ])
 {
     int k, count;
     for (k = 0; k < n; ++k) {
-        (void)arm_ik_all_EE(targets + 16 * k, out, ARM_IK_ALL_MAX, &count);
+        (void)given;
+        (void)CALL_ALL(targets + 16 * k, given[k], out, &count);
     }
 }
 
@@ -78,20 +92,20 @@ int main(int argc, char **argv)
 {
     FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");
     int n = atoi(argv[3]), counted = argc > 4, k;
-    double *targets = malloc(sizeof(double) * 16 * (size_t)n), solutions[ARM_IK_ALL_MAX][ARM_NQ];
-    double q[ARM_NQ], times[2], t0;
+    double *targets = malloc(sizeof(double) * 17 * (size_t)n), solutions[ARM_IK_ALL_MAX][ARM_NQ];
+    double *given = targets + 16 * (size_t)n, q[ARM_NQ], times[2], t0;
     if (in == NULL || out == NULL || targets == NULL ||
-        fread(targets, sizeof(double), 16 * (size_t)n, in) != 16 * (size_t)n) {
+        fread(targets, sizeof(double), 17 * (size_t)n, in) != 17 * (size_t)n) {
         return 2;
     }
     if (counted) {
-        run_all(targets, n, solutions);
+        run_all(targets, given, n, solutions);
         run_numeric(targets, n, q);
         return 0;
     }
     for (k = 0; k < n; ++k) {
         t0 = now();
-        run_all(targets + 16 * k, 1, solutions);
+        run_all(targets + 16 * k, given + k, 1, solutions);
         times[0] = now() - t0;
         t0 = now();
         run_numeric(targets + 16 * k, 1, q);
@@ -115,11 +129,31 @@ def wrapped(a, b):
     return np.max(np.abs(np.arctan2(np.sin(d), np.cos(d))), axis=-1)
 
 
-def check(arm, ee, states, targets, dense, rng):
+def held_arm(model, joint, value, workdir, ee):
+    """The generated C of the model with ``joint``'s limits closed at ``value``: its numeric IK
+    holds that joint (the dense search of a 7R arm with the joint given)."""
+    text = open(model).read()
+    start = text.index(f'<joint name="{joint}"')
+    end = text.index("</joint>", start)
+    block = re.sub(r'(lower|upper)="[^"]*"', rf'\1="{value!r}"', text[start:end])
+    os.makedirs(workdir, exist_ok=True)
+    path = os.path.join(workdir, "held.urdf")
+    with open(path, "w") as f:
+        f.write(text[:start] + block + text[end:])
+    folder = os.path.join(workdir, "held")
+    write_files(generate(tripgen.Robot(tripgen.from_urdf(path)), "arm", [ee], "double"), folder)
+    return tripgen.load(folder, os.path.join(workdir, "cache"))
+
+
+def check(arm, ee, states, targets, dense, rng, held=None, search=None):
+    """Solved, solution count, worst FK errors over the targets; branches the dense search finds
+    that the set lacks over the first ``dense`` (a 7R arm: ``held`` is its given joint's position
+    and ``search`` the arm holding it at HELD, whose targets are drawn anew with it there)."""
     solved = missing = counts = 0
     worst_position = worst_rotation = 0.0
     for k, (q, target) in enumerate(zip(states, targets)):
-        solutions = arm.ik_all(ee, target)
+        given = None if held is None else q[held]
+        solutions = arm.ik_all(ee, target, given=given)
         counts += len(solutions)
         if len(solutions) and wrapped(solutions, q).min() < 1e-6:
             solved += 1
@@ -129,27 +163,41 @@ def check(arm, ee, states, targets, dense, rng):
             worst_rotation = max(worst_rotation, float(np.abs(pose[:3, :3] -
                                                               target[:3, :3]).max()))
         if k < dense:
-            seeds = rng.uniform(np.maximum(arm.lower, -7), np.minimum(arm.upper, 7),
+            numeric = arm
+            if held is not None:
+                q = rng.uniform(np.maximum(arm.lower, -math.pi), np.minimum(arm.upper, math.pi))
+                q[held] = HELD
+                target = arm.fk(ee, q)
+                solutions = arm.ik_all(ee, target, given=HELD)
+                numeric = search
+            seeds = rng.uniform(np.maximum(numeric.lower, -7), np.minimum(numeric.upper, 7),
                                 size=(32, arm.nq))
             for seed in seeds:
-                found = arm.ik(ee, target, seed=seed, max_restarts=0)
+                found = numeric.ik(ee, target, seed=seed, max_restarts=0)
                 if found.converged and (not len(solutions) or
                                         wrapped(solutions, found.vector).min() > 1e-6):
                     missing += 1
     return solved, counts, worst_position, worst_rotation, missing
 
 
-def timed(folder, targets, workdir):
+def timed(folder, targets, given, workdir):
     files = [os.path.join(folder, f) for f in c_sources("arm")]
     harness = os.path.join(workdir, "harness.c")
-    ee = re.search(r"int arm_ik_all_(\w+)\(", open(os.path.join(folder, "arm.h")).read()).group(1)
+    ee = re.search(r"int arm_ik_all_((?!given_)\w+)\(",
+                   open(os.path.join(folder, "arm.h")).read()).group(1)
+    call = (f"#define CALL_ALL(t, g, out, count) arm_ik_all_{ee}(t, out, ARM_IK_ALL_MAX, count)"
+            if given is None else
+            f"#define CALL_ALL(t, g, out, count) arm_ik_all_given_{ee}(t, g, out, ARM_IK_ALL_MAX, "
+            f"count)")
     with open(harness, "w") as f:
-        f.write(HARNESS.replace("_EE", "_" + ee))
+        f.write(HARNESS.replace("_EE", "_" + ee).replace('#include "arm.h"\n',
+                                                         '#include "arm.h"\n' + call + "\n"))
     exe = os.path.join(workdir, "harness")
     subprocess.run(["gcc", "-std=c99", "-O2", "-I", folder, harness, *files, "-lm", "-o", exe],
                    check=True)
     data, times_file = os.path.join(workdir, "targets.bin"), os.path.join(workdir, "times.bin")
-    np.ascontiguousarray(targets.transpose(0, 2, 1)).astype(np.float64).tofile(data)
+    np.concatenate([np.ascontiguousarray(targets.transpose(0, 2, 1)).reshape(-1),
+                    np.zeros(len(targets)) if given is None else given]).astype(np.float64).tofile(data)
     subprocess.run([exe, data, times_file, str(len(targets))], check=True)
     times = np.fromfile(times_file).reshape(-1, 2) * 1e6
     counts = {}
@@ -179,9 +227,17 @@ def main():
             arm = tripgen.load(folder, os.path.join(workdir, "cache"))
             rng = np.random.default_rng(16)
             states, targets = sample_targets(arm, ee, args.n, rng)
-            solved, counts, position, rotation, missing = check(arm, ee, states, targets,
-                                                                min(args.dense, args.n), rng)
-            times, instructions = timed(folder, targets, os.path.join(workdir, name))
+            held = arm.closed_form_given(ee)
+            search = None if held is None else held_arm(
+                PANDA if name == "panda" else IIWA, robot.actuated_names[held], HELD,
+                os.path.join(workdir, name + "_held"), ee)
+            solved, counts, position, rotation, missing = check(
+                arm, ee, states, targets, min(args.dense, args.n), rng, held, search)
+            times, instructions = timed(folder, targets,
+                                        None if held is None else states[:, held],
+                                        os.path.join(workdir, name))
+            if held is not None:
+                ee = f"{ee} ({robot.actuated_names[held]} given)"
             median_all, median_numeric = np.median(times, axis=0)
             rows.append((name, ee, args.n, 100.0 * solved / args.n, counts / args.n, position,
                          rotation, min(args.dense, args.n), missing, median_all,

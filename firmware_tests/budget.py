@@ -12,7 +12,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 GENERATED = os.path.join(os.path.dirname(HERE), "generated")
-BUDGET_ROBOTS = {"m4f": ["ur5_float", "triped_leg_float"], "m7": ["ur5", "triped_leg"]}
+BUDGET_ROBOTS = {"m4f": ["ur5_float", "panda_float", "triped_leg_float"],
+                 "m7": ["ur5", "panda", "triped_leg"]}
 
 
 def main(argv=None):

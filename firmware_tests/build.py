@@ -30,8 +30,10 @@ HOST_ROBOTS = {"ur5": "ur5", "ur5_float": "ur5f", "panda": "panda", "panda_float
 TARGETS = {
     # two different robots linked into one image per target (CPU flags and qemu board:
     # tripgen.firmware.targets)
-    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf"}},
-    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure"}},
+    # (and the Panda: the closed-form IK of a 7R arm with one joint given, on both)
+    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf", "panda_float": "pandaf"}},
+    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure",
+                      "panda": "panda"}},
 }
 TOOLS = {"gcc": "gcc", "valgrind": "valgrind", "arm-none-eabi-gcc": "gcc-arm-none-eabi",
          "qemu-system-arm": "qemu-system-arm"}

@@ -19,6 +19,18 @@ def run(command, **kwargs):
     return result.stdout + result.stderr
 
 
+def test_the_glue_compiles_every_source_of_a_generated_folder():
+    """The CMake function and the Make fragment list the folder's .c files by name: each of them
+    (a runtime file added later must join both lists)."""
+    from tripgen.codegen.naming import c_sources
+    sources = [name.replace("arm", "", 1) for name in c_sources("arm")]
+    cmake = open(os.path.join(ROOT, "templates", "glue", "tripgen.cmake")).read()
+    make = open(os.path.join(ROOT, "templates", "glue", "tripgen.mk")).read()
+    for source in sources:
+        assert "${TG_NAME}" + source in cmake, source
+        assert "$(1)" + source in make, source
+
+
 def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_path):
     if shutil.which("cmake") is None:
         pytest.fail("cmake is not installed (apt-get install cmake)")

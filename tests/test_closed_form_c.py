@@ -107,6 +107,7 @@ def test_every_solution_reaches_the_target_and_the_original_is_among_them(name, 
 def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, compiled):
     arm, robot, ee, _ = compiled(name)
     rng = np.random.default_rng(3)
+    converged = 0
     for _ in range(6):
         target = arm.fk(ee, sample(arm, robot, rng))
         solutions = arm.ik_all(ee, target)
@@ -115,7 +116,9 @@ def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, co
                                                         np.minimum(arm.upper, 7)),
                            max_restarts=0)
             if found.converged:
+                converged += 1
                 assert min(wrapped(found.vector, s) for s in solutions) < 1e-6
+    assert converged >= 40     # the search did search
 
 
 def held_robot(model, joint, value, tmp_path):
@@ -160,16 +163,22 @@ def test_a_7r_arm_with_its_given_joint(name, compiled, tmp_path):
         nearest, reached = arm.ik_nearest(ee, target, q)
         assert reached and np.abs(nearest - q).max() < (1e-7 if real == "double" else 1e-2)
     assert max(counts) >= 4
-    with pytest.raises(GeneratedCError) as error:
+    name_held = SEVEN[name]
+    with pytest.raises(tripgen.TripgenError, match=f"given {name_held} = .* outside its limits"):
         arm.ik_all(ee, target, given=arm.upper[held] + 0.1)
-    assert error.value.status == Status.ERR_LIMITS
-    with pytest.raises(tripgen.TripgenError, match="is given: pass its angle"):
-        arm.ik_all(ee, target)
+    beyond = q.copy()
+    beyond[held] = arm.upper[held] + 0.1
+    with pytest.raises(tripgen.TripgenError, match=f"q_near's {name_held} = .* outside"):
+        arm.ik_nearest(ee, target, beyond)
+    # the four-argument form: the given joint at the generation state's value
+    default = float(np.clip(0.0, arm.lower[held], arm.upper[held]))
+    assert np.array_equal(arm.ik_all(ee, target), arm.ik_all(ee, target, given=default))
     if real == "double":
         value = 0.7
         model = ARMS[name][0]
         newton = NewtonSolver(held_robot(model, SEVEN[name], value, tmp_path), ee,
                               orientation=True, options={"max_restarts": 0})
+        converged = 0
         for _ in range(4):
             q = sample(arm, robot, rng)
             q[held] = value
@@ -178,7 +187,9 @@ def test_a_7r_arm_with_its_given_joint(name, compiled, tmp_path):
             for _ in range(25):
                 found = newton.solve(target, rng.uniform(arm.lower, arm.upper))
                 if found.converged:
+                    converged += 1
                     assert min(wrapped(found.vector, s) for s in solutions) < 1e-6
+        assert converged >= 20     # the search did search
 
 
 def test_limits_narrower_than_a_turn_drop_the_branches_outside(compiled):
@@ -232,6 +243,29 @@ def test_singular_targets_have_finite_solutions(compiled):
         assert len(solutions) >= 1 and np.all(np.isfinite(solutions))
         for s in solutions:
             assert pose_error(arm, ee, s, target) < 1e-9
+
+
+# a straight wrist or shoulder (two of its axes aligned: only their sum counts), the pose many
+# arms start in: (arm, q) with that joint at zero
+SINGULAR = [("kr6", [0.3, -1.2, 0.8, 0.4, 0.0, -0.6]), ("kr6", [0.0, -1.5, 0.0, 0.0, 0.0, 0.0]),
+            ("panda", [0.4, 0.0, 0.3, -1.8, 0.2, 1.6, 0.5]),     # shoulder: axes 1 and 3
+            ("iiwa", [0.2, 0.7, 0.1, -1.1, 0.3, 0.0, 0.4]),      # wrist: axes 5 and 7
+            ("iiwa", [0.2, 0.0, 0.1, -1.1, 0.3, 0.8, 0.4])]      # shoulder: axes 1 and 3
+
+
+@pytest.mark.parametrize("name, q", SINGULAR)
+def test_a_straight_wrist_or_shoulder_has_solutions(name, q, compiled):
+    arm, robot, ee, _ = compiled(name)
+    q = np.array(q)
+    target = arm.fk(ee, q)
+    held = arm.closed_form_given(ee)
+    given = None if held is None else q[held]
+    solutions = arm.ik_all(ee, target, given=given)
+    assert len(solutions) >= 1 and np.all(np.isfinite(solutions))
+    for s in solutions:
+        assert pose_error(arm, ee, s, target) < 1e-9
+    # (the Python reference may differ here: the branches meet at a tangent, where rounding
+    # decides between one angle and two, and the C polishes a branch that misses by rounding)
 
 
 def test_bad_targets_are_errors_with_their_status(compiled):

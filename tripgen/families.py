@@ -282,6 +282,9 @@ def closed_form_geometry(robot, endeffector, given=None):
     joints, _ = chain_joints(robot, endeffector)
     if joints is None or not (family.closed_form or family.given):
         raise NoClosedForm(endeffector, family.describe())
+    if given is not None and len(joints) != 7:
+        raise NoClosedForm(endeffector, f"given {given!r}: only a 7R arm takes a given joint "
+                           f"(this chain has {len(joints)})")
     if given is not None and given not in family.given:
         raise NoClosedForm(endeffector, f"{given!r} is not a joint that, held, leaves a closed "
                            f"form ({family.describe()})")

@@ -1,22 +1,28 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for ur5f.h with its prefix. Do not edit. */
 /* ur5f_rt_closed.c: every inverse-kinematics solution of a 6R arm in closed form, from the canonical
- * geometric subproblems (Paden-Kahan, numbered as IK-Geo's), for the two decoupled cases most
- * arms have -- written once against a geometry descriptor (ur5f_rt_closed_form_t) that the generator
+ * geometric subproblems (Paden-Kahan, numbered as IK-Geo's), for the decoupled cases most arms
+ * have -- written once against a geometry descriptor (ur5f_rt_closed_form_t) that the generator
  * fills with the arm's joint axes and offsets at the zero state:
  *
  *   three parallel axes 2, 3, 4 with joint 6's point on axis 5 (UR-type): q1 and q5 by
  *     subproblem 4, q6 by 1, the planar q2, q3, q4 by 3 and 1; order: q1, q5, q3 branches;
  *   a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3: the wrist centre gives
  *     q1 (4), q3 (3), q2 (1); the orientation q5 (4), q4 and q6 (1); order: q1, q3, q5 branches;
+ *   a spherical wrist after axes 1 and 2 that meet: q3 (3), q2 (4) and q1 (1), then the
+ *     orientation; order: q3, q2, q5 branches;
  *
- * each branch's first solution the angle base + spread, its second base - spread; each angle in
- * [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles travel
- * with their sine and cosine, which the subproblems give algebraically, so rotations cost no
- * trigonometry. Every branch solution is wrapped into the joint limits by whole turns and checked
- * by the arm's product of exponentials against the target; one outside the IK's tolerances (a
- * branch through a tangent, rounding at the workspace's edge) is checked and polished with the
- * chain's own kernels (ur5f_rt_polish, at most UR5F_RT_CLOSED_POLISH Newton steps) or dropped.
- * tripgen.solvers.closed_form is the Python reference, branch for branch. */
+ * each from either end of the arm (reversed: the joints tip to base with negated axes, whose
+ * product of exponentials is the pose's inverse at the same angles -- a spherical shoulder is
+ * such a wrist), and for a 7R arm with one joint given (ur5f_rt_cf_hold turns the joints after it).
+ * Each branch's first solution is the angle base + spread, its second base - spread; each angle
+ * in [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles
+ * travel with their sine and cosine, which the subproblems give algebraically, so rotations cost
+ * no trigonometry. Every branch solution is checked by the arm's product of exponentials against
+ * the target (ur5f_rt_cf_frame_t) and wrapped into the joint limits by whole turns; one outside the
+ * IK's tolerances (a branch through a tangent, rounding at the workspace's edge) is checked and
+ * polished with the chain's own kernels (ur5f_rt_polish, at most UR5F_RT_CLOSED_POLISH Newton steps,
+ * a given joint held) or dropped. tripgen.solvers.closed_form is the Python reference, branch
+ * for branch. */
 #include <math.h>
 
 #include "ur5f_rt.h"
@@ -30,12 +36,12 @@ typedef struct {
 
 /* ---- 3-vectors and rotations (row-major 3 x 3) ---------------------------------------------- */
 
-static ur5f_rt_real_t ur5f_rt_cf_dot(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3])
+static inline ur5f_rt_real_t ur5f_rt_cf_dot(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3])
 {
     return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
 }
 
-static void ur5f_rt_cf_cross(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3], ur5f_rt_real_t out[3])
+static inline void ur5f_rt_cf_cross(const ur5f_rt_real_t a[3], const ur5f_rt_real_t b[3], ur5f_rt_real_t out[3])
 {
     out[0] = (a[1] * b[2]) - (a[2] * b[1]);
     out[1] = (a[2] * b[0]) - (a[0] * b[2]);
@@ -48,13 +54,17 @@ static ur5f_rt_real_t ur5f_rt_cf_norm(const ur5f_rt_real_t a[3])
 }
 
 /* out = m v (transpose: m^T v) */
-static void ur5f_rt_cf_apply(const ur5f_rt_real_t m[9], bool transpose, const ur5f_rt_real_t v[3],
-                          ur5f_rt_real_t out[3])
+static inline void ur5f_rt_cf_apply(const ur5f_rt_real_t m[9], bool transpose, const ur5f_rt_real_t v[3],
+                                 ur5f_rt_real_t out[3])
 {
-    int i;
-    for (i = 0; i < 3; ++i) {
-        out[i] = transpose ? ((m[i] * v[0]) + (m[3 + i] * v[1]) + (m[6 + i] * v[2]))
-                           : ((m[3 * i] * v[0]) + (m[(3 * i) + 1] * v[1]) + (m[(3 * i) + 2] * v[2]));
+    if (transpose) {
+        out[0] = (m[0] * v[0]) + (m[3] * v[1]) + (m[6] * v[2]);
+        out[1] = (m[1] * v[0]) + (m[4] * v[1]) + (m[7] * v[2]);
+        out[2] = (m[2] * v[0]) + (m[5] * v[1]) + (m[8] * v[2]);
+    } else {
+        out[0] = (m[0] * v[0]) + (m[1] * v[1]) + (m[2] * v[2]);
+        out[1] = (m[3] * v[0]) + (m[4] * v[1]) + (m[5] * v[2]);
+        out[2] = (m[6] * v[0]) + (m[7] * v[1]) + (m[8] * v[2]);
     }
 }
 
@@ -92,7 +102,7 @@ static void ur5f_rt_cf_product_nt(const ur5f_rt_real_t a[9], const ur5f_rt_real_
 }
 
 /* R(k, a) for the unit axis k (Rodrigues: I + sin K + (1 - cos) K^2) */
-static void ur5f_rt_cf_rotation(const ur5f_rt_real_t k[3], const ur5f_rt_angle_t *a, ur5f_rt_real_t r[9])
+static inline void ur5f_rt_cf_rotation(const ur5f_rt_real_t k[3], const ur5f_rt_angle_t *a, ur5f_rt_real_t r[9])
 {
     ur5f_rt_real_t s = a->s, c = a->c, v = UR5F_RT_R(1.0) - a->c;
     r[0] = c + (v * k[0] * k[0]);
@@ -120,25 +130,45 @@ static ur5f_rt_real_t ur5f_rt_cf_max(ur5f_rt_real_t a, ur5f_rt_real_t b)
     return (a > b) ? a : b;
 }
 
+/* a unit vector across the unit axis k */
+static void ur5f_rt_cf_across(const ur5f_rt_real_t k[3], ur5f_rt_real_t x[3])
+{
+    ur5f_rt_real_t d, n;
+    int i;
+    x[0] = (ur5f_rt_abs(k[0]) < UR5F_RT_R(0.9)) ? UR5F_RT_R(1.0) : UR5F_RT_R(0.0);
+    x[1] = UR5F_RT_R(1.0) - x[0];
+    x[2] = UR5F_RT_R(0.0);
+    d = ur5f_rt_cf_dot(x, k);
+    for (i = 0; i < 3; ++i) {
+        x[i] -= d * k[i];
+    }
+    n = UR5F_RT_R(1.0) / ur5f_rt_cf_norm(x);
+    for (i = 0; i < 3; ++i) {
+        x[i] *= n;
+    }
+}
+
 /* ---- the subproblems ------------------------------------------------------------------------ */
 
-/* Subproblem 1: the angle with R(k, theta) p1 closest to p2. */
+/* Subproblem 1: the angle with R(k, theta) p1 closest to p2: atan2 of k.(a x b) and a.b for
+ * the parts a, b of p1, p2 across k (k.(a x b) = k.(p1 x p2), a.b = p1.p2 - (k.p1)(k.p2)). */
 static ur5f_rt_angle_t ur5f_rt_sp1(const ur5f_rt_real_t p1[3], const ur5f_rt_real_t p2[3], const ur5f_rt_real_t k[3])
 {
-    ur5f_rt_real_t a[3], b[3], kxa[3], d1 = ur5f_rt_cf_dot(k, p1), d2 = ur5f_rt_cf_dot(k, p2), x, y, n;
+    ur5f_rt_real_t c[3], x, y, n;
     ur5f_rt_angle_t out;
-    int i;
-    for (i = 0; i < 3; ++i) {
-        a[i] = p1[i] - (d1 * k[i]);
-        b[i] = p2[i] - (d2 * k[i]);
-    }
-    ur5f_rt_cf_cross(a, b, kxa);
-    y = ur5f_rt_cf_dot(k, kxa);
-    x = ur5f_rt_cf_dot(a, b);
+    ur5f_rt_cf_cross(p1, p2, c);
+    y = ur5f_rt_cf_dot(k, c);
+    x = ur5f_rt_cf_dot(p1, p2) - (ur5f_rt_cf_dot(k, p1) * ur5f_rt_cf_dot(k, p2));
     n = UR5F_RT_SQRT((x * x) + (y * y));
     out.theta = UR5F_RT_ATAN2(y, x);
-    out.s = (n > UR5F_RT_R(0.0)) ? (y / n) : UR5F_RT_R(0.0);
-    out.c = (n > UR5F_RT_R(0.0)) ? (x / n) : UR5F_RT_R(1.0);
+    if (n > UR5F_RT_R(0.0)) {
+        ur5f_rt_real_t inverse = UR5F_RT_R(1.0) / n;
+        out.s = y * inverse;
+        out.c = x * inverse;
+    } else {
+        out.s = UR5F_RT_R(0.0);
+        out.c = UR5F_RT_R(1.0);
+    }
     return out;
 }
 
@@ -148,7 +178,7 @@ static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], con
                     ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
 {
     ur5f_rt_real_t kp = ur5f_rt_cf_dot(k, p), perpendicular[3], kxp[3], a, b, c, r, rest, base, scale;
-    ur5f_rt_real_t cb, sb, cs, ss, spread;
+    ur5f_rt_real_t cb, sb, cs, ss, spread, inverse;
     int i;
     for (i = 0; i < 3; ++i) {
         perpendicular[i] = p[i] - (kp * k[i]);
@@ -168,8 +198,9 @@ static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], con
         return 1;
     }
     base = UR5F_RT_ATAN2(b, a);
-    cb = a / r;
-    sb = b / r;
+    inverse = UR5F_RT_R(1.0) / r;
+    cb = a * inverse;
+    sb = b * inverse;
     if (ur5f_rt_abs(rest) >= r) {
         bool positive = rest > UR5F_RT_R(0.0);
         theta[0].theta = positive ? base : (base + UR5F_RT_CF_PI);
@@ -182,8 +213,8 @@ static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], con
     /* acos(rest / r) = atan2(sqrt(r^2 - rest^2), rest) */
     ss = UR5F_RT_SQRT((r - rest) * (r + rest));
     spread = UR5F_RT_ATAN2(ss, rest);
-    cs = rest / r;
-    ss = ss / r;
+    cs = rest * inverse;
+    ss = ss * inverse;
     if (spread <= UR5F_RT_CLOSED_EXACT) {
         theta[0].theta = base;
         theta[0].s = sb;
@@ -249,15 +280,26 @@ static void ur5f_rt_cf_rotate(const ur5f_rt_real_t k[3], const ur5f_rt_angle_t *
     }
 }
 
+/* v = r v in place */
+static inline void ur5f_rt_cf_turn(const ur5f_rt_real_t r[9], ur5f_rt_real_t v[3])
+{
+    ur5f_rt_real_t a = v[0], b = v[1], c = v[2];
+    v[0] = (r[0] * a) + (r[1] * b) + (r[2] * c);
+    v[1] = (r[3] * a) + (r[4] * b) + (r[5] * c);
+    v[2] = (r[6] * a) + (r[7] * b) + (r[8] * c);
+}
+
 /* t through joints last down to first: each rotates it, then its offset from the joint before */
 static void ur5f_rt_cf_tail(const ur5f_rt_closed_form_t *g, const ur5f_rt_angle_t q[6], int last, int first,
                          ur5f_rt_cf_frame_t *t)
 {
+    ur5f_rt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
-        ur5f_rt_cf_rotate(g->h[i], &q[i], t->point);
-        ur5f_rt_cf_rotate(g->h[i], &q[i], t->x);
-        ur5f_rt_cf_rotate(g->h[i], &q[i], t->y);
+        ur5f_rt_cf_rotation(g->h[i], &q[i], r);
+        ur5f_rt_cf_turn(r, t->point);
+        ur5f_rt_cf_turn(r, t->x);
+        ur5f_rt_cf_turn(r, t->y);
         for (j = 0; j < 3; ++j) {
             t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
         }
@@ -293,8 +335,8 @@ static bool ur5f_rt_cf_lands(const ur5f_rt_cf_frame_t *got, const ur5f_rt_cf_fra
         d += dp * dp;
         e += (dx * dx) + (dy * dy);
     }
-    return (UR5F_RT_SQRT(d) <= settings->tolerance_position) &&
-           (UR5F_RT_SQRT(e) <= settings->tolerance_orientation);
+    return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
+           (e <= (settings->tolerance_orientation * settings->tolerance_orientation));
 }
 
 static void ur5f_rt_cf_add(ur5f_rt_cf_branches_t *out, const ur5f_rt_angle_t q[6], bool exact, bool lands)
@@ -320,13 +362,29 @@ static ur5f_rt_angle_t ur5f_rt_cf_difference(ur5f_rt_angle_t a, ur5f_rt_angle_t 
     return out;
 }
 
+/* x in [-pi, pi) by whole turns (one turn, the common case, without floor) */
+static inline ur5f_rt_real_t ur5f_rt_cf_principal(ur5f_rt_real_t x)
+{
+    const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
+    ur5f_rt_real_t y = x;
+    if (y >= UR5F_RT_CF_PI) {
+        y -= turn;
+    } else if (y < -UR5F_RT_CF_PI) {
+        y += turn;
+    } else {
+        /* within */
+    }
+    if ((y < -UR5F_RT_CF_PI) || (y >= UR5F_RT_CF_PI)) {
+        y = x - (turn * UR5F_RT_FLOOR((x + UR5F_RT_CF_PI) / turn));
+    }
+    return y;
+}
+
 /* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
 static ur5f_rt_angle_t ur5f_rt_cf_signed(ur5f_rt_real_t sign, ur5f_rt_angle_t a)
 {
-    const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
     ur5f_rt_angle_t out;
-    out.theta = sign * a.theta;
-    out.theta -= turn * UR5F_RT_FLOOR((out.theta + UR5F_RT_CF_PI) / turn);
+    out.theta = ur5f_rt_cf_principal(sign * a.theta);
     out.s = sign * a.s;
     out.c = a.c;
     return out;
@@ -337,7 +395,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
                                    ur5f_rt_cf_branches_t *out)
 {
     ur5f_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
-    ur5f_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], m[9], r234[9], v[3], w[3], u[3], x[3], rx[3];
+    ur5f_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
     ur5f_rt_real_t sum[3], p2[3], along, d;
     ur5f_rt_cf_frame_t want, wrist, t;
     bool e1, e5, e3;
@@ -372,30 +430,32 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
             ur5f_rt_cf_apply(r5, true, g->h[1], v);
             ur5f_rt_cf_apply(r1_r06, true, g->h[1], u);
             q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(v, u, g->h[5]));
-            /* R(h2, q234) = R1^T R06 R6^T R5^T */
+            /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
+             * R5 (p56 + R5^T p45)) */
             ur5f_rt_cf_rotation(g->h[5], &q[5], r6);
             ur5f_rt_cf_tip(g, &wrist);
             ur5f_rt_cf_tail(g, q, 5, 4, &wrist);     /* shared by the q3 branches */
-            ur5f_rt_cf_product_nt(r1_r06, r6, m);
-            ur5f_rt_cf_product_nt(m, r5, r234);
-            ur5f_rt_cf_apply(r234, false, x, rx);
+            ur5f_rt_cf_apply(r5, true, x, v);
+            ur5f_rt_cf_apply(r6, true, v, u);
+            ur5f_rt_cf_apply(r1_r06, false, u, rx);
             q234 = ur5f_rt_sp1(x, rx, g->h[1]);
-            /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            ur5f_rt_cf_apply(r5, false, g->p[4], v);
+            ur5f_rt_cf_apply(r5, true, g->p[3], v);
             for (i = 0; i < 3; ++i) {
-                v[i] += g->p[3][i];
+                v[i] += g->p[4][i];
             }
-            ur5f_rt_cf_apply(r234, false, v, w);
+            ur5f_rt_cf_apply(r6, true, v, u);
+            ur5f_rt_cf_apply(r1_r06, false, u, w);
+            /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
             ur5f_rt_cf_apply(r1, true, p16, v);
             for (i = 0; i < 3; ++i) {
                 v[i] -= g->p[0][i] + w[i];
             }
             n3 = ur5f_rt_sp3(g->p[2], p2, g->h[2], ur5f_rt_cf_norm(v), t3, &e3);
             for (b3 = 0; b3 < n3; ++b3) {
-                ur5f_rt_real_t r3[9], a[3];
+                ur5f_rt_real_t a[3];
                 q[2] = t3[b3];
-                ur5f_rt_cf_rotation(g->h[2], &q[2], r3);
-                ur5f_rt_cf_apply(r3, false, g->p[2], a);
+                ur5f_rt_copy(g->p[2], a, 3);
+                ur5f_rt_cf_rotate(g->h[2], &q[2], a);
                 for (i = 0; i < 3; ++i) {
                     a[i] += g->p[1][i];
                 }
@@ -442,9 +502,22 @@ static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_
         q[4] = t5[b5];
         ur5f_rt_cf_rotation(g->h[4], &q[4], r5);
         ur5f_rt_cf_apply(r5, false, g->h[5], b);
-        q[3] = ur5f_rt_sp1(b, h6, g->h[3]);
-        ur5f_rt_cf_apply(r5, true, g->h[3], b);
-        q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(b, u, g->h[5]));
+        ur5f_rt_cf_cross(b, g->h[3], a);
+        if (ur5f_rt_cf_norm(a) <= UR5F_RT_CLOSED_EXACT) {
+            /* axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0 and
+             * q6 the whole turn R(h6, q6) = R5^T R36, from a vector across h6 */
+            q[3].theta = UR5F_RT_R(0.0);
+            q[3].s = UR5F_RT_R(0.0);
+            q[3].c = UR5F_RT_R(1.0);
+            ur5f_rt_cf_across(g->h[5], a);
+            ur5f_rt_cf_apply(r36, false, a, c);
+            ur5f_rt_cf_apply(r5, true, c, b);
+            q[5] = ur5f_rt_sp1(a, b, g->h[5]);
+        } else {
+            q[3] = ur5f_rt_sp1(b, h6, g->h[3]);
+            ur5f_rt_cf_apply(r5, true, g->h[3], b);
+            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(b, u, g->h[5]));
+        }
         ur5f_rt_cf_tip(g, &t);
         ur5f_rt_cf_tail(g, q, 5, 3, &t);
         ur5f_rt_cf_add(out, q, exact && e5, ur5f_rt_cf_lands(&t, &want, out->settings));
@@ -558,7 +631,7 @@ static void ur5f_rt_cf_hold(const ur5f_rt_closed_form_t *g, ur5f_rt_real_t theta
     ur5f_rt_angle_t a;
     ur5f_rt_real_t r[9], points[8][3], kept[6][3], v[3];
     int k = g->given, i, j, n = 0;
-    a.theta = theta;
+    a.theta = theta;   /* (unused by the rotation; set for a whole value) */
 #if UR5F_RT_FAST_TRIG
     ur5f_rt_sincos(theta, &a.s, &a.c);
 #else
@@ -626,13 +699,10 @@ static void ur5f_rt_cf_hold(const ur5f_rt_closed_form_t *g, ur5f_rt_real_t theta
 
 /* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
  * nearest value within them; false if no turn of it lies there. */
-static bool ur5f_rt_cf_wrap(ur5f_rt_real_t *value, ur5f_rt_real_t lower, ur5f_rt_real_t upper)
+static inline bool ur5f_rt_cf_wrap(ur5f_rt_real_t *value, ur5f_rt_real_t lower, ur5f_rt_real_t upper)
 {
     const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
-    ur5f_rt_real_t x = *value;
-    if ((x < -UR5F_RT_CF_PI) || (x >= UR5F_RT_CF_PI)) {
-        x -= turn * UR5F_RT_FLOOR((x + UR5F_RT_CF_PI) / turn);
-    }
+    ur5f_rt_real_t x = ur5f_rt_cf_principal(*value);
     if (x < lower) {
         x += turn * UR5F_RT_CEIL((lower - x) / turn);
     } else if (x > upper) {
@@ -672,26 +742,62 @@ static ur5f_rt_real_t ur5f_rt_cf_distance(const ur5f_rt_closed_form_t *g, const 
     return s;
 }
 
-/* The robot's q of a branch solution: rest (its other coordinates) with the angles wrapped into
- * the limits (to the turn nearest q_near where given); false if an angle has no turn within its
- * limits. */
+/* The rotation of the column-major pose t made exactly orthonormal (Gram-Schmidt on its first
+ * two columns): a target within the rigid tolerance, rounded as float data is, then has
+ * solutions that reach it to the IK's tolerances rather than none. */
+static void ur5f_rt_cf_orthonormal(ur5f_rt_real_t t[16])
+{
+    ur5f_rt_real_t x[3], y[3], z[3], n, d;
+    int i;
+    n = UR5F_RT_R(1.0) / UR5F_RT_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2]));
+    for (i = 0; i < 3; ++i) {
+        x[i] = t[i] * n;
+    }
+    d = (x[0] * t[4]) + (x[1] * t[5]) + (x[2] * t[6]);
+    for (i = 0; i < 3; ++i) {
+        y[i] = t[4 + i] - (d * x[i]);
+    }
+    n = UR5F_RT_R(1.0) / ur5f_rt_cf_norm(y);
+    for (i = 0; i < 3; ++i) {
+        y[i] *= n;
+    }
+    ur5f_rt_cf_cross(x, y, z);
+    for (i = 0; i < 3; ++i) {
+        t[i] = x[i];
+        t[4 + i] = y[i];
+        t[8 + i] = z[i];
+    }
+}
+
+/* whether a and b hold the same angles (within UR5F_RT_CLOSED_EXACT each) */
+static bool ur5f_rt_cf_same(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t *a, const ur5f_rt_real_t *b)
+{
+    bool same = true;
+    int i;
+    for (i = 0; (i < 6) && same; ++i) {
+        same = ur5f_rt_abs(a[g->joint[i]] - b[g->joint[i]]) <= UR5F_RT_CLOSED_EXACT;
+    }
+    return same;
+}
+
+/* A branch solution's angles into the robot's q (its other coordinates stay), wrapped into the
+ * limits (to the turn nearest q_near where given); false if an angle has no turn within its
+ * limits or is not finite. */
 static bool ur5f_rt_cf_place(const ur5f_rt_chain_t *chain, const ur5f_rt_closed_form_t *g,
-                          const ur5f_rt_angle_t angles[6], const ur5f_rt_real_t *rest,
-                          const ur5f_rt_real_t *q_near, ur5f_rt_real_t *q)
+                          const ur5f_rt_angle_t angles[6], const ur5f_rt_real_t *q_near, ur5f_rt_real_t *q)
 {
     bool inside = true;
     int i;
-    ur5f_rt_copy(rest, q, chain->nq);
     for (i = 0; (i < 6) && inside; ++i) {
         int k = g->joint[i];
-        q[k] = angles[i].theta;
-        inside = (q_near != NULL) ? ur5f_rt_cf_wrap_near(&q[k], chain->q_lower[k], chain->q_upper[k],
-                                                      q_near[k])
-                                  : ur5f_rt_cf_wrap(&q[k], chain->q_lower[k], chain->q_upper[k]);
+        ur5f_rt_real_t x = angles[i].theta;
+        inside = ((q_near != NULL) ? ur5f_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
+                                                       q_near[k])
+                                   : ur5f_rt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k])) &&
+                 (isfinite(x) != 0);
+        q[k] = x;
     }
-    return inside && isfinite(q[g->joint[0]]) && isfinite(q[g->joint[1]]) &&
-           isfinite(q[g->joint[2]]) && isfinite(q[g->joint[3]]) && isfinite(q[g->joint[4]]) &&
-           isfinite(q[g->joint[5]]);
+    return inside;
 }
 
 int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels, ur5f_rt_eval_t fk,
@@ -702,7 +808,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
     ur5f_rt_cf_branches_t branches;
     ur5f_rt_closed_form_t held;
     const ur5f_rt_closed_form_t *g = geometry;
-    ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[UR5F_RT_NQ], rest[UR5F_RT_NQ], residuals[2];
+    ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[UR5F_RT_NQ], residuals[2];
     ur5f_rt_real_t best_distance = UR5F_RT_HUGE, best_error = UR5F_RT_HUGE;
     int i, j, b, nq = chain->nq, found = 0, missed[UR5F_RT_CLOSED_MAX], n_missed = 0, given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
@@ -730,11 +836,13 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
         g = &held;
     }
     ur5f_rt_copy(target, t, 16);   /* solutions may alias the inputs */
-    /* the other coordinates: q_rest's, else zero, clamped into the limits */
+    ur5f_rt_cf_orthonormal(t);
+    /* the other coordinates: q_rest's, else zero, clamped into the limits (place writes the
+     * arm's) */
     for (i = 0; i < nq; ++i) {
         ur5f_rt_real_t x = (q_rest != NULL) ? q_rest[i] : UR5F_RT_R(0.0);
         ur5f_rt_real_t lo = chain->q_lower[i], hi = chain->q_upper[i];
-        rest[i] = (x < lo) ? lo : ((x > hi) ? hi : x);
+        q[i] = (x < lo) ? lo : ((x > hi) ? hi : x);
     }
     /* the rotation (row-major; t is column-major) and position solved for: the target's, or
      * its inverse's (R^T, -R^T p) */
@@ -764,17 +872,20 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
         ur5f_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
     }
     for (b = 0; b < branches.count; ++b) {
-        bool duplicate = false;
-        if (!ur5f_rt_cf_place(chain, g, branches.q[b], rest, q_near, q)) {
+        bool duplicate = false, lands;
+        if (!ur5f_rt_cf_place(chain, g, branches.q[b], q_near, q)) {
             continue;
         }
         /* the check by the geometry, else by the kernels with their polish; a branch that
          * misses is kept for an unreachable target's closest pose */
-        if (!branches.exact[b] ||
-            (!branches.lands[b] &&
-             !ur5f_rt_polish(chain, kernels, fk, t, settings, UR5F_RT_CLOSED_POLISH, given, q,
-                          residuals))) {
-            missed[n_missed++] = b;
+        lands = branches.exact[b] && branches.lands[b];
+        if (branches.exact[b] && !lands) {
+            lands = ur5f_rt_polish(chain, kernels, fk, t, settings, UR5F_RT_CLOSED_POLISH, given, q,
+                                residuals);
+        }
+        if (!lands) {
+            missed[n_missed] = b;
+            ++n_missed;
             continue;
         }
         if (keep_nearest) {
@@ -790,8 +901,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
         reachable = true;
         /* two branches that meet (a tangent, a singular wrist) give one solution */
         for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = ur5f_rt_cf_distance(g, q, solutions + (j * nq)) <=
-                        (UR5F_RT_CLOSED_EXACT * UR5F_RT_CLOSED_EXACT);
+            duplicate = ur5f_rt_cf_same(g, q, solutions + (j * nq));
         }
         if (!duplicate && (found < max_solutions)) {
             ur5f_rt_copy(q, solutions + (found * nq), nq);
@@ -800,7 +910,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        (void)ur5f_rt_cf_place(chain, g, branches.q[missed[i]], rest, q_near, q);
+        (void)ur5f_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q);
         (void)ur5f_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

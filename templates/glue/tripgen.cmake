@@ -50,8 +50,8 @@ function(tripgen_generate target)
     list(APPEND ee_args --endeffector ${ee})
   endforeach()
   set(sources ${TG_OUT}/${TG_NAME}.c ${TG_OUT}/${TG_NAME}_kernels.c ${TG_OUT}/${TG_NAME}_rt_util.c
-              ${TG_OUT}/${TG_NAME}_rt_closure.c ${TG_OUT}/${TG_NAME}_rt_ik.c
-              ${TG_OUT}/${TG_NAME}_rt_math.c)
+              ${TG_OUT}/${TG_NAME}_rt_closed.c ${TG_OUT}/${TG_NAME}_rt_closure.c
+              ${TG_OUT}/${TG_NAME}_rt_ik.c ${TG_OUT}/${TG_NAME}_rt_math.c)
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${target}.tripgen-stamp)
   add_custom_command(
     OUTPUT ${stamp}

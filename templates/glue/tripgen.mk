@@ -19,8 +19,8 @@ _tripgen_goal := $$(.DEFAULT_GOAL)
 $(3)/.tripgen-stamp: $(5) $$(TRIPGEN_DEPS)
 	$$(TRIPGEN) generate $(2) --name $(1) --out $(3) $(4)
 	@touch $$@
-$(1)_SOURCES := $(3)/$(1).c $(3)/$(1)_kernels.c $(3)/$(1)_rt_util.c $(3)/$(1)_rt_closure.c \
-                $(3)/$(1)_rt_ik.c $(3)/$(1)_rt_math.c
+$(1)_SOURCES := $(3)/$(1).c $(3)/$(1)_kernels.c $(3)/$(1)_rt_util.c $(3)/$(1)_rt_closed.c \
+                $(3)/$(1)_rt_closure.c $(3)/$(1)_rt_ik.c $(3)/$(1)_rt_math.c
 $$($(1)_SOURCES) $(3)/$(1).h $(3)/$(1)_kernels.h $(3)/$(1)_rt.h $(3)/$(1)_rt_config.h: $(3)/.tripgen-stamp
 $(1)_INCLUDE := $(3)
 .DEFAULT_GOAL := $$(_tripgen_goal)

@@ -1,6 +1,8 @@
 """``generate``: a Robot → ``{relative path: text}``.  Pure: nothing here touches the disk."""
 import json
 import math
+
+import numpy as np
 import os
 import re
 from dataclasses import replace
@@ -211,7 +213,9 @@ def _closed_form(robot, endeffector, names, problem):
         meet=vector(g.meet), centre_moves=g.centre_moves, meet_moves=g.meet_moves,
         sign3=g.sign3, sign4=g.sign4, order=tuple(six[i] for i in order),
         given_name=g.names[g.given] if g.given >= 0 else "",
-        given_index=joint[g.given] if g.given >= 0 else -1)}
+        given_index=joint[g.given] if g.given >= 0 else -1,
+        given_default=float(np.clip(robot.get_actuated_state()[g.names[g.given]], g.lower[g.given],
+                                    g.upper[g.given])) if g.given >= 0 else 0.0)}
 
 
 def _runtime_bounds(ee_specs, group_specs, nq, functions):

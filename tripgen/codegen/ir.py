@@ -92,6 +92,7 @@ class ClosedFormSpec:
     order: Tuple[str, ...]         # the joints whose branches order the solutions, outer first
     given_name: str = ""           # 7R: the given joint's name
     given_index: int = -1          # 7R: its position in q
+    given_default: float = 0.0     # 7R: its value in the 4-argument ik_all (generation state's)
 
 
 @dataclass(frozen=True)

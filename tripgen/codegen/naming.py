@@ -8,7 +8,7 @@ Rules (documented for users in the README):
 * An end-effector (or group) name becomes ``<ee>`` by lower-casing it, turning every run of
   characters other than ``[a-z0-9]`` into one ``_`` and stripping leading/trailing ``_``; ``ee_``
   (groups: ``g_``) is prefixed if it would be empty, start with a digit, be a C keyword, or make an
-  API name ambiguous (``step_*``, ``compact_*`` and ``options_default`` for end effectors, names
+  API name ambiguous (``step_*``, ``compact_*``, ``given_*`` and ``options_default`` for end effectors, names
   starting with ``fk``, ``jacobian``, ``ik``, ``check``, ``actuated``/``virtual`` or
   ``coordinates`` for groups).  Names that
   collide after this get ``_2``, ``_3``, … in model order.
@@ -32,7 +32,7 @@ stdarg stdatomic stdbool stddef stdint stdio stdlib stdnoreturn string tgmath th
 wchar wctype
 """.split())
 PREFIX_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
-RESERVED_EE = re.compile(r"(step(_.*)?|compact(_.*)?|options_default)\Z")
+RESERVED_EE = re.compile(r"(step(_.*)?|compact(_.*)?|given(_.*)?|options_default)\Z")
 RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual|coordinates)(_.*)?\Z")
 MAX_PREFIX = 32
 

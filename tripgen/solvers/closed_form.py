@@ -25,7 +25,7 @@ import numpy as np
 from ..errors import ModelError
 from ..families import classify, closed_form_geometry, hold
 from ..frames import rigid_inverse
-from .subproblems import rotation, sp1, sp3, sp4
+from .subproblems import EXACT, rotation, sp1, sp3, sp4
 
 
 class ClosedFormSolver:
@@ -52,7 +52,10 @@ class ClosedFormSolver:
         for q in _METHODS[six.method](six, r06, position):
             wrapped = _wrap(six, q)
             if wrapped is not None and _reaches(six, wrapped, r06, position):
-                solutions.append(self._in_names_order(six, wrapped, given))
+                solution = self._in_names_order(six, wrapped, given)
+                # two branches that meet (a tangent, a singular wrist) give one solution
+                if not any(np.all(np.abs(solution - s) <= EXACT) for s in solutions):
+                    solutions.append(solution)
         return solutions
 
     def branches(self, target, given=None):
@@ -158,6 +161,13 @@ def _wrist_orientation(g, r13, r06):
     r36 = r13.T @ r06    # R(h4, q4) R(h5, q5) R(h6, q6)
     for q5 in _exact(sp4(h[3], h[5], h[4], float(h[3] @ r36 @ h[5]))):
         r5 = rotation(h[4], q5)
+        if np.linalg.norm(np.cross(r5 @ h[5], h[3])) <= EXACT:
+            # axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0, q6
+            # the whole turn R(h6, q6) = R5^T R36
+            x = _perpendicular(h[5])
+            x = x / np.linalg.norm(x)
+            yield 0.0, q5, sp1(x, r5.T @ r36 @ x, h[5])[0]
+            continue
         q4 = sp1(r5 @ h[5], r36 @ h[5], h[3])[0]
         q6 = -sp1(r5.T @ h[3], r36.T @ h[3], h[5])[0]
         yield q4, q5, q6

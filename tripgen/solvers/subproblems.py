@@ -45,9 +45,10 @@ def sp4(h, p, k, d):
     scale = max(1.0, abs(d), r + abs(c))
     if r <= EXACT * scale:
         return [0.0], abs(target) <= EXACT * scale
-    if abs(target) > r:
+    if abs(target) >= r:     # (tgrt_closed.c's rule: at the tangent, one angle)
         return [base if target > 0 else base + math.pi], abs(abs(target) - r) <= EXACT * scale
-    spread = math.acos(max(-1.0, min(1.0, target / r)))
+    # acos(target / r), as atan2 (well conditioned near the tangent; tgrt_closed.c's form)
+    spread = math.atan2(math.sqrt((r - target) * (r + target)), target)
     if spread <= EXACT:
         return [base], True
     return [base + spread, base - spread], True

@@ -400,36 +400,41 @@ class CompiledRobot:
         return self._function(kind, endeffector)
 
     def closed_form_given(self, endeffector):
-        """The position in q of the joint ``<p>_ik_all_<ee>`` takes as given (a 7R arm), or
+        """The position in q of the joint ``<p>_ik_all_given_<ee>`` takes as given (a 7R arm), or
         None."""
-        function = self._closed_form("ik_all", endeffector)
-        if len(self.ffi.typeof(function).args) == 4:
-            return None
-        return int(getattr(self.lib, f"{self.name.upper()}_IK_ALL_GIVEN_"
-                                     f"{self.ident(endeffector).upper()}"))
+        self._closed_form("ik_all", endeffector)
+        macro = f"{self.name.upper()}_IK_ALL_GIVEN_{self.ident(endeffector).upper()}"
+        return int(getattr(self.lib, macro)) if hasattr(self.lib, macro) else None
 
     def ik_all(self, endeffector, target, max_solutions=CLOSED_FORM["max_solutions"], closest=False,
                given=None):
         """``<p>_ik_all_<ee>``: every closed-form solution within the limits, a (count, NQ)
-        array in the C's order (count 0 where none reaches the target); ``given``: a 7R arm's
-        given joint's angle (:meth:`closed_form_given` says which). With ``closest``,
-        (solutions, closest pose's q or None): where none reaches, the least-squares closest
-        one the C gives."""
-        function = self._closed_form("ik_all", endeffector)
-        name = function.__name__
+        array in the C's order (count 0 where none reaches the target). A 7R arm
+        (:meth:`closed_form_given` names its given joint): ``given`` its angle
+        (``<p>_ik_all_given_<ee>``), else the generation state's. With ``closest``, (solutions,
+        closest pose's q or None): where none reaches, the least-squares closest one the C
+        gives."""
         held = self.closed_form_given(endeffector)
+        function = self._closed_form("ik_all" if given is None else "ik_all_given", endeffector) \
+            if held is not None else self._closed_form("ik_all", endeffector)
+        name = function.__name__
         if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
             raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
                                f"{max_solutions!r}")
-        if (held is None) != (given is None):
-            raise TripgenError(f"{name}: " + ("this arm has no given joint" if held is None else
-                               f"q[{held}] is given: pass its angle as given="))
+        if held is None and given is not None:
+            raise TripgenError(f"{name}: this arm takes no given joint (a 6R arm: every "
+                               f"solution is of all its joints)")
+        if given is not None:
+            value = float(self._vector([given], 1, "given", name)[0])
+            if not self.lower[held] <= value <= self.upper[held]:
+                raise TripgenError(f"{name}: given {self.actuated_names[held]} = {value} is "
+                                   f"outside its limits [{self.lower[held]}, "
+                                   f"{self.upper[held]}]")
         target_c = self._target(target, name)
         solutions = np.full((max(int(max_solutions), 1), self.nq), np.nan, dtype=self._dtype)
         count = self.ffi.new("int *")
         rows = self.ffi.from_buffer(f"{self._cdecl[:-2]}(*)[{self.nq}]", solutions)
-        head = (self._buffer(target_c),) if held is None else \
-            (self._buffer(target_c), float(self._vector([given], 1, "given", name)[0]))
+        head = (self._buffer(target_c),) if given is None else (self._buffer(target_c), value)
         status = function(*head, rows, int(max_solutions), count)
         if status not in (Status.OK, Status.ERR_UNREACHABLE):
             self._check(status, name)
@@ -442,11 +447,17 @@ class CompiledRobot:
 
     def ik_nearest(self, endeffector, target, q_near):
         """``<p>_ik_nearest_<ee>``: (q, reached): the closed-form solution nearest to
-        ``q_near``; where none reaches, (the least-squares closest pose or q_near, False)."""
+        ``q_near`` (a 7R arm: with its given joint at q_near's); where none reaches, (the
+        least-squares closest pose or q_near, False)."""
         function = self._closed_form("ik_nearest", endeffector)
         name = function.__name__
         target_c = self._target(target, name)
         near = self._vector(q_near, self.nq, "q_near", name)
+        held = self.closed_form_given(endeffector)
+        if held is not None and not self.lower[held] <= near[held] <= self.upper[held]:
+            raise TripgenError(f"{name}: q_near's {self.actuated_names[held]} = {near[held]} (the "
+                               f"joint given) is outside its limits [{self.lower[held]}, "
+                               f"{self.upper[held]}]")
         q_out = np.empty(self.nq, dtype=self._dtype)
         status = function(self._buffer(target_c), self._buffer(near), self._buffer(q_out))
         if status not in (Status.OK, Status.ERR_UNREACHABLE):

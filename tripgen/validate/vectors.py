@@ -49,8 +49,12 @@ def reference_vectors(directory, seed=7, robot=None):
         jacobians = [m.jacobian(ee.frame)[:, columns].ravel(order="F") for m in robots]
         targets = [forward_kinematics(m, ee.frame).ravel(order="F")
                    for m in robots[1:IK_TARGETS + 1]]
-        endeffectors.append({"ident": ee.ident, "poses": poses, "jacobians": jacobians,
-                             "targets": targets, "full": not ee.position_only_default})
+        entry = {"ident": ee.ident, "poses": poses, "jacobians": jacobians,
+                 "targets": targets, "full": not ee.position_only_default, "closed": False}
+        if ee.closed_form is not None:
+            entry.update(closed_form_vectors(pristine, spec, ee, targets,
+                                             states[1:IK_TARGETS + 1]))
+        endeffectors.append(entry)
     virtual = []
     for m in robots:
         state = m.get_virtual_state()
@@ -60,6 +64,32 @@ def reference_vectors(directory, seed=7, robot=None):
             "far": [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 50.0, 50.0, 50.0, 1.0],
             "beyond": [(u if u is not None else 1.0) + 1.0 for u in spec.upper]}
     return spec, data
+
+
+def closed_form_vectors(robot, spec, ee, targets, states):
+    """Every closed-form solution of each target (the Python reference, tripgen.solvers.
+    closed_form, in the C's order; q vectors of the C, their other coordinates 0 clamped into
+    the limits) and, for a 7R arm, the given joint at the target's state."""
+    from ..solvers.closed_form import ClosedFormSolver
+    g = ee.closed_form
+    solver = ClosedFormSolver(robot, ee.name, given=g.given_name or None)
+    lower = np.array([-np.inf if x is None else x for x in spec.lower])
+    upper = np.array([np.inf if x is None else x for x in spec.upper])
+    rest = np.clip(0.0, lower, upper)
+    columns = [spec.actuated_names.index(n) for n in solver.names]
+    solutions = []
+    for target, state in zip(targets, states):
+        # (float: the C sees the target rounded, which no state reaches to the reference's
+        # 1e-8; its solutions are those of the target to the float tolerance)
+        pose = np.array(target, dtype=float).reshape(4, 4, order="F")
+        given = float(state[g.given_index]) if g.given_index >= 0 else None
+        rows = []
+        for s in solver.solve_all(pose, given=given):
+            q = rest.copy()
+            q[columns] = s
+            rows.append(q)
+        solutions.append(rows)
+    return {"closed": True, "given_index": g.given_index, "solutions": solutions}
 
 
 def test_sources(directory, robot=None):
