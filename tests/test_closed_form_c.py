@@ -192,6 +192,25 @@ def test_a_7r_arm_with_its_given_joint(name, compiled, tmp_path):
         assert converged >= 20     # the search did search
 
 
+def test_the_nearest_follows_the_turn_of_q_near_and_may_alias_it(compiled):
+    """The wall cobot's joints span two turns: a q_near a turn away gets the solution at its
+    turn; q_out may be q_near's own buffer."""
+    arm, robot, ee, _ = compiled("wall cobot")
+    q = np.array([0.4, -0.9, 1.2, 0.3, -0.7, 0.5])
+    target = arm.fk(ee, q)
+    near = q.copy()
+    near[0] -= 2 * math.pi - 0.01
+    near[5] -= 2 * math.pi - 0.02
+    found, reached = arm.ik_nearest(ee, target, near)
+    assert reached and np.allclose(found, q - [2 * math.pi, 0, 0, 0, 0, 2 * math.pi], atol=1e-9)
+    assert np.all(found >= arm.lower) and np.all(found <= arm.upper)
+    # the C with q_out aliasing q_near (through its own buffers)
+    buffer = arm.ffi.new(f"{arm._cdecl[:-2]}[{arm.nq}]", list(near))
+    pose = arm.ffi.new(f"{arm._cdecl[:-2]}[16]", list(target.ravel(order="F")))
+    status = arm._function("ik_nearest", ee)(pose, buffer, buffer)
+    assert status == Status.OK and np.allclose(list(buffer), found, atol=1e-12)
+
+
 def test_limits_narrower_than_a_turn_drop_the_branches_outside(compiled):
     arm, robot, ee, _ = compiled("kr6")
     rng = np.random.default_rng(5)

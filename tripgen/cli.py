@@ -60,8 +60,10 @@ def describe(robot, title):
                 given = f" with {g.names[g.given]} given" if g.given >= 0 else ""
                 text += (f"; every solution{given} in closed form: <p>_ik_all_<ee> in the "
                          f"generated C, tripgen.ClosedFormSolver in Python")
-            except families.NoClosedForm:
-                text += "; its subproblems couple: the generated C solves it numerically"
+            except families.NoClosedForm as error:
+                # (the family's part of the reason is already in the text)
+                why = error.why.split(", but ", 1)[-1]
+                text += f"; but {why}: the generated C solves it numerically"
         else:
             text += " (the generated C solves it numerically)"
         lines.append(f"    {ee}: {text}")

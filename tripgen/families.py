@@ -288,6 +288,9 @@ def closed_form_geometry(robot, endeffector, given=None):
     if given is not None and given not in family.given:
         raise NoClosedForm(endeffector, f"{given!r} is not a joint that, held, leaves a closed "
                            f"form ({family.describe()})")
+    if len(joints) not in (6, 7):
+        raise NoClosedForm(endeffector, f"{family.describe()}, but the closed forms generated here "
+                           f"are of 6R arms and 7R arms with a joint given")
     scale = chain_scale(joints)
     tool = forward_kinematics(robot, endeffector, {n: 0.0 for n in robot.actuated_names})
     # a 7R arm: the joint nearest the middle of the arm first (the fewest joints turn with it on

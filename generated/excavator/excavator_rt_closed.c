@@ -717,12 +717,20 @@ static inline bool excavator_rt_cf_wrap(excavator_rt_real_t *value, excavator_rt
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool excavator_rt_cf_wrap_near(excavator_rt_real_t *value, excavator_rt_real_t lower, excavator_rt_real_t upper,
                               excavator_rt_real_t near)
 {
     const excavator_rt_real_t turn = EXCAVATOR_RT_R(2.0) * EXCAVATOR_RT_CF_PI;
     excavator_rt_real_t x = *value + (turn * EXCAVATOR_RT_FLOOR(((near - *value) / turn) + EXCAVATOR_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

@@ -717,12 +717,20 @@ static inline bool panda_rt_cf_wrap(panda_rt_real_t *value, panda_rt_real_t lowe
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool panda_rt_cf_wrap_near(panda_rt_real_t *value, panda_rt_real_t lower, panda_rt_real_t upper,
                               panda_rt_real_t near)
 {
     const panda_rt_real_t turn = PANDA_RT_R(2.0) * PANDA_RT_CF_PI;
     panda_rt_real_t x = *value + (turn * PANDA_RT_FLOOR(((near - *value) / turn) + PANDA_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

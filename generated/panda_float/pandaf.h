@@ -132,6 +132,8 @@ int pandaf_ik_step_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], const pandaf
  * (a branch with none is dropped), each checked against the target to the IK's default
  * tolerances (full pose) and, where it misses them, polished by at most 2 Newton steps
  * (any given joint held) or dropped; the other coordinates of q are 0 clamped into the limits.
+ * (Solved from the tool: the check is of the pose's inverse, so a solution's position may miss
+ * by up to the position tolerance plus the orientation tolerance times |target position|.)
  * PANDAF_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the
  * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose. A singular target (a joint left free, as a wrist with
  * two axes aligned) gets one solution per branch. */

@@ -717,12 +717,20 @@ static inline bool pandaf_rt_cf_wrap(pandaf_rt_real_t *value, pandaf_rt_real_t l
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool pandaf_rt_cf_wrap_near(pandaf_rt_real_t *value, pandaf_rt_real_t lower, pandaf_rt_real_t upper,
                               pandaf_rt_real_t near)
 {
     const pandaf_rt_real_t turn = PANDAF_RT_R(2.0) * PANDAF_RT_CF_PI;
     pandaf_rt_real_t x = *value + (turn * PANDAF_RT_FLOOR(((near - *value) / turn) + PANDAF_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

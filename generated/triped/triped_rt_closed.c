@@ -717,12 +717,20 @@ static inline bool triped_rt_cf_wrap(triped_rt_real_t *value, triped_rt_real_t l
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool triped_rt_cf_wrap_near(triped_rt_real_t *value, triped_rt_real_t lower, triped_rt_real_t upper,
                               triped_rt_real_t near)
 {
     const triped_rt_real_t turn = TRIPED_RT_R(2.0) * TRIPED_RT_CF_PI;
     triped_rt_real_t x = *value + (turn * TRIPED_RT_FLOOR(((near - *value) / turn) + TRIPED_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

@@ -717,12 +717,20 @@ static inline bool leg_rt_cf_wrap(leg_rt_real_t *value, leg_rt_real_t lower, leg
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool leg_rt_cf_wrap_near(leg_rt_real_t *value, leg_rt_real_t lower, leg_rt_real_t upper,
                               leg_rt_real_t near)
 {
     const leg_rt_real_t turn = LEG_RT_R(2.0) * LEG_RT_CF_PI;
     leg_rt_real_t x = *value + (turn * LEG_RT_FLOOR(((near - *value) / turn) + LEG_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

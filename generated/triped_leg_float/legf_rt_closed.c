@@ -717,12 +717,20 @@ static inline bool legf_rt_cf_wrap(legf_rt_real_t *value, legf_rt_real_t lower, 
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool legf_rt_cf_wrap_near(legf_rt_real_t *value, legf_rt_real_t lower, legf_rt_real_t upper,
                               legf_rt_real_t near)
 {
     const legf_rt_real_t turn = LEGF_RT_R(2.0) * LEGF_RT_CF_PI;
     legf_rt_real_t x = *value + (turn * LEGF_RT_FLOOR(((near - *value) / turn) + LEGF_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

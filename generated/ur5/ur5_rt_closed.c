@@ -717,12 +717,20 @@ static inline bool ur5_rt_cf_wrap(ur5_rt_real_t *value, ur5_rt_real_t lower, ur5
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool ur5_rt_cf_wrap_near(ur5_rt_real_t *value, ur5_rt_real_t lower, ur5_rt_real_t upper,
                               ur5_rt_real_t near)
 {
     const ur5_rt_real_t turn = UR5_RT_R(2.0) * UR5_RT_CF_PI;
     ur5_rt_real_t x = *value + (turn * UR5_RT_FLOOR(((near - *value) / turn) + UR5_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

@@ -717,12 +717,20 @@ static inline bool ur5f_rt_cf_wrap(ur5f_rt_real_t *value, ur5f_rt_real_t lower, 
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool ur5f_rt_cf_wrap_near(ur5f_rt_real_t *value, ur5f_rt_real_t lower, ur5f_rt_real_t upper,
                               ur5f_rt_real_t near)
 {
     const ur5f_rt_real_t turn = UR5F_RT_R(2.0) * UR5F_RT_CF_PI;
     ur5f_rt_real_t x = *value + (turn * UR5F_RT_FLOOR(((near - *value) / turn) + UR5F_RT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

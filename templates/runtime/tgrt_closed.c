@@ -716,12 +716,20 @@ static inline bool tgrt_cf_wrap(tgrt_real_t *value, tgrt_real_t lower, tgrt_real
     return true;
 }
 
-/* value moved by whole turns to the one nearest near within [lower, upper]; false if none is */
+/* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
+ * else the next one towards the range); false if none is */
 static bool tgrt_cf_wrap_near(tgrt_real_t *value, tgrt_real_t lower, tgrt_real_t upper,
                               tgrt_real_t near)
 {
     const tgrt_real_t turn = TGRT_R(2.0) * TGRT_CF_PI;
     tgrt_real_t x = *value + (turn * TGRT_FLOOR(((near - *value) / turn) + TGRT_R(0.5)));
+    if (x > upper) {
+        x -= turn;
+    } else if (x < lower) {
+        x += turn;
+    } else {
+        /* the nearest turn is within */
+    }
     if ((x >= lower) && (x <= upper)) {
         *value = x;
         return true;

@@ -12,9 +12,11 @@ import math
 
 import numpy as np
 
+from ..constants import CLOSED_FORM
 from ..frames import axis_rotation
 
-EXACT = 1e-9   # relative residual below which a solution counts as exact
+# relative residual below which a solution counts as exact (tgrt_closed.c's, in double)
+EXACT = CLOSED_FORM["exact"]["double"]
 
 
 def rotation(k, theta):
