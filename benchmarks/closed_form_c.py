@@ -1,6 +1,6 @@
 """Closed-form IK in the generated C (<p>_ik_all_<ee>) beside the numeric IK (<p>_ik_<ee>), side by
-side in one C program per arm, on the shipped UR5, two 6R arms shaped like published ones, and two
-7R arms with one joint given (the shipped Panda; an iiwa-shaped arm).
+side in one C program per arm, on the shipped UR5, two 6R arms shaped like published ones, two
+7R arms with one joint given (the shipped Panda; an iiwa-shaped arm) and a SCARA.
 
 Run: python benchmarks/closed_form_c.py [--n 10000] [--dense 1000] [--out benchmarks/closed_form_c.md]
 
@@ -10,7 +10,8 @@ generated C from Python):
 - solved: at least one solution, and the state the target came from among them (up to turns);
 - every solution's FK (the generated FK) against the target: position and rotation-matrix error;
 - completeness: for --dense targets, a dense numeric search (the generated numeric IK from 32
-  random seeds each, no restarts) -- every solution it converges to must be in the set. A 7R arm
+  random seeds each, no restarts, to 1e-12 m and rad) -- every solution it converges to must be
+  in the set (within 1e-6 rad). A 7R arm
   draws these targets with its given joint at HELD and searches with the generated IK of the model
   whose limits for that joint are closed there (it then holds the joint).
 Timed in a C loop (CLOCK_MONOTONIC around each call, gcc -O2): every solution per call, and the
@@ -50,7 +51,11 @@ ARMS = [("ur5", lambda: ur5(), "tool0"),
         # 7R arms with one joint given (the generator's choice: the Panda's joint 7, the iiwa's
         # A3), each target's at the state it came from
         ("panda", lambda: tripgen.Robot(tripgen.from_urdf(PANDA)), "panda_hand_tcp"),
-        ("iiwa14", lambda: tripgen.Robot(tripgen.from_urdf(IIWA)), "iiwa_link_ee")]
+        ("iiwa14", lambda: tripgen.Robot(tripgen.from_urdf(IIWA)), "iiwa_link_ee"),
+        # a SCARA (its numeric IK, options NULL, solves the position only: four joints)
+        ("scara_ls6", lambda: tripgen.Robot(tripgen.from_urdf(os.path.join(ARMS_DIR,
+                                                                            "scara_ls6.urdf"))),
+         "tcp")]
 HELD = 0.7   # rad: a 7R arm's given joint in the dense search (its limits closed there)
 COUNTED = 1000   # targets under callgrind
 
@@ -173,7 +178,10 @@ def check(arm, ee, states, targets, dense, rng, held=None, search=None):
             seeds = rng.uniform(np.maximum(numeric.lower, -7), np.minimum(numeric.upper, 7),
                                 size=(32, arm.nq))
             for seed in seeds:
-                found = numeric.ik(ee, target, seed=seed, max_restarts=0)
+                # (to 1e-12: near a singularity a solve to the default 1e-9 lies up to 1e-5 rad
+                # from the exact solution, too far to tell it from another branch)
+                found = numeric.ik(ee, target, seed=seed, max_restarts=0, weights=[1.0] * 6,
+                                   tolerance_position=1e-12, tolerance_orientation=1e-12)
                 if found.converged and (not len(solutions) or
                                         wrapped(solutions, found.vector).min() > 1e-6):
                     missing += 1

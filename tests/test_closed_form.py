@@ -129,3 +129,51 @@ def test_a_7r_arm_with_each_joint_given_that_leaves_a_closed_form(arm, tmp_path)
         solver.solve_all(target)
     with pytest.raises(ValueError, match="outside its limits"):
         solver.solve_all(target, given=upper[k] + 0.1)
+
+
+PLANAR = {
+    # a SCARA (quill down, tool roll, fingertips off the quill's axis), a planar 3R arm in a
+    # vertical plane with a reversed elbow axis, a planar 2R arm (position only)
+    "scara": ([("j1", "0 0 0.3", "0 0 0", "0 0 1", "revolute"),
+               ("j2", "0.25 0 0", "0 0 0", "0 0 1", "revolute"),
+               ("j3", "0.2 0 0", "0 0 0", "0 0 -1", "prismatic"),
+               ("j4", "0 0 0", "0 0 0", "0 0 1", "revolute"),
+               ("tool", "0 0.02 -0.05", "0 0 0.3", "1 0 0", "fixed")], "tool"),
+    "planar 3R": ([("j1", "0 0 0.1", "0 0 0", "0 1 0", "revolute"),
+                   ("j2", "0.4 0 0", "0 0 0", "0 -1 0", "revolute"),
+                   ("j3", "0.3 0 0", "0 0 0", "0 1 0", "revolute"),
+                   ("tip", "0.1 0 0", "0 0 0", "1 0 0", "fixed")], "tip"),
+    "planar 2R": ([("j1", "0 0 0", "0 0 0", "0 0 1", "revolute"),
+                   ("j2", "0.5 0 0", "0 0 0", "0 0 1", "revolute"),
+                   ("tip", "0.4 0 0", "0 0 0", "1 0 0", "fixed")], "tip")}
+
+
+@pytest.mark.parametrize("arm", sorted(PLANAR))
+def test_planar_and_scara_chains_have_every_solution(arm, tmp_path):
+    """Both elbows; the state the target came from among them, each landing on it (a 2R chain:
+    its position); a dense numeric search finds nothing else."""
+    from test_families import urdf
+    joints, ee = PLANAR[arm]
+    robot = urdf(tmp_path, joints, arm.replace(" ", "_"))
+    solver = ClosedFormSolver(robot, ee)
+    position_only = solver.geometry.position_only
+    assert solver.geometry.method == "planar" and position_only == (arm == "planar 2R")
+    newton = NewtonSolver(robot, ee, orientation=not position_only,
+                          options={"max_restarts": 0})
+    lower = np.array([robot.actuated_limits[n][0] for n in solver.names])
+    upper = np.array([robot.actuated_limits[n][1] for n in solver.names])
+    rng = np.random.default_rng(9)
+    for _ in range(6):
+        q = rng.uniform(np.maximum(lower, -2.5), np.minimum(upper, 2.5))
+        target = forward_kinematics(robot, ee, q)
+        solutions = solver.solve_all(target)
+        assert len(solutions) == 2 and any(wrapped_distance(s, q) < 1e-8 for s in solutions)
+        for s in solutions:
+            pose = forward_kinematics(robot, ee, s)
+            assert np.abs(pose[:3, 3] - target[:3, 3]).max() < 1e-10
+            if not position_only:
+                assert np.abs(pose[:3, :3] - target[:3, :3]).max() < 1e-10
+        for _ in range(15):
+            found = newton.solve(target, rng.uniform(np.maximum(lower, -3), np.minimum(upper, 3)))
+            if found.converged:
+                assert any(wrapped_distance(found.vector, s) < 1e-6 for s in solutions)

@@ -31,8 +31,11 @@ ARMS = {"ur5": ("tripgen.robots:ur5", "tool0", "double"),
         # precisions, an iiwa-shaped arm (its A3, in the middle)
         "panda": ("tripgen.robots:panda", "panda_hand_tcp", "double"),
         "panda float": ("tripgen.robots:panda", "panda_hand_tcp", "float"),
-        "iiwa": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "double")}
-SIX = ["kr6", "ur5", "ur5 float", "wall cobot"]
+        "iiwa": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "double"),
+        # a SCARA shaped like an Epson LS6 (a quill down, a tool roll, fingertips off its axis)
+        "scara": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "double"),
+        "scara float": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "float")}
+SIX = ["kr6", "ur5", "ur5 float", "wall cobot", "scara", "scara float"]
 SEVEN = {"panda": "panda_joint7", "panda float": "panda_joint7", "iiwa": "iiwa_joint_3"}
 TOLERANCE = {"double": 1e-10, "float": 1e-4}
 
@@ -100,10 +103,11 @@ def test_every_solution_reaches_the_target_and_the_original_is_among_them(name, 
         # the nearest solution to the state the target came from is that state
         nearest, reached = arm.ik_nearest(ee, target, q)
         assert reached and np.abs(nearest - q).max() < (1e-7 if real == "double" else 1e-2)
-    assert max(counts) >= 4   # the arms have several branches over their workspace
+    # the arms have several branches over their workspace (a SCARA: its two elbows)
+    assert max(counts) >= (2 if name.startswith("scara") else 4)
 
 
-@pytest.mark.parametrize("name", ["ur5", "kr6", "wall cobot"])
+@pytest.mark.parametrize("name", ["ur5", "kr6", "wall cobot", "scara"])
 def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, compiled):
     arm, robot, ee, _ = compiled(name)
     rng = np.random.default_rng(3)
@@ -112,9 +116,10 @@ def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, co
         target = arm.fk(ee, sample(arm, robot, rng))
         solutions = arm.ik_all(ee, target)
         for _ in range(40):
+            # (full pose: a SCARA's numeric IK defaults to the position, four joints for three)
             found = arm.ik(ee, target, seed=rng.uniform(np.maximum(arm.lower, -7),
                                                         np.minimum(arm.upper, 7)),
-                           max_restarts=0)
+                           max_restarts=0, weights=[1.0] * 6)
             if found.converged:
                 converged += 1
                 assert min(wrapped(found.vector, s) for s in solutions) < 1e-6

@@ -131,9 +131,8 @@ def test_a_7r_arm_with_a_wrist_has_a_closed_form_with_one_joint_given(tmp_path):
     assert family.name == "none" and family.given == ["a1", "a3", "a5", "a7"]
 
 
-def test_info_says_a_planar_or_scara_chain_keeps_the_numeric_ik(capsys, tmp_path):
-    """A SCARA-shaped arm (two parallel revolute joints, a quill down, a tool roll): its family,
-    and that its generated C solves it numerically."""
+def test_info_says_a_scara_chain_has_every_solution_in_closed_form(capsys, tmp_path):
+    """A SCARA-shaped arm (two parallel revolute joints, a quill down, a tool roll)."""
     urdf(tmp_path, [
         ("j1", "0 0 0.3", "0 0 0", "0 0 1", "revolute"),
         ("j2", "0.25 0 0", "0 0 0", "0 0 1", "revolute"),
@@ -141,9 +140,8 @@ def test_info_says_a_planar_or_scara_chain_keeps_the_numeric_ik(capsys, tmp_path
         ("j4", "0 0 0", "0 0 0", "0 0 1", "revolute"),
     ], "scara")
     assert main(["info", str(tmp_path / "scara.urdf")]) == 0
-    assert ("j4_link: SCARA (j1, j2, j3, j4); but the closed forms generated here are of 6R arms "
-            "and 7R arms with a joint given: the generated C solves it numerically") in \
-        capsys.readouterr().out
+    assert ("j4_link: SCARA (j1, j2, j3, j4); every solution in closed form: <p>_ik_all_<ee> in "
+            "the generated C") in capsys.readouterr().out
 
 
 def test_info_reports_the_family(capsys, tmp_path):

@@ -53,10 +53,13 @@ SAMPLING_BOUND = 1e3
 
 
 # closed-form IK (tgrt_closed.c and tripgen.solvers.closed_form): a subproblem's residual below
-# "exact" (relative to the arm's size) solves it; each branch solution is polished by at most
-# "polish" Newton steps to the numeric IK's tolerances (IK_DEFAULTS); a 6R arm's decoupled cases
-# have at most "max_solutions" (<P>_IK_ALL_MAX)
-CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "polish": 2, "max_solutions": 8}
+# "exact" (relative to the arm's size) solves it; each branch solution is checked to reach the
+# target to "tolerance" (m and rad; tighter than the numeric IK's in double, where the subproblems
+# land near 1e-14) and, where it misses, polished by at most "polish" Newton steps (a branch near a
+# singularity) or dropped; a 6R arm's decoupled cases have at most "max_solutions"
+# (<P>_IK_ALL_MAX)
+CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "polish": 2, "max_solutions": 8,
+               "tolerance": {"double": 1e-12, "float": 2e-5}}
 
 
 class Status(IntEnum):

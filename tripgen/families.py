@@ -199,6 +199,13 @@ class Geometry:
     meet: np.ndarray = field(default_factory=lambda: np.zeros(3))
     centre_moves: bool = False
     meet_moves: bool = False
+    prismatic: int = -1            # planar/SCARA: the position in names of the prismatic joint
+    position_only: bool = False    # planar 2R: the position is all it reaches
+
+    @property
+    def n(self):
+        """The joints the closed form solves (6; 7 with one given; 2-4 planar)."""
+        return len(self.names)
 
     @property
     def points(self):
@@ -288,11 +295,13 @@ def closed_form_geometry(robot, endeffector, given=None):
     if given is not None and given not in family.given:
         raise NoClosedForm(endeffector, f"{given!r} is not a joint that, held, leaves a closed "
                            f"form ({family.describe()})")
+    tool = forward_kinematics(robot, endeffector, {n: 0.0 for n in robot.actuated_names})
+    if family.name in ("planar", "SCARA"):
+        return _planar_geometry(robot, family, joints, tool)
     if len(joints) not in (6, 7):
         raise NoClosedForm(endeffector, f"{family.describe()}, but the closed forms generated here "
                            f"are of 6R arms and 7R arms with a joint given")
     scale = chain_scale(joints)
-    tool = forward_kinematics(robot, endeffector, {n: 0.0 for n in robot.actuated_names})
     # a 7R arm: the joint nearest the middle of the arm first (the fewest joints turn with it on
     # the shorter side; the iiwa's A3, as its 6R reduction is usually done), the nearer the base
     # on a tie
@@ -333,6 +342,23 @@ def _geometry(robot, family, method, chain, pose, k, reverse, six):
         reversed=reverse, given=k, meet=meet,
         centre_moves=k >= 0 and k < position[six[3].name],
         meet_moves=k >= 0 and k < position[six[0].name])
+
+
+def _planar_geometry(robot, family, joints, tool):
+    """A planar 2R/3R or SCARA chain's Geometry: all axes parallel; the 2R reaches positions."""
+    h = np.array([j.axis / np.linalg.norm(j.axis) for j in joints])
+    points = np.array([j.point for j in joints])
+    names = tuple(j.name for j in joints)
+    kinds = [j.kind for j in joints]
+    limits = robot.actuated_limits
+    return Geometry(
+        method="planar", family=family.name, names=names, h=h, p01=points[0].copy(),
+        p=np.diff(points, axis=0), p6t=tool[:3, 3] - points[-1],
+        tool_rotation=tool[:3, :3].copy(), centre=np.zeros(3), sign3=1.0, sign4=1.0,
+        lower=np.array([limits[n][0] for n in names], float),
+        upper=np.array([limits[n][1] for n in names], float),
+        prismatic=kinds.index("prismatic") if "prismatic" in kinds else -1,
+        position_only=len(joints) == 2)
 
 
 def _method_family(method, reverse):

@@ -219,13 +219,17 @@ bool ur5_rt_polish(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kerne
 #define UR5_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define UR5_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define UR5_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */
+#define UR5_RT_CLOSED_PLANAR 4             /* planar 2R/3R, SCARA: every axis parallel */
 
-/* A 6R arm's geometry at the zero state (base frame): unit joint axes, the offsets between the
+/* An arm's geometry at the zero state (base frame): unit joint axes, the offsets between the
  * joints' points, the tool's rotation and the points the method rests on. reversed: the arm seen
  * from its tool (joints tip to base, axes negated: the target's inverse is solved). A 7R arm
  * (given >= 0) holds its joint[given] at the caller's angle: the joints after it turn with it. */
 typedef struct {
     int method;                      /* UR5_RT_CLOSED_* */
+    int n;                           /* joints: 6; 7 with one given; planar 2, 3 or 4 */
+    int prismatic;                   /* planar: the position in joint[] of a prismatic joint, or -1 */
+    bool position_only;              /* planar 2R: the position is all it reaches */
     bool reversed;
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */

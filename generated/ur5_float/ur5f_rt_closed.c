@@ -296,10 +296,16 @@ static void ur5f_rt_cf_tail(const ur5f_rt_closed_form_t *g, const ur5f_rt_angle_
     ur5f_rt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
-        ur5f_rt_cf_rotation(g->h[i], &q[i], r);
-        ur5f_rt_cf_turn(r, t->point);
-        ur5f_rt_cf_turn(r, t->x);
-        ur5f_rt_cf_turn(r, t->y);
+        if (i == g->prismatic) {
+            for (j = 0; j < 3; ++j) {
+                t->point[j] += q[i].theta * g->h[i][j];   /* a slide along its axis */
+            }
+        } else {
+            ur5f_rt_cf_rotation(g->h[i], &q[i], r);
+            ur5f_rt_cf_turn(r, t->point);
+            ur5f_rt_cf_turn(r, t->x);
+            ur5f_rt_cf_turn(r, t->y);
+        }
         for (j = 0; j < 3; ++j) {
             t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
         }
@@ -325,7 +331,7 @@ static void ur5f_rt_cf_expect(const ur5f_rt_real_t rpre[9], const ur5f_rt_real_t
 }
 
 static bool ur5f_rt_cf_lands(const ur5f_rt_cf_frame_t *got, const ur5f_rt_cf_frame_t *want,
-                          const ur5f_rt_ik_settings_t *settings)
+                          const ur5f_rt_ik_settings_t *settings, bool position_only)
 {
     ur5f_rt_real_t e = UR5F_RT_R(0.0), d = UR5F_RT_R(0.0);
     int j;
@@ -336,7 +342,8 @@ static bool ur5f_rt_cf_lands(const ur5f_rt_cf_frame_t *got, const ur5f_rt_cf_fra
         e += (dx * dx) + (dy * dy);
     }
     return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
-           (e <= (settings->tolerance_orientation * settings->tolerance_orientation));
+           (position_only ||
+            (e <= (settings->tolerance_orientation * settings->tolerance_orientation)));
 }
 
 static void ur5f_rt_cf_add(ur5f_rt_cf_branches_t *out, const ur5f_rt_angle_t q[6], bool exact, bool lands)
@@ -468,7 +475,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
                  * are the same) */
                 t = wrist;
                 ur5f_rt_cf_tail(g, q, 3, 1, &t);
-                ur5f_rt_cf_add(out, q, e1 && e5 && e3, ur5f_rt_cf_lands(&t, &want, out->settings));
+                ur5f_rt_cf_add(out, q, e1 && e5 && e3, ur5f_rt_cf_lands(&t, &want, out->settings, false));
             }
         }
     }
@@ -520,7 +527,7 @@ static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_
         }
         ur5f_rt_cf_tip(g, &t);
         ur5f_rt_cf_tail(g, q, 5, 3, &t);
-        ur5f_rt_cf_add(out, q, exact && e5, ur5f_rt_cf_lands(&t, &want, out->settings));
+        ur5f_rt_cf_add(out, q, exact && e5, ur5f_rt_cf_lands(&t, &want, out->settings, false));
     }
 }
 
@@ -622,6 +629,96 @@ static void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, cons
     }
 }
 
+/* Planar 2R/3R and SCARA: every axis parallel to h. A prismatic joint moves the tool along h
+ * (its translation commutes with the rotations): its value is the target's height over the zero
+ * state's. The revolute joints a, b (, c): |u| = |(P_b - P_a) + R_b (P_c - P_b)| gives q_b
+ * (subproblem 3), u's direction q_a (1), the remaining turn q_c (1); a 2R chain reaches the
+ * position alone. Order: q_b's branches. */
+static void ur5f_rt_cf_planar(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
+                           const ur5f_rt_real_t position[3], ur5f_rt_cf_branches_t *out)
+{
+    static const ur5f_rt_real_t identity[9] = {UR5F_RT_R(1.0), UR5F_RT_R(0.0), UR5F_RT_R(0.0),
+                                            UR5F_RT_R(0.0), UR5F_RT_R(1.0), UR5F_RT_R(0.0),
+                                            UR5F_RT_R(0.0), UR5F_RT_R(0.0), UR5F_RT_R(1.0)};
+    static const ur5f_rt_real_t origin[3] = {UR5F_RT_R(0.0), UR5F_RT_R(0.0), UR5F_RT_R(0.0)};
+    ur5f_rt_angle_t tb[2], q[6];
+    ur5f_rt_real_t points[8][3], tool[3], target[3], u[3], w[3], v_ab[3], v_b[3], a[3], x[3];
+    ur5f_rt_real_t ra[9], rb[9], rab[9], d = UR5F_RT_R(0.0);
+    ur5f_rt_cf_frame_t want, t;
+    int revolute[3], nr = 0, i, j, nb, bb, ja, jb, jc;
+    bool eb;
+    for (i = 0; i < 6; ++i) {
+        q[i].theta = UR5F_RT_R(0.0);
+        q[i].s = UR5F_RT_R(0.0);
+        q[i].c = UR5F_RT_R(1.0);
+    }
+    ur5f_rt_copy(g->p01, points[0], 3);
+    for (i = 1; i < g->n; ++i) {
+        for (j = 0; j < 3; ++j) {
+            points[i][j] = points[i - 1][j] + g->p[i - 1][j];
+        }
+    }
+    for (i = 0; i < g->n; ++i) {
+        if ((i != g->prismatic) && (nr < 3)) {
+            revolute[nr] = i;
+            ++nr;
+        }
+    }
+    for (j = 0; j < 3; ++j) {
+        tool[j] = points[g->n - 1][j] + g->p6t[j];
+        target[j] = position[j];
+    }
+    if (g->prismatic >= 0) {
+        ur5f_rt_real_t h[3];
+        ur5f_rt_copy(g->h[g->prismatic], h, 3);
+        for (j = 0; j < 3; ++j) {
+            a[j] = position[j] - tool[j];
+        }
+        d = ur5f_rt_cf_dot(h, a);
+        for (j = 0; j < 3; ++j) {
+            target[j] -= d * h[j];
+        }
+        q[g->prismatic].theta = d;
+    }
+    ja = revolute[0];
+    jb = revolute[1];
+    jc = (nr == 3) ? revolute[2] : -1;
+    /* u = target - P_a - R06 (tool - P_c): R_a ((P_b - P_a) + R_b (P_c - P_b)) */
+    for (j = 0; j < 3; ++j) {
+        a[j] = (jc >= 0) ? (tool[j] - points[jc][j]) : UR5F_RT_R(0.0);
+        v_ab[j] = points[jb][j] - points[ja][j];
+        v_b[j] = ((jc >= 0) ? points[jc][j] : tool[j]) - points[jb][j];
+    }
+    ur5f_rt_cf_apply(r06, false, a, w);
+    for (j = 0; j < 3; ++j) {
+        u[j] = target[j] - points[ja][j] - w[j];
+        a[j] = -v_ab[j];
+    }
+    ur5f_rt_cf_expect(identity, origin, r06, position, &want);
+    nb = ur5f_rt_sp3(v_b, a, g->h[jb], ur5f_rt_cf_norm(u), tb, &eb);
+    for (bb = 0; bb < nb; ++bb) {
+        q[jb] = tb[bb];
+        ur5f_rt_cf_rotation(g->h[jb], &q[jb], rb);
+        ur5f_rt_cf_apply(rb, false, v_b, w);
+        for (j = 0; j < 3; ++j) {
+            w[j] += v_ab[j];
+        }
+        q[ja] = ur5f_rt_sp1(w, u, g->h[ja]);
+        if (jc >= 0) {
+            /* R_c = (R_a R_b)^T R06 */
+            ur5f_rt_cf_rotation(g->h[ja], &q[ja], ra);
+            ur5f_rt_cf_product(ra, rb, rab);
+            ur5f_rt_cf_across(g->h[jc], x);
+            ur5f_rt_cf_apply(r06, false, x, a);
+            ur5f_rt_cf_apply(rab, true, a, w);
+            q[jc] = ur5f_rt_sp1(x, w, g->h[jc]);
+        }
+        ur5f_rt_cf_tip(g, &t);
+        ur5f_rt_cf_tail(g, q, g->n - 1, 0, &t);
+        ur5f_rt_cf_add(out, q, eb, ur5f_rt_cf_lands(&t, &want, out->settings, g->position_only));
+    }
+}
+
 /* ---- a 7R arm's given joint; an arm seen from its tool -------------------------------------- */
 
 /* The 6R geometry of the 7R one g with its joint g->given at theta: the joints after it, the
@@ -648,6 +745,7 @@ static void ur5f_rt_cf_hold(const ur5f_rt_closed_form_t *g, ur5f_rt_real_t theta
     }
     *out = *g;
     out->given = -1;
+    out->n = 6;
     for (i = 0; i < 8; ++i) {
         if (i > k) {
             for (j = 0; j < 3; ++j) {
@@ -743,7 +841,7 @@ static ur5f_rt_real_t ur5f_rt_cf_distance(const ur5f_rt_closed_form_t *g, const 
 {
     ur5f_rt_real_t s = UR5F_RT_R(0.0);
     int i;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < g->n; ++i) {
         ur5f_rt_real_t d = a[g->joint[i]] - b[g->joint[i]];
         s += d * d;
     }
@@ -782,7 +880,7 @@ static bool ur5f_rt_cf_same(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t
 {
     bool same = true;
     int i;
-    for (i = 0; (i < 6) && same; ++i) {
+    for (i = 0; (i < g->n) && same; ++i) {
         same = ur5f_rt_abs(a[g->joint[i]] - b[g->joint[i]]) <= UR5F_RT_CLOSED_EXACT;
     }
     return same;
@@ -796,13 +894,18 @@ static bool ur5f_rt_cf_place(const ur5f_rt_chain_t *chain, const ur5f_rt_closed_
 {
     bool inside = true;
     int i;
-    for (i = 0; (i < 6) && inside; ++i) {
+    for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
         ur5f_rt_real_t x = angles[i].theta;
-        inside = ((q_near != NULL) ? ur5f_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
-                                                       q_near[k])
-                                   : ur5f_rt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k])) &&
-                 (isfinite(x) != 0);
+        if (i == g->prismatic) {
+            /* a slide: within its limits as it is */
+            inside = (x >= chain->q_lower[k]) && (x <= chain->q_upper[k]);
+        } else {
+            inside = (q_near != NULL) ? ur5f_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
+                                                          q_near[k])
+                                      : ur5f_rt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k]);
+        }
+        inside = inside && (isfinite(x) != 0);
         q[k] = x;
     }
     return inside;
@@ -814,6 +917,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
                 const ur5f_rt_real_t *q_near, ur5f_rt_real_t *solutions, int max_solutions, int *count)
 {
     ur5f_rt_cf_branches_t branches;
+    ur5f_rt_ik_settings_t own;
     ur5f_rt_closed_form_t held;
     const ur5f_rt_closed_form_t *g = geometry;
     ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[UR5F_RT_NQ], residuals[2];
@@ -843,6 +947,13 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
         ur5f_rt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
+    /* the caller's settings, their tolerances no looser than UR5F_RT_CLOSED_TOLERANCE */
+    own = *settings;
+    own.tolerance_position = (own.tolerance_position < UR5F_RT_CLOSED_TOLERANCE)
+                                 ? own.tolerance_position : UR5F_RT_CLOSED_TOLERANCE;
+    own.tolerance_orientation = (own.tolerance_orientation < UR5F_RT_CLOSED_TOLERANCE)
+                                    ? own.tolerance_orientation : UR5F_RT_CLOSED_TOLERANCE;
+    settings = &own;
     ur5f_rt_copy(target, t, 16);   /* solutions may alias the inputs */
     ur5f_rt_cf_orthonormal(t);
     /* the other coordinates: q_rest's, else zero, clamped into the limits (place writes the
@@ -876,8 +987,10 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
         ur5f_rt_cf_three_parallel(g, r06, v, position, &branches);
     } else if (g->method == UR5F_RT_CLOSED_SPHERICAL_WRIST) {
         ur5f_rt_cf_spherical_wrist(g, r06, position, &branches);
-    } else {
+    } else if (g->method == UR5F_RT_CLOSED_SPHERICAL_WRIST_MEET) {
         ur5f_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
+    } else {
+        ur5f_rt_cf_planar(g, r06, position, &branches);
     }
     for (b = 0; b < branches.count; ++b) {
         bool duplicate = false, lands;

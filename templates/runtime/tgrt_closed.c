@@ -1,4 +1,4 @@
-/* tgrt_closed.c: every inverse-kinematics solution of a 6R arm in closed form, from the canonical
+/* tgrt_closed.c: every inverse-kinematics solution of an arm in closed form, from the canonical
  * geometric subproblems (Paden-Kahan, numbered as IK-Geo's), for the decoupled cases most arms
  * have -- written once against a geometry descriptor (tgrt_closed_form_t) that the generator
  * fills with the arm's joint axes and offsets at the zero state:
@@ -9,6 +9,8 @@
  *     q1 (4), q3 (3), q2 (1); the orientation q5 (4), q4 and q6 (1); order: q1, q3, q5 branches;
  *   a spherical wrist after axes 1 and 2 that meet: q3 (3), q2 (4) and q1 (1), then the
  *     orientation; order: q3, q2, q5 branches;
+ *   planar 2R/3R and SCARA (every axis parallel): the slide, the elbow (3), the shoulder (1),
+ *     the last turn (1); order: the elbow's branches;
  *
  * each from either end of the arm (reversed: the joints tip to base with negated axes, whose
  * product of exponentials is the pose's inverse at the same angles -- a spherical shoulder is
@@ -295,10 +297,16 @@ static void tgrt_cf_tail(const tgrt_closed_form_t *g, const tgrt_angle_t q[6], i
     tgrt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
-        tgrt_cf_rotation(g->h[i], &q[i], r);
-        tgrt_cf_turn(r, t->point);
-        tgrt_cf_turn(r, t->x);
-        tgrt_cf_turn(r, t->y);
+        if (i == g->prismatic) {
+            for (j = 0; j < 3; ++j) {
+                t->point[j] += q[i].theta * g->h[i][j];   /* a slide along its axis */
+            }
+        } else {
+            tgrt_cf_rotation(g->h[i], &q[i], r);
+            tgrt_cf_turn(r, t->point);
+            tgrt_cf_turn(r, t->x);
+            tgrt_cf_turn(r, t->y);
+        }
         for (j = 0; j < 3; ++j) {
             t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
         }
@@ -324,7 +332,7 @@ static void tgrt_cf_expect(const tgrt_real_t rpre[9], const tgrt_real_t origin[3
 }
 
 static bool tgrt_cf_lands(const tgrt_cf_frame_t *got, const tgrt_cf_frame_t *want,
-                          const tgrt_ik_settings_t *settings)
+                          const tgrt_ik_settings_t *settings, bool position_only)
 {
     tgrt_real_t e = TGRT_R(0.0), d = TGRT_R(0.0);
     int j;
@@ -335,7 +343,8 @@ static bool tgrt_cf_lands(const tgrt_cf_frame_t *got, const tgrt_cf_frame_t *wan
         e += (dx * dx) + (dy * dy);
     }
     return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
-           (e <= (settings->tolerance_orientation * settings->tolerance_orientation));
+           (position_only ||
+            (e <= (settings->tolerance_orientation * settings->tolerance_orientation)));
 }
 
 static void tgrt_cf_add(tgrt_cf_branches_t *out, const tgrt_angle_t q[6], bool exact, bool lands)
@@ -467,7 +476,7 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
                  * are the same) */
                 t = wrist;
                 tgrt_cf_tail(g, q, 3, 1, &t);
-                tgrt_cf_add(out, q, e1 && e5 && e3, tgrt_cf_lands(&t, &want, out->settings));
+                tgrt_cf_add(out, q, e1 && e5 && e3, tgrt_cf_lands(&t, &want, out->settings, false));
             }
         }
     }
@@ -519,7 +528,7 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
         }
         tgrt_cf_tip(g, &t);
         tgrt_cf_tail(g, q, 5, 3, &t);
-        tgrt_cf_add(out, q, exact && e5, tgrt_cf_lands(&t, &want, out->settings));
+        tgrt_cf_add(out, q, exact && e5, tgrt_cf_lands(&t, &want, out->settings, false));
     }
 }
 
@@ -621,6 +630,96 @@ static void tgrt_cf_spherical_wrist_meet(const tgrt_closed_form_t *g, const tgrt
     }
 }
 
+/* Planar 2R/3R and SCARA: every axis parallel to h. A prismatic joint moves the tool along h
+ * (its translation commutes with the rotations): its value is the target's height over the zero
+ * state's. The revolute joints a, b (, c): |u| = |(P_b - P_a) + R_b (P_c - P_b)| gives q_b
+ * (subproblem 3), u's direction q_a (1), the remaining turn q_c (1); a 2R chain reaches the
+ * position alone. Order: q_b's branches. */
+static void tgrt_cf_planar(const tgrt_closed_form_t *g, const tgrt_real_t r06[9],
+                           const tgrt_real_t position[3], tgrt_cf_branches_t *out)
+{
+    static const tgrt_real_t identity[9] = {TGRT_R(1.0), TGRT_R(0.0), TGRT_R(0.0),
+                                            TGRT_R(0.0), TGRT_R(1.0), TGRT_R(0.0),
+                                            TGRT_R(0.0), TGRT_R(0.0), TGRT_R(1.0)};
+    static const tgrt_real_t origin[3] = {TGRT_R(0.0), TGRT_R(0.0), TGRT_R(0.0)};
+    tgrt_angle_t tb[2], q[6];
+    tgrt_real_t points[8][3], tool[3], target[3], u[3], w[3], v_ab[3], v_b[3], a[3], x[3];
+    tgrt_real_t ra[9], rb[9], rab[9], d = TGRT_R(0.0);
+    tgrt_cf_frame_t want, t;
+    int revolute[3], nr = 0, i, j, nb, bb, ja, jb, jc;
+    bool eb;
+    for (i = 0; i < 6; ++i) {
+        q[i].theta = TGRT_R(0.0);
+        q[i].s = TGRT_R(0.0);
+        q[i].c = TGRT_R(1.0);
+    }
+    tgrt_copy(g->p01, points[0], 3);
+    for (i = 1; i < g->n; ++i) {
+        for (j = 0; j < 3; ++j) {
+            points[i][j] = points[i - 1][j] + g->p[i - 1][j];
+        }
+    }
+    for (i = 0; i < g->n; ++i) {
+        if ((i != g->prismatic) && (nr < 3)) {
+            revolute[nr] = i;
+            ++nr;
+        }
+    }
+    for (j = 0; j < 3; ++j) {
+        tool[j] = points[g->n - 1][j] + g->p6t[j];
+        target[j] = position[j];
+    }
+    if (g->prismatic >= 0) {
+        tgrt_real_t h[3];
+        tgrt_copy(g->h[g->prismatic], h, 3);
+        for (j = 0; j < 3; ++j) {
+            a[j] = position[j] - tool[j];
+        }
+        d = tgrt_cf_dot(h, a);
+        for (j = 0; j < 3; ++j) {
+            target[j] -= d * h[j];
+        }
+        q[g->prismatic].theta = d;
+    }
+    ja = revolute[0];
+    jb = revolute[1];
+    jc = (nr == 3) ? revolute[2] : -1;
+    /* u = target - P_a - R06 (tool - P_c): R_a ((P_b - P_a) + R_b (P_c - P_b)) */
+    for (j = 0; j < 3; ++j) {
+        a[j] = (jc >= 0) ? (tool[j] - points[jc][j]) : TGRT_R(0.0);
+        v_ab[j] = points[jb][j] - points[ja][j];
+        v_b[j] = ((jc >= 0) ? points[jc][j] : tool[j]) - points[jb][j];
+    }
+    tgrt_cf_apply(r06, false, a, w);
+    for (j = 0; j < 3; ++j) {
+        u[j] = target[j] - points[ja][j] - w[j];
+        a[j] = -v_ab[j];
+    }
+    tgrt_cf_expect(identity, origin, r06, position, &want);
+    nb = tgrt_sp3(v_b, a, g->h[jb], tgrt_cf_norm(u), tb, &eb);
+    for (bb = 0; bb < nb; ++bb) {
+        q[jb] = tb[bb];
+        tgrt_cf_rotation(g->h[jb], &q[jb], rb);
+        tgrt_cf_apply(rb, false, v_b, w);
+        for (j = 0; j < 3; ++j) {
+            w[j] += v_ab[j];
+        }
+        q[ja] = tgrt_sp1(w, u, g->h[ja]);
+        if (jc >= 0) {
+            /* R_c = (R_a R_b)^T R06 */
+            tgrt_cf_rotation(g->h[ja], &q[ja], ra);
+            tgrt_cf_product(ra, rb, rab);
+            tgrt_cf_across(g->h[jc], x);
+            tgrt_cf_apply(r06, false, x, a);
+            tgrt_cf_apply(rab, true, a, w);
+            q[jc] = tgrt_sp1(x, w, g->h[jc]);
+        }
+        tgrt_cf_tip(g, &t);
+        tgrt_cf_tail(g, q, g->n - 1, 0, &t);
+        tgrt_cf_add(out, q, eb, tgrt_cf_lands(&t, &want, out->settings, g->position_only));
+    }
+}
+
 /* ---- a 7R arm's given joint; an arm seen from its tool -------------------------------------- */
 
 /* The 6R geometry of the 7R one g with its joint g->given at theta: the joints after it, the
@@ -647,6 +746,7 @@ static void tgrt_cf_hold(const tgrt_closed_form_t *g, tgrt_real_t theta, tgrt_cl
     }
     *out = *g;
     out->given = -1;
+    out->n = 6;
     for (i = 0; i < 8; ++i) {
         if (i > k) {
             for (j = 0; j < 3; ++j) {
@@ -742,7 +842,7 @@ static tgrt_real_t tgrt_cf_distance(const tgrt_closed_form_t *g, const tgrt_real
 {
     tgrt_real_t s = TGRT_R(0.0);
     int i;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < g->n; ++i) {
         tgrt_real_t d = a[g->joint[i]] - b[g->joint[i]];
         s += d * d;
     }
@@ -781,7 +881,7 @@ static bool tgrt_cf_same(const tgrt_closed_form_t *g, const tgrt_real_t *a, cons
 {
     bool same = true;
     int i;
-    for (i = 0; (i < 6) && same; ++i) {
+    for (i = 0; (i < g->n) && same; ++i) {
         same = tgrt_abs(a[g->joint[i]] - b[g->joint[i]]) <= TGRT_CLOSED_EXACT;
     }
     return same;
@@ -795,13 +895,18 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
 {
     bool inside = true;
     int i;
-    for (i = 0; (i < 6) && inside; ++i) {
+    for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
         tgrt_real_t x = angles[i].theta;
-        inside = ((q_near != NULL) ? tgrt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
-                                                       q_near[k])
-                                   : tgrt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k])) &&
-                 (isfinite(x) != 0);
+        if (i == g->prismatic) {
+            /* a slide: within its limits as it is */
+            inside = (x >= chain->q_lower[k]) && (x <= chain->q_upper[k]);
+        } else {
+            inside = (q_near != NULL) ? tgrt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
+                                                          q_near[k])
+                                      : tgrt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k]);
+        }
+        inside = inside && (isfinite(x) != 0);
         q[k] = x;
     }
     return inside;
@@ -813,6 +918,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
                 const tgrt_real_t *q_near, tgrt_real_t *solutions, int max_solutions, int *count)
 {
     tgrt_cf_branches_t branches;
+    tgrt_ik_settings_t own;
     tgrt_closed_form_t held;
     const tgrt_closed_form_t *g = geometry;
     tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TGRT_NQ], residuals[2];
@@ -842,6 +948,13 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         tgrt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
+    /* the caller's settings, their tolerances no looser than TGRT_CLOSED_TOLERANCE */
+    own = *settings;
+    own.tolerance_position = (own.tolerance_position < TGRT_CLOSED_TOLERANCE)
+                                 ? own.tolerance_position : TGRT_CLOSED_TOLERANCE;
+    own.tolerance_orientation = (own.tolerance_orientation < TGRT_CLOSED_TOLERANCE)
+                                    ? own.tolerance_orientation : TGRT_CLOSED_TOLERANCE;
+    settings = &own;
     tgrt_copy(target, t, 16);   /* solutions may alias the inputs */
     tgrt_cf_orthonormal(t);
     /* the other coordinates: q_rest's, else zero, clamped into the limits (place writes the
@@ -875,8 +988,10 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         tgrt_cf_three_parallel(g, r06, v, position, &branches);
     } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST) {
         tgrt_cf_spherical_wrist(g, r06, position, &branches);
-    } else {
+    } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST_MEET) {
         tgrt_cf_spherical_wrist_meet(g, r06, position, &branches);
+    } else {
+        tgrt_cf_planar(g, r06, position, &branches);
     }
     for (b = 0; b < branches.count; ++b) {
         bool duplicate = false, lands;

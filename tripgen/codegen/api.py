@@ -178,6 +178,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         limit_slack=LIMIT_SLACK[real], sampling_bound=SAMPLING_BOUND,
         closed_exact=CLOSED_FORM["exact"][real], closed_polish=CLOSED_FORM["polish"],
         closed_max=CLOSED_FORM["max_solutions"],
+        closed_tolerance=CLOSED_FORM["tolerance"][real],
         closure_solve=tuple(CLOSURE_SOLVE.items()),
         runtime=_runtime_bounds(ee_specs, group_specs, len(kernels.names), functions),
         runtime_files=tuple(c_sources(names.prefix)),
@@ -203,8 +204,9 @@ def _closed_form(robot, endeffector, names, problem):
     vector = lambda v: tuple(float(x) for x in v)  # noqa: E731
     joint = tuple(names.index(n) for n in g.names)
     six = [n for i, n in enumerate(g.names) if i != g.given]
+    revolute = [i for i in range(len(g.names)) if i != g.prismatic]
     order = {"three_parallel": (0, 4, 2), "spherical_wrist": (0, 2, 4),
-             "spherical_wrist_meet": (2, 1, 4)}[g.method]
+             "spherical_wrist_meet": (2, 1, 4), "planar": (revolute[1],)}[g.method]
     return {"closed_form": ir.ClosedFormSpec(
         method=g.method, family=g.family, reversed=g.reversed, given=g.given,
         joint=joint + (-1,) * (7 - len(joint)), h=rows(g.h, 7), p01=vector(g.p01),
@@ -215,7 +217,8 @@ def _closed_form(robot, endeffector, names, problem):
         given_name=g.names[g.given] if g.given >= 0 else "",
         given_index=joint[g.given] if g.given >= 0 else -1,
         given_default=float(np.clip(robot.get_actuated_state()[g.names[g.given]], g.lower[g.given],
-                                    g.upper[g.given])) if g.given >= 0 else 0.0)}
+                                    g.upper[g.given])) if g.given >= 0 else 0.0,
+        n=len(g.names), prismatic=g.prismatic, position_only=g.position_only)}
 
 
 def _runtime_bounds(ee_specs, group_specs, nq, functions):

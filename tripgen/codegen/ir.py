@@ -73,7 +73,8 @@ class GroupSpec:
 class ClosedFormSpec:
     """An arm's geometry for the closed-form IK (tgrt_closed_form_t), at the zero state; 6R
     arms' rows padded with zeros to the 7 of a 7R arm."""
-    method: str                    # "three_parallel", "spherical_wrist", "spherical_wrist_meet"
+    method: str                    # "three_parallel", "spherical_wrist", "spherical_wrist_meet",
+    #                                "planar"
     family: str                    # tripgen.families' name, for the header's comment
     reversed: bool                 # the arm seen from its tool (joints tip to base)
     given: int                     # 7R: the given joint's position in joint; else -1
@@ -93,6 +94,9 @@ class ClosedFormSpec:
     given_name: str = ""           # 7R: the given joint's name
     given_index: int = -1          # 7R: its position in q
     given_default: float = 0.0     # 7R: its value in the 4-argument ik_all (generation state's)
+    n: int = 6                     # the joints it solves (7: one given; planar 2-4)
+    prismatic: int = -1            # planar: a prismatic joint's position in joint, or -1
+    position_only: bool = False    # planar 2R: the position is all it reaches
 
 
 @dataclass(frozen=True)
@@ -157,6 +161,7 @@ class GenSpec:
     closed_exact: float = 0.0      # closed-form IK: a subproblem's exactness threshold
     closed_polish: int = 0         # ... and its Newton steps per solution
     closed_max: int = 0            # ... and its most solutions
+    closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to
     closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve
     runtime: Tuple[Tuple[str, int], ...] = ()   # the runtime's array bounds (MAX_N, MAX_W, ...)
     runtime_files: Tuple[str, ...] = ()          # the runtime's files in the folder

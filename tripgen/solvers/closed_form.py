@@ -1,5 +1,5 @@
-"""Every inverse-kinematics solution of a 6R arm (or a 7R arm with one joint given), in closed
-form, from the geometric subproblems (``tripgen.solvers.subproblems``): the Python reference of
+"""Every inverse-kinematics solution of a 6R arm (a 7R arm with one joint given, a planar or SCARA
+chain), in closed form, from the geometric subproblems (``tripgen.solvers.subproblems``): the Python reference of
 tgrt_closed.c, for the decoupled cases most arms have.
 
 * three parallel axes 2, 3, 4 with the offset from joint 5 to joint 6 along axis 5 (UR-type):
@@ -9,7 +9,10 @@ tgrt_closed.c, for the decoupled cases most arms have.
   centre's position gives θ1 (subproblem 4), θ3 (3), θ2 (1); its orientation θ5 (4), θ4 and θ6
   (1) -- up to 8;
 * a spherical wrist after axes 1 and 2 that meet: θ3 (3), then θ2 and θ1 (2, as 4 and 1), then
-  the orientation -- up to 8.
+  the orientation -- up to 8;
+* planar 2R/3R chains and SCARA (every axis parallel; a prismatic joint along them): the slide
+  from the target's height, the elbow by 3, the shoulder by 1, the last turn by 1 -- 2 (a 2R
+  chain reaches the position alone).
 
 Each case also from the arm's tip (a spherical shoulder is the wrist of the arm seen from its
 tool: the pose's inverse is the product of exponentials of the joints in reverse order, axes
@@ -50,6 +53,11 @@ class ClosedFormSolver:
         six, r06, position = self._problem(target, given)
         solutions = []
         for q in _METHODS[six.method](six, r06, position):
+            if six.method == "planar":
+                wrapped = _wrap_planar(six, q)
+                if wrapped is not None and _reaches_planar(six, wrapped, r06, position):
+                    solutions.append(self._in_names_order(six, wrapped, given))
+                continue
             wrapped = _wrap(six, q)
             if wrapped is not None and _reaches(six, wrapped, r06, position):
                 solution = self._in_names_order(six, wrapped, given)
@@ -205,8 +213,69 @@ def _spherical_wrist_meet(g, r06, position):
                 yield [q1, q2, q3, q4, q5, q6]
 
 
+def _planar_pose(g, q):
+    """(rotation without the tool's, position) of a planar or SCARA chain at q."""
+    rotations, point = np.eye(3), g.p01.copy()
+    for i in range(g.n):
+        if i == g.prismatic:
+            point = point + rotations @ (q[i] * g.h[i])
+        else:
+            rotations = rotations @ rotation(g.h[i], q[i])
+        point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
+    return rotations, point
+
+
+def _reaches_planar(g, q, r06, position):
+    rotations, point = _planar_pose(g, q)
+    scale = max(1.0, float(np.linalg.norm(position)))
+    return (g.position_only or np.abs(rotations - r06).max() <= 1e-8) and \
+        np.linalg.norm(point - position) <= 1e-8 * scale
+
+
+def _wrap_planar(g, q):
+    """As _wrap, a prismatic joint's value within its limits as it is."""
+    out = _wrap(g, q)
+    if g.prismatic < 0 or out is None:
+        return out
+    k = g.prismatic
+    out[k] = q[k]
+    return out if g.lower[k] <= q[k] <= g.upper[k] else None
+
+
+def _planar(g, r06, position):
+    """Planar 2R/3R and SCARA: all axes parallel to h. A prismatic joint moves the tool along h
+    (its translation commutes with the rotations): its value is the target's height over the
+    zero state's. The revolute joints a, b (, c): |u| = |(P_b - P_a) + R_b (P_c - P_b)| gives
+    q_b (subproblem 3), u's direction q_a (1), the remaining turn q_c (1); a 2R chain reaches
+    the position alone. Order: q_b's branches."""
+    revolute = [i for i in range(g.n) if i != g.prismatic]
+    points = g.points
+    tool = points[-1] + g.p6t
+    d = 0.0
+    if g.prismatic >= 0:
+        d = float(g.h[g.prismatic] @ (position - tool))
+        position = position - d * g.h[g.prismatic]
+    a, b = revolute[0], revolute[1]
+    last = revolute[2] if len(revolute) == 3 else None
+    reach = points[last] if last is not None else tool
+    u = position - points[a] - (r06 @ (tool - reach) if last is not None else 0.0)
+    v_ab, v_b = points[b] - points[a], reach - points[b]
+    for qb in _exact(sp3(v_b, -v_ab, g.h[b], float(np.linalg.norm(u)))):
+        rb = rotation(g.h[b], qb)
+        qa = sp1(v_ab + rb @ v_b, u, g.h[a])[0]
+        q = np.zeros(g.n)
+        q[a], q[b] = qa, qb
+        if g.prismatic >= 0:
+            q[g.prismatic] = d
+        if last is not None:
+            x = _perpendicular(g.h[last])
+            x = x / np.linalg.norm(x)
+            q[last] = sp1(x, (rotation(g.h[a], qa) @ rb).T @ r06 @ x, g.h[last])[0]
+        yield q
+
+
 _METHODS = {"three_parallel": _three_parallel, "spherical_wrist": _spherical_wrist,
-            "spherical_wrist_meet": _spherical_wrist_meet}
+            "spherical_wrist_meet": _spherical_wrist_meet, "planar": _planar}
 
 
 def _exact(solution):
