@@ -124,19 +124,21 @@ int panda_ik_panda_hand_tcp(const panda_real_t target[16], const panda_real_t q_
 int panda_ik_step_panda_hand_tcp(const panda_real_t q[PANDA_NQ], const panda_real_t target[16],
     const panda_ik_options_t *options, panda_real_t q_next[PANDA_NQ], panda_real_t residuals[3]);
 /* Closed-form IK (spherical shoulder with panda_joint7 given, solved from the tool).
- * Given (ik_all_given): panda_joint7 (q[6]) at the angle given, within its limits (else PANDA_ERR_LIMITS).
+ * Given (ik_all_given): panda_joint7 (q[6]) at the angle given,
+ * within its limits (else PANDA_ERR_LIMITS).
  * Branch order: panda_joint4, panda_joint5, panda_joint2, outer to inner.
  * Every solution within the limits, at most max_solutions written to solutions and *count of
  * them, in the fixed order of the subproblems' branches (each first at base + spread), each
  * angle in [-pi, pi) where that lies within its limits, else the nearest turn of it within them
- * (a branch with none is dropped), each checked against the target (full pose) to 1e-12 m and
- * rad (the IK's default tolerances where tighter) and, where it misses, polished by at most 2 Newton steps
- * (any given joint held) or dropped; the other coordinates of q are 0 clamped into the limits.
+ * (a branch with none is dropped), each checked against the target (full pose) to
+ * 1e-12 m and rad and, where it misses, polished by at most 2 Newton steps (any given
+ * joint held) or dropped; the other coordinates of q are 0 clamped into the limits.
  * (Solved from the tool: the check is of the pose's inverse, so a solution's position may miss
  * by up to the position tolerance plus the orientation tolerance times |target position|.)
  * PANDA_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the
- * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose. A singular target (a joint left free, as a wrist with
- * two axes aligned) gets one solution per branch. */
+ * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose.
+ * A singular target (a joint left free, as a wrist with two axes aligned) gets one solution per
+ * branch. */
 #define PANDA_IK_ALL_GIVEN_PANDA_HAND_TCP 6  /* panda_joint7: the joint ik_all takes as given */
 int panda_ik_all_given_panda_hand_tcp(const panda_real_t target[16], panda_real_t given, panda_real_t solutions[][PANDA_NQ],
     int max_solutions, int *count);
@@ -145,8 +147,9 @@ int panda_ik_all_panda_hand_tcp(const panda_real_t target[16], panda_real_t solu
     int max_solutions, int *count);
 /* The solution of panda_ik_all_panda_hand_tcp nearest to q_near (the sum of squared joint
  * differences; each angle at its turn nearest q_near's within the limits), its other
- * coordinates q_near's (panda_joint7 too: the given joint, PANDA_ERR_LIMITS outside its limits); PANDA_ERR_UNREACHABLE as there (q_out: the
- * least-squares closest pose where there is one, else q_near). q_out may alias q_near. */
+ * coordinates q_near's (panda_joint7 too: the given joint,
+ * PANDA_ERR_LIMITS outside its limits); PANDA_ERR_UNREACHABLE as there (q_out:
+ * the least-squares closest pose where there is one, else q_near). q_out may alias q_near. */
 int panda_ik_nearest_panda_hand_tcp(const panda_real_t target[16], const panda_real_t q_near[PANDA_NQ],
     panda_real_t q_out[PANDA_NQ]);
 

@@ -1,5 +1,5 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for legf.h with its prefix. Do not edit. */
-/* legf_rt_closed.c: every inverse-kinematics solution of a 6R arm in closed form, from the canonical
+/* legf_rt_closed.c: every inverse-kinematics solution of an arm in closed form, from the canonical
  * geometric subproblems (Paden-Kahan, numbered as IK-Geo's), for the decoupled cases most arms
  * have -- written once against a geometry descriptor (legf_rt_closed_form_t) that the generator
  * fills with the arm's joint axes and offsets at the zero state:
@@ -10,6 +10,8 @@
  *     q1 (4), q3 (3), q2 (1); the orientation q5 (4), q4 and q6 (1); order: q1, q3, q5 branches;
  *   a spherical wrist after axes 1 and 2 that meet: q3 (3), q2 (4) and q1 (1), then the
  *     orientation; order: q3, q2, q5 branches;
+ *   planar 2R/3R and SCARA (every axis parallel): the slide, the elbow (3), the shoulder (1),
+ *     the last turn (1); order: the elbow's branches;
  *
  * each from either end of the arm (reversed: the joints tip to base with negated axes, whose
  * product of exponentials is the pose's inverse at the same angles -- a spherical shoulder is

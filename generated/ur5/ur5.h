@@ -128,18 +128,19 @@ int ur5_ik_step_tool0(const ur5_real_t q[UR5_NQ], const ur5_real_t target[16],
  * Every solution within the limits, at most max_solutions written to solutions and *count of
  * them, in the fixed order of the subproblems' branches (each first at base + spread), each
  * angle in [-pi, pi) where that lies within its limits, else the nearest turn of it within them
- * (a branch with none is dropped), each checked against the target (full pose) to 1e-12 m and
- * rad (the IK's default tolerances where tighter) and, where it misses, polished by at most 2 Newton steps
- * (any given joint held) or dropped; the other coordinates of q are 0 clamped into the limits.
+ * (a branch with none is dropped), each checked against the target (full pose) to
+ * 1e-12 m and rad and, where it misses, polished by at most 2 Newton steps (any given
+ * joint held) or dropped; the other coordinates of q are 0 clamped into the limits.
  * UR5_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the
- * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose. A singular target (a joint left free, as a wrist with
- * two axes aligned) gets one solution per branch. */
+ * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose.
+ * A singular target (a joint left free, as a wrist with two axes aligned) gets one solution per
+ * branch. */
 int ur5_ik_all_tool0(const ur5_real_t target[16], ur5_real_t solutions[][UR5_NQ],
     int max_solutions, int *count);
 /* The solution of ur5_ik_all_tool0 nearest to q_near (the sum of squared joint
  * differences; each angle at its turn nearest q_near's within the limits), its other
- * coordinates q_near's; UR5_ERR_UNREACHABLE as there (q_out: the
- * least-squares closest pose where there is one, else q_near). q_out may alias q_near. */
+ * coordinates q_near's; UR5_ERR_UNREACHABLE as there (q_out:
+ * the least-squares closest pose where there is one, else q_near). q_out may alias q_near. */
 int ur5_ik_nearest_tool0(const ur5_real_t target[16], const ur5_real_t q_near[UR5_NQ],
     ur5_real_t q_out[UR5_NQ]);
 
