@@ -132,8 +132,9 @@ def test_budget_report_is_current(tmp_path):
     text = out.read_text()
     assert "Float images pull in no double-precision runtime." in text
     rows = [line for line in text.splitlines() if line.startswith("| m")]
-    # per target: 6 functions of the arm, 8 of the leg (with its two tracking calls)
-    assert len(rows) == 28 and all(line.split("|")[6].strip() == "0" for line in rows)
+    # per target: 8 functions of the arm and of the Panda (with their closed-form ik_all and
+    # ik_nearest), 8 of the leg (with its two tracking calls)
+    assert len(rows) == 48 and all(line.split("|")[6].strip() == "0" for line in rows)
     committed = open(os.path.join(ROOT, "firmware_tests", "BUDGET.md")).read()
     functions = lambda t: [line.split("|")[2] for line in t.splitlines() if line.startswith("| m")]  # noqa: E731
     assert functions(committed) == functions(text)

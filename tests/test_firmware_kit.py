@@ -162,15 +162,17 @@ def test_budget_of_a_users_own_robot(tmp_path):
     rows = json.loads(rows_json.read_text())
     functions = [r["function"] for r in rows]
     assert functions == ["cell_fk_tool0", "cell_jacobian_tool0", "cell_ik_tool0",
-                         "cell_ik_step_tool0", "cell_actuated_to_virtual",
-                         "cell_virtual_to_actuated"]
+                         "cell_ik_step_tool0", "cell_ik_all_tool0", "cell_ik_nearest_tool0",
+                         "cell_actuated_to_virtual", "cell_virtual_to_actuated"]
     assert all(r["code"] > 0 and r["status"] == 0 and r["double"] == [] for r in rows)
     by_name = {r["function"]: r for r in rows}
     # float in software: an IK solve costs many FK's, an FK far more than the M4F's ~800
     assert by_name["cell_ik_tool0"]["instructions"] > 10 * by_name["cell_fk_tool0"]["instructions"]
     assert by_name["cell_fk_tool0"]["instructions"] > 5000 and by_name["cell_fk_tool0"]["stack"] > 0
     assert "cell_ik_tool0" in result.stdout and "no double-precision runtime" in result.stdout
-    assert markdown.read_text().count("| m0plus | `cell_") == 6
+    # every closed-form solution costs less than one numeric solve
+    assert by_name["cell_ik_all_tool0"]["instructions"] < by_name["cell_ik_tool0"]["instructions"]
+    assert markdown.read_text().count("| m0plus | `cell_") == 8
     # the kinematics of `tripgen init firmware`, with the command its README gives
     kit = init(tmp_path, "--model", CELL_ARM, "--target", "m4f", "--endeffector", "tool0")
     command = next(line for line in (kit / "README.md").read_text().splitlines()
