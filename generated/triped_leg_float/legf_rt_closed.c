@@ -405,7 +405,7 @@ static void legf_rt_cf_three_parallel(const legf_rt_closed_form_t *g, const legf
 {
     legf_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
     legf_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
-    legf_rt_real_t sum[3], p2[3], along, d;
+    legf_rt_real_t sum[3], p2[3], along;
     legf_rt_cf_frame_t want, wrist, t;
     bool e1, e5, e3;
     int i, n1, n5, n3, b1, b5, b3;
@@ -414,14 +414,7 @@ static void legf_rt_cf_three_parallel(const legf_rt_closed_form_t *g, const legf
         p2[i] = -g->p[1][i];
     }
     along = legf_rt_cf_dot(g->h[1], sum);
-    /* a vector perpendicular to h2 */
-    x[0] = (legf_rt_abs(g->h[1][0]) < LEGF_RT_R(0.9)) ? LEGF_RT_R(1.0) : LEGF_RT_R(0.0);
-    x[1] = LEGF_RT_R(1.0) - x[0];
-    x[2] = LEGF_RT_R(0.0);
-    d = legf_rt_cf_dot(x, g->h[1]);
-    for (i = 0; i < 3; ++i) {
-        x[i] -= d * g->h[1][i];
-    }
+    legf_rt_cf_across(g->h[1], x);
     /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
     n1 = legf_rt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
@@ -723,12 +716,25 @@ static void legf_rt_cf_planar(const legf_rt_closed_form_t *g, const legf_rt_real
 
 /* ---- a 7R arm's given joint; an arm seen from its tool -------------------------------------- */
 
+/* x turned by r about the pivot point (in place) */
+static void legf_rt_cf_turn_about(const legf_rt_real_t r[9], const legf_rt_real_t pivot[3], legf_rt_real_t x[3])
+{
+    int j;
+    for (j = 0; j < 3; ++j) {
+        x[j] -= pivot[j];
+    }
+    legf_rt_cf_turn(r, x);
+    for (j = 0; j < 3; ++j) {
+        x[j] += pivot[j];
+    }
+}
+
 /* The 6R geometry of the 7R one g with its joint g->given at theta: the joints after it, the
  * points resting on them and the tool turned about its axis (through its point). */
 static void legf_rt_cf_hold(const legf_rt_closed_form_t *g, legf_rt_real_t theta, legf_rt_closed_form_t *out)
 {
     legf_rt_angle_t a;
-    legf_rt_real_t r[9], points[8][3], kept[6][3], v[3];
+    legf_rt_real_t r[9], points[8][3], kept[6][3];
     int k = g->given, i, j, n = 0;
     a.theta = theta;   /* (unused by the rotation; set for a whole value) */
 #if LEGF_RT_FAST_TRIG
@@ -750,13 +756,7 @@ static void legf_rt_cf_hold(const legf_rt_closed_form_t *g, legf_rt_real_t theta
     out->n = 6;
     for (i = 0; i < 8; ++i) {
         if (i > k) {
-            for (j = 0; j < 3; ++j) {
-                v[j] = points[i][j] - points[k][j];
-            }
-            legf_rt_cf_apply(r, false, v, points[i]);
-            for (j = 0; j < 3; ++j) {
-                points[i][j] += points[k][j];
-            }
+            legf_rt_cf_turn_about(r, points[k], points[i]);
         }
         if ((i < 7) && (i != k)) {
             out->joint[n] = g->joint[i];
@@ -775,23 +775,13 @@ static void legf_rt_cf_hold(const legf_rt_closed_form_t *g, legf_rt_real_t theta
             out->p[i][j] = kept[i + 1][j] - kept[i][j];
         }
         out->p6t[j] = points[7][j] - kept[5][j];
-        v[j] = g->centre[j] - points[k][j];
     }
     legf_rt_cf_product(r, g->tool_rotation, out->tool_rotation);
     if (g->centre_moves) {
-        legf_rt_cf_apply(r, false, v, out->centre);
-        for (j = 0; j < 3; ++j) {
-            out->centre[j] += points[k][j];
-        }
+        legf_rt_cf_turn_about(r, points[k], out->centre);
     }
     if (g->meet_moves) {
-        for (j = 0; j < 3; ++j) {
-            v[j] = g->meet[j] - points[k][j];
-        }
-        legf_rt_cf_apply(r, false, v, out->meet);
-        for (j = 0; j < 3; ++j) {
-            out->meet[j] += points[k][j];
-        }
+        legf_rt_cf_turn_about(r, points[k], out->meet);
     }
 }
 

@@ -53,11 +53,6 @@ class ClosedFormSolver:
         six, r06, position = self._problem(target, given)
         solutions = []
         for q in _METHODS[six.method](six, r06, position):
-            if six.method == "planar":
-                wrapped = _wrap_planar(six, q)
-                if wrapped is not None and _reaches_planar(six, wrapped, r06, position):
-                    solutions.append(self._in_names_order(six, wrapped, given))
-                continue
             wrapped = _wrap(six, q)
             if wrapped is not None and _reaches(six, wrapped, r06, position):
                 solution = self._in_names_order(six, wrapped, given)
@@ -100,28 +95,40 @@ class ClosedFormSolver:
         return np.array([value[n] for n in self.names])
 
 
-def _reaches(g, q, r06, position):
-    """The solution's own pose check (a branch through a tangent or a rounding edge can miss):
-    the product of the joint rotations and the position it gives."""
+def _pose(g, q):
+    """(rotation without the tool's, tool position) of the geometry's joints at q: the product
+    of exponentials (a prismatic joint slides along its axis)."""
     rotations, point = np.eye(3), g.p01.copy()
-    for i in range(6):
-        rotations = rotations @ rotation(g.h[i], q[i])
-        if i < 5:
-            point = point + rotations @ g.p[i]
-    reached = point + rotations @ g.p6t
+    for i in range(g.n):
+        if i == g.prismatic:
+            point = point + rotations @ (q[i] * g.h[i])
+        else:
+            rotations = rotations @ rotation(g.h[i], q[i])
+        point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
+    return rotations, point
+
+
+def _reaches(g, q, r06, position):
+    """The solution's own pose check (a branch through a tangent or a rounding edge can miss);
+    a planar 2R chain's of the position alone."""
+    rotations, point = _pose(g, q)
     scale = max(1.0, float(np.linalg.norm(position)))
-    return np.abs(rotations - r06).max() <= 1e-8 and \
-        np.linalg.norm(reached - position) <= 1e-8 * scale
+    return (g.position_only or np.abs(rotations - r06).max() <= 1e-8) and \
+        np.linalg.norm(point - position) <= 1e-8 * scale
 
 
 def _wrap(g, q):
     """q with each angle in [-π, π) where that lies within its limits, else moved by whole turns
-    to the nearest value within them; None where a joint's range holds no turn of it
-    (tgrt_closed.c's rule)."""
+    to the nearest value within them (a slide as it is); None where a joint's range holds no
+    turn of it (tgrt_closed.c's rule)."""
     out = np.array(q, dtype=float)
     turn = 2 * math.pi
     for i, value in enumerate(out):
         lower, upper = g.lower[i], g.upper[i]
+        if i == g.prismatic:
+            if not lower <= value <= upper:
+                return None
+            continue
         if not -math.pi <= value < math.pi:
             value -= turn * math.floor((value + math.pi) / turn)
         if value < lower:
@@ -146,7 +153,7 @@ def _three_parallel(g, r06, position):
             r5 = rotation(h[4], q5)
             q6 = -sp1(r5.T @ h[1], r06.T @ r1 @ h[1], h[5])[0]
             r234 = r1.T @ r06 @ rotation(h[5], q6).T @ r5.T
-            x = _perpendicular(h[1])
+            x = _across(h[1])
             q234 = sp1(x, r234 @ x, h[1])[0]
             v = r1.T @ p16 - p[0] - r234 @ (p[3] + r5 @ p[4])
             for q3 in _exact(sp3(p[2], -p[1], h[2], float(np.linalg.norm(v)))):
@@ -172,8 +179,7 @@ def _wrist_orientation(g, r13, r06):
         if np.linalg.norm(np.cross(r5 @ h[5], h[3])) <= EXACT:
             # axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0, q6
             # the whole turn R(h6, q6) = R5^T R36
-            x = _perpendicular(h[5])
-            x = x / np.linalg.norm(x)
+            x = _across(h[5])
             yield 0.0, q5, sp1(x, r5.T @ r36 @ x, h[5])[0]
             continue
         q4 = sp1(r5 @ h[5], r36 @ h[5], h[3])[0]
@@ -213,35 +219,6 @@ def _spherical_wrist_meet(g, r06, position):
                 yield [q1, q2, q3, q4, q5, q6]
 
 
-def _planar_pose(g, q):
-    """(rotation without the tool's, position) of a planar or SCARA chain at q."""
-    rotations, point = np.eye(3), g.p01.copy()
-    for i in range(g.n):
-        if i == g.prismatic:
-            point = point + rotations @ (q[i] * g.h[i])
-        else:
-            rotations = rotations @ rotation(g.h[i], q[i])
-        point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
-    return rotations, point
-
-
-def _reaches_planar(g, q, r06, position):
-    rotations, point = _planar_pose(g, q)
-    scale = max(1.0, float(np.linalg.norm(position)))
-    return (g.position_only or np.abs(rotations - r06).max() <= 1e-8) and \
-        np.linalg.norm(point - position) <= 1e-8 * scale
-
-
-def _wrap_planar(g, q):
-    """As _wrap, a prismatic joint's value within its limits as it is."""
-    out = _wrap(g, q)
-    if g.prismatic < 0 or out is None:
-        return out
-    k = g.prismatic
-    out[k] = q[k]
-    return out if g.lower[k] <= q[k] <= g.upper[k] else None
-
-
 def _planar(g, r06, position):
     """Planar 2R/3R and SCARA: all axes parallel to h. A prismatic joint moves the tool along h
     (its translation commutes with the rotations): its value is the target's height over the
@@ -268,8 +245,7 @@ def _planar(g, r06, position):
         if g.prismatic >= 0:
             q[g.prismatic] = d
         if last is not None:
-            x = _perpendicular(g.h[last])
-            x = x / np.linalg.norm(x)
+            x = _across(g.h[last])
             q[last] = sp1(x, (rotation(g.h[a], qa) @ rb).T @ r06 @ x, g.h[last])[0]
         yield q
 
@@ -285,9 +261,11 @@ def _exact(solution):
     return angles if exact else []
 
 
-def _perpendicular(axis):
+def _across(axis):
+    """A unit vector across the unit axis (tgrt_cf_across's)."""
     trial = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    return trial - np.dot(trial, axis) * axis
+    x = trial - np.dot(trial, axis) * axis
+    return x / np.linalg.norm(x)
 
 
 def _angle(value):

@@ -406,6 +406,14 @@ class CompiledRobot:
         macro = f"{self.name.upper()}_IK_ALL_GIVEN_{self.ident(endeffector).upper()}"
         return int(getattr(self.lib, macro)) if hasattr(self.lib, macro) else None
 
+    def _check_given(self, name, held, value, what):
+        """A 7R arm's given joint within its limits, or an error naming it (the C's
+        ERR_LIMITS, said with the joint, the value and the limits)."""
+        if not self.lower[held] <= value <= self.upper[held]:
+            raise TripgenError(f"{name}: {what} {self.actuated_names[held]} = {value} (the joint "
+                               f"given) is outside its limits [{self.lower[held]}, "
+                               f"{self.upper[held]}]")
+
     def ik_all(self, endeffector, target, max_solutions=CLOSED_FORM["max_solutions"], closest=False,
                given=None):
         """``<p>_ik_all_<ee>``: every closed-form solution within the limits, a (count, NQ)
@@ -426,10 +434,7 @@ class CompiledRobot:
                                f"solution is of all its joints)")
         if given is not None:
             value = float(self._vector([given], 1, "given", name)[0])
-            if not self.lower[held] <= value <= self.upper[held]:
-                raise TripgenError(f"{name}: given {self.actuated_names[held]} = {value} is "
-                                   f"outside its limits [{self.lower[held]}, "
-                                   f"{self.upper[held]}]")
+            self._check_given(name, held, value, "given")
         target_c = self._target(target, name)
         solutions = np.full((max(int(max_solutions), 1), self.nq), np.nan, dtype=self._dtype)
         count = self.ffi.new("int *")
@@ -454,10 +459,8 @@ class CompiledRobot:
         target_c = self._target(target, name)
         near = self._vector(q_near, self.nq, "q_near", name)
         held = self.closed_form_given(endeffector)
-        if held is not None and not self.lower[held] <= near[held] <= self.upper[held]:
-            raise TripgenError(f"{name}: q_near's {self.actuated_names[held]} = {near[held]} (the "
-                               f"joint given) is outside its limits [{self.lower[held]}, "
-                               f"{self.upper[held]}]")
+        if held is not None:
+            self._check_given(name, held, near[held], "q_near's")
         q_out = np.empty(self.nq, dtype=self._dtype)
         status = function(self._buffer(target_c), self._buffer(near), self._buffer(q_out))
         if status not in (Status.OK, Status.ERR_UNREACHABLE):
