@@ -16,7 +16,9 @@ generated C from Python):
   whose limits for that joint are closed there (it then holds the joint).
 Timed in a C loop (CLOCK_MONOTONIC around each call, gcc -O2): every solution per call, and the
 numeric IK from the zero seed (options NULL: full pose; on a 7R arm all seven joints free),
-alternating call by call so that the machine's noise hits both alike; instructions per call
+alternating call by call so that the machine's noise hits both alike, in 5 passes over the
+targets; the table's times are of the pass with the least numeric-IK median (on a shared machine
+the least disturbed one, judged by the reference), both from that pass. Instructions per call
 counted by valgrind's callgrind (exact, repeatable) on the first 1,000 targets. Figures are
 printed, not asserted.
 """
@@ -58,6 +60,7 @@ ARMS = [("ur5", lambda: ur5(), "tool0"),
          "tcp")]
 HELD = 0.7   # rad: a 7R arm's given joint in the dense search (its limits closed there)
 COUNTED = 1000   # targets under callgrind
+PASSES = 5       # timed passes over the targets
 
 HARNESS = r"""
 #define _POSIX_C_SOURCE 199309L
@@ -96,7 +99,7 @@ __attribute__((noinline)) void run_numeric(const double *targets, int n, double 
 int main(int argc, char **argv)
 {
     FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");
-    int n = atoi(argv[3]), counted = argc > 4, k;
+    int n = atoi(argv[3]), counted = argc > 5, passes = atoi(argv[4]), k, pass;
     double *targets = malloc(sizeof(double) * 17 * (size_t)n), solutions[ARM_IK_ALL_MAX][ARM_NQ];
     double *given = targets + 16 * (size_t)n, q[ARM_NQ], times[2], t0;
     if (in == NULL || out == NULL || targets == NULL ||
@@ -108,14 +111,16 @@ int main(int argc, char **argv)
         run_numeric(targets, n, q);
         return 0;
     }
-    for (k = 0; k < n; ++k) {
-        t0 = now();
-        run_all(targets + 16 * k, given + k, 1, solutions);
-        times[0] = now() - t0;
-        t0 = now();
-        run_numeric(targets + 16 * k, 1, q);
-        times[1] = now() - t0;
-        fwrite(times, sizeof(double), 2, out);
+    for (pass = 0; pass < passes; ++pass) {
+        for (k = 0; k < n; ++k) {
+            t0 = now();
+            run_all(targets + 16 * k, given + k, 1, solutions);
+            times[0] = now() - t0;
+            t0 = now();
+            run_numeric(targets + 16 * k, 1, q);
+            times[1] = now() - t0;
+            fwrite(times, sizeof(double), 2, out);
+        }
     }
     fclose(out);
     return 0;
@@ -206,14 +211,17 @@ def timed(folder, targets, given, workdir):
     data, times_file = os.path.join(workdir, "targets.bin"), os.path.join(workdir, "times.bin")
     np.concatenate([np.ascontiguousarray(targets.transpose(0, 2, 1)).reshape(-1),
                     np.zeros(len(targets)) if given is None else given]).astype(np.float64).tofile(data)
-    subprocess.run([exe, data, times_file, str(len(targets))], check=True)
-    times = np.fromfile(times_file).reshape(-1, 2) * 1e6
+    subprocess.run([exe, data, times_file, str(len(targets)), str(PASSES)], check=True)
+    # the pass in which the numeric IK's median is least (the machine least disturbed by its
+    # other load, judged by the reference rather than by the closed form)
+    passes = np.fromfile(times_file).reshape(PASSES, -1, 2) * 1e6
+    times = passes[int(np.argmin(np.median(passes[:, :, 1], axis=1)))]
     counts = {}
     for function in ("run_all", "run_numeric"):
         log = os.path.join(workdir, f"{function}.out")
         subprocess.run(["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
                         f"--callgrind-out-file={log}", exe, data, times_file,
-                        str(min(COUNTED, len(targets))), "count"], check=True,
+                        str(min(COUNTED, len(targets))), "1", "count"], check=True,
                        capture_output=True)
         summary = next(line for line in open(log) if line.startswith("summary:"))
         counts[function] = int(summary.split()[1]) / min(COUNTED, len(targets))

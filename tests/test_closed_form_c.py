@@ -14,9 +14,9 @@ from tripgen import NewtonSolver
 from tripgen.cli import main
 from tripgen.constants import Status
 from tripgen.errors import GeneratedCError, ModelKeyError
-from tripgen.robots import EXAMPLES
+from tripgen.robots import EXAMPLES, urdf_path
 from tripgen.solvers.closed_form import ClosedFormSolver
-from test_families import spherical_wrist_arm
+from test_families import spherical_wrist_arm, tilted
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARMS_DIR = os.path.join(ROOT, "tests", "data", "arms")
@@ -34,8 +34,15 @@ ARMS = {"ur5": ("tripgen.robots:ur5", "tool0", "double"),
         "iiwa": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "double"),
         # a SCARA shaped like an Epson LS6 (a quill down, a tool roll, fingertips off its axis)
         "scara": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "double"),
-        "scara float": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "float")}
-SIX = ["kr6", "ur5", "ur5 float", "wall cobot", "scara", "scara float"]
+        "scara float": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "float"),
+        # the UR5, the KR6 and the SCARA on a base mounted at an odd angle: no axis is a
+        # coordinate axis, so the C turns by Rodrigues' formula rather than in a plane
+        "ur5 tilted": ("tilted:" + str(urdf_path("ur5")), "tool0", "double"),
+        "kr6 tilted": ("tilted:" + os.path.join(ARMS_DIR, "kr6_r900.urdf"), "tool0", "double"),
+        "scara tilted": ("tilted:" + os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp",
+                         "double")}
+SIX = ["kr6", "ur5", "ur5 float", "wall cobot", "scara", "scara float", "ur5 tilted",
+       "kr6 tilted", "scara tilted"]
 SEVEN = {"panda": "panda_joint7", "panda float": "panda_joint7", "iiwa": "iiwa_joint_3"}
 TOLERANCE = {"double": 1e-10, "float": 1e-4}
 
@@ -53,6 +60,8 @@ def compiled(tmp_path_factory):
     def build(arm):
         if arm not in built:
             model, ee, real = ARMS[arm]
+            if model.startswith("tilted:"):
+                model = tilted(model[len("tilted:"):], tmp_path_factory.mktemp("tilted"))
             out = tmp_path_factory.mktemp("cf") / arm.replace(" ", "_")
             assert main(["generate", model, "--out", str(out), "--name", "arm",
                          "--real", real]) == 0
@@ -107,7 +116,7 @@ def test_every_solution_reaches_the_target_and_the_original_is_among_them(name, 
     assert max(counts) >= (2 if name.startswith("scara") else 4)
 
 
-@pytest.mark.parametrize("name", ["ur5", "kr6", "wall cobot", "scara"])
+@pytest.mark.parametrize("name", ["ur5", "kr6", "wall cobot", "scara", "ur5 tilted"])
 def test_a_dense_numeric_search_finds_no_solution_the_closed_form_lacks(name, compiled):
     arm, robot, ee, _ = compiled(name)
     rng = np.random.default_rng(3)

@@ -1,5 +1,6 @@
 """Closed-form families (issue 16, item 1): which end effectors have a closed-form inverse, from
 the joint axes at the zero state, on arms shaped like published ones."""
+import os
 import re
 
 import numpy as np
@@ -7,7 +8,7 @@ import pytest
 
 from tripgen import Robot, Transformation, from_urdf
 from tripgen.cli import main
-from tripgen.families import DISTANCE_TOLERANCE, classify
+from tripgen.families import DISTANCE_TOLERANCE, axis_code, classify, closed_form_geometry
 from tripgen.robots import EXAMPLES, urdf_path
 
 
@@ -44,6 +45,32 @@ def spherical_wrist_arm(tmp_path, wrist_offset=0.0, third_axis="0 1 0"):
         ("a6", "0.08 0 0", "0 0 0", "1 0 0", "revolute"),
         ("flange", "0.02 0 0", "0 1.5708 0", "1 0 0", "fixed"),
     ], "kr")
+
+
+def tilted(path, out_dir):
+    """A copy of the URDF at path on a base mounted at an odd angle (its first joint's origin
+    turned): in the base frame no axis is a coordinate axis."""
+    text = open(path).read()
+    start = text.index("<joint ")
+    origin = text.index("<origin ", start)
+    end = text.index("/>", origin)
+    turned = re.sub(r'rpy="[^"]*"', 'rpy="0.31 -0.27 0.53"', text[origin:end])
+    assert turned != text[origin:end]
+    out = out_dir / ("tilted_" + os.path.basename(path))
+    out.write_text(text[:origin] + turned + text[end:])
+    return str(out)
+
+
+def test_coordinate_axes_are_exact_in_the_descriptor_and_coded(tmp_path):
+    # the UR5's URDF turns its axes by rpy pi/2 (cos = 6e-17): written as exact axes, coded for
+    # the C's cheap turns; on a tilted base none is a coordinate axis
+    g = closed_form_geometry(EXAMPLES["ur5"](), "tool0")
+    assert [axis_code(h) for h in g.h] == [3, -2, -2, -2, -3, -2]
+    assert set(np.abs(g.h).ravel()) == {0.0, 1.0}
+    g = closed_form_geometry(Robot(from_urdf(tilted(urdf_path("ur5"), tmp_path))), "tool0")
+    assert [axis_code(h) for h in g.h] == [0] * 6
+    assert np.allclose(np.linalg.norm(g.h, axis=1), 1.0, atol=1e-15)
+    assert axis_code(np.array([0.0, -1.0, 1e-17])) == 0   # (only exact ones)
 
 
 def test_the_shipped_arm_has_three_parallel_axes():

@@ -41,6 +41,16 @@ def test_float_sine_and_cosine_are_accurate(tmp_path):
     assert result.returncode == 0, result.stdout
 
 
+def test_double_atan2_is_within_ulps_of_libm(tmp_path):
+    # the runtime's double atan2 (tgrt_math.c), built as a double robot builds it
+    exe = str(tmp_path / "test_atan2")
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O2",
+                    "-I", TESTS, "-I", RUNTIME, os.path.join(TESTS, "test_atan2.c"),
+                    os.path.join(RUNTIME, "tgrt_math.c"), "-lm", "-o", exe], check=True)
+    result = subprocess.run([exe], capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout
+
+
 def test_the_test_configuration_has_the_constants_of_tripgen():
     text = open(os.path.join(TESTS, "tgrt_config.h")).read()
     defined = dict(re.findall(r"#define TGRT_(\w+) (\S+)", text))

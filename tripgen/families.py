@@ -19,6 +19,10 @@ from .frames import euler_axis, rigid_inverse
 
 ANGLE_TOLERANCE = 1e-9      # rad: axes this close to parallel are parallel
 DISTANCE_TOLERANCE = 1e-9   # m (times the chain's size, at least 1 m): lines this close meet
+# an axis component this small is rounding (cos(pi/2) of an rpy): the descriptor writes it as
+# 0, so that coordinate axes are exact and the C turns about them cheaply (the axis moves by
+# at most 1.5e-15 rad)
+AXIS_ROUNDING = 1e-15
 
 
 @dataclass(frozen=True)
@@ -321,8 +325,23 @@ def closed_form_geometry(robot, endeffector, given=None):
                        f"({DECOUPLED})")
 
 
+def unit_axes(joints):
+    """The joints' unit axes (rows), their components under AXIS_ROUNDING written as 0."""
+    h = np.array([j.axis / np.linalg.norm(j.axis) for j in joints])
+    h[np.abs(h) < AXIS_ROUNDING] = 0.0
+    return h / np.linalg.norm(h, axis=1, keepdims=True)
+
+
+def axis_code(h):
+    """The C descriptor's code of the axis h: +-(i + 1) where h is exactly +-e_i, else 0."""
+    for i in range(3):
+        if h[(i + 1) % 3] == 0.0 and h[(i + 2) % 3] == 0.0 and abs(h[i]) == 1.0:
+            return i + 1 if h[i] > 0 else -(i + 1)
+    return 0
+
+
 def _geometry(robot, family, method, chain, pose, k, reverse, six):
-    h = np.array([j.axis / np.linalg.norm(j.axis) for j in chain])
+    h = unit_axes(chain)
     points = np.array([j.point for j in chain])
     centre = common_point(six[3:])[0] if method != "three_parallel" else np.zeros(3)
     meet = common_point(six[:2])[0] if method == "spherical_wrist_meet" else np.zeros(3)
@@ -346,7 +365,7 @@ def _geometry(robot, family, method, chain, pose, k, reverse, six):
 
 def _planar_geometry(robot, family, joints, tool):
     """A planar 2R/3R or SCARA chain's Geometry: all axes parallel; the 2R reaches positions."""
-    h = np.array([j.axis / np.linalg.norm(j.axis) for j in joints])
+    h = unit_axes(joints)
     points = np.array([j.point for j in joints])
     names = tuple(j.name for j in joints)
     kinds = [j.kind for j in joints]

@@ -11,9 +11,10 @@
 typedef excavator_real_t excavator_rt_real_t;
 #define EXCAVATOR_RT_R(x) x
 #define EXCAVATOR_RT_SQRT sqrt
+#define EXCAVATOR_RT_FABS fabs
 #define EXCAVATOR_RT_CEIL ceil
 #define EXCAVATOR_RT_FLOOR floor
-#define EXCAVATOR_RT_ATAN2 atan2
+#define EXCAVATOR_RT_ATAN2 excavator_rt_atan2
 #define EXCAVATOR_RT_HUGE HUGE_VAL
 #define EXCAVATOR_RT_FAST_TRIG 0
 

@@ -11,9 +11,10 @@
 typedef excavator_closure_real_t excavator_closure_rt_real_t;
 #define EXCAVATOR_CLOSURE_RT_R(x) x
 #define EXCAVATOR_CLOSURE_RT_SQRT sqrt
+#define EXCAVATOR_CLOSURE_RT_FABS fabs
 #define EXCAVATOR_CLOSURE_RT_CEIL ceil
 #define EXCAVATOR_CLOSURE_RT_FLOOR floor
-#define EXCAVATOR_CLOSURE_RT_ATAN2 atan2
+#define EXCAVATOR_CLOSURE_RT_ATAN2 excavator_closure_rt_atan2
 #define EXCAVATOR_CLOSURE_RT_HUGE HUGE_VAL
 #define EXCAVATOR_CLOSURE_RT_FAST_TRIG 0
 

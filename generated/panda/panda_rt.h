@@ -159,9 +159,10 @@ static inline void panda_rt_copy(const panda_rt_real_t *from, panda_rt_real_t *t
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline panda_rt_real_t panda_rt_abs(panda_rt_real_t x)
 {
-    return x < PANDA_RT_R(0.0) ? -x : x;
+    return PANDA_RT_FABS(x);
 }
 
 static inline bool panda_rt_all_finite(const panda_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     panda_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     panda_rt_real_t p01[3];              /* base origin to joint 1's point */
     panda_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     panda_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float panda_rt_sin(float x);
 float panda_rt_cos(float x);
 void panda_rt_sincos(float x, float *s, float *c);
 float panda_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (panda_rt_math.c) */
+double panda_rt_atan2(double y, double x);
 #endif
 
 #endif /* PANDA_RT_H */

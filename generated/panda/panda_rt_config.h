@@ -11,9 +11,10 @@
 typedef panda_real_t panda_rt_real_t;
 #define PANDA_RT_R(x) x
 #define PANDA_RT_SQRT sqrt
+#define PANDA_RT_FABS fabs
 #define PANDA_RT_CEIL ceil
 #define PANDA_RT_FLOOR floor
-#define PANDA_RT_ATAN2 atan2
+#define PANDA_RT_ATAN2 panda_rt_atan2
 #define PANDA_RT_HUGE HUGE_VAL
 #define PANDA_RT_FAST_TRIG 0
 

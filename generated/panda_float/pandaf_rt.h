@@ -159,9 +159,10 @@ static inline void pandaf_rt_copy(const pandaf_rt_real_t *from, pandaf_rt_real_t
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline pandaf_rt_real_t pandaf_rt_abs(pandaf_rt_real_t x)
 {
-    return x < PANDAF_RT_R(0.0) ? -x : x;
+    return PANDAF_RT_FABS(x);
 }
 
 static inline bool pandaf_rt_all_finite(const pandaf_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     pandaf_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     pandaf_rt_real_t p01[3];              /* base origin to joint 1's point */
     pandaf_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     pandaf_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float pandaf_rt_sin(float x);
 float pandaf_rt_cos(float x);
 void pandaf_rt_sincos(float x, float *s, float *c);
 float pandaf_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (pandaf_rt_math.c) */
+double pandaf_rt_atan2(double y, double x);
 #endif
 
 #endif /* PANDAF_RT_H */

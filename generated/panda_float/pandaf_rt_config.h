@@ -11,6 +11,7 @@
 typedef pandaf_real_t pandaf_rt_real_t;
 #define PANDAF_RT_R(x) x##f
 #define PANDAF_RT_SQRT sqrtf
+#define PANDAF_RT_FABS fabsf
 #define PANDAF_RT_CEIL ceilf
 #define PANDAF_RT_FLOOR floorf
 #define PANDAF_RT_ATAN2 pandaf_rt_atan2

@@ -1,5 +1,5 @@
 /* Part of the C runtime of tripgen 0.1.0, copied for pandaf.h with its prefix. Do not edit. */
-/* pandaf_rt_math.c: sine, cosine and atan2 for the kernels of float robots.
+/* pandaf_rt_math.c: sine, cosine and atan2 for the kernels of float robots; atan2 for double ones.
  *
  * A float build's kernels call these instead of sinf/cosf: the reduction x = k pi/2 + r
  * (|r| <= pi/4) in three float parts of pi/2 (Cody and Waite; k P1 and k P2 are exact for
@@ -9,8 +9,9 @@
  * exactly enough in integers from a 64-bit window of the bits of 2/pi (Payne and Hanek): every
  * finite float's sine and cosine within 1.1e-7 (absolute), without libm's large reduction
  * tables; NaN and infinities give NaN. About half of newlib's sinf cost per call on a
- * Cortex-M4F, a tenth of its code. A double build uses libm and does not call
- * these. */
+ * Cortex-M4F, a tenth of its code. A double build keeps libm's sine and cosine; its atan2 is
+ * below. */
+#include <float.h>
 #include <math.h>
 
 #include "pandaf_rt.h"
@@ -206,7 +207,74 @@ float pandaf_rt_cos(float x)
 
 #else
 
-/* double builds: libm's sin and cos (this file only keeps the unit non-empty) */
-typedef int pandaf_rt_math_unused;
+/* atan2 of finite x, y that are not both zero, with |x| + |y| finite: atan of z = min/max in
+ * [0, 1], past tan(pi/8) as pi/4 + atan((min - max)/(min + max)) (one division either way), as
+ * z + z^3 P(z^2) with P the Chebyshev fit of degree 10 on [0, tan^2(pi/8)] (relative error
+ * 5e-18) in Estrin's scheme, then the octant, with pi/4, pi/2 and pi in two parts each. Without
+ * branches (the octant of a solver's angle is data, which a branch predictor cannot learn): each
+ * choice is an integer 0 or 1 from a comparison, used as a factor (exact) or an index. */
+static double pandaf_rt_atan2_finite(double y, double x)
+{
+    /* the angle from the first octant's a: a, pi/2 - a (|y| > |x|), pi - a (x < 0), pi/2 + a
+     * (both); the offset in two parts */
+    static const double offset[4] = { 0.0, 1.5707963267948966, 3.141592653589793,
+                                      1.5707963267948966 };
+    static const double offset_low[4] = { 0.0, 6.123233995736766e-17, 1.2246467991473532e-16,
+                                          6.123233995736766e-17 };
+    static const double sign[4] = { 1.0, -1.0, -1.0, 1.0 };
+    double ay = fabs(y), ax = fabs(x), small = (ay < ax) ? ay : ax, large = (ax < ay) ? ay : ax;
+    double z, w, w2, w4, p, a, past;
+    int octant = 0, reduced = 0;   /* (set by ifs that compile to set-on-condition, not jumps) */
+    if (ay > ax) {
+        octant = 1;
+    }
+    if (x < 0.0) {
+        octant += 2;
+    }
+    if (small > (0.41421356237309503 * large)) {
+        reduced = 1;   /* past tan(pi/8): pi/4 + atan((min - max)/(min + max)) */
+    }
+    past = (double)reduced;
+    z = (small - (past * large)) / (large + (past * small));
+    w = z * z;
+    w2 = w * w;
+    w4 = w2 * w2;
+    p = ((-0.3333333333333333 + (0.1999999999999552 * w)) +
+         (w2 * (-0.14285714284666542 + (0.11111111015256361 * w)))) +
+        (w4 * (((-0.09090904578123903 + (0.07692183190826087 * w)) +
+                (w2 * (-0.06664511447381948 + (0.0585814891280221 * w)))) +
+               (w4 * ((-0.0508544973794026 + (0.03923165829558719 * w)) +
+                      (w2 * -0.01917688711906226)))));
+    a = (past * 0.7853981633974483) + (z + ((past * 3.061616997868383e-17) + (z * w * p)));
+    a = (offset[octant] + (sign[octant] * a)) + offset_low[octant];
+    return copysign(a, y);
+}
+
+/* atan2(y, x) of double builds (their kernels keep libm's sin and cos), for the runtime's own
+ * angles: within 2 ulps of libm's (tests/runtime/test_atan2.c) in about two thirds of glibc's
+ * instructions; NaN, infinities and signed zeros as C99's atan2 defines them. */
+double pandaf_rt_atan2(double y, double x)
+{
+    double ay = fabs(y), ax = fabs(x), sum = ay + ax, a;
+    if ((sum > 0.0) && (sum <= DBL_MAX)) {   /* the common case, in one test */
+        return pandaf_rt_atan2_finite(y, x);
+    }
+    if (isnan(sum) != 0) {
+        return x + y;
+    }
+    if ((isinf(ay) != 0) || (isinf(ax) != 0)) {   /* the limiting angles */
+        if (isinf(ay) != 0) {
+            a = (isinf(ax) != 0) ? ((x > 0.0) ? 0.7853981633974483 : 2.356194490192345)
+                                 : 1.5707963267948966;
+        } else {
+            a = (x > 0.0) ? 0.0 : 3.141592653589793;
+        }
+        return copysign(a, y);
+    }
+    if (sum > 0.0) {   /* finite, their sum past DBL_MAX: a quarter of each has the same angle */
+        return pandaf_rt_atan2_finite(0.25 * y, 0.25 * x);
+    }
+    return copysign((signbit(x) != 0) ? 3.141592653589793 : 0.0, y);   /* the signed zeros */
+}
 
 #endif

@@ -159,9 +159,10 @@ static inline void triped_rt_copy(const triped_rt_real_t *from, triped_rt_real_t
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline triped_rt_real_t triped_rt_abs(triped_rt_real_t x)
 {
-    return x < TRIPED_RT_R(0.0) ? -x : x;
+    return TRIPED_RT_FABS(x);
 }
 
 static inline bool triped_rt_all_finite(const triped_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     triped_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     triped_rt_real_t p01[3];              /* base origin to joint 1's point */
     triped_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     triped_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float triped_rt_sin(float x);
 float triped_rt_cos(float x);
 void triped_rt_sincos(float x, float *s, float *c);
 float triped_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (triped_rt_math.c) */
+double triped_rt_atan2(double y, double x);
 #endif
 
 #endif /* TRIPED_RT_H */

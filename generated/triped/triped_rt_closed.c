@@ -19,12 +19,14 @@
  * Each branch's first solution is the angle base + spread, its second base - spread; each angle
  * in [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles
  * travel with their sine and cosine, which the subproblems give algebraically, so rotations cost
- * no trigonometry. Every branch solution is checked by the arm's product of exponentials against
- * the target (triped_rt_cf_frame_t) and wrapped into the joint limits by whole turns; one outside the
- * IK's tolerances (a branch through a tangent, rounding at the workspace's edge) is checked and
- * polished with the chain's own kernels (triped_rt_polish, at most TRIPED_RT_CLOSED_POLISH Newton steps,
- * a given joint held) or dropped. tripgen.solvers.closed_form is the Python reference, branch
- * for branch. */
+ * no trigonometry; a joint whose axis is a coordinate axis (the descriptor's axis codes) turns in
+ * its plane, and a branch whose angle has no turn within its joint's limits is left as soon as
+ * that angle is known, with every branch below it. Every branch solution is checked by the arm's
+ * product of exponentials against the target (triped_rt_cf_frame_t) and wrapped into the joint limits
+ * by whole turns; one outside the IK's tolerances (a branch through a tangent, rounding at the
+ * workspace's edge) is checked and polished with the chain's own kernels (triped_rt_polish, at most
+ * TRIPED_RT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.solvers.closed_form
+ * is the Python reference, branch for branch. */
 #include <math.h>
 
 #include "triped_rt.h"
@@ -103,10 +105,49 @@ static void triped_rt_cf_product_nt(const triped_rt_real_t a[9], const triped_rt
     }
 }
 
-/* R(k, a) for the unit axis k (Rodrigues: I + sin K + (1 - cos) K^2) */
-static inline void triped_rt_cf_rotation(const triped_rt_real_t k[3], const triped_rt_angle_t *a, triped_rt_real_t r[9])
+/* the sign of a turn about the coordinate axis of code +-(i + 1) (by code + 3) */
+static const triped_rt_real_t triped_rt_cf_sign[7] = { TRIPED_RT_R(-1.0), TRIPED_RT_R(-1.0), TRIPED_RT_R(-1.0), TRIPED_RT_R(0.0),
+                                             TRIPED_RT_R(1.0), TRIPED_RT_R(1.0), TRIPED_RT_R(1.0) };
+
+/* R(h_i, a) of joint i of g (row-major; Rodrigues: I + sin K + (1 - cos) K^2, or the plane
+ * rotation of a coordinate axis) */
+static inline void triped_rt_cf_rotation(const triped_rt_closed_form_t *g, int i, const triped_rt_angle_t *a,
+                                    triped_rt_real_t r[9])
 {
+    const triped_rt_real_t *k = g->h[i];
     triped_rt_real_t s = a->s, c = a->c, v = TRIPED_RT_R(1.0) - a->c;
+    int code = g->axis[i];
+    if (code != 0) {
+        int j;
+        s *= triped_rt_cf_sign[code + 3];
+        for (j = 0; j < 9; ++j) {
+            r[j] = TRIPED_RT_R(0.0);
+        }
+        switch ((code > 0) ? code : -code) {   /* (fixed places: r stays in registers) */
+        case 1:
+            r[0] = TRIPED_RT_R(1.0);
+            r[4] = c;
+            r[5] = -s;
+            r[7] = s;
+            r[8] = c;
+            break;
+        case 2:
+            r[0] = c;
+            r[2] = s;
+            r[4] = TRIPED_RT_R(1.0);
+            r[6] = -s;
+            r[8] = c;
+            break;
+        default:
+            r[0] = c;
+            r[1] = -s;
+            r[3] = s;
+            r[4] = c;
+            r[8] = TRIPED_RT_R(1.0);
+            break;
+        }
+        return;
+    }
     r[0] = c + (v * k[0] * k[0]);
     r[1] = (v * k[0] * k[1]) - (s * k[2]);
     r[2] = (v * k[0] * k[2]) + (s * k[1]);
@@ -116,6 +157,19 @@ static inline void triped_rt_cf_rotation(const triped_rt_real_t k[3], const trip
     r[6] = (v * k[2] * k[0]) - (s * k[1]);
     r[7] = (v * k[2] * k[1]) + (s * k[0]);
     r[8] = c + (v * k[2] * k[2]);
+}
+
+/* the code of g's axis h (triped_rt_closed_form_t.axis): +-(i + 1) where h is exactly +-e_i, else 0 */
+static int triped_rt_cf_axis_code(const triped_rt_real_t h[3])
+{
+    int i, code = 0;
+    for (i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        if ((h[j] == TRIPED_RT_R(0.0)) && (h[k] == TRIPED_RT_R(0.0)) && (triped_rt_abs(h[i]) == TRIPED_RT_R(1.0))) {
+            code = (h[i] > TRIPED_RT_R(0.0)) ? (i + 1) : -(i + 1);
+        }
+    }
+    return code;
 }
 
 static triped_rt_angle_t triped_rt_cf_negated(triped_rt_angle_t a)
@@ -249,6 +303,7 @@ typedef struct {
     bool lands[TRIPED_RT_CLOSED_MAX];     /* its product of exponentials reaches the target */
     int count;
     const triped_rt_ik_settings_t *settings;   /* the tolerances of lands */
+    const triped_rt_real_t *lower, *upper;     /* the robot's q limits */
 } triped_rt_cf_branches_t;
 
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
@@ -271,14 +326,34 @@ static void triped_rt_cf_tip(const triped_rt_closed_form_t *g, triped_rt_cf_fram
     }
 }
 
-/* v rotated about the unit axis k by a: v c + (k x v) s + k (k.v)(1 - c) */
-static void triped_rt_cf_rotate(const triped_rt_real_t k[3], const triped_rt_angle_t *a, triped_rt_real_t v[3])
+/* v turned by a about the coordinate axis of code (in place): component first towards second,
+ * by the sine times the axis's sign (tables by code + 3, not a switch: an indirect jump per
+ * turn costs more than the turn) */
+static inline void triped_rt_cf_axis_turn(int code, const triped_rt_angle_t *a, triped_rt_real_t v[3])
 {
-    triped_rt_real_t kxv[3], along = triped_rt_cf_dot(k, v) * (TRIPED_RT_R(1.0) - a->c);
-    int i;
+    static const int triped_rt_cf_first[7] = { 0, 2, 1, 0, 1, 2, 0 };
+    static const int triped_rt_cf_second[7] = { 1, 0, 2, 0, 2, 0, 1 };
+    int first = triped_rt_cf_first[code + 3], second = triped_rt_cf_second[code + 3];
+    triped_rt_real_t s = triped_rt_cf_sign[code + 3] * a->s, c = a->c, x = v[first], y = v[second];
+    v[first] = (c * x) - (s * y);
+    v[second] = (s * x) + (c * y);
+}
+
+/* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
+static void triped_rt_cf_rotate(const triped_rt_closed_form_t *g, int i, const triped_rt_angle_t *a,
+                           triped_rt_real_t v[3])
+{
+    const triped_rt_real_t *k = g->h[i];
+    triped_rt_real_t kxv[3], along;
+    int j;
+    if (g->axis[i] != 0) {
+        triped_rt_cf_axis_turn(g->axis[i], a, v);
+        return;
+    }
+    along = triped_rt_cf_dot(k, v) * (TRIPED_RT_R(1.0) - a->c);
     triped_rt_cf_cross(k, v, kxv);
-    for (i = 0; i < 3; ++i) {
-        v[i] = (v[i] * a->c) + (kxv[i] * a->s) + (k[i] * along);
+    for (j = 0; j < 3; ++j) {
+        v[j] = (v[j] * a->c) + (kxv[j] * a->s) + (k[j] * along);
     }
 }
 
@@ -291,25 +366,35 @@ static inline void triped_rt_cf_turn(const triped_rt_real_t r[9], triped_rt_real
     v[2] = (r[6] * a) + (r[7] * b) + (r[8] * c);
 }
 
-/* t through joints last down to first: each rotates it, then its offset from the joint before */
+/* t through joints last down to first: each rotates it (its point only, if point_only), then
+ * its offset from the joint before */
 static void triped_rt_cf_tail(const triped_rt_closed_form_t *g, const triped_rt_angle_t q[6], int last, int first,
-                         triped_rt_cf_frame_t *t)
+                         bool point_only, triped_rt_cf_frame_t *t)
 {
     triped_rt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
+        const triped_rt_real_t *offset = (i > 0) ? g->p[i - 1] : g->p01;
         if (i == g->prismatic) {
             for (j = 0; j < 3; ++j) {
                 t->point[j] += q[i].theta * g->h[i][j];   /* a slide along its axis */
             }
+        } else if (g->axis[i] != 0) {
+            triped_rt_cf_axis_turn(g->axis[i], &q[i], t->point);
+            if (!point_only) {
+                triped_rt_cf_axis_turn(g->axis[i], &q[i], t->x);
+                triped_rt_cf_axis_turn(g->axis[i], &q[i], t->y);
+            }
         } else {
-            triped_rt_cf_rotation(g->h[i], &q[i], r);
+            triped_rt_cf_rotation(g, i, &q[i], r);
             triped_rt_cf_turn(r, t->point);
-            triped_rt_cf_turn(r, t->x);
-            triped_rt_cf_turn(r, t->y);
+            if (!point_only) {
+                triped_rt_cf_turn(r, t->x);
+                triped_rt_cf_turn(r, t->y);
+            }
         }
         for (j = 0; j < 3; ++j) {
-            t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
+            t->point[j] += offset[j];
         }
     }
 }
@@ -332,20 +417,36 @@ static void triped_rt_cf_expect(const triped_rt_real_t rpre[9], const triped_rt_
     triped_rt_cf_apply(rpre, true, cy, want->y);
 }
 
+/* whether got's point reaches want's, and its x and y columns turn to want's */
+static bool triped_rt_cf_reaches(const triped_rt_cf_frame_t *got, const triped_rt_cf_frame_t *want,
+                            const triped_rt_ik_settings_t *settings)
+{
+    triped_rt_real_t d = TRIPED_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        triped_rt_real_t dp = got->point[j] - want->point[j];
+        d += dp * dp;
+    }
+    return d <= (settings->tolerance_position * settings->tolerance_position);
+}
+
+static bool triped_rt_cf_turns(const triped_rt_cf_frame_t *got, const triped_rt_cf_frame_t *want,
+                          const triped_rt_ik_settings_t *settings)
+{
+    triped_rt_real_t e = TRIPED_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        triped_rt_real_t dx = got->x[j] - want->x[j], dy = got->y[j] - want->y[j];
+        e += (dx * dx) + (dy * dy);
+    }
+    return e <= (settings->tolerance_orientation * settings->tolerance_orientation);
+}
+
 static bool triped_rt_cf_lands(const triped_rt_cf_frame_t *got, const triped_rt_cf_frame_t *want,
                           const triped_rt_ik_settings_t *settings, bool position_only)
 {
-    triped_rt_real_t e = TRIPED_RT_R(0.0), d = TRIPED_RT_R(0.0);
-    int j;
-    for (j = 0; j < 3; ++j) {
-        triped_rt_real_t dp = got->point[j] - want->point[j], dx = got->x[j] - want->x[j];
-        triped_rt_real_t dy = got->y[j] - want->y[j];
-        d += dp * dp;
-        e += (dx * dx) + (dy * dy);
-    }
-    return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
-           (position_only ||
-            (e <= (settings->tolerance_orientation * settings->tolerance_orientation)));
+    return triped_rt_cf_reaches(got, want, settings) &&
+           (position_only || triped_rt_cf_turns(got, want, settings));
 }
 
 static void triped_rt_cf_add(triped_rt_cf_branches_t *out, const triped_rt_angle_t q[6], bool exact, bool lands)
@@ -389,6 +490,44 @@ static inline triped_rt_real_t triped_rt_cf_principal(triped_rt_real_t x)
     return y;
 }
 
+/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
+ * nearest value within them; false if no turn of it lies there. */
+static inline bool triped_rt_cf_wrap(triped_rt_real_t *value, triped_rt_real_t lower, triped_rt_real_t upper)
+{
+    const triped_rt_real_t turn = TRIPED_RT_R(2.0) * TRIPED_RT_CF_PI;
+    triped_rt_real_t x = triped_rt_cf_principal(*value);
+    if (x < lower) {
+        x += turn * TRIPED_RT_CEIL((lower - x) / turn);
+    } else if (x > upper) {
+        x -= turn * TRIPED_RT_CEIL((x - upper) / turn);
+    } else {
+        /* within */
+    }
+    if ((x < lower) || (x > upper)) {
+        return false;
+    }
+    *value = x;
+    return true;
+}
+
+/* whether some turn of joint i's angle theta lies within its limits (else triped_rt_cf_place drops
+ * every solution of the branch, which the solvers then skip) */
+static bool triped_rt_cf_fits(const triped_rt_cf_branches_t *out, const triped_rt_closed_form_t *g, int i,
+                         triped_rt_real_t theta)
+{
+    int k = g->joint[i];
+    triped_rt_real_t x = theta, lower = out->lower[k], upper = out->upper[k];
+    bool fits;
+    if (i == g->prismatic) {
+        fits = (x >= lower) && (x <= upper);
+    } else if ((lower <= -TRIPED_RT_CF_PI) && (upper >= TRIPED_RT_CF_PI)) {
+        fits = true;   /* [-pi, pi) lies within */
+    } else {
+        fits = triped_rt_cf_wrap(&x, lower, upper);
+    }
+    return fits;
+}
+
 /* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
 static triped_rt_angle_t triped_rt_cf_signed(triped_rt_real_t sign, triped_rt_angle_t a)
 {
@@ -405,9 +544,9 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
 {
     triped_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
     triped_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
-    triped_rt_real_t sum[3], p2[3], along;
+    triped_rt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
     triped_rt_cf_frame_t want, wrist, t;
-    bool e1, e5, e3;
+    bool e1, e5, e3, turns;
     int i, n1, n5, n3, b1, b5, b3;
     for (i = 0; i < 3; ++i) {
         sum[i] = g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] + g->p[4][i];
@@ -419,24 +558,34 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
     n1 = triped_rt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = triped_rt_cf_negated(t1[b1]);
-        triped_rt_cf_rotation(g->h[0], &q[0], r1);
+        if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        triped_rt_cf_rotation(g, 0, &q[0], r1);
         triped_rt_cf_product_tn(r1, r06, r1_r06);
         triped_rt_cf_expect(r1, g->p01, r06, p16_target, &want);
         /* h2^T R(h5, q5) h6 = h2^T R1^T R06 h6 */
         triped_rt_cf_apply(r1_r06, false, g->h[5], w);
+        triped_rt_cf_apply(r1_r06, true, g->h[1], h2_6);
+        triped_rt_cf_apply(r1, true, p16, p16_1);
         n5 = triped_rt_sp4(g->h[1], g->h[5], g->h[4], triped_rt_cf_dot(g->h[1], w), t5, &e5);
         for (b5 = 0; b5 < n5; ++b5) {
             q[4] = t5[b5];
-            triped_rt_cf_rotation(g->h[4], &q[4], r5);
+            if (!triped_rt_cf_fits(out, g, 4, q[4].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 4, &q[4], r5);
             /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
             triped_rt_cf_apply(r5, true, g->h[1], v);
-            triped_rt_cf_apply(r1_r06, true, g->h[1], u);
-            q[5] = triped_rt_cf_negated(triped_rt_sp1(v, u, g->h[5]));
+            q[5] = triped_rt_cf_negated(triped_rt_sp1(v, h2_6, g->h[5]));
+            if (!triped_rt_cf_fits(out, g, 5, q[5].theta)) {
+                continue;
+            }
             /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
              * R5 (p56 + R5^T p45)) */
-            triped_rt_cf_rotation(g->h[5], &q[5], r6);
+            triped_rt_cf_rotation(g, 5, &q[5], r6);
             triped_rt_cf_tip(g, &wrist);
-            triped_rt_cf_tail(g, q, 5, 4, &wrist);     /* shared by the q3 branches */
+            triped_rt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
             triped_rt_cf_apply(r5, true, x, v);
             triped_rt_cf_apply(r6, true, v, u);
             triped_rt_cf_apply(r1_r06, false, u, rx);
@@ -448,16 +597,24 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
             triped_rt_cf_apply(r6, true, v, u);
             triped_rt_cf_apply(r1_r06, false, u, w);
             /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            triped_rt_cf_apply(r1, true, p16, v);
             for (i = 0; i < 3; ++i) {
-                v[i] -= g->p[0][i] + w[i];
+                v[i] = p16_1[i] - (g->p[0][i] + w[i]);
             }
+            /* the tool's rotation after joint 1 is R(h2, q234) R5 R6 whichever the q3 branch
+             * (axes 2, 3 and 4 parallel): checked here once, the position per branch below */
+            t = wrist;
+            triped_rt_cf_rotate(g, 1, &q234, t.x);
+            triped_rt_cf_rotate(g, 1, &q234, t.y);
+            turns = triped_rt_cf_turns(&t, &want, out->settings);
             n3 = triped_rt_sp3(g->p[2], p2, g->h[2], triped_rt_cf_norm(v), t3, &e3);
             for (b3 = 0; b3 < n3; ++b3) {
                 triped_rt_real_t a[3];
                 q[2] = t3[b3];
+                if (!triped_rt_cf_fits(out, g, 2, q[2].theta)) {
+                    continue;
+                }
                 triped_rt_copy(g->p[2], a, 3);
-                triped_rt_cf_rotate(g->h[2], &q[2], a);
+                triped_rt_cf_rotate(g, 2, &q[2], a);
                 for (i = 0; i < 3; ++i) {
                     a[i] += g->p[1][i];
                 }
@@ -469,8 +626,9 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
                 /* (the s3 q3 above wraps q3 by turns: sine and cosine, which carry the angle,
                  * are the same) */
                 t = wrist;
-                triped_rt_cf_tail(g, q, 3, 1, &t);
-                triped_rt_cf_add(out, q, e1 && e5 && e3, triped_rt_cf_lands(&t, &want, out->settings, false));
+                triped_rt_cf_tail(g, q, 3, 1, true, &t);
+                triped_rt_cf_add(out, q, e1 && e5 && e3,
+                            turns && triped_rt_cf_reaches(&t, &want, out->settings));
             }
         }
     }
@@ -502,7 +660,10 @@ static void triped_rt_cf_wrist(const triped_rt_closed_form_t *g, const triped_rt
     n5 = triped_rt_sp4(g->h[3], g->h[5], g->h[4], triped_rt_cf_dot(g->h[3], h6), t5, &e5);
     for (b5 = 0; b5 < n5; ++b5) {
         q[4] = t5[b5];
-        triped_rt_cf_rotation(g->h[4], &q[4], r5);
+        if (!triped_rt_cf_fits(out, g, 4, q[4].theta)) {
+            continue;
+        }
+        triped_rt_cf_rotation(g, 4, &q[4], r5);
         triped_rt_cf_apply(r5, false, g->h[5], b);
         triped_rt_cf_cross(b, g->h[3], a);
         if (triped_rt_cf_norm(a) <= TRIPED_RT_CLOSED_EXACT) {
@@ -521,7 +682,7 @@ static void triped_rt_cf_wrist(const triped_rt_closed_form_t *g, const triped_rt
             q[5] = triped_rt_cf_negated(triped_rt_sp1(b, u, g->h[5]));
         }
         triped_rt_cf_tip(g, &t);
-        triped_rt_cf_tail(g, q, 5, 3, &t);
+        triped_rt_cf_tail(g, q, 5, 3, false, &t);
         triped_rt_cf_add(out, q, exact && e5, triped_rt_cf_lands(&t, &want, out->settings, false));
     }
 }
@@ -562,7 +723,10 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
     n1 = triped_rt_sp4(g->h[1], wc, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = triped_rt_cf_negated(t1[b1]);
-        triped_rt_cf_rotation(g->h[0], &q[0], r1);
+        if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        triped_rt_cf_rotation(g, 0, &q[0], r1);
         triped_rt_cf_apply(r1, true, wc, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= g->p[0][i];
@@ -570,13 +734,19 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
         n3 = triped_rt_sp3(p3w, p2, g->h[2], triped_rt_cf_norm(v), t3, &e3);
         for (b3 = 0; b3 < n3; ++b3) {
             q[2] = t3[b3];
-            triped_rt_cf_rotation(g->h[2], &q[2], r3);
+            if (!triped_rt_cf_fits(out, g, 2, q[2].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 2, &q[2], r3);
             triped_rt_cf_apply(r3, false, p3w, a);
             for (i = 0; i < 3; ++i) {
                 a[i] += g->p[1][i];
             }
             q[1] = triped_rt_sp1(a, v, g->h[1]);
-            triped_rt_cf_rotation(g->h[1], &q[1], r2);
+            if (!triped_rt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 1, &q[1], r2);
             triped_rt_cf_product(r1, r2, r12);
             triped_rt_cf_product(r12, r3, r13);
             triped_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
@@ -604,7 +774,10 @@ static void triped_rt_cf_spherical_wrist_meet(const triped_rt_closed_form_t *g, 
     n3 = triped_rt_sp3(to_centre, to_meet, g->h[2], triped_rt_cf_norm(u), t3, &e3);
     for (b3 = 0; b3 < n3; ++b3) {
         q[2] = t3[b3];
-        triped_rt_cf_rotation(g->h[2], &q[2], r3);
+        if (!triped_rt_cf_fits(out, g, 2, q[2].theta)) {
+            continue;
+        }
+        triped_rt_cf_rotation(g, 2, &q[2], r3);
         triped_rt_cf_apply(r3, false, to_centre, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= to_meet[i];
@@ -613,10 +786,16 @@ static void triped_rt_cf_spherical_wrist_meet(const triped_rt_closed_form_t *g, 
         n2 = triped_rt_sp4(g->h[0], v, g->h[1], triped_rt_cf_dot(g->h[0], u), t2, &e2);
         for (b2 = 0; b2 < n2; ++b2) {
             q[1] = t2[b2];
-            triped_rt_cf_rotation(g->h[1], &q[1], r2);
+            if (!triped_rt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 1, &q[1], r2);
             triped_rt_cf_apply(r2, false, v, w);
             q[0] = triped_rt_sp1(w, u, g->h[0]);
-            triped_rt_cf_rotation(g->h[0], &q[0], r1);
+            if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 0, &q[0], r1);
             triped_rt_cf_product(r1, r2, r12);
             triped_rt_cf_product(r12, r3, r13);
             triped_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e2, out);
@@ -693,7 +872,7 @@ static void triped_rt_cf_planar(const triped_rt_closed_form_t *g, const triped_r
     nb = triped_rt_sp3(v_b, a, g->h[jb], triped_rt_cf_norm(u), tb, &eb);
     for (bb = 0; bb < nb; ++bb) {
         q[jb] = tb[bb];
-        triped_rt_cf_rotation(g->h[jb], &q[jb], rb);
+        triped_rt_cf_rotation(g, jb, &q[jb], rb);
         triped_rt_cf_apply(rb, false, v_b, w);
         for (j = 0; j < 3; ++j) {
             w[j] += v_ab[j];
@@ -701,7 +880,7 @@ static void triped_rt_cf_planar(const triped_rt_closed_form_t *g, const triped_r
         q[ja] = triped_rt_sp1(w, u, g->h[ja]);
         if (jc >= 0) {
             /* R_c = (R_a R_b)^T R06 */
-            triped_rt_cf_rotation(g->h[ja], &q[ja], ra);
+            triped_rt_cf_rotation(g, ja, &q[ja], ra);
             triped_rt_cf_product(ra, rb, rab);
             triped_rt_cf_across(g->h[jc], x);
             triped_rt_cf_apply(r06, false, x, a);
@@ -709,7 +888,7 @@ static void triped_rt_cf_planar(const triped_rt_closed_form_t *g, const triped_r
             q[jc] = triped_rt_sp1(x, w, g->h[jc]);
         }
         triped_rt_cf_tip(g, &t);
-        triped_rt_cf_tail(g, q, g->n - 1, 0, &t);
+        triped_rt_cf_tail(g, q, g->n - 1, 0, g->position_only, &t);
         triped_rt_cf_add(out, q, eb, triped_rt_cf_lands(&t, &want, out->settings, g->position_only));
     }
 }
@@ -743,7 +922,7 @@ static void triped_rt_cf_hold(const triped_rt_closed_form_t *g, triped_rt_real_t
     a.s = sin(theta);
     a.c = cos(theta);
 #endif
-    triped_rt_cf_rotation(g->h[k], &a, r);
+    triped_rt_cf_rotation(g, k, &a, r);
     /* the joints' points and the tool's origin, absolute; those after joint k turned */
     triped_rt_copy(g->p01, points[0], 3);
     for (i = 1; i < 8; ++i) {
@@ -762,8 +941,10 @@ static void triped_rt_cf_hold(const triped_rt_closed_form_t *g, triped_rt_real_t
             out->joint[n] = g->joint[i];
             if (i > k) {
                 triped_rt_cf_apply(r, false, g->h[i], out->h[n]);
+                out->axis[n] = triped_rt_cf_axis_code(out->h[n]);
             } else {
                 triped_rt_copy(g->h[i], out->h[n], 3);
+                out->axis[n] = g->axis[i];
             }
             triped_rt_copy(points[i], kept[n], 3);
             ++n;
@@ -786,26 +967,6 @@ static void triped_rt_cf_hold(const triped_rt_closed_form_t *g, triped_rt_real_t
 }
 
 /* ---- limits, checks and the entry point ----------------------------------------------------- */
-
-/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
- * nearest value within them; false if no turn of it lies there. */
-static inline bool triped_rt_cf_wrap(triped_rt_real_t *value, triped_rt_real_t lower, triped_rt_real_t upper)
-{
-    const triped_rt_real_t turn = TRIPED_RT_R(2.0) * TRIPED_RT_CF_PI;
-    triped_rt_real_t x = triped_rt_cf_principal(*value);
-    if (x < lower) {
-        x += turn * TRIPED_RT_CEIL((lower - x) / turn);
-    } else if (x > upper) {
-        x -= turn * TRIPED_RT_CEIL((x - upper) / turn);
-    } else {
-        /* within */
-    }
-    if ((x < lower) || (x > upper)) {
-        return false;
-    }
-    *value = x;
-    return true;
-}
 
 /* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
  * else the next one towards the range); false if none is */
@@ -867,38 +1028,44 @@ static void triped_rt_cf_orthonormal(triped_rt_real_t t[16])
     }
 }
 
-/* whether a and b hold the same angles (within TRIPED_RT_CLOSED_EXACT each) */
+/* whether a and b hold the same angles (within TRIPED_RT_CLOSED_EXACT each; every joint compared,
+ * so the one branch is on the answer) */
 static bool triped_rt_cf_same(const triped_rt_closed_form_t *g, const triped_rt_real_t *a, const triped_rt_real_t *b)
 {
-    bool same = true;
+    triped_rt_real_t largest = TRIPED_RT_R(0.0);
     int i;
-    for (i = 0; (i < g->n) && same; ++i) {
-        same = triped_rt_abs(a[g->joint[i]] - b[g->joint[i]]) <= TRIPED_RT_CLOSED_EXACT;
+    for (i = 0; i < g->n; ++i) {
+        largest = triped_rt_cf_max(largest, triped_rt_abs(a[g->joint[i]] - b[g->joint[i]]));
     }
-    return same;
+    return largest <= TRIPED_RT_CLOSED_EXACT;
 }
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), wrapped into the
- * limits (to the turn nearest q_near where given); false if an angle has no turn within its
- * limits or is not finite. */
+ * limits (to the turn nearest q_near where given), and their sum; false if an angle has no turn
+ * within its limits or is not finite. */
 static bool triped_rt_cf_place(const triped_rt_chain_t *chain, const triped_rt_closed_form_t *g,
-                          const triped_rt_angle_t angles[6], const triped_rt_real_t *q_near, triped_rt_real_t *q)
+                          const triped_rt_angle_t angles[6], const triped_rt_real_t *q_near, triped_rt_real_t *q,
+                          triped_rt_real_t *sum)
 {
     bool inside = true;
     int i;
+    *sum = TRIPED_RT_R(0.0);
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
-        triped_rt_real_t x = angles[i].theta;
+        triped_rt_real_t x = angles[i].theta, lower = chain->q_lower[k], upper = chain->q_upper[k];
         if (i == g->prismatic) {
             /* a slide: within its limits as it is */
-            inside = (x >= chain->q_lower[k]) && (x <= chain->q_upper[k]);
+            inside = (x >= lower) && (x <= upper);
+        } else if (q_near != NULL) {
+            inside = triped_rt_cf_wrap_near(&x, lower, upper, q_near[k]);
+        } else if ((lower <= -TRIPED_RT_CF_PI) && (upper >= TRIPED_RT_CF_PI)) {
+            x = triped_rt_cf_principal(x);   /* [-pi, pi) lies within the limits */
         } else {
-            inside = (q_near != NULL) ? triped_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
-                                                          q_near[k])
-                                      : triped_rt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k]);
+            inside = triped_rt_cf_wrap(&x, lower, upper);
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
+        *sum += x;
     }
     return inside;
 }
@@ -913,7 +1080,7 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     triped_rt_closed_form_t held;
     const triped_rt_closed_form_t *g = geometry;
     triped_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TRIPED_RT_NQ], residuals[2];
-    triped_rt_real_t best_distance = TRIPED_RT_HUGE, best_error = TRIPED_RT_HUGE;
+    triped_rt_real_t best_distance = TRIPED_RT_HUGE, best_error = TRIPED_RT_HUGE, sums[TRIPED_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[TRIPED_RT_CLOSED_MAX], n_missed = 0, given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
@@ -971,6 +1138,8 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     triped_rt_cf_product_nt(rt, g->tool_rotation, r06);
     branches.count = 0;
     branches.settings = settings;
+    branches.lower = chain->q_lower;
+    branches.upper = chain->q_upper;
     if (g->method == TRIPED_RT_CLOSED_THREE_PARALLEL) {
         triped_rt_cf_apply(r06, false, g->p6t, v);
         for (i = 0; i < 3; ++i) {
@@ -986,7 +1155,7 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     }
     for (b = 0; b < branches.count; ++b) {
         bool duplicate = false, lands;
-        if (!triped_rt_cf_place(chain, g, branches.q[b], q_near, q)) {
+        if (!triped_rt_cf_place(chain, g, branches.q[b], q_near, q, &sum)) {
             continue;
         }
         /* the check by the geometry, else by the kernels with their polish; a branch that
@@ -995,6 +1164,10 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
         if (branches.exact[b] && !lands) {
             lands = triped_rt_polish(chain, kernels, fk, t, settings, TRIPED_RT_CLOSED_POLISH, given, q,
                                 residuals);
+            sum = TRIPED_RT_R(0.0);   /* of the polished angles */
+            for (i = 0; i < g->n; ++i) {
+                sum += q[g->joint[i]];
+            }
         }
         if (!lands) {
             missed[n_missed] = b;
@@ -1012,18 +1185,22 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
             continue;
         }
         reachable = true;
-        /* two branches that meet (a tangent, a singular wrist) give one solution */
+        /* two branches that meet (a tangent, a singular wrist) give one solution; angles within
+         * TRIPED_RT_CLOSED_EXACT each have sums within n times it, which most pairs fail (one test) */
         for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = triped_rt_cf_same(g, q, solutions + (j * nq));
+            duplicate = (triped_rt_abs(sum - sums[j]) <= (TRIPED_RT_R(2.0) * (triped_rt_real_t)g->n *
+                                                     TRIPED_RT_CLOSED_EXACT)) &&
+                        triped_rt_cf_same(g, q, solutions + (j * nq));
         }
         if (!duplicate && (found < max_solutions)) {
             triped_rt_copy(q, solutions + (found * nq), nq);
+            sums[found] = sum;
             ++found;
         }
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q);
+        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q, &sum);
         (void)triped_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

@@ -11,9 +11,10 @@
 typedef triped_real_t triped_rt_real_t;
 #define TRIPED_RT_R(x) x
 #define TRIPED_RT_SQRT sqrt
+#define TRIPED_RT_FABS fabs
 #define TRIPED_RT_CEIL ceil
 #define TRIPED_RT_FLOOR floor
-#define TRIPED_RT_ATAN2 atan2
+#define TRIPED_RT_ATAN2 triped_rt_atan2
 #define TRIPED_RT_HUGE HUGE_VAL
 #define TRIPED_RT_FAST_TRIG 0
 

@@ -19,12 +19,14 @@
  * Each branch's first solution is the angle base + spread, its second base - spread; each angle
  * in [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles
  * travel with their sine and cosine, which the subproblems give algebraically, so rotations cost
- * no trigonometry. Every branch solution is checked by the arm's product of exponentials against
- * the target (leg_rt_cf_frame_t) and wrapped into the joint limits by whole turns; one outside the
- * IK's tolerances (a branch through a tangent, rounding at the workspace's edge) is checked and
- * polished with the chain's own kernels (leg_rt_polish, at most LEG_RT_CLOSED_POLISH Newton steps,
- * a given joint held) or dropped. tripgen.solvers.closed_form is the Python reference, branch
- * for branch. */
+ * no trigonometry; a joint whose axis is a coordinate axis (the descriptor's axis codes) turns in
+ * its plane, and a branch whose angle has no turn within its joint's limits is left as soon as
+ * that angle is known, with every branch below it. Every branch solution is checked by the arm's
+ * product of exponentials against the target (leg_rt_cf_frame_t) and wrapped into the joint limits
+ * by whole turns; one outside the IK's tolerances (a branch through a tangent, rounding at the
+ * workspace's edge) is checked and polished with the chain's own kernels (leg_rt_polish, at most
+ * LEG_RT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.solvers.closed_form
+ * is the Python reference, branch for branch. */
 #include <math.h>
 
 #include "leg_rt.h"
@@ -103,10 +105,49 @@ static void leg_rt_cf_product_nt(const leg_rt_real_t a[9], const leg_rt_real_t b
     }
 }
 
-/* R(k, a) for the unit axis k (Rodrigues: I + sin K + (1 - cos) K^2) */
-static inline void leg_rt_cf_rotation(const leg_rt_real_t k[3], const leg_rt_angle_t *a, leg_rt_real_t r[9])
+/* the sign of a turn about the coordinate axis of code +-(i + 1) (by code + 3) */
+static const leg_rt_real_t leg_rt_cf_sign[7] = { LEG_RT_R(-1.0), LEG_RT_R(-1.0), LEG_RT_R(-1.0), LEG_RT_R(0.0),
+                                             LEG_RT_R(1.0), LEG_RT_R(1.0), LEG_RT_R(1.0) };
+
+/* R(h_i, a) of joint i of g (row-major; Rodrigues: I + sin K + (1 - cos) K^2, or the plane
+ * rotation of a coordinate axis) */
+static inline void leg_rt_cf_rotation(const leg_rt_closed_form_t *g, int i, const leg_rt_angle_t *a,
+                                    leg_rt_real_t r[9])
 {
+    const leg_rt_real_t *k = g->h[i];
     leg_rt_real_t s = a->s, c = a->c, v = LEG_RT_R(1.0) - a->c;
+    int code = g->axis[i];
+    if (code != 0) {
+        int j;
+        s *= leg_rt_cf_sign[code + 3];
+        for (j = 0; j < 9; ++j) {
+            r[j] = LEG_RT_R(0.0);
+        }
+        switch ((code > 0) ? code : -code) {   /* (fixed places: r stays in registers) */
+        case 1:
+            r[0] = LEG_RT_R(1.0);
+            r[4] = c;
+            r[5] = -s;
+            r[7] = s;
+            r[8] = c;
+            break;
+        case 2:
+            r[0] = c;
+            r[2] = s;
+            r[4] = LEG_RT_R(1.0);
+            r[6] = -s;
+            r[8] = c;
+            break;
+        default:
+            r[0] = c;
+            r[1] = -s;
+            r[3] = s;
+            r[4] = c;
+            r[8] = LEG_RT_R(1.0);
+            break;
+        }
+        return;
+    }
     r[0] = c + (v * k[0] * k[0]);
     r[1] = (v * k[0] * k[1]) - (s * k[2]);
     r[2] = (v * k[0] * k[2]) + (s * k[1]);
@@ -116,6 +157,19 @@ static inline void leg_rt_cf_rotation(const leg_rt_real_t k[3], const leg_rt_ang
     r[6] = (v * k[2] * k[0]) - (s * k[1]);
     r[7] = (v * k[2] * k[1]) + (s * k[0]);
     r[8] = c + (v * k[2] * k[2]);
+}
+
+/* the code of g's axis h (leg_rt_closed_form_t.axis): +-(i + 1) where h is exactly +-e_i, else 0 */
+static int leg_rt_cf_axis_code(const leg_rt_real_t h[3])
+{
+    int i, code = 0;
+    for (i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        if ((h[j] == LEG_RT_R(0.0)) && (h[k] == LEG_RT_R(0.0)) && (leg_rt_abs(h[i]) == LEG_RT_R(1.0))) {
+            code = (h[i] > LEG_RT_R(0.0)) ? (i + 1) : -(i + 1);
+        }
+    }
+    return code;
 }
 
 static leg_rt_angle_t leg_rt_cf_negated(leg_rt_angle_t a)
@@ -249,6 +303,7 @@ typedef struct {
     bool lands[LEG_RT_CLOSED_MAX];     /* its product of exponentials reaches the target */
     int count;
     const leg_rt_ik_settings_t *settings;   /* the tolerances of lands */
+    const leg_rt_real_t *lower, *upper;     /* the robot's q limits */
 } leg_rt_cf_branches_t;
 
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
@@ -271,14 +326,34 @@ static void leg_rt_cf_tip(const leg_rt_closed_form_t *g, leg_rt_cf_frame_t *t)
     }
 }
 
-/* v rotated about the unit axis k by a: v c + (k x v) s + k (k.v)(1 - c) */
-static void leg_rt_cf_rotate(const leg_rt_real_t k[3], const leg_rt_angle_t *a, leg_rt_real_t v[3])
+/* v turned by a about the coordinate axis of code (in place): component first towards second,
+ * by the sine times the axis's sign (tables by code + 3, not a switch: an indirect jump per
+ * turn costs more than the turn) */
+static inline void leg_rt_cf_axis_turn(int code, const leg_rt_angle_t *a, leg_rt_real_t v[3])
 {
-    leg_rt_real_t kxv[3], along = leg_rt_cf_dot(k, v) * (LEG_RT_R(1.0) - a->c);
-    int i;
+    static const int leg_rt_cf_first[7] = { 0, 2, 1, 0, 1, 2, 0 };
+    static const int leg_rt_cf_second[7] = { 1, 0, 2, 0, 2, 0, 1 };
+    int first = leg_rt_cf_first[code + 3], second = leg_rt_cf_second[code + 3];
+    leg_rt_real_t s = leg_rt_cf_sign[code + 3] * a->s, c = a->c, x = v[first], y = v[second];
+    v[first] = (c * x) - (s * y);
+    v[second] = (s * x) + (c * y);
+}
+
+/* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
+static void leg_rt_cf_rotate(const leg_rt_closed_form_t *g, int i, const leg_rt_angle_t *a,
+                           leg_rt_real_t v[3])
+{
+    const leg_rt_real_t *k = g->h[i];
+    leg_rt_real_t kxv[3], along;
+    int j;
+    if (g->axis[i] != 0) {
+        leg_rt_cf_axis_turn(g->axis[i], a, v);
+        return;
+    }
+    along = leg_rt_cf_dot(k, v) * (LEG_RT_R(1.0) - a->c);
     leg_rt_cf_cross(k, v, kxv);
-    for (i = 0; i < 3; ++i) {
-        v[i] = (v[i] * a->c) + (kxv[i] * a->s) + (k[i] * along);
+    for (j = 0; j < 3; ++j) {
+        v[j] = (v[j] * a->c) + (kxv[j] * a->s) + (k[j] * along);
     }
 }
 
@@ -291,25 +366,35 @@ static inline void leg_rt_cf_turn(const leg_rt_real_t r[9], leg_rt_real_t v[3])
     v[2] = (r[6] * a) + (r[7] * b) + (r[8] * c);
 }
 
-/* t through joints last down to first: each rotates it, then its offset from the joint before */
+/* t through joints last down to first: each rotates it (its point only, if point_only), then
+ * its offset from the joint before */
 static void leg_rt_cf_tail(const leg_rt_closed_form_t *g, const leg_rt_angle_t q[6], int last, int first,
-                         leg_rt_cf_frame_t *t)
+                         bool point_only, leg_rt_cf_frame_t *t)
 {
     leg_rt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
+        const leg_rt_real_t *offset = (i > 0) ? g->p[i - 1] : g->p01;
         if (i == g->prismatic) {
             for (j = 0; j < 3; ++j) {
                 t->point[j] += q[i].theta * g->h[i][j];   /* a slide along its axis */
             }
+        } else if (g->axis[i] != 0) {
+            leg_rt_cf_axis_turn(g->axis[i], &q[i], t->point);
+            if (!point_only) {
+                leg_rt_cf_axis_turn(g->axis[i], &q[i], t->x);
+                leg_rt_cf_axis_turn(g->axis[i], &q[i], t->y);
+            }
         } else {
-            leg_rt_cf_rotation(g->h[i], &q[i], r);
+            leg_rt_cf_rotation(g, i, &q[i], r);
             leg_rt_cf_turn(r, t->point);
-            leg_rt_cf_turn(r, t->x);
-            leg_rt_cf_turn(r, t->y);
+            if (!point_only) {
+                leg_rt_cf_turn(r, t->x);
+                leg_rt_cf_turn(r, t->y);
+            }
         }
         for (j = 0; j < 3; ++j) {
-            t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
+            t->point[j] += offset[j];
         }
     }
 }
@@ -332,20 +417,36 @@ static void leg_rt_cf_expect(const leg_rt_real_t rpre[9], const leg_rt_real_t or
     leg_rt_cf_apply(rpre, true, cy, want->y);
 }
 
+/* whether got's point reaches want's, and its x and y columns turn to want's */
+static bool leg_rt_cf_reaches(const leg_rt_cf_frame_t *got, const leg_rt_cf_frame_t *want,
+                            const leg_rt_ik_settings_t *settings)
+{
+    leg_rt_real_t d = LEG_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        leg_rt_real_t dp = got->point[j] - want->point[j];
+        d += dp * dp;
+    }
+    return d <= (settings->tolerance_position * settings->tolerance_position);
+}
+
+static bool leg_rt_cf_turns(const leg_rt_cf_frame_t *got, const leg_rt_cf_frame_t *want,
+                          const leg_rt_ik_settings_t *settings)
+{
+    leg_rt_real_t e = LEG_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        leg_rt_real_t dx = got->x[j] - want->x[j], dy = got->y[j] - want->y[j];
+        e += (dx * dx) + (dy * dy);
+    }
+    return e <= (settings->tolerance_orientation * settings->tolerance_orientation);
+}
+
 static bool leg_rt_cf_lands(const leg_rt_cf_frame_t *got, const leg_rt_cf_frame_t *want,
                           const leg_rt_ik_settings_t *settings, bool position_only)
 {
-    leg_rt_real_t e = LEG_RT_R(0.0), d = LEG_RT_R(0.0);
-    int j;
-    for (j = 0; j < 3; ++j) {
-        leg_rt_real_t dp = got->point[j] - want->point[j], dx = got->x[j] - want->x[j];
-        leg_rt_real_t dy = got->y[j] - want->y[j];
-        d += dp * dp;
-        e += (dx * dx) + (dy * dy);
-    }
-    return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
-           (position_only ||
-            (e <= (settings->tolerance_orientation * settings->tolerance_orientation)));
+    return leg_rt_cf_reaches(got, want, settings) &&
+           (position_only || leg_rt_cf_turns(got, want, settings));
 }
 
 static void leg_rt_cf_add(leg_rt_cf_branches_t *out, const leg_rt_angle_t q[6], bool exact, bool lands)
@@ -389,6 +490,44 @@ static inline leg_rt_real_t leg_rt_cf_principal(leg_rt_real_t x)
     return y;
 }
 
+/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
+ * nearest value within them; false if no turn of it lies there. */
+static inline bool leg_rt_cf_wrap(leg_rt_real_t *value, leg_rt_real_t lower, leg_rt_real_t upper)
+{
+    const leg_rt_real_t turn = LEG_RT_R(2.0) * LEG_RT_CF_PI;
+    leg_rt_real_t x = leg_rt_cf_principal(*value);
+    if (x < lower) {
+        x += turn * LEG_RT_CEIL((lower - x) / turn);
+    } else if (x > upper) {
+        x -= turn * LEG_RT_CEIL((x - upper) / turn);
+    } else {
+        /* within */
+    }
+    if ((x < lower) || (x > upper)) {
+        return false;
+    }
+    *value = x;
+    return true;
+}
+
+/* whether some turn of joint i's angle theta lies within its limits (else leg_rt_cf_place drops
+ * every solution of the branch, which the solvers then skip) */
+static bool leg_rt_cf_fits(const leg_rt_cf_branches_t *out, const leg_rt_closed_form_t *g, int i,
+                         leg_rt_real_t theta)
+{
+    int k = g->joint[i];
+    leg_rt_real_t x = theta, lower = out->lower[k], upper = out->upper[k];
+    bool fits;
+    if (i == g->prismatic) {
+        fits = (x >= lower) && (x <= upper);
+    } else if ((lower <= -LEG_RT_CF_PI) && (upper >= LEG_RT_CF_PI)) {
+        fits = true;   /* [-pi, pi) lies within */
+    } else {
+        fits = leg_rt_cf_wrap(&x, lower, upper);
+    }
+    return fits;
+}
+
 /* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
 static leg_rt_angle_t leg_rt_cf_signed(leg_rt_real_t sign, leg_rt_angle_t a)
 {
@@ -405,9 +544,9 @@ static void leg_rt_cf_three_parallel(const leg_rt_closed_form_t *g, const leg_rt
 {
     leg_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
     leg_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
-    leg_rt_real_t sum[3], p2[3], along;
+    leg_rt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
     leg_rt_cf_frame_t want, wrist, t;
-    bool e1, e5, e3;
+    bool e1, e5, e3, turns;
     int i, n1, n5, n3, b1, b5, b3;
     for (i = 0; i < 3; ++i) {
         sum[i] = g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] + g->p[4][i];
@@ -419,24 +558,34 @@ static void leg_rt_cf_three_parallel(const leg_rt_closed_form_t *g, const leg_rt
     n1 = leg_rt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = leg_rt_cf_negated(t1[b1]);
-        leg_rt_cf_rotation(g->h[0], &q[0], r1);
+        if (!leg_rt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        leg_rt_cf_rotation(g, 0, &q[0], r1);
         leg_rt_cf_product_tn(r1, r06, r1_r06);
         leg_rt_cf_expect(r1, g->p01, r06, p16_target, &want);
         /* h2^T R(h5, q5) h6 = h2^T R1^T R06 h6 */
         leg_rt_cf_apply(r1_r06, false, g->h[5], w);
+        leg_rt_cf_apply(r1_r06, true, g->h[1], h2_6);
+        leg_rt_cf_apply(r1, true, p16, p16_1);
         n5 = leg_rt_sp4(g->h[1], g->h[5], g->h[4], leg_rt_cf_dot(g->h[1], w), t5, &e5);
         for (b5 = 0; b5 < n5; ++b5) {
             q[4] = t5[b5];
-            leg_rt_cf_rotation(g->h[4], &q[4], r5);
+            if (!leg_rt_cf_fits(out, g, 4, q[4].theta)) {
+                continue;
+            }
+            leg_rt_cf_rotation(g, 4, &q[4], r5);
             /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
             leg_rt_cf_apply(r5, true, g->h[1], v);
-            leg_rt_cf_apply(r1_r06, true, g->h[1], u);
-            q[5] = leg_rt_cf_negated(leg_rt_sp1(v, u, g->h[5]));
+            q[5] = leg_rt_cf_negated(leg_rt_sp1(v, h2_6, g->h[5]));
+            if (!leg_rt_cf_fits(out, g, 5, q[5].theta)) {
+                continue;
+            }
             /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
              * R5 (p56 + R5^T p45)) */
-            leg_rt_cf_rotation(g->h[5], &q[5], r6);
+            leg_rt_cf_rotation(g, 5, &q[5], r6);
             leg_rt_cf_tip(g, &wrist);
-            leg_rt_cf_tail(g, q, 5, 4, &wrist);     /* shared by the q3 branches */
+            leg_rt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
             leg_rt_cf_apply(r5, true, x, v);
             leg_rt_cf_apply(r6, true, v, u);
             leg_rt_cf_apply(r1_r06, false, u, rx);
@@ -448,16 +597,24 @@ static void leg_rt_cf_three_parallel(const leg_rt_closed_form_t *g, const leg_rt
             leg_rt_cf_apply(r6, true, v, u);
             leg_rt_cf_apply(r1_r06, false, u, w);
             /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            leg_rt_cf_apply(r1, true, p16, v);
             for (i = 0; i < 3; ++i) {
-                v[i] -= g->p[0][i] + w[i];
+                v[i] = p16_1[i] - (g->p[0][i] + w[i]);
             }
+            /* the tool's rotation after joint 1 is R(h2, q234) R5 R6 whichever the q3 branch
+             * (axes 2, 3 and 4 parallel): checked here once, the position per branch below */
+            t = wrist;
+            leg_rt_cf_rotate(g, 1, &q234, t.x);
+            leg_rt_cf_rotate(g, 1, &q234, t.y);
+            turns = leg_rt_cf_turns(&t, &want, out->settings);
             n3 = leg_rt_sp3(g->p[2], p2, g->h[2], leg_rt_cf_norm(v), t3, &e3);
             for (b3 = 0; b3 < n3; ++b3) {
                 leg_rt_real_t a[3];
                 q[2] = t3[b3];
+                if (!leg_rt_cf_fits(out, g, 2, q[2].theta)) {
+                    continue;
+                }
                 leg_rt_copy(g->p[2], a, 3);
-                leg_rt_cf_rotate(g->h[2], &q[2], a);
+                leg_rt_cf_rotate(g, 2, &q[2], a);
                 for (i = 0; i < 3; ++i) {
                     a[i] += g->p[1][i];
                 }
@@ -469,8 +626,9 @@ static void leg_rt_cf_three_parallel(const leg_rt_closed_form_t *g, const leg_rt
                 /* (the s3 q3 above wraps q3 by turns: sine and cosine, which carry the angle,
                  * are the same) */
                 t = wrist;
-                leg_rt_cf_tail(g, q, 3, 1, &t);
-                leg_rt_cf_add(out, q, e1 && e5 && e3, leg_rt_cf_lands(&t, &want, out->settings, false));
+                leg_rt_cf_tail(g, q, 3, 1, true, &t);
+                leg_rt_cf_add(out, q, e1 && e5 && e3,
+                            turns && leg_rt_cf_reaches(&t, &want, out->settings));
             }
         }
     }
@@ -502,7 +660,10 @@ static void leg_rt_cf_wrist(const leg_rt_closed_form_t *g, const leg_rt_real_t r
     n5 = leg_rt_sp4(g->h[3], g->h[5], g->h[4], leg_rt_cf_dot(g->h[3], h6), t5, &e5);
     for (b5 = 0; b5 < n5; ++b5) {
         q[4] = t5[b5];
-        leg_rt_cf_rotation(g->h[4], &q[4], r5);
+        if (!leg_rt_cf_fits(out, g, 4, q[4].theta)) {
+            continue;
+        }
+        leg_rt_cf_rotation(g, 4, &q[4], r5);
         leg_rt_cf_apply(r5, false, g->h[5], b);
         leg_rt_cf_cross(b, g->h[3], a);
         if (leg_rt_cf_norm(a) <= LEG_RT_CLOSED_EXACT) {
@@ -521,7 +682,7 @@ static void leg_rt_cf_wrist(const leg_rt_closed_form_t *g, const leg_rt_real_t r
             q[5] = leg_rt_cf_negated(leg_rt_sp1(b, u, g->h[5]));
         }
         leg_rt_cf_tip(g, &t);
-        leg_rt_cf_tail(g, q, 5, 3, &t);
+        leg_rt_cf_tail(g, q, 5, 3, false, &t);
         leg_rt_cf_add(out, q, exact && e5, leg_rt_cf_lands(&t, &want, out->settings, false));
     }
 }
@@ -562,7 +723,10 @@ static void leg_rt_cf_spherical_wrist(const leg_rt_closed_form_t *g, const leg_r
     n1 = leg_rt_sp4(g->h[1], wc, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = leg_rt_cf_negated(t1[b1]);
-        leg_rt_cf_rotation(g->h[0], &q[0], r1);
+        if (!leg_rt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        leg_rt_cf_rotation(g, 0, &q[0], r1);
         leg_rt_cf_apply(r1, true, wc, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= g->p[0][i];
@@ -570,13 +734,19 @@ static void leg_rt_cf_spherical_wrist(const leg_rt_closed_form_t *g, const leg_r
         n3 = leg_rt_sp3(p3w, p2, g->h[2], leg_rt_cf_norm(v), t3, &e3);
         for (b3 = 0; b3 < n3; ++b3) {
             q[2] = t3[b3];
-            leg_rt_cf_rotation(g->h[2], &q[2], r3);
+            if (!leg_rt_cf_fits(out, g, 2, q[2].theta)) {
+                continue;
+            }
+            leg_rt_cf_rotation(g, 2, &q[2], r3);
             leg_rt_cf_apply(r3, false, p3w, a);
             for (i = 0; i < 3; ++i) {
                 a[i] += g->p[1][i];
             }
             q[1] = leg_rt_sp1(a, v, g->h[1]);
-            leg_rt_cf_rotation(g->h[1], &q[1], r2);
+            if (!leg_rt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            leg_rt_cf_rotation(g, 1, &q[1], r2);
             leg_rt_cf_product(r1, r2, r12);
             leg_rt_cf_product(r12, r3, r13);
             leg_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
@@ -604,7 +774,10 @@ static void leg_rt_cf_spherical_wrist_meet(const leg_rt_closed_form_t *g, const 
     n3 = leg_rt_sp3(to_centre, to_meet, g->h[2], leg_rt_cf_norm(u), t3, &e3);
     for (b3 = 0; b3 < n3; ++b3) {
         q[2] = t3[b3];
-        leg_rt_cf_rotation(g->h[2], &q[2], r3);
+        if (!leg_rt_cf_fits(out, g, 2, q[2].theta)) {
+            continue;
+        }
+        leg_rt_cf_rotation(g, 2, &q[2], r3);
         leg_rt_cf_apply(r3, false, to_centre, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= to_meet[i];
@@ -613,10 +786,16 @@ static void leg_rt_cf_spherical_wrist_meet(const leg_rt_closed_form_t *g, const 
         n2 = leg_rt_sp4(g->h[0], v, g->h[1], leg_rt_cf_dot(g->h[0], u), t2, &e2);
         for (b2 = 0; b2 < n2; ++b2) {
             q[1] = t2[b2];
-            leg_rt_cf_rotation(g->h[1], &q[1], r2);
+            if (!leg_rt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            leg_rt_cf_rotation(g, 1, &q[1], r2);
             leg_rt_cf_apply(r2, false, v, w);
             q[0] = leg_rt_sp1(w, u, g->h[0]);
-            leg_rt_cf_rotation(g->h[0], &q[0], r1);
+            if (!leg_rt_cf_fits(out, g, 0, q[0].theta)) {
+                continue;
+            }
+            leg_rt_cf_rotation(g, 0, &q[0], r1);
             leg_rt_cf_product(r1, r2, r12);
             leg_rt_cf_product(r12, r3, r13);
             leg_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e2, out);
@@ -693,7 +872,7 @@ static void leg_rt_cf_planar(const leg_rt_closed_form_t *g, const leg_rt_real_t 
     nb = leg_rt_sp3(v_b, a, g->h[jb], leg_rt_cf_norm(u), tb, &eb);
     for (bb = 0; bb < nb; ++bb) {
         q[jb] = tb[bb];
-        leg_rt_cf_rotation(g->h[jb], &q[jb], rb);
+        leg_rt_cf_rotation(g, jb, &q[jb], rb);
         leg_rt_cf_apply(rb, false, v_b, w);
         for (j = 0; j < 3; ++j) {
             w[j] += v_ab[j];
@@ -701,7 +880,7 @@ static void leg_rt_cf_planar(const leg_rt_closed_form_t *g, const leg_rt_real_t 
         q[ja] = leg_rt_sp1(w, u, g->h[ja]);
         if (jc >= 0) {
             /* R_c = (R_a R_b)^T R06 */
-            leg_rt_cf_rotation(g->h[ja], &q[ja], ra);
+            leg_rt_cf_rotation(g, ja, &q[ja], ra);
             leg_rt_cf_product(ra, rb, rab);
             leg_rt_cf_across(g->h[jc], x);
             leg_rt_cf_apply(r06, false, x, a);
@@ -709,7 +888,7 @@ static void leg_rt_cf_planar(const leg_rt_closed_form_t *g, const leg_rt_real_t 
             q[jc] = leg_rt_sp1(x, w, g->h[jc]);
         }
         leg_rt_cf_tip(g, &t);
-        leg_rt_cf_tail(g, q, g->n - 1, 0, &t);
+        leg_rt_cf_tail(g, q, g->n - 1, 0, g->position_only, &t);
         leg_rt_cf_add(out, q, eb, leg_rt_cf_lands(&t, &want, out->settings, g->position_only));
     }
 }
@@ -743,7 +922,7 @@ static void leg_rt_cf_hold(const leg_rt_closed_form_t *g, leg_rt_real_t theta, l
     a.s = sin(theta);
     a.c = cos(theta);
 #endif
-    leg_rt_cf_rotation(g->h[k], &a, r);
+    leg_rt_cf_rotation(g, k, &a, r);
     /* the joints' points and the tool's origin, absolute; those after joint k turned */
     leg_rt_copy(g->p01, points[0], 3);
     for (i = 1; i < 8; ++i) {
@@ -762,8 +941,10 @@ static void leg_rt_cf_hold(const leg_rt_closed_form_t *g, leg_rt_real_t theta, l
             out->joint[n] = g->joint[i];
             if (i > k) {
                 leg_rt_cf_apply(r, false, g->h[i], out->h[n]);
+                out->axis[n] = leg_rt_cf_axis_code(out->h[n]);
             } else {
                 leg_rt_copy(g->h[i], out->h[n], 3);
+                out->axis[n] = g->axis[i];
             }
             leg_rt_copy(points[i], kept[n], 3);
             ++n;
@@ -786,26 +967,6 @@ static void leg_rt_cf_hold(const leg_rt_closed_form_t *g, leg_rt_real_t theta, l
 }
 
 /* ---- limits, checks and the entry point ----------------------------------------------------- */
-
-/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
- * nearest value within them; false if no turn of it lies there. */
-static inline bool leg_rt_cf_wrap(leg_rt_real_t *value, leg_rt_real_t lower, leg_rt_real_t upper)
-{
-    const leg_rt_real_t turn = LEG_RT_R(2.0) * LEG_RT_CF_PI;
-    leg_rt_real_t x = leg_rt_cf_principal(*value);
-    if (x < lower) {
-        x += turn * LEG_RT_CEIL((lower - x) / turn);
-    } else if (x > upper) {
-        x -= turn * LEG_RT_CEIL((x - upper) / turn);
-    } else {
-        /* within */
-    }
-    if ((x < lower) || (x > upper)) {
-        return false;
-    }
-    *value = x;
-    return true;
-}
 
 /* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
  * else the next one towards the range); false if none is */
@@ -867,38 +1028,44 @@ static void leg_rt_cf_orthonormal(leg_rt_real_t t[16])
     }
 }
 
-/* whether a and b hold the same angles (within LEG_RT_CLOSED_EXACT each) */
+/* whether a and b hold the same angles (within LEG_RT_CLOSED_EXACT each; every joint compared,
+ * so the one branch is on the answer) */
 static bool leg_rt_cf_same(const leg_rt_closed_form_t *g, const leg_rt_real_t *a, const leg_rt_real_t *b)
 {
-    bool same = true;
+    leg_rt_real_t largest = LEG_RT_R(0.0);
     int i;
-    for (i = 0; (i < g->n) && same; ++i) {
-        same = leg_rt_abs(a[g->joint[i]] - b[g->joint[i]]) <= LEG_RT_CLOSED_EXACT;
+    for (i = 0; i < g->n; ++i) {
+        largest = leg_rt_cf_max(largest, leg_rt_abs(a[g->joint[i]] - b[g->joint[i]]));
     }
-    return same;
+    return largest <= LEG_RT_CLOSED_EXACT;
 }
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), wrapped into the
- * limits (to the turn nearest q_near where given); false if an angle has no turn within its
- * limits or is not finite. */
+ * limits (to the turn nearest q_near where given), and their sum; false if an angle has no turn
+ * within its limits or is not finite. */
 static bool leg_rt_cf_place(const leg_rt_chain_t *chain, const leg_rt_closed_form_t *g,
-                          const leg_rt_angle_t angles[6], const leg_rt_real_t *q_near, leg_rt_real_t *q)
+                          const leg_rt_angle_t angles[6], const leg_rt_real_t *q_near, leg_rt_real_t *q,
+                          leg_rt_real_t *sum)
 {
     bool inside = true;
     int i;
+    *sum = LEG_RT_R(0.0);
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
-        leg_rt_real_t x = angles[i].theta;
+        leg_rt_real_t x = angles[i].theta, lower = chain->q_lower[k], upper = chain->q_upper[k];
         if (i == g->prismatic) {
             /* a slide: within its limits as it is */
-            inside = (x >= chain->q_lower[k]) && (x <= chain->q_upper[k]);
+            inside = (x >= lower) && (x <= upper);
+        } else if (q_near != NULL) {
+            inside = leg_rt_cf_wrap_near(&x, lower, upper, q_near[k]);
+        } else if ((lower <= -LEG_RT_CF_PI) && (upper >= LEG_RT_CF_PI)) {
+            x = leg_rt_cf_principal(x);   /* [-pi, pi) lies within the limits */
         } else {
-            inside = (q_near != NULL) ? leg_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
-                                                          q_near[k])
-                                      : leg_rt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k]);
+            inside = leg_rt_cf_wrap(&x, lower, upper);
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
+        *sum += x;
     }
     return inside;
 }
@@ -913,7 +1080,7 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
     leg_rt_closed_form_t held;
     const leg_rt_closed_form_t *g = geometry;
     leg_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[LEG_RT_NQ], residuals[2];
-    leg_rt_real_t best_distance = LEG_RT_HUGE, best_error = LEG_RT_HUGE;
+    leg_rt_real_t best_distance = LEG_RT_HUGE, best_error = LEG_RT_HUGE, sums[LEG_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[LEG_RT_CLOSED_MAX], n_missed = 0, given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
@@ -971,6 +1138,8 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
     leg_rt_cf_product_nt(rt, g->tool_rotation, r06);
     branches.count = 0;
     branches.settings = settings;
+    branches.lower = chain->q_lower;
+    branches.upper = chain->q_upper;
     if (g->method == LEG_RT_CLOSED_THREE_PARALLEL) {
         leg_rt_cf_apply(r06, false, g->p6t, v);
         for (i = 0; i < 3; ++i) {
@@ -986,7 +1155,7 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
     }
     for (b = 0; b < branches.count; ++b) {
         bool duplicate = false, lands;
-        if (!leg_rt_cf_place(chain, g, branches.q[b], q_near, q)) {
+        if (!leg_rt_cf_place(chain, g, branches.q[b], q_near, q, &sum)) {
             continue;
         }
         /* the check by the geometry, else by the kernels with their polish; a branch that
@@ -995,6 +1164,10 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
         if (branches.exact[b] && !lands) {
             lands = leg_rt_polish(chain, kernels, fk, t, settings, LEG_RT_CLOSED_POLISH, given, q,
                                 residuals);
+            sum = LEG_RT_R(0.0);   /* of the polished angles */
+            for (i = 0; i < g->n; ++i) {
+                sum += q[g->joint[i]];
+            }
         }
         if (!lands) {
             missed[n_missed] = b;
@@ -1012,18 +1185,22 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
             continue;
         }
         reachable = true;
-        /* two branches that meet (a tangent, a singular wrist) give one solution */
+        /* two branches that meet (a tangent, a singular wrist) give one solution; angles within
+         * LEG_RT_CLOSED_EXACT each have sums within n times it, which most pairs fail (one test) */
         for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = leg_rt_cf_same(g, q, solutions + (j * nq));
+            duplicate = (leg_rt_abs(sum - sums[j]) <= (LEG_RT_R(2.0) * (leg_rt_real_t)g->n *
+                                                     LEG_RT_CLOSED_EXACT)) &&
+                        leg_rt_cf_same(g, q, solutions + (j * nq));
         }
         if (!duplicate && (found < max_solutions)) {
             leg_rt_copy(q, solutions + (found * nq), nq);
+            sums[found] = sum;
             ++found;
         }
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        (void)leg_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q);
+        (void)leg_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q, &sum);
         (void)leg_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

@@ -11,9 +11,10 @@
 typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_R(x) x
 #define LEG_RT_SQRT sqrt
+#define LEG_RT_FABS fabs
 #define LEG_RT_CEIL ceil
 #define LEG_RT_FLOOR floor
-#define LEG_RT_ATAN2 atan2
+#define LEG_RT_ATAN2 leg_rt_atan2
 #define LEG_RT_HUGE HUGE_VAL
 #define LEG_RT_FAST_TRIG 0
 

@@ -159,9 +159,10 @@ static inline void legf_rt_copy(const legf_rt_real_t *from, legf_rt_real_t *to, 
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline legf_rt_real_t legf_rt_abs(legf_rt_real_t x)
 {
-    return x < LEGF_RT_R(0.0) ? -x : x;
+    return LEGF_RT_FABS(x);
 }
 
 static inline bool legf_rt_all_finite(const legf_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     legf_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     legf_rt_real_t p01[3];              /* base origin to joint 1's point */
     legf_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     legf_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float legf_rt_sin(float x);
 float legf_rt_cos(float x);
 void legf_rt_sincos(float x, float *s, float *c);
 float legf_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (legf_rt_math.c) */
+double legf_rt_atan2(double y, double x);
 #endif
 
 #endif /* LEGF_RT_H */

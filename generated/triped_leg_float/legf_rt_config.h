@@ -11,6 +11,7 @@
 typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_R(x) x##f
 #define LEGF_RT_SQRT sqrtf
+#define LEGF_RT_FABS fabsf
 #define LEGF_RT_CEIL ceilf
 #define LEGF_RT_FLOOR floorf
 #define LEGF_RT_ATAN2 legf_rt_atan2

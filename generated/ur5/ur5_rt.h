@@ -159,9 +159,10 @@ static inline void ur5_rt_copy(const ur5_rt_real_t *from, ur5_rt_real_t *to, int
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline ur5_rt_real_t ur5_rt_abs(ur5_rt_real_t x)
 {
-    return x < UR5_RT_R(0.0) ? -x : x;
+    return UR5_RT_FABS(x);
 }
 
 static inline bool ur5_rt_all_finite(const ur5_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     ur5_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     ur5_rt_real_t p01[3];              /* base origin to joint 1's point */
     ur5_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     ur5_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float ur5_rt_sin(float x);
 float ur5_rt_cos(float x);
 void ur5_rt_sincos(float x, float *s, float *c);
 float ur5_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (ur5_rt_math.c) */
+double ur5_rt_atan2(double y, double x);
 #endif
 
 #endif /* UR5_RT_H */

@@ -11,9 +11,10 @@
 typedef ur5_real_t ur5_rt_real_t;
 #define UR5_RT_R(x) x
 #define UR5_RT_SQRT sqrt
+#define UR5_RT_FABS fabs
 #define UR5_RT_CEIL ceil
 #define UR5_RT_FLOOR floor
-#define UR5_RT_ATAN2 atan2
+#define UR5_RT_ATAN2 ur5_rt_atan2
 #define UR5_RT_HUGE HUGE_VAL
 #define UR5_RT_FAST_TRIG 0
 

@@ -159,9 +159,10 @@ static inline void ur5f_rt_copy(const ur5f_rt_real_t *from, ur5f_rt_real_t *to, 
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline ur5f_rt_real_t ur5f_rt_abs(ur5f_rt_real_t x)
 {
-    return x < UR5F_RT_R(0.0) ? -x : x;
+    return UR5F_RT_FABS(x);
 }
 
 static inline bool ur5f_rt_all_finite(const ur5f_rt_real_t *x, int n)
@@ -234,6 +235,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     ur5f_rt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     ur5f_rt_real_t p01[3];              /* base origin to joint 1's point */
     ur5f_rt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     ur5f_rt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -298,6 +300,9 @@ float ur5f_rt_sin(float x);
 float ur5f_rt_cos(float x);
 void ur5f_rt_sincos(float x, float *s, float *c);
 float ur5f_rt_atan2(float y, float x);
+#else
+/* atan2 of double builds (ur5f_rt_math.c) */
+double ur5f_rt_atan2(double y, double x);
 #endif
 
 #endif /* UR5F_RT_H */

@@ -11,6 +11,7 @@
 typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_R(x) x##f
 #define UR5F_RT_SQRT sqrtf
+#define UR5F_RT_FABS fabsf
 #define UR5F_RT_CEIL ceilf
 #define UR5F_RT_FLOOR floorf
 #define UR5F_RT_ATAN2 ur5f_rt_atan2

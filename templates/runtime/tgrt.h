@@ -158,9 +158,10 @@ static inline void tgrt_copy(const tgrt_real_t *from, tgrt_real_t *to, int n)
     }
 }
 
+/* |x| (fabs: one bit cleared, no branch on the sign) */
 static inline tgrt_real_t tgrt_abs(tgrt_real_t x)
 {
-    return x < TGRT_R(0.0) ? -x : x;
+    return TGRT_FABS(x);
 }
 
 static inline bool tgrt_all_finite(const tgrt_real_t *x, int n)
@@ -233,6 +234,7 @@ typedef struct {
     int given;                       /* -1, or 7R: the position in joint[] of the given joint */
     int joint[7];                    /* the joints' positions in the robot's q, in order */
     tgrt_real_t h[7][3];             /* axes */
+    int axis[7];                     /* +-(i + 1): h is exactly +-e_i (a cheap turn); else 0 */
     tgrt_real_t p01[3];              /* base origin to joint 1's point */
     tgrt_real_t p[6][3];             /* joint i's point to joint i + 1's */
     tgrt_real_t p6t[3];              /* the last joint's point to the tool's origin */
@@ -297,6 +299,9 @@ float tgrt_sin(float x);
 float tgrt_cos(float x);
 void tgrt_sincos(float x, float *s, float *c);
 float tgrt_atan2(float y, float x);
+#else
+/* atan2 of double builds (tgrt_math.c) */
+double tgrt_atan2(double y, double x);
 #endif
 
 #endif /* TGRT_H */

@@ -18,12 +18,14 @@
  * Each branch's first solution is the angle base + spread, its second base - spread; each angle
  * in [-pi, pi) where that lies within its limits, else the nearest turn of it within. Angles
  * travel with their sine and cosine, which the subproblems give algebraically, so rotations cost
- * no trigonometry. Every branch solution is checked by the arm's product of exponentials against
- * the target (tgrt_cf_frame_t) and wrapped into the joint limits by whole turns; one outside the
- * IK's tolerances (a branch through a tangent, rounding at the workspace's edge) is checked and
- * polished with the chain's own kernels (tgrt_polish, at most TGRT_CLOSED_POLISH Newton steps,
- * a given joint held) or dropped. tripgen.solvers.closed_form is the Python reference, branch
- * for branch. */
+ * no trigonometry; a joint whose axis is a coordinate axis (the descriptor's axis codes) turns in
+ * its plane, and a branch whose angle has no turn within its joint's limits is left as soon as
+ * that angle is known, with every branch below it. Every branch solution is checked by the arm's
+ * product of exponentials against the target (tgrt_cf_frame_t) and wrapped into the joint limits
+ * by whole turns; one outside the IK's tolerances (a branch through a tangent, rounding at the
+ * workspace's edge) is checked and polished with the chain's own kernels (tgrt_polish, at most
+ * TGRT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.solvers.closed_form
+ * is the Python reference, branch for branch. */
 #include <math.h>
 
 #include "tgrt.h"
@@ -102,10 +104,49 @@ static void tgrt_cf_product_nt(const tgrt_real_t a[9], const tgrt_real_t b[9], t
     }
 }
 
-/* R(k, a) for the unit axis k (Rodrigues: I + sin K + (1 - cos) K^2) */
-static inline void tgrt_cf_rotation(const tgrt_real_t k[3], const tgrt_angle_t *a, tgrt_real_t r[9])
+/* the sign of a turn about the coordinate axis of code +-(i + 1) (by code + 3) */
+static const tgrt_real_t tgrt_cf_sign[7] = { TGRT_R(-1.0), TGRT_R(-1.0), TGRT_R(-1.0), TGRT_R(0.0),
+                                             TGRT_R(1.0), TGRT_R(1.0), TGRT_R(1.0) };
+
+/* R(h_i, a) of joint i of g (row-major; Rodrigues: I + sin K + (1 - cos) K^2, or the plane
+ * rotation of a coordinate axis) */
+static inline void tgrt_cf_rotation(const tgrt_closed_form_t *g, int i, const tgrt_angle_t *a,
+                                    tgrt_real_t r[9])
 {
+    const tgrt_real_t *k = g->h[i];
     tgrt_real_t s = a->s, c = a->c, v = TGRT_R(1.0) - a->c;
+    int code = g->axis[i];
+    if (code != 0) {
+        int j;
+        s *= tgrt_cf_sign[code + 3];
+        for (j = 0; j < 9; ++j) {
+            r[j] = TGRT_R(0.0);
+        }
+        switch ((code > 0) ? code : -code) {   /* (fixed places: r stays in registers) */
+        case 1:
+            r[0] = TGRT_R(1.0);
+            r[4] = c;
+            r[5] = -s;
+            r[7] = s;
+            r[8] = c;
+            break;
+        case 2:
+            r[0] = c;
+            r[2] = s;
+            r[4] = TGRT_R(1.0);
+            r[6] = -s;
+            r[8] = c;
+            break;
+        default:
+            r[0] = c;
+            r[1] = -s;
+            r[3] = s;
+            r[4] = c;
+            r[8] = TGRT_R(1.0);
+            break;
+        }
+        return;
+    }
     r[0] = c + (v * k[0] * k[0]);
     r[1] = (v * k[0] * k[1]) - (s * k[2]);
     r[2] = (v * k[0] * k[2]) + (s * k[1]);
@@ -115,6 +156,19 @@ static inline void tgrt_cf_rotation(const tgrt_real_t k[3], const tgrt_angle_t *
     r[6] = (v * k[2] * k[0]) - (s * k[1]);
     r[7] = (v * k[2] * k[1]) + (s * k[0]);
     r[8] = c + (v * k[2] * k[2]);
+}
+
+/* the code of g's axis h (tgrt_closed_form_t.axis): +-(i + 1) where h is exactly +-e_i, else 0 */
+static int tgrt_cf_axis_code(const tgrt_real_t h[3])
+{
+    int i, code = 0;
+    for (i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        if ((h[j] == TGRT_R(0.0)) && (h[k] == TGRT_R(0.0)) && (tgrt_abs(h[i]) == TGRT_R(1.0))) {
+            code = (h[i] > TGRT_R(0.0)) ? (i + 1) : -(i + 1);
+        }
+    }
+    return code;
 }
 
 static tgrt_angle_t tgrt_cf_negated(tgrt_angle_t a)
@@ -248,6 +302,7 @@ typedef struct {
     bool lands[TGRT_CLOSED_MAX];     /* its product of exponentials reaches the target */
     int count;
     const tgrt_ik_settings_t *settings;   /* the tolerances of lands */
+    const tgrt_real_t *lower, *upper;     /* the robot's q limits */
 } tgrt_cf_branches_t;
 
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
@@ -270,14 +325,34 @@ static void tgrt_cf_tip(const tgrt_closed_form_t *g, tgrt_cf_frame_t *t)
     }
 }
 
-/* v rotated about the unit axis k by a: v c + (k x v) s + k (k.v)(1 - c) */
-static void tgrt_cf_rotate(const tgrt_real_t k[3], const tgrt_angle_t *a, tgrt_real_t v[3])
+/* v turned by a about the coordinate axis of code (in place): component first towards second,
+ * by the sine times the axis's sign (tables by code + 3, not a switch: an indirect jump per
+ * turn costs more than the turn) */
+static inline void tgrt_cf_axis_turn(int code, const tgrt_angle_t *a, tgrt_real_t v[3])
 {
-    tgrt_real_t kxv[3], along = tgrt_cf_dot(k, v) * (TGRT_R(1.0) - a->c);
-    int i;
+    static const int tgrt_cf_first[7] = { 0, 2, 1, 0, 1, 2, 0 };
+    static const int tgrt_cf_second[7] = { 1, 0, 2, 0, 2, 0, 1 };
+    int first = tgrt_cf_first[code + 3], second = tgrt_cf_second[code + 3];
+    tgrt_real_t s = tgrt_cf_sign[code + 3] * a->s, c = a->c, x = v[first], y = v[second];
+    v[first] = (c * x) - (s * y);
+    v[second] = (s * x) + (c * y);
+}
+
+/* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
+static void tgrt_cf_rotate(const tgrt_closed_form_t *g, int i, const tgrt_angle_t *a,
+                           tgrt_real_t v[3])
+{
+    const tgrt_real_t *k = g->h[i];
+    tgrt_real_t kxv[3], along;
+    int j;
+    if (g->axis[i] != 0) {
+        tgrt_cf_axis_turn(g->axis[i], a, v);
+        return;
+    }
+    along = tgrt_cf_dot(k, v) * (TGRT_R(1.0) - a->c);
     tgrt_cf_cross(k, v, kxv);
-    for (i = 0; i < 3; ++i) {
-        v[i] = (v[i] * a->c) + (kxv[i] * a->s) + (k[i] * along);
+    for (j = 0; j < 3; ++j) {
+        v[j] = (v[j] * a->c) + (kxv[j] * a->s) + (k[j] * along);
     }
 }
 
@@ -290,25 +365,35 @@ static inline void tgrt_cf_turn(const tgrt_real_t r[9], tgrt_real_t v[3])
     v[2] = (r[6] * a) + (r[7] * b) + (r[8] * c);
 }
 
-/* t through joints last down to first: each rotates it, then its offset from the joint before */
+/* t through joints last down to first: each rotates it (its point only, if point_only), then
+ * its offset from the joint before */
 static void tgrt_cf_tail(const tgrt_closed_form_t *g, const tgrt_angle_t q[6], int last, int first,
-                         tgrt_cf_frame_t *t)
+                         bool point_only, tgrt_cf_frame_t *t)
 {
     tgrt_real_t r[9];
     int i, j;
     for (i = last; i >= first; --i) {
+        const tgrt_real_t *offset = (i > 0) ? g->p[i - 1] : g->p01;
         if (i == g->prismatic) {
             for (j = 0; j < 3; ++j) {
                 t->point[j] += q[i].theta * g->h[i][j];   /* a slide along its axis */
             }
+        } else if (g->axis[i] != 0) {
+            tgrt_cf_axis_turn(g->axis[i], &q[i], t->point);
+            if (!point_only) {
+                tgrt_cf_axis_turn(g->axis[i], &q[i], t->x);
+                tgrt_cf_axis_turn(g->axis[i], &q[i], t->y);
+            }
         } else {
-            tgrt_cf_rotation(g->h[i], &q[i], r);
+            tgrt_cf_rotation(g, i, &q[i], r);
             tgrt_cf_turn(r, t->point);
-            tgrt_cf_turn(r, t->x);
-            tgrt_cf_turn(r, t->y);
+            if (!point_only) {
+                tgrt_cf_turn(r, t->x);
+                tgrt_cf_turn(r, t->y);
+            }
         }
         for (j = 0; j < 3; ++j) {
-            t->point[j] += (i > 0) ? g->p[i - 1][j] : g->p01[j];
+            t->point[j] += offset[j];
         }
     }
 }
@@ -331,20 +416,36 @@ static void tgrt_cf_expect(const tgrt_real_t rpre[9], const tgrt_real_t origin[3
     tgrt_cf_apply(rpre, true, cy, want->y);
 }
 
+/* whether got's point reaches want's, and its x and y columns turn to want's */
+static bool tgrt_cf_reaches(const tgrt_cf_frame_t *got, const tgrt_cf_frame_t *want,
+                            const tgrt_ik_settings_t *settings)
+{
+    tgrt_real_t d = TGRT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        tgrt_real_t dp = got->point[j] - want->point[j];
+        d += dp * dp;
+    }
+    return d <= (settings->tolerance_position * settings->tolerance_position);
+}
+
+static bool tgrt_cf_turns(const tgrt_cf_frame_t *got, const tgrt_cf_frame_t *want,
+                          const tgrt_ik_settings_t *settings)
+{
+    tgrt_real_t e = TGRT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        tgrt_real_t dx = got->x[j] - want->x[j], dy = got->y[j] - want->y[j];
+        e += (dx * dx) + (dy * dy);
+    }
+    return e <= (settings->tolerance_orientation * settings->tolerance_orientation);
+}
+
 static bool tgrt_cf_lands(const tgrt_cf_frame_t *got, const tgrt_cf_frame_t *want,
                           const tgrt_ik_settings_t *settings, bool position_only)
 {
-    tgrt_real_t e = TGRT_R(0.0), d = TGRT_R(0.0);
-    int j;
-    for (j = 0; j < 3; ++j) {
-        tgrt_real_t dp = got->point[j] - want->point[j], dx = got->x[j] - want->x[j];
-        tgrt_real_t dy = got->y[j] - want->y[j];
-        d += dp * dp;
-        e += (dx * dx) + (dy * dy);
-    }
-    return (d <= (settings->tolerance_position * settings->tolerance_position)) &&
-           (position_only ||
-            (e <= (settings->tolerance_orientation * settings->tolerance_orientation)));
+    return tgrt_cf_reaches(got, want, settings) &&
+           (position_only || tgrt_cf_turns(got, want, settings));
 }
 
 static void tgrt_cf_add(tgrt_cf_branches_t *out, const tgrt_angle_t q[6], bool exact, bool lands)
@@ -388,6 +489,44 @@ static inline tgrt_real_t tgrt_cf_principal(tgrt_real_t x)
     return y;
 }
 
+/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
+ * nearest value within them; false if no turn of it lies there. */
+static inline bool tgrt_cf_wrap(tgrt_real_t *value, tgrt_real_t lower, tgrt_real_t upper)
+{
+    const tgrt_real_t turn = TGRT_R(2.0) * TGRT_CF_PI;
+    tgrt_real_t x = tgrt_cf_principal(*value);
+    if (x < lower) {
+        x += turn * TGRT_CEIL((lower - x) / turn);
+    } else if (x > upper) {
+        x -= turn * TGRT_CEIL((x - upper) / turn);
+    } else {
+        /* within */
+    }
+    if ((x < lower) || (x > upper)) {
+        return false;
+    }
+    *value = x;
+    return true;
+}
+
+/* whether some turn of joint i's angle theta lies within its limits (else tgrt_cf_place drops
+ * every solution of the branch, which the solvers then skip) */
+static bool tgrt_cf_fits(const tgrt_cf_branches_t *out, const tgrt_closed_form_t *g, int i,
+                         tgrt_real_t theta)
+{
+    int k = g->joint[i];
+    tgrt_real_t x = theta, lower = out->lower[k], upper = out->upper[k];
+    bool fits;
+    if (i == g->prismatic) {
+        fits = (x >= lower) && (x <= upper);
+    } else if ((lower <= -TGRT_CF_PI) && (upper >= TGRT_CF_PI)) {
+        fits = true;   /* [-pi, pi) lies within */
+    } else {
+        fits = tgrt_cf_wrap(&x, lower, upper);
+    }
+    return fits;
+}
+
 /* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
 static tgrt_angle_t tgrt_cf_signed(tgrt_real_t sign, tgrt_angle_t a)
 {
@@ -404,9 +543,9 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
 {
     tgrt_angle_t t1[2], t5[2], t3[2], q[6], q234;
     tgrt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
-    tgrt_real_t sum[3], p2[3], along;
+    tgrt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
     tgrt_cf_frame_t want, wrist, t;
-    bool e1, e5, e3;
+    bool e1, e5, e3, turns;
     int i, n1, n5, n3, b1, b5, b3;
     for (i = 0; i < 3; ++i) {
         sum[i] = g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] + g->p[4][i];
@@ -418,24 +557,34 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
     n1 = tgrt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = tgrt_cf_negated(t1[b1]);
-        tgrt_cf_rotation(g->h[0], &q[0], r1);
+        if (!tgrt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        tgrt_cf_rotation(g, 0, &q[0], r1);
         tgrt_cf_product_tn(r1, r06, r1_r06);
         tgrt_cf_expect(r1, g->p01, r06, p16_target, &want);
         /* h2^T R(h5, q5) h6 = h2^T R1^T R06 h6 */
         tgrt_cf_apply(r1_r06, false, g->h[5], w);
+        tgrt_cf_apply(r1_r06, true, g->h[1], h2_6);
+        tgrt_cf_apply(r1, true, p16, p16_1);
         n5 = tgrt_sp4(g->h[1], g->h[5], g->h[4], tgrt_cf_dot(g->h[1], w), t5, &e5);
         for (b5 = 0; b5 < n5; ++b5) {
             q[4] = t5[b5];
-            tgrt_cf_rotation(g->h[4], &q[4], r5);
+            if (!tgrt_cf_fits(out, g, 4, q[4].theta)) {
+                continue;
+            }
+            tgrt_cf_rotation(g, 4, &q[4], r5);
             /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
             tgrt_cf_apply(r5, true, g->h[1], v);
-            tgrt_cf_apply(r1_r06, true, g->h[1], u);
-            q[5] = tgrt_cf_negated(tgrt_sp1(v, u, g->h[5]));
+            q[5] = tgrt_cf_negated(tgrt_sp1(v, h2_6, g->h[5]));
+            if (!tgrt_cf_fits(out, g, 5, q[5].theta)) {
+                continue;
+            }
             /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
              * R5 (p56 + R5^T p45)) */
-            tgrt_cf_rotation(g->h[5], &q[5], r6);
+            tgrt_cf_rotation(g, 5, &q[5], r6);
             tgrt_cf_tip(g, &wrist);
-            tgrt_cf_tail(g, q, 5, 4, &wrist);     /* shared by the q3 branches */
+            tgrt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
             tgrt_cf_apply(r5, true, x, v);
             tgrt_cf_apply(r6, true, v, u);
             tgrt_cf_apply(r1_r06, false, u, rx);
@@ -447,16 +596,24 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
             tgrt_cf_apply(r6, true, v, u);
             tgrt_cf_apply(r1_r06, false, u, w);
             /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            tgrt_cf_apply(r1, true, p16, v);
             for (i = 0; i < 3; ++i) {
-                v[i] -= g->p[0][i] + w[i];
+                v[i] = p16_1[i] - (g->p[0][i] + w[i]);
             }
+            /* the tool's rotation after joint 1 is R(h2, q234) R5 R6 whichever the q3 branch
+             * (axes 2, 3 and 4 parallel): checked here once, the position per branch below */
+            t = wrist;
+            tgrt_cf_rotate(g, 1, &q234, t.x);
+            tgrt_cf_rotate(g, 1, &q234, t.y);
+            turns = tgrt_cf_turns(&t, &want, out->settings);
             n3 = tgrt_sp3(g->p[2], p2, g->h[2], tgrt_cf_norm(v), t3, &e3);
             for (b3 = 0; b3 < n3; ++b3) {
                 tgrt_real_t a[3];
                 q[2] = t3[b3];
+                if (!tgrt_cf_fits(out, g, 2, q[2].theta)) {
+                    continue;
+                }
                 tgrt_copy(g->p[2], a, 3);
-                tgrt_cf_rotate(g->h[2], &q[2], a);
+                tgrt_cf_rotate(g, 2, &q[2], a);
                 for (i = 0; i < 3; ++i) {
                     a[i] += g->p[1][i];
                 }
@@ -468,8 +625,9 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
                 /* (the s3 q3 above wraps q3 by turns: sine and cosine, which carry the angle,
                  * are the same) */
                 t = wrist;
-                tgrt_cf_tail(g, q, 3, 1, &t);
-                tgrt_cf_add(out, q, e1 && e5 && e3, tgrt_cf_lands(&t, &want, out->settings, false));
+                tgrt_cf_tail(g, q, 3, 1, true, &t);
+                tgrt_cf_add(out, q, e1 && e5 && e3,
+                            turns && tgrt_cf_reaches(&t, &want, out->settings));
             }
         }
     }
@@ -501,7 +659,10 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
     n5 = tgrt_sp4(g->h[3], g->h[5], g->h[4], tgrt_cf_dot(g->h[3], h6), t5, &e5);
     for (b5 = 0; b5 < n5; ++b5) {
         q[4] = t5[b5];
-        tgrt_cf_rotation(g->h[4], &q[4], r5);
+        if (!tgrt_cf_fits(out, g, 4, q[4].theta)) {
+            continue;
+        }
+        tgrt_cf_rotation(g, 4, &q[4], r5);
         tgrt_cf_apply(r5, false, g->h[5], b);
         tgrt_cf_cross(b, g->h[3], a);
         if (tgrt_cf_norm(a) <= TGRT_CLOSED_EXACT) {
@@ -520,7 +681,7 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
             q[5] = tgrt_cf_negated(tgrt_sp1(b, u, g->h[5]));
         }
         tgrt_cf_tip(g, &t);
-        tgrt_cf_tail(g, q, 5, 3, &t);
+        tgrt_cf_tail(g, q, 5, 3, false, &t);
         tgrt_cf_add(out, q, exact && e5, tgrt_cf_lands(&t, &want, out->settings, false));
     }
 }
@@ -561,7 +722,10 @@ static void tgrt_cf_spherical_wrist(const tgrt_closed_form_t *g, const tgrt_real
     n1 = tgrt_sp4(g->h[1], wc, g->h[0], along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = tgrt_cf_negated(t1[b1]);
-        tgrt_cf_rotation(g->h[0], &q[0], r1);
+        if (!tgrt_cf_fits(out, g, 0, q[0].theta)) {
+            continue;
+        }
+        tgrt_cf_rotation(g, 0, &q[0], r1);
         tgrt_cf_apply(r1, true, wc, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= g->p[0][i];
@@ -569,13 +733,19 @@ static void tgrt_cf_spherical_wrist(const tgrt_closed_form_t *g, const tgrt_real
         n3 = tgrt_sp3(p3w, p2, g->h[2], tgrt_cf_norm(v), t3, &e3);
         for (b3 = 0; b3 < n3; ++b3) {
             q[2] = t3[b3];
-            tgrt_cf_rotation(g->h[2], &q[2], r3);
+            if (!tgrt_cf_fits(out, g, 2, q[2].theta)) {
+                continue;
+            }
+            tgrt_cf_rotation(g, 2, &q[2], r3);
             tgrt_cf_apply(r3, false, p3w, a);
             for (i = 0; i < 3; ++i) {
                 a[i] += g->p[1][i];
             }
             q[1] = tgrt_sp1(a, v, g->h[1]);
-            tgrt_cf_rotation(g->h[1], &q[1], r2);
+            if (!tgrt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            tgrt_cf_rotation(g, 1, &q[1], r2);
             tgrt_cf_product(r1, r2, r12);
             tgrt_cf_product(r12, r3, r13);
             tgrt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
@@ -603,7 +773,10 @@ static void tgrt_cf_spherical_wrist_meet(const tgrt_closed_form_t *g, const tgrt
     n3 = tgrt_sp3(to_centre, to_meet, g->h[2], tgrt_cf_norm(u), t3, &e3);
     for (b3 = 0; b3 < n3; ++b3) {
         q[2] = t3[b3];
-        tgrt_cf_rotation(g->h[2], &q[2], r3);
+        if (!tgrt_cf_fits(out, g, 2, q[2].theta)) {
+            continue;
+        }
+        tgrt_cf_rotation(g, 2, &q[2], r3);
         tgrt_cf_apply(r3, false, to_centre, v);
         for (i = 0; i < 3; ++i) {
             v[i] -= to_meet[i];
@@ -612,10 +785,16 @@ static void tgrt_cf_spherical_wrist_meet(const tgrt_closed_form_t *g, const tgrt
         n2 = tgrt_sp4(g->h[0], v, g->h[1], tgrt_cf_dot(g->h[0], u), t2, &e2);
         for (b2 = 0; b2 < n2; ++b2) {
             q[1] = t2[b2];
-            tgrt_cf_rotation(g->h[1], &q[1], r2);
+            if (!tgrt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            tgrt_cf_rotation(g, 1, &q[1], r2);
             tgrt_cf_apply(r2, false, v, w);
             q[0] = tgrt_sp1(w, u, g->h[0]);
-            tgrt_cf_rotation(g->h[0], &q[0], r1);
+            if (!tgrt_cf_fits(out, g, 0, q[0].theta)) {
+                continue;
+            }
+            tgrt_cf_rotation(g, 0, &q[0], r1);
             tgrt_cf_product(r1, r2, r12);
             tgrt_cf_product(r12, r3, r13);
             tgrt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e2, out);
@@ -692,7 +871,7 @@ static void tgrt_cf_planar(const tgrt_closed_form_t *g, const tgrt_real_t r06[9]
     nb = tgrt_sp3(v_b, a, g->h[jb], tgrt_cf_norm(u), tb, &eb);
     for (bb = 0; bb < nb; ++bb) {
         q[jb] = tb[bb];
-        tgrt_cf_rotation(g->h[jb], &q[jb], rb);
+        tgrt_cf_rotation(g, jb, &q[jb], rb);
         tgrt_cf_apply(rb, false, v_b, w);
         for (j = 0; j < 3; ++j) {
             w[j] += v_ab[j];
@@ -700,7 +879,7 @@ static void tgrt_cf_planar(const tgrt_closed_form_t *g, const tgrt_real_t r06[9]
         q[ja] = tgrt_sp1(w, u, g->h[ja]);
         if (jc >= 0) {
             /* R_c = (R_a R_b)^T R06 */
-            tgrt_cf_rotation(g->h[ja], &q[ja], ra);
+            tgrt_cf_rotation(g, ja, &q[ja], ra);
             tgrt_cf_product(ra, rb, rab);
             tgrt_cf_across(g->h[jc], x);
             tgrt_cf_apply(r06, false, x, a);
@@ -708,7 +887,7 @@ static void tgrt_cf_planar(const tgrt_closed_form_t *g, const tgrt_real_t r06[9]
             q[jc] = tgrt_sp1(x, w, g->h[jc]);
         }
         tgrt_cf_tip(g, &t);
-        tgrt_cf_tail(g, q, g->n - 1, 0, &t);
+        tgrt_cf_tail(g, q, g->n - 1, 0, g->position_only, &t);
         tgrt_cf_add(out, q, eb, tgrt_cf_lands(&t, &want, out->settings, g->position_only));
     }
 }
@@ -742,7 +921,7 @@ static void tgrt_cf_hold(const tgrt_closed_form_t *g, tgrt_real_t theta, tgrt_cl
     a.s = sin(theta);
     a.c = cos(theta);
 #endif
-    tgrt_cf_rotation(g->h[k], &a, r);
+    tgrt_cf_rotation(g, k, &a, r);
     /* the joints' points and the tool's origin, absolute; those after joint k turned */
     tgrt_copy(g->p01, points[0], 3);
     for (i = 1; i < 8; ++i) {
@@ -761,8 +940,10 @@ static void tgrt_cf_hold(const tgrt_closed_form_t *g, tgrt_real_t theta, tgrt_cl
             out->joint[n] = g->joint[i];
             if (i > k) {
                 tgrt_cf_apply(r, false, g->h[i], out->h[n]);
+                out->axis[n] = tgrt_cf_axis_code(out->h[n]);
             } else {
                 tgrt_copy(g->h[i], out->h[n], 3);
+                out->axis[n] = g->axis[i];
             }
             tgrt_copy(points[i], kept[n], 3);
             ++n;
@@ -785,26 +966,6 @@ static void tgrt_cf_hold(const tgrt_closed_form_t *g, tgrt_real_t theta, tgrt_cl
 }
 
 /* ---- limits, checks and the entry point ----------------------------------------------------- */
-
-/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
- * nearest value within them; false if no turn of it lies there. */
-static inline bool tgrt_cf_wrap(tgrt_real_t *value, tgrt_real_t lower, tgrt_real_t upper)
-{
-    const tgrt_real_t turn = TGRT_R(2.0) * TGRT_CF_PI;
-    tgrt_real_t x = tgrt_cf_principal(*value);
-    if (x < lower) {
-        x += turn * TGRT_CEIL((lower - x) / turn);
-    } else if (x > upper) {
-        x -= turn * TGRT_CEIL((x - upper) / turn);
-    } else {
-        /* within */
-    }
-    if ((x < lower) || (x > upper)) {
-        return false;
-    }
-    *value = x;
-    return true;
-}
 
 /* value moved by whole turns to the one nearest near within [lower, upper] (the nearest turn,
  * else the next one towards the range); false if none is */
@@ -866,38 +1027,44 @@ static void tgrt_cf_orthonormal(tgrt_real_t t[16])
     }
 }
 
-/* whether a and b hold the same angles (within TGRT_CLOSED_EXACT each) */
+/* whether a and b hold the same angles (within TGRT_CLOSED_EXACT each; every joint compared,
+ * so the one branch is on the answer) */
 static bool tgrt_cf_same(const tgrt_closed_form_t *g, const tgrt_real_t *a, const tgrt_real_t *b)
 {
-    bool same = true;
+    tgrt_real_t largest = TGRT_R(0.0);
     int i;
-    for (i = 0; (i < g->n) && same; ++i) {
-        same = tgrt_abs(a[g->joint[i]] - b[g->joint[i]]) <= TGRT_CLOSED_EXACT;
+    for (i = 0; i < g->n; ++i) {
+        largest = tgrt_cf_max(largest, tgrt_abs(a[g->joint[i]] - b[g->joint[i]]));
     }
-    return same;
+    return largest <= TGRT_CLOSED_EXACT;
 }
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), wrapped into the
- * limits (to the turn nearest q_near where given); false if an angle has no turn within its
- * limits or is not finite. */
+ * limits (to the turn nearest q_near where given), and their sum; false if an angle has no turn
+ * within its limits or is not finite. */
 static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g,
-                          const tgrt_angle_t angles[6], const tgrt_real_t *q_near, tgrt_real_t *q)
+                          const tgrt_angle_t angles[6], const tgrt_real_t *q_near, tgrt_real_t *q,
+                          tgrt_real_t *sum)
 {
     bool inside = true;
     int i;
+    *sum = TGRT_R(0.0);
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
-        tgrt_real_t x = angles[i].theta;
+        tgrt_real_t x = angles[i].theta, lower = chain->q_lower[k], upper = chain->q_upper[k];
         if (i == g->prismatic) {
             /* a slide: within its limits as it is */
-            inside = (x >= chain->q_lower[k]) && (x <= chain->q_upper[k]);
+            inside = (x >= lower) && (x <= upper);
+        } else if (q_near != NULL) {
+            inside = tgrt_cf_wrap_near(&x, lower, upper, q_near[k]);
+        } else if ((lower <= -TGRT_CF_PI) && (upper >= TGRT_CF_PI)) {
+            x = tgrt_cf_principal(x);   /* [-pi, pi) lies within the limits */
         } else {
-            inside = (q_near != NULL) ? tgrt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k],
-                                                          q_near[k])
-                                      : tgrt_cf_wrap(&x, chain->q_lower[k], chain->q_upper[k]);
+            inside = tgrt_cf_wrap(&x, lower, upper);
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
+        *sum += x;
     }
     return inside;
 }
@@ -912,7 +1079,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     tgrt_closed_form_t held;
     const tgrt_closed_form_t *g = geometry;
     tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TGRT_NQ], residuals[2];
-    tgrt_real_t best_distance = TGRT_HUGE, best_error = TGRT_HUGE;
+    tgrt_real_t best_distance = TGRT_HUGE, best_error = TGRT_HUGE, sums[TGRT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[TGRT_CLOSED_MAX], n_missed = 0, given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
@@ -970,6 +1137,8 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     tgrt_cf_product_nt(rt, g->tool_rotation, r06);
     branches.count = 0;
     branches.settings = settings;
+    branches.lower = chain->q_lower;
+    branches.upper = chain->q_upper;
     if (g->method == TGRT_CLOSED_THREE_PARALLEL) {
         tgrt_cf_apply(r06, false, g->p6t, v);
         for (i = 0; i < 3; ++i) {
@@ -985,7 +1154,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     }
     for (b = 0; b < branches.count; ++b) {
         bool duplicate = false, lands;
-        if (!tgrt_cf_place(chain, g, branches.q[b], q_near, q)) {
+        if (!tgrt_cf_place(chain, g, branches.q[b], q_near, q, &sum)) {
             continue;
         }
         /* the check by the geometry, else by the kernels with their polish; a branch that
@@ -994,6 +1163,10 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         if (branches.exact[b] && !lands) {
             lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
                                 residuals);
+            sum = TGRT_R(0.0);   /* of the polished angles */
+            for (i = 0; i < g->n; ++i) {
+                sum += q[g->joint[i]];
+            }
         }
         if (!lands) {
             missed[n_missed] = b;
@@ -1011,18 +1184,22 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
             continue;
         }
         reachable = true;
-        /* two branches that meet (a tangent, a singular wrist) give one solution */
+        /* two branches that meet (a tangent, a singular wrist) give one solution; angles within
+         * TGRT_CLOSED_EXACT each have sums within n times it, which most pairs fail (one test) */
         for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = tgrt_cf_same(g, q, solutions + (j * nq));
+            duplicate = (tgrt_abs(sum - sums[j]) <= (TGRT_R(2.0) * (tgrt_real_t)g->n *
+                                                     TGRT_CLOSED_EXACT)) &&
+                        tgrt_cf_same(g, q, solutions + (j * nq));
         }
         if (!duplicate && (found < max_solutions)) {
             tgrt_copy(q, solutions + (found * nq), nq);
+            sums[found] = sum;
             ++found;
         }
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], q_near, q);
+        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], q_near, q, &sum);
         (void)tgrt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

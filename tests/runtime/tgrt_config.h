@@ -8,9 +8,10 @@
 typedef double tgrt_real_t;
 #define TGRT_R(x) x
 #define TGRT_SQRT sqrt
+#define TGRT_FABS fabs
 #define TGRT_CEIL ceil
 #define TGRT_FLOOR floor
-#define TGRT_ATAN2 atan2
+#define TGRT_ATAN2 tgrt_atan2
 #define TGRT_HUGE HUGE_VAL
 #define TGRT_FAST_TRIG 0
 

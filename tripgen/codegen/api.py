@@ -209,7 +209,8 @@ def _closed_form(robot, endeffector, names, problem):
              "spherical_wrist_meet": (2, 1, 4), "planar": (revolute[1],)}[g.method]
     return {"closed_form": ir.ClosedFormSpec(
         method=g.method, family=g.family, reversed=g.reversed, given=g.given,
-        joint=joint + (-1,) * (7 - len(joint)), h=rows(g.h, 7), p01=vector(g.p01),
+        joint=joint + (-1,) * (7 - len(joint)), h=rows(g.h, 7),
+        axis=tuple(families.axis_code(h) for h in rows(g.h, 7)), p01=vector(g.p01),
         p=rows(g.p, 6), p6t=vector(g.p6t),
         tool_rotation=vector(g.tool_rotation.reshape(-1)), centre=vector(g.centre),
         meet=vector(g.meet), centre_moves=g.centre_moves, meet_moves=g.meet_moves,

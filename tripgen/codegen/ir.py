@@ -80,6 +80,7 @@ class ClosedFormSpec:
     given: int                     # 7R: the given joint's position in joint; else -1
     joint: Tuple[int, ...]         # 7: the joints' positions in q, in the descriptor's order
     h: Tuple[Tuple[float, ...], ...]      # 7 unit axes
+    axis: Tuple[int, ...]          # 7: +-(i + 1) where h is exactly +-e_i, else 0
     p01: Tuple[float, ...]
     p: Tuple[Tuple[float, ...], ...]      # 6 offsets between the joints' points
     p6t: Tuple[float, ...]
