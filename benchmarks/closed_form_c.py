@@ -17,8 +17,11 @@ generated C from Python):
 Timed in a C loop (CLOCK_MONOTONIC around each call, gcc -O2): every solution per call, and the
 numeric IK from the zero seed (options NULL: full pose; on a 7R arm all seven joints free),
 alternating call by call so that the machine's noise hits both alike, in 5 passes over the
-targets; the table's times are of the pass with the least numeric-IK median (on a shared machine
-the least disturbed one, judged by the reference), both from that pass. Instructions per call
+targets, with a block of 10 reference solves (the shipped UR5's numeric IK) timed call after call
+as benchmarks/ik_c.md times them before every 100 targets; the table's times are of the pass
+in which the reference ran fastest (on a shared machine the least disturbed one, judged by
+neither of the two compared), and the all-solutions median is also given at the speed at which
+ik_c.md measured the reference. Instructions per call
 counted by valgrind's callgrind (exact, repeatable) on the first 1,000 targets. Figures are
 printed, not asserted.
 """
@@ -61,6 +64,8 @@ ARMS = [("ur5", lambda: ur5(), "tool0"),
 HELD = 0.7   # rad: a 7R arm's given joint in the dense search (its limits closed there)
 COUNTED = 1000   # targets under callgrind
 PASSES = 5       # timed passes over the targets
+CHUNK = 100      # targets between blocks of reference solves ...
+REFERENCE_CALLS = 10   # ... of this many solves
 
 HARNESS = r"""
 #define _POSIX_C_SOURCE 199309L
@@ -68,6 +73,7 @@ HARNESS = r"""
 #include <stdlib.h>
 #include <time.h>
 #include "arm.h"
+#include "ref.h"
 
 static double now(void)
 {
@@ -96,14 +102,28 @@ __attribute__((noinline)) void run_numeric(const double *targets, int n, double 
     }
 }
 
+#define CHUNK @CHUNK@           /* pairs between blocks of reference solves */
+#define REFERENCE_CALLS @CALLS@   /* reference solves per block */
+
+/* the reference: the shipped UR5's numeric IK, the solve benchmarks/ik_c.md times */
+__attribute__((noinline)) void run_reference(const double *target)
+{
+    static const double seed[REF_NQ] = {0};
+    double q[REF_NQ];
+    (void)ref_ik_tool0(target, seed, NULL, q, NULL);
+}
+
 int main(int argc, char **argv)
 {
-    FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");
-    int n = atoi(argv[3]), counted = argc > 5, passes = atoi(argv[4]), k, pass;
+    FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb"), *in_ref = fopen(argv[5], "rb");
+    int n = atoi(argv[3]), counted = argc > 7, passes = atoi(argv[4]), n_ref = atoi(argv[6]), k;
+    int pass;
     double *targets = malloc(sizeof(double) * 17 * (size_t)n), solutions[ARM_IK_ALL_MAX][ARM_NQ];
     double *given = targets + 16 * (size_t)n, q[ARM_NQ], times[2], t0;
-    if (in == NULL || out == NULL || targets == NULL ||
-        fread(targets, sizeof(double), 17 * (size_t)n, in) != 17 * (size_t)n) {
+    double *reference = malloc(sizeof(double) * 16 * (size_t)n_ref);
+    if (in == NULL || out == NULL || in_ref == NULL || targets == NULL || reference == NULL ||
+        fread(targets, sizeof(double), 17 * (size_t)n, in) != 17 * (size_t)n ||
+        fread(reference, sizeof(double), 16 * (size_t)n_ref, in_ref) != 16 * (size_t)n_ref) {
         return 2;
     }
     if (counted) {
@@ -113,6 +133,16 @@ int main(int argc, char **argv)
     }
     for (pass = 0; pass < passes; ++pass) {
         for (k = 0; k < n; ++k) {
+            if ((k % CHUNK) == 0) {
+                /* the reference as ik_c.md times it, call after call, before every CHUNK pairs */
+                int j;
+                for (j = 0; j < REFERENCE_CALLS; ++j) {
+                    t0 = now();
+                    run_reference(reference + 16 * (((k / CHUNK) * REFERENCE_CALLS + j) % n_ref));
+                    times[0] = now() - t0;
+                    fwrite(times, sizeof(double), 1, out);
+                }
+            }
             t0 = now();
             run_all(targets + 16 * k, given + k, 1, solutions);
             times[0] = now() - t0;
@@ -193,8 +223,11 @@ def check(arm, ee, states, targets, dense, rng, held=None, search=None):
     return solved, counts, worst_position, worst_rotation, missing
 
 
-def timed(folder, targets, given, workdir):
+def timed(folder, targets, given, reference, workdir):
+    """Per-call times (µs) of the pass the reference ran fastest in: all solutions and the numeric
+    IK (n x 2), the reference's calls; instructions per call of the first two."""
     files = [os.path.join(folder, f) for f in c_sources("arm")]
+    files += [os.path.join(reference, f) for f in c_sources("ref")]
     harness = os.path.join(workdir, "harness.c")
     ee = re.search(r"int arm_ik_all_((?!given_)\w+)\(",
                    open(os.path.join(folder, "arm.h")).read()).group(1)
@@ -203,29 +236,68 @@ def timed(folder, targets, given, workdir):
             f"#define CALL_ALL(t, g, out, count) arm_ik_all_given_{ee}(t, g, out, ARM_IK_ALL_MAX, "
             f"count)")
     with open(harness, "w") as f:
-        f.write(HARNESS.replace("_EE", "_" + ee).replace('#include "arm.h"\n',
-                                                         '#include "arm.h"\n' + call + "\n"))
+        f.write(HARNESS.replace("_EE", "_" + ee).replace("@CHUNK@", str(CHUNK))
+                .replace("@CALLS@", str(REFERENCE_CALLS))
+                .replace('#include "arm.h"\n', '#include "arm.h"\n' + call + "\n"))
     exe = os.path.join(workdir, "harness")
-    subprocess.run(["gcc", "-std=c99", "-O2", "-I", folder, harness, *files, "-lm", "-o", exe],
-                   check=True)
+    subprocess.run(["gcc", "-std=c99", "-O2", "-I", folder, "-I", reference, harness, *files, "-lm",
+                    "-o", exe], check=True)
     data, times_file = os.path.join(workdir, "targets.bin"), os.path.join(workdir, "times.bin")
     np.concatenate([np.ascontiguousarray(targets.transpose(0, 2, 1)).reshape(-1),
                     np.zeros(len(targets)) if given is None else given]).astype(np.float64).tofile(data)
-    subprocess.run([exe, data, times_file, str(len(targets)), str(PASSES)], check=True)
-    # the pass in which the numeric IK's median is least (the machine least disturbed by its
-    # other load, judged by the reference rather than by the closed form)
-    passes = np.fromfile(times_file).reshape(PASSES, -1, 2) * 1e6
-    times = passes[int(np.argmin(np.median(passes[:, :, 1], axis=1)))]
+    reference_data = os.path.join(reference, "targets.bin")
+    n_reference = os.path.getsize(reference_data) // (16 * 8)
+    subprocess.run([exe, data, times_file, str(len(targets)), str(PASSES), reference_data,
+                    str(n_reference)], check=True)
+    # per pass and chunk of CHUNK targets: the reference's times, then the chunk's pairs; the
+    # pass in which the reference ran fastest (the machine least disturbed by its other load,
+    # judged by neither of the two compared)
+    chunks = -(-len(targets) // CHUNK)
+    flat = np.fromfile(times_file) * 1e6
+    reference_times, pairs = [], []
+    at = 0
+    for _ in range(PASSES):
+        reference_pass, pairs_pass = [], []
+        for c in range(chunks):
+            size = min(CHUNK, len(targets) - CHUNK * c)
+            reference_pass.append(flat[at:at + REFERENCE_CALLS])
+            pairs_pass.append(flat[at + REFERENCE_CALLS:at + REFERENCE_CALLS + 2 * size])
+            at += REFERENCE_CALLS + 2 * size
+        reference_times.append(np.concatenate(reference_pass))
+        pairs.append(np.concatenate(pairs_pass).reshape(-1, 2))
+    best = int(np.argmin([np.median(r) for r in reference_times]))
+    times = pairs[best]
     counts = {}
     for function in ("run_all", "run_numeric"):
         log = os.path.join(workdir, f"{function}.out")
         subprocess.run(["valgrind", "--tool=callgrind", f"--toggle-collect={function}",
                         f"--callgrind-out-file={log}", exe, data, times_file,
-                        str(min(COUNTED, len(targets))), "1", "count"], check=True,
+                        str(min(COUNTED, len(targets))), "1", reference_data, str(n_reference),
+                        "count"], check=True,
                        capture_output=True)
         summary = next(line for line in open(log) if line.startswith("summary:"))
         counts[function] = int(summary.split()[1]) / min(COUNTED, len(targets))
-    return times, counts
+    return times, reference_times[best], counts
+
+
+def reference_speed():
+    """The UR5's numeric-IK median in benchmarks/ik_c.md (double, pose), µs."""
+    text = open(os.path.join(HERE, "ik_c.md"), encoding="utf-8").read()
+    match = re.search(r"^\| ur5 \| pose \| double \|(?:[^|]*\|){4} ([\d.]+) \|", text, re.M)
+    if match is None:
+        raise SystemExit("closed_form_c: benchmarks/ik_c.md has no row 'ur5 | pose | double'")
+    return float(match.group(1))
+
+
+def reference_folder(workdir):
+    """The shipped UR5 generated as 'ref', with 1,000 random targets (targets.bin)."""
+    folder = os.path.join(workdir, "ref")
+    write_files(generate(ur5(), "ref", ["tool0"], "double"), folder)
+    arm = tripgen.load(folder, os.path.join(workdir, "cache"))
+    _, targets = sample_targets(arm, "tool0", 1000, np.random.default_rng(7))
+    np.ascontiguousarray(targets.transpose(0, 2, 1)).astype(np.float64).tofile(
+        os.path.join(folder, "targets.bin"))
+    return folder
 
 
 def main():
@@ -235,7 +307,9 @@ def main():
     parser.add_argument("--out", help="write the table (markdown) here too")
     args = parser.parse_args()
     rows = []
+    speed = reference_speed()
     with tempfile.TemporaryDirectory() as workdir:
+        reference = reference_folder(workdir)
         for name, build, ee in ARMS:
             robot = build()
             folder = os.path.join(workdir, name)
@@ -249,16 +323,18 @@ def main():
                 os.path.join(workdir, name + "_held"), ee)
             solved, counts, position, rotation, missing = check(
                 arm, ee, states, targets, min(args.dense, args.n), rng, held, search)
-            times, instructions = timed(folder, targets,
-                                        None if held is None else states[:, held],
+            times, reference_times, instructions = timed(folder, targets,
+                                        None if held is None else states[:, held], reference,
                                         os.path.join(workdir, name))
             if held is not None:
                 ee = f"{ee} ({robot.actuated_names[held]} given)"
             median_all, median_numeric = np.median(times, axis=0)
+            median_reference = float(np.median(reference_times))
             rows.append((name, ee, args.n, 100.0 * solved / args.n, counts / args.n, position,
                          rotation, min(args.dense, args.n), missing, median_all,
                          float(np.percentile(times[:, 0], 95)), median_numeric,
                          float(np.percentile(times[:, 1], 95)), median_numeric / median_all,
+                         median_reference, median_all * speed / median_reference,
                          instructions["run_all"], instructions["run_numeric"]))
             print(f"{name}: done", file=sys.stderr)
     header = (f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2, double; python "
@@ -266,12 +342,19 @@ def main():
               "| arm | ee | targets | solved % | solutions per target | max FK error m | "
               "max FK error (rotation) | dense-search targets | missed branches | all solutions "
               "median µs | p95 µs | numeric IK median µs | p95 µs | numeric / closed form | "
+              "reference median µs | all solutions at ik_c.md's speed, µs | "
               "instructions, all solutions | instructions, numeric IK |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     lines = [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]:.2f} | {r[4]:.2f} | {r[5]:.1e} | {r[6]:.1e} | "
              f"{r[7]} | {r[8]} | {r[9]:.2f} | {r[10]:.2f} | {r[11]:.2f} | {r[12]:.2f} | "
-             f"{r[13]:.1f}× | {r[14]:,.0f} | {r[15]:,.0f} |" for r in rows]
-    text = header + "\n".join(lines) + "\n"
+             f"{r[13]:.1f}× | {r[14]:.2f} | {r[15]:.2f} | {r[16]:,.0f} | {r[17]:,.0f} |"
+             for r in rows]
+    notes = (f"\nThe reference is the shipped UR5's numeric IK (zero seed, full pose), 10 solves "
+             f"timed call after call before every 100 targets; benchmarks/ik_c.md measured its "
+             f"median at {speed} µs. "
+             f"'At ik_c.md's speed' is the all-solutions median times {speed} µs over the "
+             f"reference median of the same pass: the machine's speed taken out.\n")
+    text = header + "\n".join(lines) + "\n" + notes
     print(text)
     if args.out:
         with open(args.out, "w") as f:

@@ -105,7 +105,11 @@ static void ur5f_rt_cf_product_nt(const ur5f_rt_real_t a[9], const ur5f_rt_real_
     }
 }
 
-/* the sign of a turn about the coordinate axis of code +-(i + 1) (by code + 3) */
+/* The coordinate axis +-e_i of code +-(i + 1), by code + 3: a positive turn about it moves
+ * component first towards second, by the angle's sine times sign (tables, not a switch: an
+ * indirect jump per turn costs more than the turn) */
+static const int ur5f_rt_cf_first[7] = { 0, 2, 1, 0, 1, 2, 0 };
+static const int ur5f_rt_cf_second[7] = { 1, 0, 2, 0, 2, 0, 1 };
 static const ur5f_rt_real_t ur5f_rt_cf_sign[7] = { UR5F_RT_R(-1.0), UR5F_RT_R(-1.0), UR5F_RT_R(-1.0), UR5F_RT_R(0.0),
                                              UR5F_RT_R(1.0), UR5F_RT_R(1.0), UR5F_RT_R(1.0) };
 
@@ -206,15 +210,25 @@ static void ur5f_rt_cf_across(const ur5f_rt_real_t k[3], ur5f_rt_real_t x[3])
 
 /* ---- the subproblems ------------------------------------------------------------------------ */
 
-/* Subproblem 1: the angle with R(k, theta) p1 closest to p2: atan2 of k.(a x b) and a.b for
- * the parts a, b of p1, p2 across k (k.(a x b) = k.(p1 x p2), a.b = p1.p2 - (k.p1)(k.p2)). */
-static ur5f_rt_angle_t ur5f_rt_sp1(const ur5f_rt_real_t p1[3], const ur5f_rt_real_t p2[3], const ur5f_rt_real_t k[3])
+/* Subproblem 1: the angle with R(k, theta) p1 closest to p2, k joint i's axis: atan2 of
+ * k.(a x b) and a.b for the parts a, b of p1, p2 across k (k.(a x b) = k.(p1 x p2), a.b = p1.p2 -
+ * (k.p1)(k.p2)); about a coordinate axis, of the two components across it. */
+static ur5f_rt_angle_t ur5f_rt_sp1(const ur5f_rt_closed_form_t *g, int i, const ur5f_rt_real_t p1[3],
+                             const ur5f_rt_real_t p2[3])
 {
+    const ur5f_rt_real_t *k = g->h[i];
     ur5f_rt_real_t c[3], x, y, n;
     ur5f_rt_angle_t out;
-    ur5f_rt_cf_cross(p1, p2, c);
-    y = ur5f_rt_cf_dot(k, c);
-    x = ur5f_rt_cf_dot(p1, p2) - (ur5f_rt_cf_dot(k, p1) * ur5f_rt_cf_dot(k, p2));
+    int code = g->axis[i];
+    if (code != 0) {
+        int first = ur5f_rt_cf_first[code + 3], second = ur5f_rt_cf_second[code + 3];
+        y = ur5f_rt_cf_sign[code + 3] * ((p1[first] * p2[second]) - (p1[second] * p2[first]));
+        x = (p1[first] * p2[first]) + (p1[second] * p2[second]);
+    } else {
+        ur5f_rt_cf_cross(p1, p2, c);
+        y = ur5f_rt_cf_dot(k, c);
+        x = ur5f_rt_cf_dot(p1, p2) - (ur5f_rt_cf_dot(k, p1) * ur5f_rt_cf_dot(k, p2));
+    }
     n = UR5F_RT_SQRT((x * x) + (y * y));
     out.theta = UR5F_RT_ATAN2(y, x);
     if (n > UR5F_RT_R(0.0)) {
@@ -228,21 +242,32 @@ static ur5f_rt_angle_t ur5f_rt_sp1(const ur5f_rt_real_t p1[3], const ur5f_rt_rea
     return out;
 }
 
-/* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d; the count, and
- * in *exact whether they solve it (else the one angle nearest to it). */
-static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], const ur5f_rt_real_t k[3],
-                    ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
+/* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d, k joint j's
+ * axis; the count, and in *exact whether they solve it (else the one angle nearest to it). */
+static int ur5f_rt_sp4(const ur5f_rt_closed_form_t *g, int j, const ur5f_rt_real_t h[3],
+                    const ur5f_rt_real_t p[3], ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
 {
-    ur5f_rt_real_t kp = ur5f_rt_cf_dot(k, p), perpendicular[3], kxp[3], a, b, c, r, rest, base, scale;
+    const ur5f_rt_real_t *k = g->h[j];
+    ur5f_rt_real_t kp, perpendicular[3], kxp[3], a, b, c, r, rest, base, scale;
     ur5f_rt_real_t cb, sb, cs, ss, spread, inverse;
-    int i;
-    for (i = 0; i < 3; ++i) {
-        perpendicular[i] = p[i] - (kp * k[i]);
+    int i, code = g->axis[j];
+    /* h^T R p = a cos + b sin + c: a = h.(p across k), b = h.(k x p), c = (h.k)(k.p) */
+    if (code != 0) {
+        int first = ur5f_rt_cf_first[code + 3], second = ur5f_rt_cf_second[code + 3];
+        int along = ((code > 0) ? code : -code) - 1;
+        a = (h[first] * p[first]) + (h[second] * p[second]);
+        b = ur5f_rt_cf_sign[code + 3] * ((h[second] * p[first]) - (h[first] * p[second]));
+        c = h[along] * p[along];
+    } else {
+        kp = ur5f_rt_cf_dot(k, p);
+        for (i = 0; i < 3; ++i) {
+            perpendicular[i] = p[i] - (kp * k[i]);
+        }
+        ur5f_rt_cf_cross(k, p, kxp);
+        a = ur5f_rt_cf_dot(h, perpendicular);
+        b = ur5f_rt_cf_dot(h, kxp);
+        c = ur5f_rt_cf_dot(h, k) * kp;
     }
-    ur5f_rt_cf_cross(k, p, kxp);
-    a = ur5f_rt_cf_dot(h, perpendicular);
-    b = ur5f_rt_cf_dot(h, kxp);
-    c = ur5f_rt_cf_dot(h, k) * kp;
     r = UR5F_RT_SQRT((a * a) + (b * b));
     rest = d - c;
     scale = ur5f_rt_cf_max(UR5F_RT_R(1.0), ur5f_rt_cf_max(ur5f_rt_abs(d), r + ur5f_rt_abs(c)));
@@ -286,13 +311,15 @@ static int ur5f_rt_sp4(const ur5f_rt_real_t h[3], const ur5f_rt_real_t p[3], con
     return 2;
 }
 
-/* Subproblem 3: the angles with |R(k, theta) p1 - p2| = d, as subproblem 4 of
- * p2^T R p1 = (|p1|^2 + |p2|^2 - d^2) / 2. */
-static int ur5f_rt_sp3(const ur5f_rt_real_t p1[3], const ur5f_rt_real_t p2[3], const ur5f_rt_real_t k[3],
-                    ur5f_rt_real_t d, ur5f_rt_angle_t theta[2], bool *exact)
+/* Subproblem 3: the angles with |R(k, theta) p1 - p2| = d, k joint j's axis, from d2 = d^2 (the
+ * caller's squared norm: no square root), as subproblem 4 of p2^T R p1 = (|p1|^2 + |p2|^2 -
+ * d^2) / 2. */
+static int ur5f_rt_sp3(const ur5f_rt_closed_form_t *g, int j, const ur5f_rt_real_t p1[3],
+                    const ur5f_rt_real_t p2[3], ur5f_rt_real_t d2, ur5f_rt_angle_t theta[2], bool *exact)
 {
-    return ur5f_rt_sp4(p2, p1, k, UR5F_RT_R(0.5) * ((ur5f_rt_cf_dot(p1, p1) + ur5f_rt_cf_dot(p2, p2)) - (d * d)),
-                    theta, exact);
+    return ur5f_rt_sp4(g, j, p2, p1,
+                    UR5F_RT_R(0.5) * ((ur5f_rt_cf_dot(p1, p1) + ur5f_rt_cf_dot(p2, p2)) - d2), theta,
+                    exact);
 }
 
 /* ---- the two decoupled cases: their branch solutions, in joint order ----------------------- */
@@ -326,13 +353,9 @@ static void ur5f_rt_cf_tip(const ur5f_rt_closed_form_t *g, ur5f_rt_cf_frame_t *t
     }
 }
 
-/* v turned by a about the coordinate axis of code (in place): component first towards second,
- * by the sine times the axis's sign (tables by code + 3, not a switch: an indirect jump per
- * turn costs more than the turn) */
+/* v turned by a about the coordinate axis of code (in place) */
 static inline void ur5f_rt_cf_axis_turn(int code, const ur5f_rt_angle_t *a, ur5f_rt_real_t v[3])
 {
-    static const int ur5f_rt_cf_first[7] = { 0, 2, 1, 0, 1, 2, 0 };
-    static const int ur5f_rt_cf_second[7] = { 1, 0, 2, 0, 2, 0, 1 };
     int first = ur5f_rt_cf_first[code + 3], second = ur5f_rt_cf_second[code + 3];
     ur5f_rt_real_t s = ur5f_rt_cf_sign[code + 3] * a->s, c = a->c, x = v[first], y = v[second];
     v[first] = (c * x) - (s * y);
@@ -555,7 +578,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
     along = ur5f_rt_cf_dot(g->h[1], sum);
     ur5f_rt_cf_across(g->h[1], x);
     /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
-    n1 = ur5f_rt_sp4(g->h[1], p16, g->h[0], along, t1, &e1);
+    n1 = ur5f_rt_sp4(g, 0, g->h[1], p16, along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = ur5f_rt_cf_negated(t1[b1]);
         if (!ur5f_rt_cf_fits(out, g, 0, q[0].theta)) {
@@ -568,7 +591,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
         ur5f_rt_cf_apply(r1_r06, false, g->h[5], w);
         ur5f_rt_cf_apply(r1_r06, true, g->h[1], h2_6);
         ur5f_rt_cf_apply(r1, true, p16, p16_1);
-        n5 = ur5f_rt_sp4(g->h[1], g->h[5], g->h[4], ur5f_rt_cf_dot(g->h[1], w), t5, &e5);
+        n5 = ur5f_rt_sp4(g, 4, g->h[1], g->h[5], ur5f_rt_cf_dot(g->h[1], w), t5, &e5);
         for (b5 = 0; b5 < n5; ++b5) {
             q[4] = t5[b5];
             if (!ur5f_rt_cf_fits(out, g, 4, q[4].theta)) {
@@ -577,7 +600,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
             ur5f_rt_cf_rotation(g, 4, &q[4], r5);
             /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
             ur5f_rt_cf_apply(r5, true, g->h[1], v);
-            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(v, h2_6, g->h[5]));
+            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(g, 5, v, h2_6));
             if (!ur5f_rt_cf_fits(out, g, 5, q[5].theta)) {
                 continue;
             }
@@ -589,7 +612,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
             ur5f_rt_cf_apply(r5, true, x, v);
             ur5f_rt_cf_apply(r6, true, v, u);
             ur5f_rt_cf_apply(r1_r06, false, u, rx);
-            q234 = ur5f_rt_sp1(x, rx, g->h[1]);
+            q234 = ur5f_rt_sp1(g, 1, x, rx);
             ur5f_rt_cf_apply(r5, true, g->p[3], v);
             for (i = 0; i < 3; ++i) {
                 v[i] += g->p[4][i];
@@ -606,7 +629,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
             ur5f_rt_cf_rotate(g, 1, &q234, t.x);
             ur5f_rt_cf_rotate(g, 1, &q234, t.y);
             turns = ur5f_rt_cf_turns(&t, &want, out->settings);
-            n3 = ur5f_rt_sp3(g->p[2], p2, g->h[2], ur5f_rt_cf_norm(v), t3, &e3);
+            n3 = ur5f_rt_sp3(g, 2, g->p[2], p2, ur5f_rt_cf_dot(v, v), t3, &e3);
             for (b3 = 0; b3 < n3; ++b3) {
                 ur5f_rt_real_t a[3];
                 q[2] = t3[b3];
@@ -618,7 +641,7 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
                 for (i = 0; i < 3; ++i) {
                     a[i] += g->p[1][i];
                 }
-                q[1] = ur5f_rt_sp1(a, v, g->h[1]);
+                q[1] = ur5f_rt_sp1(g, 1, a, v);
                 /* axes 3 and 4 parallel to axis 2, maybe opposite: q234 = q2 + s3 q3 + s4 q4 */
                 q[3] = ur5f_rt_cf_signed(g->sign4,
                                       ur5f_rt_cf_difference(ur5f_rt_cf_difference(q234, q[1]),
@@ -657,7 +680,7 @@ static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_
     ur5f_rt_cf_product_tn(r13, r06, r36);
     ur5f_rt_cf_apply(r36, false, g->h[5], h6);
     ur5f_rt_cf_apply(r36, true, g->h[3], u);
-    n5 = ur5f_rt_sp4(g->h[3], g->h[5], g->h[4], ur5f_rt_cf_dot(g->h[3], h6), t5, &e5);
+    n5 = ur5f_rt_sp4(g, 4, g->h[3], g->h[5], ur5f_rt_cf_dot(g->h[3], h6), t5, &e5);
     for (b5 = 0; b5 < n5; ++b5) {
         q[4] = t5[b5];
         if (!ur5f_rt_cf_fits(out, g, 4, q[4].theta)) {
@@ -666,7 +689,7 @@ static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_
         ur5f_rt_cf_rotation(g, 4, &q[4], r5);
         ur5f_rt_cf_apply(r5, false, g->h[5], b);
         ur5f_rt_cf_cross(b, g->h[3], a);
-        if (ur5f_rt_cf_norm(a) <= UR5F_RT_CLOSED_EXACT) {
+        if (ur5f_rt_cf_dot(a, a) <= (UR5F_RT_CLOSED_EXACT * UR5F_RT_CLOSED_EXACT)) {
             /* axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0 and
              * q6 the whole turn R(h6, q6) = R5^T R36, from a vector across h6 */
             q[3].theta = UR5F_RT_R(0.0);
@@ -675,11 +698,11 @@ static void ur5f_rt_cf_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_
             ur5f_rt_cf_across(g->h[5], a);
             ur5f_rt_cf_apply(r36, false, a, c);
             ur5f_rt_cf_apply(r5, true, c, b);
-            q[5] = ur5f_rt_sp1(a, b, g->h[5]);
+            q[5] = ur5f_rt_sp1(g, 5, a, b);
         } else {
-            q[3] = ur5f_rt_sp1(b, h6, g->h[3]);
+            q[3] = ur5f_rt_sp1(g, 3, b, h6);
             ur5f_rt_cf_apply(r5, true, g->h[3], b);
-            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(b, u, g->h[5]));
+            q[5] = ur5f_rt_cf_negated(ur5f_rt_sp1(g, 5, b, u));
         }
         ur5f_rt_cf_tip(g, &t);
         ur5f_rt_cf_tail(g, q, 5, 3, false, &t);
@@ -720,7 +743,7 @@ static void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5
         a[i] = g->p[0][i] + g->p[1][i] + p3w[i];
     }
     along = ur5f_rt_cf_dot(g->h[1], a);
-    n1 = ur5f_rt_sp4(g->h[1], wc, g->h[0], along, t1, &e1);
+    n1 = ur5f_rt_sp4(g, 0, g->h[1], wc, along, t1, &e1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = ur5f_rt_cf_negated(t1[b1]);
         if (!ur5f_rt_cf_fits(out, g, 0, q[0].theta)) {
@@ -731,7 +754,7 @@ static void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5
         for (i = 0; i < 3; ++i) {
             v[i] -= g->p[0][i];
         }
-        n3 = ur5f_rt_sp3(p3w, p2, g->h[2], ur5f_rt_cf_norm(v), t3, &e3);
+        n3 = ur5f_rt_sp3(g, 2, p3w, p2, ur5f_rt_cf_dot(v, v), t3, &e3);
         for (b3 = 0; b3 < n3; ++b3) {
             q[2] = t3[b3];
             if (!ur5f_rt_cf_fits(out, g, 2, q[2].theta)) {
@@ -742,7 +765,7 @@ static void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5
             for (i = 0; i < 3; ++i) {
                 a[i] += g->p[1][i];
             }
-            q[1] = ur5f_rt_sp1(a, v, g->h[1]);
+            q[1] = ur5f_rt_sp1(g, 1, a, v);
             if (!ur5f_rt_cf_fits(out, g, 1, q[1].theta)) {
                 continue;
             }
@@ -771,7 +794,7 @@ static void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, cons
         to_centre[i] = g->centre[i] - joint3;
         to_meet[i] = g->meet[i] - joint3;
     }
-    n3 = ur5f_rt_sp3(to_centre, to_meet, g->h[2], ur5f_rt_cf_norm(u), t3, &e3);
+    n3 = ur5f_rt_sp3(g, 2, to_centre, to_meet, ur5f_rt_cf_dot(u, u), t3, &e3);
     for (b3 = 0; b3 < n3; ++b3) {
         q[2] = t3[b3];
         if (!ur5f_rt_cf_fits(out, g, 2, q[2].theta)) {
@@ -783,7 +806,7 @@ static void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, cons
             v[i] -= to_meet[i];
         }
         /* R1 R2 v = u: h1^T R2 v = h1^T u, then R1 (R2 v) = u */
-        n2 = ur5f_rt_sp4(g->h[0], v, g->h[1], ur5f_rt_cf_dot(g->h[0], u), t2, &e2);
+        n2 = ur5f_rt_sp4(g, 1, g->h[0], v, ur5f_rt_cf_dot(g->h[0], u), t2, &e2);
         for (b2 = 0; b2 < n2; ++b2) {
             q[1] = t2[b2];
             if (!ur5f_rt_cf_fits(out, g, 1, q[1].theta)) {
@@ -791,7 +814,7 @@ static void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, cons
             }
             ur5f_rt_cf_rotation(g, 1, &q[1], r2);
             ur5f_rt_cf_apply(r2, false, v, w);
-            q[0] = ur5f_rt_sp1(w, u, g->h[0]);
+            q[0] = ur5f_rt_sp1(g, 0, w, u);
             if (!ur5f_rt_cf_fits(out, g, 0, q[0].theta)) {
                 continue;
             }
@@ -869,7 +892,7 @@ static void ur5f_rt_cf_planar(const ur5f_rt_closed_form_t *g, const ur5f_rt_real
         a[j] = -v_ab[j];
     }
     ur5f_rt_cf_expect(identity, origin, r06, position, &want);
-    nb = ur5f_rt_sp3(v_b, a, g->h[jb], ur5f_rt_cf_norm(u), tb, &eb);
+    nb = ur5f_rt_sp3(g, jb, v_b, a, ur5f_rt_cf_dot(u, u), tb, &eb);
     for (bb = 0; bb < nb; ++bb) {
         q[jb] = tb[bb];
         ur5f_rt_cf_rotation(g, jb, &q[jb], rb);
@@ -877,7 +900,7 @@ static void ur5f_rt_cf_planar(const ur5f_rt_closed_form_t *g, const ur5f_rt_real
         for (j = 0; j < 3; ++j) {
             w[j] += v_ab[j];
         }
-        q[ja] = ur5f_rt_sp1(w, u, g->h[ja]);
+        q[ja] = ur5f_rt_sp1(g, ja, w, u);
         if (jc >= 0) {
             /* R_c = (R_a R_b)^T R06 */
             ur5f_rt_cf_rotation(g, ja, &q[ja], ra);
@@ -885,7 +908,7 @@ static void ur5f_rt_cf_planar(const ur5f_rt_closed_form_t *g, const ur5f_rt_real
             ur5f_rt_cf_across(g->h[jc], x);
             ur5f_rt_cf_apply(r06, false, x, a);
             ur5f_rt_cf_apply(rab, true, a, w);
-            q[jc] = ur5f_rt_sp1(x, w, g->h[jc]);
+            q[jc] = ur5f_rt_sp1(g, jc, x, w);
         }
         ur5f_rt_cf_tip(g, &t);
         ur5f_rt_cf_tail(g, q, g->n - 1, 0, g->position_only, &t);
