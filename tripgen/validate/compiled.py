@@ -423,8 +423,8 @@ class CompiledRobot:
         closest pose's q or None): where none reaches, the least-squares closest one the C
         gives."""
         held = self.closed_form_given(endeffector)
-        function = self._closed_form("ik_all" if given is None else "ik_all_given", endeffector) \
-            if held is not None else self._closed_form("ik_all", endeffector)
+        given_kind = held is not None and given is not None
+        function = self._closed_form("ik_all_given" if given_kind else "ik_all", endeffector)
         name = function.__name__
         if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
             raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
