@@ -18,8 +18,8 @@ from ..frames import rigid_inverse
 from ..progress import silent
 from ..symbolic.codegen_functions import KernelSet
 from ..symbolic.kinematics import moving_frame
-from . import emit, fit, ir
-from .naming import Names, c_sources
+from . import emit, entry_points, fit, ir
+from .naming import Names, c_sources, check_unique
 from .runtime import runtime_files
 
 REALS = ("float", "double")
@@ -62,7 +62,6 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
     fit.check_names([f"{t}.{k}" for t, k in kernels.virtual_keys], "virtual coordinate")
     fit.check_names([g.get_name() for g in kernels.groups], "group")
     fit.check_names(frames, "frame")
-    fit.check_identifiers(names.api_identifiers())
     if not kernels.names:
         raise ModelError(f"no actuated coordinate moves the end effectors {endeffectors}; "
                          f"there is nothing to generate")
@@ -184,6 +183,10 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         runtime_files=tuple(c_sources(names.prefix)),
         tripgen_version=__version__, casadi_version=casadi.__version__,
         files=tuple(sorted(names.files.items())))
+    entries = entry_points.table(spec)
+    check_unique(names.prefix, entries, names.endeffectors, names.groups)
+    fit.check_identifiers([row.name for row in entries])
+    spec = replace(spec, entry_points=entries)
     # the hash names what is generated, not how the model was spelled on the command line
     digest = ir.model_hash(replace(spec, model="").to_json(), [f.serialize() for f in functions])
     return replace(spec, model_hash=digest), functions
@@ -342,6 +345,9 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
                                                                  spec.endeffectors},
                                                 "groups": {g.name: g.ident for g in
                                                            spec.groups}},
+                                    # the table of entry points: every public function
+                                    "entry_points": [row.to_json() for row in
+                                                     spec.entry_points],
                                     "model_hash": spec.model_hash,
                                     "tripgen": spec.tripgen_version,
                                     "casadi": spec.casadi_version}, indent=2,

@@ -5,6 +5,8 @@ import math
 from dataclasses import asdict, dataclass, field
 from typing import Optional, Tuple
 
+from .entry_points import EntryPoint
+
 # generation-time bounds: the worst-case work of one IK call is fixed when the code is generated
 MAX_ITERATIONS = 1000
 MAX_RESTARTS = 32
@@ -170,6 +172,23 @@ class GenSpec:
     casadi_version: str = ""
     model_hash: str = ""
     files: Tuple[Tuple[str, str], ...] = field(default_factory=tuple)
+    # every public C function, one row each (tripgen.codegen.entry_points.table)
+    entry_points: Tuple[EntryPoint, ...] = ()
+
+    def entry(self, kind, owner=""):
+        """The row of the function of ``kind`` owned by ``owner`` (a model name; "" for the
+        robot)."""
+        for row in self.entry_points:
+            if row.kind == kind and row.owner == owner:
+                return row
+        raise KeyError(f"{self.prefix}: no {kind} function of {owner!r}")
+
+    def entries_of(self, owner):
+        """The rows owned by ``owner`` (an end effector's or group's model name), in order."""
+        return tuple(row for row in self.entry_points if row.owner == owner)
+
+    def has(self, kind, owner=""):
+        return any(row.kind == kind and row.owner == owner for row in self.entry_points)
 
     def robot_kernel(self, kind):
         return next(k for k in self.robot_kernels if k.kind == kind)

@@ -8,16 +8,22 @@ Rules (documented for users in the README):
 * An end-effector (or group) name becomes ``<ee>`` by lower-casing it, turning every run of
   characters other than ``[a-z0-9]`` into one ``_`` and stripping leading/trailing ``_``; ``ee_``
   (groups: ``g_``) is prefixed if it would be empty, start with a digit, be a C keyword, or make an
-  API name ambiguous (``step_*``, ``compact_*``, ``given_*`` and ``options_default`` for end effectors, names
-  starting with ``fk``, ``jacobian``, ``ik``, ``check``, ``actuated``/``virtual`` or
-  ``coordinates`` for groups).  Names that
-  collide after this get ``_2``, ``_3``, … in model order.
+  API name ambiguous: for end effectors a first word that some function kind puts between the
+  prefix's kind and the end effector (``step``, ``compact``, ``all``, ``given``, ``nearest``,
+  ``kernels``: ``all_tool0`` would make ``<p>_ik_all_tool0`` the IK of one frame and the
+  closed-form IK of ``tool0``) and ``options_default``; for groups names starting with ``fk``,
+  ``jacobian``, ``ik``, ``check``, ``actuated``/``virtual``, ``coordinates``, ``track``,
+  ``batch``, ``closed`` or ``chain``.  Names that collide after this get ``_2``, ``_3``, … in
+  model order.
+* Every external C name of a folder (the functions of the table of entry points, the macros and
+  constants of the header, the source's file-scope objects) is checked once over the whole set:
+  two owners that would still share a name are a model error naming both.
 * Model names that reach C text as strings are escaped as C string literals; in comments, ``*/``
   and non-printable characters are neutralised, so no model name can end a comment or a string.
 """
 import re
 
-from ..errors import TripgenError
+from ..errors import ModelError, TripgenError
 
 C_KEYWORDS = frozenset("""
 auto break case char const continue default do double else enum extern float for goto if inline int
@@ -32,13 +38,78 @@ stdarg stdatomic stdbool stddef stdint stdio stdlib stdnoreturn string tgmath th
 wchar wctype
 """.split())
 PREFIX_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
-RESERVED_EE = re.compile(r"(step(_.*)?|compact(_.*)?|given(_.*)?|options_default)\Z")
-RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual|coordinates)(_.*)?\Z")
+RESERVED_EE = re.compile(r"((step|compact|all|given|nearest|kernels)(_.*)?|options_default)\Z")
+RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual|coordinates|track|batch|"
+                            r"closed|chain)(_.*)?\Z")
+
+# the C name of each kind of function (see tripgen.codegen.entry_points): {p} the prefix, {i}
+# the owner's identifier
+FUNCTION_NAMES = {
+    "ik_options_default": "{p}_ik_options_default", "check_limits": "{p}_check_limits",
+    "actuated_to_virtual": "{p}_actuated_to_virtual",
+    "virtual_to_actuated": "{p}_virtual_to_actuated",
+    "track_reset": "{p}_track_reset", "track_init": "{p}_track_init",
+    "group_actuated_to_virtual": "{p}_{i}_actuated_to_virtual",
+    "group_virtual_to_actuated": "{p}_{i}_virtual_to_actuated",
+    "fk": "{p}_fk_{i}", "jacobian": "{p}_jacobian_{i}",
+    "jacobian_compact": "{p}_jacobian_compact_{i}", "ik": "{p}_ik_{i}",
+    "ik_step": "{p}_ik_step_{i}", "ik_all_given": "{p}_ik_all_given_{i}",
+    "ik_all": "{p}_ik_all_{i}", "ik_nearest": "{p}_ik_nearest_{i}",
+    "track_fk": "{p}_track_fk_{i}", "track_jacobian": "{p}_track_jacobian_{i}",
+    "track_ik": "{p}_track_ik_{i}",
+}
+# the other names the folder defines per end effector and per group (header macros and
+# constants; the source's file-scope objects; the test harnesses' vectors), for the check that
+# no two owners share one
+OWNED_NAMES = {
+    "endeffector": ("{P}_NQ_{I}", "{P}_IK_ALL_GIVEN_{I}", "{p}_coordinates_{i}", "{p}_chain_{i}",
+                    "{p}_ik_kernels_{i}", "{p}_closed_form_{i}", "{p}_index_{i}",
+                    "{p}_initial_vc_{i}", "{p}_initial_q_{i}", "{p}_closures_{i}",
+                    "{p}_tool_{i}", "{p}_vec_target_{i}", "{p}_vec_pose_{i}",
+                    "{p}_vec_jacobian_{i}", "{p}_vec_ik_all_{i}", "{p}_vec_ik_all_count_{i}",
+                    "{p}_budget_target_{i}", "{p}_batch_fk_{i}", "{p}_batch_jacobian_{i}",
+                    "{p}_batch_ik_{i}"),
+    "group": ("{P}_{I}_NA", "{P}_{I}_NV", "{p}_q_index_{i}", "{p}_v_index_{i}",
+              "{p}_initial_a_{i}", "{p}_initial_v_{i}", "{p}_closure_a_{i}", "{p}_closure_v_{i}",
+              "{p}_lower_a_{i}", "{p}_upper_a_{i}", "{p}_lower_v_{i}", "{p}_upper_v_{i}",
+              "{p}_fallback_a_{i}", "{p}_fallback_v_{i}"),
+}
+
+
+def function_name(prefix, kind, ident=""):
+    """The C name of a function of ``kind`` (a key of FUNCTION_NAMES) owned by ``ident``."""
+    return FUNCTION_NAMES[kind].format(p=prefix, i=ident)
+
+
+def check_unique(prefix, entries, endeffectors, groups):
+    """No C name of the folder is two things: ``entries`` is the table of entry points,
+    ``endeffectors`` and ``groups`` map model names to identifiers.  Raises NamingClash naming
+    both owners."""
+    owners = {}
+
+    def claim(name, what):
+        if name in owners and owners[name] != what:
+            raise NamingClash(f"the C name {name} would be both {owners[name]} and {what}; "
+                              f"rename one of them in the model (or choose --endeffector)")
+        owners[name] = what
+
+    for entry in entries:
+        claim(entry.name, f"{entry.kind} of {entry.scope} {entry.owner!r}" if entry.owner
+              else f"the robot's {entry.kind}")
+    for scope, idents in (("endeffector", endeffectors), ("group", groups)):
+        for model_name, ident in idents.items():
+            for pattern in OWNED_NAMES[scope]:
+                claim(pattern.format(p=prefix, P=prefix.upper(), i=ident, I=ident.upper()),
+                      f"a constant of {scope} {model_name!r}")
 MAX_PREFIX = 32
 
 
 class NamingError(TripgenError):
     """A name given on the command line cannot be used as a C prefix."""
+
+
+class NamingClash(ModelError):
+    """Two names of the model would give one C name."""
 
 
 def check_prefix(name):
@@ -125,16 +196,6 @@ class Names:
 
     def robot_kernel(self, kind):
         return f"{self.prefix}_kr_{kind}"
-
-    def api_identifiers(self):
-        """The external C names of the API, for the check of C99's significant characters."""
-        p = self.prefix
-        names = [f"{p}_{kind}_{ident}" for ident in self.endeffectors.values()
-                 for kind in ("fk", "jacobian", "ik", "ik_step", "track_fk", "track_jacobian",
-                              "track_ik")]
-        names += [f"{p}_{ident}_{way}" for ident in self.groups.values()
-                  for way in ("actuated_to_virtual", "virtual_to_actuated")]
-        return names
 
     @property
     def files(self):

@@ -17,7 +17,7 @@ import numpy as np
 from ..constants import CLOSED_FORM, FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
 from ..errors import GeneratedCError, ModelKeyError, TripgenError
 from ..solvers.result import IKResult, active_limits
-from .build import build_folder, c_names, read_manifest
+from .build import batch_name, build_folder, c_names, entry_table, read_manifest
 
 OPTION_NAMES = ("max_iterations", "max_restarts", "tolerance_position", "tolerance_orientation",
                 "weights", "damping", "stall_iterations", "stall_ratio", "max_halvings")
@@ -77,6 +77,10 @@ class CompiledRobot:
                         **names["endeffectors"]}
         self._group_idents = {**{i: i for i in names.get("groups", {}).values()},
                               **names.get("groups", {})}
+        # the table of entry points: (kind, owner's identifier; "" for the robot) -> C name
+        owners = {**names["endeffectors"], **names.get("groups", {})}
+        self._entry_names = {(row["kind"], owners.get(row["owner"], "")): row["name"]
+                             for row in entry_table(manifest)}
         self._functions = {}
         self._fk, self._jacobian = ({**{name: self._function(kind, name) for name in
                                         self.endeffectors},
@@ -103,9 +107,22 @@ class CompiledRobot:
         key = (kind, self.ident(endeffector))
         function = self._functions.get(key)
         if function is None:
-            function = getattr(self.lib, f"{self.name}_{kind}_{key[1]}")
+            if key not in self._entry_names:
+                raise ModelKeyError(f"{self.name}: end effector {endeffector!r} has no {kind} "
+                                    f"function")
+            function = getattr(self.lib, self._entry_names[key])
             self._functions[key] = function
         return function
+
+    def _robot_function(self, kind, group=""):
+        """A function of the robot (or of a group's identifier) from the table."""
+        return getattr(self.lib, self._entry_names[(kind, group)])
+
+    def has_function(self, kind, owner=""):
+        """True if the folder generated a function of ``kind`` for ``owner`` (an end effector's
+        or group's model name or identifier; "" for the robot)."""
+        ident = self._idents.get(owner, self._group_idents.get(owner, owner))
+        return (kind, ident) in self._entry_names
 
     def coordinates(self, endeffector):
         """The indices into q of the coordinates that move ``endeffector``
@@ -211,7 +228,7 @@ class CompiledRobot:
 
     def check_limits(self, q):
         """True if ``q`` is within the limits (``<p>_check_limits``)."""
-        function = getattr(self.lib, f"{self.name}_check_limits")
+        function = self._robot_function("check_limits")
         status = function(self._buffer(self._vector(q, self.nq, "q", function.__name__)))
         if status == Status.ERR_LIMITS:
             return False
@@ -221,8 +238,8 @@ class CompiledRobot:
     # ---- batches ------------------------------------------------------------------------------
 
     def _batch(self, kind, endeffector, rows, width, shape, statuses):
-        name = f"{self.name}_batch_{kind}" + (f"_{self.ident(endeffector)}" if endeffector
-                                              is not None else "")
+        name = batch_name(self.name, (self._function(kind, endeffector) if endeffector
+                                      is not None else self._robot_function(kind)).__name__)
         function = getattr(self.lib, name)
         size = self.nq if kind != "virtual_to_actuated" else self.nv
         rows = self._rows(rows, size, "the states", name)
@@ -255,8 +272,8 @@ class CompiledRobot:
 
     # ---- mappings -------------------------------------------------------------------------------
 
-    def _map(self, name, values, size_in, warm, size_out):
-        function = getattr(self.lib, name)
+    def _map(self, function, values, size_in, warm, size_out):
+        name = function.__name__
         values = self._vector(values, size_in, "the input", name)
         warm = self.ffi.NULL if warm is None else self._buffer(
             self._vector(warm, size_out, "the warm start", name))
@@ -266,11 +283,13 @@ class CompiledRobot:
 
     def actuated_to_virtual(self, q, v_warm=None):
         """``<p>_actuated_to_virtual``: v (NV, in the order of ``virtual_names``) at ``q``."""
-        return self._map(f"{self.name}_actuated_to_virtual", q, self.nq, v_warm, self.nv)
+        return self._map(self._robot_function("actuated_to_virtual"), q, self.nq, v_warm,
+                         self.nv)
 
     def virtual_to_actuated(self, v, q_warm=None):
         """``<p>_virtual_to_actuated``: q at the virtual state ``v``."""
-        return self._map(f"{self.name}_virtual_to_actuated", v, self.nv, q_warm, self.nq)
+        return self._map(self._robot_function("virtual_to_actuated"), v, self.nv, q_warm,
+                         self.nq)
 
     def _group(self, group):
         """A group's C identifier and its sizes (actuated, virtual coordinates)."""
@@ -286,12 +305,14 @@ class CompiledRobot:
         """``<p>_<group>_actuated_to_virtual``: the group's virtual coordinates at its actuated
         ones ``a``."""
         g, na, nv = self._group(group)
-        return self._map(f"{self.name}_{g}_actuated_to_virtual", a, na, v_warm, nv)
+        return self._map(self._robot_function("group_actuated_to_virtual", g), a, na, v_warm,
+                         nv)
 
     def group_virtual_to_actuated(self, group, v, a_warm=None):
         """``<p>_<group>_virtual_to_actuated``: the group's actuated coordinates at ``v``."""
         g, na, nv = self._group(group)
-        return self._map(f"{self.name}_{g}_virtual_to_actuated", v, nv, a_warm, na)
+        return self._map(self._robot_function("group_virtual_to_actuated", g), v, nv, a_warm,
+                         na)
 
     # ---- inverse kinematics ---------------------------------------------------------------------
 
@@ -299,7 +320,7 @@ class CompiledRobot:
         """The options an IK call uses without any given (``<p>_ik_options_default``; position
         only for an end effector that fewer than 6 coordinates move), as a dict."""
         options = self.ffi.new(f"{self.name}_ik_options_t *")
-        getattr(self.lib, f"{self.name}_ik_options_default")(options)
+        self._robot_function("ik_options_default")(options)
         values = {name: getattr(options, name) for name in OPTION_NAMES}
         values["weights"] = [float(w) for w in options.weights]
         if endeffector is not None and \
@@ -391,7 +412,7 @@ class CompiledRobot:
 
     def has_closed_form(self, endeffector):
         """Whether ``endeffector`` has the closed-form ``<p>_ik_all_<ee>`` (a 6R family)."""
-        return hasattr(self.lib, f"{self.name}_ik_all_{self.ident(endeffector)}")
+        return ("ik_all", self.ident(endeffector)) in self._entry_names
 
     def _closed_form(self, kind, endeffector):
         if not self.has_closed_form(endeffector):
@@ -484,7 +505,7 @@ class CompiledRobot:
         """IK of each target (N, 4, 4), from the row of ``seeds`` (N, NQ) or one seed for all
         (NQ,) (default 0, clamped); a :class:`BatchIKResult`. Bad input (a target that is not
         rigid, options out of range) raises, naming the first row at fault."""
-        name = f"{self.name}_batch_ik_{self.ident(endeffector)}"
+        name = batch_name(self.name, self._function("ik", endeffector).__name__)
         function = getattr(self.lib, name)
         targets = self._targets(targets, name)
         n = targets.shape[0]
