@@ -264,6 +264,11 @@ void fuzz_pose_error(const double target[16], const double pose[16], const doubl
     *orientation = sqrt(o);
 }
 
+void fuzz_entry(const char *robot, const char *function, long calls, long ok)
+{
+    printf("  entry %s %s %ld calls %ld OK\n", robot, function, calls, ok);
+}
+
 void fuzz_fail(long *counter, const char *robot, const char *what, long input)
 {
     if (*counter < FUZZ_REPORTED) {

@@ -15,6 +15,8 @@ typedef struct {
     long outside_limits;   /* a result outside the limits */
     long bad_status;       /* a status the inputs do not allow */
     long alias_mismatch;   /* aliased buffers gave another answer than separate ones */
+    long missed;           /* closed-form IK: a target's source state not among the solutions */
+    long uncalled;         /* a function of the table of entry points never called */
 } fuzz_counts_t;
 
 typedef struct {
@@ -47,6 +49,9 @@ void fuzz_rotation_vector(const double m[9], double v[3]);
  * computed by a quaternion (exact at every angle up to pi). */
 void fuzz_pose_error(const double target[16], const double pose[16], const double weights[6],
                      double *position, double *orientation);
+
+/* Print one entry point's counts (each robot's harness calls it for every row of its table). */
+void fuzz_entry(const char *robot, const char *function, long calls, long ok);
 
 /* Report a failed check (the first few of each robot are printed) and count it. */
 void fuzz_fail(long *counter, const char *robot, const char *what, long input);

@@ -109,9 +109,49 @@ def fuzz_source(directory):
                        manifest.get("model_args"))
     spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
                          manifest["model"])
+    index = {(row.kind, row.owner): i for i, row in enumerate(spec.entry_points)}
     return f"{spec.prefix}_fuzz.c", emit.render(
         "tests/PREFIX_fuzz.c.j2", spec, box_closes=box_closes(robot),
-        jacobian_norms={ee.ident: jacobian_norms(robot, ee) for ee in spec.endeffectors})
+        jacobian_norms={ee.ident: jacobian_norms(robot, ee) for ee in spec.endeffectors},
+        scenarios=fuzz_scenarios(spec),
+        entry_index=lambda kind, owner="": index[(kind, owner)])
+
+
+# The fuzzing harness's scenario that calls each kind of entry point ({i}: the owner's C
+# identifier), and how many times it is drawn per round; robot-wide tracking is called by the
+# end effectors' tracking scenarios.  The harness counts the calls of every row of the table
+# and fails on a row never called.
+FUZZ_SCENARIOS = {
+    "ik_options_default": ("fuzz_limits", 1), "check_limits": ("fuzz_limits", 1),
+    "actuated_to_virtual": ("fuzz_robot_mappings", 1),
+    "virtual_to_actuated": ("fuzz_robot_mappings", 1),
+    "track_reset": (None, 0), "track_init": (None, 0),
+    "group_actuated_to_virtual": ("fuzz_group_{i}", 1),
+    "group_virtual_to_actuated": ("fuzz_group_{i}", 1),
+    "fk": ("fuzz_fk_{i}", 2), "jacobian": ("fuzz_jacobian_{i}", 1),
+    "jacobian_compact": ("fuzz_jacobian_compact_{i}", 1), "ik": ("fuzz_ik_{i}", 1),
+    "ik_step": ("fuzz_ik_step_{i}", 1), "ik_all_given": ("fuzz_ik_all_{i}", 4),
+    "ik_all": ("fuzz_ik_all_{i}", 4), "ik_nearest": ("fuzz_ik_nearest_{i}", 2),
+    "track_fk": ("fuzz_track_{i}", 4), "track_jacobian": ("fuzz_track_{i}", 0),
+    "track_ik": ("fuzz_track_{i}", 0),
+}
+
+
+def fuzz_scenarios(spec):
+    """The harness's draw of scenarios: each scenario of the table's rows, as often as its
+    weight (a 7R arm's ik_all beside ik_all_given has a scenario of its own)."""
+    drawn, seen = [], set()
+    for row in spec.entry_points:
+        pattern, weight = FUZZ_SCENARIOS[row.kind]
+        if row.kind == "ik_all" and spec.has("ik_all_given", row.owner):
+            pattern, weight = "fuzz_ik_all_default_{i}", 1
+        if pattern is None:
+            continue
+        name = pattern.format(i=row.ident)
+        if name not in seen:
+            seen.add(name)
+            drawn += [name] * weight
+    return drawn
 
 
 def jacobian_norms(robot, ee):
