@@ -6,9 +6,6 @@ algorithm: in double the same iterations and the same answer), and the status co
 """
 import copy
 import math
-import textwrap
-from dataclasses import dataclass, field
-from typing import List
 
 import numpy as np
 
@@ -21,67 +18,13 @@ from ..solvers import NewtonSolver
 from ..utility import Rotation
 from .build import BuildError, read_manifest
 from .compiled import CompiledRobot
+from . import entry_checks
+from .report import FLOAT_IK_SLACK, MAX_CONDITION_SCALE, MIN_IK_RATE, Check, Report
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
 # random states per FK, Jacobian and mapping check; targets per IK check
 SAMPLES, IK_SAMPLES = 200, 100
-# an IK check fails below this share of converged targets (sampled within the limits, zero seed)
-MIN_IK_RATE = 0.95
-# a float IK answer is claimed within this multiple of its tolerances (float rounding of the check)
-FLOAT_IK_SLACK = 10.0
-MAX_CONDITION_SCALE = 100.0   # how far a closure's ill-conditioning may widen the FK tolerance
 IK_STATE_TOLERANCE = {"double": 1e-9, "float": None}
-
-
-@dataclass
-class Check:
-    function: str
-    cases: int
-    max_error: float
-    tolerance: float
-    passed: bool
-    note: str = ""
-    errors: List[float] = field(default_factory=list)       # per case (for the histograms)
-    iterations: List[int] = field(default_factory=list)     # IK: Newton steps per target
-
-
-@dataclass
-class Report:
-    directory: str
-    real: str
-    checks: List[Check] = field(default_factory=list)
-    min_ik_rate: float = MIN_IK_RATE
-
-    @property
-    def passed(self):
-        return all(c.passed for c in self.checks)
-
-    def pass_rule(self):
-        """What each row must meet to pass, in words."""
-        reference = ("the same iterations and state (1e-9 rad) as the Python reference"
-                     if self.real == "double" else
-                     f"every claimed answer within {FLOAT_IK_SLACK:g}x the tolerances")
-        return (f"pass rule: FK, Jacobians and mappings: max error <= tolerance (absolute up "
-                f"to 1, relative beyond; FK and Jacobians near a closure singularity scaled by "
-                f"its conditioning, at most x{MAX_CONDITION_SCALE:g}) and every status as "
-                f"specified; IK: at least {100 * self.min_ik_rate:g}% of sampled targets "
-                f"converged from a zero seed, no false claims (a converged status outside the "
-                f"tolerances or a state outside the limits), {reference}; bad input: every "
-                f"status as specified")
-
-    def table(self):
-        width = max([len("function")] + [len(c.function) for c in self.checks])
-        lines = [f"validation of {self.directory} ({self.real})",
-                 f"{'function':<{width}} {'cases':>6} {'max error':>11} {'tolerance':>10}  "
-                 f"result", "-" * (width + 38)]
-        for c in self.checks:
-            lines.append(f"{c.function:<{width}} {c.cases:>6} {c.max_error:>11.3g} "
-                         f"{c.tolerance:>10.3g}  {'ok' if c.passed else 'FAIL'}"
-                         f"{'  ' + c.note if c.note else ''}")
-        lines.append(f"{sum(c.passed for c in self.checks)} passed, "
-                     f"{sum(not c.passed for c in self.checks)} failed")
-        lines.append(textwrap.fill(self.pass_rule(), width=max(width + 38, 100)))
-        return "\n".join(lines)
 
 
 class Generated:
@@ -203,20 +146,51 @@ def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir, min_
     rng = np.random.default_rng(seed)
     states, degenerate = sample_states(spec, rng, samples)
     progress.add(1 + len(spec.endeffectors) * (len(states) + len(degenerate) + ik_samples + 1)
-                 + len(states))
+                 + len(states) + len(spec.entry_points))
     generated = Generated(directory, spec, build_dir)
     progress.step("built")
     report = Report(directory, spec.real, min_ik_rate=min_ik_rate)
     tolerance = TOLERANCE[spec.real]
     pristine = copy.deepcopy(robot)
+    ctx = Context(spec, generated, generated.compiled, pristine, rng, progress)
     for ee in spec.endeffectors:
         _check_fk_and_jacobian(report, generated, pristine, spec, ee, states + degenerate,
                                tolerance, progress)
+        if spec.has("jacobian_compact", ee.name):
+            entry_checks.check_jacobian_compact(report, ctx, ee, states + degenerate)
         _check_ik(report, generated, pristine, spec, ee, rng, ik_samples, min_ik_rate, progress)
+        entry_checks.check_ik_step(report, ctx, ee, ik_samples)
+        if ee.closed_form is not None:
+            entry_checks.check_closed_form(report, ctx, ee, ik_samples)
+            entry_checks.check_nearest(report, ctx, ee, ik_samples)
         _check_bad_input(report, generated, spec, ee)
         progress.step(f"{ee.name}: bad input")
     _check_mappings(report, generated, pristine, spec, states, tolerance, progress)
+    for group in spec.groups:
+        entry_checks.check_group_mappings(report, ctx, group, states)
+    entry_checks.check_limits(report, ctx, states)
+    entry_checks.check_options_default(report, ctx)
+    if spec.has("track_init"):
+        entry_checks.check_tracking(report, ctx, states, samples)
+    # every row of the table of entry points has its validation row
+    unchecked = [row.name for row in spec.entry_points
+                 if row.name not in {c.entry for c in report.checks}]
+    if unchecked:
+        report.checks.append(Check("functions without a check", len(unchecked), 0.0, 0.0, False,
+                                   ", ".join(unchecked)))
     return report
+
+
+class Context:
+    """What every check reads: the IR, the loaded C, the pristine model, the random stream."""
+
+    def __init__(self, spec, generated, compiled, pristine, rng, progress):
+        self.spec, self.generated, self.compiled = spec, generated, compiled
+        self.pristine, self.rng, self.progress = pristine, rng, progress
+
+    def fresh(self, q):
+        """The model at the generation state moved to ``q``; None where it cannot close."""
+        return fresh_robot(self.pristine, self.spec, q)
 
 
 def fresh_robot(pristine, spec, q, only=None):
@@ -291,11 +265,13 @@ def _check_fk_and_jacobian(report, generated, pristine, spec, ee, states, tolera
     if widest > 1.0:
         notes.append(f"tolerance scaled by closure conditioning, up to x{widest:.3g}")
     note = "; ".join(notes)
-    report.checks.append(Check(f"{spec.prefix}_fk_{ee.ident}", len(states), fk_error, tolerance,
-                               not wrong_status and fk_ok <= 1.0, note, errors=fk_errors))
-    report.checks.append(Check(f"{spec.prefix}_jacobian_{ee.ident}", len(states), jac_error,
-                               tolerance, not wrong_status and jac_ok <= 1.0, note,
-                               errors=jac_errors))
+    fk, jacobian = spec.entry("fk", ee.name).name, spec.entry("jacobian", ee.name).name
+    report.checks.append(Check(fk, len(states), fk_error, tolerance,
+                               not wrong_status and fk_ok <= 1.0, note, errors=fk_errors,
+                               entry=fk))
+    report.checks.append(Check(jacobian, len(states), jac_error, tolerance,
+                               not wrong_status and jac_ok <= 1.0, note, errors=jac_errors,
+                               entry=jacobian))
 
 
 def _worse(ratio, new):
@@ -338,12 +314,14 @@ def _check_mappings(report, generated, pristine, spec, states, tolerance, progre
             round_trips.append(float(np.max(np.abs(back - q))))
             round_trip = max(round_trip, round_trips[-1])
     tolerance_v = 1e-9 if spec.real == "double" else 1e-4
-    report.checks.append(Check(f"{spec.prefix}_actuated_to_virtual", cases, error, tolerance_v,
+    a2v, v2a = (spec.entry(k).name for k in ("actuated_to_virtual", "virtual_to_actuated"))
+    report.checks.append(Check(a2v, cases, error, tolerance_v,
                                wrong == 0 and error <= tolerance_v,
-                               f"{wrong} wrong statuses" if wrong else "", errors=errors))
-    report.checks.append(Check(f"{spec.prefix}_virtual_to_actuated (a->v->a)", cases, round_trip,
+                               f"{wrong} wrong statuses" if wrong else "", errors=errors,
+                               entry=a2v))
+    report.checks.append(Check(f"{v2a} (a->v->a)", cases, round_trip,
                                tolerance_v, wrong == 0 and round_trip <= tolerance_v,
-                               errors=round_trips))
+                               errors=round_trips, entry=v2a))
 
 
 def _check_ik(report, generated, pristine, spec, ee, rng, count, min_rate, progress):
@@ -411,8 +389,9 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count, min_rate, progr
         # the tolerances' ratio) against the claim's bound
         error, tolerance, passed = claimed_error, slack * tol_p, True
     passed = passed and count > 0 and false_claims == 0 and rate >= min_rate
-    report.checks.append(Check(f"{spec.prefix}_ik_{ee.ident}", count, error, tolerance, passed,
-                               note, iterations=iterations))
+    ik = spec.entry("ik", ee.name).name
+    report.checks.append(Check(ik, count, error, tolerance, passed, note, iterations=iterations,
+                               entry=ik))
 
 
 def _within_limits(spec, q, real):
