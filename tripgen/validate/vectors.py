@@ -49,7 +49,7 @@ def reference_vectors(directory, seed=7, robot=None):
         jacobians = [m.jacobian(ee.frame)[:, columns].ravel(order="F") for m in robots]
         targets = [forward_kinematics(m, ee.frame).ravel(order="F")
                    for m in robots[1:IK_TARGETS + 1]]
-        entry = {"ident": ee.ident, "poses": poses, "jacobians": jacobians,
+        entry = {"name": ee.name, "ident": ee.ident, "poses": poses, "jacobians": jacobians,
                  "targets": targets, "full": not ee.position_only_default, "closed": False}
         if ee.closed_form is not None:
             entry.update(closed_form_vectors(pristine, spec, ee, targets,
@@ -96,8 +96,60 @@ def test_sources(directory, robot=None):
     """``{file name: text}``: the vectors header, the test source and the budget source of a
     generated directory."""
     spec, data = reference_vectors(directory, robot=robot)
-    return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data)
+    return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data,
+                                                 budget_calls=budget_calls(spec))
             for kind in ("vectors.h", "test.c", "budget.c")}
+
+
+# How the budget image calls each kind of entry point ({n}: its C name; {t}: the reference
+# target of its end effector; {g}: the given joint's index; {a2v}/{init}: the C names of the
+# group's and the robot's first solve, which set up the inputs), and what it does just before
+# (not measured): tracked calls are the third sample of a control loop.
+BUDGET_CALLS = {
+    "ik_options_default": ("", "{n}(&options)"),
+    "check_limits": ("", "{n}(q)"),
+    "actuated_to_virtual": ("", "{n}(q, 0, v)"),
+    "virtual_to_actuated": ("", "{n}({p}_budget_v, 0, out)"),
+    "track_reset": ("", "{n}(&track)"),
+    "track_init": ("", "{n}(&track, q)"),
+    "group_actuated_to_virtual": ("{gather}", "{n}(ga, 0, gv)"),
+    "group_virtual_to_actuated": ("{gather} (void){a2v}(ga, 0, gv);", "{n}(gv, 0, ga)"),
+    "fk": ("", "{n}(q, pose)"),
+    "jacobian": ("", "{n}(q, jac)"),
+    "jacobian_compact": ("", "{n}(q, jac)"),
+    "ik": ("", "{n}({t}, zeros, 0, out, &result)"),
+    "ik_step": ("", "{n}(q, {t}, 0, out, residuals)"),
+    "ik_all_given": ("", "{n}({t}, q[{g}], solutions, {P}_IK_ALL_MAX, &count)"),
+    "ik_all": ("", "{n}({t}, solutions, {P}_IK_ALL_MAX, &count)"),
+    "ik_nearest": ("", "{n}({t}, q, out)"),
+    "track_fk": ("(void){init}(&track, near); (void){n}(&track, nearer, pose);",
+                 "{n}(&track, q, pose)"),
+    "track_jacobian": ("(void){init}(&track, near); (void){n}(&track, nearer, jac);",
+                       "{n}(&track, q, jac)"),
+    "track_ik": ("(void){init}(&track, near);", "{n}(&track, {t}, nearer, 0, out, &result)"),
+}
+
+
+def budget_calls(spec):
+    """``[{"name", "setup", "call", "void"}]``: the budget image's call of every row of the table
+    of entry points ("name" without the prefix, as the budget rows print it)."""
+    p, calls = spec.prefix, []
+    groups = {g.name: g for g in spec.groups}
+    owners = {ee.name: ee for ee in spec.endeffectors}
+    for row in spec.entry_points:
+        setup, call = BUDGET_CALLS[row.kind]
+        ee, group = owners.get(row.owner), groups.get(row.owner)
+        fields = {"n": row.name, "p": p, "P": spec.macro,
+                  "t": f"{p}_budget_target_{ee.ident}" if ee else "",
+                  "g": ee.closed_form.given_index if ee and ee.closed_form else -1,
+                  "init": spec.entry("track_init").name if spec.has("track_init") else "",
+                  "a2v": spec.entry("group_actuated_to_virtual", group.name).name
+                  if group else "",
+                  "gather": " ".join(f"ga[{k}] = q[{i}];" for k, i in enumerate(group.q_index))
+                  if group else ""}
+        calls.append({"name": row.name[len(p) + 1:], "setup": setup.format(**fields),
+                      "call": call.format(**fields), "void": row.returns == "void"})
+    return calls
 
 
 
