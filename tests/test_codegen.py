@@ -1,4 +1,5 @@
 """Generated C: byte-reproducible, strictly compilable, prefixed, float-clean, equal to Python."""
+import json
 import math
 import os
 import subprocess
@@ -122,6 +123,10 @@ def test_validation_of_examples_passes(folder, tmp_path):
                                 build_dir=str(tmp_path))
     assert report.passed, report.table()
     assert "0 false claims" in report.table()
+    # every row of the table of entry points validated, and nothing else
+    with open(os.path.join(GENERATED, folder, "tripgen.json")) as handle:
+        table = {row["name"] for row in json.load(handle)["entry_points"]}
+    assert {c.entry for c in report.checks if c.entry} == table
 
 
 # --- names -------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@ Without the tools the tests are skipped with the install command; with CI=true a
 a failure.
 """
 import importlib.util
+import json
 import os
 import re
 import shutil
@@ -57,7 +58,9 @@ def test_cortex_m_under_qemu(target, tmp_path):
 
 
 FUZZ_ROW = re.compile(r"^(\S+) +(\d+) calls +(\d+) OK +(\d+) false OK +(\d+) outside limits +"
-                      r"(\d+) unexpected status +(\d+) alias mismatches$", re.M)
+                      r"(\d+) unexpected status +(\d+) alias mismatches +(\d+) missed source "
+                      r"states +(\d+) functions uncalled$", re.M)
+FUZZ_ENTRY = re.compile(r"^  entry (\S+) (\S+) (\d+) calls (\d+) OK$", re.M)
 
 
 def fuzz_rows(output):
@@ -70,10 +73,21 @@ def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
     rows = fuzz_rows(output)
     print(output[-3000:])
     assert set(rows) == set(firmware.HOST_ROBOTS.values()) | {"all"}, output[-3000:]
-    for robot, (calls, ok, false_ok, outside, bad_status, aliasing) in rows.items():
+    for robot, (calls, ok, false_ok, outside, bad_status, aliasing, missed, uncalled) in \
+            rows.items():
         assert calls >= firmware.FUZZ_CALLS and ok > calls // 4, (robot, output[-3000:])
-        assert (false_ok, outside, bad_status, aliasing) == (0, 0, 0, 0), (robot, output[-3000:])
+        assert (false_ok, outside, bad_status, aliasing, missed, uncalled) == (0,) * 6, \
+            (robot, output[-3000:])
     assert code == 0 and "fuzz passed" in output and "runtime error" not in output
+    # every function of each robot's table of entry points called, and only those
+    called = {}
+    for robot, function, calls, _ in FUZZ_ENTRY.findall(output):
+        assert int(calls) > 0, function
+        called.setdefault(robot, set()).add(function)
+    for folder, prefix in firmware.HOST_ROBOTS.items():
+        with open(os.path.join(firmware.GENERATED, folder, "tripgen.json")) as handle:
+            table = {row["name"] for row in json.load(handle)["entry_points"]}
+        assert called[prefix] == table, folder
 
 
 # each mutation reintroduces a bug of the kind the harness exists for; the harness must see it
