@@ -111,7 +111,21 @@ def _argument(spec, text, role, output=False):
 
 def _row(spec, kind, owner, ident, arguments, returns="int"):
     return EntryPoint(kind, owner, ident, function_name(spec.prefix, kind, ident), returns,
-                      tuple(_argument(spec, *a) for a in arguments), STATUSES[kind])
+                      tuple(_argument(spec, *a) for a in arguments),
+                      _statuses(spec, kind, owner))
+
+
+def _statuses(spec, kind, owner):
+    """The kind's statuses, without those the owner cannot give: ERR_NO_CLOSURE only where a
+    mapping or closure is on its chain (the robot's and groups' mappings: where it has groups),
+    ERR_LIMITS of a closed form only where a joint is given."""
+    statuses = STATUSES[kind]
+    ee = next((e for e in spec.endeffectors if e.name == owner), None)
+    mapped = ee.mapped if ee is not None and SCOPES[kind] == "endeffector" else bool(spec.groups)
+    given = ee is not None and ee.closed_form is not None and ee.closed_form.given >= 0
+    return tuple(s for s in statuses
+                 if (s != "ERR_NO_CLOSURE" or mapped or kind.startswith("track"))
+                 and (s != "ERR_LIMITS" or kind == "check_limits" or given))
 
 
 def table(spec):

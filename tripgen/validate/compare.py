@@ -44,8 +44,10 @@ class Generated:
         values = list(np.asarray(values, dtype=float).ravel())
         return self.ffi.new(f"{self.ctype}[{n or len(values)}]", values)
 
-    def call(self, name, ee, *args):
-        return getattr(self.lib, f"{self.p}_{name}_{ee}")(*args)
+    def call(self, kind, ee, *args):
+        """The end effector ``ee``'s (C identifier) function of ``kind``, by the table."""
+        owner = next(e.name for e in self.spec.endeffectors if e.ident == ee)
+        return getattr(self.lib, self.spec.entry(kind, owner).name)(*args)
 
     def fk(self, ee, q):
         pose = self.ffi.new(f"{self.ctype}[16]")
@@ -69,18 +71,20 @@ class Generated:
     def actuated_to_virtual(self, q, v_warm=None):
         out = self.ffi.new(f"{self.ctype}[{self.spec.nv}]")
         warm = self.ffi.NULL if v_warm is None else self.array(v_warm)
-        status = getattr(self.lib, f"{self.p}_actuated_to_virtual")(self.array(q), warm, out)
+        status = getattr(self.lib, self.spec.entry("actuated_to_virtual").name)(
+            self.array(q), warm, out)
         return status, np.array(list(out))
 
     def virtual_to_actuated(self, v, q_warm=None):
         out = self.ffi.new(f"{self.ctype}[{self.spec.nq}]")
         warm = self.ffi.NULL if q_warm is None else self.array(q_warm)
-        status = getattr(self.lib, f"{self.p}_virtual_to_actuated")(self.array(v), warm, out)
+        status = getattr(self.lib, self.spec.entry("virtual_to_actuated").name)(
+            self.array(v), warm, out)
         return status, np.array(list(out))
 
     def options(self):
         opts = self.ffi.new(f"{self.p}_ik_options_t *")
-        getattr(self.lib, f"{self.p}_ik_options_default")(opts)
+        getattr(self.lib, self.spec.entry("ik_options_default").name)(opts)
         return opts
 
     def ik(self, ee, target, seed, options=None):

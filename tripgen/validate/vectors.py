@@ -10,6 +10,7 @@ import numpy as np
 
 from ..codegen import emit
 from ..codegen.api import build_spec
+from ..constants import Status
 from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from .build import read_manifest
@@ -166,7 +167,8 @@ def fuzz_source(directory):
         "tests/PREFIX_fuzz.c.j2", spec, box_closes=box_closes(robot),
         jacobian_norms={ee.ident: jacobian_norms(robot, ee) for ee in spec.endeffectors},
         scenarios=fuzz_scenarios(spec),
-        entry_index=lambda kind, owner="": index[(kind, owner)])
+        entry_index=lambda kind, owner="": index[(kind, owner)],
+        status_mask=lambda row: 1 | sum(1 << int(Status[name]) for name in row.statuses))
 
 
 # The fuzzing harness's scenario that calls each kind of entry point ({i}: the owner's C
