@@ -64,9 +64,25 @@ def test_fuzz_and_budget_call_every_row(model):
         assert {"ik_all", "ik_nearest"} <= kinds
 
 
-CLASHING = ("all_tool0", "nearest_tool0", "given_tool0", "step_tool0", "compact_tool0",
-            "kernels_tool0", "all_given_tool0", "ik_tool0", "jacobian_compact_tool0",
-            "track_fk_tool0")
+def clash_names():
+    """Every end-effector name that would make one kind's C name of that end effector another
+    kind's of ``tool0`` (``{p}_ik_{i}`` of ``all_tool0`` is ``{p}_ik_all_{i}`` of ``tool0``),
+    from the C names of all kinds."""
+    infix = {kind: pattern[len("{p}_"):-len("{i}")] for kind, pattern in FUNCTION_NAMES.items()
+             if pattern.endswith("_{i}")}
+    names = set()
+    for short in infix.values():
+        for long in infix.values():
+            if long != short and long.startswith(short):
+                names.add(long[len(short):] + "tool0")
+    return sorted(names)
+
+
+
+# the kinds' clashes, a file-scope object's (the IK kernels' table) and names that merely look
+# like function names
+CLASHING = tuple(clash_names()) + ("kernels_tool0", "ik_tool0", "jacobian_compact_tool0",
+                                   "track_fk_tool0")
 
 
 def clashing_arm(tmp_path):
@@ -111,3 +127,18 @@ def test_a_clash_the_rules_cannot_resolve_names_both_owners():
     clash = entry_points.EntryPoint("fk", "frame", "q_index_g", "p_q_index_g", "int", (), ())
     with pytest.raises(NamingClash, match="constant of group 'g'"):
         check_unique("p", [clash], {}, {"g": "g"})
+
+
+def test_every_kind_s_clashing_names_are_resolved():
+    from tripgen.codegen.naming import Names
+    names = clash_names()
+    assert {"all_tool0", "nearest_tool0", "given_tool0", "step_tool0", "compact_tool0",
+            "all_given_tool0"} <= set(names)
+    idents = Names("p", ["tool0", *names]).endeffectors
+    every = [FUNCTION_NAMES[kind].format(p="p", i=ident) for kind in FUNCTION_NAMES
+             if FUNCTION_NAMES[kind].endswith("_{i}") for ident in idents.values()]
+    assert len(set(every)) == len(every)
+    rows = [entry_points.EntryPoint(kind, owner, ident, FUNCTION_NAMES[kind].format(
+        p="p", i=ident), "int", (), ()) for kind in FUNCTION_NAMES
+        if FUNCTION_NAMES[kind].endswith("_{i}") for owner, ident in idents.items()]
+    check_unique("p", rows, idents, {})
