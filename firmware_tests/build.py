@@ -12,7 +12,9 @@ non-zero if a test failed or a tool is missing.  Missing tools are named with th
 provides them.  Everything is built in --build (default build/firmware), never in the source tree.
 """
 import argparse
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -177,6 +179,25 @@ def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED):
     return run([exe, str(calls), str(seed)], timeout=3600)
 
 
+def calls_per_kind(output, generated=GENERATED):
+    """``{kind: [calls, OK]}`` over the robots of a fuzz run's output (its per-function lines,
+    each function's kind from its folder's table of entry points)."""
+    kinds = {}
+    for folder, prefix in HOST_ROBOTS.items():
+        manifest = os.path.join(generated, folder, "tripgen.json")
+        if os.path.exists(manifest):
+            with open(manifest, encoding="utf-8") as handle:
+                kinds.update({row["name"]: row["kind"]
+                              for row in json.load(handle)["entry_points"]})
+    totals = {}
+    for function, calls, ok in re.findall(r"^  entry \S+ (\S+) (\d+) calls (\d+) OK$", output,
+                                          re.M):
+        total = totals.setdefault(kinds.get(function, "?"), [0, 0])
+        total[0] += int(calls)
+        total[1] += int(ok)
+    return totals
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("what", choices=["host", "valgrind", "m4f", "m7", "fuzz", "all"])
@@ -202,6 +223,10 @@ def main(argv=None):
             status = status or 2
             continue
         print(output, end="" if output.endswith("\n") else "\n")
+        if step == "fuzz":
+            print("calls per kind of function (all robots):")
+            for kind, (calls, ok) in sorted(calls_per_kind(output).items()):
+                print(f"  {kind:<26} {calls:>10} calls {ok:>10} OK")
         print(f"{step}: {'ok' if code == 0 else f'FAILED (exit {code})'}")
         status = status or code
     return status
