@@ -21,6 +21,13 @@ firmware = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(firmware)
 
 
+def load_module(name, path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def need(*tools):
     missing = [t for t in tools if shutil.which(t) is None]
     if missing:
@@ -146,9 +153,16 @@ def test_budget_report_is_current(tmp_path):
     text = out.read_text()
     assert "Float images pull in no double-precision runtime." in text
     rows = [line for line in text.splitlines() if line.startswith("| m")]
-    # per target: 8 functions of the arm and of the Panda (with their closed-form ik_all and
-    # ik_nearest), 8 of the leg (with its two tracking calls)
-    assert len(rows) == 48 and all(line.split("|")[6].strip() == "0" for line in rows)
+    # per target: a row of every function of each robot's table of entry points, each OK
+    assert all(line.split("|")[6].strip() == "0" for line in rows)
+    budget = load_module("budget", os.path.join(ROOT, "firmware_tests", "budget.py"))
+    for target, folders in budget.BUDGET_ROBOTS.items():
+        expected = set()
+        for folder in folders:
+            with open(os.path.join(firmware.GENERATED, folder, "tripgen.json")) as handle:
+                expected |= {row["name"] for row in json.load(handle)["entry_points"]}
+        assert {line.split("|")[2].strip(" `") for line in rows
+                if line.split("|")[1].strip() == target} == expected, target
     committed = open(os.path.join(ROOT, "firmware_tests", "BUDGET.md")).read()
     functions = lambda t: [line.split("|")[2] for line in t.splitlines() if line.startswith("| m")]  # noqa: E731
     assert functions(committed) == functions(text)

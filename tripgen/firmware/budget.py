@@ -20,6 +20,7 @@ import re
 import shutil
 import subprocess
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 from ..codegen.naming import c_sources
 from ..errors import TripgenError
@@ -74,11 +75,28 @@ def _measure(directory, target, spec, sources, build):
         _write(os.path.join(build, name), support_file(name))
     generated = [os.path.join(directory, name) for name in c_sources(p)]
     budget_c = os.path.join(build, f"{p}_budget.c")
-    common = [os.path.join(build, name) for name in SUPPORT] + [budget_c, *generated]
-    flags = [*WARNINGS, "-Os", *info.flags, "-ffunction-sections", "-fdata-sections",
-             "-I", build, "-I", directory, f"-DROBOTS=X({p})", "-nostartfiles",
-             "--specs=nano.specs", "-T", os.path.join(build, "linker.ld"), "-Wl,--gc-sections"]
-    elf = _compile(build, flags, common, "budget")
+    compile_flags = [*WARNINGS, "-Os", *info.flags, "-ffunction-sections", "-fdata-sections",
+                     "-I", build, "-I", directory, f"-DROBOTS=X({p})", "--specs=nano.specs"]
+    link_flags = [*info.flags, "-nostartfiles", "--specs=nano.specs", "-T",
+                  os.path.join(build, "linker.ld"), "-Wl,--gc-sections"]
+    # the support code and the generated C compiled once; each image differs in its budget.c
+    # only (-DMEASURE), compiled and linked on every core
+    # (budget_main.c: measuring all, -2, or referencing one function, any other value)
+    main_c = os.path.join(build, "budget_main.c")
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        common = list(pool.map(lambda source: _object(build, compile_flags, source),
+                               [os.path.join(build, name) for name in SUPPORT
+                                if name != "budget_main.c"] + generated))
+        mains = {mode: _object(build, [*compile_flags, f"-DMEASURE={mode}"], main_c,
+                               f"budget_main_{-mode}.o") for mode in (-2, -1)}
+
+        def image(index, name):
+            measured = _object(build, [*compile_flags, f"-DMEASURE={index}"], budget_c,
+                               f"{p}_budget_{name}.o")
+            return _link(build, link_flags, [measured, mains[-2 if index == -2 else -1],
+                                             *common], name)
+
+        elf = image(-2, "budget")
     output = _run(info, elf)
     calibration = re.search(r"CALIBRATE (\d+) (\d+)", output)
     if not calibration:
@@ -92,9 +110,11 @@ def _measure(directory, target, spec, sources, build):
                 for m in re.findall(rf"BUDGET {p} (\w+) (\d+) (\d+) (-?\d+)", output)}
     names = re.findall(r'END\("([^"]+)"\)', sources[f"{p}_budget.c"])
     sizes, symbols = {}, {}
-    for index in range(-1, len(names)):
-        image = _compile(build, [*flags, f"-DMEASURE={index}"], common, f"size_{index}")
-        sizes[index], symbols[index] = _text_size(image), _defined_symbols(image)
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        images = dict(zip(range(-1, len(names)), pool.map(
+            lambda index: image(index, f"size_{index}"), range(-1, len(names)))))
+    for index, elf_of in images.items():
+        sizes[index], symbols[index] = _text_size(elf_of), _defined_symbols(elf_of)
     rows = []
     for index, name in enumerate(names):
         if name not in measured:
@@ -113,12 +133,22 @@ def _write(path, text):
         handle.write(text)
 
 
-def _compile(build, flags, sources, name):
-    elf = os.path.join(build, f"{name}.elf")
-    result = subprocess.run(["arm-none-eabi-gcc", *flags, *sources, "-lm", "-lc", "-o", elf],
+def _object(build, flags, source, name=None):
+    obj = os.path.join(build, name or os.path.basename(source) + ".o")
+    result = subprocess.run(["arm-none-eabi-gcc", *flags, "-c", source, "-o", obj],
                             capture_output=True, text=True)
     if result.returncode:
-        raise BudgetError(f"the budget image {name} does not build:\n{result.stderr[-3000:]}")
+        raise BudgetError(f"{source} does not build for the budget image:\n"
+                          f"{result.stderr[-3000:]}")
+    return obj
+
+
+def _link(build, flags, objects, name):
+    elf = os.path.join(build, f"{name}.elf")
+    result = subprocess.run(["arm-none-eabi-gcc", *flags, *objects, "-lm", "-lc", "-o", elf],
+                            capture_output=True, text=True)
+    if result.returncode:
+        raise BudgetError(f"the budget image {name} does not link:\n{result.stderr[-3000:]}")
     return elf
 
 
