@@ -35,9 +35,14 @@ MAX_WEIGHT = 1e6
 # the closure solve's damped Gauss-Newton (ClosureEquation and the C runtime's tgrt_closure.c):
 # damping starts at "start", shrinks by "down" (not below "min") after a step that lowers |g|,
 # grows by "up" (not above "max") after one that does not; "polish" more steps once |g| is
-# within the tolerance; a failed solve follows the change in 2, 4 ... up to "max_pieces" steps
+# within the tolerance; a failed solve follows the change in 2, 4 ... up to "max_pieces" steps.
+# The C's tracked solve (tgrt_track_solve, no Python counterpart: it must give the untracked
+# answer) takes at most "track_steps" iterations from its prediction, and keeps their answer only
+# where the prediction was right to "track_accuracy" of the move it predicted, forward from the
+# anchor and back from the answer; else the solve is the untracked one
 CLOSURE_SOLVE = {"damping_start": 1e-9, "damping_down": 0.1, "damping_min": 1e-12,
-                 "damping_up": 100.0, "damping_max": 1e12, "polish": 2, "max_pieces": 8}
+                 "damping_up": 100.0, "damping_max": 1e12, "polish": 2, "max_pieces": 8,
+                 "track_steps": 4, "track_accuracy": 0.1}
 
 # a closure solution this far outside a limit (relative to 1 + |limit|) is clamped onto it;
 # farther out it is no solution

@@ -130,12 +130,14 @@ typedef struct {
     unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
 } tgrt_ik_report_t;
 
-/* A tracking caller's closure state: the robot's q, closure coordinates vc, their
- * assembly-mode signs and d vc / d q as last solved, and per closure group whether it has been
- * solved (TGRT_TRACK_*; unsolved groups start from the generation state). Each call
- * warm-starts from it and records what it solved. */
+/* A tracking caller's closure state: the robot's q, closure coordinates vc and their
+ * assembly-mode signs as last solved; the anchor (anchor_q, anchor_vc), where each group was
+ * last solved by Gauss-Newton rather than predicted, and d vc / d q there, from which the next
+ * solves predict; and per closure group whether it has been solved (TGRT_TRACK_*; unsolved
+ * groups start from the generation state). Each call predicts from it (tgrt_chain_closures) and
+ * records what it solved. */
 #define TGRT_TRACK_UNSOLVED 0
-#define TGRT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
+#define TGRT_TRACK_SOLVED 1              /* q, vc, the signs and the anchor hold the group */
 #define TGRT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
 #define TGRT_TRACK_PREDICTED 3           /* ... and it closed at its last prediction: the next
                                           * tracked FK tries its prediction first */
@@ -145,6 +147,8 @@ struct tgrt_track {
     tgrt_real_t *mode;
     tgrt_real_t *slope;
     int *solved;
+    tgrt_real_t *anchor_q;
+    tgrt_real_t *anchor_vc;
 };
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (TGRT_MAX_W, TGRT_MAX_IW). */
@@ -258,7 +262,8 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
 
 /* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
  * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
- * where that has it, and from the generation state where neither is given. */
+ * where that has it and the tracked solve can tell (a continuation of its anchor), and else from
+ * the generation state, as without either: a tracked answer is the untracked one. */
 int tgrt_chain_closures(const tgrt_chain_t *chain, const tgrt_real_t *q,
                         const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                         const tgrt_track_t *track, tgrt_real_t *vc);
@@ -268,8 +273,8 @@ void tgrt_chain_record(const tgrt_chain_t *chain, const tgrt_real_t *q, const tg
                        bool with_slopes, tgrt_track_t *track);
 
 /* tgrt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
- * slope, the closure state predicted from it and the pose there by fk_closing; true if every
- * closure closes at its prediction without a step (else solve: tgrt_chain_closures). */
+ * slope, the closure state predicted from its anchors and the pose there by fk_closing; true if
+ * every closure closes at its prediction without a step (else solve: tgrt_chain_closures). */
 bool tgrt_chain_predicted_fk(const tgrt_chain_t *chain, tgrt_eval_t fk_closing,
                             const tgrt_real_t *q, const tgrt_track_t *track, tgrt_real_t *vc,
                             tgrt_real_t pose[16]);

@@ -1,7 +1,9 @@
 /* tgrt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
  * mode, inside the limits, with continuation and a fallback to the group's build state.
  * tripgen.model.closure.ClosureEquation runs the same algorithm in Python, operation for
- * operation (tripgen.linalg for the step). */
+ * operation (tripgen.linalg for the step). The tracked solve (tgrt_track_solve) and the
+ * closures of a chain are C only: a tracked answer is the untracked one, which they are checked
+ * against. */
 #include <math.h>
 
 #include "tgrt.h"
@@ -161,17 +163,30 @@ static void tgrt_slope(const tgrt_closure_t *c, const tgrt_closure_at_t *at, tgr
     }
 }
 
-/* Damped Gauss-Newton from warm; TGRT_GN_STEPPED if it reaches the tolerance in the assembly
- * mode 'mode' (signs; 0 entries are not checked) inside the limits (clamped onto them within the
- * slack), TGRT_GN_AT_WARM if warm was such a solution already (no step, no clamp), else
- * TGRT_GN_FAILED. signs receives the signature's signs at the solution, and slope (if not NULL)
- * its slope -- or,
- * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
- * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
+/* |a - b|^2 of two vectors of n entries */
+static tgrt_real_t tgrt_distance2(const tgrt_real_t *a, const tgrt_real_t *b, int n)
+{
+    tgrt_real_t sum = TGRT_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) {
+        sum += (a[i] - b[i]) * (a[i] - b[i]);
+    }
+    return sum;
+}
+
+/* Damped Gauss-Newton from warm, at most max_iterations iterations; TGRT_GN_STEPPED if it
+ * reaches the tolerance in the assembly mode 'mode' (signs; 0 entries are not checked) inside the
+ * limits (clamped onto them within the slack), TGRT_GN_AT_WARM if warm was such a solution
+ * already (no step, no clamp), else TGRT_GN_FAILED. signs receives the signature's signs at the
+ * solution, and slope (if not NULL) its slope -- or, where warm was a solution already and
+ * kept_slope is given, kept_slope (a predictor's slope that predicted well enough is kept: a
+ * control loop then pays one evaluation per solve). A step to farther than sqrt(radius2) from
+ * warm fails it at once (the tracked solve's bound: TGRT_HUGE for every other solve). Python's
+ * gauss_newton is this loop (kept_slope and radius2 serve the C's tracking only). */
 static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
                              const tgrt_real_t *warm, const tgrt_real_t *mode, int polish,
-                             tgrt_real_t *x, tgrt_real_t *signs, tgrt_real_t *slope,
-                             const tgrt_real_t *kept_slope)
+                             int max_iterations, tgrt_real_t radius2, tgrt_real_t *x,
+                             tgrt_real_t *signs, tgrt_real_t *slope, const tgrt_real_t *kept_slope)
 {
     tgrt_closure_at_t evaluations[2];
     tgrt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
@@ -180,7 +195,7 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
     bool clamped, accepted;
     tgrt_copy(warm, x, c->nx);
     tgrt_evaluate(c, x, fixed, at);
-    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+    for (iteration = 1; iteration <= max_iterations; ++iteration) {
         if (at->norm <= c->tolerance) {
             if ((polish == 0) || (at->norm == TGRT_R(0.0))) {
                 break;
@@ -191,6 +206,10 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
         if (tgrt_candidate(c, x, at, damping, candidate)) {
             tgrt_evaluate(c, candidate, fixed, next);
             accepted = (isfinite(next->norm) != 0) && (next->norm < at->norm);
+        }
+        if (accepted && (radius2 < TGRT_HUGE) &&
+            !(tgrt_distance2(candidate, warm, c->nx) <= radius2)) {
+            return TGRT_GN_FAILED;
         }
         if (accepted) {
             ++steps;
@@ -306,7 +325,8 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     } else {
         /* no assembly-mode signature */
     }
-    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, NULL);
+    ok = tgrt_gauss_newton(c, fixed, warm, mode, polish, c->max_iterations, TGRT_HUGE, x, signs,
+                           slope, NULL);
     if (previous == NULL) {
         return ok;   /* no change to follow */
     }
@@ -316,7 +336,8 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (tgrt_real_t)k / (tgrt_real_t)pieces;
             }
-            ok = tgrt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, NULL);
+            ok = tgrt_gauss_newton(c, partial, x, mode, polish, c->max_iterations, TGRT_HUGE,
+                                   y, signs, slope, NULL);
             if (ok == TGRT_GN_FAILED) {
                 break;
             }
@@ -326,29 +347,13 @@ static int tgrt_follow(const tgrt_closure_t *c, const tgrt_real_t *fixed, const 
     return ok;
 }
 
-/* The solve from warm (see tgrt_follow), then from the build state. With warm_slope (the slope
- * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
- * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation (then *at_prediction, if not NULL, is true). */
+/* The solve from warm (see tgrt_follow), then from the build state. */
 static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
-                      const tgrt_real_t *warm_signs, const tgrt_real_t *warm_slope,
-                      const tgrt_real_t *previous, int polish, tgrt_real_t *out,
-                      tgrt_real_t *signs, tgrt_real_t *slope, bool *at_prediction)
+                      const tgrt_real_t *warm_signs, const tgrt_real_t *previous, int polish,
+                      tgrt_real_t *out, tgrt_real_t *signs, tgrt_real_t *slope)
 {
     tgrt_real_t x[TGRT_CX], found[TGRT_CM];
-    int ok = TGRT_GN_FAILED;
-    if (warm_slope != NULL) {
-        tgrt_real_t predicted[TGRT_CX];
-        tgrt_predict(c, warm, warm_slope, fixed, previous, predicted);
-        ok = tgrt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
-                               warm_slope);
-    }
-    if (at_prediction != NULL) {
-        *at_prediction = ok == TGRT_GN_AT_WARM;
-    }
-    if (ok == TGRT_GN_FAILED) {
-        ok = tgrt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
-    }
+    int ok = tgrt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
     if ((ok == TGRT_GN_FAILED) && !(tgrt_same(warm, c->fallback_x, c->nx) && (previous != NULL) &&
                                     tgrt_same(previous, c->fallback_f, c->nf))) {
         ok = tgrt_follow(c, fixed, c->fallback_x, NULL, c->fallback_f, polish, x, found, slope);
@@ -363,12 +368,63 @@ static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const t
     return TGRT_OK;
 }
 
+/* The tracked solve: the solution at fixed on the branch of the anchor, a solution at
+ * anchor_fixed with the signs anchor_signs and the slope anchor_slope (NULL: not known, found
+ * there first), or false: then only the untracked solve knows the answer.
+ *
+ * The assembly-mode signs do not tell the mechanism's branches apart: other solutions with the
+ * same signs exist (the TriPed's gimbal tipped over), and Gauss-Newton from a start far from
+ * the branch may land on one. So the answer is taken only where it follows from the anchor as a
+ * continuation does: Gauss-Newton from the first-order prediction anchor + slope (fixed -
+ * anchor_fixed), at most TGRT_CLOSURE_TRACK_STEPS iterations, no polishing, and where it took
+ * steps, the prediction right to TGRT_CLOSURE_TRACK_ACCURACY of the move it predicted (no
+ * iterate farther), and the answer's own slope pointing back to the anchor as closely (a smooth
+ * branch between the two does both; a solution of another branch met by chance does not). A
+ * control loop's step passes with one evaluation (the prediction closes as it is) or a Newton
+ * step or two; a large jump does not -- mostly after its first step -- and costs the untracked
+ * solve. *at_prediction: true where the prediction closed as it is (its slope is then kept in
+ * slope). */
+static bool tgrt_track_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed,
+                             const tgrt_real_t *anchor, const tgrt_real_t *anchor_fixed,
+                             const tgrt_real_t *anchor_signs, const tgrt_real_t *anchor_slope,
+                             tgrt_real_t *out, tgrt_real_t *signs, tgrt_real_t *slope,
+                             bool *at_prediction)
+{
+    tgrt_real_t own[TGRT_CX * TGRT_CX], predicted[TGRT_CX], x[TGRT_CX], back[TGRT_CX];
+    tgrt_real_t found[TGRT_CM], allowed2;
+    const tgrt_real_t *s = anchor_slope;
+    int ok;
+    if (s == NULL) {
+        tgrt_closure_at_t at;
+        tgrt_evaluate(c, anchor, anchor_fixed, &at);
+        tgrt_slope(c, &at, own);
+        s = own;
+    }
+    tgrt_predict(c, anchor, s, fixed, anchor_fixed, predicted);
+    allowed2 = TGRT_CLOSURE_TRACK_ACCURACY * TGRT_CLOSURE_TRACK_ACCURACY *
+               tgrt_distance2(predicted, anchor, c->nx);
+    ok = tgrt_gauss_newton(c, fixed, predicted, anchor_signs, 0, TGRT_CLOSURE_TRACK_STEPS,
+                           allowed2, x, found, slope, s);
+    *at_prediction = (ok == TGRT_GN_AT_WARM);
+    if (ok == TGRT_GN_STEPPED) {
+        tgrt_predict(c, x, slope, anchor_fixed, fixed, back);
+        if (!(tgrt_distance2(x, predicted, c->nx) <= allowed2) ||
+            !(tgrt_distance2(back, anchor, c->nx) <= allowed2)) {
+            ok = TGRT_GN_FAILED;
+        }
+    }
+    if (ok != TGRT_GN_FAILED) {
+        tgrt_copy(x, out, c->nx);
+        tgrt_copy(found, signs, c->nm);
+    }
+    return ok != TGRT_GN_FAILED;
+}
+
 int tgrt_closure_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const tgrt_real_t *warm,
                        const tgrt_real_t *previous, tgrt_real_t *out, tgrt_real_t *signs,
                        tgrt_real_t *slope)
 {
-    return tgrt_solve(c, fixed, warm, NULL, NULL, previous, TGRT_CLOSURE_POLISH, out, signs,
-                      slope, NULL);
+    return tgrt_solve(c, fixed, warm, NULL, previous, TGRT_CLOSURE_POLISH, out, signs, slope);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -392,7 +448,9 @@ static int tgrt_flag_at(const tgrt_chain_t *c, int u)
 
 /* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
  * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
- * tracking state where that has it, and from the generation state where neither is given. */
+ * tracking state where that has it (tgrt_track_solve) and else, or where the tracked solve
+ * cannot tell, as without either: from the generation state -- so a tracked answer is the
+ * untracked one. */
 int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
                         const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,
                         const tgrt_track_t *track, tgrt_real_t *vc)
@@ -402,10 +460,31 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
         tgrt_real_t a[TGRT_VC + TGRT_N], previous[TGRT_VC + TGRT_N];
-        const tgrt_real_t *warm, *warm_signs = NULL, *warm_slope = NULL;
-        bool tracked = false, at_prediction = false;
+        const tgrt_real_t *warm, *warm_signs = NULL;
+        bool solved = false, at_prediction = false;
+        int state = TGRT_TRACK_UNSOLVED;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
+        }
+        if (track != NULL) {
+            state = track->solved[side->group];
+        }
+        if ((vc_warm == NULL) && (state != TGRT_TRACK_UNSOLVED)) {
+            /* stops at the tolerance: no polishing steps (a control loop pays one evaluation,
+             * or a Newton step or two); the slopes go into the closure state, for the next */
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->anchor_q[c->index[use->a_index[i]]];
+            }
+            solved = tgrt_track_solve(side, a, track->anchor_vc + use->robot_vc_start, previous,
+                                      track->mode + use->robot_mode_start,
+                                      (state >= TGRT_TRACK_SLOPED)
+                                          ? (track->slope + use->robot_slope_start) : NULL,
+                                      vc + use->vc_start, vc + tgrt_signs_at(c, use),
+                                      vc + tgrt_slope_at(c, use), &at_prediction);
+            /* whether predictions close: a solve at the anchor itself does not tell */
+            if (solved && tgrt_same(a, previous, side->nf)) {
+                at_prediction = (state == TGRT_TRACK_PREDICTED);
+            }
         }
         if (vc_warm != NULL) {
             warm = vc_warm + use->vc_start;
@@ -413,37 +492,20 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if ((track != NULL) && (track->solved[side->group] != TGRT_TRACK_UNSOLVED)) {
-            tracked = true;
-            warm = track->vc + use->robot_vc_start;
-            warm_signs = track->mode + use->robot_mode_start;
-            if (track->solved[side->group] >= TGRT_TRACK_SLOPED) {
-                warm_slope = track->slope + use->robot_slope_start;
-            }
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
         } else {
             warm = c->initial_vc + use->vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
-         * loop pays one evaluation, or a Newton step or two); with a track the slopes go into
-         * the closure state, for the next tracked solve */
-        if (tgrt_solve(side, a, warm, warm_signs, warm_slope, previous,
-                       tracked ? 0 : TGRT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + tgrt_signs_at(c, use),
-                       (track != NULL) ? (vc + tgrt_slope_at(c, use)) : NULL,
-                       &at_prediction) != TGRT_OK) {
+        /* with a track the slopes go into the closure state, for the next tracked solve */
+        if (!solved && (tgrt_solve(side, a, warm, warm_signs, previous, TGRT_CLOSURE_POLISH,
+                                   vc + use->vc_start, vc + tgrt_signs_at(c, use),
+                                   (track != NULL) ? (vc + tgrt_slope_at(c, use)) : NULL) !=
+                        TGRT_OK)) {
             return TGRT_ERR_NO_CLOSURE;
         }
         if (track != NULL) {
-            /* whether predictions close: a solve at the tracked q itself does not tell */
-            if (tracked && tgrt_same(a, previous, side->nf)) {
-                at_prediction = (track->solved[side->group] == TGRT_TRACK_PREDICTED);
-            }
             vc[tgrt_flag_at(c, u)] = at_prediction ? TGRT_R(1.0) : TGRT_R(0.0);
         }
     }
@@ -454,8 +516,8 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
  * closure group's residual and signature at (q, vc). Where the track holds every group with its
  * slope, and its last solve closed at its prediction (so this one likely does too; where
  * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
- * the closure state predicted from it (what tgrt_chain_closures would start from), the pose
- * there, and true if every group closes at its prediction as it is (tgrt_accepts: what
+ * the closure state predicted from its anchors (what tgrt_chain_closures would start from), the
+ * pose there, and true if every group closes at its prediction as it is (tgrt_accepts: what
  * tgrt_chain_closures would then return, without a step); else false, and the caller solves. One
  * kernel call, sharing the trigonometry of the pose and the closures. */
 bool tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
@@ -475,10 +537,10 @@ bool tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
         }
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
-            previous[i] = track->q[c->index[use->a_index[i]]];
+            previous[i] = track->anchor_q[c->index[use->a_index[i]]];
         }
-        tgrt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
-                     a, previous, vc + use->vc_start);
+        tgrt_predict(side, track->anchor_vc + use->robot_vc_start,
+                     track->slope + use->robot_slope_start, a, previous, vc + use->vc_start);
         tgrt_copy(track->mode + use->robot_mode_start, vc + tgrt_signs_at(c, use), side->nm);
         tgrt_copy(track->slope + use->robot_slope_start, vc + tgrt_slope_at(c, use),
                   side->nx * side->nf);
@@ -502,21 +564,31 @@ bool tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
     return true;
 }
 
-/* Record the chain's solved closure state in the tracking state. */
+/* Record the chain's solved closure state in the tracking state: q, vc and the signs, and where
+ * they were solved (not predicted: flag 0, or no slopes), the anchor of the next predictions. */
 void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_real_t *vc,
                        bool with_slopes, tgrt_track_t *track)
 {
     int u, i;
+    bool anchored;
     if (track == NULL) {
         return;
     }
     for (u = 0; u < c->n_closures; ++u) {
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
+        anchored = !with_slopes || (vc[tgrt_flag_at(c, u)] == TGRT_R(0.0));
         for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+            int k = c->index[use->a_index[i]];
+            track->q[k] = q[use->a_index[i]];
+            if (anchored) {
+                track->anchor_q[k] = q[use->a_index[i]];
+            }
         }
         tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        if (anchored) {
+            tgrt_copy(vc + use->vc_start, track->anchor_vc + use->robot_vc_start, side->nx);
+        }
         tgrt_copy(vc + tgrt_signs_at(c, use), track->mode + use->robot_mode_start, side->nm);
         if (with_slopes) {
             tgrt_copy(vc + tgrt_slope_at(c, use), track->slope + use->robot_slope_start,
@@ -524,7 +596,7 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
         }
         if (!with_slopes) {
             track->solved[side->group] = TGRT_TRACK_SOLVED;
-        } else if (vc[tgrt_flag_at(c, u)] != TGRT_R(0.0)) {
+        } else if (!anchored) {
             track->solved[side->group] = TGRT_TRACK_PREDICTED;
         } else {
             track->solved[side->group] = TGRT_TRACK_SLOPED;

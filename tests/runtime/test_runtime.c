@@ -286,7 +286,8 @@ static void test_tracking(void)
 {
     double track_q[1] = { 4.0 }, track_vc[1] = { 2.0 }, track_mode[1] = { 1.0 };
     double track_slope[1] = { 0.25 }, q = 4.41, state[4] = { 0.0, 0.0, 0.0, 0.0 };
-    double warm[3] = { 2.1, 1.0, 0.0 }, previous = 4.41;
+    double warm[3] = { 2.1, 1.0, 0.0 }, previous = 4.41, anchor_q[1] = { 4.0 };
+    double anchor_vc[1] = { 2.0 };
     int solved[1] = { TGRT_TRACK_SLOPED };
     tgrt_track_t track;
     track.q = track_q;
@@ -294,16 +295,19 @@ static void test_tracking(void)
     track.mode = track_mode;
     track.slope = track_slope;
     track.solved = solved;
+    track.anchor_q = anchor_q;
+    track.anchor_vc = anchor_vc;
     /* predicted 2 + 0.25 * 0.41, then Newton to the tolerance */
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
           fabs(state[0] - 2.1) < 1e-12 && state[1] == 1.0 &&
           fabs(state[2] - 1.0 / 4.2) < 1e-12, "closure state from the track's prediction");
     tgrt_chain_record(&rod, &q, state, 1, &track);
     check(track_q[0] == 4.41 && track_vc[0] == state[0] && track_mode[0] == 1.0 &&
-          track_slope[0] == state[2] && state[3] == 0.0 && solved[0] == TGRT_TRACK_SLOPED,
-          "closure state recorded (its prediction needed steps)");
-    /* at the tracked state the prediction is the state itself: it solves to itself, and the
-     * slope that predicted it is kept */
+          track_slope[0] == state[2] && state[3] == 0.0 && solved[0] == TGRT_TRACK_SLOPED &&
+          anchor_q[0] == 4.41 && anchor_vc[0] == state[0],
+          "closure state recorded (its prediction needed steps: the anchor too)");
+    /* at the anchor the prediction is the anchor itself: it solves to itself, and the slope
+     * that predicted it is kept */
     track_slope[0] = 0.2;
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
           state[0] == track_vc[0] && state[2] == 0.2 && state[3] == 0.0,
@@ -312,7 +316,14 @@ static void test_tracking(void)
     check(solved[0] == TGRT_TRACK_SOLVED, "a closure state without slopes records none");
     q = 4.0;
     check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
-          fabs(state[0] - 2.0) < 1e-12, "a track without slopes warm-starts from its state");
+          fabs(state[0] - 2.0) < 1e-12 && fabs(state[2] - 0.25) < 1e-9,
+          "a track without slopes predicts from its slope at the anchor");
+    /* a jump whose prediction is far off is not followed: the answer is the untracked one
+     * (here the same solution, polished) */
+    q = 16.0;
+    check(tgrt_chain_closures(&rod, &q, 0, 0, &track, state) == TGRT_OK &&
+          state[0] == 4.0 && state[3] == 0.0, "a jump is solved as without a track");
+    q = 4.0;
     check(tgrt_chain_closures(&rod, &q, warm, &previous, 0, state) == TGRT_OK &&
           fabs(state[0] - 2.0) < 1e-12 && state[1] == 1.0, "closure state from a closure state");
     solved[0] = TGRT_TRACK_UNSOLVED;
@@ -323,7 +334,8 @@ static void test_tracking(void)
 static void test_tracked_fk(void)
 {
     double track_q[1] = { 4.0 }, track_vc[1] = { 2.0 }, track_mode[1] = { 1.0 };
-    double track_slope[1] = { 0.25 }, q = 4.0, pose[16], state[4];
+    double track_slope[1] = { 0.25 }, q = 4.0, pose[16], state[4], anchor_q[1] = { 4.0 };
+    double anchor_vc[1] = { 2.0 };
     int solved[1] = { TGRT_TRACK_SLOPED };
     tgrt_track_t track;
     track.q = track_q;
@@ -331,6 +343,8 @@ static void test_tracked_fk(void)
     track.mode = track_mode;
     track.slope = track_slope;
     track.solved = solved;
+    track.anchor_q = anchor_q;
+    track.anchor_vc = anchor_vc;
     rod_fk_closing_calls = 0;
     /* a track whose last prediction is not known to have closed: solved from the prediction;
      * at the tracked q that tells nothing, across a change that closes it is recorded */
@@ -340,7 +354,8 @@ static void test_tracked_fk(void)
     q = 4.0 + 1e-7;   /* predicted 2 + 0.25e-7: |g| = 6e-16, within the tolerance */
     check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
           fabs(pose[12] - (2.0 + 0.25e-7)) < 1e-15 && rod_fk_closing_calls == 0 &&
-          solved[0] == TGRT_TRACK_PREDICTED, "a tracked fk records a prediction that closed");
+          solved[0] == TGRT_TRACK_PREDICTED && anchor_q[0] == 4.0 && anchor_vc[0] == 2.0 &&
+          track_q[0] == q, "a tracked fk records a prediction that closed (not as an anchor)");
     /* then the next tries its prediction with the pose: one kernel call, slope and signs kept */
     q = 4.0 + 2e-7;
     check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
@@ -348,7 +363,8 @@ static void test_tracked_fk(void)
           track_slope[0] == 0.25 &&
           solved[0] == TGRT_TRACK_PREDICTED,
           "a tracked fk at a closing prediction evaluates its kernel once");
-    /* a prediction that does not close (the slope is off) is solved, and so recorded */
+    /* a prediction that does not close and is off by more than a continuation allows (the
+     * slope is off by a fifth) is solved as without a track, and so recorded */
     q = 4.41;
     track_slope[0] = 0.2;
     check(tgrt_track_fk(&rod, rod_fk, rod_fk, &q, &track, pose) == TGRT_OK &&
@@ -365,8 +381,8 @@ static void test_tracked_fk(void)
           solved[0] == TGRT_TRACK_PREDICTED, "... for a prediction that closes");
     /* the prediction's assembly mode must be the track's */
     q = 4.0;
-    track_q[0] = 4.0;
-    track_vc[0] = 2.0;
+    anchor_q[0] = 4.0;
+    anchor_vc[0] = 2.0;
     track_mode[0] = -1.0;
     solved[0] = TGRT_TRACK_PREDICTED;
     check(tgrt_chain_predicted_fk(&rod, rod_fk, &q, &track, state, pose) == 0,
