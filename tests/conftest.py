@@ -40,3 +40,20 @@ def pytest_collection_modifyitems(items):
     for item in items:
         if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
             item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture(scope="session")
+def fresh_legs(tmp_path_factory):
+    """The TriPed leg generated now from this checkout's templates (not the committed
+    ``generated/``), double and float, loaded through cffi: {real: Generated}."""
+    from tripgen.codegen.api import build_spec, generate
+    from tripgen.codegen.write import write_files
+    from tripgen.robots import triped_leg
+    from tripgen.validate.compare import Generated
+    legs = {}
+    for name, real in (("leg", "double"), ("legf", "float")):
+        out = tmp_path_factory.mktemp(f"fresh_{name}")
+        write_files(generate(triped_leg(), name, None, real), str(out / name))
+        spec, _ = build_spec(triped_leg(), name, None, real)
+        legs[real] = Generated(str(out / name), spec, str(out / "build"))
+    return legs

@@ -253,3 +253,72 @@ def test_open_end_effectors_of_a_closed_robot_and_shared_kernels_by_coordinates(
     ees = {ee.name: ee for ee in spec.endeffectors}
     assert ees["leg_1_A_ccs_P_trans"].shares == ""
     assert len(ees["leg_1_A_ccs_P_trans"].indices) == 4 and len(ees["leg_0_A_P_LL"].indices) == 2
+
+
+def _tracked_differs(generated, track, kind, q, tolerances):
+    """True if a tracked FK / Jacobian at q is OK but not the untracked one (a Jacobian relative
+    to its largest entry; tolerances by kind), or OK where the untracked call is not."""
+    n = 16 if kind == "fk" else 6 * generated.spec.nq
+    out = generated.ffi.new(f"{generated.ctype}[{n}]")
+    status = generated.call(f"track_{kind}", "a_ll_joint_fcs", track, generated.array(q), out)
+    plain_status, plain = getattr(generated, kind)("a_ll_joint_fcs", q)
+    if status != 0:
+        return False
+    plain = plain.ravel(order="F")
+    scale = 1.0 if kind == "fk" else max(1.0, np.abs(plain).max())
+    return plain_status != 0 or \
+        not np.abs(np.array(list(out)) - plain).max() <= tolerances[kind] * scale
+
+
+def test_tracking_after_large_jumps_gives_the_untracked_answers(fresh_legs):
+    # jumps of every size up to the limits' width, from a fresh track and after a warm-up, each
+    # followed by small steps: the tracked calls give what the untracked ones give (or an
+    # error); before the fix about 1 in 700 jumps landed on another branch. The float tolerance
+    # is what the closure tolerance admits where the rods reach their limit (a tracked answer
+    # may stop there, the untracked one is polished); another branch is decimetres away
+    for real, generated in fresh_legs.items():
+        tolerance = {"fk": 1e-8, "jacobian": 1e-8} if real == "double" else \
+            {"fk": 2e-3, "jacobian": 5e-2}
+        lib, p = generated.lib, generated.p
+        rng = np.random.default_rng(25)
+        lower = np.array(list(getattr(lib, f"{p}_actuated_lower")))
+        upper = np.array(list(getattr(lib, f"{p}_actuated_upper")))
+        track = generated.ffi.new(f"{p}_track_t *")
+        differ, jumps = [], 0
+        while jumps < 3000:
+            q = rng.uniform(lower, upper)
+            if getattr(lib, f"{p}_track_init")(track, generated.array(q)) != 0:
+                continue   # near the box's far corner the rods cannot reach
+            if jumps % 10 == 0:   # a warm-up: a control loop's small steps
+                for _ in range(10):
+                    q = np.clip(q + rng.normal(scale=2e-3, size=3), lower, upper)
+                    if _tracked_differs(generated, track, "fk", q, tolerance):
+                        differ.append(("warm-up", q))
+            q = rng.uniform(lower, upper)
+            jumps += 1
+            for step, kind in enumerate(("fk", "jacobian", "fk")):   # the jump, small steps
+                if _tracked_differs(generated, track, kind, q, tolerance):
+                    differ.append(("after the jump" if step else "the jump", kind, q))
+                q = np.clip(q + rng.normal(scale=2e-3, size=3), lower, upper)
+        assert not differ, (real, len(differ), differ[:5])
+
+
+@pytest.mark.slow
+def test_tracking_gives_the_untracked_answers_over_many_calls(tmp_path):
+    # benchmarks/tracking_c.py on a twentieth of its calls: pairs, walks, jumps after a warm-up and
+    # track_ik, on the leg (double, float) and the whole TriPed
+    import importlib.util
+    path = os.path.join(ROOT, "benchmarks", "tracking_c.py")
+    spec = importlib.util.spec_from_file_location("tracking_c", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    for model, name, real in bench.ROBOTS["all"]:
+        folder = bench.build(str(tmp_path / name), model, name, real)
+        tracked = bench.Tracked(folder, str(tmp_path / "cache"))
+        calls = 5000 if tracked.nq <= 3 else 1000
+        counts = bench.run_robot(tracked, calls, 3)
+        for row in counts.rows.values():
+            assert row["branch"] == 0 and row["beyond"] == 0, (name, counts.rows)
+            assert row["refused"] == 0, (name, counts.rows)
+        ik = bench.run_ik(tracked, 100 if tracked.nq <= 3 else 20, 3)
+        assert ik["false_ok"] == 0 and ik["next_fk_differs"] == 0, (name, ik)

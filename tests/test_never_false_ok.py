@@ -287,3 +287,38 @@ def test_a_quaternion_joint_at_a_non_rotation_is_nonfinite_in_c(tmp_path):
         assert generated.jacobian("ball", q)[0] == 2
     status, pose = generated.fk("ball", [1.0, 0.0, 0.0, 0.0])
     assert status == 0 and np.allclose(pose, np.eye(4))
+
+
+# --- 5. tracking across a jump -------------------------------------------------------------------
+# issue 25, defect 4: tracked at the first state, the tracked FK at the second was OK with the foot
+# at z = -0.423 (the gimbal tipped over to ry = 1.707, a solution with the same assembly-mode
+# sign), where the FK gives z = 0.800; and the next small step stayed there
+ISSUE_TRACKED, ISSUE_JUMPED = (-1.02, 0.76, 1.16), (0.10, -0.25, 0.58)
+
+
+def tracked_call(leg, track, kind, q):
+    """(status, result) of track_fk / track_jacobian at q: 4x4 pose or 6 x NQ Jacobian."""
+    n = 16 if kind == "fk" else 6 * leg.spec.nq
+    out = leg.ffi.new(f"{leg.ctype}[{n}]")
+    status = leg.call(f"track_{kind}", "a_ll_joint_fcs", track, leg.array(q), out)
+    return status, np.array(list(out)).reshape(-1 if kind == "jacobian" else 4, 4 if kind == "fk"
+                                               else leg.spec.nq, order="F")
+
+
+def test_c_tracking_after_a_jump_keeps_the_branch_of_the_untracked_functions(fresh_legs):
+    for real, leg in fresh_legs.items():
+        tolerance = 1e-9 if real == "double" else 2e-4
+        for kind in ("fk", "jacobian"):
+            track = leg.ffi.new(f"{leg.p}_track_t *")
+            assert getattr(leg.lib, f"{leg.p}_track_init")(track, leg.array(ISSUE_TRACKED)) == OK
+            q = np.array(ISSUE_JUMPED)
+            for _ in range(3):   # the jump, then small steps from there
+                status, tracked = tracked_call(leg, track, kind, q)
+                plain_status, plain = getattr(leg, kind)("a_ll_joint_fcs", q)
+                assert plain_status == OK
+                assert status == OK, (real, kind, q)   # the jump is solved as untracked
+                scale = 1.0 if kind == "fk" else max(1.0, np.abs(plain).max())
+                np.testing.assert_allclose(tracked, plain, atol=tolerance * scale)
+                q = q + [1e-3, -2e-3, 1e-3]
+            if kind == "fk":
+                assert abs(plain[2, 3] - 0.80) < 0.01   # the foot up, the gimbal at ry -0.54
