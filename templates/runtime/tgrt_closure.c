@@ -192,7 +192,7 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
     tgrt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
     tgrt_real_t damping = TGRT_CLOSURE_DAMPING_START, candidate[TGRT_CX];
     int iteration, i, steps = 0;
-    bool clamped, accepted;
+    bool clamped, accepted, outside = false;
     tgrt_copy(warm, x, c->nx);
     tgrt_evaluate(c, x, fixed, at);
     for (iteration = 1; iteration <= max_iterations; ++iteration) {
@@ -209,7 +209,8 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
         }
         if (accepted && (radius2 < TGRT_HUGE) &&
             !(tgrt_distance2(candidate, warm, c->nx) <= radius2)) {
-            return TGRT_GN_FAILED;
+            outside = true;
+            break;
         }
         if (accepted) {
             ++steps;
@@ -226,7 +227,7 @@ static int tgrt_gauss_newton(const tgrt_closure_t *c, const tgrt_real_t *fixed,
                 ? damping * TGRT_CLOSURE_DAMPING_UP : TGRT_CLOSURE_DAMPING_MAX;
         }
     }
-    if (!(at->norm <= c->tolerance) || !tgrt_all_finite(x, c->nx)) {
+    if (outside || !(at->norm <= c->tolerance) || !tgrt_all_finite(x, c->nx)) {
         return TGRT_GN_FAILED;
     }
     for (i = 0; i < c->nm; ++i) {
@@ -368,9 +369,10 @@ static int tgrt_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed, const t
     return TGRT_OK;
 }
 
-/* The tracked solve: the solution at fixed on the branch of the anchor, a solution at
- * anchor_fixed with the signs anchor_signs and the slope anchor_slope (NULL: not known, found
- * there first), or false: then only the untracked solve knows the answer.
+/* The tracked solve: true and in out, signs and slope the solution at fixed on the branch of
+ * the anchor, a solution at anchor_fixed with the signs anchor_signs and the slope anchor_slope
+ * (NULL: not known, found there first); or false: then only the untracked solve knows the
+ * answer.
  *
  * The assembly-mode signs do not tell the mechanism's branches apart: other solutions with the
  * same signs exist (the TriPed's gimbal tipped over), and Gauss-Newton from a start far from
@@ -390,32 +392,34 @@ static bool tgrt_track_solve(const tgrt_closure_t *c, const tgrt_real_t *fixed,
                              tgrt_real_t *out, tgrt_real_t *signs, tgrt_real_t *slope,
                              bool *at_prediction)
 {
-    tgrt_real_t own[TGRT_CX * TGRT_CX], predicted[TGRT_CX], x[TGRT_CX], back[TGRT_CX];
-    tgrt_real_t found[TGRT_CM], allowed2;
+    /* few locals: the caller's frame holds them also where it solves untracked; out, signs and
+     * slope hold intermediate values (an untracked solve overwrites them after a false) */
+    tgrt_real_t predicted[TGRT_CX], allowed2 = TGRT_R(0.0);
     const tgrt_real_t *s = anchor_slope;
-    int ok;
+    int ok = TGRT_GN_AT_WARM;
+    *at_prediction = false;
     if (s == NULL) {
-        tgrt_closure_at_t at;
-        tgrt_evaluate(c, anchor, anchor_fixed, &at);
-        tgrt_slope(c, &at, own);
-        s = own;
+        /* the slope at the anchor (no iteration: the anchor is a solution, else none) */
+        ok = tgrt_gauss_newton(c, anchor_fixed, anchor, anchor_signs, 0, 0, TGRT_HUGE, out,
+                               signs, slope, NULL);
+        s = slope;
     }
-    tgrt_predict(c, anchor, s, fixed, anchor_fixed, predicted);
-    allowed2 = TGRT_CLOSURE_TRACK_ACCURACY * TGRT_CLOSURE_TRACK_ACCURACY *
-               tgrt_distance2(predicted, anchor, c->nx);
-    ok = tgrt_gauss_newton(c, fixed, predicted, anchor_signs, 0, TGRT_CLOSURE_TRACK_STEPS,
-                           allowed2, x, found, slope, s);
-    *at_prediction = (ok == TGRT_GN_AT_WARM);
-    if (ok == TGRT_GN_STEPPED) {
-        tgrt_predict(c, x, slope, anchor_fixed, fixed, back);
-        if (!(tgrt_distance2(x, predicted, c->nx) <= allowed2) ||
-            !(tgrt_distance2(back, anchor, c->nx) <= allowed2)) {
+    if (ok != TGRT_GN_FAILED) {
+        tgrt_predict(c, anchor, s, fixed, anchor_fixed, predicted);
+        allowed2 = TGRT_CLOSURE_TRACK_ACCURACY * TGRT_CLOSURE_TRACK_ACCURACY *
+                   tgrt_distance2(predicted, anchor, c->nx);
+        ok = tgrt_gauss_newton(c, fixed, predicted, anchor_signs, 0, TGRT_CLOSURE_TRACK_STEPS,
+                               allowed2, out, signs, slope, s);
+        *at_prediction = (ok == TGRT_GN_AT_WARM);
+        if ((ok == TGRT_GN_STEPPED) && !(tgrt_distance2(out, predicted, c->nx) <= allowed2)) {
             ok = TGRT_GN_FAILED;
         }
     }
-    if (ok != TGRT_GN_FAILED) {
-        tgrt_copy(x, out, c->nx);
-        tgrt_copy(found, signs, c->nm);
+    if (ok == TGRT_GN_STEPPED) {
+        tgrt_predict(c, out, slope, anchor_fixed, fixed, predicted);   /* back to the anchor */
+        if (!(tgrt_distance2(predicted, anchor, c->nx) <= allowed2)) {
+            ok = TGRT_GN_FAILED;
+        }
     }
     return ok != TGRT_GN_FAILED;
 }
@@ -475,7 +479,7 @@ int tgrt_chain_closures(const tgrt_chain_t *c, const tgrt_real_t *q,
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = track->anchor_q[c->index[use->a_index[i]]];
             }
-            solved = tgrt_track_solve(side, a, track->anchor_vc + use->robot_vc_start, previous,
+            solved = tgrt_track_solve(side, a, &track->anchor_vc[use->robot_vc_start], previous,
                                       track->mode + use->robot_mode_start,
                                       (state >= TGRT_TRACK_SLOPED)
                                           ? (track->slope + use->robot_slope_start) : NULL,
@@ -539,7 +543,7 @@ bool tgrt_chain_predicted_fk(const tgrt_chain_t *c, tgrt_eval_t fk_closing,
             a[i] = q[use->a_index[i]];
             previous[i] = track->anchor_q[c->index[use->a_index[i]]];
         }
-        tgrt_predict(side, track->anchor_vc + use->robot_vc_start,
+        tgrt_predict(side, &track->anchor_vc[use->robot_vc_start],
                      track->slope + use->robot_slope_start, a, previous, vc + use->vc_start);
         tgrt_copy(track->mode + use->robot_mode_start, vc + tgrt_signs_at(c, use), side->nm);
         tgrt_copy(track->slope + use->robot_slope_start, vc + tgrt_slope_at(c, use),
@@ -570,14 +574,13 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
                        bool with_slopes, tgrt_track_t *track)
 {
     int u, i;
-    bool anchored;
     if (track == NULL) {
         return;
     }
     for (u = 0; u < c->n_closures; ++u) {
         const tgrt_closure_use_t *use = &c->closures[u];
         const tgrt_closure_t *side = use->virtual_side;
-        anchored = !with_slopes || (vc[tgrt_flag_at(c, u)] == TGRT_R(0.0));
+        bool anchored = !with_slopes || (vc[tgrt_flag_at(c, u)] == TGRT_R(0.0));
         for (i = 0; i < side->nf; ++i) {
             int k = c->index[use->a_index[i]];
             track->q[k] = q[use->a_index[i]];
@@ -587,7 +590,7 @@ void tgrt_chain_record(const tgrt_chain_t *c, const tgrt_real_t *q, const tgrt_r
         }
         tgrt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
         if (anchored) {
-            tgrt_copy(vc + use->vc_start, track->anchor_vc + use->robot_vc_start, side->nx);
+            tgrt_copy(vc + use->vc_start, &track->anchor_vc[use->robot_vc_start], side->nx);
         }
         tgrt_copy(vc + tgrt_signs_at(c, use), track->mode + use->robot_mode_start, side->nm);
         if (with_slopes) {
