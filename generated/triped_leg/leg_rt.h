@@ -131,12 +131,14 @@ typedef struct {
     unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
 } leg_rt_ik_report_t;
 
-/* A tracking caller's closure state: the robot's q, closure coordinates vc, their
- * assembly-mode signs and d vc / d q as last solved, and per closure group whether it has been
- * solved (LEG_RT_TRACK_*; unsolved groups start from the generation state). Each call
- * warm-starts from it and records what it solved. */
+/* A tracking caller's closure state: the robot's q, closure coordinates vc and their
+ * assembly-mode signs as last solved; the anchor (anchor_q, anchor_vc), where each group was
+ * last solved by Gauss-Newton rather than predicted, and d vc / d q there, from which the next
+ * solves predict; and per closure group whether it has been solved (LEG_RT_TRACK_*; unsolved
+ * groups start from the generation state). Each call predicts from it (leg_rt_chain_closures) and
+ * records what it solved. */
 #define LEG_RT_TRACK_UNSOLVED 0
-#define LEG_RT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
+#define LEG_RT_TRACK_SOLVED 1              /* q, vc, the signs and the anchor hold the group */
 #define LEG_RT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
 #define LEG_RT_TRACK_PREDICTED 3           /* ... and it closed at its last prediction: the next
                                           * tracked FK tries its prediction first */
@@ -146,6 +148,8 @@ struct leg_rt_track {
     leg_rt_real_t *mode;
     leg_rt_real_t *slope;
     int *solved;
+    leg_rt_real_t *anchor_q;
+    leg_rt_real_t *anchor_vc;
 };
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (LEG_RT_MAX_W, LEG_RT_MAX_IW). */
@@ -259,7 +263,8 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
 
 /* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
  * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
- * where that has it, and from the generation state where neither is given. */
+ * where that has it and the tracked solve can tell (a continuation of its anchor), and else from
+ * the generation state, as without either: a tracked answer is the untracked one. */
 int leg_rt_chain_closures(const leg_rt_chain_t *chain, const leg_rt_real_t *q,
                         const leg_rt_real_t *vc_warm, const leg_rt_real_t *q_previous,
                         const leg_rt_track_t *track, leg_rt_real_t *vc);
@@ -269,8 +274,8 @@ void leg_rt_chain_record(const leg_rt_chain_t *chain, const leg_rt_real_t *q, co
                        bool with_slopes, leg_rt_track_t *track);
 
 /* leg_rt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
- * slope, the closure state predicted from it and the pose there by fk_closing; true if every
- * closure closes at its prediction without a step (else solve: leg_rt_chain_closures). */
+ * slope, the closure state predicted from its anchors and the pose there by fk_closing; true if
+ * every closure closes at its prediction without a step (else solve: leg_rt_chain_closures). */
 bool leg_rt_chain_predicted_fk(const leg_rt_chain_t *chain, leg_rt_eval_t fk_closing,
                             const leg_rt_real_t *q, const leg_rt_track_t *track, leg_rt_real_t *vc,
                             leg_rt_real_t pose[16]);

@@ -2,7 +2,9 @@
 /* ur5_rt_closure.c: the closure solve of closed chains -- damped Gauss-Newton in one assembly
  * mode, inside the limits, with continuation and a fallback to the group's build state.
  * tripgen.model.closure.ClosureEquation runs the same algorithm in Python, operation for
- * operation (tripgen.linalg for the step). */
+ * operation (tripgen.linalg for the step). The tracked solve (ur5_rt_track_solve) and the
+ * closures of a chain are C only: a tracked answer is the untracked one, which they are checked
+ * against. */
 #include <math.h>
 
 #include "ur5_rt.h"
@@ -162,26 +164,39 @@ static void ur5_rt_slope(const ur5_rt_closure_t *c, const ur5_rt_closure_at_t *a
     }
 }
 
-/* Damped Gauss-Newton from warm; UR5_RT_GN_STEPPED if it reaches the tolerance in the assembly
- * mode 'mode' (signs; 0 entries are not checked) inside the limits (clamped onto them within the
- * slack), UR5_RT_GN_AT_WARM if warm was such a solution already (no step, no clamp), else
- * UR5_RT_GN_FAILED. signs receives the signature's signs at the solution, and slope (if not NULL)
- * its slope -- or,
- * where warm was a solution already and kept_slope is given, kept_slope (a predictor's slope
- * that predicted well enough is kept: a control loop then pays one evaluation per solve). */
+/* |a - b|^2 of two vectors of n entries */
+static ur5_rt_real_t ur5_rt_distance2(const ur5_rt_real_t *a, const ur5_rt_real_t *b, int n)
+{
+    ur5_rt_real_t sum = UR5_RT_R(0.0);
+    int i;
+    for (i = 0; i < n; ++i) {
+        sum += (a[i] - b[i]) * (a[i] - b[i]);
+    }
+    return sum;
+}
+
+/* Damped Gauss-Newton from warm, at most max_iterations iterations; UR5_RT_GN_STEPPED if it
+ * reaches the tolerance in the assembly mode 'mode' (signs; 0 entries are not checked) inside the
+ * limits (clamped onto them within the slack), UR5_RT_GN_AT_WARM if warm was such a solution
+ * already (no step, no clamp), else UR5_RT_GN_FAILED. signs receives the signature's signs at the
+ * solution, and slope (if not NULL) its slope -- or, where warm was a solution already and
+ * kept_slope is given, kept_slope (a predictor's slope that predicted well enough is kept: a
+ * control loop then pays one evaluation per solve). A step to farther than sqrt(radius2) from
+ * warm fails it at once (the tracked solve's bound: UR5_RT_HUGE for every other solve). Python's
+ * gauss_newton is this loop (kept_slope and radius2 serve the C's tracking only). */
 static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed,
                              const ur5_rt_real_t *warm, const ur5_rt_real_t *mode, int polish,
-                             ur5_rt_real_t *x, ur5_rt_real_t *signs, ur5_rt_real_t *slope,
-                             const ur5_rt_real_t *kept_slope)
+                             int max_iterations, ur5_rt_real_t radius2, ur5_rt_real_t *x,
+                             ur5_rt_real_t *signs, ur5_rt_real_t *slope, const ur5_rt_real_t *kept_slope)
 {
     ur5_rt_closure_at_t evaluations[2];
     ur5_rt_closure_at_t *at = &evaluations[0], *next = &evaluations[1], *spare;
     ur5_rt_real_t damping = UR5_RT_CLOSURE_DAMPING_START, candidate[UR5_RT_CX];
     int iteration, i, steps = 0;
-    bool clamped, accepted;
+    bool clamped, accepted, outside = false;
     ur5_rt_copy(warm, x, c->nx);
     ur5_rt_evaluate(c, x, fixed, at);
-    for (iteration = 1; iteration <= c->max_iterations; ++iteration) {
+    for (iteration = 1; iteration <= max_iterations; ++iteration) {
         if (at->norm <= c->tolerance) {
             if ((polish == 0) || (at->norm == UR5_RT_R(0.0))) {
                 break;
@@ -192,6 +207,11 @@ static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *f
         if (ur5_rt_candidate(c, x, at, damping, candidate)) {
             ur5_rt_evaluate(c, candidate, fixed, next);
             accepted = (isfinite(next->norm) != 0) && (next->norm < at->norm);
+        }
+        if (accepted && (radius2 < UR5_RT_HUGE) &&
+            !(ur5_rt_distance2(candidate, warm, c->nx) <= radius2)) {
+            outside = true;
+            break;
         }
         if (accepted) {
             ++steps;
@@ -208,7 +228,7 @@ static int ur5_rt_gauss_newton(const ur5_rt_closure_t *c, const ur5_rt_real_t *f
                 ? damping * UR5_RT_CLOSURE_DAMPING_UP : UR5_RT_CLOSURE_DAMPING_MAX;
         }
     }
-    if (!(at->norm <= c->tolerance) || !ur5_rt_all_finite(x, c->nx)) {
+    if (outside || !(at->norm <= c->tolerance) || !ur5_rt_all_finite(x, c->nx)) {
         return UR5_RT_GN_FAILED;
     }
     for (i = 0; i < c->nm; ++i) {
@@ -307,7 +327,8 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
     } else {
         /* no assembly-mode signature */
     }
-    ok = ur5_rt_gauss_newton(c, fixed, warm, mode, polish, x, signs, slope, NULL);
+    ok = ur5_rt_gauss_newton(c, fixed, warm, mode, polish, c->max_iterations, UR5_RT_HUGE, x, signs,
+                           slope, NULL);
     if (previous == NULL) {
         return ok;   /* no change to follow */
     }
@@ -317,7 +338,8 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
             for (i = 0; i < c->nf; ++i) {
                 partial[i] = start[i] + (fixed[i] - start[i]) * (ur5_rt_real_t)k / (ur5_rt_real_t)pieces;
             }
-            ok = ur5_rt_gauss_newton(c, partial, x, mode, polish, y, signs, slope, NULL);
+            ok = ur5_rt_gauss_newton(c, partial, x, mode, polish, c->max_iterations, UR5_RT_HUGE,
+                                   y, signs, slope, NULL);
             if (ok == UR5_RT_GN_FAILED) {
                 break;
             }
@@ -327,29 +349,13 @@ static int ur5_rt_follow(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, 
     return ok;
 }
 
-/* The solve from warm (see ur5_rt_follow), then from the build state. With warm_slope (the slope
- * at warm, known signs) it first tries Gauss-Newton from the first-order prediction
- * warm + warm_slope (fixed - previous): in a control loop that start is within the tolerance
- * already, and the solve costs one evaluation (then *at_prediction, if not NULL, is true). */
+/* The solve from warm (see ur5_rt_follow), then from the build state. */
 static int ur5_rt_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
-                      const ur5_rt_real_t *warm_signs, const ur5_rt_real_t *warm_slope,
-                      const ur5_rt_real_t *previous, int polish, ur5_rt_real_t *out,
-                      ur5_rt_real_t *signs, ur5_rt_real_t *slope, bool *at_prediction)
+                      const ur5_rt_real_t *warm_signs, const ur5_rt_real_t *previous, int polish,
+                      ur5_rt_real_t *out, ur5_rt_real_t *signs, ur5_rt_real_t *slope)
 {
     ur5_rt_real_t x[UR5_RT_CX], found[UR5_RT_CM];
-    int ok = UR5_RT_GN_FAILED;
-    if (warm_slope != NULL) {
-        ur5_rt_real_t predicted[UR5_RT_CX];
-        ur5_rt_predict(c, warm, warm_slope, fixed, previous, predicted);
-        ok = ur5_rt_gauss_newton(c, fixed, predicted, warm_signs, polish, x, found, slope,
-                               warm_slope);
-    }
-    if (at_prediction != NULL) {
-        *at_prediction = ok == UR5_RT_GN_AT_WARM;
-    }
-    if (ok == UR5_RT_GN_FAILED) {
-        ok = ur5_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
-    }
+    int ok = ur5_rt_follow(c, fixed, warm, warm_signs, previous, polish, x, found, slope);
     if ((ok == UR5_RT_GN_FAILED) && !(ur5_rt_same(warm, c->fallback_x, c->nx) && (previous != NULL) &&
                                     ur5_rt_same(previous, c->fallback_f, c->nf))) {
         ok = ur5_rt_follow(c, fixed, c->fallback_x, NULL, c->fallback_f, polish, x, found, slope);
@@ -364,12 +370,66 @@ static int ur5_rt_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, c
     return UR5_RT_OK;
 }
 
+/* The tracked solve: true and in out, signs and slope the solution at fixed on the branch of
+ * the anchor, a solution at anchor_fixed with the signs anchor_signs and the slope anchor_slope
+ * (NULL: not known, found there first); or false: then only the untracked solve knows the
+ * answer.
+ *
+ * The assembly-mode signs do not tell the mechanism's branches apart: other solutions with the
+ * same signs exist (the TriPed's gimbal tipped over), and Gauss-Newton from a start far from
+ * the branch may land on one. So the answer is taken only where it follows from the anchor as a
+ * continuation does: Gauss-Newton from the first-order prediction anchor + slope (fixed -
+ * anchor_fixed), at most UR5_RT_CLOSURE_TRACK_STEPS iterations, no polishing, and where it took
+ * steps, the prediction right to UR5_RT_CLOSURE_TRACK_ACCURACY of the move it predicted (no
+ * iterate farther), and the answer's own slope pointing back to the anchor as closely (a smooth
+ * branch between the two does both; a solution of another branch met by chance does not). A
+ * control loop's step passes with one evaluation (the prediction closes as it is) or a Newton
+ * step or two; a large jump does not -- mostly after its first step -- and costs the untracked
+ * solve. *at_prediction: true where the prediction closed as it is (its slope is then kept in
+ * slope). */
+static bool ur5_rt_track_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed,
+                             const ur5_rt_real_t *anchor, const ur5_rt_real_t *anchor_fixed,
+                             const ur5_rt_real_t *anchor_signs, const ur5_rt_real_t *anchor_slope,
+                             ur5_rt_real_t *out, ur5_rt_real_t *signs, ur5_rt_real_t *slope,
+                             bool *at_prediction)
+{
+    /* few locals: the caller's frame holds them also where it solves untracked; out, signs and
+     * slope hold intermediate values (an untracked solve overwrites them after a false) */
+    ur5_rt_real_t predicted[UR5_RT_CX], allowed2 = UR5_RT_R(0.0);
+    const ur5_rt_real_t *s = anchor_slope;
+    int ok = UR5_RT_GN_AT_WARM;
+    *at_prediction = false;
+    if (s == NULL) {
+        /* the slope at the anchor (no iteration: the anchor is a solution, else none) */
+        ok = ur5_rt_gauss_newton(c, anchor_fixed, anchor, anchor_signs, 0, 0, UR5_RT_HUGE, out,
+                               signs, slope, NULL);
+        s = slope;
+    }
+    if (ok != UR5_RT_GN_FAILED) {
+        ur5_rt_predict(c, anchor, s, fixed, anchor_fixed, predicted);
+        allowed2 = UR5_RT_CLOSURE_TRACK_ACCURACY * UR5_RT_CLOSURE_TRACK_ACCURACY *
+                   ur5_rt_distance2(predicted, anchor, c->nx);
+        ok = ur5_rt_gauss_newton(c, fixed, predicted, anchor_signs, 0, UR5_RT_CLOSURE_TRACK_STEPS,
+                               allowed2, out, signs, slope, s);
+        *at_prediction = (ok == UR5_RT_GN_AT_WARM);
+        if ((ok == UR5_RT_GN_STEPPED) && !(ur5_rt_distance2(out, predicted, c->nx) <= allowed2)) {
+            ok = UR5_RT_GN_FAILED;
+        }
+    }
+    if (ok == UR5_RT_GN_STEPPED) {
+        ur5_rt_predict(c, out, slope, anchor_fixed, fixed, predicted);   /* back to the anchor */
+        if (!(ur5_rt_distance2(predicted, anchor, c->nx) <= allowed2)) {
+            ok = UR5_RT_GN_FAILED;
+        }
+    }
+    return ok != UR5_RT_GN_FAILED;
+}
+
 int ur5_rt_closure_solve(const ur5_rt_closure_t *c, const ur5_rt_real_t *fixed, const ur5_rt_real_t *warm,
                        const ur5_rt_real_t *previous, ur5_rt_real_t *out, ur5_rt_real_t *signs,
                        ur5_rt_real_t *slope)
 {
-    return ur5_rt_solve(c, fixed, warm, NULL, NULL, previous, UR5_RT_CLOSURE_POLISH, out, signs,
-                      slope, NULL);
+    return ur5_rt_solve(c, fixed, warm, NULL, previous, UR5_RT_CLOSURE_POLISH, out, signs, slope);
 }
 
 /* ---- the closures of a chain ---------------------------------------------------------------- */
@@ -393,7 +453,9 @@ static int ur5_rt_flag_at(const ur5_rt_chain_t *c, int u)
 
 /* The chain's closure state (vc, then the signs) at its coordinates q: from the closure state
  * vc_warm, the solution at q_previous (chain-local vectors); each group instead from the
- * tracking state where that has it, and from the generation state where neither is given. */
+ * tracking state where that has it (ur5_rt_track_solve) and else, or where the tracked solve
+ * cannot tell, as without either: from the generation state -- so a tracked answer is the
+ * untracked one. */
 int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
                         const ur5_rt_real_t *vc_warm, const ur5_rt_real_t *q_previous,
                         const ur5_rt_track_t *track, ur5_rt_real_t *vc)
@@ -403,10 +465,31 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
         const ur5_rt_closure_use_t *use = &c->closures[u];
         const ur5_rt_closure_t *side = use->virtual_side;
         ur5_rt_real_t a[UR5_RT_VC + UR5_RT_N], previous[UR5_RT_VC + UR5_RT_N];
-        const ur5_rt_real_t *warm, *warm_signs = NULL, *warm_slope = NULL;
-        bool tracked = false, at_prediction = false;
+        const ur5_rt_real_t *warm, *warm_signs = NULL;
+        bool solved = false, at_prediction = false;
+        int state = UR5_RT_TRACK_UNSOLVED;
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
+        }
+        if (track != NULL) {
+            state = track->solved[side->group];
+        }
+        if ((vc_warm == NULL) && (state != UR5_RT_TRACK_UNSOLVED)) {
+            /* stops at the tolerance: no polishing steps (a control loop pays one evaluation,
+             * or a Newton step or two); the slopes go into the closure state, for the next */
+            for (i = 0; i < side->nf; ++i) {
+                previous[i] = track->anchor_q[c->index[use->a_index[i]]];
+            }
+            solved = ur5_rt_track_solve(side, a, &track->anchor_vc[use->robot_vc_start], previous,
+                                      track->mode + use->robot_mode_start,
+                                      (state >= UR5_RT_TRACK_SLOPED)
+                                          ? (track->slope + use->robot_slope_start) : NULL,
+                                      vc + use->vc_start, vc + ur5_rt_signs_at(c, use),
+                                      vc + ur5_rt_slope_at(c, use), &at_prediction);
+            /* whether predictions close: a solve at the anchor itself does not tell */
+            if (solved && ur5_rt_same(a, previous, side->nf)) {
+                at_prediction = (state == UR5_RT_TRACK_PREDICTED);
+            }
         }
         if (vc_warm != NULL) {
             warm = vc_warm + use->vc_start;
@@ -414,37 +497,20 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = q_previous[use->a_index[i]];
             }
-        } else if ((track != NULL) && (track->solved[side->group] != UR5_RT_TRACK_UNSOLVED)) {
-            tracked = true;
-            warm = track->vc + use->robot_vc_start;
-            warm_signs = track->mode + use->robot_mode_start;
-            if (track->solved[side->group] >= UR5_RT_TRACK_SLOPED) {
-                warm_slope = track->slope + use->robot_slope_start;
-            }
-            for (i = 0; i < side->nf; ++i) {
-                previous[i] = track->q[c->index[use->a_index[i]]];
-            }
         } else {
             warm = c->initial_vc + use->vc_start;
             for (i = 0; i < side->nf; ++i) {
                 previous[i] = c->initial_q[use->a_index[i]];
             }
         }
-        /* from a tracked state the solve stops at the tolerance: no polishing steps (a control
-         * loop pays one evaluation, or a Newton step or two); with a track the slopes go into
-         * the closure state, for the next tracked solve */
-        if (ur5_rt_solve(side, a, warm, warm_signs, warm_slope, previous,
-                       tracked ? 0 : UR5_RT_CLOSURE_POLISH, vc + use->vc_start,
-                       vc + ur5_rt_signs_at(c, use),
-                       (track != NULL) ? (vc + ur5_rt_slope_at(c, use)) : NULL,
-                       &at_prediction) != UR5_RT_OK) {
+        /* with a track the slopes go into the closure state, for the next tracked solve */
+        if (!solved && (ur5_rt_solve(side, a, warm, warm_signs, previous, UR5_RT_CLOSURE_POLISH,
+                                   vc + use->vc_start, vc + ur5_rt_signs_at(c, use),
+                                   (track != NULL) ? (vc + ur5_rt_slope_at(c, use)) : NULL) !=
+                        UR5_RT_OK)) {
             return UR5_RT_ERR_NO_CLOSURE;
         }
         if (track != NULL) {
-            /* whether predictions close: a solve at the tracked q itself does not tell */
-            if (tracked && ur5_rt_same(a, previous, side->nf)) {
-                at_prediction = (track->solved[side->group] == UR5_RT_TRACK_PREDICTED);
-            }
             vc[ur5_rt_flag_at(c, u)] = at_prediction ? UR5_RT_R(1.0) : UR5_RT_R(0.0);
         }
     }
@@ -455,8 +521,8 @@ int ur5_rt_chain_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
  * closure group's residual and signature at (q, vc). Where the track holds every group with its
  * slope, and its last solve closed at its prediction (so this one likely does too; where
  * predictions need a Newton step, as at double's tolerance, the shortcut is not tried):
- * the closure state predicted from it (what ur5_rt_chain_closures would start from), the pose
- * there, and true if every group closes at its prediction as it is (ur5_rt_accepts: what
+ * the closure state predicted from its anchors (what ur5_rt_chain_closures would start from), the
+ * pose there, and true if every group closes at its prediction as it is (ur5_rt_accepts: what
  * ur5_rt_chain_closures would then return, without a step); else false, and the caller solves. One
  * kernel call, sharing the trigonometry of the pose and the closures. */
 bool ur5_rt_chain_predicted_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk_closing,
@@ -476,10 +542,10 @@ bool ur5_rt_chain_predicted_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk_closing
         }
         for (i = 0; i < side->nf; ++i) {
             a[i] = q[use->a_index[i]];
-            previous[i] = track->q[c->index[use->a_index[i]]];
+            previous[i] = track->anchor_q[c->index[use->a_index[i]]];
         }
-        ur5_rt_predict(side, track->vc + use->robot_vc_start, track->slope + use->robot_slope_start,
-                     a, previous, vc + use->vc_start);
+        ur5_rt_predict(side, &track->anchor_vc[use->robot_vc_start],
+                     track->slope + use->robot_slope_start, a, previous, vc + use->vc_start);
         ur5_rt_copy(track->mode + use->robot_mode_start, vc + ur5_rt_signs_at(c, use), side->nm);
         ur5_rt_copy(track->slope + use->robot_slope_start, vc + ur5_rt_slope_at(c, use),
                   side->nx * side->nf);
@@ -503,7 +569,8 @@ bool ur5_rt_chain_predicted_fk(const ur5_rt_chain_t *c, ur5_rt_eval_t fk_closing
     return true;
 }
 
-/* Record the chain's solved closure state in the tracking state. */
+/* Record the chain's solved closure state in the tracking state: q, vc and the signs, and where
+ * they were solved (not predicted: flag 0, or no slopes), the anchor of the next predictions. */
 void ur5_rt_chain_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
                        bool with_slopes, ur5_rt_track_t *track)
 {
@@ -514,10 +581,18 @@ void ur5_rt_chain_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const 
     for (u = 0; u < c->n_closures; ++u) {
         const ur5_rt_closure_use_t *use = &c->closures[u];
         const ur5_rt_closure_t *side = use->virtual_side;
+        bool anchored = !with_slopes || (vc[ur5_rt_flag_at(c, u)] == UR5_RT_R(0.0));
         for (i = 0; i < side->nf; ++i) {
-            track->q[c->index[use->a_index[i]]] = q[use->a_index[i]];
+            int k = c->index[use->a_index[i]];
+            track->q[k] = q[use->a_index[i]];
+            if (anchored) {
+                track->anchor_q[k] = q[use->a_index[i]];
+            }
         }
         ur5_rt_copy(vc + use->vc_start, track->vc + use->robot_vc_start, side->nx);
+        if (anchored) {
+            ur5_rt_copy(vc + use->vc_start, &track->anchor_vc[use->robot_vc_start], side->nx);
+        }
         ur5_rt_copy(vc + ur5_rt_signs_at(c, use), track->mode + use->robot_mode_start, side->nm);
         if (with_slopes) {
             ur5_rt_copy(vc + ur5_rt_slope_at(c, use), track->slope + use->robot_slope_start,
@@ -525,7 +600,7 @@ void ur5_rt_chain_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const 
         }
         if (!with_slopes) {
             track->solved[side->group] = UR5_RT_TRACK_SOLVED;
-        } else if (vc[ur5_rt_flag_at(c, u)] != UR5_RT_R(0.0)) {
+        } else if (!anchored) {
             track->solved[side->group] = UR5_RT_TRACK_PREDICTED;
         } else {
             track->solved[side->group] = UR5_RT_TRACK_SLOPED;

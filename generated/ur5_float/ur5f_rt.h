@@ -131,12 +131,14 @@ typedef struct {
     unsigned long active_limits;     /* bit i: q_out[i] at a limit (i < 32) */
 } ur5f_rt_ik_report_t;
 
-/* A tracking caller's closure state: the robot's q, closure coordinates vc, their
- * assembly-mode signs and d vc / d q as last solved, and per closure group whether it has been
- * solved (UR5F_RT_TRACK_*; unsolved groups start from the generation state). Each call
- * warm-starts from it and records what it solved. */
+/* A tracking caller's closure state: the robot's q, closure coordinates vc and their
+ * assembly-mode signs as last solved; the anchor (anchor_q, anchor_vc), where each group was
+ * last solved by Gauss-Newton rather than predicted, and d vc / d q there, from which the next
+ * solves predict; and per closure group whether it has been solved (UR5F_RT_TRACK_*; unsolved
+ * groups start from the generation state). Each call predicts from it (ur5f_rt_chain_closures) and
+ * records what it solved. */
 #define UR5F_RT_TRACK_UNSOLVED 0
-#define UR5F_RT_TRACK_SOLVED 1              /* q, vc and the signs hold the group */
+#define UR5F_RT_TRACK_SOLVED 1              /* q, vc, the signs and the anchor hold the group */
 #define UR5F_RT_TRACK_SLOPED 2              /* ... and its slope: the next solve predicts */
 #define UR5F_RT_TRACK_PREDICTED 3           /* ... and it closed at its last prediction: the next
                                           * tracked FK tries its prediction first */
@@ -146,6 +148,8 @@ struct ur5f_rt_track {
     ur5f_rt_real_t *mode;
     ur5f_rt_real_t *slope;
     int *solved;
+    ur5f_rt_real_t *anchor_q;
+    ur5f_rt_real_t *anchor_vc;
 };
 
 /* Evaluate a kernel with work arrays of the robot's largest kernel (UR5F_RT_MAX_W, UR5F_RT_MAX_IW). */
@@ -259,7 +263,8 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
 
 /* A closed chain's closure state (vc and signs) at its coordinates q (chain-local): from the
  * closure state vc_warm, the solution at q_previous; each group instead from the tracking state
- * where that has it, and from the generation state where neither is given. */
+ * where that has it and the tracked solve can tell (a continuation of its anchor), and else from
+ * the generation state, as without either: a tracked answer is the untracked one. */
 int ur5f_rt_chain_closures(const ur5f_rt_chain_t *chain, const ur5f_rt_real_t *q,
                         const ur5f_rt_real_t *vc_warm, const ur5f_rt_real_t *q_previous,
                         const ur5f_rt_track_t *track, ur5f_rt_real_t *vc);
@@ -269,8 +274,8 @@ void ur5f_rt_chain_record(const ur5f_rt_chain_t *chain, const ur5f_rt_real_t *q,
                        bool with_slopes, ur5f_rt_track_t *track);
 
 /* ur5f_rt_track_fk's shortcut (q chain-local): where the track holds every closure group with its
- * slope, the closure state predicted from it and the pose there by fk_closing; true if every
- * closure closes at its prediction without a step (else solve: ur5f_rt_chain_closures). */
+ * slope, the closure state predicted from its anchors and the pose there by fk_closing; true if
+ * every closure closes at its prediction without a step (else solve: ur5f_rt_chain_closures). */
 bool ur5f_rt_chain_predicted_fk(const ur5f_rt_chain_t *chain, ur5f_rt_eval_t fk_closing,
                             const ur5f_rt_real_t *q, const ur5f_rt_track_t *track, ur5f_rt_real_t *vc,
                             ur5f_rt_real_t pose[16]);

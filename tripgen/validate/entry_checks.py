@@ -25,8 +25,11 @@ CHECK_ROUNDING = {"double": 1e-11, "float": 5e-6}
 # checked where the manipulability (sqrt det JᵀJ of the solved columns) exceeds the floor
 SOURCE_TOLERANCE = {"double": 1e-9, "float": 1e-3}
 MANIPULABILITY_FLOOR = {"double": 1e-7, "float": 1e-3}
-# tracked answers against the untracked function at the same q (relative beyond 1)
-TRACK_TOLERANCE = {"double": 1e-7, "float": 1e-3}
+# tracked answers against the untracked function at the same q (relative beyond 1): FK, Jacobian
+# (a float prediction closes to the closure tolerance without the untracked solve's polish, which
+# near the rods' reach shows in the pose and more in the Jacobian; another branch is off by 0.1)
+TRACK_TOLERANCE = {"double": {"track_fk": 1e-7, "track_jacobian": 1e-7},
+                   "float": {"track_fk": 2e-3, "track_jacobian": 5e-2}}
 # ik_nearest against the nearest solution of ik_all (squared distance, relative)
 NEAREST_TOLERANCE = {"double": 1e-9, "float": 1e-4}
 
@@ -342,7 +345,7 @@ def check_tracking(report, ctx, states, count):
     init, reset = spec.entry("track_init"), spec.entry("track_reset")
     lower = np.array([-math.pi if v is None else v for v in spec.lower])
     upper = np.array([math.pi if v is None else v for v in spec.upper])
-    tolerance = TRACK_TOLERANCE[spec.real]
+    tolerances = TRACK_TOLERANCE[spec.real]
     counts = {row.name: [0, 0, 0.0] for row in spec.entry_points
               if row.kind in ("track_fk", "track_jacobian", "track_ik", "track_init",
                               "track_reset")}
@@ -373,7 +376,7 @@ def check_tracking(report, ctx, states, count):
                     error = float(np.max(np.abs(got - reference) /
                                          np.maximum(1.0, np.abs(reference))))
                     counts[row.name][2] = max(counts[row.name][2], error)
-                    counts[row.name][1] += error > tolerance
+                    counts[row.name][1] += error > tolerances[kind]
             if n % 5 == 0:
                 row = spec.entry("track_ik", ee.name)
                 status_t, goal = generated.fk(ee.ident, step)
@@ -398,7 +401,8 @@ def check_tracking(report, ctx, states, count):
     for row in spec.entry_points:
         if row.name in counts:
             calls, wrong, error = counts[row.name]
-            report.checks.append(Check(row.name, calls, error, tolerance,
+            report.checks.append(Check(row.name, calls, error,
+                                       tolerances.get(row.kind, tolerances["track_fk"]),
                                        wrong == 0 and calls > 0,
                                        f"{wrong} differ from the untracked function",
                                        entry=row.name))
