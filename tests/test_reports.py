@@ -1,6 +1,7 @@
 """Validation reports and progress: sample counts, the pass rule, alignment, float IK, the
 minimum convergence rate, progress bars only where asked for."""
 import copy
+import json
 import os
 import re
 import subprocess
@@ -46,7 +47,10 @@ def test_table_aligns_states_its_rule_and_gives_float_ik_its_tolerance(capsys):
     out = capsys.readouterr().out
     assert code == 0, out
     rows = [line for line in out.splitlines() if re.search(r"  (ok|FAIL)", line)]
-    assert len(rows) == 6 and len({line.index("  ok") for line in rows}) == 1
+    with open(os.path.join(GENERATED, "ur5_float", "tripgen.json")) as handle:
+        table = json.load(handle)["entry_points"]
+    # a row per function of the table, and the bad input's
+    assert len(rows) == len(table) + 1 and len({line.index("  ok") for line in rows}) == 1
     ik = next(line for line in rows if line.startswith("ur5f_ik_tool0"))
     error, tolerance = (float(v) for v in ik.split()[2:4])
     assert tolerance == 2e-4 and 0.0 < error <= tolerance          # 10x the float tolerance

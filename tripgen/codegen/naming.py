@@ -12,9 +12,8 @@ Rules (documented for users in the README):
   prefix's kind and the end effector (``step``, ``compact``, ``all``, ``given``, ``nearest``,
   ``kernels``: ``all_tool0`` would make ``<p>_ik_all_tool0`` the IK of one frame and the
   closed-form IK of ``tool0``) and ``options_default``; for groups names starting with ``fk``,
-  ``jacobian``, ``ik``, ``check``, ``actuated``/``virtual``, ``coordinates``, ``track``,
-  ``batch``, ``closed`` or ``chain``.  Names that collide after this get ``_2``, ``_3``, … in
-  model order.
+  ``jacobian``, ``ik``, ``check``, ``actuated``/``virtual`` or ``coordinates``.  Names that
+  collide after this get ``_2``, ``_3``, … in model order.
 * Every external C name of a folder (the functions of the table of entry points, the macros and
   constants of the header, the source's file-scope objects) is checked once over the whole set:
   two owners that would still share a name are a model error naming both.
@@ -39,8 +38,7 @@ wchar wctype
 """.split())
 PREFIX_PATTERN = re.compile(r"[a-z][a-z0-9_]*\Z")
 RESERVED_EE = re.compile(r"((step|compact|all|given|nearest|kernels)(_.*)?|options_default)\Z")
-RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual|coordinates|track|batch|"
-                            r"closed|chain)(_.*)?\Z")
+RESERVED_GROUP = re.compile(r"(fk|jacobian|ik|check|actuated|virtual|coordinates)(_.*)?\Z")
 
 # the C name of each kind of function (see tripgen.codegen.entry_points): {p} the prefix, {i}
 # the owner's identifier

@@ -356,7 +356,7 @@ def check_tracking(report, ctx, states, count):
     counts[init.name][1] += init_status != generated.actuated_to_virtual(q)[0]
     for n in range(count):
         jump = jumps[n % len(jumps)]
-        if n % 50 == 49:
+        if n % 50 == 49 or n == count // 2:
             getattr(lib, reset.name)(track)
             counts[reset.name][0] += 1
         step = lower + ctx.rng.random(spec.nq) * (upper - lower) if jump is None else \
