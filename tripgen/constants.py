@@ -57,8 +57,20 @@ SAMPLING_BOUND = 1e3
 # target to "tolerance" (m and rad; tighter than the numeric IK's in double, where the subproblems
 # land near 1e-14) and, where it misses, polished by at most "polish" Newton steps (a branch near a
 # singularity) or dropped; a 6R arm's decoupled cases have at most "max_solutions"
-# (<P>_IK_ALL_MAX)
-CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "polish": 2, "max_solutions": 8,
+# (<P>_IK_ALL_MAX).
+# A subproblem whose angle moves its vector by at most "free" (relative to the arm's size; half the
+# tolerance) leaves that angle free -- a singular branch (a straight wrist, a wrist centre on axis
+# 1): any value reaches the target, and the solvers choose one, q_near's for ik_nearest, else 0,
+# where the joints after it reach and fit their limits (a straight wrist's two aligned joints).
+# Two angles of a subproblem whose middle misses it by at most "tangent" (relative to the arm: the
+# rounding of its terms) are its tangent's one angle (a stretched or folded elbow: rounding, not
+# the target, decides their spread there). An angle at most "limit_slack" outside a limit
+# (relative to 1 + |limit|; near a tangent an angle is good to the square root of the precision)
+# is clamped onto it, and its solution checked and polished by the FK kernels: a state at its
+# limit is inside.
+CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "free": {"double": 5e-13, "float": 1e-5},
+               "tangent": {"double": 4e-16, "float": 2.4e-7},
+               "limit_slack": {"double": 1e-6, "float": 5e-3}, "polish": 2, "max_solutions": 8,
                "tolerance": {"double": 1e-12, "float": 2e-5}}
 
 

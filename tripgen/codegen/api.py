@@ -176,7 +176,9 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
         limit_slack=LIMIT_SLACK[real], sampling_bound=SAMPLING_BOUND,
-        closed_exact=CLOSED_FORM["exact"][real], closed_polish=CLOSED_FORM["polish"],
+        closed_exact=CLOSED_FORM["exact"][real], closed_free=CLOSED_FORM["free"][real],
+        closed_tangent=CLOSED_FORM["tangent"][real], closed_slack=CLOSED_FORM["limit_slack"][real],
+        closed_polish=CLOSED_FORM["polish"],
         closed_max=CLOSED_FORM["max_solutions"],
         closed_tolerance=CLOSED_FORM["tolerance"][real],
         closure_solve=tuple(CLOSURE_SOLVE.items()),
@@ -205,8 +207,8 @@ def _closed_form(robot, endeffector, names, problem):
     joint = tuple(names.index(n) for n in g.names)
     six = [n for i, n in enumerate(g.names) if i != g.given]
     revolute = [i for i in range(len(g.names)) if i != g.prismatic]
-    order = {"three_parallel": (0, 4, 2), "spherical_wrist": (0, 2, 4),
-             "spherical_wrist_meet": (2, 1, 4), "planar": (revolute[1],)}[g.method]
+    order = {"three_parallel": (0, 5, 2), "spherical_wrist": (0, 2, 3),
+             "spherical_wrist_meet": (2, 0, 3), "planar": (revolute[1],)}[g.method]
     return {"closed_form": ir.ClosedFormSpec(
         method=g.method, family=g.family, reversed=g.reversed, given=g.given,
         joint=joint + (-1,) * (7 - len(joint)), h=rows(g.h, 7),

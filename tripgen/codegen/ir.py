@@ -160,6 +160,9 @@ class GenSpec:
     limit_slack: float = 0.0
     sampling_bound: float = 0.0
     closed_exact: float = 0.0      # closed-form IK: a subproblem's exactness threshold
+    closed_free: float = 0.0       # ... the motion below which its angle is free (singular)
+    closed_tangent: float = 0.0    # ... the miss below which two angles are the tangent's one
+    closed_slack: float = 0.0      # ... how far outside a limit an angle is clamped onto it
     closed_polish: int = 0         # ... and its Newton steps per solution
     closed_max: int = 0            # ... and its most solutions
     closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to

@@ -3,12 +3,12 @@ chain), in closed form, from the geometric subproblems (``tripgen.solvers.subpro
 tgrt_closed.c, for the decoupled cases most arms have.
 
 * three parallel axes 2, 3, 4 with the offset from joint 5 to joint 6 along axis 5 (UR-type):
-  θ1 and θ5 by subproblem 4 (the components along the parallel axes), θ6 by 1, the planar
-  θ2, θ3, θ4 by 3 and 1 -- up to 8 solutions;
+  θ1 and θ6 by subproblem 4 (the components along the parallel axes, and along axis 5), θ5 by 1,
+  the planar θ2, θ3, θ4 by 3 and 1 -- up to 8 solutions;
 * a spherical wrist (axes 4, 5, 6 meet in one point) after parallel axes 2 and 3: the wrist
-  centre's position gives θ1 (subproblem 4), θ3 (3), θ2 (1); its orientation θ5 (4), θ4 and θ6
+  centre's position gives θ1 (subproblem 4), θ3 (3), θ2 (1); its orientation θ4 (4), θ5 and θ6
   (1) -- up to 8;
-* a spherical wrist after axes 1 and 2 that meet: θ3 (3), then θ2 and θ1 (2, as 4 and 1), then
+* a spherical wrist after axes 1 and 2 that meet: θ3 (3), then θ1 and θ2 (2, as 4 and 1), then
   the orientation -- up to 8;
 * planar 2R/3R chains and SCARA (every axis parallel; a prismatic joint along them): the slide
   from the target's height, the elbow by 3, the shoulder by 1, the last turn by 1 -- 2 (a 2R
@@ -19,16 +19,28 @@ tool: the pose's inverse is the product of exponentials of the joints in reverse
 negated, same angles). A 7R arm's given joint turns the joints after it rigidly
 (``tripgen.families.hold``). Joint axes and offsets are the model's at the zero state. Each
 solution is wrapped into the joint limits (by whole turns) or dropped where no turn fits; the
-order is fixed (the branches' signs, nested). Other geometries raise a ModelError saying which.
+order is fixed (the branches' signs, nested: θ1, θ6, θ3; θ1, θ3, θ4; θ3, θ1, θ4). Other
+geometries raise a ModelError saying which.
+
+The joint each subproblem 4 solves for is the one before the axis whose alignment makes the branch
+singular (θ6 before θ5, θ4 before θ5, θ1 before θ2): near the singularity it stays well
+conditioned, and at it that joint is free (``sp4_branches``'s ``free``): its representative is 0
+within its limits, moved where the joints after it reach and fit theirs (a straight wrist's two
+aligned joints both; three parallel axes' elbow; a singular shoulder's q5). A state at a joint's
+limit, computed with rounding, is within its limits widened by CLOSED_FORM's limit slack and then
+clamped onto them. (tgrt_closed.c carries each angle with the sine and cosine its check used,
+from which its angle is taken.)
 """
 import math
+from dataclasses import replace
 
 import numpy as np
 
+from ..constants import CLOSED_FORM
 from ..errors import ModelError
 from ..families import classify, closed_form_geometry, hold
 from ..frames import rigid_inverse
-from .subproblems import EXACT, rotation, sp1, sp3, sp4
+from .subproblems import EXACT, FREE, harmonic, rotation, sp1, sp3, sp4_branches
 
 
 class ClosedFormSolver:
@@ -65,8 +77,11 @@ class ClosedFormSolver:
         """Every solution the subproblems' branches give, before the limits and the check
         (``names`` order)."""
         six, r06, position = self._problem(target, given)
+        # (the solvers leave a branch as soon as an angle has no turn within its limits: here
+        # there are none)
+        unbounded = replace(six, lower=np.full(six.n, -np.inf), upper=np.full(six.n, np.inf))
         return [self._in_names_order(six, q, given)
-                for q in _METHODS[six.method](six, r06, position)]
+                for q in _METHODS[six.method](unbounded, r06, position)]
 
     def _problem(self, target, given):
         """The 6R geometry, R(h1, q1) ... R(h6, q6) and the position to solve for."""
@@ -117,28 +132,165 @@ def _reaches(g, q, r06, position):
         np.linalg.norm(point - position) <= 1e-8 * scale
 
 
+# --- limits (tgrt_closed.c's rules) ---------------------------------------------------------
+TURN = 2 * math.pi
+SLACK = CLOSED_FORM["limit_slack"]["double"]
+
+
+def _principal(x):
+    """x in [-π, π) by whole turns."""
+    return x - TURN * math.floor((x + math.pi) / TURN) if not -math.pi <= x < math.pi else x
+
+
+def _widen(lower, upper):
+    """The limits widened by CLOSED_FORM's limit slack (relative to 1 + |limit|): an angle
+    computed at a limit lies within them by rounding, and is then clamped onto it."""
+    return lower - SLACK * (1.0 + abs(lower)), upper + SLACK * (1.0 + abs(upper))
+
+
+def _into(x, lower, upper):
+    """x in [-π, π) if that lies within [lower, upper], else moved by whole turns to the nearest
+    value within them; None if no turn of it lies there (tgrt_cf_wrap)."""
+    x = _principal(x)
+    if x < lower:
+        x += TURN * math.ceil((lower - x) / TURN)
+    elif x > upper:
+        x -= TURN * math.ceil((x - upper) / TURN)
+    return x if lower <= x <= upper else None
+
+
+def _within(x, lower, upper):
+    """Whether some turn of x lies within the limits widened by the slack."""
+    return _into(x, *_widen(lower, upper)) is not None
+
+
+def _fits(g, i, theta):
+    """Whether some turn of joint i's angle lies within its widened limits (tgrt_cf_fits)."""
+    lower, upper = g.lower[i], g.upper[i]
+    if i == g.prismatic:
+        lo, hi = _widen(lower, upper)
+        return lo <= theta <= hi
+    return (lower <= -math.pi and upper >= math.pi) or _into(theta, lower, upper) is not None \
+        or _into(theta, *_widen(lower, upper)) is not None
+
+
 def _wrap(g, q):
     """q with each angle in [-π, π) where that lies within its limits, else moved by whole turns
-    to the nearest value within them (a slide as it is); None where a joint's range holds no
-    turn of it (tgrt_closed.c's rule)."""
+    to the nearest value within them widened by the slack and then clamped onto them (a slide as
+    it is, clamped); None where a joint's range holds no turn of it (tgrt_cf_place's rule)."""
     out = np.array(q, dtype=float)
-    turn = 2 * math.pi
     for i, value in enumerate(out):
         lower, upper = g.lower[i], g.upper[i]
+        lo, hi = _widen(lower, upper)
         if i == g.prismatic:
-            if not lower <= value <= upper:
+            if not lo <= value <= hi:
                 return None
-            continue
-        if not -math.pi <= value < math.pi:
-            value -= turn * math.floor((value + math.pi) / turn)
-        if value < lower:
-            value += turn * math.ceil((lower - value) / turn)
-        elif value > upper:
-            value -= turn * math.ceil((value - upper) / turn)
-        if value < lower or value > upper:
-            return None
-        out[i] = value
+        elif lower <= -math.pi and upper >= math.pi:
+            value = _principal(value)
+        else:
+            inside = _into(value, lower, upper)
+            value = _into(value, lo, hi) if inside is None else inside
+            if value is None:
+                return None
+        out[i] = min(max(value, lower), upper)
     return out
+
+
+# --- singular branches: a free joint's representative (tgrt_closed.c's) ----------------------
+def _preferred(g, i):
+    """A free joint's representative: 0 by whole turns within its limits (else its lower
+    limit). (The C's ik_nearest prefers q_near's value.)"""
+    x = _into(0.0, g.lower[i], g.upper[i])
+    return g.lower[i] if x is None else x
+
+
+def _harmonic_at(abc, phi):
+    return abc[0] * math.cos(phi) + abc[1] * math.sin(phi) + abc[2]
+
+
+def _image(abc, lower, upper):
+    """The range of a cos + b sin + c over the angles within [lower, upper] (tgrt_cf_image)."""
+    r = math.hypot(abc[0], abc[1])
+    top = math.atan2(abc[1], abc[0])
+    low, high = abc[2] - r, abc[2] + r
+    if upper - lower < TURN:
+        ends = (_harmonic_at(abc, lower), _harmonic_at(abc, upper))
+        if not _within(top, lower, upper):
+            high = max(ends)
+        if not _within(top + math.pi, lower, upper):
+            low = min(ends)
+    return low, high
+
+
+def _pair(pref, lo_a, hi_a, b0, sigma, lo_b, hi_b):
+    """(a, found): a straight wrist's free q4 (q6 = b0 - sigma q4) nearest pref, up to turns,
+    within q4's limits with q6 within its own; pref, False where none is (tgrt_cf_pair)."""
+    start, stop = (b0 - hi_b, b0 - lo_b) if sigma > 0 else (lo_b - b0, hi_b - b0)
+    best, nearest = pref, math.inf
+    for x in (pref, lo_a, hi_a, start, stop):
+        if math.isfinite(x) and _within(x, lo_a, hi_a) and _within(x, start, stop):
+            d = abs(_principal(x - pref))
+            if d < nearest:
+                best, nearest = x, d
+    return best, nearest < math.inf
+
+
+def _binding(g, i, pref, offset, sign, abc, lo, hi):
+    """A free joint i's value θ = offset + sign φ nearest pref, up to turns, within its limits
+    and with a cos φ + b sin φ + c within [lo, hi] (tgrt_cf_binding)."""
+    r = math.hypot(abc[0], abc[1])
+    base = math.atan2(abc[1], abc[0])
+    margin = EXACT * max(1.0, r + abs(abc[2]))
+    lower, upper = g.lower[i], g.upper[i]
+    candidates = [pref, lower, upper]
+    for bound in (lo, hi):
+        x = bound - abc[2]
+        if r > 0.0 and abs(x) <= r:
+            spread = math.atan2(math.sqrt((r - x) * (r + x)), x)
+            candidates += [offset + sign * (base + spread), offset + sign * (base - spread)]
+    best, nearest = pref, math.inf
+    for t in candidates:
+        if math.isfinite(t) and _within(t, lower, upper):
+            f = _harmonic_at(abc, sign * (t - offset))
+            if lo - margin <= f <= hi + margin and abs(_principal(t - pref)) < nearest:
+                best, nearest = t, abs(_principal(t - pref))
+    return _principal(best)
+
+
+def _straight_ur(g, r1_r06, z, p16_1, x):
+    """Three parallel axes with a straight wrist (axis 6 along axis 2): the free q6 at which
+    joint 4's point lies within the elbow's reach over its limits (tgrt_cf_straight_ur)."""
+    h, p = g.h, g.p
+    q5 = sp1(z, h[1], h[4])[0]
+    r5 = rotation(h[4], q5)
+    theta = sp1(x, r1_r06 @ (r5.T @ x), h[1])[0]
+    b, c = p[3] + r5 @ p[4], p16_1 - p[0]
+    sigma = 1.0 if float(h[1] @ (r5 @ h[5])) >= 0.0 else -1.0
+    low, high = _image(harmonic(-p[1], p[2], h[2]), g.lower[2], g.upper[2])
+    both = float(c @ c + b @ b) - float(p[2] @ p[2] + p[1] @ p[1])
+    return _binding(g, 5, _preferred(g, 5), sigma * theta, -sigma, harmonic(c, b, h[1]),
+                    0.5 * both + low, 0.5 * both + high)
+
+
+def _free_shoulder(g, r2, r3, r06):
+    """A singular shoulder's free q1 at which the wrist's q5 fits its limits -- where axis 4 lies
+    along axis 1, at which q4 of a wrist branch fits (tgrt_cf_free_shoulder)."""
+    h = g.h
+    r23 = r2 @ r3
+    h4_1 = r23 @ h[3]
+    if np.linalg.norm(np.cross(h4_1, h[0])) <= FREE:
+        sigma = 1.0 if float(h4_1 @ h[0]) >= 0.0 else -1.0
+        w = (r23.T @ r06) @ h[5]
+        angles, _, free = sp4_branches(h[4], w, h[3], float(h[4] @ h[5]))
+        for minus_q4 in [] if free else angles:
+            q1, found = _pair(_preferred(g, 0), g.lower[0], g.upper[0], -minus_q4, sigma,
+                              g.lower[3], g.upper[3])
+            if found:
+                return q1
+        return _preferred(g, 0)
+    low, high = _image(harmonic(h[3], h[5], h[4]), g.lower[4], g.upper[4])
+    return _binding(g, 0, _preferred(g, 0), 0.0, -1.0, harmonic(h4_1, r06 @ h[5], h[0]), low,
+                    high)
 
 
 # --- the decoupled cases --------------------------------------------------------------------
@@ -146,17 +298,33 @@ def _three_parallel(g, r06, position):
     h, p = g.h, g.p
     p16 = position - g.p01 - r06 @ g.p6t
     along = float(np.dot(h[1], p[0] + p[1] + p[2] + p[3] + p[4]))
-    for minus_q1 in _exact(sp4(h[1], p16, h[0], along)):
-        q1 = -minus_q1
+    x = _across(h[1])
+    angles, exact, free = sp4_branches(h[1], p16, h[0], along)
+    for minus_q1 in angles if exact else []:
+        q1 = _preferred(g, 0) if free else -minus_q1
+        if not _fits(g, 0, q1):
+            continue
         r1 = rotation(h[0], q1)
-        for q5 in _exact(sp4(h[1], h[5], h[4], float(h[1] @ r1.T @ r06 @ h[5]))):
+        r1_r06 = r1.T @ r06
+        # z = R6ᵀ R5ᵀ h2: h5ᵀ R(h6, q6) z = h5ᵀ R5ᵀ h2 = h5.h2 (free: a straight wrist)
+        z, p16_1 = r1_r06.T @ h[1], r1.T @ p16
+        angles6, exact6, free6 = sp4_branches(h[4], z, h[5], float(h[4] @ h[1]))
+        for q6 in angles6 if exact6 else []:
+            if free6:
+                q6 = _straight_ur(g, r1_r06, z, p16_1, x)
+            if not _fits(g, 5, q6):
+                continue
+            r6 = rotation(h[5], q6)
+            q5 = sp1(r6 @ z, h[1], h[4])[0]     # R5 (R6 z) = h2
+            if not _fits(g, 4, q5):
+                continue
             r5 = rotation(h[4], q5)
-            q6 = -sp1(r5.T @ h[1], r06.T @ r1 @ h[1], h[5])[0]
-            r234 = r1.T @ r06 @ rotation(h[5], q6).T @ r5.T
-            x = _across(h[1])
+            r234 = r1_r06 @ r6.T @ r5.T
             q234 = sp1(x, r234 @ x, h[1])[0]
-            v = r1.T @ p16 - p[0] - r234 @ (p[3] + r5 @ p[4])
-            for q3 in _exact(sp3(p[2], -p[1], h[2], float(np.linalg.norm(v)))):
+            v = p16_1 - p[0] - r234 @ (p[3] + r5 @ p[4])
+            for q3 in _exact(sp3(p[2], -p[1], h[2], float(v @ v), squared=True)):
+                if not _fits(g, 2, q3):
+                    continue
                 q2 = sp1(p[1] + rotation(h[2], q3) @ p[2], v, h[1])[0]
                 # axes 3 and 4 are parallel to axis 2, maybe opposite: R(h2, q234) =
                 # R(h2, q2 + s3 q3 + s4 q4)
@@ -170,20 +338,37 @@ def _wrist_centre(g, r06, position):
     return position - r06 @ tool
 
 
-def _wrist_orientation(g, r13, r06):
-    """q4, q5, q6 of a spherical wrist after the first three joints' rotation r13."""
+def _wrist_rest(g, q4, w, x, m):
+    """q5 and q6 from q4: R5 h6 = R4ᵀ w, then R6 x = R5ᵀ R4ᵀ m (tgrt_cf_wrist_rest)."""
     h = g.h
-    r36 = r13.T @ r06    # R(h4, q4) R(h5, q5) R(h6, q6)
-    for q5 in _exact(sp4(h[3], h[5], h[4], float(h[3] @ r36 @ h[5]))):
-        r5 = rotation(h[4], q5)
-        if np.linalg.norm(np.cross(r5 @ h[5], h[3])) <= EXACT:
-            # axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0, q6
-            # the whole turn R(h6, q6) = R5^T R36
-            x = _across(h[5])
-            yield 0.0, q5, sp1(x, r5.T @ r36 @ x, h[5])[0]
+    back4 = rotation(h[3], -q4)
+    q5 = sp1(h[5], back4 @ w, h[4])[0]
+    return q5, sp1(x, rotation(h[4], -q5) @ (back4 @ m), h[5])[0]
+
+
+def _wrist_orientation(g, r13, r06):
+    """q4, q5, q6 of a spherical wrist after the first three joints' rotation r13: R36 =
+    R4 R5 R6 carries axis 6 to w = R36 h6, so h5ᵀ R4ᵀ w = h5.h6 gives q4 (subproblem 4; free
+    where the wrist is straight), then q5 and q6 by 1 (tgrt_cf_wrist)."""
+    h = g.h
+    r36 = r13.T @ r06
+    w, x = r36 @ h[5], _across(h[5])
+    m = r36 @ x
+    angles, exact, free = sp4_branches(h[4], w, h[3], float(h[4] @ h[5]))
+    for minus_q4 in angles if exact else []:
+        if free:
+            # only q4 + sigma q6 counts: q4 where both fit their limits
+            b0 = _wrist_rest(g, 0.0, w, x, m)[1]
+            sigma = 1.0 if float(h[3] @ w) >= 0.0 else -1.0
+            q4 = _pair(_preferred(g, 3), g.lower[3], g.upper[3], b0, sigma, g.lower[5],
+                       g.upper[5])[0]
+        else:
+            q4 = -minus_q4
+        if not _fits(g, 3, q4):
             continue
-        q4 = sp1(r5 @ h[5], r36 @ h[5], h[3])[0]
-        q6 = -sp1(r5.T @ h[3], r36.T @ h[3], h[5])[0]
+        q5, q6 = _wrist_rest(g, q4, w, x, m)
+        if not _fits(g, 4, q5):
+            continue
         yield q4, q5, q6
 
 
@@ -192,29 +377,51 @@ def _spherical_wrist(g, r06, position):
     p3w = g.centre - (g.p01 + p[0] + p[1])     # from joint 3 to the centre
     w = _wrist_centre(g, r06, position) - g.p01
     along = float(np.dot(h[1], p[0] + p[1] + p3w))
-    for minus_q1 in _exact(sp4(h[1], w, h[0], along)):
-        q1 = -minus_q1
-        r1 = rotation(h[0], q1)
-        v = r1.T @ w - p[0]
-        for q3 in _exact(sp3(p3w, -p[1], h[2], float(np.linalg.norm(v)))):
+    angles, exact, free = sp4_branches(h[1], w, h[0], along)
+    for minus_q1 in angles if exact else []:
+        q1 = _preferred(g, 0) if free else -minus_q1    # (free: the centre on axis 1)
+        if not _fits(g, 0, q1):
+            continue
+        v = rotation(h[0], q1).T @ w - p[0]
+        for q3 in _exact(sp3(p3w, -p[1], h[2], float(v @ v), squared=True)):
+            if not _fits(g, 2, q3):
+                continue
             r3 = rotation(h[2], q3)
             q2 = sp1(p[1] + r3 @ p3w, v, h[1])[0]
-            for q4, q5, q6 in _wrist_orientation(g, r1 @ rotation(h[1], q2) @ r3, r06):
+            if not _fits(g, 1, q2):
+                continue
+            r2 = rotation(h[1], q2)
+            if free:
+                q1 = _free_shoulder(g, r2, r3, r06)
+            for q4, q5, q6 in _wrist_orientation(g, rotation(h[0], q1) @ r2 @ r3, r06):
                 yield [q1, q2, q3, q4, q5, q6]
 
 
 def _spherical_wrist_meet(g, r06, position):
     """Axes 1 and 2 meet in a point o: |centre - o| gives q3 (subproblem 3), the direction to
-    the centre q2 (4) and q1 (1) -- subproblem 2 -- then the wrist's orientation."""
+    the centre q1 (4; free where it lies on axis 1) and q2 (1) -- subproblem 2 -- then the
+    wrist's orientation."""
     h = g.h
     joint3 = g.points[2]
     u = _wrist_centre(g, r06, position) - g.meet    # R1 R2 (joint3 - o + R3 (centre - joint3))
-    for q3 in _exact(sp3(g.centre - joint3, g.meet - joint3, h[2], float(np.linalg.norm(u)))):
+    for q3 in _exact(sp3(g.centre - joint3, g.meet - joint3, h[2], float(u @ u),
+                         squared=True)):
+        if not _fits(g, 2, q3):
+            continue
         r3 = rotation(h[2], q3)
-        v = joint3 - g.meet + r3 @ (g.centre - joint3)
-        for q2 in _exact(sp4(h[0], v, h[1], float(h[0] @ u))):
+        v = r3 @ (g.centre - joint3) - (g.meet - joint3)
+        # R1 R2 v = u: h2ᵀ R1ᵀ u = h2ᵀ v, then R2 v = R1ᵀ u
+        angles, exact, free = sp4_branches(h[1], u, h[0], float(h[1] @ v))
+        for minus_q1 in angles if exact else []:
+            q1 = _preferred(g, 0) if free else -minus_q1
+            if not _fits(g, 0, q1):
+                continue
+            q2 = sp1(v, rotation(h[0], q1).T @ u, h[1])[0]
+            if not _fits(g, 1, q2):
+                continue
             r2 = rotation(h[1], q2)
-            q1 = sp1(r2 @ v, u, h[0])[0]
+            if free:
+                q1 = _free_shoulder(g, r2, r3, r06)
             for q4, q5, q6 in _wrist_orientation(g, rotation(h[0], q1) @ r2 @ r3, r06):
                 yield [q1, q2, q3, q4, q5, q6]
 

@@ -15,8 +15,13 @@ import numpy as np
 from ..constants import CLOSED_FORM
 from ..frames import axis_rotation
 
-# relative residual below which a solution counts as exact (tgrt_closed.c's, in double)
+# relative residual below which a solution counts as exact, the motion below which an angle is free
+# and the miss below which two angles are the tangent's one (tgrt_closed.c's, in double)
 EXACT = CLOSED_FORM["exact"]["double"]
+FREE = CLOSED_FORM["free"]["double"]
+TANGENT = CLOSED_FORM["tangent"]["double"]
+# below this a vector's length is no direction (tgrt_closed.c's TGRT_CF_TINY)
+TINY = 1e-30
 
 
 def rotation(k, theta):
@@ -24,42 +29,57 @@ def rotation(k, theta):
 
 
 def sp1(p1, p2, k):
-    """``(θ, exact)`` with ``R(k, θ) p1`` closest to ``p2``."""
+    """``(θ, exact)`` with ``R(k, θ) p1`` closest to ``p2``; θ = 0 where either lies on the axis
+    (every angle is as close: atan2 of ±0 would give ±π)."""
     a = p1 - np.dot(k, p1) * k
     b = p2 - np.dot(k, p2) * k
-    theta = math.atan2(float(np.dot(k, np.cross(a, b))), float(np.dot(a, b)))
+    y, x = float(np.dot(k, np.cross(a, b))), float(np.dot(a, b))
+    theta = math.atan2(y, x) if math.hypot(x, y) > TINY else 0.0
     scale = max(1.0, float(np.linalg.norm(p1)), float(np.linalg.norm(p2)))
     exact = np.linalg.norm(rotation(k, theta) @ p1 - p2) <= EXACT * scale
     return theta, bool(exact)
 
 
-def sp4(h, p, k, d):
-    """``([θ ...], exact)`` with ``hᵀ R(k, θ) p = d``: two (or one at the tangent), else the θ
-    nearest to it."""
+def harmonic(h, p, k):
+    """``(a, b, c)`` with ``hᵀ R(k, θ) p = a cos θ + b sin θ + c`` (tgrt_cf_harmonic)."""
     kp = float(np.dot(k, p))
-    perpendicular = p - kp * k
-    a = float(np.dot(h, perpendicular))
-    b = float(np.dot(h, np.cross(k, p)))
-    c = float(np.dot(h, k)) * kp
+    return (float(np.dot(h, p - kp * k)), float(np.dot(h, np.cross(k, p))),
+            float(np.dot(h, k)) * kp)
+
+
+def sp4_branches(h, p, k, d):
+    """``([θ ...], exact, free)`` with ``hᵀ R(k, θ) p = d``: two, or one at the tangent (also
+    where the two lie closer than rounding decides: their middle misses by at most TANGENT), else
+    the θ nearest to it; ``free``: ``hᵀ R p`` moves by at most FREE as θ turns, so any θ solves
+    it as well (a singular branch, θ = 0; the caller chooses). tgrt_sp4's rules."""
+    a, b, c = harmonic(h, p, k)
     r = math.hypot(a, b)
     target = d - c
-    base = math.atan2(b, a)
     scale = max(1.0, abs(d), r + abs(c))
-    if r <= EXACT * scale:
-        return [0.0], abs(target) <= EXACT * scale
-    if abs(target) >= r:     # (tgrt_closed.c's rule: at the tangent, one angle)
-        return [base if target > 0 else base + math.pi], abs(abs(target) - r) <= EXACT * scale
+    if r <= FREE * scale:
+        return [0.0], abs(target) <= EXACT * scale, True
+    base = math.atan2(b / r, a / r)
+    if r - abs(target) <= TANGENT * scale:
+        return ([base if target > 0 else base + math.pi], abs(target) - r <= EXACT * scale,
+                False)
     # acos(target / r), as atan2 (well conditioned near the tangent; tgrt_closed.c's form)
-    spread = math.atan2(math.sqrt((r - target) * (r + target)), target)
-    if spread <= EXACT:
-        return [base], True
-    return [base + spread, base - spread], True
+    spread = math.atan2(math.sqrt((r - target) * (r + target)) / r, target / r)
+    return [base + spread, base - spread], True, False
 
 
-def sp3(p1, p2, k, d):
-    """``([θ ...], exact)`` with ``|R(k, θ) p1 - p2| = d``."""
+def sp4(h, p, k, d):
+    """``([θ ...], exact)`` with ``hᵀ R(k, θ) p = d``: two (or one at the tangent), else the θ
+    nearest to it (:func:`sp4_branches` without its ``free``)."""
+    angles, exact, _ = sp4_branches(h, p, k, d)
+    return angles, exact
+
+
+def sp3(p1, p2, k, d, squared=False):
+    """``([θ ...], exact)`` with ``|R(k, θ) p1 - p2| = d`` (``squared``: d is d², as
+    tgrt_sp3 takes it)."""
     # |R p1 - p2|² = |p1|² + |p2|² - 2 p2ᵀ R p1
-    return sp4(p2, p1, k, 0.5 * (float(np.dot(p1, p1)) + float(np.dot(p2, p2)) - d * d))
+    d2 = d if squared else d * d
+    return sp4(p2, p1, k, 0.5 * (float(np.dot(p1, p1)) + float(np.dot(p2, p2)) - d2))
 
 
 def sp2(p1, p2, k1, k2):
