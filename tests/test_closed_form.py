@@ -177,3 +177,56 @@ def test_planar_and_scara_chains_have_every_solution(arm, tmp_path):
             found = newton.solve(target, rng.uniform(np.maximum(lower, -3), np.minimum(upper, 3)))
             if found.converged:
                 assert any(wrapped_distance(found.vector, s) < 1e-6 for s in solutions)
+
+
+def test_subproblem_4_says_where_its_angle_is_free_and_where_two_meet():
+    from tripgen.solvers.subproblems import sp4_branches
+    z, x = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])
+    # p along the axis: h^T R p does not move, any angle solves it (a singular branch)
+    angles, exact, free = sp4_branches(x, z, z, 0.0)
+    assert free and exact and angles == [0.0]
+    # nearly along: still two angles, well apart (no rounding decides them)
+    tilted = unit(np.array([1e-9, 0.0, 1.0]))
+    angles, exact, free = sp4_branches(np.array([0.0, 1.0, 0.0]), tilted, z, 0.0)
+    assert not free and exact and len(angles) == 2
+    assert abs(abs(angles[0] - angles[1]) - math.pi) < 1e-12
+    # the tangent, and two angles closer than rounding decides: one
+    for d in (1.0, 1.0 - 2e-16):
+        angles, exact, free = sp4_branches(x, x, z, d)
+        assert exact and not free and len(angles) == 1 and close_angle(angles[0], 0.0)
+
+
+EDGE_ARMS = {"ur5": lambda tmp: (EXAMPLES["ur5"](), "tool0"),
+             "spherical wrist": lambda tmp: (spherical_wrist_arm(tmp), "flange"),
+             "panda": lambda tmp: (EXAMPLES["panda"](), "panda_hand_tcp")}
+
+
+@pytest.mark.parametrize("arm", sorted(EDGE_ARMS))
+def test_the_reference_keeps_the_state_at_straight_wrists_elbows_shoulders_and_limits(arm,
+                                                                                     tmp_path):
+    """The Python reference on a few states of each edge class (tripgen.validate.edges): every
+    solution reaches the target (the model's FK) within the limits, and the state is among them
+    (up to the self-motion of a singularity it lies on)."""
+    from tripgen.validate.edges import EdgeStates
+    robot, ee = EDGE_ARMS[arm](tmp_path)
+    solver = ClosedFormSolver(robot, ee)
+    edges = EdgeStates(robot, ee)
+    order = [robot.actuated_names.index(n) for n in solver.names]
+    lower = np.array([robot.actuated_limits[n][0] for n in robot.actuated_names])
+    upper = np.array([robot.actuated_limits[n][1] for n in robot.actuated_names])
+    given = None if solver.given_name is None else robot.actuated_names.index(solver.given_name)
+    rng = np.random.default_rng(6)
+    for cls in edges.classes(lower, upper):
+        if not cls.reachable or cls.name == "mixed":
+            continue
+        for q in cls.states(rng, 4):
+            target = forward_kinematics(robot, ee, q[order])
+            solutions = solver.solve_all(target, given=None if given is None else q[given])
+            assert solutions, cls.name
+            fixed = [j for j in range(len(q)) if j not in edges.free_joints(q)]
+            found = np.array(solutions)[:, np.argsort(order)]
+            assert min(wrapped_distance(s[fixed], q[fixed]) for s in found) < 1e-4, cls.name
+            for s in solutions:
+                assert np.all(s >= lower[order]) and np.all(s <= upper[order])
+                pose = forward_kinematics(robot, ee, s)
+                assert np.abs(pose - target).max() < 1e-9, cls.name

@@ -12,7 +12,7 @@ import pytest
 import tripgen
 from tripgen import NewtonSolver
 from tripgen.cli import main
-from tripgen.constants import Status
+from tripgen.constants import CLOSED_FORM, Status
 from tripgen.errors import GeneratedCError, ModelKeyError
 from tripgen.robots import EXAMPLES, urdf_path
 from tripgen.solvers.closed_form import ClosedFormSolver
@@ -329,3 +329,139 @@ def test_arms_without_a_closed_form_say_why_and_keep_the_numeric_ik(tmp_path):
     assert not near.has_closed_form("flange")
     with pytest.raises(ModelKeyError, match="no closed-form IK"):
         near.ik_all("flange", np.eye(4))
+
+
+# --- issue 25: singular branches, joints at their limits, aliased buffers ----------------------
+# (each answer checked by the model's FK, not by the closed form's own check)
+# the state whose target gave two solutions with q6 = -pi, rotated 180 degrees from it
+UR5_STRAIGHT_WRIST = [1.11571834, 1.54188562, -1.40290753, 0.41866062, 0.0, 1.43166183]
+# the Panda (joint 7 given) with its joint 4 at the lower limit: no solution in C, two in Python
+PANDA_AT_LIMIT = [0.38810999130484536, 1.4845585102286978, -1.7049159055321275, -3.0718,
+                  -1.9180861257840662, 3.618128607771434, 0.7167498822839069]
+# the double build of each float arm: the FK that checks it
+DOUBLE = {"ur5 float": "ur5", "panda float": "panda", "scara float": "scara"}
+
+
+def model_pose_errors(robot, ee, q, target):
+    from tripgen.validate.edges import pose_errors
+    return pose_errors(tripgen.forward_kinematics(robot, ee, np.asarray(q, float)), target)
+
+
+@pytest.mark.parametrize("name", ["ur5", "ur5 float"])
+def test_a_straight_wrist_has_no_solution_turned_half_a_turn(name, compiled):
+    arm, robot, ee, real = compiled(name)
+    q = np.array(UR5_STRAIGHT_WRIST)
+    target = tripgen.forward_kinematics(robot, ee, q)
+    received = target.astype(np.float32).astype(float) if real == "float" else target
+    tolerance = CLOSED_FORM["tolerance"][real]
+    solutions = arm.ik_all(ee, target)
+    assert len(solutions) == 6
+    for s in solutions:
+        position, rotation = model_pose_errors(robot, ee, s, received)
+        assert position <= tolerance and rotation <= tolerance
+    # q6 free: ik_nearest keeps q_near's, so the state itself comes back
+    nearest, reached = arm.ik_nearest(ee, target, q)
+    assert reached and wrapped(nearest, q) < (1e-9 if real == "double" else 1e-4)
+    # the Python reference: every solution reaches the target too
+    for s in ClosedFormSolver(robot, ee).solve_all(target):
+        position, rotation = model_pose_errors(robot, ee, s, target)
+        assert position <= 1e-12 and rotation <= 1e-12
+
+
+@pytest.mark.parametrize("name", ["panda", "panda float"])
+def test_a_joint_at_its_limit_is_inside(name, compiled):
+    arm, robot, ee, real = compiled(name)
+    q = np.array(PANDA_AT_LIMIT)
+    held = arm.closed_form_given(ee)
+    target = tripgen.forward_kinematics(robot, ee, q)
+    solutions = arm.ik_all(ee, target, given=q[held])
+    assert len(solutions) >= 1
+    assert min(wrapped(s, q) for s in solutions) < (1e-6 if real == "double" else 1e-2)
+    for s in solutions:
+        assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
+    if real == "double":
+        python = ClosedFormSolver(robot, ee).solve_all(target, given=q[held])
+        assert min(wrapped(s, q) for s in python) < 1e-6
+
+
+EDGE_ARMS = ["ur5", "ur5 float", "wall cobot", "kr6", "iiwa", "panda", "panda float", "scara"]
+
+
+@pytest.mark.parametrize("name", EDGE_ARMS)
+def test_edge_targets_get_no_false_solution_and_keep_their_state(name, compiled):
+    """A few states of every edge class (tripgen.validate.edges: straight wrists and states near
+    them, the stretched and folded elbow, a singular shoulder, each joint at each limit, the reach
+    boundary and a hair beyond it): no false solution or false OK, and the state among the
+    solutions (up to a singularity's self-motion) and, in double, ik_nearest's answer from it.
+    (In float a wrist within about 1e-4 rad of straight has its branches where rounding puts them:
+    ik_nearest may then answer with another branch.) The states combining several edges ("mixed")
+    must get no false answer; benchmarks/closed_form_edges.py counts them all, 500 per class."""
+    from tripgen.validate.edges import EdgeStates, check_targets
+    arm, robot, ee, real = compiled(name)
+    reference = compiled(DOUBLE.get(name, name))[0]
+    edges = EdgeStates(robot, ee)
+    rng = np.random.default_rng(25)
+    for cls in edges.classes(arm.lower, arm.upper, real, CLOSED_FORM["tolerance"][real]):
+        counts = check_targets(arm, reference, ee, edges, cls, cls.states(rng, 6), real)
+        assert counts.false == 0 and counts.nearest_false == 0, cls.name
+        if cls.name != "mixed":
+            assert counts.missed == 0, cls.name
+            assert real == "float" or counts.nearest_missed == 0, cls.name
+
+
+def test_ik_nearest_reads_its_inputs_before_writing_its_output(compiled):
+    """q_out over the target (the issue's cases: the whole buffer, and q_out = buf + 12 with
+    q_near[3] = 1), and q_out over q_near over the target: the answer of the same inputs apart."""
+    arm, robot, ee, _ = compiled("ur5")
+    ffi, nq, base = arm.ffi, arm.nq, arm._cdecl[:-2]
+    function = arm._function("ik_nearest", ee)
+    q = np.array([0.3, -1.1, 1.2, -0.4, 0.9, 0.2])
+    target = list(arm.fk(ee, q).ravel(order="F"))
+
+    def apart(target_values, near_values):
+        out = ffi.new(f"{base}[{nq}]")
+        status = function(ffi.new(f"{base}[16]", target_values),
+                          ffi.new(f"{base}[{nq}]", near_values), out)
+        return status, list(out)
+
+    near = list(q + 0.01)
+    for offset in range(17):
+        buffer = ffi.new(f"{base}[{16 + nq}]", target + [0.0] * nq)
+        status = function(buffer, ffi.new(f"{base}[{nq}]", near), buffer + offset)
+        assert (status, list(buffer)[offset:offset + nq]) == apart(target, near), offset
+    near3 = [0.0] * nq
+    near3[3] = 1.0
+    buffer = ffi.new(f"{base}[{16 + nq}]", target + [0.0] * nq)
+    status = function(buffer, ffi.new(f"{base}[{nq}]", near3), buffer + 12)
+    assert status == Status.OK and (status, list(buffer)[12:12 + nq]) == apart(target, near3)
+    reached = arm.fk(ee, np.array(list(buffer)[12:12 + nq]))
+    assert np.abs(reached - np.array(target).reshape(4, 4, order="F")).max() < 1e-10
+    for offset in range(17 - nq):
+        buffer = ffi.new(f"{base}[16]", target)
+        want = apart(target, list(buffer)[offset:offset + nq])
+        status = function(buffer, buffer + offset, buffer + offset)
+        assert (status, list(buffer)[offset:offset + nq]) == want, offset
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_ik_all_may_write_its_solutions_over_the_target(name, compiled):
+    arm, robot, ee, _ = compiled(name)
+    ffi, nq, base = arm.ffi, arm.nq, arm._cdecl[:-2]
+    most = CLOSED_FORM["max_solutions"]
+    held = arm.closed_form_given(ee)
+    kind = "ik_all_given" if held is not None else "ik_all"
+    function = arm._function(kind, ee)
+    rng = np.random.default_rng(4)
+    q = sample(arm, robot, rng)
+    target = list(arm.fk(ee, q).ravel(order="F"))
+    head = (lambda t: (t, float(q[held]))) if held is not None else (lambda t: (t,))
+    rows, count = ffi.new(f"{base}[{most * nq}]"), ffi.new("int *")
+    want_status = function(*head(ffi.new(f"{base}[16]", target)),
+                           ffi.cast(f"{base}(*)[{nq}]", rows), most, count)
+    want = list(rows)[:count[0] * nq]
+    assert want_status == Status.OK and count[0] >= 1
+    for offset in range(17):
+        buffer = ffi.new(f"{base}[{16 + most * nq}]", target + [0.0] * (most * nq))
+        status = function(*head(buffer), ffi.cast(f"{base}(*)[{nq}]", buffer + offset), most,
+                          count)
+        assert status == want_status and list(buffer)[offset:offset + count[0] * nq] == want
