@@ -4,12 +4,12 @@
  * have -- written once against a geometry descriptor (triped_rt_closed_form_t) that the generator
  * fills with the arm's joint axes and offsets at the zero state:
  *
- *   three parallel axes 2, 3, 4 with joint 6's point on axis 5 (UR-type): q1 and q5 by
- *     subproblem 4, q6 by 1, the planar q2, q3, q4 by 3 and 1; order: q1, q5, q3 branches;
+ *   three parallel axes 2, 3, 4 with joint 6's point on axis 5 (UR-type): q1 and q6 by
+ *     subproblem 4, q5 by 1, the planar q2, q3, q4 by 3 and 1; order: q1, q6, q3 branches;
  *   a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3: the wrist centre gives
- *     q1 (4), q3 (3), q2 (1); the orientation q5 (4), q4 and q6 (1); order: q1, q3, q5 branches;
- *   a spherical wrist after axes 1 and 2 that meet: q3 (3), q2 (4) and q1 (1), then the
- *     orientation; order: q3, q2, q5 branches;
+ *     q1 (4), q3 (3), q2 (1); the orientation q4 (4), q5 and q6 (1); order: q1, q3, q4 branches;
+ *   a spherical wrist after axes 1 and 2 that meet: q3 (3), q1 (4) and q2 (1), then the
+ *     orientation; order: q3, q1, q4 branches;
  *   planar 2R/3R and SCARA (every axis parallel): the slide, the elbow (3), the shoulder (1),
  *     the last turn (1); order: the elbow's branches;
  *
@@ -26,12 +26,28 @@
  * by whole turns; one outside the IK's tolerances (a branch through a tangent, rounding at the
  * workspace's edge) is checked and polished with the chain's own kernels (triped_rt_polish, at most
  * TRIPED_RT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.solvers.closed_form
- * is the Python reference, branch for branch. */
+ * is the Python reference, branch for branch.
+ *
+ * The edges. The angle returned is the angle checked: each carries the sine and cosine its
+ * check used, its theta their atan2 (a subproblem 1 of two vectors on its axis gives 0, not the
+ * atan2(+-0, -0) = +-pi of its zero components). Each subproblem 4 solves for the joint before
+ * the axis whose alignment makes the branch singular (q6 before q5, q4 before q5, q1 before q2):
+ * near the singularity it stays well conditioned, and at it (TRIPED_RT_CLOSED_FREE) that joint is free
+ * -- a straight wrist, a wrist centre on axis 1 -- and takes a representative: q_near's
+ * (ik_nearest), else 0, moved where the joints after it reach and fit their limits (a straight
+ * wrist's two aligned joints both: triped_rt_cf_pair; three parallel axes' elbow:
+ * triped_rt_cf_straight_ur; a singular shoulder's q5, or q4 along axis 1: triped_rt_cf_free_shoulder).
+ * Two angles closer than rounding decides (TRIPED_RT_CLOSED_TANGENT) are the tangent's one. An angle
+ * within TRIPED_RT_CLOSED_SLACK outside a limit (a state at its limit, computed with rounding) is
+ * clamped onto it, and its solution checked by the kernels. Every input is read before an output
+ * is written. */
 #include <math.h>
 
 #include "triped_rt.h"
 
 #define TRIPED_RT_CF_PI TRIPED_RT_R(3.14159265358979323846)
+/* below this a vector's length is no direction (its reciprocal stays finite in float) */
+#define TRIPED_RT_CF_TINY TRIPED_RT_R(1e-30)
 
 /* an angle with its sine and cosine */
 typedef struct {
@@ -210,6 +226,40 @@ static void triped_rt_cf_across(const triped_rt_real_t k[3], triped_rt_real_t x[
 
 /* ---- the subproblems ------------------------------------------------------------------------ */
 
+/* an angle from its sine and cosine (one libm call each, or the float kernels' sincos) */
+static triped_rt_angle_t triped_rt_cf_angle(triped_rt_real_t theta)
+{
+    triped_rt_angle_t a;
+    a.theta = theta;
+#if TRIPED_RT_FAST_TRIG
+    triped_rt_sincos(theta, &a.s, &a.c);
+#else
+    a.s = sin(theta);
+    a.c = cos(theta);
+#endif
+    return a;
+}
+
+/* the angle of (c, s) = (x, y) / |(x, y)|, its theta atan2 of that very sine and cosine (so the
+ * angle returned is the one a check by s and c passes); zero where (x, y) has no direction (p1
+ * or p2 on the axis: every angle is as close) */
+static triped_rt_angle_t triped_rt_cf_direction(triped_rt_real_t x, triped_rt_real_t y)
+{
+    triped_rt_angle_t out;
+    triped_rt_real_t n = TRIPED_RT_SQRT((x * x) + (y * y));
+    if (n > TRIPED_RT_CF_TINY) {
+        triped_rt_real_t inverse = TRIPED_RT_R(1.0) / n;
+        out.s = y * inverse;
+        out.c = x * inverse;
+        out.theta = TRIPED_RT_ATAN2(out.s, out.c);
+    } else {
+        out.theta = TRIPED_RT_R(0.0);
+        out.s = TRIPED_RT_R(0.0);
+        out.c = TRIPED_RT_R(1.0);
+    }
+    return out;
+}
+
 /* Subproblem 1: the angle with R(k, theta) p1 closest to p2, k joint i's axis: atan2 of
  * k.(a x b) and a.b for the parts a, b of p1, p2 across k (k.(a x b) = k.(p1 x p2), a.b = p1.p2 -
  * (k.p1)(k.p2)); about a coordinate axis, of the two components across it. */
@@ -217,8 +267,7 @@ static triped_rt_angle_t triped_rt_sp1(const triped_rt_closed_form_t *g, int i, 
                              const triped_rt_real_t p2[3])
 {
     const triped_rt_real_t *k = g->h[i];
-    triped_rt_real_t c[3], x, y, n;
-    triped_rt_angle_t out;
+    triped_rt_real_t c[3], x, y;
     int code = g->axis[i];
     if (code != 0) {
         int first = triped_rt_cf_first[code + 3], second = triped_rt_cf_second[code + 3];
@@ -229,60 +278,71 @@ static triped_rt_angle_t triped_rt_sp1(const triped_rt_closed_form_t *g, int i, 
         y = triped_rt_cf_dot(k, c);
         x = triped_rt_cf_dot(p1, p2) - (triped_rt_cf_dot(k, p1) * triped_rt_cf_dot(k, p2));
     }
-    n = TRIPED_RT_SQRT((x * x) + (y * y));
-    out.theta = TRIPED_RT_ATAN2(y, x);
-    if (n > TRIPED_RT_R(0.0)) {
-        triped_rt_real_t inverse = TRIPED_RT_R(1.0) / n;
-        out.s = y * inverse;
-        out.c = x * inverse;
-    } else {
-        out.s = TRIPED_RT_R(0.0);
-        out.c = TRIPED_RT_R(1.0);
-    }
-    return out;
+    return triped_rt_cf_direction(x, y);
 }
 
-/* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d, k joint j's
- * axis; the count, and in *exact whether they solve it (else the one angle nearest to it). */
-static int triped_rt_sp4(const triped_rt_closed_form_t *g, int j, const triped_rt_real_t h[3],
-                    const triped_rt_real_t p[3], triped_rt_real_t d, triped_rt_angle_t theta[2], bool *exact)
+/* h^T R(k, theta) p = a cos(theta) + b sin(theta) + c, k joint j's axis: a = h.(p across k),
+ * b = h.(k x p), c = (h.k)(k.p) (about a coordinate axis, from the components across and
+ * along it) */
+static void triped_rt_cf_harmonic(const triped_rt_closed_form_t *g, int j, const triped_rt_real_t h[3],
+                             const triped_rt_real_t p[3], triped_rt_real_t abc[3])
 {
     const triped_rt_real_t *k = g->h[j];
-    triped_rt_real_t kp, perpendicular[3], kxp[3], a, b, c, r, rest, base, scale;
-    triped_rt_real_t cb, sb, cs, ss, spread, inverse;
+    triped_rt_real_t kp, perpendicular[3], kxp[3];
     int i, code = g->axis[j];
-    /* h^T R p = a cos + b sin + c: a = h.(p across k), b = h.(k x p), c = (h.k)(k.p) */
     if (code != 0) {
         int first = triped_rt_cf_first[code + 3], second = triped_rt_cf_second[code + 3];
         int along = ((code > 0) ? code : -code) - 1;
-        a = (h[first] * p[first]) + (h[second] * p[second]);
-        b = triped_rt_cf_sign[code + 3] * ((h[second] * p[first]) - (h[first] * p[second]));
-        c = h[along] * p[along];
+        abc[0] = (h[first] * p[first]) + (h[second] * p[second]);
+        abc[1] = triped_rt_cf_sign[code + 3] * ((h[second] * p[first]) - (h[first] * p[second]));
+        abc[2] = h[along] * p[along];
     } else {
         kp = triped_rt_cf_dot(k, p);
         for (i = 0; i < 3; ++i) {
             perpendicular[i] = p[i] - (kp * k[i]);
         }
         triped_rt_cf_cross(k, p, kxp);
-        a = triped_rt_cf_dot(h, perpendicular);
-        b = triped_rt_cf_dot(h, kxp);
-        c = triped_rt_cf_dot(h, k) * kp;
+        abc[0] = triped_rt_cf_dot(h, perpendicular);
+        abc[1] = triped_rt_cf_dot(h, kxp);
+        abc[2] = triped_rt_cf_dot(h, k) * kp;
     }
+}
+
+/* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d, k joint j's
+ * axis; the count, in *exact whether they solve it (else the one angle nearest to it), and in
+ * *singular whether the angle is free: h^T R p moves by less than TRIPED_RT_CLOSED_FREE (relative to the
+ * arm) as theta turns, so that any angle solves it as well as another (a singular branch: the
+ * caller picks its representative; theta[0] is 0). */
+static int triped_rt_sp4(const triped_rt_closed_form_t *g, int j, const triped_rt_real_t h[3],
+                    const triped_rt_real_t p[3], triped_rt_real_t d, triped_rt_angle_t theta[2], bool *exact,
+                    bool *singular)
+{
+    triped_rt_real_t abc[3], a, b, c, r, rest, base, scale;
+    triped_rt_real_t cb, sb, cs, ss, spread, inverse;
+    triped_rt_cf_harmonic(g, j, h, p, abc);
+    a = abc[0];
+    b = abc[1];
+    c = abc[2];
     r = TRIPED_RT_SQRT((a * a) + (b * b));
     rest = d - c;
     scale = triped_rt_cf_max(TRIPED_RT_R(1.0), triped_rt_cf_max(triped_rt_abs(d), r + triped_rt_abs(c)));
-    if (r <= (TRIPED_RT_CLOSED_EXACT * scale)) {
+    *singular = r <= (TRIPED_RT_CLOSED_FREE * scale);
+    if (*singular) {
         theta[0].theta = TRIPED_RT_R(0.0);
         theta[0].s = TRIPED_RT_R(0.0);
         theta[0].c = TRIPED_RT_R(1.0);
         *exact = triped_rt_abs(rest) <= (TRIPED_RT_CLOSED_EXACT * scale);
         return 1;
     }
-    base = TRIPED_RT_ATAN2(b, a);
     inverse = TRIPED_RT_R(1.0) / r;
     cb = a * inverse;
     sb = b * inverse;
-    if (triped_rt_abs(rest) >= r) {
+    base = TRIPED_RT_ATAN2(sb, cb);   /* (of the sine and cosine the angles carry) */
+    /* at the tangent (the elbow stretched or folded) one angle, also where the two lie so close
+     * that their middle's residual, r - |rest|, is within TRIPED_RT_CLOSED_TANGENT (the rounding of
+     * these terms: it then decides their spread, of the order of its square root, not the
+     * target) */
+    if ((r - triped_rt_abs(rest)) <= (TRIPED_RT_CLOSED_TANGENT * scale)) {
         bool positive = rest > TRIPED_RT_R(0.0);
         theta[0].theta = positive ? base : (base + TRIPED_RT_CF_PI);
         theta[0].s = positive ? sb : -sb;
@@ -292,16 +352,9 @@ static int triped_rt_sp4(const triped_rt_closed_form_t *g, int j, const triped_r
     }
     *exact = true;
     /* acos(rest / r) = atan2(sqrt(r^2 - rest^2), rest) */
-    ss = TRIPED_RT_SQRT((r - rest) * (r + rest));
-    spread = TRIPED_RT_ATAN2(ss, rest);
+    ss = TRIPED_RT_SQRT((r - rest) * (r + rest)) * inverse;
     cs = rest * inverse;
-    ss = ss * inverse;
-    if (spread <= TRIPED_RT_CLOSED_EXACT) {
-        theta[0].theta = base;
-        theta[0].s = sb;
-        theta[0].c = cb;
-        return 1;
-    }
+    spread = TRIPED_RT_ATAN2(ss, cs);
     theta[0].theta = base + spread;
     theta[0].s = (sb * cs) + (cb * ss);
     theta[0].c = (cb * cs) - (sb * ss);
@@ -317,9 +370,10 @@ static int triped_rt_sp4(const triped_rt_closed_form_t *g, int j, const triped_r
 static int triped_rt_sp3(const triped_rt_closed_form_t *g, int j, const triped_rt_real_t p1[3],
                     const triped_rt_real_t p2[3], triped_rt_real_t d2, triped_rt_angle_t theta[2], bool *exact)
 {
+    bool singular;   /* (only where a link lies along its axis: no arm's elbow) */
     return triped_rt_sp4(g, j, p2, p1,
                     TRIPED_RT_R(0.5) * ((triped_rt_cf_dot(p1, p1) + triped_rt_cf_dot(p2, p2)) - d2), theta,
-                    exact);
+                    exact, &singular);
 }
 
 /* ---- the two decoupled cases: their branch solutions, in joint order ----------------------- */
@@ -331,6 +385,8 @@ typedef struct {
     int count;
     const triped_rt_ik_settings_t *settings;   /* the tolerances of lands */
     const triped_rt_real_t *lower, *upper;     /* the robot's q limits */
+    const triped_rt_real_t *near;              /* ik_nearest's q_near (a free joint's choice), or NULL */
+    triped_rt_real_t across6[3];               /* spherical wrists: a unit vector across axis 6 */
 } triped_rt_cf_branches_t;
 
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
@@ -533,22 +589,99 @@ static inline bool triped_rt_cf_wrap(triped_rt_real_t *value, triped_rt_real_t l
     return true;
 }
 
-/* whether some turn of joint i's angle theta lies within its limits (else triped_rt_cf_place drops
- * every solution of the branch, which the solvers then skip) */
+/* [lower, upper] widened by TRIPED_RT_CLOSED_SLACK (relative to 1 + |limit|): an angle computed at a
+ * limit lies within them by rounding, and is then clamped onto it (triped_rt_cf_place) */
+static void triped_rt_cf_widen(triped_rt_real_t lower, triped_rt_real_t upper, triped_rt_real_t *lo, triped_rt_real_t *hi)
+{
+    *lo = lower - (TRIPED_RT_CLOSED_SLACK * (TRIPED_RT_R(1.0) + triped_rt_abs(lower)));
+    *hi = upper + (TRIPED_RT_CLOSED_SLACK * (TRIPED_RT_R(1.0) + triped_rt_abs(upper)));
+}
+
+/* whether some turn of joint i's angle theta lies within its limits, widened by the slack (else
+ * triped_rt_cf_place drops every solution of the branch, which the solvers then skip) */
 static bool triped_rt_cf_fits(const triped_rt_cf_branches_t *out, const triped_rt_closed_form_t *g, int i,
                          triped_rt_real_t theta)
 {
     int k = g->joint[i];
-    triped_rt_real_t x = theta, lower = out->lower[k], upper = out->upper[k];
+    triped_rt_real_t x = theta, lower = out->lower[k], upper = out->upper[k], lo, hi;
     bool fits;
     if (i == g->prismatic) {
-        fits = (x >= lower) && (x <= upper);
+        triped_rt_cf_widen(lower, upper, &lo, &hi);
+        fits = (x >= lo) && (x <= hi);
     } else if ((lower <= -TRIPED_RT_CF_PI) && (upper >= TRIPED_RT_CF_PI)) {
         fits = true;   /* [-pi, pi) lies within */
     } else {
         fits = triped_rt_cf_wrap(&x, lower, upper);
+        if (!fits) {
+            triped_rt_cf_widen(lower, upper, &lo, &hi);
+            fits = triped_rt_cf_wrap(&x, lo, hi);
+        }
     }
     return fits;
+}
+
+static triped_rt_angle_t triped_rt_cf_zero(void)
+{
+    triped_rt_angle_t a;
+    a.theta = TRIPED_RT_R(0.0);
+    a.s = TRIPED_RT_R(0.0);
+    a.c = TRIPED_RT_R(1.0);
+    return a;
+}
+
+/* The representative of joint i's angle where its subproblem leaves it free (a singular
+ * branch: every value reaches the target): q_near's (ik_nearest: the state nearest it is then
+ * on the branch), else 0, by whole turns within the joint's limits (else its lower limit). */
+static triped_rt_angle_t triped_rt_cf_preferred(const triped_rt_cf_branches_t *out, const triped_rt_closed_form_t *g,
+                                      int i)
+{
+    int k = g->joint[i];
+    triped_rt_real_t x = (out->near != NULL) ? out->near[k] : TRIPED_RT_R(0.0);
+    if (!triped_rt_cf_wrap(&x, out->lower[k], out->upper[k])) {
+        x = out->lower[k];   /* (a range narrower than a turn: finite) */
+    }
+    return (x == TRIPED_RT_R(0.0)) ? triped_rt_cf_zero() : triped_rt_cf_angle(x);
+}
+
+/* whether some turn of x lies within [lower, upper] widened by the slack (a free joint's choice
+ * at a limit, computed with rounding, is then clamped onto it) */
+static bool triped_rt_cf_within(triped_rt_real_t x, triped_rt_real_t lower, triped_rt_real_t upper)
+{
+    triped_rt_real_t y = x, lo, hi;
+    triped_rt_cf_widen(lower, upper, &lo, &hi);
+    return triped_rt_cf_wrap(&y, lo, hi);
+}
+
+/* A straight wrist's free q4 (axes 4 and 6 aligned, sigma = +-1 their relative direction: only
+ * q4 + sigma q6 counts, and q6 = b0 - sigma q4): the value nearest pref, up to whole turns,
+ * within q4's limits [lo_a, hi_a] with q6 within [lo_b, hi_b] -- pref itself, else an end of
+ * one range that lies in the other; pref where the ranges leave none (*found false). */
+static triped_rt_real_t triped_rt_cf_pair(triped_rt_real_t pref, triped_rt_real_t lo_a, triped_rt_real_t hi_a,
+                                triped_rt_real_t b0, triped_rt_real_t sigma, triped_rt_real_t lo_b,
+                                triped_rt_real_t hi_b, bool *found)
+{
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    triped_rt_real_t from = (sigma > TRIPED_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
+    triped_rt_real_t to = (sigma > TRIPED_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
+    triped_rt_real_t candidates[5], best = pref, nearest = TRIPED_RT_HUGE;
+    int i;
+    candidates[0] = pref;
+    candidates[1] = lo_a;
+    candidates[2] = hi_a;
+    candidates[3] = from;
+    candidates[4] = to;
+    for (i = 0; i < 5; ++i) {
+        triped_rt_real_t x = candidates[i];
+        if ((isfinite(x) != 0) && triped_rt_cf_within(x, lo_a, hi_a) && triped_rt_cf_within(x, from, to)) {
+            triped_rt_real_t d = triped_rt_abs(triped_rt_cf_principal(x - pref));
+            if (d < nearest) {
+                nearest = d;
+                best = x;
+            }
+        }
+    }
+    *found = nearest < TRIPED_RT_HUGE;
+    return best;
 }
 
 /* sign a (sign = +-1), its angle in [-pi, pi) by whole turns */
@@ -561,16 +694,175 @@ static triped_rt_angle_t triped_rt_cf_signed(triped_rt_real_t sign, triped_rt_an
     return out;
 }
 
+/* a cos(phi) + b sin(phi) + c (abc) */
+static triped_rt_real_t triped_rt_cf_harmonic_at(const triped_rt_real_t abc[3], triped_rt_real_t phi)
+{
+    triped_rt_angle_t at = triped_rt_cf_angle(phi);
+    return (abc[0] * at.c) + (abc[1] * at.s) + abc[2];
+}
+
+/* the range [*low, *high] of a cos + b sin + c (abc) over the angles within [lower, upper] (up to
+ * whole turns): its ends', and c -+ r where the extremes lie within */
+static void triped_rt_cf_image(const triped_rt_real_t abc[3], triped_rt_real_t lower, triped_rt_real_t upper,
+                          triped_rt_real_t *low, triped_rt_real_t *high)
+{
+    triped_rt_real_t r = TRIPED_RT_SQRT((abc[0] * abc[0]) + (abc[1] * abc[1]));
+    triped_rt_real_t top = TRIPED_RT_ATAN2(abc[1], abc[0]), e1, e2;
+    *low = abc[2] - r;
+    *high = abc[2] + r;
+    if ((upper - lower) < (TRIPED_RT_R(2.0) * TRIPED_RT_CF_PI)) {   /* (false where unbounded) */
+        e1 = triped_rt_cf_harmonic_at(abc, lower);
+        e2 = triped_rt_cf_harmonic_at(abc, upper);
+        if (!triped_rt_cf_within(top, lower, upper)) {
+            *high = triped_rt_cf_max(e1, e2);
+        }
+        if (!triped_rt_cf_within(top + TRIPED_RT_CF_PI, lower, upper)) {
+            *low = (e1 < e2) ? e1 : e2;
+        }
+    }
+}
+
+/* A free joint i's value theta = offset + sign phi (sign = +-1) nearest pref, up to whole turns,
+ * within the joint's limits and with f(phi) = a cos(phi) + b sin(phi) + c (abc) within
+ * [lo, hi] -- what the joints after it need to reach and to fit their limits: pref where it
+ * keeps both, else the nearest of the angles at which f meets lo or hi and of the limits that
+ * keep both; pref where none does (the branch then misses). */
+static triped_rt_angle_t triped_rt_cf_binding(const triped_rt_cf_branches_t *out, const triped_rt_closed_form_t *g,
+                                    int i, triped_rt_real_t pref, triped_rt_real_t offset,
+                                    triped_rt_real_t sign, const triped_rt_real_t abc[3], triped_rt_real_t lo,
+                                    triped_rt_real_t hi)
+{
+    triped_rt_real_t candidates[7], bounds[2], r, base, margin, best = pref, nearest = TRIPED_RT_HUGE;
+    triped_rt_real_t lower = out->lower[g->joint[i]], upper = out->upper[g->joint[i]];
+    int n = 0, j;
+    r = TRIPED_RT_SQRT((abc[0] * abc[0]) + (abc[1] * abc[1]));
+    base = TRIPED_RT_ATAN2(abc[1], abc[0]);
+    margin = TRIPED_RT_CLOSED_EXACT * triped_rt_cf_max(TRIPED_RT_R(1.0), r + triped_rt_abs(abc[2]));
+    bounds[0] = lo;
+    bounds[1] = hi;
+    candidates[n] = pref;
+    ++n;
+    candidates[n] = lower;
+    ++n;
+    candidates[n] = upper;
+    ++n;
+    for (j = 0; j < 2; ++j) {
+        triped_rt_real_t x = bounds[j] - abc[2];
+        if ((r > TRIPED_RT_R(0.0)) && (triped_rt_abs(x) <= r)) {
+            triped_rt_real_t spread = TRIPED_RT_ATAN2(TRIPED_RT_SQRT((r - x) * (r + x)), x);
+            candidates[n] = offset + (sign * (base + spread));
+            ++n;
+            candidates[n] = offset + (sign * (base - spread));
+            ++n;
+        }
+    }
+    for (j = 0; j < n; ++j) {
+        triped_rt_real_t t = candidates[j], f;
+        if ((isfinite(t) != 0) && triped_rt_cf_within(t, lower, upper)) {
+            f = triped_rt_cf_harmonic_at(abc, sign * (t - offset));
+            if ((f >= (lo - margin)) && (f <= (hi + margin)) &&
+                (triped_rt_abs(triped_rt_cf_principal(t - pref)) < nearest)) {
+                nearest = triped_rt_abs(triped_rt_cf_principal(t - pref));
+                best = t;
+            }
+        }
+    }
+    return (best == TRIPED_RT_R(0.0)) ? triped_rt_cf_zero() : triped_rt_cf_angle(triped_rt_cf_principal(best));
+}
+
+/* A straight wrist of three parallel axes' arm (axis 6 along axis 2, sigma = +-1 their relative
+ * direction: q6 free, only q234 + sigma q6 counts): q6 q_near's, else 0 -- unless joint 4's
+ * point, which q234 swings about joint 6's, then lies beyond the elbow's reach within its limits;
+ * then the nearest q6 at which it is within. In the frame after joint 1 (z, p16_1 and x as
+ * triped_rt_cf_three_parallel has them) the elbow needs |c - R(h2, q234) b| within the range of
+ * |R3 p34 + p23| over q3's limits, for b = p45 + R5 p56 and c = R1^T p16 - p12:
+ * c^T R(h2, q234) b within [lo, hi], with q234 = theta - sigma q6 for theta its value at
+ * q6 = 0. */
+static triped_rt_angle_t triped_rt_cf_straight_ur(const triped_rt_cf_branches_t *out, const triped_rt_closed_form_t *g,
+                                        const triped_rt_real_t r1_r06[9], const triped_rt_real_t z[3],
+                                        const triped_rt_real_t p16_1[3], const triped_rt_real_t x[3])
+{
+    triped_rt_angle_t q5, theta;
+    triped_rt_real_t r5[9], v[3], u[3], b[3], c[3], p2[3], abc[3], lo, hi, low, high, both, sigma;
+    int i;
+    /* q5 and q234 at q6 = 0: R5 z = h2, R(h2, q234) x = R1^T R06 R5^T x */
+    q5 = triped_rt_sp1(g, 4, z, g->h[1]);
+    triped_rt_cf_rotation(g, 4, &q5, r5);
+    triped_rt_cf_apply(r5, true, x, v);
+    triped_rt_cf_apply(r1_r06, false, v, u);
+    theta = triped_rt_sp1(g, 1, x, u);
+    triped_rt_cf_apply(r5, false, g->p[4], b);
+    for (i = 0; i < 3; ++i) {
+        b[i] += g->p[3][i];
+        c[i] = p16_1[i] - g->p[0][i];
+        p2[i] = -g->p[1][i];
+    }
+    triped_rt_cf_apply(r5, false, g->h[5], v);
+    sigma = (triped_rt_cf_dot(g->h[1], v) >= TRIPED_RT_R(0.0)) ? TRIPED_RT_R(1.0) : TRIPED_RT_R(-1.0);
+    /* |R3 p34 + p23|^2 = |p34|^2 + |p23|^2 - 2 (-p23)^T R3 p34, the last over q3's limits in
+     * [low, high] */
+    triped_rt_cf_harmonic(g, 2, p2, g->p[2], abc);
+    triped_rt_cf_image(abc, out->lower[g->joint[2]], out->upper[g->joint[2]], &low, &high);
+    both = (triped_rt_cf_dot(c, c) + triped_rt_cf_dot(b, b)) -
+           (triped_rt_cf_dot(g->p[2], g->p[2]) + triped_rt_cf_dot(g->p[1], g->p[1]));
+    lo = (TRIPED_RT_R(0.5) * both) + low;
+    hi = (TRIPED_RT_R(0.5) * both) + high;
+    triped_rt_cf_harmonic(g, 1, c, b, abc);
+    /* q6 = sigma theta - sigma q234 */
+    return triped_rt_cf_binding(out, g, 5, triped_rt_cf_preferred(out, g, 5).theta, sigma * theta.theta,
+                           -sigma, abc, lo, hi);
+}
+
+/* A singular shoulder's q1 (the wrist centre, or the point from which the elbow reaches it, on
+ * axis 1: q1 free, and q2, q3 do not depend on it): q_near's, else 0 -- unless the wrist's q5
+ * then leaves its limits. q1 turns the target's axis 6, n = R06 h6, about axis 1 as the wrist
+ * sees it: h4^T R(h5, q5) h6 = h4_1^T R(h1, -q1) n for h4_1 = R2 R3 h4, and q5's limits bound
+ * the left side to its range over them. Where axis 4 lies along axis 1 (sigma = +-1 their
+ * relative direction) q5 does not depend on q1 but q4 does, q4 = q4(0) - sigma q1: then q1
+ * where q4 of one of the wrist's branches fits its limits (triped_rt_cf_pair). */
+static triped_rt_angle_t triped_rt_cf_free_shoulder(const triped_rt_cf_branches_t *out,
+                                          const triped_rt_closed_form_t *g, const triped_rt_real_t r2[9],
+                                          const triped_rt_real_t r3[9], const triped_rt_real_t r06[9])
+{
+    triped_rt_angle_t t4[2];
+    triped_rt_real_t r23[9], r36[9], h4_1[3], n[3], w[3], abc[3], low, high, pref, sigma, chosen;
+    int k = g->joint[4], a = g->joint[0], b = g->joint[3], n4, i;
+    bool exact, singular, found = false;
+    triped_rt_cf_product(r2, r3, r23);
+    triped_rt_cf_apply(r23, false, g->h[3], h4_1);
+    triped_rt_cf_cross(h4_1, g->h[0], w);
+    if (triped_rt_cf_dot(w, w) <= (TRIPED_RT_CLOSED_FREE * TRIPED_RT_CLOSED_FREE)) {
+        pref = triped_rt_cf_preferred(out, g, 0).theta;
+        sigma = (triped_rt_cf_dot(h4_1, g->h[0]) >= TRIPED_RT_R(0.0)) ? TRIPED_RT_R(1.0) : TRIPED_RT_R(-1.0);
+        /* the wrist's q4 branches at q1 = 0 (R13 = R23) */
+        triped_rt_cf_product_tn(r23, r06, r36);
+        triped_rt_cf_apply(r36, false, g->h[5], w);
+        n4 = triped_rt_sp4(g, 3, g->h[4], w, triped_rt_cf_dot(g->h[4], g->h[5]), t4, &exact, &singular);
+        chosen = pref;
+        for (i = 0; (i < n4) && !singular && !found; ++i) {
+            chosen = triped_rt_cf_pair(pref, out->lower[a], out->upper[a], -t4[i].theta, sigma,
+                                  out->lower[b], out->upper[b], &found);
+        }
+        return found ? triped_rt_cf_angle(chosen) : triped_rt_cf_preferred(out, g, 0);
+    }
+    triped_rt_cf_apply(r06, false, g->h[5], n);
+    triped_rt_cf_harmonic(g, 4, g->h[3], g->h[5], abc);
+    triped_rt_cf_image(abc, out->lower[k], out->upper[k], &low, &high);
+    triped_rt_cf_harmonic(g, 0, h4_1, n, abc);
+    return triped_rt_cf_binding(out, g, 0, triped_rt_cf_preferred(out, g, 0).theta, TRIPED_RT_R(0.0),
+                           TRIPED_RT_R(-1.0), abc, low, high);
+}
+
 static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const triped_rt_real_t r06[9],
                                    const triped_rt_real_t p16[3], const triped_rt_real_t p16_target[3],
                                    triped_rt_cf_branches_t *out)
 {
-    triped_rt_angle_t t1[2], t5[2], t3[2], q[6], q234;
+    triped_rt_angle_t t1[2], t6[2], t3[2], q[6], q234;
     triped_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
     triped_rt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
     triped_rt_cf_frame_t want, wrist, t;
-    bool e1, e5, e3, turns;
-    int i, n1, n5, n3, b1, b5, b3;
+    bool e1, e6, e3, free1, free6, turns;
+    int i, n1, n6, n3, b1, b6, b3;
     for (i = 0; i < 3; ++i) {
         sum[i] = g->p[0][i] + g->p[1][i] + g->p[2][i] + g->p[3][i] + g->p[4][i];
         p2[i] = -g->p[1][i];
@@ -578,35 +870,36 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
     along = triped_rt_cf_dot(g->h[1], sum);
     triped_rt_cf_across(g->h[1], x);
     /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
-    n1 = triped_rt_sp4(g, 0, g->h[1], p16, along, t1, &e1);
+    n1 = triped_rt_sp4(g, 0, g->h[1], p16, along, t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
-        q[0] = triped_rt_cf_negated(t1[b1]);
+        q[0] = free1 ? triped_rt_cf_preferred(out, g, 0) : triped_rt_cf_negated(t1[b1]);
         if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
             continue;
         }
         triped_rt_cf_rotation(g, 0, &q[0], r1);
         triped_rt_cf_product_tn(r1, r06, r1_r06);
         triped_rt_cf_expect(r1, g->p01, r06, p16_target, &want);
-        /* h2^T R(h5, q5) h6 = h2^T R1^T R06 h6 */
-        triped_rt_cf_apply(r1_r06, false, g->h[5], w);
+        /* z = (R1^T R06)^T h2 = R6^T R5^T h2 (R234 turns about h2), so h5^T R(h6, q6) z =
+         * h5^T R5^T h2 = h5.h2: q6 by subproblem 4 -- well conditioned where the wrist is
+         * nearly straight (axis 6 along axis 2), where q6 is free and q5 follows it */
         triped_rt_cf_apply(r1_r06, true, g->h[1], h2_6);
         triped_rt_cf_apply(r1, true, p16, p16_1);
-        n5 = triped_rt_sp4(g, 4, g->h[1], g->h[5], triped_rt_cf_dot(g->h[1], w), t5, &e5);
-        for (b5 = 0; b5 < n5; ++b5) {
-            q[4] = t5[b5];
+        n6 = triped_rt_sp4(g, 5, g->h[4], h2_6, triped_rt_cf_dot(g->h[4], g->h[1]), t6, &e6, &free6);
+        for (b6 = 0; b6 < n6; ++b6) {
+            q[5] = free6 ? triped_rt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x) : t6[b6];
+            if (!triped_rt_cf_fits(out, g, 5, q[5].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 5, &q[5], r6);
+            /* q5: R(h5, q5) (R6 z) = h2 */
+            triped_rt_cf_apply(r6, false, h2_6, v);
+            q[4] = triped_rt_sp1(g, 4, v, g->h[1]);
             if (!triped_rt_cf_fits(out, g, 4, q[4].theta)) {
                 continue;
             }
             triped_rt_cf_rotation(g, 4, &q[4], r5);
-            /* q6: R(h6, -q6) R5^T h2 = (R1^T R06)^T h2 */
-            triped_rt_cf_apply(r5, true, g->h[1], v);
-            q[5] = triped_rt_cf_negated(triped_rt_sp1(g, 5, v, h2_6));
-            if (!triped_rt_cf_fits(out, g, 5, q[5].theta)) {
-                continue;
-            }
             /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
              * R5 (p56 + R5^T p45)) */
-            triped_rt_cf_rotation(g, 5, &q[5], r6);
             triped_rt_cf_tip(g, &wrist);
             triped_rt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
             triped_rt_cf_apply(r5, true, x, v);
@@ -650,25 +943,64 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
                  * are the same) */
                 t = wrist;
                 triped_rt_cf_tail(g, q, 3, 1, true, &t);
-                triped_rt_cf_add(out, q, e1 && e5 && e3,
+                triped_rt_cf_add(out, q, e1 && e6 && e3,
                             turns && triped_rt_cf_reaches(&t, &want, out->settings));
             }
         }
     }
 }
 
+/* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
+ * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
+ * h6) */
+static void triped_rt_cf_wrist_rest(const triped_rt_closed_form_t *g, const triped_rt_real_t w[3],
+                               const triped_rt_real_t x[3], const triped_rt_real_t m[3], triped_rt_angle_t q[6])
+{
+    triped_rt_angle_t back4 = triped_rt_cf_negated(q[3]), back5;
+    triped_rt_real_t y[3], z[3];
+    triped_rt_copy(w, y, 3);
+    triped_rt_cf_rotate(g, 3, &back4, y);
+    q[4] = triped_rt_sp1(g, 4, g->h[5], y);
+    back5 = triped_rt_cf_negated(q[4]);
+    triped_rt_copy(m, z, 3);
+    triped_rt_cf_rotate(g, 3, &back4, z);
+    triped_rt_cf_rotate(g, 4, &back5, z);
+    q[5] = triped_rt_sp1(g, 5, x, z);
+}
+
+/* A straight wrist's q4 (w along axis 4: q4 free, only q4 + sigma q6 counts): q_near's, else 0,
+ * moved where q6 then fits its limits too (triped_rt_cf_pair); q6 at q4 = 0 tells where that is. */
+static triped_rt_angle_t triped_rt_cf_straight_wrist(const triped_rt_cf_branches_t *out,
+                                           const triped_rt_closed_form_t *g, const triped_rt_real_t w[3],
+                                           const triped_rt_real_t x[3], const triped_rt_real_t m[3],
+                                           triped_rt_angle_t q[6])
+{
+    int a = g->joint[3], b = g->joint[5];
+    triped_rt_real_t pref, chosen;
+    bool found;
+    q[3] = triped_rt_cf_zero();
+    triped_rt_cf_wrist_rest(g, w, x, m, q);
+    pref = triped_rt_cf_preferred(out, g, 3).theta;
+    chosen = triped_rt_cf_pair(pref, out->lower[a], out->upper[a], q[5].theta,
+                          (triped_rt_cf_dot(g->h[3], w) >= TRIPED_RT_R(0.0)) ? TRIPED_RT_R(1.0) : TRIPED_RT_R(-1.0),
+                          out->lower[b], out->upper[b], &found);
+    return (chosen == TRIPED_RT_R(0.0)) ? triped_rt_cf_zero() : triped_rt_cf_angle(chosen);
+}
+
 /* q4, q5, q6 of a spherical wrist after the first three joints' rotation r13 (q[0..2] set):
- * q5 by subproblem 4, q4 and q6 by 1; each branch added. */
+ * R36 = R13^T R06 = R4 R5 R6 carries axis 6 to w = R36 h6 = R4 R5 h6, so h5^T R4^T w = h5.h6:
+ * q4 by subproblem 4 -- well conditioned where the wrist is nearly straight (w along axis 4),
+ * where q4 is free -- then q5 and q6 by 1; each branch added. */
 static void triped_rt_cf_wrist(const triped_rt_closed_form_t *g, const triped_rt_real_t r1[9],
                           const triped_rt_real_t r12[9], const triped_rt_real_t r13[9],
                           const triped_rt_real_t r06[9], const triped_rt_real_t position[3],
                           triped_rt_angle_t q[6], bool exact, triped_rt_cf_branches_t *out)
 {
-    triped_rt_angle_t t5[2];
-    triped_rt_real_t r36[9], r5[9], h6[3], u[3], b[3], joint3[3], a[3], c[3];
+    triped_rt_angle_t t4[2];
+    triped_rt_real_t r36[9], w[3], x[3], m[3], joint3[3], a[3], c[3];
     triped_rt_cf_frame_t want, t;
-    bool e5;
-    int i, n5, b5;
+    bool e4, free4;
+    int i, n4, b4;
     /* joint 3's point at these angles, and the target in the frame after joint 3 */
     triped_rt_cf_apply(r1, false, g->p[0], a);
     triped_rt_cf_apply(r12, false, g->p[1], c);
@@ -676,37 +1008,24 @@ static void triped_rt_cf_wrist(const triped_rt_closed_form_t *g, const triped_rt
         joint3[i] = g->p01[i] + a[i] + c[i];
     }
     triped_rt_cf_expect(r13, joint3, r06, position, &want);
-    /* R36 = R13^T R06 = R(h4, q4) R(h5, q5) R(h6, q6) */
     triped_rt_cf_product_tn(r13, r06, r36);
-    triped_rt_cf_apply(r36, false, g->h[5], h6);
-    triped_rt_cf_apply(r36, true, g->h[3], u);
-    n5 = triped_rt_sp4(g, 4, g->h[3], g->h[5], triped_rt_cf_dot(g->h[3], h6), t5, &e5);
-    for (b5 = 0; b5 < n5; ++b5) {
-        q[4] = t5[b5];
+    triped_rt_cf_apply(r36, false, g->h[5], w);
+    triped_rt_copy(out->across6, x, 3);
+    triped_rt_cf_apply(r36, false, x, m);
+    /* R(h4, -q4) w = R5 h6 */
+    n4 = triped_rt_sp4(g, 3, g->h[4], w, triped_rt_cf_dot(g->h[4], g->h[5]), t4, &e4, &free4);
+    for (b4 = 0; b4 < n4; ++b4) {
+        q[3] = free4 ? triped_rt_cf_straight_wrist(out, g, w, x, m, q) : triped_rt_cf_negated(t4[b4]);
+        if (!triped_rt_cf_fits(out, g, 3, q[3].theta)) {
+            continue;
+        }
+        triped_rt_cf_wrist_rest(g, w, x, m, q);
         if (!triped_rt_cf_fits(out, g, 4, q[4].theta)) {
             continue;
         }
-        triped_rt_cf_rotation(g, 4, &q[4], r5);
-        triped_rt_cf_apply(r5, false, g->h[5], b);
-        triped_rt_cf_cross(b, g->h[3], a);
-        if (triped_rt_cf_dot(a, a) <= (TRIPED_RT_CLOSED_EXACT * TRIPED_RT_CLOSED_EXACT)) {
-            /* axes 4 and 6 aligned (a singular wrist): q4 + q6 is all that counts; q4 = 0 and
-             * q6 the whole turn R(h6, q6) = R5^T R36, from a vector across h6 */
-            q[3].theta = TRIPED_RT_R(0.0);
-            q[3].s = TRIPED_RT_R(0.0);
-            q[3].c = TRIPED_RT_R(1.0);
-            triped_rt_cf_across(g->h[5], a);
-            triped_rt_cf_apply(r36, false, a, c);
-            triped_rt_cf_apply(r5, true, c, b);
-            q[5] = triped_rt_sp1(g, 5, a, b);
-        } else {
-            q[3] = triped_rt_sp1(g, 3, b, h6);
-            triped_rt_cf_apply(r5, true, g->h[3], b);
-            q[5] = triped_rt_cf_negated(triped_rt_sp1(g, 5, b, u));
-        }
         triped_rt_cf_tip(g, &t);
         triped_rt_cf_tail(g, q, 5, 3, false, &t);
-        triped_rt_cf_add(out, q, exact && e5, triped_rt_cf_lands(&t, &want, out->settings, false));
+        triped_rt_cf_add(out, q, exact && e4, triped_rt_cf_lands(&t, &want, out->settings, false));
     }
 }
 
@@ -732,7 +1051,7 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
     triped_rt_angle_t t1[2], t3[2], q[6];
     triped_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
     triped_rt_real_t p3w[3], wc[3], v[3], a[3], p2[3], along;
-    bool e1, e3;
+    bool e1, e3, free1;
     int i, n1, n3, b1, b3;
     triped_rt_cf_centre(g, r06, position, wc);
     for (i = 0; i < 3; ++i) {
@@ -743,9 +1062,10 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
         a[i] = g->p[0][i] + g->p[1][i] + p3w[i];
     }
     along = triped_rt_cf_dot(g->h[1], a);
-    n1 = triped_rt_sp4(g, 0, g->h[1], wc, along, t1, &e1);
+    n1 = triped_rt_sp4(g, 0, g->h[1], wc, along, t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
-        q[0] = triped_rt_cf_negated(t1[b1]);
+        /* (free: the centre on axis 1, a singular shoulder) */
+        q[0] = free1 ? triped_rt_cf_preferred(out, g, 0) : triped_rt_cf_negated(t1[b1]);
         if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
             continue;
         }
@@ -770,6 +1090,10 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
                 continue;
             }
             triped_rt_cf_rotation(g, 1, &q[1], r2);
+            if (free1) {
+                q[0] = triped_rt_cf_free_shoulder(out, g, r2, r3, r06);
+                triped_rt_cf_rotation(g, 0, &q[0], r1);
+            }
             triped_rt_cf_product(r1, r2, r12);
             triped_rt_cf_product(r12, r3, r13);
             triped_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
@@ -778,15 +1102,15 @@ static void triped_rt_cf_spherical_wrist(const triped_rt_closed_form_t *g, const
 }
 
 /* Axes 1 and 2 meet in a point o: |centre - o| gives q3 (subproblem 3); the direction to the
- * centre q2 (4) and q1 (1), subproblem 2; then the wrist. Order: q3, q2, q5 branches. */
+ * centre q1 (4) and q2 (1), subproblem 2; then the wrist. Order: q3, q1, q4 branches. */
 static void triped_rt_cf_spherical_wrist_meet(const triped_rt_closed_form_t *g, const triped_rt_real_t r06[9],
                                          const triped_rt_real_t position[3], triped_rt_cf_branches_t *out)
 {
-    triped_rt_angle_t t3[2], t2[2], q[6];
+    triped_rt_angle_t t3[2], t1[2], q[6];
     triped_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
     triped_rt_real_t u[3], v[3], w[3], to_centre[3], to_meet[3];
-    bool e3, e2;
-    int i, n3, n2, b3, b2;
+    bool e3, e1, free1;
+    int i, n3, n1, b3, b1;
     triped_rt_cf_centre(g, r06, position, u);
     for (i = 0; i < 3; ++i) {
         triped_rt_real_t joint3 = g->p01[i] + g->p[0][i] + g->p[1][i];
@@ -805,23 +1129,28 @@ static void triped_rt_cf_spherical_wrist_meet(const triped_rt_closed_form_t *g, 
         for (i = 0; i < 3; ++i) {
             v[i] -= to_meet[i];
         }
-        /* R1 R2 v = u: h1^T R2 v = h1^T u, then R1 (R2 v) = u */
-        n2 = triped_rt_sp4(g, 1, g->h[0], v, triped_rt_cf_dot(g->h[0], u), t2, &e2);
-        for (b2 = 0; b2 < n2; ++b2) {
-            q[1] = t2[b2];
-            if (!triped_rt_cf_fits(out, g, 1, q[1].theta)) {
-                continue;
-            }
-            triped_rt_cf_rotation(g, 1, &q[1], r2);
-            triped_rt_cf_apply(r2, false, v, w);
-            q[0] = triped_rt_sp1(g, 0, w, u);
+        /* R1 R2 v = u: h2^T R1^T u = h2^T v (subproblem 4 -- well conditioned where u lies
+         * nearly along axis 1, where q1 is free), then R2 v = R1^T u (1) */
+        n1 = triped_rt_sp4(g, 0, g->h[1], u, triped_rt_cf_dot(g->h[1], v), t1, &e1, &free1);
+        for (b1 = 0; b1 < n1; ++b1) {
+            q[0] = free1 ? triped_rt_cf_preferred(out, g, 0) : triped_rt_cf_negated(t1[b1]);
             if (!triped_rt_cf_fits(out, g, 0, q[0].theta)) {
                 continue;
             }
             triped_rt_cf_rotation(g, 0, &q[0], r1);
+            triped_rt_cf_apply(r1, true, u, w);
+            q[1] = triped_rt_sp1(g, 1, v, w);
+            if (!triped_rt_cf_fits(out, g, 1, q[1].theta)) {
+                continue;
+            }
+            triped_rt_cf_rotation(g, 1, &q[1], r2);
+            if (free1) {
+                q[0] = triped_rt_cf_free_shoulder(out, g, r2, r3, r06);
+                triped_rt_cf_rotation(g, 0, &q[0], r1);
+            }
             triped_rt_cf_product(r1, r2, r12);
             triped_rt_cf_product(r12, r3, r13);
-            triped_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e2, out);
+            triped_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e1, out);
         }
     }
 }
@@ -938,13 +1267,7 @@ static void triped_rt_cf_hold(const triped_rt_closed_form_t *g, triped_rt_real_t
     triped_rt_angle_t a;
     triped_rt_real_t r[9], points[8][3], kept[6][3];
     int k = g->given, i, j, n = 0;
-    a.theta = theta;   /* (unused by the rotation; set for a whole value) */
-#if TRIPED_RT_FAST_TRIG
-    triped_rt_sincos(theta, &a.s, &a.c);
-#else
-    a.s = sin(theta);
-    a.c = cos(theta);
-#endif
+    a = triped_rt_cf_angle(theta);
     triped_rt_cf_rotation(g, k, &a, r);
     /* the joints' points and the tool's origin, absolute; those after joint k turned */
     triped_rt_copy(g->p01, points[0], 3);
@@ -1063,28 +1386,42 @@ static bool triped_rt_cf_same(const triped_rt_closed_form_t *g, const triped_rt_
     return largest <= TRIPED_RT_CLOSED_EXACT;
 }
 
-/* A branch solution's angles into the robot's q (its other coordinates stay), wrapped into the
- * limits (to the turn nearest q_near where given), and their sum; false if an angle has no turn
- * within its limits or is not finite. */
+/* A branch solution's angles into the robot's q (its other coordinates stay), each moved by whole
+ * turns into its limits widened by the slack (triped_rt_cf_widen; to the turn nearest q_near where
+ * given) and then clamped into them, and their sum; false if an angle has no turn within them or
+ * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
+ * check is no longer of the angles returned). */
 static bool triped_rt_cf_place(const triped_rt_chain_t *chain, const triped_rt_closed_form_t *g,
                           const triped_rt_angle_t angles[6], const triped_rt_real_t *q_near, triped_rt_real_t *q,
-                          triped_rt_real_t *sum)
+                          triped_rt_real_t *sum, bool *clamped)
 {
     bool inside = true;
     int i;
     *sum = TRIPED_RT_R(0.0);
+    *clamped = false;
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
         triped_rt_real_t x = angles[i].theta, lower = chain->q_lower[k], upper = chain->q_upper[k];
+        triped_rt_real_t lo, hi;
         if (i == g->prismatic) {
             /* a slide: within its limits as it is */
-            inside = (x >= lower) && (x <= upper);
+            triped_rt_cf_widen(lower, upper, &lo, &hi);
+            inside = (x >= lo) && (x <= hi);
         } else if (q_near != NULL) {
-            inside = triped_rt_cf_wrap_near(&x, lower, upper, q_near[k]);
+            /* (the turn nearest q_near may lie just outside a limit: then clamped onto it) */
+            triped_rt_cf_widen(lower, upper, &lo, &hi);
+            inside = triped_rt_cf_wrap_near(&x, lo, hi, q_near[k]);
         } else if ((lower <= -TRIPED_RT_CF_PI) && (upper >= TRIPED_RT_CF_PI)) {
             x = triped_rt_cf_principal(x);   /* [-pi, pi) lies within the limits */
+        } else if (!triped_rt_cf_wrap(&x, lower, upper)) {
+            triped_rt_cf_widen(lower, upper, &lo, &hi);
+            inside = triped_rt_cf_wrap(&x, lo, hi);
         } else {
-            inside = triped_rt_cf_wrap(&x, lower, upper);
+            /* within */
+        }
+        if (inside && ((x < lower) || (x > upper))) {
+            x = (x < lower) ? lower : upper;
+            *clamped = true;
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
@@ -1103,6 +1440,8 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     triped_rt_closed_form_t held;
     const triped_rt_closed_form_t *g = geometry;
     triped_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TRIPED_RT_NQ], residuals[2];
+    triped_rt_real_t near_copy[TRIPED_RT_NQ];
+    const triped_rt_real_t *near = NULL;   /* q_near's copy */
     triped_rt_real_t best_distance = TRIPED_RT_HUGE, best_error = TRIPED_RT_HUGE, sums[TRIPED_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[TRIPED_RT_CLOSED_MAX], n_missed = 0, given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
@@ -1136,8 +1475,13 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     own.tolerance_orientation = (own.tolerance_orientation < TRIPED_RT_CLOSED_TOLERANCE)
                                     ? own.tolerance_orientation : TRIPED_RT_CLOSED_TOLERANCE;
     settings = &own;
-    triped_rt_copy(target, t, 16);   /* solutions may alias the inputs */
+    /* every input read before solutions is written (they may alias it) */
+    triped_rt_copy(target, t, 16);
     triped_rt_cf_orthonormal(t);
+    if (keep_nearest) {
+        triped_rt_copy(q_near, near_copy, nq);
+        near = near_copy;
+    }
     /* the other coordinates: q_rest's, else zero, clamped into the limits (place writes the
      * arm's) */
     for (i = 0; i < nq; ++i) {
@@ -1163,6 +1507,7 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     branches.settings = settings;
     branches.lower = chain->q_lower;
     branches.upper = chain->q_upper;
+    branches.near = near;
     if (g->method == TRIPED_RT_CLOSED_THREE_PARALLEL) {
         triped_rt_cf_apply(r06, false, g->p6t, v);
         for (i = 0; i < 3; ++i) {
@@ -1170,20 +1515,23 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
         }
         triped_rt_cf_three_parallel(g, r06, v, position, &branches);
     } else if (g->method == TRIPED_RT_CLOSED_SPHERICAL_WRIST) {
+        triped_rt_cf_across(g->h[5], branches.across6);
         triped_rt_cf_spherical_wrist(g, r06, position, &branches);
     } else if (g->method == TRIPED_RT_CLOSED_SPHERICAL_WRIST_MEET) {
+        triped_rt_cf_across(g->h[5], branches.across6);
         triped_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
     } else {
         triped_rt_cf_planar(g, r06, position, &branches);
     }
     for (b = 0; b < branches.count; ++b) {
-        bool duplicate = false, lands;
-        if (!triped_rt_cf_place(chain, g, branches.q[b], q_near, q, &sum)) {
+        bool duplicate = false, lands, clamped;
+        if (!triped_rt_cf_place(chain, g, branches.q[b], near, q, &sum, &clamped)) {
             continue;
         }
-        /* the check by the geometry, else by the kernels with their polish; a branch that
+        /* the check by the geometry (of the angles returned: their sines and cosines, unless
+         * one was clamped onto a limit), else by the kernels with their polish; a branch that
          * misses is kept for an unreachable target's closest pose */
-        lands = branches.exact[b] && branches.lands[b];
+        lands = branches.exact[b] && branches.lands[b] && !clamped;
         if (branches.exact[b] && !lands) {
             lands = triped_rt_polish(chain, kernels, fk, t, settings, TRIPED_RT_CLOSED_POLISH, given, q,
                                 residuals);
@@ -1198,7 +1546,7 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
             continue;
         }
         if (keep_nearest) {
-            triped_rt_real_t d = triped_rt_cf_distance(g, q, q_near);
+            triped_rt_real_t d = triped_rt_cf_distance(g, q, near);
             if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
                 best_distance = d;
                 triped_rt_copy(q, solutions, nq);
@@ -1223,7 +1571,8 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], q_near, q, &sum);
+        bool clamped;
+        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], near, q, &sum, &clamped);
         (void)triped_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

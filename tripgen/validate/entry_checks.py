@@ -157,9 +157,9 @@ def check_closed_form(report, ctx, ee, count):
 
 
 def check_nearest(report, ctx, ee, count):
-    """ik_nearest: reaches its target (model FK) within the limits, no solution of ik_all
-    nearer q_near (each angle at its turn nearest within the limits), unsolved coordinates
-    q_near's."""
+    """ik_nearest: OK exactly where ik_all is, reaches its target (model FK) within the limits,
+    no solution of ik_all nearer q_near (each angle at its turn nearest within the limits; at a
+    singular target its free joint is q_near's instead), unsolved coordinates q_near's."""
     spec, compiled = ctx.spec, ctx.compiled
     g = ee.closed_form
     row = spec.entry("ik_nearest", ee.name)
@@ -208,9 +208,15 @@ def check_nearest(report, ctx, ee, count):
         scale = 1.0 + float(np.linalg.norm(target[:3, 3]))
         bound = (tol + CHECK_ROUNDING[spec.real]) * scale
         best = min(distance(s, near) for s in solutions)
+        # at a singular target the free joint is q_near's, not ik_all's representative
+        jac = robot.jacobian(ee.frame)[:, [ctx.pristine.actuated_names.index(
+            spec.actuated_names[c]) for c in solved]]
+        singular = _manipulability(jac if not g.position_only else jac[:3]) <= \
+            MANIPULABILITY_FLOOR[spec.real]
         wrong += (not _within(spec, out) or position > bound or
                   (angle > bound and not g.position_only) or
-                  distance(out, near) > best + NEAREST_TOLERANCE[spec.real] * (1 + best) or
+                  (distance(out, near) > best + NEAREST_TOLERANCE[spec.real] * (1 + best)
+                   and not singular) or
                   not np.array_equal(out[others], near[others]))
     report.checks.append(Check(row.name, cases, float(wrong), 0.0, wrong == 0 and cases > 0,
                                f"{wrong} answers not the nearest valid solution",
