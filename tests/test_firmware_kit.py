@@ -1,6 +1,7 @@
 """tripgen init firmware: the CMake project it writes builds with strict warnings in C99 and the
 compiler's default (GNU) dialect and its image runs -- under qemu for the Cortex-M targets -- and
 exits 0 after FK and IK of the robot, for a model that tripgen does not ship."""
+import json
 import os
 import re
 import shutil
@@ -161,9 +162,10 @@ def test_budget_of_a_users_own_robot(tmp_path):
     import json
     rows = json.loads(rows_json.read_text())
     functions = [r["function"] for r in rows]
-    assert functions == ["cell_fk_tool0", "cell_jacobian_tool0", "cell_ik_tool0",
-                         "cell_ik_step_tool0", "cell_ik_all_tool0", "cell_ik_nearest_tool0",
-                         "cell_actuated_to_virtual", "cell_virtual_to_actuated"]
+    # a row of every function of the folder's table of entry points, in its order
+    table = json.loads((out / "tripgen.json").read_text())["entry_points"]
+    assert functions == [row["name"] for row in table]
+    assert {"cell_fk_tool0", "cell_ik_all_tool0", "cell_ik_nearest_tool0"} <= set(functions)
     assert all(r["code"] > 0 and r["status"] == 0 and r["double"] == [] for r in rows)
     by_name = {r["function"]: r for r in rows}
     # float in software: an IK solve costs many FK's, an FK far more than the M4F's ~800

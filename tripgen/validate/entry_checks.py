@@ -58,7 +58,7 @@ def source_states(spec, ee, rng, count):
     states = []
     for n in range(count):
         q = lower + rng.random(spec.nq) * (upper - lower)
-        if n % 3:
+        if n % 3 and ee.indices:
             k = ee.indices[(n // 3) % len(ee.indices)]
             choice = (n // (3 * len(ee.indices))) % (2 + len(special))
             value = (lower[k], upper[k])[choice] if choice < 2 else special[choice - 2]
