@@ -418,8 +418,8 @@ static inline void tgrt_cf_axis_turn(int code, const tgrt_angle_t *a, tgrt_real_
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void tgrt_cf_rotate(const tgrt_closed_form_t *g, int i, const tgrt_angle_t *a,
-                           tgrt_real_t v[3])
+static inline void tgrt_cf_rotate(const tgrt_closed_form_t *g, int i, const tgrt_angle_t *a,
+                                  tgrt_real_t v[3])
 {
     const tgrt_real_t *k = g->h[i];
     tgrt_real_t kxv[3], along;
@@ -952,8 +952,9 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void tgrt_cf_wrist_rest(const tgrt_closed_form_t *g, const tgrt_real_t w[3],
-                               const tgrt_real_t x[3], const tgrt_real_t m[3], tgrt_angle_t q[6])
+static inline void tgrt_cf_wrist_rest(const tgrt_closed_form_t *g, const tgrt_real_t w[3],
+                                      const tgrt_real_t x[3], const tgrt_real_t m[3],
+                                      tgrt_angle_t q[6])
 {
     tgrt_angle_t back4 = tgrt_cf_negated(q[3]), back5;
     tgrt_real_t y[3], z[3];
