@@ -659,11 +659,16 @@ static tgrt_real_t tgrt_cf_pair(tgrt_real_t pref, tgrt_real_t lo_a, tgrt_real_t 
                                 tgrt_real_t b0, tgrt_real_t sigma, tgrt_real_t lo_b,
                                 tgrt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    tgrt_real_t from = (sigma > TGRT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    tgrt_real_t to = (sigma > TGRT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    tgrt_real_t candidates[5], best = pref, nearest = TGRT_HUGE;
+    tgrt_real_t from, to, candidates[5], best = pref, nearest = TGRT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > TGRT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -1439,8 +1444,8 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     tgrt_ik_settings_t own;
     tgrt_closed_form_t held;
     const tgrt_closed_form_t *g = geometry;
-    tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TGRT_NQ], residuals[2];
-    tgrt_real_t near_copy[TGRT_NQ];
+    tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    tgrt_real_t q[TGRT_NQ], near_copy[TGRT_NQ];
     const tgrt_real_t *near = NULL;   /* q_near's copy */
     tgrt_real_t best_distance = TGRT_HUGE, best_error = TGRT_HUGE, sums[TGRT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[TGRT_CLOSED_MAX], n_missed = 0, given = -1;
