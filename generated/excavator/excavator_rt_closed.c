@@ -419,8 +419,8 @@ static inline void excavator_rt_cf_axis_turn(int code, const excavator_rt_angle_
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void excavator_rt_cf_rotate(const excavator_rt_closed_form_t *g, int i, const excavator_rt_angle_t *a,
-                           excavator_rt_real_t v[3])
+static inline void excavator_rt_cf_rotate(const excavator_rt_closed_form_t *g, int i, const excavator_rt_angle_t *a,
+                                  excavator_rt_real_t v[3])
 {
     const excavator_rt_real_t *k = g->h[i];
     excavator_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static excavator_rt_real_t excavator_rt_cf_pair(excavator_rt_real_t pref, excava
                                 excavator_rt_real_t b0, excavator_rt_real_t sigma, excavator_rt_real_t lo_b,
                                 excavator_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    excavator_rt_real_t from = (sigma > EXCAVATOR_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    excavator_rt_real_t to = (sigma > EXCAVATOR_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    excavator_rt_real_t candidates[5], best = pref, nearest = EXCAVATOR_RT_HUGE;
+    excavator_rt_real_t from, to, candidates[5], best = pref, nearest = EXCAVATOR_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > EXCAVATOR_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void excavator_rt_cf_three_parallel(const excavator_rt_closed_form_t *g, 
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void excavator_rt_cf_wrist_rest(const excavator_rt_closed_form_t *g, const excavator_rt_real_t w[3],
-                               const excavator_rt_real_t x[3], const excavator_rt_real_t m[3], excavator_rt_angle_t q[6])
+static inline void excavator_rt_cf_wrist_rest(const excavator_rt_closed_form_t *g, const excavator_rt_real_t w[3],
+                                      const excavator_rt_real_t x[3], const excavator_rt_real_t m[3],
+                                      excavator_rt_angle_t q[6])
 {
     excavator_rt_angle_t back4 = excavator_rt_cf_negated(q[3]), back5;
     excavator_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int excavator_rt_ik_all(const excavator_rt_chain_t *chain, const excavator_rt_ik
     excavator_rt_ik_settings_t own;
     excavator_rt_closed_form_t held;
     const excavator_rt_closed_form_t *g = geometry;
-    excavator_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[EXCAVATOR_RT_NQ], residuals[2];
-    excavator_rt_real_t near_copy[EXCAVATOR_RT_NQ];
+    excavator_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    excavator_rt_real_t q[EXCAVATOR_RT_NQ], near_copy[EXCAVATOR_RT_NQ];
     const excavator_rt_real_t *near = NULL;   /* q_near's copy */
     excavator_rt_real_t best_distance = EXCAVATOR_RT_HUGE, best_error = EXCAVATOR_RT_HUGE, sums[EXCAVATOR_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[EXCAVATOR_RT_CLOSED_MAX], n_missed = 0, given = -1;

@@ -273,7 +273,8 @@ int panda_ik_nearest_panda_hand_tcp(const panda_real_t target[16],
     const panda_real_t q_near[PANDA_NQ], panda_real_t q_out[PANDA_NQ])
 {
     panda_rt_ik_settings_t s;
-    panda_real_t goal[16], near[PANDA_NQ];
+    panda_real_t goal[16];
+    panda_real_t near[PANDA_NQ];
     int count;
     if ((target == NULL) || (q_near == NULL) || (q_out == NULL)) {
         return PANDA_ERR_NULL;

@@ -274,7 +274,8 @@ int pandaf_ik_nearest_panda_hand_tcp(const pandaf_real_t target[16],
     const pandaf_real_t q_near[PANDAF_NQ], pandaf_real_t q_out[PANDAF_NQ])
 {
     pandaf_rt_ik_settings_t s;
-    pandaf_real_t goal[16], near[PANDAF_NQ];
+    pandaf_real_t goal[16];
+    pandaf_real_t near[PANDAF_NQ];
     int count;
     if ((target == NULL) || (q_near == NULL) || (q_out == NULL)) {
         return PANDAF_ERR_NULL;

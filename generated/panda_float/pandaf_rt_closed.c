@@ -419,8 +419,8 @@ static inline void pandaf_rt_cf_axis_turn(int code, const pandaf_rt_angle_t *a, 
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void pandaf_rt_cf_rotate(const pandaf_rt_closed_form_t *g, int i, const pandaf_rt_angle_t *a,
-                           pandaf_rt_real_t v[3])
+static inline void pandaf_rt_cf_rotate(const pandaf_rt_closed_form_t *g, int i, const pandaf_rt_angle_t *a,
+                                  pandaf_rt_real_t v[3])
 {
     const pandaf_rt_real_t *k = g->h[i];
     pandaf_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static pandaf_rt_real_t pandaf_rt_cf_pair(pandaf_rt_real_t pref, pandaf_rt_real_
                                 pandaf_rt_real_t b0, pandaf_rt_real_t sigma, pandaf_rt_real_t lo_b,
                                 pandaf_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    pandaf_rt_real_t from = (sigma > PANDAF_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    pandaf_rt_real_t to = (sigma > PANDAF_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    pandaf_rt_real_t candidates[5], best = pref, nearest = PANDAF_RT_HUGE;
+    pandaf_rt_real_t from, to, candidates[5], best = pref, nearest = PANDAF_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > PANDAF_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void pandaf_rt_cf_three_parallel(const pandaf_rt_closed_form_t *g, const 
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void pandaf_rt_cf_wrist_rest(const pandaf_rt_closed_form_t *g, const pandaf_rt_real_t w[3],
-                               const pandaf_rt_real_t x[3], const pandaf_rt_real_t m[3], pandaf_rt_angle_t q[6])
+static inline void pandaf_rt_cf_wrist_rest(const pandaf_rt_closed_form_t *g, const pandaf_rt_real_t w[3],
+                                      const pandaf_rt_real_t x[3], const pandaf_rt_real_t m[3],
+                                      pandaf_rt_angle_t q[6])
 {
     pandaf_rt_angle_t back4 = pandaf_rt_cf_negated(q[3]), back5;
     pandaf_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int pandaf_rt_ik_all(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels_
     pandaf_rt_ik_settings_t own;
     pandaf_rt_closed_form_t held;
     const pandaf_rt_closed_form_t *g = geometry;
-    pandaf_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[PANDAF_RT_NQ], residuals[2];
-    pandaf_rt_real_t near_copy[PANDAF_RT_NQ];
+    pandaf_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    pandaf_rt_real_t q[PANDAF_RT_NQ], near_copy[PANDAF_RT_NQ];
     const pandaf_rt_real_t *near = NULL;   /* q_near's copy */
     pandaf_rt_real_t best_distance = PANDAF_RT_HUGE, best_error = PANDAF_RT_HUGE, sums[PANDAF_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[PANDAF_RT_CLOSED_MAX], n_missed = 0, given = -1;

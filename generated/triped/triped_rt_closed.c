@@ -419,8 +419,8 @@ static inline void triped_rt_cf_axis_turn(int code, const triped_rt_angle_t *a, 
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void triped_rt_cf_rotate(const triped_rt_closed_form_t *g, int i, const triped_rt_angle_t *a,
-                           triped_rt_real_t v[3])
+static inline void triped_rt_cf_rotate(const triped_rt_closed_form_t *g, int i, const triped_rt_angle_t *a,
+                                  triped_rt_real_t v[3])
 {
     const triped_rt_real_t *k = g->h[i];
     triped_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static triped_rt_real_t triped_rt_cf_pair(triped_rt_real_t pref, triped_rt_real_
                                 triped_rt_real_t b0, triped_rt_real_t sigma, triped_rt_real_t lo_b,
                                 triped_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    triped_rt_real_t from = (sigma > TRIPED_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    triped_rt_real_t to = (sigma > TRIPED_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    triped_rt_real_t candidates[5], best = pref, nearest = TRIPED_RT_HUGE;
+    triped_rt_real_t from, to, candidates[5], best = pref, nearest = TRIPED_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > TRIPED_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void triped_rt_cf_three_parallel(const triped_rt_closed_form_t *g, const 
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void triped_rt_cf_wrist_rest(const triped_rt_closed_form_t *g, const triped_rt_real_t w[3],
-                               const triped_rt_real_t x[3], const triped_rt_real_t m[3], triped_rt_angle_t q[6])
+static inline void triped_rt_cf_wrist_rest(const triped_rt_closed_form_t *g, const triped_rt_real_t w[3],
+                                      const triped_rt_real_t x[3], const triped_rt_real_t m[3],
+                                      triped_rt_angle_t q[6])
 {
     triped_rt_angle_t back4 = triped_rt_cf_negated(q[3]), back5;
     triped_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     triped_rt_ik_settings_t own;
     triped_rt_closed_form_t held;
     const triped_rt_closed_form_t *g = geometry;
-    triped_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[TRIPED_RT_NQ], residuals[2];
-    triped_rt_real_t near_copy[TRIPED_RT_NQ];
+    triped_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    triped_rt_real_t q[TRIPED_RT_NQ], near_copy[TRIPED_RT_NQ];
     const triped_rt_real_t *near = NULL;   /* q_near's copy */
     triped_rt_real_t best_distance = TRIPED_RT_HUGE, best_error = TRIPED_RT_HUGE, sums[TRIPED_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[TRIPED_RT_CLOSED_MAX], n_missed = 0, given = -1;

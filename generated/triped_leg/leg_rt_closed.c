@@ -419,8 +419,8 @@ static inline void leg_rt_cf_axis_turn(int code, const leg_rt_angle_t *a, leg_rt
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void leg_rt_cf_rotate(const leg_rt_closed_form_t *g, int i, const leg_rt_angle_t *a,
-                           leg_rt_real_t v[3])
+static inline void leg_rt_cf_rotate(const leg_rt_closed_form_t *g, int i, const leg_rt_angle_t *a,
+                                  leg_rt_real_t v[3])
 {
     const leg_rt_real_t *k = g->h[i];
     leg_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static leg_rt_real_t leg_rt_cf_pair(leg_rt_real_t pref, leg_rt_real_t lo_a, leg_
                                 leg_rt_real_t b0, leg_rt_real_t sigma, leg_rt_real_t lo_b,
                                 leg_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    leg_rt_real_t from = (sigma > LEG_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    leg_rt_real_t to = (sigma > LEG_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    leg_rt_real_t candidates[5], best = pref, nearest = LEG_RT_HUGE;
+    leg_rt_real_t from, to, candidates[5], best = pref, nearest = LEG_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > LEG_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void leg_rt_cf_three_parallel(const leg_rt_closed_form_t *g, const leg_rt
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void leg_rt_cf_wrist_rest(const leg_rt_closed_form_t *g, const leg_rt_real_t w[3],
-                               const leg_rt_real_t x[3], const leg_rt_real_t m[3], leg_rt_angle_t q[6])
+static inline void leg_rt_cf_wrist_rest(const leg_rt_closed_form_t *g, const leg_rt_real_t w[3],
+                                      const leg_rt_real_t x[3], const leg_rt_real_t m[3],
+                                      leg_rt_angle_t q[6])
 {
     leg_rt_angle_t back4 = leg_rt_cf_negated(q[3]), back5;
     leg_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
     leg_rt_ik_settings_t own;
     leg_rt_closed_form_t held;
     const leg_rt_closed_form_t *g = geometry;
-    leg_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[LEG_RT_NQ], residuals[2];
-    leg_rt_real_t near_copy[LEG_RT_NQ];
+    leg_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    leg_rt_real_t q[LEG_RT_NQ], near_copy[LEG_RT_NQ];
     const leg_rt_real_t *near = NULL;   /* q_near's copy */
     leg_rt_real_t best_distance = LEG_RT_HUGE, best_error = LEG_RT_HUGE, sums[LEG_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[LEG_RT_CLOSED_MAX], n_missed = 0, given = -1;

@@ -419,8 +419,8 @@ static inline void legf_rt_cf_axis_turn(int code, const legf_rt_angle_t *a, legf
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void legf_rt_cf_rotate(const legf_rt_closed_form_t *g, int i, const legf_rt_angle_t *a,
-                           legf_rt_real_t v[3])
+static inline void legf_rt_cf_rotate(const legf_rt_closed_form_t *g, int i, const legf_rt_angle_t *a,
+                                  legf_rt_real_t v[3])
 {
     const legf_rt_real_t *k = g->h[i];
     legf_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static legf_rt_real_t legf_rt_cf_pair(legf_rt_real_t pref, legf_rt_real_t lo_a, 
                                 legf_rt_real_t b0, legf_rt_real_t sigma, legf_rt_real_t lo_b,
                                 legf_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    legf_rt_real_t from = (sigma > LEGF_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    legf_rt_real_t to = (sigma > LEGF_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    legf_rt_real_t candidates[5], best = pref, nearest = LEGF_RT_HUGE;
+    legf_rt_real_t from, to, candidates[5], best = pref, nearest = LEGF_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > LEGF_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void legf_rt_cf_three_parallel(const legf_rt_closed_form_t *g, const legf
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void legf_rt_cf_wrist_rest(const legf_rt_closed_form_t *g, const legf_rt_real_t w[3],
-                               const legf_rt_real_t x[3], const legf_rt_real_t m[3], legf_rt_angle_t q[6])
+static inline void legf_rt_cf_wrist_rest(const legf_rt_closed_form_t *g, const legf_rt_real_t w[3],
+                                      const legf_rt_real_t x[3], const legf_rt_real_t m[3],
+                                      legf_rt_angle_t q[6])
 {
     legf_rt_angle_t back4 = legf_rt_cf_negated(q[3]), back5;
     legf_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int legf_rt_ik_all(const legf_rt_chain_t *chain, const legf_rt_ik_kernels_t *ker
     legf_rt_ik_settings_t own;
     legf_rt_closed_form_t held;
     const legf_rt_closed_form_t *g = geometry;
-    legf_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[LEGF_RT_NQ], residuals[2];
-    legf_rt_real_t near_copy[LEGF_RT_NQ];
+    legf_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    legf_rt_real_t q[LEGF_RT_NQ], near_copy[LEGF_RT_NQ];
     const legf_rt_real_t *near = NULL;   /* q_near's copy */
     legf_rt_real_t best_distance = LEGF_RT_HUGE, best_error = LEGF_RT_HUGE, sums[LEGF_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[LEGF_RT_CLOSED_MAX], n_missed = 0, given = -1;

@@ -260,7 +260,8 @@ int ur5_ik_nearest_tool0(const ur5_real_t target[16], const ur5_real_t q_near[UR
     ur5_real_t q_out[UR5_NQ])
 {
     ur5_rt_ik_settings_t s;
-    ur5_real_t goal[16], near[UR5_NQ];
+    ur5_real_t goal[16];
+    ur5_real_t near[UR5_NQ];
     int count;
     if ((target == NULL) || (q_near == NULL) || (q_out == NULL)) {
         return UR5_ERR_NULL;

@@ -260,7 +260,8 @@ int ur5f_ik_nearest_tool0(const ur5f_real_t target[16], const ur5f_real_t q_near
     ur5f_real_t q_out[UR5F_NQ])
 {
     ur5f_rt_ik_settings_t s;
-    ur5f_real_t goal[16], near[UR5F_NQ];
+    ur5f_real_t goal[16];
+    ur5f_real_t near[UR5F_NQ];
     int count;
     if ((target == NULL) || (q_near == NULL) || (q_out == NULL)) {
         return UR5F_ERR_NULL;

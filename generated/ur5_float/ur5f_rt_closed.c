@@ -419,8 +419,8 @@ static inline void ur5f_rt_cf_axis_turn(int code, const ur5f_rt_angle_t *a, ur5f
 }
 
 /* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
-static void ur5f_rt_cf_rotate(const ur5f_rt_closed_form_t *g, int i, const ur5f_rt_angle_t *a,
-                           ur5f_rt_real_t v[3])
+static inline void ur5f_rt_cf_rotate(const ur5f_rt_closed_form_t *g, int i, const ur5f_rt_angle_t *a,
+                                  ur5f_rt_real_t v[3])
 {
     const ur5f_rt_real_t *k = g->h[i];
     ur5f_rt_real_t kxv[3], along;
@@ -660,11 +660,16 @@ static ur5f_rt_real_t ur5f_rt_cf_pair(ur5f_rt_real_t pref, ur5f_rt_real_t lo_a, 
                                 ur5f_rt_real_t b0, ur5f_rt_real_t sigma, ur5f_rt_real_t lo_b,
                                 ur5f_rt_real_t hi_b, bool *found)
 {
-    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
-    ur5f_rt_real_t from = (sigma > UR5F_RT_R(0.0)) ? (b0 - hi_b) : (lo_b - b0);
-    ur5f_rt_real_t to = (sigma > UR5F_RT_R(0.0)) ? (b0 - lo_b) : (hi_b - b0);
-    ur5f_rt_real_t candidates[5], best = pref, nearest = UR5F_RT_HUGE;
+    ur5f_rt_real_t from, to, candidates[5], best = pref, nearest = UR5F_RT_HUGE;
     int i;
+    /* q6 within [lo_b, hi_b] <=> q4 within sigma (b0 - [lo_b, hi_b]) = [from, to] */
+    if (sigma > UR5F_RT_R(0.0)) {
+        from = b0 - hi_b;
+        to = b0 - lo_b;
+    } else {
+        from = lo_b - b0;
+        to = hi_b - b0;
+    }
     candidates[0] = pref;
     candidates[1] = lo_a;
     candidates[2] = hi_a;
@@ -953,8 +958,9 @@ static void ur5f_rt_cf_three_parallel(const ur5f_rt_closed_form_t *g, const ur5f
 /* q5 and q6 of a spherical wrist from q4 (set in q[3]), for w = R36 h6 and m = R36 x (x a unit
  * vector across h6): R5 h6 = R4^T w (subproblem 1 about h5), then R6 x = R5^T R4^T m (1 about
  * h6) */
-static void ur5f_rt_cf_wrist_rest(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t w[3],
-                               const ur5f_rt_real_t x[3], const ur5f_rt_real_t m[3], ur5f_rt_angle_t q[6])
+static inline void ur5f_rt_cf_wrist_rest(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t w[3],
+                                      const ur5f_rt_real_t x[3], const ur5f_rt_real_t m[3],
+                                      ur5f_rt_angle_t q[6])
 {
     ur5f_rt_angle_t back4 = ur5f_rt_cf_negated(q[3]), back5;
     ur5f_rt_real_t y[3], z[3];
@@ -1439,8 +1445,8 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
     ur5f_rt_ik_settings_t own;
     ur5f_rt_closed_form_t held;
     const ur5f_rt_closed_form_t *g = geometry;
-    ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], q[UR5F_RT_NQ], residuals[2];
-    ur5f_rt_real_t near_copy[UR5F_RT_NQ];
+    ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
+    ur5f_rt_real_t q[UR5F_RT_NQ], near_copy[UR5F_RT_NQ];
     const ur5f_rt_real_t *near = NULL;   /* q_near's copy */
     ur5f_rt_real_t best_distance = UR5F_RT_HUGE, best_error = UR5F_RT_HUGE, sums[UR5F_RT_CLOSED_MAX], sum;
     int i, j, b, nq = chain->nq, found = 0, missed[UR5F_RT_CLOSED_MAX], n_missed = 0, given = -1;
