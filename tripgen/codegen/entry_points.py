@@ -130,7 +130,6 @@ def _statuses(spec, kind, owner):
 
 def table(spec):
     """Every public C function of ``spec`` (an :class:`ir.GenSpec`), in header order."""
-    p = spec.prefix
     rows = [
         _row(spec, "ik_options_default", "", "",
              [("{p}_ik_options_t *options", "options", True)], returns="void"),

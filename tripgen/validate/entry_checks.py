@@ -85,8 +85,26 @@ def _turn_distance(a, b, revolute):
                     np.abs(d))
 
 
-def _manipulability(jacobian):
-    return math.sqrt(max(float(np.linalg.det(jacobian.T @ jacobian)), 0.0))
+def _manipulability(ctx, robot, ee, solved):
+    """sqrt det(JᵀJ) of the model's Jacobian at ``robot``'s state over the ``solved`` columns
+    (position rows only for a position-only closed form): 0 at a singularity."""
+    jac = robot.jacobian(ee.frame)[:, [ctx.pristine.actuated_names.index(
+        ctx.spec.actuated_names[c]) for c in solved]]
+    if ee.closed_form.position_only:
+        jac = jac[:3]
+    return math.sqrt(max(float(np.linalg.det(jac.T @ jac)), 0.0))
+
+
+def _targets(ctx, ee, count, at_default=False):
+    """``(q, model at q, target)`` of the source states the model can take (``at_default``: a
+    7R arm's given joint at its default, as ik_all takes it)."""
+    for q in source_states(ctx.spec, ee, ctx.rng, count):
+        if at_default:
+            q[ee.closed_form.given_index] = ee.closed_form.given_default
+        q = _real(ctx.spec, q)
+        robot = ctx.fresh(q)
+        if robot is not None:
+            yield q, robot, forward_kinematics(robot, ee.frame)
 
 
 def check_closed_form(report, ctx, ee, count):
@@ -105,15 +123,8 @@ def check_closed_form(report, ctx, ee, count):
     for kind in kinds:
         row = spec.entry(kind, ee.name)
         false, missed, unreachable, mirror, worst, singular, cases = 0, 0, 0, 0, 0.0, 0, 0
-        for q in source_states(spec, ee, ctx.rng, count):
-            if kind == "ik_all" and g.given >= 0:
-                q[g.given_index] = g.given_default
-            q = _real(spec, q)
-            robot = ctx.fresh(q)
-            if robot is None:
-                continue
+        for q, robot, target in _targets(ctx, ee, count, kind == "ik_all" and g.given >= 0):
             cases += 1
-            target = forward_kinematics(robot, ee.frame)
             given = float(q[g.given_index]) if kind == "ik_all_given" else None
             solutions = compiled.ik_all(ee.name, target, given=given)
             if len(solutions) == 0:
@@ -131,9 +142,7 @@ def check_closed_form(report, ctx, ee, count):
                     angle = 0.0
                 worst = max(worst, position, angle)
                 false += position > bound or angle > bound
-            jac = robot.jacobian(ee.frame)[:, [pristine.actuated_names.index(
-                spec.actuated_names[c]) for c in solved]]
-            manipulability = _manipulability(jac if not g.position_only else jac[:3])
+            manipulability = _manipulability(ctx, robot, ee, solved)
             if manipulability > MANIPULABILITY_FLOOR[spec.real]:
                 allowed = SOURCE_TOLERANCE[spec.real] * (1.0 + 1.0 / manipulability)
                 if len(solutions) < CLOSED_FORM["max_solutions"] and not any(
@@ -184,13 +193,8 @@ def check_nearest(report, ctx, ee, count):
             total += (best - near[i]) ** 2
         return total
 
-    for q in source_states(spec, ee, ctx.rng, count):
-        q = _real(spec, q)
-        robot = ctx.fresh(q)
-        if robot is None:
-            continue
+    for q, robot, target in _targets(ctx, ee, count):
         cases += 1
-        target = forward_kinematics(robot, ee.frame)
         near = _real(spec, q + ctx.rng.uniform(-0.5, 0.5, spec.nq))
         near = np.clip(near, np.maximum(lower, -1e3), np.minimum(upper, 1e3))
         near = _real(spec, near)
@@ -209,10 +213,7 @@ def check_nearest(report, ctx, ee, count):
         bound = (tol + CHECK_ROUNDING[spec.real]) * scale
         best = min(distance(s, near) for s in solutions)
         # at a singular target the free joint is q_near's, not ik_all's representative
-        jac = robot.jacobian(ee.frame)[:, [ctx.pristine.actuated_names.index(
-            spec.actuated_names[c]) for c in solved]]
-        singular = _manipulability(jac if not g.position_only else jac[:3]) <= \
-            MANIPULABILITY_FLOOR[spec.real]
+        singular = _manipulability(ctx, robot, ee, solved) <= MANIPULABILITY_FLOOR[spec.real]
         wrong += (not _within(spec, out) or position > bound or
                   (angle > bound and not g.position_only) or
                   (distance(out, near) > best + NEAREST_TOLERANCE[spec.real] * (1 + best)
