@@ -1413,9 +1413,15 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
             tgrt_cf_widen(lower, upper, &lo, &hi);
             inside = (x >= lo) && (x <= hi);
         } else if (q_near != NULL) {
-            /* (the turn nearest q_near may lie just outside a limit: then clamped onto it) */
-            tgrt_cf_widen(lower, upper, &lo, &hi);
-            inside = tgrt_cf_wrap_near(&x, lo, hi, q_near[k]);
+            /* the turn nearest q_near within the limits; only where none is, one within the
+             * slack outside a limit, then clamped onto it (as without q_near: a turn beyond the
+             * limit would be clamped off the angle checked) */
+            inside = tgrt_cf_wrap_near(&x, lower, upper, q_near[k]);
+            if (!inside) {
+                x = angles[i].theta;
+                tgrt_cf_widen(lower, upper, &lo, &hi);
+                inside = tgrt_cf_wrap_near(&x, lo, hi, q_near[k]);
+            }
         } else if ((lower <= -TGRT_CF_PI) && (upper >= TGRT_CF_PI)) {
             x = tgrt_cf_principal(x);   /* [-pi, pi) lies within the limits */
         } else if (!tgrt_cf_wrap(&x, lower, upper)) {
@@ -1448,7 +1454,8 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     tgrt_real_t q[TGRT_NQ], near_copy[TGRT_NQ];
     const tgrt_real_t *near = NULL;   /* q_near's copy */
     tgrt_real_t best_distance = TGRT_HUGE, best_error = TGRT_HUGE, sums[TGRT_CLOSED_MAX], sum;
-    int i, j, b, nq = chain->nq, found = 0, missed[TGRT_CLOSED_MAX], n_missed = 0, given = -1;
+    int i, j, b, pass, nq = chain->nq, found = 0, missed[TGRT_CLOSED_MAX], n_missed = 0;
+    int given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
         ((geometry->given >= 0) && (q_rest == NULL))) {
@@ -1508,70 +1515,77 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     }
     /* R(h1, q1) ... R(h6, q6) = R_target R_tool^T, the zero state's tool rotation taken off */
     tgrt_cf_product_nt(rt, g->tool_rotation, r06);
-    branches.count = 0;
-    branches.settings = settings;
-    branches.lower = chain->q_lower;
-    branches.upper = chain->q_upper;
-    branches.near = near;
-    if (g->method == TGRT_CLOSED_THREE_PARALLEL) {
-        tgrt_cf_apply(r06, false, g->p6t, v);
-        for (i = 0; i < 3; ++i) {
-            v[i] = position[i] - g->p01[i] - v[i];
-        }
-        tgrt_cf_three_parallel(g, r06, v, position, &branches);
-    } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST) {
-        tgrt_cf_across(g->h[5], branches.across6);
-        tgrt_cf_spherical_wrist(g, r06, position, &branches);
-    } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST_MEET) {
-        tgrt_cf_across(g->h[5], branches.across6);
-        tgrt_cf_spherical_wrist_meet(g, r06, position, &branches);
-    } else {
-        tgrt_cf_planar(g, r06, position, &branches);
-    }
-    for (b = 0; b < branches.count; ++b) {
-        bool duplicate = false, lands, clamped;
-        if (!tgrt_cf_place(chain, g, branches.q[b], near, q, &sum, &clamped)) {
-            continue;
-        }
-        /* the check by the geometry (of the angles returned: their sines and cosines, unless
-         * one was clamped onto a limit), else by the kernels with their polish; a branch that
-         * misses is kept for an unreachable target's closest pose */
-        lands = branches.exact[b] && branches.lands[b] && !clamped;
-        if (branches.exact[b] && !lands) {
-            lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
-                                residuals);
-            sum = TGRT_R(0.0);   /* of the polished angles */
-            for (i = 0; i < g->n; ++i) {
-                sum += q[g->joint[i]];
+    /* ik_nearest: a free joint at q_near's value first; where no branch then reaches (q_near's
+     * representative leaves the joints after it no solution), ik_all's representatives, so
+     * that ik_nearest reaches exactly where ik_all does */
+    for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !reachable; ++pass) {
+        branches.count = 0;
+        n_missed = 0;
+        branches.settings = settings;
+        branches.lower = chain->q_lower;
+        branches.upper = chain->q_upper;
+        branches.near = (pass == 0) ? near : NULL;
+        if (g->method == TGRT_CLOSED_THREE_PARALLEL) {
+            tgrt_cf_apply(r06, false, g->p6t, v);
+            for (i = 0; i < 3; ++i) {
+                v[i] = position[i] - g->p01[i] - v[i];
             }
+            tgrt_cf_three_parallel(g, r06, v, position, &branches);
+        } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST) {
+            tgrt_cf_across(g->h[5], branches.across6);
+            tgrt_cf_spherical_wrist(g, r06, position, &branches);
+        } else if (g->method == TGRT_CLOSED_SPHERICAL_WRIST_MEET) {
+            tgrt_cf_across(g->h[5], branches.across6);
+            tgrt_cf_spherical_wrist_meet(g, r06, position, &branches);
+        } else {
+            tgrt_cf_planar(g, r06, position, &branches);
         }
-        if (!lands) {
-            missed[n_missed] = b;
-            ++n_missed;
-            continue;
-        }
-        if (keep_nearest) {
-            tgrt_real_t d = tgrt_cf_distance(g, q, near);
-            if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
-                best_distance = d;
-                tgrt_copy(q, solutions, nq);
-                found = 1;
+        for (b = 0; b < branches.count; ++b) {
+            bool duplicate = false, lands, clamped;
+            if (!tgrt_cf_place(chain, g, branches.q[b], near, q, &sum, &clamped)) {
+                continue;
+            }
+            /* the check by the geometry (of the angles returned: their sines and cosines, unless
+             * one was clamped onto a limit), else by the kernels with their polish; a branch that
+             * misses is kept for an unreachable target's closest pose */
+            lands = branches.exact[b] && branches.lands[b] && !clamped;
+            if (branches.exact[b] && !lands) {
+                lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
+                                    residuals);
+                sum = TGRT_R(0.0);   /* of the polished angles */
+                for (i = 0; i < g->n; ++i) {
+                    sum += q[g->joint[i]];
+                }
+            }
+            if (!lands) {
+                missed[n_missed] = b;
+                ++n_missed;
+                continue;
+            }
+            if (keep_nearest) {
+                tgrt_real_t d = tgrt_cf_distance(g, q, near);
+                if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
+                    best_distance = d;
+                    tgrt_copy(q, solutions, nq);
+                    found = 1;
+                }
+                reachable = true;
+                continue;
             }
             reachable = true;
-            continue;
-        }
-        reachable = true;
-        /* two branches that meet (a tangent, a singular wrist) give one solution; angles within
-         * TGRT_CLOSED_EXACT each have sums within n times it, which most pairs fail (one test) */
-        for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = (tgrt_abs(sum - sums[j]) <= (TGRT_R(2.0) * (tgrt_real_t)g->n *
-                                                     TGRT_CLOSED_EXACT)) &&
-                        tgrt_cf_same(g, q, solutions + (j * nq));
-        }
-        if (!duplicate && (found < max_solutions)) {
-            tgrt_copy(q, solutions + (found * nq), nq);
-            sums[found] = sum;
-            ++found;
+            /* two branches that meet (a tangent, a singular wrist) give one solution; angles
+             * within TGRT_CLOSED_EXACT each have sums within n times it, which most pairs fail
+             * (one test) */
+            for (j = 0; (j < found) && !duplicate; ++j) {
+                duplicate = (tgrt_abs(sum - sums[j]) <= (TGRT_R(2.0) * (tgrt_real_t)g->n *
+                                                         TGRT_CLOSED_EXACT)) &&
+                            tgrt_cf_same(g, q, solutions + (j * nq));
+            }
+            if (!duplicate && (found < max_solutions)) {
+                tgrt_copy(q, solutions + (found * nq), nq);
+                sums[found] = sum;
+                ++found;
+            }
         }
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
