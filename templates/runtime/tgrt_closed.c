@@ -388,6 +388,17 @@ typedef struct {
     tgrt_real_t across6[3];               /* spherical wrists: a unit vector across axis 6 */
 } tgrt_cf_branches_t;
 
+/* whether a wrist is nearly straight: the subproblem 4 of joint j's angle, h^T R(k_j, theta) p
+ * (unit h and p), moves by at most sqrt(TGRT_CLOSED_EXACT) as it turns (its angle then is
+ * ill-conditioned, though not free) */
+static bool tgrt_cf_nearly(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
+                           const tgrt_real_t p[3])
+{
+    tgrt_real_t abc[3];
+    tgrt_cf_harmonic(g, j, h, p, abc);
+    return ((abc[0] * abc[0]) + (abc[1] * abc[1])) <= TGRT_CLOSED_EXACT;
+}
+
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
  * f -- the tool's offset from joint f - 1's point (f = 0: the base's origin) and two columns of
  * the rotation, in the frame after the joints before f -- against the target in that frame. The
@@ -775,7 +786,8 @@ static tgrt_angle_t tgrt_cf_binding(const tgrt_cf_branches_t *out, const tgrt_cl
 }
 
 /* A straight wrist of three parallel axes' arm (axis 6 along axis 2, sigma = +-1 their relative
- * direction: q6 free, only q234 + sigma q6 counts): q6 q_near's, else 0 -- unless joint 4's
+ * direction: q6 free, only q234 + sigma q6 counts): q6 pref (q_near's, else 0; a nearly
+ * straight wrist's: its subproblem's, ill-conditioned) -- unless joint 4's
  * point, which q234 swings about joint 6's, then lies beyond the elbow's reach within its limits;
  * then the nearest q6 at which it is within. In the frame after joint 1 (z, p16_1 and x as
  * tgrt_cf_three_parallel has them) the elbow needs |c - R(h2, q234) b| within the range of
@@ -784,7 +796,8 @@ static tgrt_angle_t tgrt_cf_binding(const tgrt_cf_branches_t *out, const tgrt_cl
  * q6 = 0. */
 static tgrt_angle_t tgrt_cf_straight_ur(const tgrt_cf_branches_t *out, const tgrt_closed_form_t *g,
                                         const tgrt_real_t r1_r06[9], const tgrt_real_t z[3],
-                                        const tgrt_real_t p16_1[3], const tgrt_real_t x[3])
+                                        const tgrt_real_t p16_1[3], const tgrt_real_t x[3],
+                                        tgrt_real_t pref)
 {
     tgrt_angle_t q5, theta;
     tgrt_real_t r5[9], v[3], u[3], b[3], c[3], p2[3], abc[3], lo, hi, low, high, both, sigma;
@@ -813,8 +826,7 @@ static tgrt_angle_t tgrt_cf_straight_ur(const tgrt_cf_branches_t *out, const tgr
     hi = (TGRT_R(0.5) * both) + high;
     tgrt_cf_harmonic(g, 1, c, b, abc);
     /* q6 = sigma theta - sigma q234 */
-    return tgrt_cf_binding(out, g, 5, tgrt_cf_preferred(out, g, 5).theta, sigma * theta.theta,
-                           -sigma, abc, lo, hi);
+    return tgrt_cf_binding(out, g, 5, pref, sigma * theta.theta, -sigma, abc, lo, hi);
 }
 
 /* A singular shoulder's q1 (the wrist centre, or the point from which the elbow reaches it, on
@@ -857,12 +869,62 @@ static tgrt_angle_t tgrt_cf_free_shoulder(const tgrt_cf_branches_t *out,
                            TGRT_R(-1.0), abc, low, high);
 }
 
+/* Three parallel axes' wrist from q6 (in q[5]): q5 by subproblem 1 (R(h5, q5) R6 z = h2), the
+ * wrist's frame from the tip down to joint 5 (*wrist, shared by the q3 branches), q234 (R(h2,
+ * q234) = R1^T R06 R6^T R5^T), v = R1^T p16 - p12 - R234 (p45 + R5 p56), the point the elbow
+ * reaches, and in *turns whether the tool's rotation after joint 1 reaches the target's (the
+ * same whichever the q3 branch: axes 2, 3 and 4 parallel); false where q6 or q5 has no turn
+ * within its limits. */
+static bool tgrt_cf_ur_wrist(const tgrt_closed_form_t *g, const tgrt_cf_branches_t *out,
+                             const tgrt_real_t r1_r06[9], const tgrt_real_t z[3],
+                             const tgrt_real_t p16_1[3], const tgrt_real_t x[3],
+                             const tgrt_cf_frame_t *want, tgrt_angle_t q[6],
+                             tgrt_cf_frame_t *wrist, tgrt_angle_t *q234, tgrt_real_t v[3],
+                             bool *turns)
+{
+    tgrt_real_t r5[9], r6[9], u[3], w[3], rx[3];
+    tgrt_cf_frame_t t;
+    int i;
+    if (!tgrt_cf_fits(out, g, 5, q[5].theta)) {
+        return false;
+    }
+    tgrt_cf_rotation(g, 5, &q[5], r6);
+    tgrt_cf_apply(r6, false, z, v);
+    q[4] = tgrt_sp1(g, 4, v, g->h[1]);
+    if (!tgrt_cf_fits(out, g, 4, q[4].theta)) {
+        return false;
+    }
+    tgrt_cf_rotation(g, 4, &q[4], r5);
+    tgrt_cf_tip(g, wrist);
+    tgrt_cf_tail(g, q, 5, 4, false, wrist);
+    tgrt_cf_apply(r5, true, x, v);
+    tgrt_cf_apply(r6, true, v, u);
+    tgrt_cf_apply(r1_r06, false, u, rx);
+    *q234 = tgrt_sp1(g, 1, x, rx);
+    /* (p45 + R5 p56 = R5 (p56 + R5^T p45)) */
+    tgrt_cf_apply(r5, true, g->p[3], v);
+    for (i = 0; i < 3; ++i) {
+        v[i] += g->p[4][i];
+    }
+    tgrt_cf_apply(r6, true, v, u);
+    tgrt_cf_apply(r1_r06, false, u, w);
+    for (i = 0; i < 3; ++i) {
+        v[i] = p16_1[i] - (g->p[0][i] + w[i]);
+    }
+    t = *wrist;
+    tgrt_cf_rotate(g, 1, q234, t.x);
+    tgrt_cf_rotate(g, 1, q234, t.y);
+    *turns = tgrt_cf_turns(&t, want, out->settings);
+    return true;
+}
+
+
 static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_t r06[9],
                                    const tgrt_real_t p16[3], const tgrt_real_t p16_target[3],
                                    tgrt_cf_branches_t *out)
 {
     tgrt_angle_t t1[2], t6[2], t3[2], q[6], q234;
-    tgrt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
+    tgrt_real_t r1[9], r1_r06[9], v[3], x[3];
     tgrt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
     tgrt_cf_frame_t want, wrist, t;
     bool e1, e6, e3, free1, free6, turns;
@@ -890,43 +952,26 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
         tgrt_cf_apply(r1, true, p16, p16_1);
         n6 = tgrt_sp4(g, 5, g->h[4], h2_6, tgrt_cf_dot(g->h[4], g->h[1]), t6, &e6, &free6);
         for (b6 = 0; b6 < n6; ++b6) {
-            q[5] = free6 ? tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x) : t6[b6];
-            if (!tgrt_cf_fits(out, g, 5, q[5].theta)) {
+            q[5] = free6 ? tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x,
+                                               tgrt_cf_preferred(out, g, 5).theta)
+                         : t6[b6];
+            if (!tgrt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234, v,
+                                  &turns)) {
                 continue;
             }
-            tgrt_cf_rotation(g, 5, &q[5], r6);
-            /* q5: R(h5, q5) (R6 z) = h2 */
-            tgrt_cf_apply(r6, false, h2_6, v);
-            q[4] = tgrt_sp1(g, 4, v, g->h[1]);
-            if (!tgrt_cf_fits(out, g, 4, q[4].theta)) {
-                continue;
-            }
-            tgrt_cf_rotation(g, 4, &q[4], r5);
-            /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
-             * R5 (p56 + R5^T p45)) */
-            tgrt_cf_tip(g, &wrist);
-            tgrt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
-            tgrt_cf_apply(r5, true, x, v);
-            tgrt_cf_apply(r6, true, v, u);
-            tgrt_cf_apply(r1_r06, false, u, rx);
-            q234 = tgrt_sp1(g, 1, x, rx);
-            tgrt_cf_apply(r5, true, g->p[3], v);
-            for (i = 0; i < 3; ++i) {
-                v[i] += g->p[4][i];
-            }
-            tgrt_cf_apply(r6, true, v, u);
-            tgrt_cf_apply(r1_r06, false, u, w);
-            /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            for (i = 0; i < 3; ++i) {
-                v[i] = p16_1[i] - (g->p[0][i] + w[i]);
-            }
-            /* the tool's rotation after joint 1 is R(h2, q234) R5 R6 whichever the q3 branch
-             * (axes 2, 3 and 4 parallel): checked here once, the position per branch below */
-            t = wrist;
-            tgrt_cf_rotate(g, 1, &q234, t.x);
-            tgrt_cf_rotate(g, 1, &q234, t.y);
-            turns = tgrt_cf_turns(&t, &want, out->settings);
             n3 = tgrt_sp3(g, 2, g->p[2], p2, tgrt_cf_dot(v, v), t3, &e3);
+            /* a nearly straight wrist's q6 is ill-conditioned (rounding over its subproblem's
+             * motion), and so is joint 4's point it swings: where the elbow, nearly stretched
+             * too, then misses it, q6 moved the least that brings it within reach (a wrist that
+             * straight turns the same to the tolerances; the check below says) */
+            if (!e3 && !free6 && tgrt_cf_nearly(g, 5, g->h[4], h2_6)) {
+                q[5] = tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x, t6[b6].theta);
+                if (!tgrt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234,
+                                      v, &turns)) {
+                    continue;
+                }
+                n3 = tgrt_sp3(g, 2, g->p[2], p2, tgrt_cf_dot(v, v), t3, &e3);
+            }
             for (b3 = 0; b3 < n3; ++b3) {
                 tgrt_real_t a[3];
                 q[2] = t3[b3];
@@ -973,19 +1018,19 @@ static inline void tgrt_cf_wrist_rest(const tgrt_closed_form_t *g, const tgrt_re
     q[5] = tgrt_sp1(g, 5, x, z);
 }
 
-/* A straight wrist's q4 (w along axis 4: q4 free, only q4 + sigma q6 counts): q_near's, else 0,
+/* A straight wrist's q4 (w along axis 4: q4 free, only q4 + sigma q6 counts): pref (q_near's,
+ * else 0; a nearly straight wrist's: its subproblem's, ill-conditioned),
  * moved where q6 then fits its limits too (tgrt_cf_pair); q6 at q4 = 0 tells where that is. */
 static tgrt_angle_t tgrt_cf_straight_wrist(const tgrt_cf_branches_t *out,
                                            const tgrt_closed_form_t *g, const tgrt_real_t w[3],
                                            const tgrt_real_t x[3], const tgrt_real_t m[3],
-                                           tgrt_angle_t q[6])
+                                           tgrt_real_t pref, tgrt_angle_t q[6])
 {
     int a = g->joint[3], b = g->joint[5];
-    tgrt_real_t pref, chosen;
+    tgrt_real_t chosen;
     bool found;
     q[3] = tgrt_cf_zero();
     tgrt_cf_wrist_rest(g, w, x, m, q);
-    pref = tgrt_cf_preferred(out, g, 3).theta;
     chosen = tgrt_cf_pair(pref, out->lower[a], out->upper[a], q[5].theta,
                           (tgrt_cf_dot(g->h[3], w) >= TGRT_R(0.0)) ? TGRT_R(1.0) : TGRT_R(-1.0),
                           out->lower[b], out->upper[b], &found);
@@ -1020,12 +1065,28 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
     /* R(h4, -q4) w = R5 h6 */
     n4 = tgrt_sp4(g, 3, g->h[4], w, tgrt_cf_dot(g->h[4], g->h[5]), t4, &e4, &free4);
     for (b4 = 0; b4 < n4; ++b4) {
-        q[3] = free4 ? tgrt_cf_straight_wrist(out, g, w, x, m, q) : tgrt_cf_negated(t4[b4]);
-        if (!tgrt_cf_fits(out, g, 3, q[3].theta)) {
-            continue;
+        bool fit;
+        q[3] = free4 ? tgrt_cf_straight_wrist(out, g, w, x, m,
+                                              tgrt_cf_preferred(out, g, 3).theta, q)
+                     : tgrt_cf_negated(t4[b4]);
+        fit = tgrt_cf_fits(out, g, 3, q[3].theta);
+        if (fit) {
+            tgrt_cf_wrist_rest(g, w, x, m, q);
+            fit = tgrt_cf_fits(out, g, 4, q[4].theta) && tgrt_cf_fits(out, g, 5, q[5].theta);
         }
-        tgrt_cf_wrist_rest(g, w, x, m, q);
-        if (!tgrt_cf_fits(out, g, 4, q[4].theta)) {
+        /* a nearly straight wrist's q4 is ill-conditioned (rounding over its subproblem's
+         * motion), and so is q6, which follows it: where either then leaves its limits, q4
+         * moved the least that keeps both within (a wrist that straight turns the same to the
+         * tolerances; the check says) */
+        if (!fit && !free4 && tgrt_cf_nearly(g, 3, g->h[4], w)) {
+            q[3] = tgrt_cf_straight_wrist(out, g, w, x, m, tgrt_cf_negated(t4[b4]).theta, q);
+            fit = tgrt_cf_fits(out, g, 3, q[3].theta);
+            if (fit) {
+                tgrt_cf_wrist_rest(g, w, x, m, q);
+                fit = tgrt_cf_fits(out, g, 4, q[4].theta);
+            }
+        }
+        if (!fit) {
             continue;
         }
         tgrt_cf_tip(g, &t);

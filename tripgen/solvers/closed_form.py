@@ -257,9 +257,10 @@ def _binding(g, i, pref, offset, sign, abc, lo, hi):
     return _principal(best)
 
 
-def _straight_ur(g, r1_r06, z, p16_1, x):
-    """Three parallel axes with a straight wrist (axis 6 along axis 2): the free q6 at which
-    joint 4's point lies within the elbow's reach over its limits (tgrt_cf_straight_ur)."""
+def _straight_ur(g, r1_r06, z, p16_1, x, pref):
+    """Three parallel axes with a straight wrist (axis 6 along axis 2): the free q6 nearest pref
+    (0; a nearly straight wrist's: its subproblem's) at which joint 4's point lies within the
+    elbow's reach over its limits (tgrt_cf_straight_ur)."""
     h, p = g.h, g.p
     q5 = sp1(z, h[1], h[4])[0]
     r5 = rotation(h[4], q5)
@@ -268,8 +269,8 @@ def _straight_ur(g, r1_r06, z, p16_1, x):
     sigma = 1.0 if float(h[1] @ (r5 @ h[5])) >= 0.0 else -1.0
     low, high = _image(harmonic(-p[1], p[2], h[2]), g.lower[2], g.upper[2])
     both = float(c @ c + b @ b) - float(p[2] @ p[2] + p[1] @ p[1])
-    return _binding(g, 5, _preferred(g, 5), sigma * theta, -sigma, harmonic(c, b, h[1]),
-                    0.5 * both + low, 0.5 * both + high)
+    return _binding(g, 5, pref, sigma * theta, -sigma, harmonic(c, b, h[1]), 0.5 * both + low,
+                    0.5 * both + high)
 
 
 def _free_shoulder(g, r2, r3, r06):
@@ -311,18 +312,22 @@ def _three_parallel(g, r06, position):
         angles6, exact6, free6 = sp4_branches(h[4], z, h[5], float(h[4] @ h[1]))
         for q6 in angles6 if exact6 else []:
             if free6:
-                q6 = _straight_ur(g, r1_r06, z, p16_1, x)
-            if not _fits(g, 5, q6):
+                q6 = _straight_ur(g, r1_r06, z, p16_1, x, _preferred(g, 5))
+            wrist = _ur_wrist(g, r1_r06, z, p16_1, q6)
+            if wrist is None:
                 continue
-            r6 = rotation(h[5], q6)
-            q5 = sp1(r6 @ z, h[1], h[4])[0]     # R5 (R6 z) = h2
-            if not _fits(g, 4, q5):
-                continue
-            r5 = rotation(h[4], q5)
-            r234 = r1_r06 @ r6.T @ r5.T
-            q234 = sp1(x, r234 @ x, h[1])[0]
-            v = p16_1 - p[0] - r234 @ (p[3] + r5 @ p[4])
-            for q3 in _exact(sp3(p[2], -p[1], h[2], float(v @ v), squared=True)):
+            q3s, exact3 = sp3(p[2], -p[1], h[2], float(wrist[2] @ wrist[2]), squared=True)
+            # a nearly straight wrist's q6 is ill-conditioned, and so is joint 4's point it
+            # swings: where the elbow, nearly stretched too, then misses it, q6 moved the least
+            # that brings it within reach
+            if not exact3 and not free6 and _nearly(h[4], z, h[5]):
+                q6 = _straight_ur(g, r1_r06, z, p16_1, x, q6)
+                wrist = _ur_wrist(g, r1_r06, z, p16_1, q6)
+                if wrist is None:
+                    continue
+                q3s, exact3 = sp3(p[2], -p[1], h[2], float(wrist[2] @ wrist[2]), squared=True)
+            q5, q234, v = wrist
+            for q3 in q3s if exact3 else []:
                 if not _fits(g, 2, q3):
                     continue
                 q2 = sp1(p[1] + rotation(h[2], q3) @ p[2], v, h[1])[0]
@@ -330,6 +335,30 @@ def _three_parallel(g, r06, position):
                 # R(h2, q2 + s3 q3 + s4 q4)
                 s3, s4 = g.sign3, g.sign4
                 yield [q1, q2, q3, _angle(s4 * (q234 - q2 - s3 * q3)), q5, q6]
+
+
+def _nearly(h, p, k):
+    """Whether hᵀ R(k, θ) p (unit h, p) moves by at most √EXACT as θ turns: a nearly straight
+    wrist, its angle ill-conditioned though not free (tgrt_cf_nearly)."""
+    a, b, _ = harmonic(h, p, k)
+    return a * a + b * b <= EXACT
+
+
+def _ur_wrist(g, r1_r06, z, p16_1, q6):
+    """Three parallel axes' (q5, q234, v) from q6: R5 (R6 z) = h2, R(h2, q234) = R1ᵀ R06 R6ᵀ
+    R5ᵀ, v = R1ᵀ p16 - p12 - R234 (p45 + R5 p56) the point the elbow reaches; None where q6 or
+    q5 has no turn within its limits (tgrt_cf_ur_wrist)."""
+    h, p = g.h, g.p
+    if not _fits(g, 5, q6):
+        return None
+    r6 = rotation(h[5], q6)
+    q5 = sp1(r6 @ z, h[1], h[4])[0]
+    if not _fits(g, 4, q5):
+        return None
+    r5 = rotation(h[4], q5)
+    r234 = r1_r06 @ r6.T @ r5.T
+    q234 = sp1(_across(h[1]), r234 @ _across(h[1]), h[1])[0]
+    return q5, q234, p16_1 - p[0] - r234 @ (p[3] + r5 @ p[4])
 
 
 def _wrist_centre(g, r06, position):
@@ -355,21 +384,29 @@ def _wrist_orientation(g, r13, r06):
     w, x = r36 @ h[5], _across(h[5])
     m = r36 @ x
     angles, exact, free = sp4_branches(h[4], w, h[3], float(h[4] @ h[5]))
+    def straight(pref):
+        # only q4 + sigma q6 counts: q4 where both fit their limits
+        b0 = _wrist_rest(g, 0.0, w, x, m)[1]
+        sigma = 1.0 if float(h[3] @ w) >= 0.0 else -1.0
+        return _pair(pref, g.lower[3], g.upper[3], b0, sigma, g.lower[5], g.upper[5])[0]
+
     for minus_q4 in angles if exact else []:
-        if free:
-            # only q4 + sigma q6 counts: q4 where both fit their limits
-            b0 = _wrist_rest(g, 0.0, w, x, m)[1]
-            sigma = 1.0 if float(h[3] @ w) >= 0.0 else -1.0
-            q4 = _pair(_preferred(g, 3), g.lower[3], g.upper[3], b0, sigma, g.lower[5],
-                       g.upper[5])[0]
-        else:
-            q4 = -minus_q4
-        if not _fits(g, 3, q4):
-            continue
-        q5, q6 = _wrist_rest(g, q4, w, x, m)
-        if not _fits(g, 4, q5):
-            continue
-        yield q4, q5, q6
+        q4 = straight(_preferred(g, 3)) if free else -minus_q4
+        q5 = q6 = None
+        fit = _fits(g, 3, q4)
+        if fit:
+            q5, q6 = _wrist_rest(g, q4, w, x, m)
+            fit = _fits(g, 4, q5) and _fits(g, 5, q6)
+        # a nearly straight wrist's q4 is ill-conditioned, and so is q6, which follows it: where
+        # either then leaves its limits, q4 moved the least that keeps both within
+        if not fit and not free and _nearly(h[4], w, h[3]):
+            q4 = straight(-minus_q4)
+            fit = _fits(g, 3, q4)
+            if fit:
+                q5, q6 = _wrist_rest(g, q4, w, x, m)
+                fit = _fits(g, 4, q5)
+        if fit:
+            yield q4, q5, q6
 
 
 def _spherical_wrist(g, r06, position):
