@@ -465,3 +465,64 @@ def test_ik_all_may_write_its_solutions_over_the_target(name, compiled):
         status = function(*head(buffer), ffi.cast(f"{base}(*)[{nq}]", buffer + offset), most,
                           count)
         assert status == want_status and list(buffer)[offset:offset + count[0] * nq] == want
+
+
+# the fuzz harness's states where two singularities meet (a nearly stretched elbow with a nearly
+# straight wrist; a Panda's straight shoulder, seen from its tool a wrist, with float rounding):
+# ik_all unreachable before, though made by the FK from a state within the limits
+TWO_SINGULARITIES = [
+    ("ur5", [-5.134738480208609, -0.28799759090822175, 1e-07, -2.8067170194740374, 1e-12,
+             -2.574722813177888]),
+    ("ur5", [-4.041834665355197, -5.579619330204492, 1e-07, 3.898406952780242, 1e-12,
+             2.0036438254228575]),
+    ("ur5", [-4.243457348200242, -5.870218798586822, -0.0, 5.573801955544596, 3.141592652589793,
+             4.259343534513741]),
+    ("panda float", [0.22466230392456055, 0.0, 2.8604140281677246, -0.5017464756965637,
+                     0.0010000000474974513, 2.542322874069214, 2.5209779739379883])]
+# and where ik_all reaches but q_near's turn of an angle lay within the slack beyond a limit
+# (clamped off the angle checked, at a stretched elbow the polish could not mend it)
+NEAREST_AT_A_LIMIT = [
+    ("ur5", [1.119311849149371, 1.0284836861699427, 0.0, -0.44014146603191495, -1.7514287943303595,
+             1e-07],
+     [3.39166416755244, 0.6620750750892954, -4.222453690263063, 3.948391149490604,
+      -5.7621399491408845, 5.417705327337941]),
+    ("ur5", [6.047882901254491, 2.350712954756224, -1e-09, -1.4381263856508903, 1e-07,
+             2.64180905707164],
+     [-1.7034049530129858, -4.481431016969885, -5.2943349591804685, -1.5061242623417082,
+      4.485371806018742, -2.124800458398318]),
+    ("ur5 float", [-4.212653160095215, -3.7895889282226562, 0.0010000000474974513,
+                   -0.783615231513977, 4.087846755981445, -0.029782434925436974],
+     [2.6405365467071533, 4.441131591796875, 1.064391016960144, -5.820464611053467,
+      -0.5125433206558228, -5.877670764923096])]
+
+
+def valid_answers(arm, ee, real, target, answers):
+    for s in answers:
+        assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
+        assert pose_error(arm, ee, s, target) < TOLERANCE[real] * 10
+
+
+@pytest.mark.parametrize("name, q", TWO_SINGULARITIES)
+def test_where_two_singularities_meet_a_state_within_the_limits_is_reached(name, q, compiled):
+    arm, robot, ee, real = compiled(name)
+    q = np.array(q)
+    held = arm.closed_form_given(ee)
+    given = {} if held is None else {"given": q[held]}
+    target = arm.fk(ee, q)
+    solutions = arm.ik_all(ee, target, **given)
+    assert len(solutions) >= 1
+    valid_answers(arm, ee, real, target, solutions)
+    found, reached = arm.ik_nearest(ee, target, q)
+    assert reached
+    valid_answers(arm, ee, real, target, [found])
+
+
+@pytest.mark.parametrize("name, q, near", NEAREST_AT_A_LIMIT)
+def test_ik_nearest_reaches_where_ik_all_does(name, q, near, compiled):
+    arm, robot, ee, real = compiled(name)
+    target = arm.fk(ee, np.array(q))
+    solutions = arm.ik_all(ee, target)
+    assert len(solutions) >= 1
+    found, reached = arm.ik_nearest(ee, target, np.array(near))
+    assert reached
+    valid_answers(arm, ee, real, target, [found])
