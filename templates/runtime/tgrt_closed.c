@@ -388,17 +388,6 @@ typedef struct {
     tgrt_real_t across6[3];               /* spherical wrists: a unit vector across axis 6 */
 } tgrt_cf_branches_t;
 
-/* whether a wrist is nearly straight: the subproblem 4 of joint j's angle, h^T R(k_j, theta) p
- * (unit h and p), moves by at most sqrt(TGRT_CLOSED_EXACT) as it turns (its angle then is
- * ill-conditioned, though not free) */
-static bool tgrt_cf_nearly(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
-                           const tgrt_real_t p[3])
-{
-    tgrt_real_t abc[3];
-    tgrt_cf_harmonic(g, j, h, p, abc);
-    return ((abc[0] * abc[0]) + (abc[1] * abc[1])) <= TGRT_CLOSED_EXACT;
-}
-
 /* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
  * f -- the tool's offset from joint f - 1's point (f = 0: the base's origin) and two columns of
  * the rotation, in the frame after the joints before f -- against the target in that frame. The
@@ -628,6 +617,23 @@ static bool tgrt_cf_fits(const tgrt_cf_branches_t *out, const tgrt_closed_form_t
         }
     }
     return fits;
+}
+
+/* The motion of joint j's subproblem 4, h^T R(k_j, theta) p (unit h and p), as theta turns: its
+ * r = |(a, b)|. Where that is small but not free (a nearly straight wrist) the angle is
+ * ill-conditioned, and moving it by delta turns the wrist by about r |delta| only: a move of it
+ * with r |delta| within TGRT_CLOSED_EXACT is tried (tgrt_cf_moved), the check deciding. */
+static tgrt_real_t tgrt_cf_motion(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
+                                  const tgrt_real_t p[3])
+{
+    tgrt_real_t abc[3];
+    tgrt_cf_harmonic(g, j, h, p, abc);
+    return TGRT_SQRT((abc[0] * abc[0]) + (abc[1] * abc[1]));
+}
+
+static bool tgrt_cf_moved(tgrt_real_t r, tgrt_real_t from, tgrt_real_t to)
+{
+    return (r * tgrt_abs(tgrt_cf_principal(to - from))) <= TGRT_CLOSED_EXACT;
 }
 
 static tgrt_angle_t tgrt_cf_zero(void)
@@ -962,11 +968,13 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
             n3 = tgrt_sp3(g, 2, g->p[2], p2, tgrt_cf_dot(v, v), t3, &e3);
             /* a nearly straight wrist's q6 is ill-conditioned (rounding over its subproblem's
              * motion), and so is joint 4's point it swings: where the elbow, nearly stretched
-             * too, then misses it, q6 moved the least that brings it within reach (a wrist that
-             * straight turns the same to the tolerances; the check below says) */
-            if (!e3 && !free6 && tgrt_cf_nearly(g, 5, g->h[4], h2_6)) {
+             * too, then misses it, q6 moved the least that brings it within reach, if the wrist
+             * then turns by little (tgrt_cf_motion; the check below decides) */
+            if (!e3 && !free6) {
                 q[5] = tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x, t6[b6].theta);
-                if (!tgrt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234,
+                if (!tgrt_cf_moved(tgrt_cf_motion(g, 5, g->h[4], h2_6), t6[b6].theta,
+                                   q[5].theta) ||
+                    !tgrt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234,
                                       v, &turns)) {
                     continue;
                 }
@@ -1076,11 +1084,13 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
         }
         /* a nearly straight wrist's q4 is ill-conditioned (rounding over its subproblem's
          * motion), and so is q6, which follows it: where either then leaves its limits, q4
-         * moved the least that keeps both within (a wrist that straight turns the same to the
-         * tolerances; the check says) */
-        if (!fit && !free4 && tgrt_cf_nearly(g, 3, g->h[4], w)) {
-            q[3] = tgrt_cf_straight_wrist(out, g, w, x, m, tgrt_cf_negated(t4[b4]).theta, q);
-            fit = tgrt_cf_fits(out, g, 3, q[3].theta);
+         * moved the least that keeps both within, if the wrist then turns by little
+         * (tgrt_cf_motion; the check decides) */
+        if (!fit && !free4) {
+            tgrt_real_t from = tgrt_cf_negated(t4[b4]).theta;
+            q[3] = tgrt_cf_straight_wrist(out, g, w, x, m, from, q);
+            fit = tgrt_cf_moved(tgrt_cf_motion(g, 3, g->h[4], w), from, q[3].theta) &&
+                  tgrt_cf_fits(out, g, 3, q[3].theta);
             if (fit) {
                 tgrt_cf_wrist_rest(g, w, x, m, q);
                 fit = tgrt_cf_fits(out, g, 4, q[4].theta);
@@ -1458,8 +1468,8 @@ static bool tgrt_cf_same(const tgrt_closed_form_t *g, const tgrt_real_t *a, cons
  * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
  * check is no longer of the angles returned). */
 static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g,
-                          const tgrt_angle_t angles[6], const tgrt_real_t *q_near, tgrt_real_t *q,
-                          tgrt_real_t *sum, bool *clamped)
+                          const tgrt_angle_t angles[6], const tgrt_real_t *q_near, bool strict,
+                          tgrt_real_t *q, tgrt_real_t *sum, bool *clamped)
 {
     bool inside = true;
     int i;
@@ -1474,10 +1484,10 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
             tgrt_cf_widen(lower, upper, &lo, &hi);
             inside = (x >= lo) && (x <= hi);
         } else if (q_near != NULL) {
-            /* the turn nearest q_near within the limits; only where none is, one within the
-             * slack outside a limit, then clamped onto it (as without q_near: a turn beyond the
-             * limit would be clamped off the angle checked) */
-            inside = tgrt_cf_wrap_near(&x, lower, upper, q_near[k]);
+            /* the turn nearest q_near within the limits widened by the slack (one just outside
+             * a limit then clamped onto it); strict: within the limits, and only where none is
+             * within the slack (as without q_near: no clamp off the angle checked) */
+            inside = strict && tgrt_cf_wrap_near(&x, lower, upper, q_near[k]);
             if (!inside) {
                 x = angles[i].theta;
                 tgrt_cf_widen(lower, upper, &lo, &hi);
@@ -1576,9 +1586,12 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     }
     /* R(h1, q1) ... R(h6, q6) = R_target R_tool^T, the zero state's tool rotation taken off */
     tgrt_cf_product_nt(rt, g->tool_rotation, r06);
-    /* ik_nearest: a free joint at q_near's value first; where no branch then reaches (q_near's
-     * representative leaves the joints after it no solution), ik_all's representatives, so
-     * that ik_nearest reaches exactly where ik_all does */
+    /* ik_nearest: a free joint at q_near's value, each angle at its turn nearest q_near's
+     * (within the slack of a limit) first; where no branch then reaches (q_near's
+     * representative leaves the joints after it no solution, an angle clamped off its check
+     * at a singularity the polish cannot mend), ik_all's representatives and turns within the
+     * limits (still those nearest q_near's), so that ik_nearest reaches exactly where ik_all
+     * does */
     for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !reachable; ++pass) {
         branches.count = 0;
         n_missed = 0;
@@ -1603,7 +1616,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         }
         for (b = 0; b < branches.count; ++b) {
             bool duplicate = false, lands, clamped;
-            if (!tgrt_cf_place(chain, g, branches.q[b], near, q, &sum, &clamped)) {
+            if (!tgrt_cf_place(chain, g, branches.q[b], near, pass > 0, q, &sum, &clamped)) {
                 continue;
             }
             /* the check by the geometry (of the angles returned: their sines and cosines, unless
@@ -1652,7 +1665,8 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
         bool clamped;
-        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], near, q, &sum, &clamped);
+        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], near, pass > 1, q, &sum,
+                            &clamped);
         (void)tgrt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];

@@ -319,11 +319,11 @@ def _three_parallel(g, r06, position):
             q3s, exact3 = sp3(p[2], -p[1], h[2], float(wrist[2] @ wrist[2]), squared=True)
             # a nearly straight wrist's q6 is ill-conditioned, and so is joint 4's point it
             # swings: where the elbow, nearly stretched too, then misses it, q6 moved the least
-            # that brings it within reach
-            if not exact3 and not free6 and _nearly(h[4], z, h[5]):
-                q6 = _straight_ur(g, r1_r06, z, p16_1, x, q6)
+            # that brings it within reach, if the wrist then turns by little
+            if not exact3 and not free6:
+                start, q6 = q6, _straight_ur(g, r1_r06, z, p16_1, x, q6)
                 wrist = _ur_wrist(g, r1_r06, z, p16_1, q6)
-                if wrist is None:
+                if wrist is None or not _moved(h[4], z, h[5], start, q6):
                     continue
                 q3s, exact3 = sp3(p[2], -p[1], h[2], float(wrist[2] @ wrist[2]), squared=True)
             q5, q234, v = wrist
@@ -337,11 +337,12 @@ def _three_parallel(g, r06, position):
                 yield [q1, q2, q3, _angle(s4 * (q234 - q2 - s3 * q3)), q5, q6]
 
 
-def _nearly(h, p, k):
-    """Whether hᵀ R(k, θ) p (unit h, p) moves by at most √EXACT as θ turns: a nearly straight
-    wrist, its angle ill-conditioned though not free (tgrt_cf_nearly)."""
+def _moved(h, p, k, start, end):
+    """Whether moving a nearly straight wrist's angle from start to end turns it by little:
+    r |end - start| within EXACT, r the motion of hᵀ R(k, θ) p (unit h, p) as θ turns, which
+    leaves the angle ill-conditioned though not free (tgrt_cf_motion, tgrt_cf_moved)."""
     a, b, _ = harmonic(h, p, k)
-    return a * a + b * b <= EXACT
+    return math.hypot(a, b) * abs(_principal(end - start)) <= EXACT
 
 
 def _ur_wrist(g, r1_r06, z, p16_1, q6):
@@ -398,10 +399,11 @@ def _wrist_orientation(g, r13, r06):
             q5, q6 = _wrist_rest(g, q4, w, x, m)
             fit = _fits(g, 4, q5) and _fits(g, 5, q6)
         # a nearly straight wrist's q4 is ill-conditioned, and so is q6, which follows it: where
-        # either then leaves its limits, q4 moved the least that keeps both within
-        if not fit and not free and _nearly(h[4], w, h[3]):
+        # either then leaves its limits, q4 moved the least that keeps both within, if the
+        # wrist then turns by little
+        if not fit and not free:
             q4 = straight(-minus_q4)
-            fit = _fits(g, 3, q4)
+            fit = _moved(h[4], w, h[3], -minus_q4, q4) and _fits(g, 3, q4)
             if fit:
                 q5, q6 = _wrist_rest(g, q4, w, x, m)
                 fit = _fits(g, 4, q5)
