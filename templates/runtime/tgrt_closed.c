@@ -621,8 +621,9 @@ static bool tgrt_cf_fits(const tgrt_cf_branches_t *out, const tgrt_closed_form_t
 
 /* The motion of joint j's subproblem 4, h^T R(k_j, theta) p (unit h and p), as theta turns: its
  * r = |(a, b)|. Where that is small but not free (a nearly straight wrist) the angle is
- * ill-conditioned, and moving it by delta turns the wrist by about r |delta| only: a move of it
- * with r |delta| within TGRT_CLOSED_EXACT is tried (tgrt_cf_moved), the check deciding. */
+ * ill-conditioned, and moving it by delta turns the wrist by about r |delta| only: where r is
+ * within sqrt(TGRT_CLOSED_EXACT), a move of it with r |delta| within TGRT_CLOSED_EXACT is tried
+ * (tgrt_cf_moved), the check deciding. */
 static tgrt_real_t tgrt_cf_motion(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
                                   const tgrt_real_t p[3])
 {
@@ -931,7 +932,7 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
 {
     tgrt_angle_t t1[2], t6[2], t3[2], q[6], q234;
     tgrt_real_t r1[9], r1_r06[9], v[3], x[3];
-    tgrt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
+    tgrt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along, motion;
     tgrt_cf_frame_t want, wrist, t;
     bool e1, e6, e3, free1, free6, turns;
     int i, n1, n6, n3, b1, b6, b3;
@@ -970,10 +971,10 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
              * motion), and so is joint 4's point it swings: where the elbow, nearly stretched
              * too, then misses it, q6 moved the least that brings it within reach, if the wrist
              * then turns by little (tgrt_cf_motion; the check below decides) */
-            if (!e3 && !free6) {
+            motion = (!e3 && !free6) ? tgrt_cf_motion(g, 5, g->h[4], h2_6) : TGRT_HUGE;
+            if ((motion * motion) <= TGRT_CLOSED_EXACT) {
                 q[5] = tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x, t6[b6].theta);
-                if (!tgrt_cf_moved(tgrt_cf_motion(g, 5, g->h[4], h2_6), t6[b6].theta,
-                                   q[5].theta) ||
+                if (!tgrt_cf_moved(motion, t6[b6].theta, q[5].theta) ||
                     !tgrt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234,
                                       v, &turns)) {
                     continue;
@@ -1057,6 +1058,7 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
     tgrt_angle_t t4[2];
     tgrt_real_t r36[9], w[3], x[3], m[3], joint3[3], a[3], c[3];
     tgrt_cf_frame_t want, t;
+    tgrt_real_t motion;
     bool e4, free4;
     int i, n4, b4;
     /* joint 3's point at these angles, and the target in the frame after joint 3 */
@@ -1086,11 +1088,11 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
          * motion), and so is q6, which follows it: where either then leaves its limits, q4
          * moved the least that keeps both within, if the wrist then turns by little
          * (tgrt_cf_motion; the check decides) */
-        if (!fit && !free4) {
+        motion = (!fit && !free4) ? tgrt_cf_motion(g, 3, g->h[4], w) : TGRT_HUGE;
+        if ((motion * motion) <= TGRT_CLOSED_EXACT) {
             tgrt_real_t from = tgrt_cf_negated(t4[b4]).theta;
             q[3] = tgrt_cf_straight_wrist(out, g, w, x, m, from, q);
-            fit = tgrt_cf_moved(tgrt_cf_motion(g, 3, g->h[4], w), from, q[3].theta) &&
-                  tgrt_cf_fits(out, g, 3, q[3].theta);
+            fit = tgrt_cf_moved(motion, from, q[3].theta) && tgrt_cf_fits(out, g, 3, q[3].theta);
             if (fit) {
                 tgrt_cf_wrist_rest(g, w, x, m, q);
                 fit = tgrt_cf_fits(out, g, 4, q[4].theta);
@@ -1512,6 +1514,36 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
     return inside;
 }
 
+/* Branch b placed into q (tgrt_cf_place; *placed false if it has no turn within the limits) and
+ * checked: by the geometry (of the angles returned: their sines and cosines, unless one was
+ * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
+ * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
+ * pose. */
+static bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
+                           tgrt_eval_t fk, const tgrt_real_t t[16],
+                           const tgrt_ik_settings_t *settings, const tgrt_closed_form_t *g,
+                           const tgrt_cf_branches_t *branches, int b, const tgrt_real_t *near,
+                           bool strict, int given, tgrt_real_t *q, tgrt_real_t *sum,
+                           bool *placed, bool *clamped)
+{
+    tgrt_real_t residuals[2];
+    bool lands = false;
+    int i;
+    *placed = tgrt_cf_place(chain, g, branches->q[b], near, strict, q, sum, clamped);
+    if (*placed) {
+        lands = branches->exact[b] && branches->lands[b] && !*clamped;
+        if (branches->exact[b] && !lands) {
+            lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
+                                residuals);
+            *sum = TGRT_R(0.0);
+            for (i = 0; i < g->n; ++i) {
+                *sum += q[g->joint[i]];
+            }
+        }
+    }
+    return lands;
+}
+
 int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgrt_eval_t fk,
                 const tgrt_closed_form_t *geometry, const tgrt_ik_settings_t *settings,
                 const tgrt_real_t target[16], const tgrt_real_t *q_rest,
@@ -1615,21 +1647,17 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
             tgrt_cf_planar(g, r06, position, &branches);
         }
         for (b = 0; b < branches.count; ++b) {
-            bool duplicate = false, lands, clamped;
-            if (!tgrt_cf_place(chain, g, branches.q[b], near, pass > 0, q, &sum, &clamped)) {
-                continue;
+            bool duplicate = false, lands, placed, clamped;
+            lands = tgrt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
+                                   pass > 0, given, q, &sum, &placed, &clamped);
+            /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
+             * bring back from its clamp: the turn within the limits (as ik_all has it) */
+            if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
+                lands = tgrt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
+                                       true, given, q, &sum, &placed, &clamped);
             }
-            /* the check by the geometry (of the angles returned: their sines and cosines, unless
-             * one was clamped onto a limit), else by the kernels with their polish; a branch that
-             * misses is kept for an unreachable target's closest pose */
-            lands = branches.exact[b] && branches.lands[b] && !clamped;
-            if (branches.exact[b] && !lands) {
-                lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
-                                    residuals);
-                sum = TGRT_R(0.0);   /* of the polished angles */
-                for (i = 0; i < g->n; ++i) {
-                    sum += q[g->joint[i]];
-                }
+            if (!placed) {
+                continue;
             }
             if (!lands) {
                 missed[n_missed] = b;

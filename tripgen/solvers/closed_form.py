@@ -339,10 +339,10 @@ def _three_parallel(g, r06, position):
 
 def _moved(h, p, k, start, end):
     """Whether moving a nearly straight wrist's angle from start to end turns it by little:
-    r |end - start| within EXACT, r the motion of hᵀ R(k, θ) p (unit h, p) as θ turns, which
+    r within √EXACT and r |end - start| within EXACT, r the motion of hᵀ R(k, θ) p (unit h, p) as θ turns, which
     leaves the angle ill-conditioned though not free (tgrt_cf_motion, tgrt_cf_moved)."""
-    a, b, _ = harmonic(h, p, k)
-    return math.hypot(a, b) * abs(_principal(end - start)) <= EXACT
+    r = math.hypot(*harmonic(h, p, k)[:2])
+    return r * r <= EXACT and r * abs(_principal(end - start)) <= EXACT
 
 
 def _ur_wrist(g, r1_r06, z, p16_1, q6):
