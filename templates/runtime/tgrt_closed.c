@@ -882,12 +882,12 @@ static tgrt_angle_t tgrt_cf_free_shoulder(const tgrt_cf_branches_t *out,
  * reaches, and in *turns whether the tool's rotation after joint 1 reaches the target's (the
  * same whichever the q3 branch: axes 2, 3 and 4 parallel); false where q6 or q5 has no turn
  * within its limits. */
-static bool tgrt_cf_ur_wrist(const tgrt_closed_form_t *g, const tgrt_cf_branches_t *out,
-                             const tgrt_real_t r1_r06[9], const tgrt_real_t z[3],
-                             const tgrt_real_t p16_1[3], const tgrt_real_t x[3],
-                             const tgrt_cf_frame_t *want, tgrt_angle_t q[6],
-                             tgrt_cf_frame_t *wrist, tgrt_angle_t *q234, tgrt_real_t v[3],
-                             bool *turns)
+static inline bool tgrt_cf_ur_wrist(const tgrt_closed_form_t *g, const tgrt_cf_branches_t *out,
+                                    const tgrt_real_t r1_r06[9], const tgrt_real_t z[3],
+                                    const tgrt_real_t p16_1[3], const tgrt_real_t x[3],
+                                    const tgrt_cf_frame_t *want, tgrt_angle_t q[6],
+                                    tgrt_cf_frame_t *wrist, tgrt_angle_t *q234, tgrt_real_t v[3],
+                                    bool *turns)
 {
     tgrt_real_t r5[9], r6[9], u[3], w[3], rx[3];
     tgrt_cf_frame_t t;
@@ -1519,12 +1519,12 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
  * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
  * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
  * pose. */
-static bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
-                           tgrt_eval_t fk, const tgrt_real_t t[16],
-                           const tgrt_ik_settings_t *settings, const tgrt_closed_form_t *g,
-                           const tgrt_cf_branches_t *branches, int b, const tgrt_real_t *near,
-                           bool strict, int given, tgrt_real_t *q, tgrt_real_t *sum,
-                           bool *placed, bool *clamped)
+static inline bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
+                                  tgrt_eval_t fk, const tgrt_real_t t[16],
+                                  const tgrt_ik_settings_t *settings, const tgrt_closed_form_t *g,
+                                  const tgrt_cf_branches_t *branches, int b,
+                                  const tgrt_real_t *near, bool strict, int given,
+                                  tgrt_real_t *q, tgrt_real_t *sum, bool *placed, bool *clamped)
 {
     tgrt_real_t residuals[2];
     bool lands = false;
