@@ -620,6 +620,24 @@ static bool ur5_rt_cf_fits(const ur5_rt_cf_branches_t *out, const ur5_rt_closed_
     return fits;
 }
 
+/* The motion of joint j's subproblem 4, h^T R(k_j, theta) p (unit h and p), as theta turns: its
+ * r = |(a, b)|. Where that is small but not free (a nearly straight wrist) the angle is
+ * ill-conditioned, and moving it by delta turns the wrist by about r |delta| only: where r is
+ * within sqrt(UR5_RT_CLOSED_EXACT), a move of it with r |delta| within UR5_RT_CLOSED_EXACT is tried
+ * (ur5_rt_cf_moved), the check deciding. */
+static ur5_rt_real_t ur5_rt_cf_motion(const ur5_rt_closed_form_t *g, int j, const ur5_rt_real_t h[3],
+                                  const ur5_rt_real_t p[3])
+{
+    ur5_rt_real_t abc[3];
+    ur5_rt_cf_harmonic(g, j, h, p, abc);
+    return UR5_RT_SQRT((abc[0] * abc[0]) + (abc[1] * abc[1]));
+}
+
+static bool ur5_rt_cf_moved(ur5_rt_real_t r, ur5_rt_real_t from, ur5_rt_real_t to)
+{
+    return (r * ur5_rt_abs(ur5_rt_cf_principal(to - from))) <= UR5_RT_CLOSED_EXACT;
+}
+
 static ur5_rt_angle_t ur5_rt_cf_zero(void)
 {
     ur5_rt_angle_t a;
@@ -776,7 +794,8 @@ static ur5_rt_angle_t ur5_rt_cf_binding(const ur5_rt_cf_branches_t *out, const u
 }
 
 /* A straight wrist of three parallel axes' arm (axis 6 along axis 2, sigma = +-1 their relative
- * direction: q6 free, only q234 + sigma q6 counts): q6 q_near's, else 0 -- unless joint 4's
+ * direction: q6 free, only q234 + sigma q6 counts): q6 pref (q_near's, else 0; a nearly
+ * straight wrist's: its subproblem's, ill-conditioned) -- unless joint 4's
  * point, which q234 swings about joint 6's, then lies beyond the elbow's reach within its limits;
  * then the nearest q6 at which it is within. In the frame after joint 1 (z, p16_1 and x as
  * ur5_rt_cf_three_parallel has them) the elbow needs |c - R(h2, q234) b| within the range of
@@ -785,7 +804,8 @@ static ur5_rt_angle_t ur5_rt_cf_binding(const ur5_rt_cf_branches_t *out, const u
  * q6 = 0. */
 static ur5_rt_angle_t ur5_rt_cf_straight_ur(const ur5_rt_cf_branches_t *out, const ur5_rt_closed_form_t *g,
                                         const ur5_rt_real_t r1_r06[9], const ur5_rt_real_t z[3],
-                                        const ur5_rt_real_t p16_1[3], const ur5_rt_real_t x[3])
+                                        const ur5_rt_real_t p16_1[3], const ur5_rt_real_t x[3],
+                                        ur5_rt_real_t pref)
 {
     ur5_rt_angle_t q5, theta;
     ur5_rt_real_t r5[9], v[3], u[3], b[3], c[3], p2[3], abc[3], lo, hi, low, high, both, sigma;
@@ -814,8 +834,7 @@ static ur5_rt_angle_t ur5_rt_cf_straight_ur(const ur5_rt_cf_branches_t *out, con
     hi = (UR5_RT_R(0.5) * both) + high;
     ur5_rt_cf_harmonic(g, 1, c, b, abc);
     /* q6 = sigma theta - sigma q234 */
-    return ur5_rt_cf_binding(out, g, 5, ur5_rt_cf_preferred(out, g, 5).theta, sigma * theta.theta,
-                           -sigma, abc, lo, hi);
+    return ur5_rt_cf_binding(out, g, 5, pref, sigma * theta.theta, -sigma, abc, lo, hi);
 }
 
 /* A singular shoulder's q1 (the wrist centre, or the point from which the elbow reaches it, on
@@ -858,13 +877,63 @@ static ur5_rt_angle_t ur5_rt_cf_free_shoulder(const ur5_rt_cf_branches_t *out,
                            UR5_RT_R(-1.0), abc, low, high);
 }
 
+/* Three parallel axes' wrist from q6 (in q[5]): q5 by subproblem 1 (R(h5, q5) R6 z = h2), the
+ * wrist's frame from the tip down to joint 5 (*wrist, shared by the q3 branches), q234 (R(h2,
+ * q234) = R1^T R06 R6^T R5^T), v = R1^T p16 - p12 - R234 (p45 + R5 p56), the point the elbow
+ * reaches, and in *turns whether the tool's rotation after joint 1 reaches the target's (the
+ * same whichever the q3 branch: axes 2, 3 and 4 parallel); false where q6 or q5 has no turn
+ * within its limits. */
+static inline bool ur5_rt_cf_ur_wrist(const ur5_rt_closed_form_t *g, const ur5_rt_cf_branches_t *out,
+                                    const ur5_rt_real_t r1_r06[9], const ur5_rt_real_t z[3],
+                                    const ur5_rt_real_t p16_1[3], const ur5_rt_real_t x[3],
+                                    const ur5_rt_cf_frame_t *want, ur5_rt_angle_t q[6],
+                                    ur5_rt_cf_frame_t *wrist, ur5_rt_angle_t *q234, ur5_rt_real_t v[3],
+                                    bool *turns)
+{
+    ur5_rt_real_t r5[9], r6[9], u[3], w[3], rx[3];
+    ur5_rt_cf_frame_t t;
+    int i;
+    if (!ur5_rt_cf_fits(out, g, 5, q[5].theta)) {
+        return false;
+    }
+    ur5_rt_cf_rotation(g, 5, &q[5], r6);
+    ur5_rt_cf_apply(r6, false, z, v);
+    q[4] = ur5_rt_sp1(g, 4, v, g->h[1]);
+    if (!ur5_rt_cf_fits(out, g, 4, q[4].theta)) {
+        return false;
+    }
+    ur5_rt_cf_rotation(g, 4, &q[4], r5);
+    ur5_rt_cf_tip(g, wrist);
+    ur5_rt_cf_tail(g, q, 5, 4, false, wrist);
+    ur5_rt_cf_apply(r5, true, x, v);
+    ur5_rt_cf_apply(r6, true, v, u);
+    ur5_rt_cf_apply(r1_r06, false, u, rx);
+    *q234 = ur5_rt_sp1(g, 1, x, rx);
+    /* (p45 + R5 p56 = R5 (p56 + R5^T p45)) */
+    ur5_rt_cf_apply(r5, true, g->p[3], v);
+    for (i = 0; i < 3; ++i) {
+        v[i] += g->p[4][i];
+    }
+    ur5_rt_cf_apply(r6, true, v, u);
+    ur5_rt_cf_apply(r1_r06, false, u, w);
+    for (i = 0; i < 3; ++i) {
+        v[i] = p16_1[i] - (g->p[0][i] + w[i]);
+    }
+    t = *wrist;
+    ur5_rt_cf_rotate(g, 1, q234, t.x);
+    ur5_rt_cf_rotate(g, 1, q234, t.y);
+    *turns = ur5_rt_cf_turns(&t, want, out->settings);
+    return true;
+}
+
+
 static void ur5_rt_cf_three_parallel(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r06[9],
                                    const ur5_rt_real_t p16[3], const ur5_rt_real_t p16_target[3],
                                    ur5_rt_cf_branches_t *out)
 {
     ur5_rt_angle_t t1[2], t6[2], t3[2], q[6], q234;
-    ur5_rt_real_t r1[9], r5[9], r6[9], r1_r06[9], v[3], w[3], u[3], x[3], rx[3];
-    ur5_rt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along;
+    ur5_rt_real_t r1[9], r1_r06[9], v[3], x[3];
+    ur5_rt_real_t sum[3], p2[3], h2_6[3], p16_1[3], along, motion;
     ur5_rt_cf_frame_t want, wrist, t;
     bool e1, e6, e3, free1, free6, turns;
     int i, n1, n6, n3, b1, b6, b3;
@@ -891,43 +960,28 @@ static void ur5_rt_cf_three_parallel(const ur5_rt_closed_form_t *g, const ur5_rt
         ur5_rt_cf_apply(r1, true, p16, p16_1);
         n6 = ur5_rt_sp4(g, 5, g->h[4], h2_6, ur5_rt_cf_dot(g->h[4], g->h[1]), t6, &e6, &free6);
         for (b6 = 0; b6 < n6; ++b6) {
-            q[5] = free6 ? ur5_rt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x) : t6[b6];
-            if (!ur5_rt_cf_fits(out, g, 5, q[5].theta)) {
+            q[5] = free6 ? ur5_rt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x,
+                                               ur5_rt_cf_preferred(out, g, 5).theta)
+                         : t6[b6];
+            if (!ur5_rt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234, v,
+                                  &turns)) {
                 continue;
             }
-            ur5_rt_cf_rotation(g, 5, &q[5], r6);
-            /* q5: R(h5, q5) (R6 z) = h2 */
-            ur5_rt_cf_apply(r6, false, h2_6, v);
-            q[4] = ur5_rt_sp1(g, 4, v, g->h[1]);
-            if (!ur5_rt_cf_fits(out, g, 4, q[4].theta)) {
-                continue;
-            }
-            ur5_rt_cf_rotation(g, 4, &q[4], r5);
-            /* R(h2, q234) = R234 = R1^T R06 R6^T R5^T, applied to x and to p45 + R5 p56 (=
-             * R5 (p56 + R5^T p45)) */
-            ur5_rt_cf_tip(g, &wrist);
-            ur5_rt_cf_tail(g, q, 5, 4, false, &wrist);     /* shared by the q3 branches */
-            ur5_rt_cf_apply(r5, true, x, v);
-            ur5_rt_cf_apply(r6, true, v, u);
-            ur5_rt_cf_apply(r1_r06, false, u, rx);
-            q234 = ur5_rt_sp1(g, 1, x, rx);
-            ur5_rt_cf_apply(r5, true, g->p[3], v);
-            for (i = 0; i < 3; ++i) {
-                v[i] += g->p[4][i];
-            }
-            ur5_rt_cf_apply(r6, true, v, u);
-            ur5_rt_cf_apply(r1_r06, false, u, w);
-            /* v = R1^T p16 - p12 - R234 (p45 + R5 p56) */
-            for (i = 0; i < 3; ++i) {
-                v[i] = p16_1[i] - (g->p[0][i] + w[i]);
-            }
-            /* the tool's rotation after joint 1 is R(h2, q234) R5 R6 whichever the q3 branch
-             * (axes 2, 3 and 4 parallel): checked here once, the position per branch below */
-            t = wrist;
-            ur5_rt_cf_rotate(g, 1, &q234, t.x);
-            ur5_rt_cf_rotate(g, 1, &q234, t.y);
-            turns = ur5_rt_cf_turns(&t, &want, out->settings);
             n3 = ur5_rt_sp3(g, 2, g->p[2], p2, ur5_rt_cf_dot(v, v), t3, &e3);
+            /* a nearly straight wrist's q6 is ill-conditioned (rounding over its subproblem's
+             * motion), and so is joint 4's point it swings: where the elbow, nearly stretched
+             * too, then misses it, q6 moved the least that brings it within reach, if the wrist
+             * then turns by little (ur5_rt_cf_motion; the check below decides) */
+            motion = (!e3 && !free6) ? ur5_rt_cf_motion(g, 5, g->h[4], h2_6) : UR5_RT_HUGE;
+            if ((motion * motion) <= UR5_RT_CLOSED_EXACT) {
+                q[5] = ur5_rt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x, t6[b6].theta);
+                if (!ur5_rt_cf_moved(motion, t6[b6].theta, q[5].theta) ||
+                    !ur5_rt_cf_ur_wrist(g, out, r1_r06, h2_6, p16_1, x, &want, q, &wrist, &q234,
+                                      v, &turns)) {
+                    continue;
+                }
+                n3 = ur5_rt_sp3(g, 2, g->p[2], p2, ur5_rt_cf_dot(v, v), t3, &e3);
+            }
             for (b3 = 0; b3 < n3; ++b3) {
                 ur5_rt_real_t a[3];
                 q[2] = t3[b3];
@@ -974,19 +1028,19 @@ static inline void ur5_rt_cf_wrist_rest(const ur5_rt_closed_form_t *g, const ur5
     q[5] = ur5_rt_sp1(g, 5, x, z);
 }
 
-/* A straight wrist's q4 (w along axis 4: q4 free, only q4 + sigma q6 counts): q_near's, else 0,
+/* A straight wrist's q4 (w along axis 4: q4 free, only q4 + sigma q6 counts): pref (q_near's,
+ * else 0; a nearly straight wrist's: its subproblem's, ill-conditioned),
  * moved where q6 then fits its limits too (ur5_rt_cf_pair); q6 at q4 = 0 tells where that is. */
 static ur5_rt_angle_t ur5_rt_cf_straight_wrist(const ur5_rt_cf_branches_t *out,
                                            const ur5_rt_closed_form_t *g, const ur5_rt_real_t w[3],
                                            const ur5_rt_real_t x[3], const ur5_rt_real_t m[3],
-                                           ur5_rt_angle_t q[6])
+                                           ur5_rt_real_t pref, ur5_rt_angle_t q[6])
 {
     int a = g->joint[3], b = g->joint[5];
-    ur5_rt_real_t pref, chosen;
+    ur5_rt_real_t chosen;
     bool found;
     q[3] = ur5_rt_cf_zero();
     ur5_rt_cf_wrist_rest(g, w, x, m, q);
-    pref = ur5_rt_cf_preferred(out, g, 3).theta;
     chosen = ur5_rt_cf_pair(pref, out->lower[a], out->upper[a], q[5].theta,
                           (ur5_rt_cf_dot(g->h[3], w) >= UR5_RT_R(0.0)) ? UR5_RT_R(1.0) : UR5_RT_R(-1.0),
                           out->lower[b], out->upper[b], &found);
@@ -1005,6 +1059,7 @@ static void ur5_rt_cf_wrist(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r
     ur5_rt_angle_t t4[2];
     ur5_rt_real_t r36[9], w[3], x[3], m[3], joint3[3], a[3], c[3];
     ur5_rt_cf_frame_t want, t;
+    ur5_rt_real_t motion;
     bool e4, free4;
     int i, n4, b4;
     /* joint 3's point at these angles, and the target in the frame after joint 3 */
@@ -1021,12 +1076,30 @@ static void ur5_rt_cf_wrist(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r
     /* R(h4, -q4) w = R5 h6 */
     n4 = ur5_rt_sp4(g, 3, g->h[4], w, ur5_rt_cf_dot(g->h[4], g->h[5]), t4, &e4, &free4);
     for (b4 = 0; b4 < n4; ++b4) {
-        q[3] = free4 ? ur5_rt_cf_straight_wrist(out, g, w, x, m, q) : ur5_rt_cf_negated(t4[b4]);
-        if (!ur5_rt_cf_fits(out, g, 3, q[3].theta)) {
-            continue;
+        bool fit;
+        q[3] = free4 ? ur5_rt_cf_straight_wrist(out, g, w, x, m,
+                                              ur5_rt_cf_preferred(out, g, 3).theta, q)
+                     : ur5_rt_cf_negated(t4[b4]);
+        fit = ur5_rt_cf_fits(out, g, 3, q[3].theta);
+        if (fit) {
+            ur5_rt_cf_wrist_rest(g, w, x, m, q);
+            fit = ur5_rt_cf_fits(out, g, 4, q[4].theta) && ur5_rt_cf_fits(out, g, 5, q[5].theta);
         }
-        ur5_rt_cf_wrist_rest(g, w, x, m, q);
-        if (!ur5_rt_cf_fits(out, g, 4, q[4].theta)) {
+        /* a nearly straight wrist's q4 is ill-conditioned (rounding over its subproblem's
+         * motion), and so is q6, which follows it: where either then leaves its limits, q4
+         * moved the least that keeps both within, if the wrist then turns by little
+         * (ur5_rt_cf_motion; the check decides) */
+        motion = (!fit && !free4) ? ur5_rt_cf_motion(g, 3, g->h[4], w) : UR5_RT_HUGE;
+        if ((motion * motion) <= UR5_RT_CLOSED_EXACT) {
+            ur5_rt_real_t from = ur5_rt_cf_negated(t4[b4]).theta;
+            q[3] = ur5_rt_cf_straight_wrist(out, g, w, x, m, from, q);
+            fit = ur5_rt_cf_moved(motion, from, q[3].theta) && ur5_rt_cf_fits(out, g, 3, q[3].theta);
+            if (fit) {
+                ur5_rt_cf_wrist_rest(g, w, x, m, q);
+                fit = ur5_rt_cf_fits(out, g, 4, q[4].theta);
+            }
+        }
+        if (!fit) {
             continue;
         }
         ur5_rt_cf_tip(g, &t);
@@ -1398,8 +1471,8 @@ static bool ur5_rt_cf_same(const ur5_rt_closed_form_t *g, const ur5_rt_real_t *a
  * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
  * check is no longer of the angles returned). */
 static bool ur5_rt_cf_place(const ur5_rt_chain_t *chain, const ur5_rt_closed_form_t *g,
-                          const ur5_rt_angle_t angles[6], const ur5_rt_real_t *q_near, ur5_rt_real_t *q,
-                          ur5_rt_real_t *sum, bool *clamped)
+                          const ur5_rt_angle_t angles[6], const ur5_rt_real_t *q_near, bool strict,
+                          ur5_rt_real_t *q, ur5_rt_real_t *sum, bool *clamped)
 {
     bool inside = true;
     int i;
@@ -1414,9 +1487,15 @@ static bool ur5_rt_cf_place(const ur5_rt_chain_t *chain, const ur5_rt_closed_for
             ur5_rt_cf_widen(lower, upper, &lo, &hi);
             inside = (x >= lo) && (x <= hi);
         } else if (q_near != NULL) {
-            /* (the turn nearest q_near may lie just outside a limit: then clamped onto it) */
-            ur5_rt_cf_widen(lower, upper, &lo, &hi);
-            inside = ur5_rt_cf_wrap_near(&x, lo, hi, q_near[k]);
+            /* the turn nearest q_near within the limits widened by the slack (one just outside
+             * a limit then clamped onto it); strict: within the limits, and only where none is
+             * within the slack (as without q_near: no clamp off the angle checked) */
+            inside = strict && ur5_rt_cf_wrap_near(&x, lower, upper, q_near[k]);
+            if (!inside) {
+                x = angles[i].theta;
+                ur5_rt_cf_widen(lower, upper, &lo, &hi);
+                inside = ur5_rt_cf_wrap_near(&x, lo, hi, q_near[k]);
+            }
         } else if ((lower <= -UR5_RT_CF_PI) && (upper >= UR5_RT_CF_PI)) {
             x = ur5_rt_cf_principal(x);   /* [-pi, pi) lies within the limits */
         } else if (!ur5_rt_cf_wrap(&x, lower, upper)) {
@@ -1436,6 +1515,36 @@ static bool ur5_rt_cf_place(const ur5_rt_chain_t *chain, const ur5_rt_closed_for
     return inside;
 }
 
+/* Branch b placed into q (ur5_rt_cf_place; *placed false if it has no turn within the limits) and
+ * checked: by the geometry (of the angles returned: their sines and cosines, unless one was
+ * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
+ * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
+ * pose. */
+static inline bool ur5_rt_cf_settle(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernels,
+                                  ur5_rt_eval_t fk, const ur5_rt_real_t t[16],
+                                  const ur5_rt_ik_settings_t *settings, const ur5_rt_closed_form_t *g,
+                                  const ur5_rt_cf_branches_t *branches, int b,
+                                  const ur5_rt_real_t *near, bool strict, int given,
+                                  ur5_rt_real_t *q, ur5_rt_real_t *sum, bool *placed, bool *clamped)
+{
+    ur5_rt_real_t residuals[2];
+    bool lands = false;
+    int i;
+    *placed = ur5_rt_cf_place(chain, g, branches->q[b], near, strict, q, sum, clamped);
+    if (*placed) {
+        lands = branches->exact[b] && branches->lands[b] && !*clamped;
+        if (branches->exact[b] && !lands) {
+            lands = ur5_rt_polish(chain, kernels, fk, t, settings, UR5_RT_CLOSED_POLISH, given, q,
+                                residuals);
+            *sum = UR5_RT_R(0.0);
+            for (i = 0; i < g->n; ++i) {
+                *sum += q[g->joint[i]];
+            }
+        }
+    }
+    return lands;
+}
+
 int ur5_rt_ik_all(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernels, ur5_rt_eval_t fk,
                 const ur5_rt_closed_form_t *geometry, const ur5_rt_ik_settings_t *settings,
                 const ur5_rt_real_t target[16], const ur5_rt_real_t *q_rest,
@@ -1449,7 +1558,8 @@ int ur5_rt_ik_all(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernel
     ur5_rt_real_t q[UR5_RT_NQ], near_copy[UR5_RT_NQ];
     const ur5_rt_real_t *near = NULL;   /* q_near's copy */
     ur5_rt_real_t best_distance = UR5_RT_HUGE, best_error = UR5_RT_HUGE, sums[UR5_RT_CLOSED_MAX], sum;
-    int i, j, b, nq = chain->nq, found = 0, missed[UR5_RT_CLOSED_MAX], n_missed = 0, given = -1;
+    int i, j, b, pass, nq = chain->nq, found = 0, missed[UR5_RT_CLOSED_MAX], n_missed = 0;
+    int given = -1;
     bool keep_nearest = q_near != NULL, reachable = false;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
         ((geometry->given >= 0) && (q_rest == NULL))) {
@@ -1509,76 +1619,83 @@ int ur5_rt_ik_all(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernel
     }
     /* R(h1, q1) ... R(h6, q6) = R_target R_tool^T, the zero state's tool rotation taken off */
     ur5_rt_cf_product_nt(rt, g->tool_rotation, r06);
-    branches.count = 0;
-    branches.settings = settings;
-    branches.lower = chain->q_lower;
-    branches.upper = chain->q_upper;
-    branches.near = near;
-    if (g->method == UR5_RT_CLOSED_THREE_PARALLEL) {
-        ur5_rt_cf_apply(r06, false, g->p6t, v);
-        for (i = 0; i < 3; ++i) {
-            v[i] = position[i] - g->p01[i] - v[i];
-        }
-        ur5_rt_cf_three_parallel(g, r06, v, position, &branches);
-    } else if (g->method == UR5_RT_CLOSED_SPHERICAL_WRIST) {
-        ur5_rt_cf_across(g->h[5], branches.across6);
-        ur5_rt_cf_spherical_wrist(g, r06, position, &branches);
-    } else if (g->method == UR5_RT_CLOSED_SPHERICAL_WRIST_MEET) {
-        ur5_rt_cf_across(g->h[5], branches.across6);
-        ur5_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
-    } else {
-        ur5_rt_cf_planar(g, r06, position, &branches);
-    }
-    for (b = 0; b < branches.count; ++b) {
-        bool duplicate = false, lands, clamped;
-        if (!ur5_rt_cf_place(chain, g, branches.q[b], near, q, &sum, &clamped)) {
-            continue;
-        }
-        /* the check by the geometry (of the angles returned: their sines and cosines, unless
-         * one was clamped onto a limit), else by the kernels with their polish; a branch that
-         * misses is kept for an unreachable target's closest pose */
-        lands = branches.exact[b] && branches.lands[b] && !clamped;
-        if (branches.exact[b] && !lands) {
-            lands = ur5_rt_polish(chain, kernels, fk, t, settings, UR5_RT_CLOSED_POLISH, given, q,
-                                residuals);
-            sum = UR5_RT_R(0.0);   /* of the polished angles */
-            for (i = 0; i < g->n; ++i) {
-                sum += q[g->joint[i]];
+    /* ik_nearest: a free joint at q_near's value, each angle at its turn nearest q_near's
+     * (within the slack of a limit) first; where no branch then reaches (q_near's
+     * representative leaves the joints after it no solution, an angle clamped off its check
+     * at a singularity the polish cannot mend), ik_all's representatives and turns within the
+     * limits (still those nearest q_near's), so that ik_nearest reaches exactly where ik_all
+     * does */
+    for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !reachable; ++pass) {
+        branches.count = 0;
+        n_missed = 0;
+        branches.settings = settings;
+        branches.lower = chain->q_lower;
+        branches.upper = chain->q_upper;
+        branches.near = (pass == 0) ? near : NULL;
+        if (g->method == UR5_RT_CLOSED_THREE_PARALLEL) {
+            ur5_rt_cf_apply(r06, false, g->p6t, v);
+            for (i = 0; i < 3; ++i) {
+                v[i] = position[i] - g->p01[i] - v[i];
             }
+            ur5_rt_cf_three_parallel(g, r06, v, position, &branches);
+        } else if (g->method == UR5_RT_CLOSED_SPHERICAL_WRIST) {
+            ur5_rt_cf_across(g->h[5], branches.across6);
+            ur5_rt_cf_spherical_wrist(g, r06, position, &branches);
+        } else if (g->method == UR5_RT_CLOSED_SPHERICAL_WRIST_MEET) {
+            ur5_rt_cf_across(g->h[5], branches.across6);
+            ur5_rt_cf_spherical_wrist_meet(g, r06, position, &branches);
+        } else {
+            ur5_rt_cf_planar(g, r06, position, &branches);
         }
-        if (!lands) {
-            missed[n_missed] = b;
-            ++n_missed;
-            continue;
-        }
-        if (keep_nearest) {
-            ur5_rt_real_t d = ur5_rt_cf_distance(g, q, near);
-            if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
-                best_distance = d;
-                ur5_rt_copy(q, solutions, nq);
-                found = 1;
+        for (b = 0; b < branches.count; ++b) {
+            bool duplicate = false, lands, placed, clamped;
+            lands = ur5_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
+                                   pass > 0, given, q, &sum, &placed, &clamped);
+            /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
+             * bring back from its clamp: the turn within the limits (as ik_all has it) */
+            if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
+                lands = ur5_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
+                                       true, given, q, &sum, &placed, &clamped);
+            }
+            if (!placed) {
+                continue;
+            }
+            if (!lands) {
+                missed[n_missed] = b;
+                ++n_missed;
+                continue;
+            }
+            if (keep_nearest) {
+                ur5_rt_real_t d = ur5_rt_cf_distance(g, q, near);
+                if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
+                    best_distance = d;
+                    ur5_rt_copy(q, solutions, nq);
+                    found = 1;
+                }
+                reachable = true;
+                continue;
             }
             reachable = true;
-            continue;
-        }
-        reachable = true;
-        /* two branches that meet (a tangent, a singular wrist) give one solution; angles within
-         * UR5_RT_CLOSED_EXACT each have sums within n times it, which most pairs fail (one test) */
-        for (j = 0; (j < found) && !duplicate; ++j) {
-            duplicate = (ur5_rt_abs(sum - sums[j]) <= (UR5_RT_R(2.0) * (ur5_rt_real_t)g->n *
-                                                     UR5_RT_CLOSED_EXACT)) &&
-                        ur5_rt_cf_same(g, q, solutions + (j * nq));
-        }
-        if (!duplicate && (found < max_solutions)) {
-            ur5_rt_copy(q, solutions + (found * nq), nq);
-            sums[found] = sum;
-            ++found;
+            /* two branches that meet (a tangent, a singular wrist) give one solution; angles
+             * within UR5_RT_CLOSED_EXACT each have sums within n times it, which most pairs fail
+             * (one test) */
+            for (j = 0; (j < found) && !duplicate; ++j) {
+                duplicate = (ur5_rt_abs(sum - sums[j]) <= (UR5_RT_R(2.0) * (ur5_rt_real_t)g->n *
+                                                         UR5_RT_CLOSED_EXACT)) &&
+                            ur5_rt_cf_same(g, q, solutions + (j * nq));
+            }
+            if (!duplicate && (found < max_solutions)) {
+                ur5_rt_copy(q, solutions + (found * nq), nq);
+                sums[found] = sum;
+                ++found;
+            }
         }
     }
     /* unreachable: the least-squares closest of the branches that missed, by its position error */
     for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
         bool clamped;
-        (void)ur5_rt_cf_place(chain, g, branches.q[missed[i]], near, q, &sum, &clamped);
+        (void)ur5_rt_cf_place(chain, g, branches.q[missed[i]], near, pass > 1, q, &sum,
+                            &clamped);
         (void)ur5_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (residuals[0] < best_error) {
             best_error = residuals[0];
