@@ -344,7 +344,8 @@ def check_options_default(report, ctx):
 
 def check_tracking(report, ctx, states, count):
     """The tracked calls along random walks with jumps of every size (up to the limits'
-    width): track_fk and track_jacobian against the untracked functions at the same q, track_ik's
+    width): track_fk and track_jacobian against the untracked functions at the same q (the
+    Jacobian's tolerance scaled by its growth over the build state's), track_ik's
     answers by the untracked FK, track_init against actuated_to_virtual."""
     spec, generated = ctx.spec, ctx.generated
     ffi, lib = generated.ffi, generated.lib
@@ -357,6 +358,8 @@ def check_tracking(report, ctx, states, count):
               if row.kind in ("track_fk", "track_jacobian", "track_ik", "track_init",
                               "track_reset")}
     jumps = (1e-6, 1e-3, 0.05, 0.5, None)
+    built = {ee.name: max(float(np.linalg.norm(generated.jacobian(ee.ident, spec.initial_q)[1])),
+                          1e-9) for ee in spec.endeffectors}
     q = _real(spec, states[0])
     init_status = getattr(lib, init.name)(track, generated.array(q))
     counts[init.name][0] += 1
@@ -382,6 +385,10 @@ def check_tracking(report, ctx, states, count):
                     got = np.array(list(out)).reshape(reference.shape, order="F")
                     error = float(np.max(np.abs(got - reference) /
                                          np.maximum(1.0, np.abs(reference))))
+                    # a Jacobian's rounding grows with the closure's ill-conditioning: with its
+                    # growth over the build state's
+                    if kind == "track_jacobian":
+                        error /= max(1.0, float(np.linalg.norm(reference)) / built[ee.name])
                     counts[row.name][2] = max(counts[row.name][2], error)
                     counts[row.name][1] += error > tolerances[kind]
             if n % 5 == 0:

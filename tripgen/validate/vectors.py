@@ -210,16 +210,18 @@ def fuzz_scenarios(spec):
 
 def jacobian_norms(robot, ee):
     """Frobenius norms of the linear and the angular rows of an end effector's Jacobian (its own
-    coordinates) at the build state.  Where closures lose rank (near the edge of what the rods
-    reach) the Jacobian grows with the closure's ill-conditioning, and so does the spread between
-    two closure solves that both meet the tolerance -- an IK's internal one and its q_out's FK:
-    the harness scales its slack by the Jacobian's growth over these."""
+    coordinates) at the build state, and of the whole.  Where closures lose rank (near the edge
+    of what the rods reach) the Jacobian grows with the closure's ill-conditioning, and so does
+    the spread between two closure solves that both meet the tolerance -- an IK's internal one and
+    its q_out's FK, a tracked and an untracked Jacobian: the harness scales its slack by the
+    Jacobian's growth over these."""
     jac = robot.jacobian(ee.frame)[:, [robot.actuated_names.index(n)
                                        for n in ee.coordinate_names]]
     linear, angular = float(np.linalg.norm(jac[:3])), float(np.linalg.norm(jac[3:]))
     # a block that vanishes at the build state (a tip on an axis) must not make growth unbounded
     floor = 1e-3 * max(linear, angular, 1e-9)
-    return max(linear, floor), max(angular, floor)
+    linear, angular = max(linear, floor), max(angular, floor)
+    return linear, angular, float(np.hypot(linear, angular))
 
 
 def box_closes(robot, samples=400):
