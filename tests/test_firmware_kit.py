@@ -159,7 +159,6 @@ def test_budget_of_a_users_own_robot(tmp_path):
                              CELL_ARM, "--markdown", str(markdown), "--json", str(rows_json)],
                             capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
-    import json
     rows = json.loads(rows_json.read_text())
     functions = [r["function"] for r in rows]
     # a row of every function of the folder's table of entry points, in its order
@@ -174,7 +173,7 @@ def test_budget_of_a_users_own_robot(tmp_path):
     assert "cell_ik_tool0" in result.stdout and "no double-precision runtime" in result.stdout
     # every closed-form solution costs less than one numeric solve
     assert by_name["cell_ik_all_tool0"]["instructions"] < by_name["cell_ik_tool0"]["instructions"]
-    assert markdown.read_text().count("| m0plus | `cell_") == 8
+    assert markdown.read_text().count("| m0plus | `cell_") == len(table)
     # the kinematics of `tripgen init firmware`, with the command its README gives
     kit = init(tmp_path, "--model", CELL_ARM, "--target", "m4f", "--endeffector", "tool0")
     command = next(line for line in (kit / "README.md").read_text().splitlines()
