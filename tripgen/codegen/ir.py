@@ -186,10 +186,6 @@ class GenSpec:
                 return row
         raise KeyError(f"{self.prefix}: no {kind} function of {owner!r}")
 
-    def entries_of(self, owner):
-        """The rows owned by ``owner`` (an end effector's or group's model name), in order."""
-        return tuple(row for row in self.entry_points if row.owner == owner)
-
     def has(self, kind, owner=""):
         return any(row.kind == kind and row.owner == owner for row in self.entry_points)
 

@@ -368,7 +368,7 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count, min_rate, progr
                 claimed_error = max(claimed_error, position, orientation * tol_p / tol_o)
                 if position > slack * tol_p or orientation > slack * tol_o:
                     false_claims += 1
-        if not _within_limits(spec, q_out, np.float32 if spec.real == "float" else float):
+        if not entry_checks.within_limits(spec, q_out):
             false_claims += 1
         if spec.real == "double":
             local_seed = seed[list(ee.indices)]
@@ -396,15 +396,6 @@ def _check_ik(report, generated, pristine, spec, ee, rng, count, min_rate, progr
     ik = spec.entry("ik", ee.name).name
     report.checks.append(Check(ik, count, error, tolerance, passed, note, iterations=iterations,
                                entry=ik))
-
-
-def _within_limits(spec, q, real):
-    """Within the limits as the generated code stores them (rounded to its precision)."""
-    for value, lower, upper in zip(q, spec.lower, spec.upper):
-        if (lower is not None and value < float(real(lower))) or \
-                (upper is not None and value > float(real(upper))):
-            return False
-    return True
 
 
 def _check_bad_input(report, generated, spec, ee):

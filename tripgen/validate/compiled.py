@@ -118,12 +118,6 @@ class CompiledRobot:
         """A function of the robot (or of a group's identifier) from the table."""
         return getattr(self.lib, self._entry_names[(kind, group)])
 
-    def has_function(self, kind, owner=""):
-        """True if the folder generated a function of ``kind`` for ``owner`` (an end effector's
-        or group's model name or identifier; "" for the robot)."""
-        ident = self._idents.get(owner, self._group_idents.get(owner, owner))
-        return (kind, ident) in self._entry_names
-
     def coordinates(self, endeffector):
         """The indices into q of the coordinates that move ``endeffector``
         (``<p>_coordinates_<ee>``)."""

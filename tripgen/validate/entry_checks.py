@@ -73,7 +73,9 @@ def _real(spec, x):
         np.asarray(x, dtype=float)
 
 
-def _within(spec, q):
+def within_limits(spec, q):
+    """Within the limits as the generated code stores them (rounded to its precision); NaN is
+    outside."""
     real = np.float32 if spec.real == "float" else float
     return all((lo is None or v >= float(real(lo))) and (hi is None or v <= float(real(hi)))
                for v, lo, hi in zip(q, spec.lower, spec.upper))
@@ -134,7 +136,7 @@ def check_closed_form(report, ctx, ee, count):
             bound = tol * scale + CHECK_ROUNDING[spec.real] * scale
             for s in solutions:
                 check = ctx.fresh(s)
-                if check is None or not _within(spec, s):
+                if check is None or not within_limits(spec, s):
                     false += 1
                     continue
                 position, angle = pose_error(forward_kinematics(check, ee.frame), target)
@@ -214,7 +216,7 @@ def check_nearest(report, ctx, ee, count):
         best = min(distance(s, near) for s in solutions)
         # at a singular target the free joint is q_near's, not ik_all's representative
         singular = _manipulability(ctx, robot, ee, solved) <= MANIPULABILITY_FLOOR[spec.real]
-        wrong += (not _within(spec, out) or position > bound or
+        wrong += (not within_limits(spec, out) or position > bound or
                   (angle > bound and not g.position_only) or
                   (distance(out, near) > best + NEAREST_TOLERANCE[spec.real] * (1 + best)
                    and not singular) or
@@ -264,7 +266,7 @@ def check_ik_step(report, ctx, ee, count):
         error = max(abs(residuals[0] - position),
                     abs(residuals[1] - angle) if full else 0.0) / (1 + position)
         worst = max(worst, error)
-        wrong += error > tolerance or not _within(spec, q_next)
+        wrong += error > tolerance or not within_limits(spec, q_next)
     report.checks.append(Check(row.name, cases, worst, tolerance, wrong == 0 and cases > 0,
                                f"residuals against the model's pose error; {wrong} wrong",
                                entry=row.name))
@@ -323,7 +325,7 @@ def check_limits(report, ctx, states):
                 probes.append(q)
     for q in probes:
         q = _real(spec, q)
-        wrong += compiled.check_limits(q) != _within(spec, q)
+        wrong += compiled.check_limits(q) != within_limits(spec, q)
     report.checks.append(Check(row.name, len(probes), float(wrong), 0.0, wrong == 0,
                                f"{wrong} wrong answers" if wrong else "", entry=row.name))
 
