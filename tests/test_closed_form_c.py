@@ -478,7 +478,22 @@ TWO_SINGULARITIES = [
     ("ur5", [-4.243457348200242, -5.870218798586822, -0.0, 5.573801955544596, 3.141592652589793,
              4.259343534513741]),
     ("panda float", [0.22466230392456055, 0.0, 2.8604140281677246, -0.5017464756965637,
-                     0.0010000000474974513, 2.542322874069214, 2.5209779739379883])]
+                     0.0010000000474974513, 2.542322874069214, 2.5209779739379883]),
+    # (float: a shoulder at its tangent, q1 good to the square root of the precision, under a
+    # nearly stretched elbow or a nearly straight wrist: every branch missed, the rescue's
+    # polish lands)
+    ("ur5 float", [5.1284399032592773, -1.6688029766082764, -9.9999997473787516e-06,
+                   5.8194818496704102, 5.8229832649230957, 0.11461460590362549]),
+    ("ur5 float", [1.5707963705062866, -1.4074620008468628, -0.098911002278327942,
+                   -3.1415927410125732, 0.010048055090010166, 1.6849429607391357]),
+    ("ur5 float", [-1.2180733680725098, -4.8278322219848633, 9.999999960041972e-13, 0.0,
+                   3.261347770690918, -5.5206794738769531]),
+    ("panda float", [1.1895279884338379, 0.69920808076858521, -1.8598823547363281,
+                     -0.46851292252540588, 1.5707963705062866, 3.289680004119873, 0.0]),
+    # (float: joint 6 at its limit where the arm is ill-conditioned: its angle computed 8e-3
+    # beyond the limit, within the float slack, clamped and polished)
+    ("panda float", [-0.67991268634796143, 1.1320557594299316, 0.70681470632553101,
+                     -0.46920514106750488, 1.4322233200073242, -0.017500000074505806, 0.0])]
 # and where ik_all reaches but q_near's turn of an angle lay within the slack beyond a limit
 # (clamped off the angle checked, at a stretched elbow the polish could not mend it)
 NEAREST_AT_A_LIMIT = [
@@ -526,3 +541,41 @@ def test_ik_nearest_reaches_where_ik_all_does(name, q, near, compiled):
     found, reached = arm.ik_nearest(ee, target, np.array(near))
     assert reached
     valid_answers(arm, ee, real, target, [found])
+
+
+# (the fuzz harness's: a polished solution, joint 7 given as -0.0)
+GIVEN_MINUS_ZERO = [
+    ([1.143769383430481, 1.5707963705062866, -1.2572258710861206, -0.93166285753250122,
+      -0.46900925040245056, 3.5210511684417725],
+     [1.3433945178985596, 1.6428314447402954, -1.3914247751235962, -1.2150158882141113,
+      -0.27840703725814819, 3.7581517696380615]),
+    ([-1.5266604423522949, 0.0010000000474974513, 2.1810691356658936, -0.45879319310188293,
+      2.6183631420135498, 3.4938058853149414],
+     [0.82503557205200195, 1.1761319637298584, -2.3066370487213135, -0.17195494472980499,
+      -1.1248998641967773, 0.19012078642845154])]
+
+
+@pytest.mark.parametrize("q, near", GIVEN_MINUS_ZERO)
+def test_ik_nearest_returns_the_given_joint_of_q_near_bit_for_bit(q, near, compiled):
+    # (-0.0 came back +0.0 where the polish added its zero step to the held joint)
+    arm, robot, ee, real = compiled("panda float")
+    q, near = np.array(q + [-0.0]), np.array(near + [-0.0])
+    target = arm.fk(ee, q)
+    found, reached = arm.ik_nearest(ee, target, near)
+    assert reached
+    valid_answers(arm, ee, real, target, [found])
+    assert math.copysign(1.0, found[arm.closed_form_given(ee)]) == -1.0
+
+
+def test_the_python_mirror_keeps_only_what_reaches_the_tolerance(compiled):
+    # (validation's: a nearly straight wrist, q5 = 1e-9; the mirror's check at 1e-8 kept two
+    # branches of the flipped wrist that miss by 3.6e-10 and no Newton step mends: 8 against
+    # the C's 6)
+    arm, robot, ee, real = compiled("ur5")
+    q = np.array([-4.256453629634743, -3.728742114182604, 1.2123652421651672,
+                  3.5564343447165125, 1e-09, 0.7280104062091706])
+    target = arm.fk(ee, q)
+    python = ClosedFormSolver(robot, ee).solve_all(target)
+    assert len(python) == len(arm.ik_all(ee, target)) == 6
+    for s in python:
+        assert pose_error(arm, ee, s, target) <= CLOSED_FORM["tolerance"]["double"]

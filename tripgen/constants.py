@@ -72,11 +72,15 @@ SAMPLING_BOUND = 1e3
 # the target, decides their spread there). An angle at most "limit_slack" outside a limit
 # (relative to 1 + |limit|; near a tangent an angle is good to the square root of the precision)
 # is clamped onto it, and its solution checked and polished by the FK kernels: a state at its
-# limit is inside.
+# limit is inside. Where every branch misses, one that misses by at most "rescue_miss" (m and rad,
+# relative to 1 + |target position|; the square root of "exact": a tangent's angle is good to the
+# square root of the precision, and a subproblem after it near its own edge misses by as much) is
+# polished by at most "rescue" steps and kept where it lands.
 CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "free": {"double": 5e-13, "float": 1e-5},
                "tangent": {"double": 4e-16, "float": 2.4e-7},
-               "limit_slack": {"double": 1e-6, "float": 5e-3}, "polish": 2, "max_solutions": 8,
-               "tolerance": {"double": 1e-12, "float": 2e-5}}
+               "limit_slack": {"double": 1e-6, "float": 1e-2}, "polish": 2, "max_solutions": 8,
+               "tolerance": {"double": 1e-12, "float": 2e-5},
+               "rescue": 6, "rescue_miss": {"double": 3e-5, "float": 1e-2}}
 
 
 class Status(IntEnum):

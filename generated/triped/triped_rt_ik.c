@@ -567,7 +567,9 @@ bool triped_rt_polish(const triped_rt_chain_t *c, const triped_rt_ik_kernels_t *
                   (res[1] <= settings->tolerance_orientation);
     }
     for (i = 0; i < c->n; ++i) {
-        q[c->index[i]] = local[i];
+        if (c->index[i] != held) {   /* (the held one as given, bit for bit: -0 stays -0) */
+            q[c->index[i]] = local[i];
+        }
     }
     residuals[0] = res[0];
     residuals[1] = res[1];

@@ -39,8 +39,11 @@
  * leg_rt_cf_straight_ur; a singular shoulder's q5, or q4 along axis 1: leg_rt_cf_free_shoulder).
  * Two angles closer than rounding decides (LEG_RT_CLOSED_TANGENT) are the tangent's one. An angle
  * within LEG_RT_CLOSED_SLACK outside a limit (a state at its limit, computed with rounding) is
- * clamped onto it, and its solution checked by the kernels. Every input is read before an output
- * is written. */
+ * clamped onto it, and its solution checked by the kernels. Where every branch misses, those
+ * that miss by at most LEG_RT_CLOSED_RESCUE_MISS get LEG_RT_CLOSED_RESCUE more steps: a tangent's
+ * angle is good to the square root of the precision only, and a subproblem after it near its own
+ * edge (a stretched elbow under a singular shoulder, in float) misses by as much. Every input is
+ * read before an output is written. */
 #include <math.h>
 
 #include "leg_rt.h"
@@ -1465,6 +1468,46 @@ static bool leg_rt_cf_same(const leg_rt_closed_form_t *g, const leg_rt_real_t *a
     return largest <= LEG_RT_CLOSED_EXACT;
 }
 
+/* The solutions kept so far: ik_nearest's one nearest q_near, or ik_all's distinct ones. */
+typedef struct {
+    int nq, max, found;
+    const leg_rt_real_t *near;          /* ik_nearest's q_near, or NULL */
+    bool reachable;                   /* a solution landed (also past max) */
+    leg_rt_real_t best_distance;        /* ik_nearest: the kept one's from q_near */
+    leg_rt_real_t sums[LEG_RT_CLOSED_MAX];
+} leg_rt_cf_answer_t;
+
+/* A solution q that lands (its angles' sum: sum) into the answer: the nearest q_near, or one
+ * more where no kept one holds the same angles (two branches that meet -- a tangent, a singular
+ * wrist -- give one solution; angles within LEG_RT_CLOSED_EXACT each have sums within n times it,
+ * which most pairs fail: one test). */
+static void leg_rt_cf_keep(leg_rt_cf_answer_t *a, const leg_rt_closed_form_t *g, const leg_rt_real_t *q,
+                         leg_rt_real_t sum, leg_rt_real_t *solutions)
+{
+    bool duplicate = false;
+    int j;
+    if (a->near != NULL) {
+        leg_rt_real_t d = leg_rt_cf_distance(g, q, a->near);
+        if ((a->max > 0) && (!a->reachable || (d < a->best_distance))) {
+            a->best_distance = d;
+            leg_rt_copy(q, solutions, a->nq);
+            a->found = 1;
+        }
+    } else {
+        for (j = 0; (j < a->found) && !duplicate; ++j) {
+            duplicate = (leg_rt_abs(sum - a->sums[j]) <= (LEG_RT_R(2.0) * (leg_rt_real_t)g->n *
+                                                        LEG_RT_CLOSED_EXACT)) &&
+                        leg_rt_cf_same(g, q, solutions + (j * a->nq));
+        }
+        if (!duplicate && (a->found < a->max)) {
+            leg_rt_copy(q, solutions + (a->found * a->nq), a->nq);
+            a->sums[a->found] = sum;
+            ++a->found;
+        }
+    }
+    a->reachable = true;
+}
+
 /* A branch solution's angles into the robot's q (its other coordinates stay), each moved by whole
  * turns into its limits widened by the slack (leg_rt_cf_widen; to the turn nearest q_near where
  * given) and then clamped into them, and their sum; false if an angle has no turn within them or
@@ -1551,16 +1594,17 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
                 const leg_rt_real_t *q_near, leg_rt_real_t *solutions, int max_solutions, int *count)
 {
     leg_rt_cf_branches_t branches;
+    leg_rt_cf_answer_t answer;
     leg_rt_ik_settings_t own;
     leg_rt_closed_form_t held;
     const leg_rt_closed_form_t *g = geometry;
     leg_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
     leg_rt_real_t q[LEG_RT_NQ], near_copy[LEG_RT_NQ];
     const leg_rt_real_t *near = NULL;   /* q_near's copy */
-    leg_rt_real_t best_distance = LEG_RT_HUGE, best_error = LEG_RT_HUGE, sums[LEG_RT_CLOSED_MAX], sum;
-    int i, j, b, pass, nq = chain->nq, found = 0, missed[LEG_RT_CLOSED_MAX], n_missed = 0;
+    leg_rt_real_t best_error = LEG_RT_HUGE, sum, bound;
+    int i, j, b, pass, nq = chain->nq, missed[LEG_RT_CLOSED_MAX], n_missed = 0;
     int given = -1;
-    bool keep_nearest = q_near != NULL, reachable = false;
+    bool keep_nearest = q_near != NULL, rescue;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
         ((geometry->given >= 0) && (q_rest == NULL))) {
         return LEG_RT_ERR_NULL;
@@ -1625,7 +1669,13 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
      * at a singularity the polish cannot mend), ik_all's representatives and turns within the
      * limits (still those nearest q_near's), so that ik_nearest reaches exactly where ik_all
      * does */
-    for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !reachable; ++pass) {
+    answer.nq = nq;
+    answer.max = max_solutions;
+    answer.near = near;
+    answer.found = 0;
+    answer.reachable = false;
+    answer.best_distance = LEG_RT_HUGE;
+    for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !answer.reachable; ++pass) {
         branches.count = 0;
         n_missed = 0;
         branches.settings = settings;
@@ -1648,7 +1698,7 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
             leg_rt_cf_planar(g, r06, position, &branches);
         }
         for (b = 0; b < branches.count; ++b) {
-            bool duplicate = false, lands, placed, clamped;
+            bool lands, placed, clamped;
             lands = leg_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
                                    pass > 0, given, q, &sum, &placed, &clamped);
             /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
@@ -1665,43 +1715,37 @@ int leg_rt_ik_all(const leg_rt_chain_t *chain, const leg_rt_ik_kernels_t *kernel
                 ++n_missed;
                 continue;
             }
-            if (keep_nearest) {
-                leg_rt_real_t d = leg_rt_cf_distance(g, q, near);
-                if ((max_solutions > 0) && (!reachable || (d < best_distance))) {
-                    best_distance = d;
-                    leg_rt_copy(q, solutions, nq);
-                    found = 1;
-                }
-                reachable = true;
-                continue;
-            }
-            reachable = true;
-            /* two branches that meet (a tangent, a singular wrist) give one solution; angles
-             * within LEG_RT_CLOSED_EXACT each have sums within n times it, which most pairs fail
-             * (one test) */
-            for (j = 0; (j < found) && !duplicate; ++j) {
-                duplicate = (leg_rt_abs(sum - sums[j]) <= (LEG_RT_R(2.0) * (leg_rt_real_t)g->n *
-                                                         LEG_RT_CLOSED_EXACT)) &&
-                            leg_rt_cf_same(g, q, solutions + (j * nq));
-            }
-            if (!duplicate && (found < max_solutions)) {
-                leg_rt_copy(q, solutions + (found * nq), nq);
-                sums[found] = sum;
-                ++found;
-            }
+            leg_rt_cf_keep(&answer, g, q, sum, solutions);
         }
     }
-    /* unreachable: the least-squares closest of the branches that missed, by its position error */
-    for (i = 0; !reachable && (max_solutions > 0) && (i < n_missed); ++i) {
-        bool clamped;
+    /* every branch missed: one that misses by rounding (a tangent's angle is good to the square
+     * root of the precision, and a subproblem after it near its own edge -- a stretched elbow
+     * under a singular shoulder -- misses by as much) is polished by LEG_RT_CLOSED_RESCUE steps
+     * and kept where it lands; else the least-squares closest of them, by its position error */
+    bound = LEG_RT_CLOSED_RESCUE_MISS * (LEG_RT_R(1.0) + leg_rt_cf_norm(t + 12));
+    rescue = !answer.reachable;
+    for (i = 0; rescue && (i < n_missed); ++i) {
+        bool clamped, lands;
         (void)leg_rt_cf_place(chain, g, branches.q[missed[i]], near, pass > 1, q, &sum,
                             &clamped);
-        (void)leg_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
-        if (residuals[0] < best_error) {
-            best_error = residuals[0];
+        lands = leg_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
+        if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
+            lands = leg_rt_polish(chain, kernels, fk, t, settings, LEG_RT_CLOSED_RESCUE, given, q,
+                                residuals);
+        }
+        if (lands) {
+            sum = LEG_RT_R(0.0);
+            for (j = 0; j < g->n; ++j) {
+                sum += q[g->joint[j]];
+            }
+            leg_rt_cf_keep(&answer, g, q, sum, solutions);
+        } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
+            best_error = residuals[0];   /* (a solution landing later is written over it) */
             leg_rt_copy(q, solutions, nq);
+        } else {
+            /* neither */
         }
     }
-    *count = found;
-    return reachable ? LEG_RT_OK : LEG_RT_ERR_UNREACHABLE;
+    *count = answer.found;
+    return answer.reachable ? LEG_RT_OK : LEG_RT_ERR_UNREACHABLE;
 }

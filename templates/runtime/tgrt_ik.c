@@ -566,7 +566,9 @@ bool tgrt_polish(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, tgrt_e
                   (res[1] <= settings->tolerance_orientation);
     }
     for (i = 0; i < c->n; ++i) {
-        q[c->index[i]] = local[i];
+        if (c->index[i] != held) {   /* (the held one as given, bit for bit: -0 stays -0) */
+            q[c->index[i]] = local[i];
+        }
     }
     residuals[0] = res[0];
     residuals[1] = res[1];

@@ -28,8 +28,11 @@ conditioned, and at it that joint is free (``sp4_branches``'s ``free``): its rep
 within its limits, moved where the joints after it reach and fit theirs (a straight wrist's two
 aligned joints both; three parallel axes' elbow; a singular shoulder's q5). A state at a joint's
 limit, computed with rounding, is within its limits widened by CLOSED_FORM's limit slack and then
-clamped onto them. (tgrt_closed.c carries each angle with the sine and cosine its check used,
-from which its angle is taken.)
+clamped onto them. Each solution is checked to CLOSED_FORM's tolerance and, where it misses,
+polished by at most its "polish" Gauss-Newton steps or dropped. (tgrt_closed.c carries each
+angle with the sine and cosine its check used, from which its angle is taken; where every branch
+misses, it polishes those that miss by rounding further, its "rescue": a float answer at a
+singular shoulder, with no counterpart here in double.)
 """
 import math
 from dataclasses import replace
@@ -66,8 +69,9 @@ class ClosedFormSolver:
         solutions = []
         for q in _METHODS[six.method](six, r06, position):
             wrapped = _wrap(six, q)
-            if wrapped is not None and _reaches(six, wrapped, r06, position):
-                solution = self._in_names_order(six, wrapped, given)
+            landed = None if wrapped is None else _land(six, wrapped, r06, position)
+            if landed is not None:
+                solution = self._in_names_order(six, landed, given)
                 # two branches that meet (a tangent, a singular wrist) give one solution
                 if not any(np.all(np.abs(solution - s) <= EXACT) for s in solutions):
                     solutions.append(solution)
@@ -123,18 +127,57 @@ def _pose(g, q):
     return rotations, point
 
 
-def _reaches(g, q, r06, position):
-    """The solution's own pose check (a branch through a tangent or a rounding edge can miss);
-    a planar 2R chain's of the position alone."""
+def _errors(g, q, r06, position):
+    """The pose error at q: (position error, rotation error as a small-angle vector; zero for a
+    planar 2R chain, which reaches the position alone)."""
     rotations, point = _pose(g, q)
-    scale = max(1.0, float(np.linalg.norm(position)))
-    return (g.position_only or np.abs(rotations - r06).max() <= 1e-8) and \
-        np.linalg.norm(point - position) <= 1e-8 * scale
+    e = r06 @ rotations.T
+    w = np.zeros(3) if g.position_only else \
+        0.5 * np.array([e[2, 1] - e[1, 2], e[0, 2] - e[2, 0], e[1, 0] - e[0, 1]])
+    return position - point, w
+
+
+def _jacobian(g, q):
+    """6 x n: each joint's motion of the tool point (rows 0-2) and its rotation (3-5)."""
+    rotations, point = np.eye(3), g.p01.copy()
+    axes, origins = [], []
+    for i in range(g.n):
+        axes.append(rotations @ g.h[i])
+        origins.append(point.copy())
+        if i == g.prismatic:
+            point = point + rotations @ (q[i] * g.h[i])
+        else:
+            rotations = rotations @ rotation(g.h[i], q[i])
+        point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
+    columns = [np.concatenate([axis, np.zeros(3)]) if i == g.prismatic else
+               np.concatenate([np.cross(axis, point - origin), axis])
+               for i, (axis, origin) in enumerate(zip(axes, origins))]
+    return np.array(columns).T
+
+
+def _land(g, q, r06, position):
+    """q where it reaches the target to CLOSED_FORM's tolerance (m, rad), after at most
+    CLOSED_FORM's polish Gauss-Newton steps within the limits (a branch through a tangent or a
+    rounding edge can miss; tgrt_cf_settle's rule); None where it does not."""
+    q = np.array(q, dtype=float)
+    rows = slice(0, 3) if g.position_only else slice(0, 6)
+    for step in range(POLISH + 1):
+        dp, w = _errors(g, q, r06, position)
+        if np.linalg.norm(dp) <= TOLERANCE and np.linalg.norm(w) <= TOLERANCE:
+            return q
+        if step == POLISH:
+            return None
+        step_q = np.linalg.lstsq(_jacobian(g, q)[rows], np.concatenate([dp, w])[rows],
+                                 rcond=None)[0]
+        q = np.clip(q + step_q, g.lower, g.upper)
+    return None
 
 
 # --- limits (tgrt_closed.c's rules) ---------------------------------------------------------
 TURN = 2 * math.pi
 SLACK = CLOSED_FORM["limit_slack"]["double"]
+TOLERANCE = CLOSED_FORM["tolerance"]["double"]
+POLISH = CLOSED_FORM["polish"]
 
 
 def _principal(x):
