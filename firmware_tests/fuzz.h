@@ -17,6 +17,10 @@ typedef struct {
     long alias_mismatch;   /* aliased buffers gave another answer than separate ones */
     long missed;           /* closed-form IK: a target's source state not among the solutions */
     long uncalled;         /* a function of the table of entry points never called */
+    /* (counted, not failed) float closed-form IK: a target made from a state within a hair of a
+     * singularity (manipulability below the floor) reported unreachable -- rounding decides its
+     * angles there to the square root of the precision only */
+    long singular_unreached;
 } fuzz_counts_t;
 
 typedef struct {

@@ -66,7 +66,7 @@ def test_cortex_m_under_qemu(target, tmp_path):
 
 FUZZ_ROW = re.compile(r"^(\S+) +(\d+) calls +(\d+) OK +(\d+) false OK +(\d+) outside limits +"
                       r"(\d+) unexpected status +(\d+) alias mismatches +(\d+) missed source "
-                      r"states +(\d+) functions uncalled$", re.M)
+                      r"states +(\d+) functions uncalled +(\d+) singular float unreached$", re.M)
 FUZZ_ENTRY = re.compile(r"^  entry (\S+) (\S+) (\d+) calls (\d+) OK$", re.M)
 
 
@@ -80,10 +80,16 @@ def test_fuzz_harness_finds_no_false_ok_on_any_example(tmp_path):
     rows = fuzz_rows(output)
     print(output[-3000:])
     assert set(rows) == set(firmware.HOST_ROBOTS.values()) | {"all"}, output[-3000:]
-    for robot, (calls, ok, false_ok, outside, bad_status, aliasing, missed, uncalled) in \
-            rows.items():
+    floats = {prefix for folder, prefix in firmware.HOST_ROBOTS.items()
+              if folder.endswith("_float")}
+    for robot, (calls, ok, false_ok, outside, bad_status, aliasing, missed, uncalled,
+                singular) in rows.items():
         assert calls >= firmware.FUZZ_CALLS and ok > calls // 4, (robot, output[-3000:])
         assert (false_ok, outside, bad_status, aliasing, missed, uncalled) == (0,) * 6, \
+            (robot, output[-3000:])
+        # (a float target within a hair of a singularity may be unreachable by rounding: rare,
+        # and never in double)
+        assert singular <= (calls // 100000 if robot in floats or robot == "all" else 0), \
             (robot, output[-3000:])
     assert code == 0 and "fuzz passed" in output and "runtime error" not in output
     # every function of each robot's table of entry points called, and only those

@@ -1588,6 +1588,39 @@ static inline bool triped_rt_cf_settle(const triped_rt_chain_t *chain, const tri
     return lands;
 }
 
+/* ik_nearest where ik_all's placement landed (its second pass, its rescue): each angle of q moved
+ * by whole turns to the one nearest q_near within the limits, kept where the kernels' check still
+ * lands there (in float a whole turn rounds); sum that of the angles kept. (Placed nearest q_near
+ * first, a polish can start at a limit that blocks its way: a stretched elbow at -2 pi.) */
+static void triped_rt_cf_turn_near(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_t *kernels,
+                              triped_rt_eval_t fk, const triped_rt_real_t t[16],
+                              const triped_rt_ik_settings_t *settings, const triped_rt_closed_form_t *g,
+                              const triped_rt_real_t *near, int given, triped_rt_real_t *q, triped_rt_real_t *sum)
+{
+    triped_rt_real_t moved[TRIPED_RT_NQ], residuals[2], x;
+    bool any = false;
+    int i;
+    triped_rt_copy(q, moved, chain->nq);
+    for (i = 0; i < g->n; ++i) {
+        int k = g->joint[i];
+        x = moved[k];
+        /* (moved by whole turns, not by the rounding of a turn there and back) */
+        if ((i != g->prismatic) &&
+            triped_rt_cf_wrap_near(&x, chain->q_lower[k], chain->q_upper[k], near[k]) &&
+            (triped_rt_abs(x - moved[k]) > TRIPED_RT_CF_PI)) {
+            moved[k] = x;
+            any = true;
+        }
+    }
+    if (any && triped_rt_polish(chain, kernels, fk, t, settings, 0, given, moved, residuals)) {
+        triped_rt_copy(moved, q, chain->nq);
+        *sum = TRIPED_RT_R(0.0);
+        for (i = 0; i < g->n; ++i) {
+            *sum += q[g->joint[i]];
+        }
+    }
+}
+
 int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_t *kernels, triped_rt_eval_t fk,
                 const triped_rt_closed_form_t *geometry, const triped_rt_ik_settings_t *settings,
                 const triped_rt_real_t target[16], const triped_rt_real_t *q_rest,
@@ -1666,9 +1699,9 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     /* ik_nearest: a free joint at q_near's value, each angle at its turn nearest q_near's
      * (within the slack of a limit) first; where no branch then reaches (q_near's
      * representative leaves the joints after it no solution, an angle clamped off its check
-     * at a singularity the polish cannot mend), ik_all's representatives and turns within the
-     * limits (still those nearest q_near's), so that ik_nearest reaches exactly where ik_all
-     * does */
+     * at a singularity the polish cannot mend), ik_all's representatives, placement and polish,
+     * each angle then turned nearest q_near's (triped_rt_cf_turn_near), so that ik_nearest reaches
+     * exactly where ik_all does */
     answer.nq = nq;
     answer.max = max_solutions;
     answer.near = near;
@@ -1699,13 +1732,18 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
         }
         for (b = 0; b < branches.count; ++b) {
             bool lands, placed, clamped;
-            lands = triped_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
-                                   pass > 0, given, q, &sum, &placed, &clamped);
+            /* (the second pass places and polishes as ik_all does, then turns nearest q_near) */
+            lands = triped_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b,
+                                   (pass == 0) ? near : NULL, false, given, q, &sum, &placed,
+                                   &clamped);
             /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
-             * bring back from its clamp: the turn within the limits (as ik_all has it) */
+             * bring back from its clamp: the turn within the limits */
             if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
                 lands = triped_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
                                        true, given, q, &sum, &placed, &clamped);
+            }
+            if (lands && (pass > 0)) {
+                triped_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
             }
             if (!placed) {
                 continue;
@@ -1726,8 +1764,8 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     rescue = !answer.reachable;
     for (i = 0; rescue && (i < n_missed); ++i) {
         bool clamped, lands;
-        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], near, pass > 1, q, &sum,
-                            &clamped);
+        /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
+        (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &sum, &clamped);
         lands = triped_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
             lands = triped_rt_polish(chain, kernels, fk, t, settings, TRIPED_RT_CLOSED_RESCUE, given, q,
@@ -1737,6 +1775,9 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
             sum = TRIPED_RT_R(0.0);
             for (j = 0; j < g->n; ++j) {
                 sum += q[g->joint[j]];
+            }
+            if (keep_nearest) {
+                triped_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
             }
             triped_rt_cf_keep(&answer, g, q, sum, solutions);
         } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
