@@ -136,6 +136,9 @@ int pandaf_ik_step_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], const pandaf
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Where every
  * branch misses, those that miss by at most 0.01f (times 1 + |target position|: rounding at
  * a tangent, as a stretched elbow under a singular shoulder) get up to 6 more steps.
+ * In float, a target within a hair of a singularity (several axes nearly aligned, a joint at a
+ * limit) can still be unreachable by rounding (the fuzz harness: about 1 in 10^6 calls); the
+ * numeric pandaf_ik_panda_hand_tcp from a nearby seed reaches it.
  * (Solved from the tool: the check is of the pose's inverse, so a solution's position may miss
  * by up to the position tolerance plus the orientation tolerance times |target position|.)
  * PANDAF_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the

@@ -132,6 +132,9 @@ int ur5f_ik_step_tool0(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t target[16
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Where every
  * branch misses, those that miss by at most 0.01f (times 1 + |target position|: rounding at
  * a tangent, as a stretched elbow under a singular shoulder) get up to 6 more steps.
+ * In float, a target within a hair of a singularity (several axes nearly aligned, a joint at a
+ * limit) can still be unreachable by rounding (the fuzz harness: about 1 in 10^6 calls); the
+ * numeric ur5f_ik_tool0 from a nearby seed reaches it.
  * UR5F_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the
  * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose.
  * A singular target (a joint left free, as a wrist with two axes aligned) gets one solution per
