@@ -118,9 +118,11 @@ def cross_compile(build, target, robots, main_sources, extra_flags=(), name="tes
     linker = os.path.join(build, f"{target}.ld")
     with open(linker, "w", encoding="utf-8") as handle:
         handle.write(linker_script(target))
+    from tripgen.firmware.emulator import uart_define
     exe = os.path.join(build, f"{name}.elf")
     command = ["arm-none-eabi-gcc", *WARNINGS, "-Os", *CPUS[target].flags, "-ffunction-sections",
-               "-fdata-sections", *extra_flags, *includes(build, robots), *main_sources,
+               "-fdata-sections", uart_define(CPUS[target]), *extra_flags,
+               *includes(build, robots), *main_sources,
                os.path.join(FIRMWARE, "startup.c"), os.path.join(FIRMWARE, "semihost.c"),
                os.path.join(HERE, "harness.c"), "-nostartfiles", "--specs=nano.specs",
                "-T", linker, "-Wl,--gc-sections", "-lm", "-lc", "-o", exe]
@@ -129,13 +131,16 @@ def cross_compile(build, target, robots, main_sources, extra_flags=(), name="tes
 
 
 def qemu(target, elf, icount=False):
+    """``(exit status, output)`` of an image on ``target``'s board, sandboxed
+    (tripgen.firmware.emulator: semihosting off, text over the UART)."""
+    from tripgen.firmware.emulator import EmulatorError, command, run_image
     from tripgen.firmware.targets import TARGETS as CPUS
     require("qemu-system-arm")
-    command = ["qemu-system-arm", "-M", CPUS[target].machine, "-nographic",
-               "-semihosting-config", "enable=on,target=native", "-kernel", elf]
-    if icount:
-        command[1:1] = ["-icount", "shift=0"]
-    return run(["timeout", "120", *command])
+    print("$ " + " ".join(command(CPUS[target], elf, icount)), flush=True)
+    try:
+        return run_image(CPUS[target], elf, icount, timeout=120)
+    except EmulatorError as exc:
+        return 1, str(exc)
 
 
 def cortex(build, target):

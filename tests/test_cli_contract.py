@@ -121,6 +121,8 @@ def test_validate_of_c_that_does_not_build_exits_1(tmp_path):
     with open(out / "arm.c", "a") as handle:
         handle.write("\nthis is not C;\n")
     result = tripgen("validate", str(out), "--model", str(model), cwd=tmp_path)
+    assert result.returncode == 1 and "arm.c (edited)" in one_line_error(result)
+    result = tripgen("validate", str(out), "--model", str(model), "--allow-edited", cwd=tmp_path)
     assert result.returncode == 1 and "does not build" in one_line_error(result)
 
 

@@ -9,6 +9,7 @@ import argparse
 import math
 import os
 import re
+import shlex
 import sys
 
 import numpy as np
@@ -18,7 +19,7 @@ from .codegen.api import generate
 from .codegen.naming import NamingError, check_prefix
 from .codegen.write import OutputError, stale_files, write_files
 from .errors import TripgenError
-from .validate.build import BuildError
+from .validate.build import BuildError, CacheError
 from .loading import ModelArgumentError, load_robot, reference_from
 from .settings import SettingError
 from .model import forward_kinematics
@@ -176,7 +177,8 @@ def _validate(args):
     if args.model and args.model.lower().endswith(".xacro"):   # the arguments it was generated with
         from .validate.build import read_manifest
         model_args = read_manifest(args.directory).get("model_args")
-    return _run_validation(args.directory, args, args.model, model_args)
+    return _run_validation(args.directory, args, args.model, model_args,
+                           allow_edited=args.allow_edited)
 
 
 def _check_sampling(args):
@@ -206,14 +208,15 @@ def _check_sampling(args):
             raise UsageError(str(exc)) from None
 
 
-def _run_validation(directory, args, model=None, model_args=None):
+def _run_validation(directory, args, model=None, model_args=None, allow_edited=False):
     from .progress import Progress
     from .validate.compare import validate_directory
     robot = load_robot(model, model_args) if model else None
     with Progress(f"validating {directory}") as progress:
         report = validate_directory(directory, robot=robot, samples=args.samples,
                                     ik_samples=args.ik_samples,
-                                    min_ik_rate=args.min_ik_rate / 100.0, progress=progress)
+                                    min_ik_rate=args.min_ik_rate / 100.0, progress=progress,
+                                    allow_edited=allow_edited)
     print(report.table())
     if getattr(args, "plot", None):
         from .plot import PlotError, validation
@@ -255,6 +258,10 @@ def _init(args):
             raise
         raise UsageError(f"the C prefix {name!r} made from the model's name cannot be used "
                          f"({exc}); give one with --name") from None
+    if name in KIT_NAMES:
+        raise UsageError(f"the C prefix {name!r} would name the kit's own {name}.c and {name}.h "
+                         f"(the kinematics' header would shadow the kit's); give another with "
+                         f"--name")
     endeffectors = args.endeffector or None
     if os.path.isdir(args.directory) and os.listdir(args.directory) and not args.force:
         raise UsageError(f"{args.directory} exists and is not empty; pass --force to overwrite "
@@ -269,11 +276,16 @@ def _init(args):
     changed = write_files(kinematics, os.path.join(args.directory, "kinematics"))
     changed += write_files({k: v for k, v in files.items() if not k.startswith("kinematics/")},
                            args.directory)
+    source, build = shlex.quote(args.directory), shlex.quote(os.path.join(args.directory,
+                                                                            "build"))
     print(f"tripgen: {args.directory}: firmware project for {args.target} ({len(changed)} of "
           f"{len(files)} files written); build and run it with\n"
-          f"  cmake -S {args.directory} -B {args.directory}/build && "
-          f"cmake --build {args.directory}/build --target run")
+          f"  cmake -S {source} -B {build} && cmake --build {build} --target run")
     return EXIT_OK
+
+
+# the firmware kit's own C files (tripgen.firmware.kit): a prefix equal to one collides
+KIT_NAMES = ("main", "semihost", "startup", "measure")
 
 
 def _budget(args):
@@ -282,13 +294,15 @@ def _budget(args):
         folder = os.path.dirname(os.path.abspath(path)) if path else None
         if folder and not os.path.isdir(folder):
             raise UsageError(f"{option} {path}: the folder {folder} does not exist")
+        if path and os.path.isdir(path):
+            raise UsageError(f"{option} {path}: is a folder; name the file to write")
     if args.build and os.path.exists(args.build) and not os.path.isdir(args.build):
         raise UsageError(f"--build {args.build} is a file, not a folder")
     robot = None
     if args.model:
         from .validate.build import read_manifest
         robot = load_robot(args.model, read_manifest(args.directory).get("model_args"))
-    rows = budget.measure(args.directory, args.target, args.build, robot)
+    rows = budget.measure(args.directory, args.target, args.build, robot, args.allow_edited)
     print(budget.text_table(rows))
     print(budget.summary(rows))
     if args.markdown:
@@ -329,8 +343,13 @@ def _cmake_package_dir():
     return str(resources.files("tripgen.templates").joinpath("glue"))
 
 
+# (the folder's C is compiled and run: only tripgen's own text, unless this is given)
+ALLOW_EDITED_HELP = ("build and run DIR's C as it is, even where its files are not what tripgen "
+                     "generates from the model (edited, added or missing): that C is then code "
+                     "of whoever wrote the folder, run with your rights")
 MODEL_HELP = ("a .urdf, .urdf.xacro, MuJoCo .xml or .dh.json file, path/to/file.py:attribute "
-              "or package.module:attribute")
+              "or package.module:attribute (a .py model and a .xacro file are programs: loading "
+              "them runs their code)")
 
 
 def _add_model_arguments(parser):
@@ -378,11 +397,17 @@ def build_parser():
     _add_generation_arguments(check)
     check.set_defaults(run=_check)
     validate = verbs.add_parser("validate", help="build a generated directory through cffi and "
-                                                 "compare every function with the model")
+                                                 "compare every function with the model",
+                                description="Build DIR through cffi and compare every function "
+                                            "with the model. DIR must be exactly what tripgen "
+                                            "generates from the model: an edited, added or "
+                                            "missing file is refused before anything is "
+                                            "compiled (see --allow-edited).")
     validate.add_argument("directory")
     validate.add_argument("--model", help="the model (default: the one recorded in "
                                           "DIR/tripgen.json)")
     _add_sampling_arguments(validate)
+    validate.add_argument("--allow-edited", action="store_true", help=ALLOW_EDITED_HELP)
     validate.add_argument("--plot", metavar="DIR",
                           help="also write histograms of the errors and IK iterations into DIR "
                                "(needs matplotlib: pip install 'tripgen[plot]')")
@@ -422,6 +447,7 @@ def build_parser():
     budget.add_argument("--json", metavar="FILE", help="also write the rows as JSON")
     budget.add_argument("--build", metavar="DIR",
                         help="keep the images in DIR (default: a temporary folder)")
+    budget.add_argument("--allow-edited", action="store_true", help=ALLOW_EDITED_HELP)
     budget.set_defaults(run=_budget)
     glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, the "
                                          "folder of tripgenConfig.cmake (cmake-dir), or (deps) "
@@ -462,7 +488,8 @@ def main(argv=None):
         except OSError:
             pass
         return EXIT_BROKEN_PIPE
-    except (NamingError, OutputError, UsageError, SettingError, ModelArgumentError) as exc:
+    except (NamingError, OutputError, UsageError, SettingError, ModelArgumentError,
+            CacheError) as exc:
         return _fail(f"error: {exc}", EXIT_USAGE)
     except BuildError as exc:   # generated C that does not build or is stale fails validation
         return _fail(f"error: {exc}", EXIT_STALE)

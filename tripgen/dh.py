@@ -83,6 +83,9 @@ def _read(path):
             text = handle.read()
     except OSError as exc:
         raise DHError(path, None, f"cannot be read: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise DHError(path, None, f"is not UTF-8 text (byte {exc.start}: "
+                                  f"{exc.object[exc.start:exc.start + 1]!r})") from None
     if path.lower().endswith((".yaml", ".yml")):
         try:
             import yaml

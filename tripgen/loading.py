@@ -9,8 +9,10 @@ hang a build.  Ctrl-C (KeyboardInterrupt) passes through.
 import contextlib
 import importlib
 import importlib.util
+import inspect
 import os
 import signal
+import sys
 import threading
 
 from .errors import ModelError, TripgenError
@@ -58,13 +60,23 @@ def project_of(directory):
     return None
 
 
+# the examples tripgen ships: recorded references to them are tripgen's own code
+TRUSTED_MODULES = ("tripgen.robots", "tripgen.trip.robots")
+# the entry-point group in which a distribution declares the modules that hold its tripgen
+# models (``[project.entry-points."tripgen.models"] arms = "mypackage.robots"``)
+MODELS_ENTRY_POINTS = "tripgen.models"
+
+
 def resolve_reference(reference, directory):
     """The MODEL argument that ``reference`` (from ``directory``'s tripgen.json) stands for.
 
-    A recorded file model is used only if it resolves inside the folder's project
-    (:func:`project_of`): a manifest must not make tripgen run code from elsewhere.  Module
-    references name installed code and are used as recorded.  Otherwise ModelError, asking for
-    ``--model``.
+    A recorded model must not make tripgen run code from elsewhere. A file model is used only
+    if it resolves inside the folder's project (:func:`project_of`). A module reference
+    ``package.module:attribute`` is used only where the module is one of tripgen's examples
+    (``TRUSTED_MODULES``), lies in a module an installed distribution declares in the entry
+    points ``tripgen.models``, or has its source inside the folder's project -- found without
+    importing anything; its attribute must then be a Robot or a function the module defines
+    (:func:`load_recorded`). Otherwise ModelError, asking for ``--model``.
     """
     target, sep, attribute = reference.rpartition(":")
     if reference.lower().endswith(MODEL_FILE_SUFFIXES):
@@ -72,6 +84,7 @@ def resolve_reference(reference, directory):
     elif sep and target.endswith(".py"):
         path = os.path.normpath(os.path.join(directory, target))
     else:
+        _require_trusted_module(reference, target if sep else reference, directory)
         return reference
     root = project_of(directory)
     real = os.path.realpath(path)
@@ -82,6 +95,78 @@ def resolve_reference(reference, directory):
         raise ModelError(f"{directory}/tripgen.json names the model {reference!r} ({real}), "
                          f"{where}; give the model with --model")
     return path if reference.lower().endswith(MODEL_FILE_SUFFIXES) else f"{path}:{attribute}"
+
+
+def load_recorded(reference, directory, args=None):
+    """The Robot of a model reference recorded in ``directory``'s tripgen.json, by the rule of
+    :func:`resolve_reference`."""
+    spec = resolve_reference(reference, directory)
+    return load_robot(spec, args, defined_there=":" in spec and not spec.lower().endswith(
+        MODEL_FILE_SUFFIXES))
+
+
+def declared_model_modules():
+    """The modules installed distributions declare in the entry points ``tripgen.models``."""
+    from importlib import metadata
+    try:
+        points = metadata.entry_points(group=MODELS_ENTRY_POINTS)
+    except Exception:    # a broken distribution's metadata: none declared
+        return ()
+    return tuple(point.value.split(":")[0].strip() for point in points)
+
+
+def module_origin(name):
+    """The source file of module ``name`` (``a.b.c``) found on sys.path without importing it or
+    its packages; None where it is not found (or has no file: built in, frozen)."""
+    from importlib.machinery import PathFinder
+    path, origin = None, None
+    for part in name.split("."):
+        if not part.isidentifier():
+            return None
+        try:
+            found = PathFinder.find_spec(part, path)
+        except (ImportError, ValueError):
+            return None
+        if found is None:
+            return None
+        origin = found.origin if found.has_location else None
+        path = found.submodule_search_locations
+        if path is None and part != name.split(".")[-1]:
+            return None     # a module, not a package, with submodules asked for
+    return origin
+
+
+def _under(module, packages):
+    return any(module == p or module.startswith(p + ".") for p in packages)
+
+
+def _inside(root, path):
+    root, path = os.path.realpath(root), os.path.realpath(path)
+    return os.path.commonpath([root, path]) == root
+
+
+def _installed_code():
+    """Where Python's own and installed modules live (a project's virtual environment is not
+    the project's code)."""
+    import sysconfig
+    paths = sysconfig.get_paths()
+    return {paths[k] for k in ("stdlib", "platstdlib", "purelib", "platlib") if k in paths} | \
+        {sys.prefix, sys.base_prefix, sys.exec_prefix}
+
+
+def _require_trusted_module(reference, module, directory):
+    if _under(module, TRUSTED_MODULES) or _under(module, declared_model_modules()):
+        return
+    origin = module_origin(module)
+    root = project_of(directory)
+    if origin and root and _inside(root, origin) and not any(
+            _inside(installed, origin) for installed in _installed_code()):
+        return
+    raise ModelError(f"{directory}/tripgen.json names the model {reference!r}: a module that is "
+                     f"neither tripgen's examples, declared by an installed distribution (entry "
+                     f"points {MODELS_ENTRY_POINTS!r}) nor inside the folder's project "
+                     f"({root or 'none'}); a recorded model does not run other code: give the "
+                     f"model with --model")
 
 
 def _relative(path, out_dir):
@@ -131,18 +216,19 @@ def parse_model_args(words):
     return args
 
 
-def load_robot(spec, args=None):
+def load_robot(spec, args=None, defined_there=False):
     """The Robot that ``spec`` names (``args``: ``name:=value`` words or ``{name: value}`` for a
-    .xacro model); ModelError (naming the spec) if it names none."""
+    .xacro model); ModelError (naming the spec) if it names none. ``defined_there``: a
+    ``module:attribute``'s function must be one the module defines (a recorded model)."""
     args = args if isinstance(args, dict) else parse_model_args(args)
     if args and not str(spec).lower().endswith(".xacro"):
         raise ModelArgumentError(f"model {spec!r}: arguments {sorted(args)} are for .xacro "
                                  f"models")
     with _time_limit(spec):
-        return _load_robot(spec, args)
+        return _load_robot(spec, args, defined_there)
 
 
-def _load_robot(spec, args):
+def _load_robot(spec, args, defined_there=False):
     if not isinstance(spec, str) or not spec:
         raise ModelError(f"model {spec!r}: expected a .urdf or .dh.json file or module:attribute")
     if spec.lower().endswith((".urdf", ".xacro")):
@@ -166,6 +252,10 @@ def _load_robot(spec, args):
     if not hasattr(module, attribute):
         raise ModelError(f"model {spec!r}: {target!r} has no attribute {attribute!r}")
     value = getattr(module, attribute)
+    if defined_there and callable(value) and not isinstance(value, Robot) and (
+            not inspect.isfunction(value) or not _under(value.__module__, (module.__name__,))):
+        raise ModelError(f"model {spec!r}: {attribute!r} is not a function {target!r} defines "
+                         f"(a recorded model is a Robot or a function of its module)")
     if callable(value) and not isinstance(value, Robot):
         value = _run(value, spec)
     if not isinstance(value, Robot):

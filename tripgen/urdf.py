@@ -34,6 +34,7 @@ import re
 import numpy as np
 
 from .errors import ModelError, URDFError, URDFSyntaxError
+from . import xacro_guard
 from .frames import align_z_to, rpy_matrix, transformation_values
 from .model.group import MimicGroup, OpenKinematicGroup
 from .model.transformation import Transformation
@@ -135,7 +136,8 @@ def _forget_lines(root):
 
 
 def expand_xacro(path, args):
-    """The URDF text of the xacro file ``path`` with ``xacro:arg`` values ``args``."""
+    """The URDF text of the xacro file ``path`` with ``xacro:arg`` values ``args``. Expanding
+    runs the file's expressions (kept from Python's internals: :mod:`tripgen.xacro_guard`)."""
     try:
         import xacro
     except ImportError:
@@ -145,7 +147,8 @@ def expand_xacro(path, args):
         raise URDFError(path, None, "file", "cannot be read: No such file or directory")
     chatter = io.StringIO()     # xacro writes its warnings to stderr; errors raise
     try:
-        with contextlib.redirect_stderr(chatter), contextlib.redirect_stdout(chatter):
+        with contextlib.redirect_stderr(chatter), contextlib.redirect_stdout(chatter), \
+                xacro_guard.guarded(xacro):
             document = xacro.process_file(path, mappings={str(k): str(v)
                                                           for k, v in args.items()})
     except Exception as exc:    # XacroException, XML errors, a missing include: the file's fault

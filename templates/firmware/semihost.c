@@ -1,7 +1,65 @@
 #include "semihost.h"
 
-#if defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'   /* a Cortex-M, not ARM Linux */
-/* ARM semihosting: BKPT 0xAB with the operation in r0 and its argument in r1 */
+#if defined(FIRMWARE_UART_CMSDK) || defined(FIRMWARE_UART_NRF51)
+/* The board's UART, which qemu connects to its stdout (-serial stdio) and nothing else: tripgen's
+ * budget and firmware-test images run with semihosting off, so an image cannot reach the host's
+ * commands or files. The exit status is a last line, "\x04EXIT <status>", at which the runner
+ * (tripgen.firmware.emulator) ends qemu. */
+#if defined(FIRMWARE_UART_CMSDK)
+/* Arm CMSDK APB UART (the MPS2 boards): DATA, STATE (bit 0: TX full), CTRL (bit 0: TX enable),
+ * BAUDDIV (qemu transmits only with a divider of at least 16) */
+#define UART_REGISTER(offset) (*(volatile unsigned long *)(FIRMWARE_UART_CMSDK + (offset)))
+
+static void uart_put(char c)
+{
+    static int ready;
+    if (!ready) {
+        UART_REGISTER(0x10UL) = 16UL;
+        UART_REGISTER(0x08UL) = 1UL;
+        ready = 1;
+    }
+    while (UART_REGISTER(0x04UL) & 1UL) {
+    }
+    UART_REGISTER(0x00UL) = (unsigned long)(unsigned char)c;
+}
+#else
+/* Nordic nRF51 UART (the BBC micro:bit): ENABLE = 4, TASKS_STARTTX, then TXD per character */
+#define UART_REGISTER(offset) (*(volatile unsigned long *)(FIRMWARE_UART_NRF51 + (offset)))
+
+static void uart_put(char c)
+{
+    static int ready;
+    if (!ready) {
+        UART_REGISTER(0x500UL) = 4UL;
+        UART_REGISTER(0x008UL) = 1UL;
+        ready = 1;
+    }
+    UART_REGISTER(0x11CUL) = 0UL;             /* EVENTS_TXDRDY */
+    UART_REGISTER(0x51CUL) = (unsigned long)(unsigned char)c;
+    while (UART_REGISTER(0x11CUL) == 0UL) {
+    }
+}
+#endif
+
+void semihost_print(const char *text)
+{
+    while (*text != '\0') {
+        uart_put(*text++);
+    }
+}
+
+void semihost_exit(int status)
+{
+    semihost_print("\n\x04" "EXIT ");   /* (split: \x04E would be one hex escape) */
+    semihost_print_int(status);
+    semihost_print("\n");
+    for (;;) {
+        __asm__ volatile("wfi");
+    }
+}
+#elif defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'   /* a Cortex-M, not ARM Linux */
+/* ARM semihosting (the firmware kit's run target): BKPT 0xAB with the operation in r0 and its
+ * argument in r1 */
 static long semihost_call(long operation, const void *argument)
 {
     register long r0 __asm__("r0") = operation;

@@ -1,5 +1,8 @@
-/* semihost.h: text output and the exit status of a firmware image run under qemu-system-arm with
- * ARM semihosting (-semihosting-config enable=on,target=native); plain stdio on the host. */
+/* semihost.h: text output and the exit status of a firmware image run under qemu-system-arm: with
+ * ARM semihosting (-semihosting-config enable=on,target=native; the firmware kit's run target),
+ * or with -DFIRMWARE_UART_CMSDK=<base> or -DFIRMWARE_UART_NRF51=<base> over the board's UART and
+ * a last line "\x04EXIT <status>" (tripgen's budget and firmware tests: semihosting off, so an
+ * image cannot touch the host); plain stdio on the host. */
 #ifndef SEMIHOST_H
 #define SEMIHOST_H
 

@@ -307,6 +307,13 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
     again, recorded in ``tripgen.json`` (file models relative to the output directory);
     ``progress``: a :class:`tripgen.progress.Progress` (default: silent).
     """
+    return generate_with_spec(robot, name, endeffectors, real, model, model_reference,
+                              model_args, progress)[1]
+
+
+def generate_with_spec(robot, name, endeffectors=None, real="double", model="",
+                       model_reference=None, model_args=(), progress=None):
+    """``(spec, files)``: the IR and :func:`generate`'s files."""
     progress = progress or silent()
     progress.add(2)
     spec, functions = build_spec(robot, name, endeffectors, real, model, progress)
@@ -358,7 +365,7 @@ def generate(robot, name, endeffectors=None, real="double", model="", model_refe
     }
     fit.check_lines(output)
     progress.step("rendered")
-    return output
+    return spec, output
 
 
-__all__ = ["generate", "build_spec"]
+__all__ = ["generate", "generate_with_spec", "build_spec"]

@@ -110,20 +110,21 @@ class NamingClash(ModelError):
     """Two names of the model would give one C name."""
 
 
-def check_prefix(name):
-    """Validate ``--name``; returns it unchanged."""
+def check_prefix(name, what="--name"):
+    """Validate ``--name`` (``what``: how the message names where it came from); returns it
+    unchanged."""
     if not isinstance(name, str) or not PREFIX_PATTERN.match(name) or "__" in name:
-        raise NamingError(f"--name {name!r} is not a lower-case C identifier that starts with a "
+        raise NamingError(f"{what} {name!r} is not a lower-case C identifier that starts with a "
                           f"letter and has no '__' ([a-z][a-z0-9_]*), e.g. 'my_arm'")
     if len(name) > MAX_PREFIX:
-        raise NamingError(f"--name {name!r} is longer than {MAX_PREFIX} characters")
+        raise NamingError(f"{what} {name!r} is longer than {MAX_PREFIX} characters")
     if name in C_KEYWORDS or name.startswith("__") or name.startswith("casadi"):
-        raise NamingError(f"--name {name!r} is a C keyword or a reserved name")
+        raise NamingError(f"{what} {name!r} is a C keyword or a reserved name")
     if name in STANDARD_HEADERS:
-        raise NamingError(f"--name {name!r} would write {name}.h, which shadows the C standard "
+        raise NamingError(f"{what} {name!r} would write {name}.h, which shadows the C standard "
                           f"header <{name}.h>; choose another name")
     if name.endswith("_"):
-        raise NamingError(f"--name {name!r} must not end with '_' (symbols are <name>_...)")
+        raise NamingError(f"{what} {name!r} must not end with '_' (symbols are <name>_...)")
     return name
 
 

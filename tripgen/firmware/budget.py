@@ -10,6 +10,9 @@ How each figure is measured:
 * instructions: SysTick ticks of that call under ``qemu -icount shift=0``, converted with the
   ticks of a loop of known length.
 
+The image runs sandboxed, semihosting off, printing over the board's UART
+(:mod:`tripgen.firmware.emulator`): a folder from elsewhere cannot reach the host through it.
+
 Inputs: the reference state 1 and IK target 0 of the robot's vectors (from the Python model),
 seed zeros, default options; a tracking call (closed chains) is the third sample of a control
 loop.  The C support files are ``templates/firmware/`` (shipped in the wheel).
@@ -24,6 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from ..codegen.naming import c_sources
 from ..errors import TripgenError
+from .emulator import EmulatorError, run_image, uart_define
 from .kit import linker_script, support_file
 from .targets import TARGETS
 
@@ -49,20 +53,25 @@ def require_tools():
         raise BudgetError(f"tripgen budget needs {', '.join(missing)}: apt-get install {packages}")
 
 
-def measure(directory, target, build_dir=None, robot=None):
+def measure(directory, target, build_dir=None, robot=None, allow_edited=False):
     """The budget rows (dicts) of every function of the generated ``directory`` on ``target``
-    (``robot``: its model, if not the one its tripgen.json names)."""
+    (``robot``: its model, if not the one its tripgen.json names). The folder must be what
+    tripgen generates from the model (:mod:`tripgen.validate.trusted`; ``allow_edited``: build
+    its C as it is)."""
     if target not in BUDGET_TARGETS:
         raise BudgetError(f"budget target must be one of {list(BUDGET_TARGETS)}, got {target!r}")
     require_tools()
-    from ..validate.vectors import reference_vectors, test_sources
-    spec, _ = reference_vectors(directory, robot=robot)
-    sources = test_sources(directory, robot)
-    if build_dir is None:
-        with tempfile.TemporaryDirectory(prefix=f"tripgen_budget_{spec.prefix}_") as scratch:
-            return _measure(directory, target, spec, sources, scratch)
-    os.makedirs(build_dir, exist_ok=True)
-    return _measure(directory, target, spec, sources, build_dir)
+    from ..validate.trusted import trusted_folder
+    from ..validate.vectors import test_sources
+    folder = trusted_folder(directory, robot, allow_edited)
+    spec = folder.spec
+    sources = test_sources(directory, folder=folder)
+    with folder.sources() as generated:
+        if build_dir is None:
+            with tempfile.TemporaryDirectory(prefix=f"tripgen_budget_{spec.prefix}_") as scratch:
+                return _measure(generated, target, spec, sources, scratch)
+        os.makedirs(build_dir, exist_ok=True)
+        return _measure(generated, target, spec, sources, build_dir)
 
 
 def _measure(directory, target, spec, sources, build):
@@ -76,7 +85,8 @@ def _measure(directory, target, spec, sources, build):
     generated = [os.path.join(directory, name) for name in c_sources(p)]
     budget_c = os.path.join(build, f"{p}_budget.c")
     compile_flags = [*WARNINGS, "-Os", *info.flags, "-ffunction-sections", "-fdata-sections",
-                     "-I", build, "-I", directory, f"-DROBOTS=X({p})", "--specs=nano.specs"]
+                     "-I", build, "-I", directory, f"-DROBOTS=X({p})", uart_define(info),
+                     "--specs=nano.specs"]
     link_flags = [*info.flags, "-nostartfiles", "--specs=nano.specs", "-T",
                   os.path.join(build, "linker.ld"), "-Wl,--gc-sections"]
     # the support code and the generated C compiled once; each image differs in its budget.c
@@ -153,17 +163,13 @@ def _link(build, flags, objects, name):
 
 
 def _run(info, elf):
-    command = ["qemu-system-arm", "-icount", "shift=0", "-M", info.machine, "-nographic",
-               "-semihosting-config", "enable=on,target=native", "-kernel", elf]
     try:
-        result = subprocess.run(command, capture_output=True, text=True, timeout=300)
-    except subprocess.TimeoutExpired:
-        raise BudgetError(f"{elf}: the budget image did not finish on qemu {info.machine} "
-                          f"within 300 s") from None
-    output = result.stdout + result.stderr
-    if result.returncode:
+        status, output = run_image(info, elf, icount=True, timeout=300)
+    except EmulatorError as exc:
+        raise BudgetError(str(exc)) from None
+    if status:
         raise BudgetError(f"{elf}: the budget image failed on qemu {info.machine} (exit "
-                          f"{result.returncode}):\n{output[-3000:]}")
+                          f"{status}):\n{output[-3000:]}")
     return output
 
 

@@ -18,6 +18,8 @@ class Target:
     ram_origin: str = "0x20000000"
     ram_size: str = "128K"
     stack_size: str = "32K"
+    # the define that sends an image's text to the board's UART (tripgen.firmware.emulator)
+    uart: str = "FIRMWARE_UART_CMSDK=0x40004000UL"
 
     @property
     def cross(self):
@@ -36,6 +38,7 @@ TARGETS = {
     "m0plus": Target("m0plus", "Cortex-M0+ (no FPU, float in software)", "Cortex-M0+",
                      ("-mcpu=cortex-m0plus", "-mthumb", "-mfloat-abi=soft"),
                      "float", False, "microbit", "BBC micro:bit (Cortex-M0, ARMv6-M)",
-                     flash_size="256K", ram_size="16K", stack_size="8K"),
+                     flash_size="256K", ram_size="16K", stack_size="8K",
+                     uart="FIRMWARE_UART_NRF51=0x40002000UL"),
     "host": Target("host", "host computer", "host", (), "double", True),
 }

@@ -44,6 +44,11 @@ def _captured_stderr(stream):
         os.close(saved)
 
 
+class CacheError(ValidationError):
+    """The build cache cannot be created or written (exit 2: the environment's, not the
+    model's)."""
+
+
 class BuildError(ValidationError):
     """The generated C of a directory does not compile: validation fails (exit 1)."""
 
@@ -65,6 +70,12 @@ def read_manifest(directory):
                                              for k, t in MANIFEST_KEYS.items()):
         raise ValidationError(f"{path}: not a tripgen manifest (it needs "
                               f"{', '.join(MANIFEST_KEYS)})")
+    # (the name makes file names and C symbols: '../x' must not reach outside the folder)
+    from ..codegen.naming import NamingError, check_prefix
+    try:
+        check_prefix(manifest["name"], f"{path}: its name")
+    except NamingError as exc:
+        raise ValidationError(str(exc)) from None
     return manifest
 
 
@@ -154,36 +165,100 @@ def build(directory, cdef, build_dir=None, source=""):
             raise ValidationError(f"{directory}: {os.path.basename(path)} is missing")
     key = _folder_digest(directory, (cdef if isinstance(cdef, str) else "header") + "\0" + source)
     module_name = f"_tripgen_{prefix}_{manifest['real']}_{key[:16]}"
-    root = cache_root(build_dir)
+    root = _private_root(cache_root(build_dir))
     final = os.path.join(root, module_name)
-    library = _cached(final, module_name)
-    if library is None:
-        library = _compile(directory, prefix, cdef if isinstance(cdef, str) else cdef(),
-                           source, sources, root, final, module_name)
+
+    def compiled():
+        return _compile(directory, prefix, cdef if isinstance(cdef, str) else cdef(), source,
+                        sources, root, final, module_name)
+
+    library = _cached(final, module_name) or compiled()
     if module_name in sys.modules:
         return sys.modules[module_name]
-    spec = importlib.util.spec_from_file_location(module_name, library)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = _import(module_name, library)
+    if module is None:    # a corrupt entry (truncated, not a library): built anew
+        warn(f"{final}: the cached build cannot be loaded; building it again")
+        shutil.rmtree(final, ignore_errors=True)
+        library = compiled()
+        module = _import(module_name, library)
+        if module is None:
+            raise ValidationError(f"{directory}: its build {library} cannot be loaded")
     sys.modules[module_name] = module
     return module
 
 
+def warn(message):
+    print(f"tripgen: warning: {message}", file=sys.stderr)
+
+
+def _import(module_name, library):
+    spec = importlib.util.spec_from_file_location(module_name, library)
+    try:
+        module = importlib.util.module_from_spec(spec)   # (dlopen: a corrupt library fails here)
+        spec.loader.exec_module(module)
+    except (ImportError, OSError):
+        return None
+    return module
+
+
+def _owned_privately(path):
+    """Whether ``path`` (not followed if a link) is the user's and no one else may write it."""
+    try:
+        info = os.lstat(path)
+    except OSError:
+        return False
+    return info.st_uid == os.getuid() and not info.st_mode & 0o022 and \
+        not os.path.islink(path)
+
+
+_FALLBACK = {}
+
+
+def _private_root(root):
+    """The cache folder, created private (0700); where it is not the user's or others may write
+    it, a private temporary one for this process (with a warning): a build planted there would
+    run on load."""
+    try:
+        os.makedirs(root, mode=0o700, exist_ok=True)
+    except OSError as exc:
+        raise CacheError(f"{root}: cannot create the build cache there ({exc.strerror}); "
+                         f"set TRIPGEN_CACHE_DIR to a writable folder") from None
+    if _owned_privately(root):
+        return root
+    if root not in _FALLBACK:
+        _FALLBACK[root] = tempfile.mkdtemp(prefix="tripgen-cache-")
+        warn(f"{root}: the build cache is not yours alone (owner or mode); building in "
+             f"{_FALLBACK[root]} instead")
+    return _FALLBACK[root]
+
+
 def _cached(folder, module_name):
+    """The cached library in ``folder``; None where there is none, or where the entry or the
+    library is not the user's alone (then removed, with a warning, and built anew)."""
     found = glob.glob(os.path.join(folder, module_name + "*" +
                                    (sysconfig.get_config_var("EXT_SUFFIX") or ".so")))
-    return found[0] if found else None
+    if not found:
+        return None
+    if not (_owned_privately(folder) and _owned_privately(found[0])):
+        warn(f"{folder}: a cached build not yours alone (owner or mode); building it again")
+        try:
+            shutil.rmtree(folder)
+        except OSError:
+            raise ValidationError(f"{folder}: a cached build that is not yours alone and "
+                                  f"cannot be removed; remove it or set TRIPGEN_CACHE_DIR") \
+                from None
+        return None
+    return found[0]
 
 
 def _compile(directory, prefix, cdef, source, sources, root, final, module_name):
     import cffi
 
     try:
-        os.makedirs(root, exist_ok=True)
         scratch = tempfile.mkdtemp(prefix=f".build-{prefix}-", dir=root)
     except OSError as exc:
-        raise ValidationError(f"{root}: cannot create the build cache there ({exc.strerror}); "
-                              f"set TRIPGEN_CACHE_DIR to a writable folder") from None
+        raise CacheError(f"{root}: cannot write into the build cache ({exc.strerror}); "
+                         f"set TRIPGEN_CACHE_DIR to a writable folder") from None
     try:
         with tempfile.TemporaryFile(mode="w+") as compiler_output:
             try:
@@ -202,7 +277,7 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
                 raise BuildError(f"{directory}: the generated C does not build: {detail}") \
                     from None
         staged = os.path.join(scratch, "done")
-        os.makedirs(staged)
+        os.makedirs(staged, mode=0o700)
         os.replace(built, os.path.join(staged, os.path.basename(built)))
         try:
             os.rename(staged, final)

@@ -9,16 +9,15 @@ import math
 
 import numpy as np
 
-from ..codegen.api import build_spec
 from ..errors import ClosureError
-from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
 from ..progress import silent
 from ..solvers import NewtonSolver
 from ..utility import Rotation
-from .build import BuildError, read_manifest
+from .build import BuildError
 from .compiled import CompiledRobot
 from . import entry_checks
+from .trusted import trusted_folder
 from .report import FLOAT_IK_SLACK, MAX_CONDITION_SCALE, MIN_IK_RATE, Check, Report
 
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
@@ -109,14 +108,16 @@ def sample_states(spec, rng, count):
 
 
 def validate_directory(directory, robot=None, samples=SAMPLES, ik_samples=IK_SAMPLES, seed=0,
-                       build_dir=None, min_ik_rate=MIN_IK_RATE, progress=None):
+                       build_dir=None, min_ik_rate=MIN_IK_RATE, progress=None,
+                       allow_edited=False):
     """Build ``directory`` and compare it with its model; returns a :class:`Report`.
 
     ``samples``: random states per FK/Jacobian and mapping check (plus degenerate ones);
     ``ik_samples``: targets per IK check, which fails below ``min_ik_rate`` converged;
     ``progress``: a :class:`tripgen.progress.Progress` (default: silent). The reference for every
     sample is a fresh copy of the model in the state it was generated in, which is where the
-    generated closure solves start from too.
+    generated closure solves start from too. The folder must be what tripgen generates from the
+    model (:mod:`tripgen.validate.trusted`; ``allow_edited``: build its C as it is).
     """
     if samples < 1 or ik_samples < 1:
         raise BuildError(f"{directory}: samples and ik_samples must be at least 1, got "
@@ -124,17 +125,12 @@ def validate_directory(directory, robot=None, samples=SAMPLES, ik_samples=IK_SAM
     if not 0.0 <= min_ik_rate <= 1.0:
         raise BuildError(f"{directory}: min_ik_rate must be within [0, 1], got {min_ik_rate}")
     progress = progress or silent()
-    manifest = read_manifest(directory)
-    if robot is None:
-        robot = load_robot(resolve_reference(manifest["model"], directory),
-                       manifest.get("model_args"))
-    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
-                         manifest["model"])
-    require_current(directory, manifest, spec)
+    folder = trusted_folder(directory, robot, allow_edited)
     # built into the cache (build_dir, else tripgen.validate.build.cache_root()): a folder
     # validated again loads without a compile
-    return _validate(directory, robot, spec, samples, ik_samples, seed, build_dir, min_ik_rate,
-                     progress)
+    with folder.sources() as sources:
+        return _validate(directory, sources, folder.robot, folder.spec, samples, ik_samples,
+                         seed, build_dir, min_ik_rate, progress)
 
 
 def require_current(directory, manifest, spec):
@@ -145,13 +141,13 @@ def require_current(directory, manifest, spec):
                          f"now hashes to {spec.model_hash[:12]}); regenerate it")
 
 
-def _validate(directory, robot, spec, samples, ik_samples, seed, build_dir, min_ik_rate,
-              progress):
+def _validate(directory, sources, robot, spec, samples, ik_samples, seed, build_dir,
+              min_ik_rate, progress):
     rng = np.random.default_rng(seed)
     states, degenerate = sample_states(spec, rng, samples)
     progress.add(1 + len(spec.endeffectors) * (len(states) + len(degenerate) + ik_samples + 1)
                  + len(states) + len(spec.entry_points))
-    generated = Generated(directory, spec, build_dir)
+    generated = Generated(sources, spec, build_dir)
     progress.step("built")
     report = Report(directory, spec.real, min_ik_rate=min_ik_rate)
     tolerance = TOLERANCE[spec.real]

@@ -10,6 +10,7 @@ a status is an answer (IK that does not converge: ``IKResult.converged`` is Fals
 float64 arrays also for float robots (their values are the C's floats). The build cache:
 :func:`tripgen.validate.build.cache_root`.
 """
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,7 +18,8 @@ import numpy as np
 from ..constants import CLOSED_FORM, FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
 from ..errors import GeneratedCError, ModelKeyError, TripgenError
 from ..solvers.result import IKResult, active_limits
-from .build import batch_name, build_folder, c_names, entry_table, read_manifest
+from .build import (ValidationError, batch_name, build_folder, c_names, entry_table,
+                    read_manifest)
 
 OPTION_NAMES = ("max_iterations", "max_restarts", "tolerance_position", "tolerance_orientation",
                 "weights", "damping", "stall_iterations", "stall_ratio", "max_halvings")
@@ -28,7 +30,9 @@ def load(directory, cache_dir=None):
     """The generated C of ``directory`` (a folder ``tripgen generate`` wrote) as a
     :class:`CompiledRobot`. It is compiled with the host's C compiler through cffi into
     ``cache_dir`` (default: $TRIPGEN_CACHE_DIR, else ~/.cache/tripgen), keyed by the folder's
-    content: loading it again costs no compile; a changed folder is built anew."""
+    content: loading it again costs no compile; a changed folder is built anew. The folder's C
+    is compiled and run as it is: load only folders you trust (``tripgen validate DIR`` refuses
+    one that is not what tripgen generates from its model)."""
     return CompiledRobot(directory, cache_dir)
 
 
@@ -59,6 +63,11 @@ class CompiledRobot:
         self.ffi, self.lib = module.ffi, module.lib
         self.name = p = manifest["name"]
         self.real = manifest["real"]
+        declared = ffi_real(self.ffi, p)
+        if declared != self.real:
+            raise ValidationError(f"{os.path.join(directory, 'tripgen.json')}: says real "
+                                  f"{self.real!r}, but {p}.h declares {p}_real_t as "
+                                  f"{declared!r}; regenerate the folder")
         self._dtype = np.float32 if self.real == "float" else np.float64
         self._cdecl = f"{self.real}[]"
         lib, ffi = self.lib, self.ffi
@@ -88,6 +97,7 @@ class CompiledRobot:
                                         names["endeffectors"].values()}}
                                     for kind in ("fk", "jacobian"))
         self._q_shape = (self.nq,)
+        self.ik_all_max = getattr(lib, f"{p.upper()}_IK_ALL_MAX", CLOSED_FORM["max_solutions"])
 
     def __repr__(self):
         return (f"<CompiledRobot {self.name} ({self.real}) from {self.directory}: "
@@ -354,7 +364,11 @@ class CompiledRobot:
         return self._vector(seed, self.nq, "seed", function)
 
     def _target(self, target, function):
-        target = np.asarray(target, dtype=float)
+        try:
+            target = np.asarray(target, dtype=float)
+        except (TypeError, ValueError):
+            raise TripgenError(f"{function}: target must be a 4x4 pose of numbers, got "
+                               f"{_shown(target)}") from None
         if target.shape != (4, 4):
             raise TripgenError(f"{function}: target must be a 4x4 pose, got shape "
                                f"{target.shape}")
@@ -444,6 +458,8 @@ class CompiledRobot:
         if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
             raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
                                f"{max_solutions!r}")
+        # (the C writes at most <P>_IK_ALL_MAX: more rows would be allocated for nothing)
+        max_solutions = min(int(max_solutions), self.ik_all_max)
         if held is None and given is not None:
             raise TripgenError(f"{name}: this arm takes no given joint (a 6R arm: every "
                                f"solution is of all its joints)")
@@ -526,3 +542,16 @@ class CompiledRobot:
                              converged=status == Status.OK, iterations=iterations,
                              restarts=restarts, position_error=self._out(errors[0]),
                              orientation_error=self._out(errors[1]))
+
+
+def ffi_real(ffi, prefix):
+    """The C type a folder's header declares ``<prefix>_real_t`` as ("float", "double", ...)."""
+    try:
+        return ffi.getctype(f"{prefix}_real_t")
+    except Exception:    # (cffi raises its own error kinds for an unknown type)
+        return "?"
+
+
+def _shown(value):
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."

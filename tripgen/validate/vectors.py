@@ -9,27 +9,22 @@ import copy
 import numpy as np
 
 from ..codegen import emit
-from ..codegen.api import build_spec
 from ..constants import Status
-from ..loading import load_robot, resolve_reference
 from ..model import forward_kinematics
-from .build import read_manifest
-from .compare import fresh_robot, require_current, sample_states
+from .compare import fresh_robot, sample_states
+from .trusted import trusted_folder
 
 STATES, IK_TARGETS = 6, 4
 TOLERANCE = {"double": 1e-9, "float": 1e-4}
 
 
-def reference_vectors(directory, seed=7, robot=None):
+def reference_vectors(directory, seed=7, robot=None, folder=None):
     """The spec and ``{name: data}`` the vector template needs (``robot``: the model, if not the
-    one the directory's tripgen.json names)."""
-    manifest = read_manifest(directory)
-    if robot is None:
-        robot = load_robot(resolve_reference(manifest["model"], directory),
-                           manifest.get("model_args"))
-    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
-                         manifest["model"])
-    require_current(directory, manifest, spec)   # vectors of another model would mislead
+    one the directory's tripgen.json names; ``folder``: the directory already checked, a
+    :class:`tripgen.validate.trusted.TrustedFolder`)."""
+    # (vectors of another model would mislead: the folder must be what the model generates)
+    folder = folder or trusted_folder(directory, robot)
+    spec, robot = folder.spec, folder.robot
     pristine = copy.deepcopy(robot)
     rng = np.random.default_rng(seed)
     random_states, degenerate = sample_states(spec, rng, 4 * STATES)
@@ -93,10 +88,10 @@ def closed_form_vectors(robot, spec, ee, targets, states):
     return {"closed": True, "given_index": g.given_index, "solutions": solutions}
 
 
-def test_sources(directory, robot=None):
+def test_sources(directory, robot=None, folder=None):
     """``{file name: text}``: the vectors header, the test source and the budget source of a
-    generated directory."""
-    spec, data = reference_vectors(directory, robot=robot)
+    generated directory (``folder``: as :func:`reference_vectors` takes it)."""
+    spec, data = reference_vectors(directory, robot=robot, folder=folder)
     return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data,
                                                  budget_calls=budget_calls(spec))
             for kind in ("vectors.h", "test.c", "budget.c")}
@@ -157,11 +152,8 @@ def budget_calls(spec):
 def fuzz_source(directory):
     """``(file name, text)`` of the fuzzing harness of a generated directory (see
     ``firmware_tests/fuzz.h``)."""
-    manifest = read_manifest(directory)
-    robot = load_robot(resolve_reference(manifest["model"], directory),
-                       manifest.get("model_args"))
-    spec, _ = build_spec(robot, manifest["name"], manifest["endeffectors"], manifest["real"],
-                         manifest["model"])
+    folder = trusted_folder(directory)
+    spec, robot = folder.spec, folder.robot
     index = {(row.kind, row.owner): i for i, row in enumerate(spec.entry_points)}
     return f"{spec.prefix}_fuzz.c", emit.render(
         "tests/PREFIX_fuzz.c.j2", spec, box_closes=box_closes(robot),
