@@ -335,3 +335,14 @@ def test_the_printed_cmake_line_quotes_its_paths(tmp_path, capsys):
                  "--target", "host", "--endeffector", "tool0"]) == 0
     printed = capsys.readouterr().out
     assert f"cmake -S '{folder}' -B '{folder}/build'" in printed
+
+
+@pytest.mark.parametrize("death", ["os.abort()", "faulthandler._sigsegv()"])
+def test_a_model_that_dies_by_a_signal_is_an_exit_3_line(death, tmp_path):
+    (tmp_path / "crash.py").write_text(f"import faulthandler, os\n\ndef robot():\n    {death}\n")
+    script = os.path.join(os.path.dirname(sys.executable), "tripgen")
+    for command in ([script], [sys.executable, "-m", "tripgen"]):
+        result = subprocess.run([*command, "info", "crash.py:robot"], cwd=tmp_path,
+                                capture_output=True, text=True, timeout=300)
+        assert result.returncode == 3, result
+        assert "the work died by SIG" in one_error_line(result.stderr)

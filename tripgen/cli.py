@@ -467,7 +467,65 @@ def _fail(message, code):
     return code
 
 
+# signals by which the work's own code dies (a model, a C extension it loads): an exit-3 line
+CRASHES = ("SIGSEGV", "SIGABRT", "SIGBUS", "SIGFPE", "SIGILL", "SIGSYS", "SIGTRAP")
+
+
 def main(argv=None):
+    """The command line; run as the program (``argv`` None, on POSIX) the work runs in a forked
+    child, so that a model that kills its process by a signal (``os.abort``, a segfault in an
+    extension) ends in the contract's one line, exit 3, rather than a dead process."""
+    if argv is None and hasattr(os, "fork") and not os.environ.get("TRIPGEN_NO_FORK"):
+        return _supervised()
+    return _main(argv)
+
+
+def _supervised():
+    import signal
+    sys.stdout.flush()
+    sys.stderr.flush()
+    child = os.fork()
+    if child == 0:
+        code = EXIT_MODEL
+        try:
+            code = _main(None)
+        except SystemExit as exc:     # argparse: --help, --version, a usage error
+            code = exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 1
+        finally:
+            try:
+                sys.stdout.flush()
+                sys.stderr.flush()
+            except (BrokenPipeError, OSError):
+                pass
+            os._exit(code if isinstance(code, int) else EXIT_MODEL)
+
+    def forward(signum, frame):   # a signal to tripgen (Ctrl-C, a CI timeout) is the work's
+        try:
+            os.kill(child, signum)
+        except ProcessLookupError:
+            pass
+    for name in ("SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT"):
+        if hasattr(signal, name):
+            signal.signal(getattr(signal, name), forward)
+    while True:
+        try:
+            _, status = os.waitpid(child, 0)
+            break
+        except InterruptedError:
+            continue
+    if os.WIFEXITED(status):
+        return os.WEXITSTATUS(status)
+    number = os.WTERMSIG(status)
+    name = signal.Signals(number).name if number in signal.valid_signals() else str(number)
+    if name in CRASHES:
+        return _fail(f"error: the work died by {name} (a model's code or a library it loads "
+                     f"crashed); nothing was written after it", EXIT_MODEL)
+    signal.signal(number, signal.SIG_DFL)   # killed from outside: end the same way
+    os.kill(os.getpid(), number)
+    return 128 + number
+
+
+def _main(argv=None):
     try:
         parser = build_parser()
         args, extra = parser.parse_known_args(argv)
