@@ -114,9 +114,16 @@ def folder_findings(folder):
     the robot's prefix (the same finding in every folder)."""
     with open(os.path.join(folder, "tripgen.json"), encoding="utf-8") as handle:
         prefix = json.load(handle)["name"]
-    sources = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".c"))
+    # (on a copy: cppcheck writes its .dump and .ctu-info files beside the sources, and a
+    # generated folder must hold what tripgen wrote only)
+    with tempfile.TemporaryDirectory(prefix="misra_") as copy:
+        for name in os.listdir(folder):
+            if name.endswith((".c", ".h")):
+                shutil.copy(os.path.join(folder, name), copy)
+        sources = sorted(os.path.join(copy, n) for n in os.listdir(copy) if n.endswith(".c"))
+        findings = cppcheck(sources)
     out = []
-    for path, line, rule in cppcheck(sources):
+    for path, line, rule in findings:
         name = os.path.basename(path)
         if name == f"{prefix}_kernels.c":
             out.append((KERNELS, rule, name, line))
