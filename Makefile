@@ -12,6 +12,11 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	@# setuptools' note that an install is editable is information, not a warning about the project
 	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/python -m pip install --quiet -e '.[test]'
+	@# an editable install installs no package config: this one finds the venv's program and
+	@# the checkout's glue, so find_package(tripgen) works with -DCMAKE_PREFIX_PATH=<clone>/.venv
+	mkdir -p $(VENV)/share/tripgen/cmake
+	sed 's|"$${CMAKE_CURRENT_LIST_DIR}/tripgen.cmake"|"$(CURDIR)/templates/glue/tripgen.cmake"|' \
+	    templates/glue/tripgenConfig.cmake > $(VENV)/share/tripgen/cmake/tripgenConfig.cmake
 	touch $(STAMP)
 
 venv: $(STAMP)

@@ -53,6 +53,20 @@ def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_pa
     assert run([str(build / "arm_firmware")]) != output
 
 
+def test_the_venv_make_creates_serves_find_package_from_a_fresh_shell(tmp_path):
+    """`make venv` installs tripgen editable, which installs no package config; make writes one,
+    so the README's -DCMAKE_PREFIX_PATH=<clone>/.venv works with the venv not active."""
+    if shutil.which("cmake") is None:
+        pytest.fail("cmake is not installed (apt-get install cmake)")
+    config = os.path.join(sys.prefix, "share", "tripgen", "cmake", "tripgenConfig.cmake")
+    assert os.path.isfile(config), f"{config} missing: set the venv up with make venv"
+    fresh = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/tmp")}
+    build = tmp_path / "build"
+    run(["cmake", "-S", os.path.join(ROOT, "examples", "firmware-cmake"), "-B", str(build),
+         f"-DCMAKE_PREFIX_PATH={sys.prefix}"], env=fresh)
+    assert "tripgen: generating arm" in run(["cmake", "--build", str(build)], env=fresh)
+
+
 def readme_block(language, after):
     """The first ```language block of the README after the line starting with ``after``."""
     text = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()

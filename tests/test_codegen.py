@@ -270,7 +270,7 @@ def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):
 def test_more_usage_errors(tmp_path, capsys):
     out = str(tmp_path / "x")
     assert main(["generate", "tripgen.robots:ur5", "--name", "ur5", "--out", out,
-                 "--endeffector", "tool0", "wrist_3_link"]) == 0
+                 "--endeffector", "tool0", "--endeffector", "wrist_3_link"]) == 0
     assert main(["generate", "tripgen.robots:ur5", "--name", "ur5", "--out", ""]) == 2
     assert main(["generate", "tripgen.robots:ur5", "--name", "my__arm", "--out", out]) == 2
     assert main(["validate", out, "--samples", "0"]) == 2

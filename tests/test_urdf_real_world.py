@@ -104,7 +104,7 @@ def tripgen(*argv):
 def test_a_urdf_whose_joints_share_their_links_names_generates_and_validates(tmp_path):
     model = shared_names_arm(tmp_path)
     result = tripgen("generate", str(model), "--name", "arm", "--out", str(tmp_path / "gen"),
-                     "--endeffector", "tool", "finger_r", "--validate")
+                     "--endeffector", "tool,finger_r", "--validate")
     assert result.returncode == 0, result.stdout + result.stderr
     assert "FAIL" not in result.stdout
     result = tripgen("generate", str(model), "--name", "arm", "--out", str(tmp_path / "gen"),

@@ -45,9 +45,18 @@ def describe(robot, title):
     lines = [f"{title}", f"  actuated coordinates ({len(robot.actuated_names)}), "
              f"virtual coordinates ({len(robot.virtual_keys)})"]
     state = robot.get_actuated_state()
+    outside = {}
     for name, (lower, upper) in robot.actuated_limits.items():
+        flag = ""
+        if not lower <= state[name] <= upper:
+            outside[name] = min(max(state[name], lower), upper)
+            flag = "   OUTSIDE its limits"
         lines.append(f"    {name:<28} = {state[name]: .6f}   limits [{_bound(lower)}, "
-                     f"{_bound(upper)}]")
+                     f"{_bound(upper)}]{flag}")
+    if outside:
+        lines.append(f"  warning: the reference state lies outside the limits "
+                     f"({', '.join(outside)}); the poses below are at the nearest state inside "
+                     f"them ({', '.join(f'{n} = {v:.6f}' for n, v in outside.items())})")
     lines.append(f"  end effectors (leaf frames): {', '.join(robot.leaf_frames)}")
     from . import families
     lines.append(f"  closed-form IK (axes parallel within {families.ANGLE_TOLERANCE:g} rad, "
@@ -69,9 +78,14 @@ def describe(robot, title):
             text += " (the generated C solves it numerically)"
         lines.append(f"    {ee}: {text}")
     lines.append(f"  all frames: {len(robot.get_endeffectors())}")
+    if outside:
+        import copy
+        robot = copy.deepcopy(robot)
+        robot.set_actuated_state(outside)
     for ee in robot.leaf_frames:
         pose = np.round(forward_kinematics(robot, ee), 6) + 0.0   # + 0.0 turns -0.0 into 0.0
-        lines.append(f"  pose of {ee} at this state (4x4, metres):")
+        lines.append(f"  pose of {ee} at {'the nearest state inside' if outside else 'this state'}"
+                     f" (4x4, metres):")
         lines.extend("    " + " ".join(f"{x: .6f}" for x in row) for row in pose)
     return "\n".join(lines)
 
@@ -134,7 +148,8 @@ def _render(args):
     robot = load_robot(args.model, args.model_args)
     if endeffectors is None and len(robot.leaf_frames) > MANY_LEAVES:
         print(f"tripgen: note: generating all {len(robot.leaf_frames)} leaf frames as end "
-              f"effectors ({', '.join(robot.leaf_frames)}); pick fewer with --endeffector EE ...",
+              f"effectors ({', '.join(robot.leaf_frames)}); pick fewer with --endeffector "
+              f"EE[,EE...]",
               file=sys.stderr)
     from .progress import Progress
     # check runs the same generation, silently: its output is the list of stale files
@@ -354,7 +369,8 @@ MODEL_HELP = ("a .urdf, .urdf.xacro, MuJoCo .xml or .dh.json file, path/to/file.
 
 def _add_model_arguments(parser):
     parser.add_argument("model", help=MODEL_HELP)
-    parser.add_argument("model_args", nargs="*", metavar="NAME:=VALUE",
+    # (a default: argparse counts a '*' positional without one as required in its message)
+    parser.add_argument("model_args", nargs="*", metavar="NAME:=VALUE", default=[],
                         help="arguments of a .xacro model")
 
 
@@ -368,12 +384,24 @@ def _add_sampling_arguments(parser):
                              "(default 95)")
 
 
+ENDEFFECTOR_HELP = ("an end effector to generate: repeat the option, or separate names with "
+                    "commas (it takes one word, never the model after it); default: every leaf "
+                    "frame")
+
+
+def _endeffector_names(text):
+    names = [name.strip() for name in text.split(",")]
+    if not all(names):
+        raise argparse.ArgumentTypeError(f"{text!r} holds an empty end-effector name")
+    return names
+
+
 def _add_generation_arguments(parser):
     _add_model_arguments(parser)
     parser.add_argument("--name", required=True, help="C prefix <p>: a lower-case C identifier")
     parser.add_argument("--out", required=True, help="output directory")
-    parser.add_argument("--endeffector", action="extend", nargs="+", metavar="EE",
-                        help="end effectors to generate (repeatable); default: every leaf frame")
+    parser.add_argument("--endeffector", action="extend", type=_endeffector_names,
+                        metavar="EE[,EE...]", help=ENDEFFECTOR_HELP)
     parser.add_argument("--real", choices=("float", "double"), default="double",
                         help="the C floating-point type (default double)")
 
@@ -431,8 +459,8 @@ def build_parser():
     init.add_argument("--name", help="C prefix <p> (default: from the model's name)")
     init.add_argument("--real", choices=("float", "double"),
                       help="the C floating-point type (default: the target's)")
-    init.add_argument("--endeffector", action="extend", nargs="+", metavar="EE",
-                      help="end effectors to generate (repeatable); default: every leaf frame")
+    init.add_argument("--endeffector", action="extend", type=_endeffector_names,
+                      metavar="EE[,EE...]", help=ENDEFFECTOR_HELP)
     init.add_argument("--force", action="store_true",
                       help="write into a directory that is not empty")
     init.set_defaults(run=_init, model_args=[])
@@ -532,7 +560,9 @@ def _main(argv=None):
         # a .xacro model's name:=value arguments may also follow the options
         for word in extra:
             if ":=" not in word or not hasattr(args, "model_args"):
-                parser.error(f"unrecognized arguments: {' '.join(extra)}")
+                hint = " (several end effectors: --endeffector a,b or --endeffector a " \
+                    "--endeffector b)" if getattr(args, "endeffector", None) else ""
+                parser.error(f"unrecognized arguments: {' '.join(extra)}{hint}")
             args.model_args.append(word)
         code = args.run(args)
         sys.stdout.flush()    # a closed pipe shows here, not as a message at exit

@@ -211,7 +211,9 @@ def parse_model_args(words):
     for word in words or ():
         name, sep, value = str(word).partition(":=")
         if not sep or not name or ":=" in value:
-            raise ModelArgumentError(f"model argument {word!r} is not name:=value")
+            raise ModelArgumentError(f"model argument {word!r} is not name:=value (several end "
+                                     f"effectors: --endeffector a,b or --endeffector a "
+                                     f"--endeffector b)")
         args[name] = value
     return args
 

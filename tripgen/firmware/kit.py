@@ -49,8 +49,9 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
         "regenerate_command": " ".join(
             ["tripgen", "generate", shlex.quote(from_project), *map(shlex.quote, model_args),
              "--name", spec.prefix, "--out", "kinematics", "--real", real,
-             *[part for ee in spec.endeffectors for part in ("--endeffector",
-                                                               shlex.quote(ee.name))]]),
+             # (the end effectors the user named: none stands for every leaf, as it did)
+             *[part for ee in endeffectors or () for part in ("--endeffector",
+                                                             shlex.quote(ee))]]),
     }
     templates = ["CMakeLists.txt", "main.c", "README.md"]
     if info.cross:

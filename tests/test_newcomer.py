@@ -1,0 +1,80 @@
+"""What a newcomer hits in the first hour (issue 27): --endeffector never swallows the model,
+argparse names only what is missing, tripgen info flags a reference state outside the limits,
+the kit's regenerate line names only the end effectors the user named."""
+import json
+import os
+
+import pytest
+
+from tripgen.cli import main
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+UR5 = os.path.join(ROOT, "tripgen", "robots", "ur5.urdf")
+
+
+def test_endeffector_takes_one_word_and_never_the_model(tmp_path, capsys):
+    out = tmp_path / "x"
+    assert main(["generate", "--endeffector", "tool0", UR5, "--name", "x", "--out",
+                 str(out)]) == 0
+    assert json.loads((out / "tripgen.json").read_text())["endeffectors"] == ["tool0"]
+    both = tmp_path / "both"
+    assert main(["generate", UR5, "--endeffector", "tool0,wrist_3_link", "--name", "x",
+                 "--out", str(both)]) == 0
+    assert json.loads((both / "tripgen.json").read_text())["endeffectors"] == \
+        ["tool0", "wrist_3_link"]
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as info:
+        main(["generate", UR5, "--endeffector", "tool0,", "--name", "x", "--out", str(both)])
+    assert info.value.code == 2
+    assert "holds an empty end-effector name" in capsys.readouterr().err
+
+
+def test_a_missing_model_is_named_alone(capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["generate", "--name", "x", "--out", "somewhere"])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert "the following arguments are required: model" in err and "NAME:=VALUE" not in \
+        err.splitlines()[-1]
+
+
+def test_several_words_after_endeffector_say_how_to_name_several(tmp_path, capsys):
+    with pytest.raises(SystemExit) as info:
+        main(["generate", UR5, "--endeffector", "tool0", "wrist_3_link", "--name", "x",
+              "--out", str(tmp_path / "x")])
+    assert info.value.code == 2
+    assert "--endeffector a,b" in capsys.readouterr().err
+
+
+OUTSIDE = """<?xml version="1.0"?>
+<robot name="arm">
+  <link name="base"/><link name="tip"/>
+  <joint name="j2" type="revolute"><parent link="base"/><child link="tip"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="0.820305" upper="5.46288" effort="1" velocity="1"/></joint>
+</robot>
+"""
+
+
+def test_info_flags_a_reference_state_outside_the_limits(tmp_path, capsys):
+    model = tmp_path / "arm.urdf"
+    model.write_text(OUTSIDE)
+    assert main(["info", str(model)]) == 0
+    out = capsys.readouterr().out
+    assert "OUTSIDE its limits" in out and "j2 = 0.820305" in out
+    assert "pose of tip at the nearest state inside" in out
+    # the pose printed is the one at the lower limit: its rotation's cos(0.820305)
+    assert "0.681998 -0.731354" in out
+
+
+def test_the_kits_regenerate_line_names_only_the_end_effectors_named(tmp_path):
+    assert main(["init", "firmware", str(tmp_path / "all"), "--model", "tripgen.robots:ur5",
+                 "--target", "host"]) == 0
+    line = next(line for line in (tmp_path / "all" / "README.md").read_text().splitlines()
+                if line.startswith("tripgen generate"))
+    assert "--endeffector" not in line
+    assert main(["init", "firmware", str(tmp_path / "one"), "--model", "tripgen.robots:ur5",
+                 "--target", "host", "--endeffector", "tool0"]) == 0
+    line = next(line for line in (tmp_path / "one" / "README.md").read_text().splitlines()
+                if line.startswith("tripgen generate"))
+    assert line.endswith("--endeffector tool0")
