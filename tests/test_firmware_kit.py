@@ -69,6 +69,20 @@ def test_the_project_builds_in_both_dialects_and_its_image_runs(tmp_path, target
             assert "v6S-M" in header or "v6-M" in header, header   # Tag_CPU_arch: no FPU code
 
 
+@pytest.mark.parametrize("model, given", [("tripgen.robots:ur5", False),
+                                          ("tripgen.robots:panda", True)])
+def test_the_kits_main_runs_the_closed_form_where_the_arm_has_one(tmp_path, model, given):
+    require("cmake")
+    folder = init(tmp_path, "--model", model, "--target", "host")
+    text = (folder / "main.c").read_text()
+    assert ("_ik_all_given_" in text) == given
+    output = build_and_run(folder, tmp_path / "build")
+    ee = "panda_hand_tcp" if given else "tool0"
+    for line in (f"ik {ee}: status 0", f"ik_all {ee}: status 0", f"ik_nearest {ee}: status 0",
+                 "fk of the nearest solution misses the target by"):
+        assert line in output, output
+
+
 def test_an_image_that_fails_exits_non_zero_under_qemu(tmp_path):
     require("cmake", "arm-none-eabi-gcc", "qemu-system-arm")
     folder = init(tmp_path, "--model", CELL_ARM, "--target", "m4f")
