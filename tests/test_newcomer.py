@@ -78,3 +78,17 @@ def test_the_kits_regenerate_line_names_only_the_end_effectors_named(tmp_path):
     line = next(line for line in (tmp_path / "one" / "README.md").read_text().splitlines()
                 if line.startswith("tripgen generate"))
     assert line.endswith("--endeffector tool0")
+
+
+def test_the_readme_says_what_ik_nearest_returns_and_it_does():
+    import numpy as np
+    import tripgen
+    readme = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
+    assert "`ik_nearest(ee, target, q_near)` returns a pair `(q, reached)`" in readme
+    arm = tripgen.load(os.path.join(ROOT, "generated", "ur5"))
+    q, reached = arm.ik_nearest("tool0", arm.fk("tool0", np.full(6, 0.4)), np.full(6, 0.3))
+    assert reached is True and q.shape == (6,)
+    far = np.eye(4)
+    far[:3, 3] = 10.0
+    q, reached = arm.ik_nearest("tool0", far, np.zeros(6))
+    assert reached is False
