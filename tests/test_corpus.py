@@ -40,7 +40,7 @@ def test_corpus_model_imports_generates_and_validates(name, tmp_path):
     assert len(robot.actuated_names) == coordinates and len(robot.leaf_frames) == leaves
     result = subprocess.run([sys.executable, "-m", "tripgen", "generate", path, *args, "--name",
                              "robot", "--out", str(tmp_path / "gen"), "--endeffector",
-                             *endeffectors, "--validate"], capture_output=True, text=True)
+                             ",".join(endeffectors), "--validate"], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "0 failed" in result.stdout and "FAIL" not in result.stdout
 

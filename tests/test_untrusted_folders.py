@@ -106,6 +106,7 @@ EVIL_MODULE = "open({marker!r}, 'w').write('ran')\n\ndef robot():\n    return No
 def test_a_recorded_model_that_is_no_model_is_refused(model, tmp_path):
     work = tmp_path / "work"
     work.mkdir()
+    (work / "pyproject.toml").write_text("")     # a project: the origin rule decides, not its lack
     marker = tmp_path / "marker"
     (work / "evilmod.py").write_text(EVIL_MODULE.format(marker=str(marker)))
     folder = work / "ur5"
@@ -117,7 +118,7 @@ def test_a_recorded_model_that_is_no_model_is_refused(model, tmp_path):
     for command in ([script], [sys.executable, "-m", "tripgen"]):
         result = subprocess.run([*command, "validate", "ur5"], cwd=work, capture_output=True,
                                 text=True, timeout=300)
-        assert result.returncode in (1, 2, 3), (command, result)
+        assert result.returncode == 3, (command, result)
         line = one_error_line(result.stderr)
         assert repr(model) in line and "--model" in line
         assert not marker.exists()
@@ -210,14 +211,22 @@ def test_the_cache_is_private_and_a_planted_or_corrupt_entry_is_built_again(tmp_
     assert os.path.getsize(entry_of(cache)[1]) > 100
 
 
-def test_a_cache_others_may_write_is_not_used(tmp_path):
+def test_a_cache_of_another_user_is_not_used_and_ones_own_is_made_private(tmp_path):
     out = project(tmp_path)
-    cache = tmp_path / "shared"
-    cache.mkdir()
-    os.chmod(cache, 0o777)
-    result = load_in_child(str(out), str(cache))
-    assert result.returncode == 0 and "building in" in result.stderr, result.stderr
-    assert not os.listdir(cache)
+    own = tmp_path / "own"
+    own.mkdir()
+    os.chmod(own, 0o777)
+    result = load_in_child(str(out), str(own))
+    assert result.returncode == 0, result.stderr
+    assert stat.S_IMODE(os.stat(own).st_mode) == 0o700 and os.listdir(own)
+    if os.getuid() == 0:     # (as root, a folder of another user can be made here)
+        shared = tmp_path / "shared"
+        shared.mkdir()
+        os.chmod(shared, 0o777)
+        os.chown(shared, 65534, 65534)
+        result = load_in_child(str(out), str(shared))
+        assert result.returncode == 0 and "building in" in result.stderr, result.stderr
+        assert not os.listdir(shared)
 
 
 XACRO_ATTACK = """<?xml version="1.0"?>
@@ -346,3 +355,71 @@ def test_a_model_that_dies_by_a_signal_is_an_exit_3_line(death, tmp_path):
                                 capture_output=True, text=True, timeout=300)
         assert result.returncode == 3, result
         assert "the work died by SIG" in one_error_line(result.stderr)
+
+
+@pytest.mark.parametrize("model, marker_file", [("evil.py:robot", None),
+                                                ("evil.urdf.xacro", None)])
+def test_a_model_inside_the_folder_itself_is_refused(model, marker_file, tmp_path):
+    """The folder is a project of its own (its Makefile, its .git): a model it brings is still
+    not used."""
+    (tmp_path / "pyproject.toml").write_text("")
+    folder = tmp_path / "ur5"
+    shutil.copytree(os.path.join(ROOT, "generated", "ur5"), folder)
+    (folder / "Makefile").write_text("")
+    (folder / ".git").mkdir()
+    marker = tmp_path / "marker"
+    (folder / "evil.py").write_text(EVIL_MODULE.format(marker=str(marker)))
+    (folder / "evil.urdf.xacro").write_text(XACRO_ATTACK.format(marker=str(marker)))
+    manifest = json.loads((folder / "tripgen.json").read_text())
+    manifest["model"] = model
+    (folder / "tripgen.json").write_text(json.dumps(manifest))
+    script = os.path.join(os.path.dirname(sys.executable), "tripgen")
+    result = subprocess.run([script, "validate", str(folder)], capture_output=True, text=True,
+                            timeout=300)
+    assert result.returncode == 3 and "inside the generated folder itself" in \
+        one_error_line(result.stderr)
+    assert not marker.exists()
+
+
+def test_a_xacro_key_built_at_run_time_does_not_reach_pythons_internals(tmp_path, capsys):
+    pytest.importorskip("xacro")
+    marker = tmp_path / "pwned"
+    path = tmp_path / "evil.urdf.xacro"
+    payload = ("${[c for c in python['vars'](python['type'])['_'*2+'subclasses'+'_'*2]("
+               "python['vars'](python['type'])['mro'](python['type'](0))[1]) if 'Popen' in "
+               f"python['repr'](c)][0](['touch', {str(marker)!r}]).wait()}}")
+    path.write_text('<?xml version="1.0"?>\n<robot xmlns:xacro="http://www.ros.org/wiki/xacro" '
+                    f'name="r"><link name="b{payload}"/></robot>\n')
+    assert main(["info", str(path)]) == 3
+    one_error_line(capsys.readouterr().err)
+    assert not marker.exists()
+
+
+def test_python_m_tripgen_imports_nothing_from_the_current_folder(tmp_path):
+    marker = tmp_path / "marker"
+    (tmp_path / "casadi.py").write_text(f"open({str(marker)!r}, 'w')\n")
+    (tmp_path / "numpy.py").write_text(f"open({str(marker)!r}, 'w')\n")
+    result = subprocess.run([sys.executable, "-m", "tripgen", "--version"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0 and "tripgen" in result.stdout, result
+    assert not marker.exists()
+
+
+def test_the_cache_works_under_a_loose_umask_and_a_planted_library_does_not_run(tmp_path):
+    out = project(tmp_path)
+    cache = tmp_path / "cache"
+    loose = subprocess.run([sys.executable, "-c", "import os, sys, tripgen; os.umask(0o002); "
+                            "tripgen.load(sys.argv[1], sys.argv[2]); print('loaded')",
+                            str(out), str(cache)], capture_output=True, text=True, timeout=600)
+    assert loose.returncode == 0 and "loaded" in loose.stdout, loose.stderr
+    assert "warning" not in loose.stderr
+    entry, library = entry_of(cache)
+    # a library with a constructor, planted where others may write: never loaded
+    marker = tmp_path / "marker"
+    source = tmp_path / "planted.c"
+    source.write_text(CONSTRUCTOR.replace("{marker}", str(marker)))
+    subprocess.run(["cc", "-shared", "-fPIC", str(source), "-o", library], check=True)
+    os.chmod(library, 0o777)
+    planted = load_in_child(str(out), str(cache))
+    assert planted.returncode == 0 and "not yours alone" in planted.stderr, planted.stderr
+    assert not marker.exists()

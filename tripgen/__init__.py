@@ -1,4 +1,13 @@
 """tripgen: model rigid mechanisms with TriP's semantics and generate dependency-free C."""
+import os as _os
+import sys as _sys
+
+# `python -m tripgen` imports this package (and numpy, casadi ...) with the current folder first
+# on sys.path, while sys.argv[0] is "-m": a casadi.py there would run. Drop it now, before any
+# import; the console script has no such entry.
+if _sys.argv[:1] == ["-m"] and _sys.path and \
+        _os.path.realpath(_sys.path[0] or _os.curdir) == _os.path.realpath(_os.getcwd()):
+    del _sys.path[0]
 from . import utility
 from .errors import (ClosureError, ModelError, NotTraceableError, TripgenError, URDFError)
 from .model import (ClosureEquation, KinematicGroup, MimicGroup, ModelWarning, OpenKinematicGroup,

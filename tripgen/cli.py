@@ -512,13 +512,22 @@ def _supervised():
     import signal
     sys.stdout.flush()
     sys.stderr.flush()
+    outside = [getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n)]
+    terminal = [getattr(signal, n) for n in ("SIGINT", "SIGQUIT") if hasattr(signal, n)]
+    # (blocked across the fork: a signal before the parent's handlers are set is held, not lost)
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, outside + terminal)
     child = os.fork()
     if child == 0:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
         code = EXIT_MODEL
         try:
             code = _main(None)
         except SystemExit as exc:     # argparse: --help, --version, a usage error
+            if isinstance(exc.code, str):
+                print(exc.code, file=sys.stderr)
             code = exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 1
+        except KeyboardInterrupt:     # a second Ctrl-C during the first one's cleanup
+            code = EXIT_INTERRUPTED
         finally:
             try:
                 sys.stdout.flush()
@@ -527,14 +536,16 @@ def _supervised():
                 pass
             os._exit(code if isinstance(code, int) else EXIT_MODEL)
 
-    def forward(signum, frame):   # a signal to tripgen (Ctrl-C, a CI timeout) is the work's
+    def forward(signum, frame):   # a signal sent to tripgen alone (a CI timeout) is the work's
         try:
             os.kill(child, signum)
         except ProcessLookupError:
             pass
-    for name in ("SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT"):
-        if hasattr(signal, name):
-            signal.signal(getattr(signal, name), forward)
+    # (a terminal's Ctrl-C reaches the child too; the one forwarded then finds it ending, and a
+    # second KeyboardInterrupt there is still exit 130)
+    for number in outside + terminal:
+        signal.signal(number, forward)
+    signal.pthread_sigmask(signal.SIG_SETMASK, previous)
     while True:
         try:
             _, status = os.waitpid(child, 0)
@@ -544,7 +555,10 @@ def _supervised():
     if os.WIFEXITED(status):
         return os.WEXITSTATUS(status)
     number = os.WTERMSIG(status)
-    name = signal.Signals(number).name if number in signal.valid_signals() else str(number)
+    try:
+        name = signal.Signals(number).name
+    except ValueError:            # a real-time signal
+        name = f"signal {number}"
     if name in CRASHES:
         return _fail(f"error: the work died by {name} (a model's code or a library it loads "
                      f"crashed); nothing was written after it", EXIT_MODEL)

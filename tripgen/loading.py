@@ -86,8 +86,12 @@ def resolve_reference(reference, directory):
     else:
         _require_trusted_module(reference, target if sep else reference, directory)
         return reference
-    root = project_of(directory)
+    root = _project_around(directory)
     real = os.path.realpath(path)
+    if _inside(directory, real):
+        raise ModelError(f"{directory}/tripgen.json names the model {reference!r}, which lies "
+                         f"inside the generated folder itself: a folder does not bring its own "
+                         f"model; give the model with --model")
     if root is None or os.path.commonpath([root, real]) != root:
         where = f"outside the project {root}" if root else \
             "and the folder belongs to no project (no .git, pyproject.toml, setup.py, " \
@@ -140,6 +144,12 @@ def _under(module, packages):
     return any(module == p or module.startswith(p + ".") for p in packages)
 
 
+def _project_around(directory):
+    """The project a generated folder lies in, looked for from its parent up (a folder's own
+    .git or Makefile does not make it a project whose code tripgen runs)."""
+    return project_of(os.path.dirname(os.path.realpath(directory)))
+
+
 def _inside(root, path):
     root, path = os.path.realpath(root), os.path.realpath(path)
     return os.path.commonpath([root, path]) == root
@@ -158,8 +168,8 @@ def _require_trusted_module(reference, module, directory):
     if _under(module, TRUSTED_MODULES) or _under(module, declared_model_modules()):
         return
     origin = module_origin(module)
-    root = project_of(directory)
-    if origin and root and _inside(root, origin) and not any(
+    root = _project_around(directory)
+    if origin and root and _inside(root, origin) and not _inside(directory, origin) and not any(
             _inside(installed, origin) for installed in _installed_code()):
         return
     raise ModelError(f"{directory}/tripgen.json names the model {reference!r}: a module that is "

@@ -4,9 +4,11 @@ xacro evaluates ``${...}`` and ``$(eval ...)`` with Python's ``eval``: its own g
 that start with ``__`` only, so an expression such as ``python.vars(python.type)['__sub' ...]``
 reaches ``object.__subclasses__()`` and from there any class (``subprocess.Popen``), and
 ``$(eval ...)`` even sees Python's builtins (``open``, ``exec``). While tripgen expands a file,
-both go through :func:`checked`, which refuses -- naming the expression -- any name or attribute
+both go through :func:`check`, which refuses -- naming the expression -- any name or attribute
 that starts with ``_``, any string holding ``__``, and the few callables that open the way to an
-object's type, its attributes or new code; ``$(eval ...)`` then runs without builtins. A URDF's
+object's type, its attributes or new code; those callables also leave xacro's namespaces for
+the expansion (``python['vars']``, a key built at run time), and ``$(eval ...)`` runs without
+builtins. A URDF's
 arithmetic, properties, math functions and conditionals pass. Expanding xacro still runs the
 file's expressions: it is a program of the file's author (the README says so).
 """
@@ -64,8 +66,29 @@ def guarded(xacro_module):
         return str(eval(compile(text.strip(), "<$(eval)>", "eval"), {"__builtins__": {}},
                         substitution_args._DictWrapper(context["arg"], symbols)))
 
+    # (the check sees names, not values: python['vars'] or a string built at run time would pass
+    # it, so the callables that reach a type's internals also leave xacro's namespaces)
+    removed = []
+    for namespace in _namespaces(xacro_module):
+        for name in REMOVED:
+            if name in namespace:
+                removed.append((namespace, name, namespace.pop(name)))
     xacro_module.safe_eval, substitution_args._eval = checked_eval, checked_extension
     try:
         yield
     finally:
         xacro_module.safe_eval, substitution_args._eval = safe_eval, eval_extension
+        for namespace, name, value in removed:
+            namespace[name] = value
+
+
+# taken out of xacro's symbols while tripgen expands a file
+REMOVED = ("type", "vars", "getattr", "setattr", "delattr", "globals", "locals", "eval", "exec",
+           "compile", "open", "__import__", "object", "super", "dir")
+
+
+def _namespaces(xacro_module):
+    symbols = getattr(xacro_module, "_global_symbols", None)
+    if not isinstance(symbols, dict):
+        return []
+    return [symbols] + [value for value in symbols.values() if isinstance(value, dict)]

@@ -10,6 +10,7 @@ The binding is the folder's own public header (preprocessed by the C compiler: t
 with their sizes as numbers, plus its integer macros), and loops over many states
 (templates/cffi/PREFIX_batch.c.j2) for tripgen.load's batch calls.
 """
+import atexit
 import contextlib
 import glob
 import hashlib
@@ -19,6 +20,7 @@ import os
 import re
 import shlex
 import shutil
+import stat
 import subprocess
 import sys
 import sysconfig
@@ -53,12 +55,18 @@ class BuildError(ValidationError):
     """The generated C of a directory does not compile: validation fails (exit 1)."""
 
 
+MANIFEST_BYTES = 1 << 20
 MANIFEST_KEYS = {"name": str, "model": str, "real": str, "endeffectors": list, "model_hash": str}
 
 
 def read_manifest(directory):
     path = os.path.join(directory, "tripgen.json")
     try:
+        # (a regular file of a sane size: not a FIFO that hangs, not /dev/zero)
+        info = os.lstat(path)
+        if not stat.S_ISREG(info.st_mode) or info.st_size > MANIFEST_BYTES:
+            raise ValidationError(f"{path}: not a tripgen manifest (a regular file of at most "
+                                  f"{MANIFEST_BYTES} bytes)")
         with open(path, encoding="utf-8") as handle:
             manifest = json.load(handle)
     except FileNotFoundError:
@@ -173,6 +181,9 @@ def build(directory, cdef, build_dir=None, source=""):
                         sources, root, final, module_name)
 
     library = _cached(final, module_name) or compiled()
+    if library is None:
+        raise ValidationError(f"{final}: the build just made is not in the cache (another "
+                              f"process removed it?); try again")
     if module_name in sys.modules:
         return sys.modules[module_name]
     module = _import(module_name, library)
@@ -225,8 +236,15 @@ def _private_root(root):
                          f"set TRIPGEN_CACHE_DIR to a writable folder") from None
     if _owned_privately(root):
         return root
+    try:
+        if os.lstat(root).st_uid == os.getuid() and not os.path.islink(root):
+            os.chmod(root, 0o700)      # the user's own, made under a loose umask: made private
+            return root
+    except OSError:
+        pass
     if root not in _FALLBACK:
         _FALLBACK[root] = tempfile.mkdtemp(prefix="tripgen-cache-")
+        atexit.register(shutil.rmtree, _FALLBACK[root], True)
         warn(f"{root}: the build cache is not yours alone (owner or mode); building in "
              f"{_FALLBACK[root]} instead")
     return _FALLBACK[root]
@@ -278,6 +296,8 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
                     from None
         staged = os.path.join(scratch, "done")
         os.makedirs(staged, mode=0o700)
+        os.chmod(staged, 0o700)
+        os.chmod(built, 0o700)      # (whatever the umask: an entry must be the user's alone)
         os.replace(built, os.path.join(staged, os.path.basename(built)))
         try:
             os.rename(staged, final)
