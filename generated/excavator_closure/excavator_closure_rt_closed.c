@@ -1477,13 +1477,14 @@ typedef struct {
     excavator_closure_rt_real_t sums[EXCAVATOR_CLOSURE_RT_CLOSED_MAX];
 } excavator_closure_rt_cf_answer_t;
 
-/* A solution q that lands (its angles' sum: sum) into the answer: the nearest q_near, or one
- * more where no kept one holds the same angles (two branches that meet -- a tangent, a singular
- * wrist -- give one solution; angles within EXCAVATOR_CLOSURE_RT_CLOSED_EXACT each have sums within n times it,
- * which most pairs fail: one test). */
+/* A solution q that lands into the answer: the nearest q_near, or one more where no kept one
+ * holds the same angles (two branches that meet -- a tangent, a singular wrist -- give one
+ * solution; angles within EXCAVATOR_CLOSURE_RT_CLOSED_EXACT each have sums within n times it, which most pairs
+ * fail: one test). */
 static void excavator_closure_rt_cf_keep(excavator_closure_rt_cf_answer_t *a, const excavator_closure_rt_closed_form_t *g, const excavator_closure_rt_real_t *q,
-                         excavator_closure_rt_real_t sum, excavator_closure_rt_real_t *solutions)
+                         excavator_closure_rt_real_t *solutions)
 {
+    excavator_closure_rt_real_t sum = EXCAVATOR_CLOSURE_RT_R(0.0);
     bool duplicate = false;
     int j;
     if (a->near != NULL) {
@@ -1494,6 +1495,9 @@ static void excavator_closure_rt_cf_keep(excavator_closure_rt_cf_answer_t *a, co
             a->found = 1;
         }
     } else {
+        for (j = 0; j < g->n; ++j) {
+            sum += q[g->joint[j]];
+        }
         for (j = 0; (j < a->found) && !duplicate; ++j) {
             duplicate = (excavator_closure_rt_abs(sum - a->sums[j]) <= (EXCAVATOR_CLOSURE_RT_R(2.0) * (excavator_closure_rt_real_t)g->n *
                                                         EXCAVATOR_CLOSURE_RT_CLOSED_EXACT)) &&
@@ -1510,16 +1514,15 @@ static void excavator_closure_rt_cf_keep(excavator_closure_rt_cf_answer_t *a, co
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), each moved by whole
  * turns into its limits widened by the slack (excavator_closure_rt_cf_widen; to the turn nearest q_near where
- * given) and then clamped into them, and their sum; false if an angle has no turn within them or
+ * given) and then clamped into them; false if an angle has no turn within them or
  * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
  * check is no longer of the angles returned). */
 static bool excavator_closure_rt_cf_place(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_closed_form_t *g,
                           const excavator_closure_rt_angle_t angles[6], const excavator_closure_rt_real_t *q_near, bool strict,
-                          excavator_closure_rt_real_t *q, excavator_closure_rt_real_t *sum, bool *clamped)
+                          excavator_closure_rt_real_t *q, bool *clamped)
 {
     bool inside = true;
     int i;
-    *sum = EXCAVATOR_CLOSURE_RT_R(0.0);
     *clamped = false;
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
@@ -1553,36 +1556,29 @@ static bool excavator_closure_rt_cf_place(const excavator_closure_rt_chain_t *ch
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
-        *sum += x;
     }
     return inside;
 }
 
 /* Branch b placed into q (excavator_closure_rt_cf_place; *placed false if it has no turn within the limits) and
  * checked: by the geometry (of the angles returned: their sines and cosines, unless one was
- * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
- * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
- * pose. */
+ * clamped onto a limit), else by the kernels with their polish; whether it lands. A branch that
+ * misses is kept for an unreachable target's closest pose. */
 static inline bool excavator_closure_rt_cf_settle(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_ik_kernels_t *kernels,
                                   excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t t[16],
                                   const excavator_closure_rt_ik_settings_t *settings, const excavator_closure_rt_closed_form_t *g,
                                   const excavator_closure_rt_cf_branches_t *branches, int b,
                                   const excavator_closure_rt_real_t *near, bool strict, int given,
-                                  excavator_closure_rt_real_t *q, excavator_closure_rt_real_t *sum, bool *placed, bool *clamped)
+                                  excavator_closure_rt_real_t *q, bool *placed, bool *clamped)
 {
     excavator_closure_rt_real_t residuals[2];
     bool lands = false;
-    int i;
-    *placed = excavator_closure_rt_cf_place(chain, g, branches->q[b], near, strict, q, sum, clamped);
+    *placed = excavator_closure_rt_cf_place(chain, g, branches->q[b], near, strict, q, clamped);
     if (*placed) {
         lands = branches->exact[b] && branches->lands[b] && !*clamped;
         if (branches->exact[b] && !lands) {
             lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, EXCAVATOR_CLOSURE_RT_CLOSED_POLISH, given, q,
                                 residuals);
-            *sum = EXCAVATOR_CLOSURE_RT_R(0.0);
-            for (i = 0; i < g->n; ++i) {
-                *sum += q[g->joint[i]];
-            }
         }
     }
     return lands;
@@ -1590,12 +1586,12 @@ static inline bool excavator_closure_rt_cf_settle(const excavator_closure_rt_cha
 
 /* ik_nearest where ik_all's placement landed (its second pass, its rescue): each angle of q moved
  * by whole turns to the one nearest q_near within the limits, kept where the kernels' check still
- * lands there (in float a whole turn rounds); sum that of the angles kept. (Placed nearest q_near
+ * lands there (in float a whole turn rounds). (Placed nearest q_near
  * first, a polish can start at a limit that blocks its way: a stretched elbow at -2 pi.) */
 static void excavator_closure_rt_cf_turn_near(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_ik_kernels_t *kernels,
                               excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t t[16],
                               const excavator_closure_rt_ik_settings_t *settings, const excavator_closure_rt_closed_form_t *g,
-                              const excavator_closure_rt_real_t *near, int given, excavator_closure_rt_real_t *q, excavator_closure_rt_real_t *sum)
+                              const excavator_closure_rt_real_t *near, int given, excavator_closure_rt_real_t *q)
 {
     excavator_closure_rt_real_t moved[EXCAVATOR_CLOSURE_RT_NQ], residuals[2], x;
     bool any = false;
@@ -1614,10 +1610,6 @@ static void excavator_closure_rt_cf_turn_near(const excavator_closure_rt_chain_t
     }
     if (any && excavator_closure_rt_polish(chain, kernels, fk, t, settings, 0, given, moved, residuals)) {
         excavator_closure_rt_copy(moved, q, chain->nq);
-        *sum = EXCAVATOR_CLOSURE_RT_R(0.0);
-        for (i = 0; i < g->n; ++i) {
-            *sum += q[g->joint[i]];
-        }
     }
 }
 
@@ -1634,7 +1626,7 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
     excavator_closure_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
     excavator_closure_rt_real_t q[EXCAVATOR_CLOSURE_RT_NQ], near_copy[EXCAVATOR_CLOSURE_RT_NQ];
     const excavator_closure_rt_real_t *near = NULL;   /* q_near's copy */
-    excavator_closure_rt_real_t best_error = EXCAVATOR_CLOSURE_RT_HUGE, sum, bound;
+    excavator_closure_rt_real_t best_error = EXCAVATOR_CLOSURE_RT_HUGE, bound;
     int i, j, b, pass, nq = chain->nq, missed[EXCAVATOR_CLOSURE_RT_CLOSED_MAX], n_missed = 0;
     int given = -1;
     bool keep_nearest = q_near != NULL, rescue;
@@ -1734,16 +1726,15 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
             bool lands, placed, clamped;
             /* (the second pass places and polishes as ik_all does, then turns nearest q_near) */
             lands = excavator_closure_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b,
-                                   (pass == 0) ? near : NULL, false, given, q, &sum, &placed,
-                                   &clamped);
+                                   (pass == 0) ? near : NULL, false, given, q, &placed, &clamped);
             /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
              * bring back from its clamp: the turn within the limits */
             if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
                 lands = excavator_closure_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
-                                       true, given, q, &sum, &placed, &clamped);
+                                       true, given, q, &placed, &clamped);
             }
             if (lands && (pass > 0)) {
-                excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
             if (!placed) {
                 continue;
@@ -1753,7 +1744,7 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
                 ++n_missed;
                 continue;
             }
-            excavator_closure_rt_cf_keep(&answer, g, q, sum, solutions);
+            excavator_closure_rt_cf_keep(&answer, g, q, solutions);
         }
     }
     /* every branch missed: one that misses by rounding (a tangent's angle is good to the square
@@ -1765,21 +1756,17 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
     for (i = 0; rescue && (i < n_missed); ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
-        (void)excavator_closure_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &sum, &clamped);
+        (void)excavator_closure_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
             lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
                                 residuals);
         }
         if (lands) {
-            sum = EXCAVATOR_CLOSURE_RT_R(0.0);
-            for (j = 0; j < g->n; ++j) {
-                sum += q[g->joint[j]];
-            }
             if (keep_nearest) {
-                excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
-            excavator_closure_rt_cf_keep(&answer, g, q, sum, solutions);
+            excavator_closure_rt_cf_keep(&answer, g, q, solutions);
         } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
             best_error = residuals[0];   /* (a solution landing later is written over it) */
             excavator_closure_rt_copy(q, solutions, nq);

@@ -1477,13 +1477,14 @@ typedef struct {
     ur5f_rt_real_t sums[UR5F_RT_CLOSED_MAX];
 } ur5f_rt_cf_answer_t;
 
-/* A solution q that lands (its angles' sum: sum) into the answer: the nearest q_near, or one
- * more where no kept one holds the same angles (two branches that meet -- a tangent, a singular
- * wrist -- give one solution; angles within UR5F_RT_CLOSED_EXACT each have sums within n times it,
- * which most pairs fail: one test). */
+/* A solution q that lands into the answer: the nearest q_near, or one more where no kept one
+ * holds the same angles (two branches that meet -- a tangent, a singular wrist -- give one
+ * solution; angles within UR5F_RT_CLOSED_EXACT each have sums within n times it, which most pairs
+ * fail: one test). */
 static void ur5f_rt_cf_keep(ur5f_rt_cf_answer_t *a, const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t *q,
-                         ur5f_rt_real_t sum, ur5f_rt_real_t *solutions)
+                         ur5f_rt_real_t *solutions)
 {
+    ur5f_rt_real_t sum = UR5F_RT_R(0.0);
     bool duplicate = false;
     int j;
     if (a->near != NULL) {
@@ -1494,6 +1495,9 @@ static void ur5f_rt_cf_keep(ur5f_rt_cf_answer_t *a, const ur5f_rt_closed_form_t 
             a->found = 1;
         }
     } else {
+        for (j = 0; j < g->n; ++j) {
+            sum += q[g->joint[j]];
+        }
         for (j = 0; (j < a->found) && !duplicate; ++j) {
             duplicate = (ur5f_rt_abs(sum - a->sums[j]) <= (UR5F_RT_R(2.0) * (ur5f_rt_real_t)g->n *
                                                         UR5F_RT_CLOSED_EXACT)) &&
@@ -1510,16 +1514,15 @@ static void ur5f_rt_cf_keep(ur5f_rt_cf_answer_t *a, const ur5f_rt_closed_form_t 
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), each moved by whole
  * turns into its limits widened by the slack (ur5f_rt_cf_widen; to the turn nearest q_near where
- * given) and then clamped into them, and their sum; false if an angle has no turn within them or
+ * given) and then clamped into them; false if an angle has no turn within them or
  * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
  * check is no longer of the angles returned). */
 static bool ur5f_rt_cf_place(const ur5f_rt_chain_t *chain, const ur5f_rt_closed_form_t *g,
                           const ur5f_rt_angle_t angles[6], const ur5f_rt_real_t *q_near, bool strict,
-                          ur5f_rt_real_t *q, ur5f_rt_real_t *sum, bool *clamped)
+                          ur5f_rt_real_t *q, bool *clamped)
 {
     bool inside = true;
     int i;
-    *sum = UR5F_RT_R(0.0);
     *clamped = false;
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
@@ -1553,36 +1556,29 @@ static bool ur5f_rt_cf_place(const ur5f_rt_chain_t *chain, const ur5f_rt_closed_
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
-        *sum += x;
     }
     return inside;
 }
 
 /* Branch b placed into q (ur5f_rt_cf_place; *placed false if it has no turn within the limits) and
  * checked: by the geometry (of the angles returned: their sines and cosines, unless one was
- * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
- * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
- * pose. */
+ * clamped onto a limit), else by the kernels with their polish; whether it lands. A branch that
+ * misses is kept for an unreachable target's closest pose. */
 static inline bool ur5f_rt_cf_settle(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels,
                                   ur5f_rt_eval_t fk, const ur5f_rt_real_t t[16],
                                   const ur5f_rt_ik_settings_t *settings, const ur5f_rt_closed_form_t *g,
                                   const ur5f_rt_cf_branches_t *branches, int b,
                                   const ur5f_rt_real_t *near, bool strict, int given,
-                                  ur5f_rt_real_t *q, ur5f_rt_real_t *sum, bool *placed, bool *clamped)
+                                  ur5f_rt_real_t *q, bool *placed, bool *clamped)
 {
     ur5f_rt_real_t residuals[2];
     bool lands = false;
-    int i;
-    *placed = ur5f_rt_cf_place(chain, g, branches->q[b], near, strict, q, sum, clamped);
+    *placed = ur5f_rt_cf_place(chain, g, branches->q[b], near, strict, q, clamped);
     if (*placed) {
         lands = branches->exact[b] && branches->lands[b] && !*clamped;
         if (branches->exact[b] && !lands) {
             lands = ur5f_rt_polish(chain, kernels, fk, t, settings, UR5F_RT_CLOSED_POLISH, given, q,
                                 residuals);
-            *sum = UR5F_RT_R(0.0);
-            for (i = 0; i < g->n; ++i) {
-                *sum += q[g->joint[i]];
-            }
         }
     }
     return lands;
@@ -1590,12 +1586,12 @@ static inline bool ur5f_rt_cf_settle(const ur5f_rt_chain_t *chain, const ur5f_rt
 
 /* ik_nearest where ik_all's placement landed (its second pass, its rescue): each angle of q moved
  * by whole turns to the one nearest q_near within the limits, kept where the kernels' check still
- * lands there (in float a whole turn rounds); sum that of the angles kept. (Placed nearest q_near
+ * lands there (in float a whole turn rounds). (Placed nearest q_near
  * first, a polish can start at a limit that blocks its way: a stretched elbow at -2 pi.) */
 static void ur5f_rt_cf_turn_near(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *kernels,
                               ur5f_rt_eval_t fk, const ur5f_rt_real_t t[16],
                               const ur5f_rt_ik_settings_t *settings, const ur5f_rt_closed_form_t *g,
-                              const ur5f_rt_real_t *near, int given, ur5f_rt_real_t *q, ur5f_rt_real_t *sum)
+                              const ur5f_rt_real_t *near, int given, ur5f_rt_real_t *q)
 {
     ur5f_rt_real_t moved[UR5F_RT_NQ], residuals[2], x;
     bool any = false;
@@ -1614,10 +1610,6 @@ static void ur5f_rt_cf_turn_near(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_
     }
     if (any && ur5f_rt_polish(chain, kernels, fk, t, settings, 0, given, moved, residuals)) {
         ur5f_rt_copy(moved, q, chain->nq);
-        *sum = UR5F_RT_R(0.0);
-        for (i = 0; i < g->n; ++i) {
-            *sum += q[g->joint[i]];
-        }
     }
 }
 
@@ -1634,7 +1626,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
     ur5f_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
     ur5f_rt_real_t q[UR5F_RT_NQ], near_copy[UR5F_RT_NQ];
     const ur5f_rt_real_t *near = NULL;   /* q_near's copy */
-    ur5f_rt_real_t best_error = UR5F_RT_HUGE, sum, bound;
+    ur5f_rt_real_t best_error = UR5F_RT_HUGE, bound;
     int i, j, b, pass, nq = chain->nq, missed[UR5F_RT_CLOSED_MAX], n_missed = 0;
     int given = -1;
     bool keep_nearest = q_near != NULL, rescue;
@@ -1734,16 +1726,15 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
             bool lands, placed, clamped;
             /* (the second pass places and polishes as ik_all does, then turns nearest q_near) */
             lands = ur5f_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b,
-                                   (pass == 0) ? near : NULL, false, given, q, &sum, &placed,
-                                   &clamped);
+                                   (pass == 0) ? near : NULL, false, given, q, &placed, &clamped);
             /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
              * bring back from its clamp: the turn within the limits */
             if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
                 lands = ur5f_rt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
-                                       true, given, q, &sum, &placed, &clamped);
+                                       true, given, q, &placed, &clamped);
             }
             if (lands && (pass > 0)) {
-                ur5f_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                ur5f_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
             if (!placed) {
                 continue;
@@ -1753,7 +1744,7 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
                 ++n_missed;
                 continue;
             }
-            ur5f_rt_cf_keep(&answer, g, q, sum, solutions);
+            ur5f_rt_cf_keep(&answer, g, q, solutions);
         }
     }
     /* every branch missed: one that misses by rounding (a tangent's angle is good to the square
@@ -1765,21 +1756,17 @@ int ur5f_rt_ik_all(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ker
     for (i = 0; rescue && (i < n_missed); ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
-        (void)ur5f_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &sum, &clamped);
+        (void)ur5f_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = ur5f_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
             lands = ur5f_rt_polish(chain, kernels, fk, t, settings, UR5F_RT_CLOSED_RESCUE, given, q,
                                 residuals);
         }
         if (lands) {
-            sum = UR5F_RT_R(0.0);
-            for (j = 0; j < g->n; ++j) {
-                sum += q[g->joint[j]];
-            }
             if (keep_nearest) {
-                ur5f_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                ur5f_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
-            ur5f_rt_cf_keep(&answer, g, q, sum, solutions);
+            ur5f_rt_cf_keep(&answer, g, q, solutions);
         } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
             best_error = residuals[0];   /* (a solution landing later is written over it) */
             ur5f_rt_copy(q, solutions, nq);

@@ -1476,13 +1476,14 @@ typedef struct {
     tgrt_real_t sums[TGRT_CLOSED_MAX];
 } tgrt_cf_answer_t;
 
-/* A solution q that lands (its angles' sum: sum) into the answer: the nearest q_near, or one
- * more where no kept one holds the same angles (two branches that meet -- a tangent, a singular
- * wrist -- give one solution; angles within TGRT_CLOSED_EXACT each have sums within n times it,
- * which most pairs fail: one test). */
+/* A solution q that lands into the answer: the nearest q_near, or one more where no kept one
+ * holds the same angles (two branches that meet -- a tangent, a singular wrist -- give one
+ * solution; angles within TGRT_CLOSED_EXACT each have sums within n times it, which most pairs
+ * fail: one test). */
 static void tgrt_cf_keep(tgrt_cf_answer_t *a, const tgrt_closed_form_t *g, const tgrt_real_t *q,
-                         tgrt_real_t sum, tgrt_real_t *solutions)
+                         tgrt_real_t *solutions)
 {
+    tgrt_real_t sum = TGRT_R(0.0);
     bool duplicate = false;
     int j;
     if (a->near != NULL) {
@@ -1493,6 +1494,9 @@ static void tgrt_cf_keep(tgrt_cf_answer_t *a, const tgrt_closed_form_t *g, const
             a->found = 1;
         }
     } else {
+        for (j = 0; j < g->n; ++j) {
+            sum += q[g->joint[j]];
+        }
         for (j = 0; (j < a->found) && !duplicate; ++j) {
             duplicate = (tgrt_abs(sum - a->sums[j]) <= (TGRT_R(2.0) * (tgrt_real_t)g->n *
                                                         TGRT_CLOSED_EXACT)) &&
@@ -1509,16 +1513,15 @@ static void tgrt_cf_keep(tgrt_cf_answer_t *a, const tgrt_closed_form_t *g, const
 
 /* A branch solution's angles into the robot's q (its other coordinates stay), each moved by whole
  * turns into its limits widened by the slack (tgrt_cf_widen; to the turn nearest q_near where
- * given) and then clamped into them, and their sum; false if an angle has no turn within them or
+ * given) and then clamped into them; false if an angle has no turn within them or
  * is not finite. *clamped: an angle moved onto a limit (by more than whole turns: the branch's
  * check is no longer of the angles returned). */
 static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g,
                           const tgrt_angle_t angles[6], const tgrt_real_t *q_near, bool strict,
-                          tgrt_real_t *q, tgrt_real_t *sum, bool *clamped)
+                          tgrt_real_t *q, bool *clamped)
 {
     bool inside = true;
     int i;
-    *sum = TGRT_R(0.0);
     *clamped = false;
     for (i = 0; (i < g->n) && inside; ++i) {
         int k = g->joint[i];
@@ -1552,36 +1555,29 @@ static bool tgrt_cf_place(const tgrt_chain_t *chain, const tgrt_closed_form_t *g
         }
         inside = inside && (isfinite(x) != 0);
         q[k] = x;
-        *sum += x;
     }
     return inside;
 }
 
 /* Branch b placed into q (tgrt_cf_place; *placed false if it has no turn within the limits) and
  * checked: by the geometry (of the angles returned: their sines and cosines, unless one was
- * clamped onto a limit), else by the kernels with their polish (then sum is of the polished
- * angles); whether it lands. A branch that misses is kept for an unreachable target's closest
- * pose. */
+ * clamped onto a limit), else by the kernels with their polish; whether it lands. A branch that
+ * misses is kept for an unreachable target's closest pose. */
 static inline bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
                                   tgrt_eval_t fk, const tgrt_real_t t[16],
                                   const tgrt_ik_settings_t *settings, const tgrt_closed_form_t *g,
                                   const tgrt_cf_branches_t *branches, int b,
                                   const tgrt_real_t *near, bool strict, int given,
-                                  tgrt_real_t *q, tgrt_real_t *sum, bool *placed, bool *clamped)
+                                  tgrt_real_t *q, bool *placed, bool *clamped)
 {
     tgrt_real_t residuals[2];
     bool lands = false;
-    int i;
-    *placed = tgrt_cf_place(chain, g, branches->q[b], near, strict, q, sum, clamped);
+    *placed = tgrt_cf_place(chain, g, branches->q[b], near, strict, q, clamped);
     if (*placed) {
         lands = branches->exact[b] && branches->lands[b] && !*clamped;
         if (branches->exact[b] && !lands) {
             lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_POLISH, given, q,
                                 residuals);
-            *sum = TGRT_R(0.0);
-            for (i = 0; i < g->n; ++i) {
-                *sum += q[g->joint[i]];
-            }
         }
     }
     return lands;
@@ -1589,12 +1585,12 @@ static inline bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kerne
 
 /* ik_nearest where ik_all's placement landed (its second pass, its rescue): each angle of q moved
  * by whole turns to the one nearest q_near within the limits, kept where the kernels' check still
- * lands there (in float a whole turn rounds); sum that of the angles kept. (Placed nearest q_near
+ * lands there (in float a whole turn rounds). (Placed nearest q_near
  * first, a polish can start at a limit that blocks its way: a stretched elbow at -2 pi.) */
 static void tgrt_cf_turn_near(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
                               tgrt_eval_t fk, const tgrt_real_t t[16],
                               const tgrt_ik_settings_t *settings, const tgrt_closed_form_t *g,
-                              const tgrt_real_t *near, int given, tgrt_real_t *q, tgrt_real_t *sum)
+                              const tgrt_real_t *near, int given, tgrt_real_t *q)
 {
     tgrt_real_t moved[TGRT_NQ], residuals[2], x;
     bool any = false;
@@ -1613,10 +1609,6 @@ static void tgrt_cf_turn_near(const tgrt_chain_t *chain, const tgrt_ik_kernels_t
     }
     if (any && tgrt_polish(chain, kernels, fk, t, settings, 0, given, moved, residuals)) {
         tgrt_copy(moved, q, chain->nq);
-        *sum = TGRT_R(0.0);
-        for (i = 0; i < g->n; ++i) {
-            *sum += q[g->joint[i]];
-        }
     }
 }
 
@@ -1633,7 +1625,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
     tgrt_real_t q[TGRT_NQ], near_copy[TGRT_NQ];
     const tgrt_real_t *near = NULL;   /* q_near's copy */
-    tgrt_real_t best_error = TGRT_HUGE, sum, bound;
+    tgrt_real_t best_error = TGRT_HUGE, bound;
     int i, j, b, pass, nq = chain->nq, missed[TGRT_CLOSED_MAX], n_missed = 0;
     int given = -1;
     bool keep_nearest = q_near != NULL, rescue;
@@ -1733,16 +1725,15 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
             bool lands, placed, clamped;
             /* (the second pass places and polishes as ik_all does, then turns nearest q_near) */
             lands = tgrt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b,
-                                   (pass == 0) ? near : NULL, false, given, q, &sum, &placed,
-                                   &clamped);
+                                   (pass == 0) ? near : NULL, false, given, q, &placed, &clamped);
             /* a turn within the slack beyond a limit, nearest q_near, that the polish does not
              * bring back from its clamp: the turn within the limits */
             if (placed && !lands && clamped && (pass == 0) && keep_nearest) {
                 lands = tgrt_cf_settle(chain, kernels, fk, t, settings, g, &branches, b, near,
-                                       true, given, q, &sum, &placed, &clamped);
+                                       true, given, q, &placed, &clamped);
             }
             if (lands && (pass > 0)) {
-                tgrt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                tgrt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
             if (!placed) {
                 continue;
@@ -1752,7 +1743,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
                 ++n_missed;
                 continue;
             }
-            tgrt_cf_keep(&answer, g, q, sum, solutions);
+            tgrt_cf_keep(&answer, g, q, solutions);
         }
     }
     /* every branch missed: one that misses by rounding (a tangent's angle is good to the square
@@ -1764,21 +1755,17 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
     for (i = 0; rescue && (i < n_missed); ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
-        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &sum, &clamped);
+        (void)tgrt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = tgrt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
             lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_RESCUE, given, q,
                                 residuals);
         }
         if (lands) {
-            sum = TGRT_R(0.0);
-            for (j = 0; j < g->n; ++j) {
-                sum += q[g->joint[j]];
-            }
             if (keep_nearest) {
-                tgrt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q, &sum);
+                tgrt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
             }
-            tgrt_cf_keep(&answer, g, q, sum, solutions);
+            tgrt_cf_keep(&answer, g, q, solutions);
         } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
             best_error = residuals[0];   /* (a solution landing later is written over it) */
             tgrt_copy(q, solutions, nq);
