@@ -512,10 +512,10 @@ def _supervised():
     import signal
     sys.stdout.flush()
     sys.stderr.flush()
-    outside = [getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n)]
-    terminal = [getattr(signal, n) for n in ("SIGINT", "SIGQUIT") if hasattr(signal, n)]
+    forwarded = [getattr(signal, n) for n in ("SIGINT", "SIGQUIT", "SIGTERM", "SIGHUP")
+                 if hasattr(signal, n)]
     # (blocked across the fork: a signal before the parent's handlers are set is held, not lost)
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, outside + terminal)
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, forwarded)
     child = os.fork()
     if child == 0:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
@@ -543,7 +543,7 @@ def _supervised():
             pass
     # (a terminal's Ctrl-C reaches the child too; the one forwarded then finds it ending, and a
     # second KeyboardInterrupt there is still exit 130)
-    for number in outside + terminal:
+    for number in forwarded:
         signal.signal(number, forward)
     signal.pthread_sigmask(signal.SIG_SETMASK, previous)
     while True:

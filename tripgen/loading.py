@@ -92,7 +92,7 @@ def resolve_reference(reference, directory):
         raise ModelError(f"{directory}/tripgen.json names the model {reference!r}, which lies "
                          f"inside the generated folder itself: a folder does not bring its own "
                          f"model; give the model with --model")
-    if root is None or os.path.commonpath([root, real]) != root:
+    if root is None or not _inside(root, real):
         where = f"outside the project {root}" if root else \
             "and the folder belongs to no project (no .git, pyproject.toml, setup.py, " \
             "CMakeLists.txt or Makefile above it)"

@@ -114,41 +114,34 @@ class ClosedFormSolver:
         return np.array([value[n] for n in self.names])
 
 
-def _pose(g, q):
-    """(rotation without the tool's, tool position) of the geometry's joints at q: the product
-    of exponentials (a prismatic joint slides along its axis)."""
+def _walk(g, q):
+    """The geometry's joints at q, by the product of exponentials (a prismatic joint slides
+    along its axis): (rotation without the tool's, tool position, each joint's axis and a point
+    on it, in the base frame)."""
     rotations, point = np.eye(3), g.p01.copy()
+    axes, origins = [], []
     for i in range(g.n):
+        axes.append(rotations @ g.h[i])
+        origins.append(point)
         if i == g.prismatic:
             point = point + rotations @ (q[i] * g.h[i])
         else:
             rotations = rotations @ rotation(g.h[i], q[i])
         point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
-    return rotations, point
+    return rotations, point, axes, origins
 
 
-def _errors(g, q, r06, position):
-    """The pose error at q: (position error, rotation error as a small-angle vector; zero for a
-    planar 2R chain, which reaches the position alone)."""
-    rotations, point = _pose(g, q)
+def _errors(g, rotations, point, r06, position):
+    """The pose error of (rotations, point): (position error, rotation error as a small-angle
+    vector; zero for a planar 2R chain, which reaches the position alone)."""
     e = r06 @ rotations.T
     w = np.zeros(3) if g.position_only else \
         0.5 * np.array([e[2, 1] - e[1, 2], e[0, 2] - e[2, 0], e[1, 0] - e[0, 1]])
     return position - point, w
 
 
-def _jacobian(g, q):
+def _jacobian(g, point, axes, origins):
     """6 x n: each joint's motion of the tool point (rows 0-2) and its rotation (3-5)."""
-    rotations, point = np.eye(3), g.p01.copy()
-    axes, origins = [], []
-    for i in range(g.n):
-        axes.append(rotations @ g.h[i])
-        origins.append(point.copy())
-        if i == g.prismatic:
-            point = point + rotations @ (q[i] * g.h[i])
-        else:
-            rotations = rotations @ rotation(g.h[i], q[i])
-        point = point + rotations @ (g.p[i] if i < g.n - 1 else g.p6t)
     columns = [np.concatenate([axis, np.zeros(3)]) if i == g.prismatic else
                np.concatenate([np.cross(axis, point - origin), axis])
                for i, (axis, origin) in enumerate(zip(axes, origins))]
@@ -162,13 +155,14 @@ def _land(g, q, r06, position):
     q = np.array(q, dtype=float)
     rows = slice(0, 3) if g.position_only else slice(0, 6)
     for step in range(POLISH + 1):
-        dp, w = _errors(g, q, r06, position)
+        rotations, point, axes, origins = _walk(g, q)
+        dp, w = _errors(g, rotations, point, r06, position)
         if np.linalg.norm(dp) <= TOLERANCE and np.linalg.norm(w) <= TOLERANCE:
             return q
         if step == POLISH:
             return None
-        step_q = np.linalg.lstsq(_jacobian(g, q)[rows], np.concatenate([dp, w])[rows],
-                                 rcond=None)[0]
+        step_q = np.linalg.lstsq(_jacobian(g, point, axes, origins)[rows],
+                                 np.concatenate([dp, w])[rows], rcond=None)[0]
         q = np.clip(q + step_q, g.lower, g.upper)
     return None
 
