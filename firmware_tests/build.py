@@ -55,17 +55,17 @@ def require(*tools):
                           f" (libnewlib-arm-none-eabi too for the Cortex-M runs)")
 
 
-def prepare(build, robots):
+def prepare(build, robots, generated=GENERATED):
     """Write each robot's vectors and test source into build/<folder>; returns the C sources."""
     from tripgen.validate.vectors import test_sources
     sources = []
     for folder, prefix in robots.items():
         out = os.path.join(build, folder)
         os.makedirs(out, exist_ok=True)
-        for name, text in test_sources(os.path.join(GENERATED, folder)).items():
+        for name, text in test_sources(os.path.join(generated, folder)).items():
             with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
                 handle.write(text)
-        sources += [os.path.join(out, f"{prefix}_test.c"), *robot_sources(GENERATED, folder, prefix)]
+        sources += [os.path.join(out, f"{prefix}_test.c"), *robot_sources(generated, folder, prefix)]
     return sources
 
 
@@ -93,14 +93,17 @@ def run(command, timeout=600):
     return result.returncode, output
 
 
-def host(build, sanitize=True):
+def host(build, sanitize=True, robots=None, generated=GENERATED):
+    """The firmware tests on the host (``robots``: ``{folder: prefix}`` in ``generated``;
+    default the example robots), under ASan/UBSan or valgrind."""
     require("gcc", *([] if sanitize else ["valgrind"]))
     build = os.path.join(build, "host" if sanitize else "valgrind")
-    sources = prepare(build, HOST_ROBOTS)
+    robots = robots or HOST_ROBOTS
+    sources = prepare(build, robots, generated)
     exe = os.path.join(build, "tests")
     flags = ["-O1", "-g"] + (SANITIZE if sanitize else [])
-    code, output = run(["gcc", *WARNINGS, *flags, *includes(build, HOST_ROBOTS),
-                        robots_macro(HOST_ROBOTS), os.path.join(HERE, "main.c"),
+    code, output = run(["gcc", *WARNINGS, *flags, *includes(build, robots, generated),
+                        robots_macro(robots), os.path.join(HERE, "main.c"),
                         os.path.join(HERE, "harness.c"), os.path.join(FIRMWARE, "semihost.c"),
                         *sources, "-lm", "-o", exe])
     if code:
@@ -159,18 +162,21 @@ def cortex(build, target):
 FUZZ_CALLS = 100000   # per robot; CI runs this many, `make fuzz` more
 
 
-def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED):
-    """The fuzzing harness of the example robots (default: all; their folders in ``generated``)
-    under ASan/UBSan (see fuzz.h)."""
+def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED, harness=GENERATED):
+    """The fuzzing harness of the example robots (default: all; or a list of their folders, or
+    ``{folder: prefix}`` of others) under ASan/UBSan (see fuzz.h): the C of the folders in
+    ``generated``, the harness rendered from those in ``harness`` (the folders as tripgen wrote
+    them, where ``generated`` holds edited copies)."""
     from tripgen.validate.vectors import fuzz_source
     require("gcc")
     build = os.path.join(build, "fuzz")
-    robots = {f: HOST_ROBOTS[f] for f in (robots or HOST_ROBOTS)}
+    if not isinstance(robots, dict):
+        robots = {f: HOST_ROBOTS[f] for f in (robots or HOST_ROBOTS)}
     sources = []
     for folder, prefix in robots.items():
         out = os.path.join(build, folder)
         os.makedirs(out, exist_ok=True)
-        name, text = fuzz_source(os.path.join(GENERATED, folder))
+        name, text = fuzz_source(os.path.join(harness, folder))
         with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
             handle.write(text)
         sources += [os.path.join(out, name), *robot_sources(generated, folder, prefix)]

@@ -27,6 +27,7 @@ ARMS = {"ur5": ("tripgen.robots:ur5", "tool0", "double"),
         "ur5 float": ("tripgen.robots:ur5", "tool0", "float"),
         "kr6": (os.path.join(ARMS_DIR, "kr6_r900.urdf"), "tool0", "double"),
         "wall cobot": (os.path.join(ARMS_DIR, "wall_cobot.urdf"), "tcp", "double"),
+        "wall cobot float": (os.path.join(ARMS_DIR, "wall_cobot.urdf"), "tcp", "float"),
         # 7R arms with one joint given: the Panda (its last; seen from the tool) in both
         # precisions, an iiwa-shaped arm (its A3, in the middle)
         "panda": ("tripgen.robots:panda", "panda_hand_tcp", "double"),
@@ -339,7 +340,8 @@ UR5_STRAIGHT_WRIST = [1.11571834, 1.54188562, -1.40290753, 0.41866062, 0.0, 1.43
 PANDA_AT_LIMIT = [0.38810999130484536, 1.4845585102286978, -1.7049159055321275, -3.0718,
                   -1.9180861257840662, 3.618128607771434, 0.7167498822839069]
 # the double build of each float arm: the FK that checks it
-DOUBLE = {"ur5 float": "ur5", "panda float": "panda", "scara float": "scara"}
+DOUBLE = {"ur5 float": "ur5", "panda float": "panda", "scara float": "scara",
+          "wall cobot float": "wall cobot"}
 
 
 def model_pose_errors(robot, ee, q, target):
@@ -407,6 +409,43 @@ def test_edge_targets_get_no_false_solution_and_keep_their_state(name, compiled)
         if cls.name != "mixed":
             assert counts.missed == 0, cls.name
             assert real == "float" or counts.nearest_missed == 0, cls.name
+
+
+def test_a_branch_that_misses_by_rounding_is_polished_though_others_land(compiled):
+    """The wall cobot in float with its elbow stretched (q3 = 1e-5) under a nearly straight
+    wrist (q5 = 0.018): the own branch's elbow misses by rounding, the other shoulder branch
+    lands. The rescue polishes the missed one too, so the state is among the solutions (it
+    used to be lost: 2 solutions, both on the other branch)."""
+    from tripgen.validate.edges import wrapped
+    arm, _, ee, _ = compiled("wall cobot float")
+    reference = compiled("wall cobot")[0]
+    q = np.array([0.693222739, -1.40570556, 1e-5, 0.472959612, 0.0181975026, -1.03437497])
+    solutions = arm.ik_all(ee, reference.fk(ee, q))
+    assert len(solutions) == 3
+    assert wrapped(solutions, q).min() < 1e-3
+    nearest, reached = arm.ik_nearest(ee, reference.fk(ee, q), q)
+    assert reached and wrapped(nearest, q) < 1e-3
+
+
+def test_joined_tells_a_near_singular_self_motion_from_another_branch(compiled):
+    """check_targets' path test: the Panda at q2 = 1e-9 (joints 1 and 3 nearly aligned) reaches
+    its target along q1 + q3 = const, so a solution 2e-3 rad away on q1 and q3 is joined to the
+    state; the elbow's other branch, though it reaches the same target, is not."""
+    from tripgen.constants import CLOSED_FORM
+    from tripgen.validate.edges import EdgeStates, joined, wrapped
+    arm, robot, ee, _ = compiled("panda")
+    solved = [EdgeStates(robot, ee).joint[i] for i in EdgeStates(robot, ee).solved]
+    q = np.array([0.593998818, 1e-9, 1.18295754, -0.227302626, -1.56961711, 3.0229328,
+                  -1.56522159])
+    target = arm.fk(ee, q)
+    tolerance = CLOSED_FORM["tolerance"]["double"]
+    moved = q.copy()
+    moved[0] += 2e-3
+    moved[2] -= 2e-3
+    assert joined(arm, ee, q, moved, target, tolerance, tolerance, solved)
+    others = [s for s in arm.ik_all(ee, target, given=q[6]) if wrapped(s, q) > 0.3]
+    assert others and not any(joined(arm, ee, q, s, target, tolerance, tolerance, solved)
+                              for s in others)
 
 
 def test_ik_nearest_reads_its_inputs_before_writing_its_output(compiled):

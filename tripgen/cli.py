@@ -74,6 +74,8 @@ def describe(robot, title):
                 # (the family's part of the reason is already in the text)
                 why = error.why.split(", but ", 1)[-1]
                 text += f"; but {why}: the generated C solves it numerically"
+        elif family.reason == families.NO_JOINT:
+            text += " (its pose is fixed: the generated C has FK and Jacobian, no IK)"
         else:
             text += " (the generated C solves it numerically)"
         lines.append(f"    {ee}: {text}")

@@ -72,7 +72,7 @@ SAMPLING_BOUND = 1e3
 # the target, decides their spread there). An angle at most "limit_slack" outside a limit
 # (relative to 1 + |limit|; near a tangent an angle is good to the square root of the precision)
 # is clamped onto it, and its solution checked and polished by the FK kernels: a state at its
-# limit is inside. Where every branch misses, one that misses by at most "rescue_miss" (m and rad,
+# limit is inside. A branch that misses by at most "rescue_miss" (m and rad,
 # relative to 1 + |target position|; the square root of "exact": a tangent's angle is good to the
 # square root of the precision, and a subproblem after it near its own edge misses by as much) is
 # polished by at most "rescue" steps and kept where it lands.

@@ -19,6 +19,7 @@ from .frames import euler_axis, rigid_inverse
 
 ANGLE_TOLERANCE = 1e-9      # rad: axes this close to parallel are parallel
 DISTANCE_TOLERANCE = 1e-9   # m (times the chain's size, at least 1 m): lines this close meet
+NO_JOINT = "no joint moves it"   # a frame fixed to the base: the generated C has FK only, no IK
 # an axis component this small is rounding (cos(pi/2) of an rpy): the descriptor writes it as
 # 0, so that coordinate axes are exact and the C turns about them cheaply (the axis moves by
 # at most 1.5e-15 rad)
@@ -163,7 +164,7 @@ def classify(robot, endeffector):
         return Family(endeffector, "none", reason="a 7R arm is redundant: no closed form of "
                       "all its joints", given=given)
     if n == 0:
-        return Family(endeffector, "none", reason="no joint moves it")
+        return Family(endeffector, "none", reason=NO_JOINT)
     if n in (2, 3, 4) and not all_parallel:
         return Family(endeffector, "none", reason=f"{n} joints whose axes are not all parallel "
                       f"(a planar or SCARA chain has them parallel)")

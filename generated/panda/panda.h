@@ -132,9 +132,9 @@ int panda_ik_step_panda_hand_tcp(const panda_real_t q[PANDA_NQ], const panda_rea
  * angle in [-pi, pi) where that lies within its limits, else the nearest turn of it within them
  * (a branch with none is dropped), each checked against the target (full pose) to
  * 1e-12 m and rad and, where it misses, polished by at most 2 Newton steps (any given
- * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Where every
- * branch misses, those that miss by at most 3e-05 (times 1 + |target position|: rounding at
- * a tangent, as a stretched elbow under a singular shoulder) get up to 6 more steps.
+ * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
+ * that miss by at most 3e-05 (times 1 + |target position|: rounding at a tangent, as
+ * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps.
  * (Solved from the tool: the check is of the pose's inverse, so a solution's position may miss
  * by up to the position tolerance plus the orientation tolerance times |target position|.)
  * PANDA_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the

@@ -39,8 +39,8 @@
  * triped_rt_cf_straight_ur; a singular shoulder's q5, or q4 along axis 1: triped_rt_cf_free_shoulder).
  * Two angles closer than rounding decides (TRIPED_RT_CLOSED_TANGENT) are the tangent's one. An angle
  * within TRIPED_RT_CLOSED_SLACK outside a limit (a state at its limit, computed with rounding) is
- * clamped onto it, and its solution checked by the kernels. Where every branch misses, those
- * that miss by at most TRIPED_RT_CLOSED_RESCUE_MISS get TRIPED_RT_CLOSED_RESCUE more steps: a tangent's
+ * clamped onto it, and its solution checked by the kernels. Branches that miss by at most
+ * TRIPED_RT_CLOSED_RESCUE_MISS get TRIPED_RT_CLOSED_RESCUE more steps: a tangent's
  * angle is good to the square root of the precision only, and a subproblem after it near its own
  * edge (a stretched elbow under a singular shoulder, in float) misses by as much. Every input is
  * read before an output is written. */
@@ -1629,7 +1629,7 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
     triped_rt_real_t best_error = TRIPED_RT_HUGE, bound;
     int i, j, b, pass, nq = chain->nq, missed[TRIPED_RT_CLOSED_MAX], n_missed = 0;
     int given = -1;
-    bool keep_nearest = q_near != NULL, rescue;
+    bool keep_nearest = q_near != NULL;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
         ((geometry->given >= 0) && (q_rest == NULL))) {
         return TRIPED_RT_ERR_NULL;
@@ -1747,13 +1747,14 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
             triped_rt_cf_keep(&answer, g, q, solutions);
         }
     }
-    /* every branch missed: one that misses by rounding (a tangent's angle is good to the square
-     * root of the precision, and a subproblem after it near its own edge -- a stretched elbow
-     * under a singular shoulder -- misses by as much) is polished by TRIPED_RT_CLOSED_RESCUE steps
-     * and kept where it lands; else the least-squares closest of them, by its position error */
+    /* a branch that misses by rounding (a tangent's angle is good to the square root of the
+     * precision, and a subproblem after it near its own edge -- a stretched elbow under a
+     * singular shoulder or a nearly straight wrist -- misses by as much) is polished by
+     * TRIPED_RT_CLOSED_RESCUE steps and kept where it lands, also where other branches landed (it
+     * is a solution of its own: the own state's branch, another's landing says nothing of it);
+     * where none lands, the least-squares closest of them, by its position error */
     bound = TRIPED_RT_CLOSED_RESCUE_MISS * (TRIPED_RT_R(1.0) + triped_rt_cf_norm(t + 12));
-    rescue = !answer.reachable;
-    for (i = 0; rescue && (i < n_missed); ++i) {
+    for (i = 0; i < n_missed; ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
         (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);

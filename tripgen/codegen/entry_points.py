@@ -165,14 +165,19 @@ def table(spec):
             rows.append(_row(spec, "jacobian_compact", n, e,
                              [("const {R} q[{P}_NQ]", "q"),
                               (f"{{R}} jac[6 * {{P}}_NQ_{e.upper()}]", "jacobian", True)]))
-        rows.append(_row(spec, "ik", n, e,
-                         [("const {R} target[16]", "target"), ("const {R} q_seed[{P}_NQ]", "seed"),
-                          ("const {p}_ik_options_t *options", "options"), ("{R} q_out[{P}_NQ]", "q", True),
-                          ("{p}_ik_result_t *result", "result", True)]))
-        rows.append(_row(spec, "ik_step", n, e,
-                         [("const {R} q[{P}_NQ]", "q"), ("const {R} target[16]", "target"),
-                          ("const {p}_ik_options_t *options", "options"),
-                          ("{R} q_next[{P}_NQ]", "q", True), ("{R} residuals[3]", "residuals", True)]))
+        # a frame no coordinate moves (fixed to the base) has nothing to solve for: no IK
+        if ee.indices:
+            rows.append(_row(spec, "ik", n, e,
+                             [("const {R} target[16]", "target"),
+                              ("const {R} q_seed[{P}_NQ]", "seed"),
+                              ("const {p}_ik_options_t *options", "options"),
+                              ("{R} q_out[{P}_NQ]", "q", True),
+                              ("{p}_ik_result_t *result", "result", True)]))
+            rows.append(_row(spec, "ik_step", n, e,
+                             [("const {R} q[{P}_NQ]", "q"), ("const {R} target[16]", "target"),
+                              ("const {p}_ik_options_t *options", "options"),
+                              ("{R} q_next[{P}_NQ]", "q", True),
+                              ("{R} residuals[3]", "residuals", True)]))
         if ee.closed_form is not None:
             solutions = ("{R} solutions[][{P}_NQ]", "solutions", True)
             tail = [("int max_solutions", "max"), ("int *count", "count", True)]
@@ -192,6 +197,7 @@ def table(spec):
             rows.append(_row(spec, "track_jacobian", n, e,
                              [("{p}_track_t *track", "track", True), ("const {R} q[{P}_NQ]", "q"),
                               ("{R} jac[6 * {P}_NQ]", "jacobian", True)]))
+        if tracked and ee.indices:
             rows.append(_row(spec, "track_ik", n, e,
                              [("{p}_track_t *track", "track", True), ("const {R} target[16]", "target"),
                               ("const {R} q_seed[{P}_NQ]", "seed"),

@@ -166,7 +166,7 @@ class GenSpec:
     closed_tangent: float = 0.0    # ... the miss below which two angles are the tangent's one
     closed_slack: float = 0.0      # ... how far outside a limit an angle is clamped onto it
     closed_polish: int = 0         # ... and its Newton steps per solution
-    closed_rescue: int = 0         # ... and per branch that misses where every branch does
+    closed_rescue: int = 0         # ... and per branch that misses by rounding
     closed_rescue_miss: float = 0.0   # ... such a branch's largest miss
     closed_max: int = 0            # ... and its most solutions
     closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to

@@ -35,7 +35,9 @@ def firmware_files(robot, name, model, target="m4f", real=None, endeffectors=Non
         robot, name, endeffectors, real, model, reference_from(model, kinematics),
         model_args=model_args).items()}
     spec, _ = build_spec(robot, name, endeffectors, real, model)
-    first = spec.endeffectors[0]
+    # the example solves for the first end effector a coordinate moves (a fixed frame has no
+    # IK; generate refuses a robot none of whose end effectors moves)
+    first = next(ee for ee in spec.endeffectors if spec.has("ik", ee.name))
     # the README's commands run in the project: a model file named relative to it
     from_project = reference_from(str(model), out_dir)
     context = {

@@ -30,9 +30,9 @@ aligned joints both; three parallel axes' elbow; a singular shoulder's q5). A st
 limit, computed with rounding, is within its limits widened by CLOSED_FORM's limit slack and then
 clamped onto them. Each solution is checked to CLOSED_FORM's tolerance and, where it misses,
 polished by at most its "polish" Gauss-Newton steps or dropped. (tgrt_closed.c carries each
-angle with the sine and cosine its check used, from which its angle is taken; where every branch
-misses, it polishes those that miss by rounding further, its "rescue": a float answer at a
-singular shoulder, with no counterpart here in double.)
+angle with the sine and cosine its check used, from which its angle is taken; it polishes the
+branches that miss by rounding further, its "rescue": a float answer at a singular shoulder or
+under a nearly straight wrist, with no counterpart here in double.)
 """
 import math
 from dataclasses import replace

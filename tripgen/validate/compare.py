@@ -158,8 +158,10 @@ def _validate(directory, sources, robot, spec, samples, ik_samples, seed, build_
                                tolerance, progress)
         if spec.has("jacobian_compact", ee.name):
             entry_checks.check_jacobian_compact(report, ctx, ee, states + degenerate)
-        _check_ik(report, generated, pristine, spec, ee, rng, ik_samples, min_ik_rate, progress)
-        entry_checks.check_ik_step(report, ctx, ee, ik_samples)
+        if spec.has("ik", ee.name):
+            _check_ik(report, generated, pristine, spec, ee, rng, ik_samples, min_ik_rate,
+                      progress)
+            entry_checks.check_ik_step(report, ctx, ee, ik_samples)
         if ee.closed_form is not None:
             entry_checks.check_closed_form(report, ctx, ee, ik_samples)
             entry_checks.check_nearest(report, ctx, ee, ik_samples)
@@ -406,17 +408,21 @@ def _check_bad_input(report, generated, spec, ee):
         (generated.call("jacobian", ee.ident, nan_q,
                         ffi.new(f"{generated.ctype}[{6 * nq}]")), 2),
     ]
-    target = generated.array(np.eye(4).ravel())
-    out = ffi.new(f"{generated.ctype}[{nq}]")
-    expect.append((generated.call("ik", ee.ident, target, ffi.NULL, ffi.NULL, out, ffi.NULL), 1))
-    expect.append((generated.call("ik", ee.ident, generated.array([math.inf] * 16), good_q,
-                                  ffi.NULL, out, ffi.NULL), 2))
-    options = generated.options()
-    options.max_iterations = -1
-    expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL), 6))
-    options = generated.options()
-    options.tolerance_position = math.nan
-    expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL), 2))
+    if spec.has("ik", ee.name):
+        target = generated.array(np.eye(4).ravel())
+        out = ffi.new(f"{generated.ctype}[{nq}]")
+        expect.append((generated.call("ik", ee.ident, target, ffi.NULL, ffi.NULL, out, ffi.NULL),
+                       1))
+        expect.append((generated.call("ik", ee.ident, generated.array([math.inf] * 16), good_q,
+                                      ffi.NULL, out, ffi.NULL), 2))
+        options = generated.options()
+        options.max_iterations = -1
+        expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL),
+                       6))
+        options = generated.options()
+        options.tolerance_position = math.nan
+        expect.append((generated.call("ik", ee.ident, target, good_q, options, out, ffi.NULL),
+                       2))
     wrong = sum(status != code for status, code in expect)
     report.checks.append(Check(f"{spec.prefix}_* bad input statuses", len(expect), float(wrong),
                                0.0, wrong == 0))

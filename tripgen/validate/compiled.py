@@ -118,8 +118,12 @@ class CompiledRobot:
         function = self._functions.get(key)
         if function is None:
             if key not in self._entry_names:
+                fixed = (kind in ("ik", "ik_step", "track_ik") and
+                         ("fk", key[1]) in self._entry_names and
+                         ("jacobian_compact", key[1]) not in self._entry_names)
                 raise ModelKeyError(f"{self.name}: end effector {endeffector!r} has no {kind} "
-                                    f"function")
+                                    f"function" + (": no coordinate moves it (its pose is fixed; "
+                                                   "FK and Jacobian only)" if fixed else ""))
             function = getattr(self.lib, self._entry_names[key])
             self._functions[key] = function
         return function

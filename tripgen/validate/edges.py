@@ -32,10 +32,18 @@ ON_SINGULAR = CLOSED_FORM["tolerance"]
 # up to whole turns) plus what the target's rounding (EPS, m and rad) moves a solution by there --
 # EPS / s to first order and sqrt(EPS / s) where the FK turns second-order (a stretched elbow),
 # for s the smallest singular value of the Jacobian of the solved joints -- at most CAP; where the
-# state is on a singular set, on the joints its self-motion leaves fixed
+# state is on a singular set, on the joints its self-motion leaves fixed; or, farther, where the
+# straight path from the state to it reaches the target all along (joined)
 OWN = {"double": 1e-6, "float": 1e-2}
 EPS = {"double": 1e-15, "float": 1e-6}
 CAP = {"double": 1e-3, "float": 3e-2}
+# joined: states along the line from a state to a solution, each projected onto the target by
+# at most JOIN_STEPS Gauss-Newton steps, none farther than JOIN_JUMP times the line's spacing from
+# the one before (a path, not a jump to another branch; a tangent's spread grows as the square
+# root of the distance along a self-motion, so a projected state may move several spacings)
+JOIN_POINTS = 65
+JOIN_STEPS = 4
+JOIN_JUMP = 8.0
 
 
 @dataclass
@@ -371,11 +379,55 @@ def check_targets(arm, reference, ee, edges, cls, states, real):
         if not len(solutions) or wrapped(solutions, q).min() > OWN[real]:
             counts.strict_missed += 1
         fixed = [j for j in range(arm.nq) if j not in edges.free_joints(q, real)]
-        if not len(solutions) or wrapped(solutions[:, fixed], q[fixed]).min() > bound:
+
+        def one_is_q(candidates):
+            # the bound first (cheap), then the path from the nearest on
+            if not len(candidates):
+                return False
+            distances = wrapped(candidates[:, fixed], q[fixed])
+            return bool(distances.min() <= bound) or any(
+                joined(reference, ee, q, candidates[k], received, reach, tolerance, solved)
+                for k in np.argsort(wrapped(candidates, q)))
+        if not one_is_q(solutions):
             counts.missed += 1
-        if not reached or wrapped(nearest[fixed], q[fixed]) > bound:
+        if not reached or not one_is_q(nearest[None, :]):
             counts.nearest_missed += 1
     return counts
+
+
+def joined(reference, ee, q, s, target, reach, tolerance, columns, points=JOIN_POINTS):
+    """Whether state q and solution s (its angles moved by whole turns to q's) are joined by a
+    path of states that each reach ``target`` within ``reach`` (m) and ``tolerance`` (rad), as a
+    solution must: ``points`` states along the straight line between them, each projected onto
+    the target by ``reference``'s FK and Jacobian (Gauss-Newton on the joints ``columns``, at
+    most JOIN_STEPS steps), none a jump of more than JOIN_JUMP times the line's spacing from the
+    one before. Such an s is q as far as the target can tell -- a near-singular state's
+    self-motion, a tangent's spread, their mix -- where its angles lie farther from q's than the
+    Jacobian's first- and second-order bound says."""
+    d = np.asarray(s, float) - q
+    d = np.arctan2(np.sin(d), np.cos(d))
+    spacing = float(np.abs(d).max()) / (points - 1)
+    before = np.asarray(q, float)
+    for k in range(1, points):
+        state = q + (k / (points - 1)) * d
+        for _ in range(JOIN_STEPS + 1):
+            pose = reference.fk(ee, state)
+            position, rotation = pose_errors(pose, target)
+            if position <= reach and rotation <= tolerance:
+                break
+            turn = target[:3, :3] @ pose[:3, :3].T
+            error = np.concatenate([target[:3, 3] - pose[:3, 3],
+                                    0.5 * np.array([turn[2, 1] - turn[1, 2], turn[0, 2] - turn[2, 0],
+                                                    turn[1, 0] - turn[0, 1]])])
+            step = np.linalg.lstsq(reference.jacobian(ee, state)[:, columns], error, rcond=1e-9)[0]
+            state = state.copy()
+            state[columns] += step
+        else:
+            return False
+        if wrapped(state, before) > JOIN_JUMP * spacing + OWN["double"]:
+            return False
+        before = state
+    return True
 
 
 def _value(x, offset):
@@ -397,5 +449,5 @@ def pose_errors(pose, target):
     return position, 2.0 * math.asin(s)
 
 
-__all__ = ["EdgeClass", "EdgeStates", "Counts", "check_targets", "pose_errors", "wrapped", "TINY",
-           "ON_SINGULAR", "OWN", "EPS", "CAP"]
+__all__ = ["EdgeClass", "EdgeStates", "Counts", "check_targets", "joined", "pose_errors", "wrapped",
+           "TINY", "ON_SINGULAR", "OWN", "EPS", "CAP", "JOIN_POINTS", "JOIN_STEPS", "JOIN_JUMP"]

@@ -393,7 +393,7 @@ def check_tracking(report, ctx, states, count):
                         error /= max(1.0, float(np.linalg.norm(reference)) / built[ee.name])
                     counts[row.name][2] = max(counts[row.name][2], error)
                     counts[row.name][1] += error > tolerances[kind]
-            if n % 5 == 0:
+            if n % 5 == 0 and spec.has("track_ik", ee.name):
                 row = spec.entry("track_ik", ee.name)
                 status_t, goal = generated.fk(ee.ident, step)
                 if status_t != Status.OK:
