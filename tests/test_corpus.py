@@ -58,7 +58,10 @@ def test_leaves_fixed_to_one_link_share_its_kernels(real, tmp_path):
     assert report.passed, report.table()
     checked = {check.function for check in report.checks}
     for leaf in ("tool0", "tcp", "camera", "finger_tip", "base_imu"):
-        assert {f"cell_fk_{leaf}", f"cell_jacobian_{leaf}", f"cell_ik_{leaf}"} <= checked
+        assert {f"cell_fk_{leaf}", f"cell_jacobian_{leaf}"} <= checked
+    # base_imu hangs off the base: no coordinate moves it, so it has no IK
+    assert {f"cell_ik_{leaf}" for leaf in ("tool0", "tcp", "camera", "finger_tip")} <= checked
+    assert "cell_ik_base_imu" not in checked
     kernels = (out / "cell_kernels.c").read_text()
     assert sorted(set(re.findall(r"^/\* cell_k_fk_(\w+):", kernels, re.M))) == \
         ["base_imu", "finger_tip", "tool0"]

@@ -75,12 +75,16 @@ SAMPLING_BOUND = 1e3
 # limit is inside. A branch that misses by at most "rescue_miss" (m and rad,
 # relative to 1 + |target position|; the square root of "exact": a tangent's angle is good to the
 # square root of the precision, and a subproblem after it near its own edge misses by as much) is
-# polished by at most "rescue" steps and kept where it lands.
+# polished by at most "rescue" steps and kept where it lands; their damping floor is at most
+# "rescue_damping" (it starts near a solution: nearly Gauss-Newton steps, so that it moves along a
+# weakly determined direction -- a near-singular shoulder's q1, with a joint clamped on its limit
+# -- as far as the target asks, not a damped fraction of it per step).
 CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "free": {"double": 5e-13, "float": 1e-5},
                "tangent": {"double": 4e-16, "float": 2.4e-7},
                "limit_slack": {"double": 1e-6, "float": 1e-2}, "polish": 2, "max_solutions": 8,
                "tolerance": {"double": 1e-12, "float": 2e-5},
-               "rescue": 6, "rescue_miss": {"double": 3e-5, "float": 1e-2}}
+               "rescue": 6, "rescue_miss": {"double": 3e-5, "float": 1e-2},
+               "rescue_damping": {"double": 1e-12, "float": 1e-8}}
 
 
 class Status(IntEnum):

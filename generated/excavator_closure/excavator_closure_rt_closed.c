@@ -1620,7 +1620,7 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
 {
     excavator_closure_rt_cf_branches_t branches;
     excavator_closure_rt_cf_answer_t answer;
-    excavator_closure_rt_ik_settings_t own;
+    excavator_closure_rt_ik_settings_t own, rescue;
     excavator_closure_rt_closed_form_t held;
     const excavator_closure_rt_closed_form_t *g = geometry;
     excavator_closure_rt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
@@ -1754,13 +1754,19 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
      * is a solution of its own: the own state's branch, another's landing says nothing of it);
      * where none lands, the least-squares closest of them, by its position error */
     bound = EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_MISS * (EXCAVATOR_CLOSURE_RT_R(1.0) + excavator_closure_rt_cf_norm(t + 12));
+    /* (nearly Gauss-Newton steps: a branch that misses by rounding starts near its solution,
+     * which may lie along a weakly determined direction -- a near-singular shoulder's q1 with
+     * a joint clamped onto its limit -- that a damped step covers a fraction of) */
+    rescue = own;
+    rescue.damping = (own.damping < EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING) ? own.damping
+                                                                 : EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING;
     for (i = 0; i < n_missed; ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
         (void)excavator_closure_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
+            lands = excavator_closure_rt_polish(chain, kernels, fk, t, &rescue, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
                                 residuals);
         }
         if (lands) {

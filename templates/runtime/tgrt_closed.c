@@ -1619,7 +1619,7 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
 {
     tgrt_cf_branches_t branches;
     tgrt_cf_answer_t answer;
-    tgrt_ik_settings_t own;
+    tgrt_ik_settings_t own, rescue;
     tgrt_closed_form_t held;
     const tgrt_closed_form_t *g = geometry;
     tgrt_real_t t[16], rt[9], r06[9], position[3], v[3], residuals[2];
@@ -1753,13 +1753,19 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
      * is a solution of its own: the own state's branch, another's landing says nothing of it);
      * where none lands, the least-squares closest of them, by its position error */
     bound = TGRT_CLOSED_RESCUE_MISS * (TGRT_R(1.0) + tgrt_cf_norm(t + 12));
+    /* (nearly Gauss-Newton steps: a branch that misses by rounding starts near its solution,
+     * which may lie along a weakly determined direction -- a near-singular shoulder's q1 with
+     * a joint clamped onto its limit -- that a damped step covers a fraction of) */
+    rescue = own;
+    rescue.damping = (own.damping < TGRT_CLOSED_RESCUE_DAMPING) ? own.damping
+                                                                 : TGRT_CLOSED_RESCUE_DAMPING;
     for (i = 0; i < n_missed; ++i) {
         bool clamped, lands;
         /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
         (void)tgrt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = tgrt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_RESCUE, given, q,
+            lands = tgrt_polish(chain, kernels, fk, t, &rescue, TGRT_CLOSED_RESCUE, given, q,
                                 residuals);
         }
         if (lands) {

@@ -179,6 +179,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         closed_tangent=CLOSED_FORM["tangent"][real], closed_slack=CLOSED_FORM["limit_slack"][real],
         closed_polish=CLOSED_FORM["polish"], closed_rescue=CLOSED_FORM["rescue"],
         closed_rescue_miss=CLOSED_FORM["rescue_miss"][real],
+        closed_rescue_damping=CLOSED_FORM["rescue_damping"][real],
         closed_max=CLOSED_FORM["max_solutions"],
         closed_tolerance=CLOSED_FORM["tolerance"][real],
         closure_solve=tuple(CLOSURE_SOLVE.items()),

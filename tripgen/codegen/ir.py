@@ -168,6 +168,7 @@ class GenSpec:
     closed_polish: int = 0         # ... and its Newton steps per solution
     closed_rescue: int = 0         # ... and per branch that misses by rounding
     closed_rescue_miss: float = 0.0   # ... such a branch's largest miss
+    closed_rescue_damping: float = 0.0   # ... the damping floor of its steps
     closed_max: int = 0            # ... and its most solutions
     closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to
     closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve

@@ -37,13 +37,13 @@ ON_SINGULAR = CLOSED_FORM["tolerance"]
 OWN = {"double": 1e-6, "float": 1e-2}
 EPS = {"double": 1e-15, "float": 1e-6}
 CAP = {"double": 1e-3, "float": 3e-2}
-# joined: states along the line from a state to a solution, each projected onto the target by
-# at most JOIN_STEPS Gauss-Newton steps, none farther than JOIN_JUMP times the line's spacing from
-# the one before (a path, not a jump to another branch; a tangent's spread grows as the square
-# root of the distance along a self-motion, so a projected state may move several spacings)
-JOIN_POINTS = 65
+# joined: the path from a state to a solution, halved until its pieces are JOIN_FINE rad short
+# (at most JOIN_DEPTH times: a tangent's spread grows as the square root of the distance along
+# a self-motion, so a projected midpoint may pull a piece far from the straight line), each
+# midpoint projected onto the target by at most JOIN_STEPS Gauss-Newton steps
+JOIN_FINE = 1e-3
 JOIN_STEPS = 4
-JOIN_JUMP = 8.0
+JOIN_DEPTH = 14
 
 
 @dataclass
@@ -395,39 +395,51 @@ def check_targets(arm, reference, ee, edges, cls, states, real):
     return counts
 
 
-def joined(reference, ee, q, s, target, reach, tolerance, columns, points=JOIN_POINTS):
+def joined(reference, ee, q, s, target, reach, tolerance, columns):
     """Whether state q and solution s (its angles moved by whole turns to q's) are joined by a
     path of states that each reach ``target`` within ``reach`` (m) and ``tolerance`` (rad), as a
-    solution must: ``points`` states along the straight line between them, each projected onto
-    the target by ``reference``'s FK and Jacobian (Gauss-Newton on the joints ``columns``, at
-    most JOIN_STEPS steps), none a jump of more than JOIN_JUMP times the line's spacing from the
-    one before. Such an s is q as far as the target can tell -- a near-singular state's
-    self-motion, a tangent's spread, their mix -- where its angles lie farther from q's than the
-    Jacobian's first- and second-order bound says."""
-    d = np.asarray(s, float) - q
-    d = np.arctan2(np.sin(d), np.cos(d))
-    spacing = float(np.abs(d).max()) / (points - 1)
-    before = np.asarray(q, float)
-    for k in range(1, points):
-        state = q + (k / (points - 1)) * d
-        for _ in range(JOIN_STEPS + 1):
-            pose = reference.fk(ee, state)
-            position, rotation = pose_errors(pose, target)
-            if position <= reach and rotation <= tolerance:
-                break
+    solution must: the segment between them halved until its pieces are JOIN_FINE rad short,
+    each midpoint that misses projected onto the target by ``reference``'s FK and Jacobian
+    (Gauss-Newton on the joints ``columns``, at most JOIN_STEPS steps) -- by no more than half
+    its piece (a path, not a jump to another branch), at most JOIN_DEPTH halvings deep. Such an
+    s is q as far as the target can tell (a near-singular state's self-motion, a tangent's
+    spread, their mix) where its angles lie farther from q's than the Jacobian's first- and
+    second-order bound says."""
+    def misses(state):
+        pose = reference.fk(ee, state)
+        position, rotation = pose_errors(pose, target)
+        return pose, position > reach or rotation > tolerance
+
+    def project(state):
+        for _ in range(JOIN_STEPS):
+            pose, missed = misses(state)
+            if not missed:
+                return state
             turn = target[:3, :3] @ pose[:3, :3].T
             error = np.concatenate([target[:3, 3] - pose[:3, 3],
                                     0.5 * np.array([turn[2, 1] - turn[1, 2], turn[0, 2] - turn[2, 0],
                                                     turn[1, 0] - turn[0, 1]])])
-            step = np.linalg.lstsq(reference.jacobian(ee, state)[:, columns], error, rcond=1e-9)[0]
+            # (directions a millionth as strong as the strongest are left alone: near a
+            # singularity their minimum-norm step would leave the piece)
+            step = np.linalg.lstsq(reference.jacobian(ee, state)[:, columns], error, rcond=1e-6)[0]
             state = state.copy()
             state[columns] += step
-        else:
+        return None if misses(state)[1] else state
+
+    def piece(a, b, depth):
+        half = 0.5 * (b - a)
+        if float(np.abs(half).max()) <= 0.5 * JOIN_FINE:
+            return True
+        if depth >= JOIN_DEPTH:
             return False
-        if wrapped(state, before) > JOIN_JUMP * spacing + OWN["double"]:
+        middle = a + half
+        landed = project(middle)
+        if landed is None or float(np.abs(landed - middle).max()) > float(np.abs(half).max()):
             return False
-        before = state
-    return True
+        return piece(a, landed, depth + 1) and piece(landed, b, depth + 1)
+
+    d = np.asarray(s, float) - q
+    return piece(np.asarray(q, float), q + np.arctan2(np.sin(d), np.cos(d)), 0)
 
 
 def _value(x, offset):
@@ -450,4 +462,4 @@ def pose_errors(pose, target):
 
 
 __all__ = ["EdgeClass", "EdgeStates", "Counts", "check_targets", "joined", "pose_errors", "wrapped",
-           "TINY", "ON_SINGULAR", "OWN", "EPS", "CAP", "JOIN_POINTS", "JOIN_STEPS", "JOIN_JUMP"]
+           "TINY", "ON_SINGULAR", "OWN", "EPS", "CAP", "JOIN_FINE", "JOIN_STEPS", "JOIN_DEPTH"]
