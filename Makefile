@@ -36,9 +36,11 @@ test-quick: $(STAMP)
 # regenerate the committed C of the example robots / fail if it is stale
 generate: $(STAMP)
 	$(BIN)/python -m tripgen.robots.examples generated
+	$(BIN)/python -m tripgen.codegen.api_doc docs/c-api.md
 
 check-generated: $(STAMP)
 	$(BIN)/python -m tripgen.robots.examples generated --check
+	$(BIN)/python -m tripgen.codegen.api_doc docs/c-api.md --check
 
 # the generated C on the host (ASan/UBSan, valgrind) and on Cortex-M4F/M7 under qemu
 firmware: $(STAMP)

@@ -143,6 +143,9 @@ def test_wheel_installs_and_generates_outside_the_source_tree(tmp_path):
                               "-B", str(tmp_path / "no-tripgen")], env=fresh,
                              capture_output=True, text=True)
     assert missing.returncode != 0 and "tripgen not found: pip install tripgen" in missing.stderr
+    # the README's CMake block as written, with the wheel's venv
+    from test_readme import build_readme_cmake_project
+    build_readme_cmake_project(tmp_path, venv)
     # the firmware kit from the wheel alone (host target: no cross tools needed here)
     run([str(venv / "bin" / "tripgen"), "init", "firmware", "kit", "--model", UR5, "--target",
          "host"], cwd=work)

@@ -48,6 +48,39 @@ STATUSES = {
     "track_ik": _IK_INPUT + ("ERR_NOT_CONVERGED", "ERR_NO_CLOSURE"),
 }
 KINDS = tuple(STATUSES)
+# what a function of each kind does, in one sentence (docs/c-api.md; the header says more)
+SUMMARIES = {
+    "ik_options_default": "Writes the default IK options (the `<P>_IK_DEFAULT_*` macros).",
+    "check_limits": "Whether q lies within the actuated limits (OK) or not (ERR_LIMITS).",
+    "actuated_to_virtual": "The whole virtual state v of the actuated state q (every group's "
+                           "mapping or closure solve; v_warm NULL: from the generation state).",
+    "virtual_to_actuated": "The actuated state q of a virtual state v (q_warm NULL: from the "
+                           "generation state).",
+    "track_reset": "Forgets a track's closure state: its next call solves from the generation "
+                   "state.",
+    "track_init": "Solves every closure group at q into a track, for the track_* calls.",
+    "group_actuated_to_virtual": "One group's virtual coordinates of its actuated ones.",
+    "group_virtual_to_actuated": "One group's actuated coordinates of its virtual ones.",
+    "fk": "The end effector's pose at q: 4x4, column-major.",
+    "jacobian": "The geometric Jacobian at q: 6 x NQ, column-major, rows (vx, vy, vz, wx, wy, "
+                "wz) in the base frame.",
+    "jacobian_compact": "The Jacobian's columns of the coordinates that move the end effector "
+                        "only (`<p>_coordinates_<ee>` lists them).",
+    "ik": "Damped Newton IK from q_seed, with limits, stall test and restarts; ERR_NOT_CONVERGED "
+          "leaves the best state found in q_out.",
+    "ik_step": "One step of that IK from q, with the residuals at q (position, orientation, "
+               "weighted norm).",
+    "ik_all_given": "Every closed-form solution of a 7R arm with its given joint at the angle "
+                    "given, within the limits, in the header's fixed branch order.",
+    "ik_all": "Every closed-form solution within the limits, in the header's fixed branch order "
+              "(a 7R arm: its given joint at the generation state's value).",
+    "ik_nearest": "The solution of ik_all nearest q_near, each angle at its turn nearest "
+                  "q_near's.",
+    "track_fk": "The pose at q, its closure solves started from the track's prediction; the "
+                "plain FK's answer or an error, never another branch.",
+    "track_jacobian": "The Jacobian at q, tracked as track_fk is.",
+    "track_ik": "The IK, its first attempt's closure solves started from the track.",
+}
 SCOPES = {**{k: "robot" for k in ("ik_options_default", "check_limits", "actuated_to_virtual",
                                   "virtual_to_actuated", "track_reset", "track_init")},
           "group_actuated_to_virtual": "group", "group_virtual_to_actuated": "group",
