@@ -33,6 +33,7 @@ ARMS = {"ur5": ("tripgen.robots:ur5", "tool0", "double"),
         "panda": ("tripgen.robots:panda", "panda_hand_tcp", "double"),
         "panda float": ("tripgen.robots:panda", "panda_hand_tcp", "float"),
         "iiwa": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "double"),
+        "iiwa float": (os.path.join(ARMS_DIR, "iiwa14.urdf"), "iiwa_link_ee", "float"),
         # a SCARA shaped like an Epson LS6 (a quill down, a tool roll, fingertips off its axis)
         "scara": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "double"),
         "scara float": (os.path.join(ARMS_DIR, "scara_ls6.urdf"), "tcp", "float"),
@@ -341,7 +342,7 @@ PANDA_AT_LIMIT = [0.38810999130484536, 1.4845585102286978, -1.7049159055321275, 
                   -1.9180861257840662, 3.618128607771434, 0.7167498822839069]
 # the double build of each float arm: the FK that checks it
 DOUBLE = {"ur5 float": "ur5", "panda float": "panda", "scara float": "scara",
-          "wall cobot float": "wall cobot"}
+          "wall cobot float": "wall cobot", "iiwa float": "iiwa"}
 
 
 def model_pose_errors(robot, ee, q, target):
@@ -415,16 +416,37 @@ def test_a_branch_that_misses_by_rounding_is_polished_though_others_land(compile
     """The wall cobot in float with its elbow stretched (q3 = 1e-5) under a nearly straight
     wrist (q5 = 0.018): the own branch's elbow misses by rounding, the other shoulder branch
     lands. The rescue polishes the missed one too, so the state is among the solutions (it
-    used to be lost: 2 solutions, both on the other branch)."""
+    used to be lost: 2 solutions, both on the other branch). Its radial miss at the stretched
+    elbow needs the damped try: a nearly undamped step alone leaves it."""
     from tripgen.validate.edges import wrapped
     arm, _, ee, _ = compiled("wall cobot float")
     reference = compiled("wall cobot")[0]
-    q = np.array([0.693222739, -1.40570556, 1e-5, 0.472959612, 0.0181975026, -1.03437497])
+    q = np.array([0.69322273880987506, -1.4057055557184206, 1.0000000000000001e-05,
+                  0.47295961176919699, 0.018197502582782743, -1.0343749712127606])
     solutions = arm.ik_all(ee, reference.fk(ee, q))
     assert len(solutions) == 3
     assert wrapped(solutions, q).min() < 1e-3
     nearest, reached = arm.ik_nearest(ee, reference.fk(ee, q), q)
     assert reached and wrapped(nearest, q) < 1e-3
+
+
+def test_a_reachable_target_at_a_limit_and_two_edges_is_reached_in_float(compiled):
+    """The iiwa in float with its A3 given at q2 = 0 (axes 1 and 3 aligned), the elbow nearly
+    stretched (q4 = 0.0034) and A6 exactly at its limit: every branch's A6 comes out beyond the
+    limit by rounding and is clamped onto it, and the damped polish creeps along the nearly free
+    q1. The nearly undamped second try reaches it (it used to be ERR_UNREACHABLE)."""
+    from tripgen.validate.edges import pose_errors
+    arm, _, ee, _ = compiled("iiwa float")
+    reference = compiled("iiwa")[0]
+    q = np.array([0.0, 0.0, -1.6472128018607357, 0.00344630808997248, 0.0, -2.0943949222564697,
+                  0.6630616624094836])
+    target = reference.fk(ee, q)
+    solutions = arm.ik_all(ee, target, given=q[2])
+    assert len(solutions) >= 1
+    for s in solutions:
+        position, rotation = pose_errors(reference.fk(ee, s), target.astype(np.float32))
+        assert position <= 2e-5 and rotation <= 2e-5
+        assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
 
 
 def test_joined_tells_a_near_singular_self_motion_from_another_branch(compiled):

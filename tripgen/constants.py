@@ -75,10 +75,12 @@ SAMPLING_BOUND = 1e3
 # limit is inside. A branch that misses by at most "rescue_miss" (m and rad,
 # relative to 1 + |target position|; the square root of "exact": a tangent's angle is good to the
 # square root of the precision, and a subproblem after it near its own edge misses by as much) is
-# polished by at most "rescue" steps and kept where it lands; their damping floor is at most
-# "rescue_damping" (it starts near a solution: nearly Gauss-Newton steps, so that it moves along a
-# weakly determined direction -- a near-singular shoulder's q1, with a joint clamped on its limit
-# -- as far as the target asks, not a damped fraction of it per step).
+# polished by at most "rescue" steps and kept where it lands; where it does not, by at most
+# "rescue" more from the branch again with a damping floor of at most "rescue_damping" (nearly
+# Gauss-Newton steps, so that it moves along a weakly determined direction -- a near-singular
+# shoulder's q1, with a joint clamped on its limit -- as far as the target asks, not a damped
+# fraction of it per step; the first, damped try takes a stretched elbow's radial miss, which
+# such a step cannot in float).
 CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "free": {"double": 5e-13, "float": 1e-5},
                "tangent": {"double": 4e-16, "float": 2.4e-7},
                "limit_slack": {"double": 1e-6, "float": 1e-2}, "polish": 2, "max_solutions": 8,

@@ -1754,9 +1754,10 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
      * is a solution of its own: the own state's branch, another's landing says nothing of it);
      * where none lands, the least-squares closest of them, by its position error */
     bound = TRIPED_RT_CLOSED_RESCUE_MISS * (TRIPED_RT_R(1.0) + triped_rt_cf_norm(t + 12));
-    /* (nearly Gauss-Newton steps: a branch that misses by rounding starts near its solution,
-     * which may lie along a weakly determined direction -- a near-singular shoulder's q1 with
-     * a joint clamped onto its limit -- that a damped step covers a fraction of) */
+    /* (the second try's nearly Gauss-Newton steps: a branch that misses by rounding starts near
+     * its solution, which may lie along a weakly determined direction -- a near-singular
+     * shoulder's q1 with a joint clamped onto its limit -- that a damped step covers a fraction
+     * of) */
     rescue = own;
     rescue.damping = (own.damping < TRIPED_RT_CLOSED_RESCUE_DAMPING) ? own.damping
                                                                  : TRIPED_RT_CLOSED_RESCUE_DAMPING;
@@ -1766,8 +1767,16 @@ int triped_rt_ik_all(const triped_rt_chain_t *chain, const triped_rt_ik_kernels_
         (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = triped_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            lands = triped_rt_polish(chain, kernels, fk, t, &rescue, TRIPED_RT_CLOSED_RESCUE, given, q,
+            /* first damped as the IK is (a stretched elbow's radial miss, which a nearly
+             * undamped step cannot take in float), then, from the branch again, nearly
+             * undamped (a weakly determined direction: a near-singular shoulder's q1) */
+            lands = triped_rt_polish(chain, kernels, fk, t, settings, TRIPED_RT_CLOSED_RESCUE, given, q,
                                 residuals);
+            if (!lands) {
+                (void)triped_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
+                lands = triped_rt_polish(chain, kernels, fk, t, &rescue, TRIPED_RT_CLOSED_RESCUE, given,
+                                    q, residuals);
+            }
         }
         if (lands) {
             if (keep_nearest) {

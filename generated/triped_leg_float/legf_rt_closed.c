@@ -1754,9 +1754,10 @@ int legf_rt_ik_all(const legf_rt_chain_t *chain, const legf_rt_ik_kernels_t *ker
      * is a solution of its own: the own state's branch, another's landing says nothing of it);
      * where none lands, the least-squares closest of them, by its position error */
     bound = LEGF_RT_CLOSED_RESCUE_MISS * (LEGF_RT_R(1.0) + legf_rt_cf_norm(t + 12));
-    /* (nearly Gauss-Newton steps: a branch that misses by rounding starts near its solution,
-     * which may lie along a weakly determined direction -- a near-singular shoulder's q1 with
-     * a joint clamped onto its limit -- that a damped step covers a fraction of) */
+    /* (the second try's nearly Gauss-Newton steps: a branch that misses by rounding starts near
+     * its solution, which may lie along a weakly determined direction -- a near-singular
+     * shoulder's q1 with a joint clamped onto its limit -- that a damped step covers a fraction
+     * of) */
     rescue = own;
     rescue.damping = (own.damping < LEGF_RT_CLOSED_RESCUE_DAMPING) ? own.damping
                                                                  : LEGF_RT_CLOSED_RESCUE_DAMPING;
@@ -1766,8 +1767,16 @@ int legf_rt_ik_all(const legf_rt_chain_t *chain, const legf_rt_ik_kernels_t *ker
         (void)legf_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = legf_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            lands = legf_rt_polish(chain, kernels, fk, t, &rescue, LEGF_RT_CLOSED_RESCUE, given, q,
+            /* first damped as the IK is (a stretched elbow's radial miss, which a nearly
+             * undamped step cannot take in float), then, from the branch again, nearly
+             * undamped (a weakly determined direction: a near-singular shoulder's q1) */
+            lands = legf_rt_polish(chain, kernels, fk, t, settings, LEGF_RT_CLOSED_RESCUE, given, q,
                                 residuals);
+            if (!lands) {
+                (void)legf_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
+                lands = legf_rt_polish(chain, kernels, fk, t, &rescue, LEGF_RT_CLOSED_RESCUE, given,
+                                    q, residuals);
+            }
         }
         if (lands) {
             if (keep_nearest) {

@@ -1753,9 +1753,10 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
      * is a solution of its own: the own state's branch, another's landing says nothing of it);
      * where none lands, the least-squares closest of them, by its position error */
     bound = TGRT_CLOSED_RESCUE_MISS * (TGRT_R(1.0) + tgrt_cf_norm(t + 12));
-    /* (nearly Gauss-Newton steps: a branch that misses by rounding starts near its solution,
-     * which may lie along a weakly determined direction -- a near-singular shoulder's q1 with
-     * a joint clamped onto its limit -- that a damped step covers a fraction of) */
+    /* (the second try's nearly Gauss-Newton steps: a branch that misses by rounding starts near
+     * its solution, which may lie along a weakly determined direction -- a near-singular
+     * shoulder's q1 with a joint clamped onto its limit -- that a damped step covers a fraction
+     * of) */
     rescue = own;
     rescue.damping = (own.damping < TGRT_CLOSED_RESCUE_DAMPING) ? own.damping
                                                                  : TGRT_CLOSED_RESCUE_DAMPING;
@@ -1765,8 +1766,16 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         (void)tgrt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
         lands = tgrt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
         if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            lands = tgrt_polish(chain, kernels, fk, t, &rescue, TGRT_CLOSED_RESCUE, given, q,
+            /* first damped as the IK is (a stretched elbow's radial miss, which a nearly
+             * undamped step cannot take in float), then, from the branch again, nearly
+             * undamped (a weakly determined direction: a near-singular shoulder's q1) */
+            lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_RESCUE, given, q,
                                 residuals);
+            if (!lands) {
+                (void)tgrt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
+                lands = tgrt_polish(chain, kernels, fk, t, &rescue, TGRT_CLOSED_RESCUE, given,
+                                    q, residuals);
+            }
         }
         if (lands) {
             if (keep_nearest) {

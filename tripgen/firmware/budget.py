@@ -7,8 +7,16 @@ How each figure is measured:
   ``--gc-sections``, newlib nano) when the function is referenced, so it includes its kernels and
   the libm it pulls in;
 * stack bytes: the stack painted before one call, the deepest word it changed after it;
-* instructions: SysTick ticks of that call under ``qemu -icount shift=0``, converted with the
-  ticks of a loop of known length.
+* instructions: SysTick ticks of that call under ``qemu -icount shift=0`` (one tick of the
+  virtual clock per instruction), converted with the ticks of a loop of known length: exact to
+  one SysTick tick (40 instructions on the mps2 boards);
+* their distribution: the same call at each of ``vectors.BUDGET_SAMPLES`` seeded states within
+  the limits (an IK, ik_all, ik_nearest at the FK of the state, the IK from zeros; a tracked call
+  as the third sample of a loop there) -- median, p99 (nearest rank) and maximum over those the
+  C's FK takes;
+* the numeric IK's worst-case bound under the default options: every attempt (1 + restarts) runs
+  every iteration, each one step at the largest ik_step measured plus every step halving at the
+  largest FK measured: ``(1 + max_restarts) * max_iterations * (ik_step + max_halvings * fk)``.
 
 The image runs sandboxed, semihosting off, printing over the board's UART
 (:mod:`tripgen.firmware.emulator`): a folder from elsewhere cannot reach the host through it.
@@ -118,7 +126,10 @@ def _measure(directory, target, spec, sources, build):
     per_tick = instructions / ticks
     measured = {m[0]: (int(m[1]), int(m[2]), int(m[3]))
                 for m in re.findall(rf"BUDGET {p} (\w+) (\d+) (\d+) (-?\d+)", output)}
-    names = re.findall(r'END\("([^"]+)"\)', sources[f"{p}_budget.c"])
+    samples = {}
+    for name, count in re.findall(rf"SAMPLE {p} (\w+) (\d+)", output):
+        samples.setdefault(name, []).append(round(int(count) * per_tick))
+    names = re.findall(r'\bEND\("([^"]+)"\)', sources[f"{p}_budget.c"])
     sizes, symbols = {}, {}
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         images = dict(zip(range(-1, len(names)), pool.map(
@@ -134,8 +145,40 @@ def _measure(directory, target, spec, sources, build):
         rows.append({"target": target, "robot": p, "real": spec.real, "function": f"{p}_{name}",
                      "code": sizes[index] - sizes[-1], "stack": stack,
                      "instructions": round(ticks_call * per_tick), "status": status,
-                     "double": double, "resolution": per_tick})
+                     "double": double, "resolution": per_tick,
+                     **distribution(samples.get(name, []))})
+    _bounds(rows, spec)
     return rows
+
+
+def distribution(counts):
+    """``{"samples", "median", "p99", "max"}`` of instruction counts (p99: nearest rank)."""
+    if not counts:
+        return {"samples": 0, "median": None, "p99": None, "max": None}
+    ordered = sorted(counts)
+    n = len(ordered)
+    median = ordered[n // 2] if n % 2 else (ordered[n // 2 - 1] + ordered[n // 2]) // 2
+    return {"samples": n, "median": median, "p99": ordered[max(0, -(-99 * n // 100) - 1)],
+            "max": ordered[-1]}
+
+
+def _bounds(rows, spec):
+    """Each numeric IK row's worst-case bound under the default options (``None`` elsewhere)."""
+    from ..constants import IK_DEFAULTS
+    defaults = IK_DEFAULTS[spec.real]
+    by_function = {row["function"]: row for row in rows}
+    for row in rows:
+        row["bound"] = None
+    for entry in spec.entry_points:
+        if entry.kind not in ("ik", "track_ik"):
+            continue
+        step = by_function.get(spec.entry("ik_step", entry.owner).name)
+        fk = by_function.get(spec.entry("fk", entry.owner).name)
+        if step is None or fk is None or step["max"] is None or fk["max"] is None:
+            continue
+        by_function[entry.name]["bound"] = (
+            (1 + defaults["max_restarts"]) * defaults["max_iterations"] *
+            (step["max"] + defaults["max_halvings"] * fk["max"]))
 
 
 def _write(path, text):
@@ -186,14 +229,21 @@ def _defined_symbols(elf):
     return {line.split()[-1] for line in output.splitlines() if line.strip()}
 
 
-COLUMNS = ("target", "function", "code bytes", "stack bytes", "instructions per call", "status",
+COLUMNS = ("target", "function", "code bytes", "stack bytes", "instructions (reference)",
+           "median", "p99", "max", "worst-case bound", "status",
            "double-precision runtime (none allowed in float)")
+
+
+def _count(value):
+    return "-" if value is None else str(value)
 
 
 def _cells(row):
     return [row["target"], row["function"], str(row["code"]),
             str(row["stack"]) if row["stack"] else "< 48", str(row["instructions"]),
-            str(row["status"]), ", ".join(row["double"]) if row["double"] else "none"]
+            _count(row.get("median")), _count(row.get("p99")), _count(row.get("max")),
+            _count(row.get("bound")), str(row["status"]),
+            ", ".join(row["double"]) if row["double"] else "none"]
 
 
 def markdown(rows):
@@ -206,9 +256,10 @@ def markdown(rows):
 
 
 def text_table(rows):
-    cells = [list(COLUMNS[:6]) + ["double runtime"]] + [_cells(r) for r in rows]
+    cells = [["target", "function", "code bytes", "stack bytes", "reference", "median", "p99",
+              "max", "bound", "status", "double runtime"]] + [_cells(r) for r in rows]
     widths = [max(len(line[i]) for line in cells) for i in range(len(cells[0]))]
-    right = {2, 3, 4, 5}
+    right = set(range(2, 10))
     return "\n".join("  ".join(c.rjust(w) if i in right else c.ljust(w)
                                for i, (c, w) in enumerate(zip(line, widths))).rstrip()
                      for line in cells)
@@ -220,13 +271,19 @@ def float_pulls_double(rows):
 
 
 def resolution(rows):
-    """How finely instructions are counted: one SysTick tick (40 instructions on the mps2
-    boards, 62.5 on the micro:bit under qemu -icount shift=0)."""
+    """What the counts are, in one sentence: instructions executed (qemu -icount), read in
+    SysTick ticks (40 instructions on the mps2 boards, 62.5 on the micro:bit), at the reference
+    inputs and over the seeded samples; the numeric IK's bound from the limits in force."""
     per_target = {}
     for row in rows:
         per_target[row["target"]] = row["resolution"]
-    return "Instructions are counted in SysTick ticks of " + ", ".join(
-        f"{value:g} ({target})" for target, value in per_target.items()) + "."
+    samples = max((row.get("samples") or 0 for row in rows), default=0)
+    return ("Instructions are those executed under qemu -icount, read in SysTick ticks of " +
+            ", ".join(f"{value:g} ({target})" for target, value in per_target.items()) +
+            " instructions: once at the reference state and target (IK from zeros), and as "
+            f"median, p99 and maximum over up to {samples} seeded states within the limits; "
+            "the numeric IK's worst-case bound is (1 + restarts) x iterations x (its largest "
+            "step + 8 halvings at the largest FK) under the default options.")
 
 
 def summary(rows):

@@ -88,10 +88,24 @@ def closed_form_vectors(robot, spec, ee, targets, states):
     return {"closed": True, "given_index": g.given_index, "solutions": solutions}
 
 
+# the budget's distribution: seeded states within the limits (unbounded: [-pi, pi]), each call
+# measured at each (an IK at the FK of the state, from zeros); the figures are over those that
+# the C's FK takes (a closed chain's state may not close)
+BUDGET_SAMPLES = 100
+BUDGET_SEED = 11
+
+
+def budget_samples(spec, count=BUDGET_SAMPLES, seed=BUDGET_SEED):
+    states, _ = sample_states(spec, np.random.default_rng(seed), count)
+    return [[float(x) for x in (q.astype(np.float32) if spec.real == "float" else q)]
+            for q in states]
+
+
 def test_sources(directory, robot=None, folder=None):
     """``{file name: text}``: the vectors header, the test source and the budget source of a
     generated directory (``folder``: as :func:`reference_vectors` takes it)."""
     spec, data = reference_vectors(directory, robot=robot, folder=folder)
+    data = dict(data, budget_samples=budget_samples(spec))
     return {f"{spec.prefix}_{kind}": emit.render(f"tests/PREFIX_{kind}.j2", spec, data=data,
                                                  budget_calls=budget_calls(spec))
             for kind in ("vectors.h", "test.c", "budget.c")}
@@ -144,7 +158,11 @@ def budget_calls(spec):
                   "gather": " ".join(f"ga[{k}] = q[{i}];" for k, i in enumerate(group.q_index))
                   if group else ""}
         calls.append({"name": row.name[len(p) + 1:], "setup": setup.format(**fields),
-                      "call": call.format(**fields), "void": row.returns == "void"})
+                      "call": call.format(**fields), "void": row.returns == "void",
+                      # a sample's target: the FK of its state (not measured)
+                      "target_fk": spec.entry("fk", ee.name).name
+                      if ee and "{t}" in call else "", "target": fields["t"],
+                      "reference": f"{p}_vec_target_{ee.ident}" if ee else ""})
     return calls
 
 
