@@ -89,3 +89,14 @@ def test_validate_plot_writes_the_histograms(tmp_path, capsys):
     assert sorted(os.listdir(pictures)) == ["errors.png", "ik_iterations.png"]
     for name in ("errors.png", "ik_iterations.png"):
         drawn(pictures / name)
+
+
+def test_frames_at_one_point_share_one_label():
+    """A published UR description's tool0 and flange sit at one point, and its 'base' leaf at
+    the base: one label each place ("tool0, flange"), not two drawn over each other."""
+    import tripgen
+    robot = tripgen.Robot(tripgen.from_urdf(os.path.join(ROOT, "tests", "data", "arms",
+                                                         "ur5_base_frame.urdf")))
+    figure, _ = tree(robot, "t")
+    texts = sorted(t.get_text().strip() for t in figure.axes[0].texts)
+    assert texts == ["base", "tool0, flange"]

@@ -88,12 +88,20 @@ def tree(robot, title=""):
             axes.plot(*zip(*ends), color="tab:purple", linestyle=style, linewidth=2.5)
             joints += 1
     leaves = set(robot.leaf_frames)
+    labels = []   # [position, names]: frames at one point share one label (tool0, flange)
     for name, pose in [("base", np.eye(4))] + [(f, p) for f, p in poses.items() if f in leaves]:
         for column, colour in enumerate(AXIS_COLOURS):
             tip = pose[:3, 3] + 0.6 * arrow * pose[:3, column]
             axes.plot(*zip(pose[:3, 3], tip), color=colour, linewidth=1.2)
-        axes.text(*pose[:3, 3], f" {name}", fontsize=7)
         triads += 1
+        here = next((label for label in labels
+                     if np.linalg.norm(label[0] - pose[:3, 3]) <= 1e-3 * span), None)
+        if here is None:
+            labels.append([pose[:3, 3], [name]])
+        elif name not in here[1]:
+            here[1].append(name)
+    for position, names in labels:
+        axes.text(*position, " " + ", ".join(names), fontsize=7)
     centre = (np.min(origins, axis=0) + np.max(origins, axis=0)) / 2.0
     for set_limits, c in zip((axes.set_xlim, axes.set_ylim, axes.set_zlim), centre):
         set_limits(c - 0.6 * span, c + 0.6 * span)
