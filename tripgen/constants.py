@@ -85,6 +85,10 @@ CLOSED_FORM = {"exact": {"double": 1e-9, "float": 1e-4}, "free": {"double": 5e-1
                "tangent": {"double": 4e-16, "float": 2.4e-7},
                "limit_slack": {"double": 1e-6, "float": 1e-2}, "polish": 2, "max_solutions": 8,
                "tolerance": {"double": 1e-12, "float": 2e-5},
+               # what the C's own check of a solution is held to: below "tolerance" by its
+               # float FK's rounding (about 1e-6 rad), so that an answer it accepts is within
+               # "tolerance" by the exact FK too
+               "check": {"double": 1e-12, "float": 1.8e-5},
                "rescue": 6, "rescue_miss": {"double": 3e-5, "float": 1e-2},
                "rescue_damping": {"double": 1e-12, "float": 1e-8}}
 

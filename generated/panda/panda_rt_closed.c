@@ -1653,12 +1653,14 @@ int panda_rt_ik_all(const panda_rt_chain_t *chain, const panda_rt_ik_kernels_t *
         panda_rt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
-    /* the caller's settings, their tolerances no looser than PANDA_RT_CLOSED_TOLERANCE */
+    /* the caller's settings, their tolerances no looser than PANDA_RT_CLOSED_CHECK (below
+     * PANDA_RT_CLOSED_TOLERANCE by the FK kernels' own rounding: an answer within it by their FK is
+     * within PANDA_RT_CLOSED_TOLERANCE by the exact one) */
     own = *settings;
-    own.tolerance_position = (own.tolerance_position < PANDA_RT_CLOSED_TOLERANCE)
-                                 ? own.tolerance_position : PANDA_RT_CLOSED_TOLERANCE;
-    own.tolerance_orientation = (own.tolerance_orientation < PANDA_RT_CLOSED_TOLERANCE)
-                                    ? own.tolerance_orientation : PANDA_RT_CLOSED_TOLERANCE;
+    own.tolerance_position = (own.tolerance_position < PANDA_RT_CLOSED_CHECK)
+                                 ? own.tolerance_position : PANDA_RT_CLOSED_CHECK;
+    own.tolerance_orientation = (own.tolerance_orientation < PANDA_RT_CLOSED_CHECK)
+                                    ? own.tolerance_orientation : PANDA_RT_CLOSED_CHECK;
     settings = &own;
     /* every input read before solutions is written (they may alias it) */
     panda_rt_copy(target, t, 16);

@@ -1653,12 +1653,14 @@ int pandaf_rt_ik_all(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels_
         pandaf_rt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
-    /* the caller's settings, their tolerances no looser than PANDAF_RT_CLOSED_TOLERANCE */
+    /* the caller's settings, their tolerances no looser than PANDAF_RT_CLOSED_CHECK (below
+     * PANDAF_RT_CLOSED_TOLERANCE by the FK kernels' own rounding: an answer within it by their FK is
+     * within PANDAF_RT_CLOSED_TOLERANCE by the exact one) */
     own = *settings;
-    own.tolerance_position = (own.tolerance_position < PANDAF_RT_CLOSED_TOLERANCE)
-                                 ? own.tolerance_position : PANDAF_RT_CLOSED_TOLERANCE;
-    own.tolerance_orientation = (own.tolerance_orientation < PANDAF_RT_CLOSED_TOLERANCE)
-                                    ? own.tolerance_orientation : PANDAF_RT_CLOSED_TOLERANCE;
+    own.tolerance_position = (own.tolerance_position < PANDAF_RT_CLOSED_CHECK)
+                                 ? own.tolerance_position : PANDAF_RT_CLOSED_CHECK;
+    own.tolerance_orientation = (own.tolerance_orientation < PANDAF_RT_CLOSED_CHECK)
+                                    ? own.tolerance_orientation : PANDAF_RT_CLOSED_CHECK;
     settings = &own;
     /* every input read before solutions is written (they may alias it) */
     pandaf_rt_copy(target, t, 16);

@@ -1653,12 +1653,14 @@ int legf_rt_ik_all(const legf_rt_chain_t *chain, const legf_rt_ik_kernels_t *ker
         legf_rt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
-    /* the caller's settings, their tolerances no looser than LEGF_RT_CLOSED_TOLERANCE */
+    /* the caller's settings, their tolerances no looser than LEGF_RT_CLOSED_CHECK (below
+     * LEGF_RT_CLOSED_TOLERANCE by the FK kernels' own rounding: an answer within it by their FK is
+     * within LEGF_RT_CLOSED_TOLERANCE by the exact one) */
     own = *settings;
-    own.tolerance_position = (own.tolerance_position < LEGF_RT_CLOSED_TOLERANCE)
-                                 ? own.tolerance_position : LEGF_RT_CLOSED_TOLERANCE;
-    own.tolerance_orientation = (own.tolerance_orientation < LEGF_RT_CLOSED_TOLERANCE)
-                                    ? own.tolerance_orientation : LEGF_RT_CLOSED_TOLERANCE;
+    own.tolerance_position = (own.tolerance_position < LEGF_RT_CLOSED_CHECK)
+                                 ? own.tolerance_position : LEGF_RT_CLOSED_CHECK;
+    own.tolerance_orientation = (own.tolerance_orientation < LEGF_RT_CLOSED_CHECK)
+                                    ? own.tolerance_orientation : LEGF_RT_CLOSED_CHECK;
     settings = &own;
     /* every input read before solutions is written (they may alias it) */
     legf_rt_copy(target, t, 16);

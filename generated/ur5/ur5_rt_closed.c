@@ -1653,12 +1653,14 @@ int ur5_rt_ik_all(const ur5_rt_chain_t *chain, const ur5_rt_ik_kernels_t *kernel
         ur5_rt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
-    /* the caller's settings, their tolerances no looser than UR5_RT_CLOSED_TOLERANCE */
+    /* the caller's settings, their tolerances no looser than UR5_RT_CLOSED_CHECK (below
+     * UR5_RT_CLOSED_TOLERANCE by the FK kernels' own rounding: an answer within it by their FK is
+     * within UR5_RT_CLOSED_TOLERANCE by the exact one) */
     own = *settings;
-    own.tolerance_position = (own.tolerance_position < UR5_RT_CLOSED_TOLERANCE)
-                                 ? own.tolerance_position : UR5_RT_CLOSED_TOLERANCE;
-    own.tolerance_orientation = (own.tolerance_orientation < UR5_RT_CLOSED_TOLERANCE)
-                                    ? own.tolerance_orientation : UR5_RT_CLOSED_TOLERANCE;
+    own.tolerance_position = (own.tolerance_position < UR5_RT_CLOSED_CHECK)
+                                 ? own.tolerance_position : UR5_RT_CLOSED_CHECK;
+    own.tolerance_orientation = (own.tolerance_orientation < UR5_RT_CLOSED_CHECK)
+                                    ? own.tolerance_orientation : UR5_RT_CLOSED_CHECK;
     settings = &own;
     /* every input read before solutions is written (they may alias it) */
     ur5_rt_copy(target, t, 16);

@@ -1652,12 +1652,14 @@ int tgrt_ik_all(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tgr
         tgrt_cf_hold(geometry, q_rest[given], &held);
         g = &held;
     }
-    /* the caller's settings, their tolerances no looser than TGRT_CLOSED_TOLERANCE */
+    /* the caller's settings, their tolerances no looser than TGRT_CLOSED_CHECK (below
+     * TGRT_CLOSED_TOLERANCE by the FK kernels' own rounding: an answer within it by their FK is
+     * within TGRT_CLOSED_TOLERANCE by the exact one) */
     own = *settings;
-    own.tolerance_position = (own.tolerance_position < TGRT_CLOSED_TOLERANCE)
-                                 ? own.tolerance_position : TGRT_CLOSED_TOLERANCE;
-    own.tolerance_orientation = (own.tolerance_orientation < TGRT_CLOSED_TOLERANCE)
-                                    ? own.tolerance_orientation : TGRT_CLOSED_TOLERANCE;
+    own.tolerance_position = (own.tolerance_position < TGRT_CLOSED_CHECK)
+                                 ? own.tolerance_position : TGRT_CLOSED_CHECK;
+    own.tolerance_orientation = (own.tolerance_orientation < TGRT_CLOSED_CHECK)
+                                    ? own.tolerance_orientation : TGRT_CLOSED_CHECK;
     settings = &own;
     /* every input read before solutions is written (they may alias it) */
     tgrt_copy(target, t, 16);

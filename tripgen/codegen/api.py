@@ -182,6 +182,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         closed_rescue_damping=CLOSED_FORM["rescue_damping"][real],
         closed_max=CLOSED_FORM["max_solutions"],
         closed_tolerance=CLOSED_FORM["tolerance"][real],
+        closed_check=CLOSED_FORM["check"][real],
         closure_solve=tuple(CLOSURE_SOLVE.items()),
         runtime=_runtime_bounds(ee_specs, group_specs, len(kernels.names), functions),
         runtime_files=tuple(c_sources(names.prefix)),

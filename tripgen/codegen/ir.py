@@ -171,6 +171,7 @@ class GenSpec:
     closed_rescue_damping: float = 0.0   # ... the damping floor of its steps
     closed_max: int = 0            # ... and its most solutions
     closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to
+    closed_check: float = 0.0      # ... and its own check's, below it by the FK's rounding
     closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve
     runtime: Tuple[Tuple[str, int], ...] = ()   # the runtime's array bounds (MAX_N, MAX_W, ...)
     runtime_files: Tuple[str, ...] = ()          # the runtime's files in the folder
