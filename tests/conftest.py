@@ -1,3 +1,4 @@
+import os
 import numpy as np
 import pytest
 
@@ -33,7 +34,19 @@ def rng():
 # qemu, cppcheck, installs wheels or generates and validates whole corpora: tests marked slow,
 # by module here or one by one with @pytest.mark.slow
 SLOW_MODULES = {"test_firmware", "test_firmware_kit", "test_misra", "test_bench_smoke",
-                "test_build_glue", "test_corpus", "test_xacro", "test_mjcf", "test_dh"}
+                "test_build_glue", "test_corpus", "test_xacro", "test_mjcf", "test_dh",
+                "test_readme", "test_fixed_frames"}
+
+
+def need_tools(*tools):
+    """Fail (under CI) or skip (elsewhere), naming them, where these programs are missing."""
+    import shutil
+    missing = [t for t in tools if shutil.which(t) is None]
+    if missing:
+        message = f"missing {', '.join(missing)} (.ci/run installs them)"
+        if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+            pytest.fail(message)
+        pytest.skip(message)
 
 
 def pytest_collection_modifyitems(items):

@@ -1,8 +1,9 @@
 """A frame no coordinate moves (issue 27, item 4): a published UR description's leaf 'base',
 fixed to base_link, gets FK and a Jacobian but no IK -- not in the table, the header (which
-says why), validation, the fuzz harness, the firmware tests, the budget or the kit -- and the
-arm's other end effectors keep theirs."""
+says why), validation, the fuzz harness, the firmware tests or the kit -- and the arm's other
+end effectors keep theirs."""
 import os
+import re
 import shutil
 import sys
 
@@ -13,6 +14,8 @@ import tripgen
 from tripgen.cli import main
 from tripgen.codegen.api import build_spec
 from tripgen.errors import ModelKeyError
+
+from conftest import need_tools
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODEL = os.path.join(ROOT, "tests", "data", "arms", "ur5_base_frame.urdf")
@@ -68,16 +71,16 @@ def test_info_says_a_fixed_frame_has_no_ik(capsys):
 
 
 def test_validation_fuzz_and_firmware_tests_pass_without_it(project, tmp_path):
-    firmware.require("gcc")
+    need_tools("gcc")
     assert main(["validate", str(project / "gen" / "ur_base"), "--samples", "20"]) == 0
     code, output = firmware.fuzz(str(tmp_path), calls=20000, robots={"ur_base": "ur"},
                                  generated=str(project / "gen"), harness=str(project / "gen"))
     assert code == 0, output[-3000:]
     assert "entry ur ur_fk_base" in output and "ur_ik_base" not in output
-    assert "0 functions uncalled" in output
+    assert re.search(r"\b0 functions uncalled", output)
     code, output = firmware.host(str(tmp_path), robots={"ur_base": "ur"},
                                  generated=str(project / "gen"))
-    assert code == 0 and " 0 failed" in output, output[-3000:]
+    assert code == 0 and re.search(r"\b0 failed", output), output[-3000:]
 
 
 def test_the_kit_solves_for_a_frame_a_coordinate_moves(tmp_path, capsys):

@@ -94,16 +94,15 @@ def test_the_readme_says_what_ik_nearest_returns_and_it_does():
     assert reached is False
 
 
+@pytest.mark.slow
 def test_the_budget_gives_a_distribution_and_the_numeric_iks_worst_case(tmp_path):
     """`tripgen budget --target m4f` on the UR5: median, p99 and maximum over seeded states for
     FK, Jacobian, numeric IK and ik_all, the numeric IK's worst-case bound from the limits in
     force, and a footer that says what the counts are."""
-    import shutil
     import subprocess
     import sys
-    for tool in ("arm-none-eabi-gcc", "qemu-system-arm"):
-        if shutil.which(tool) is None:
-            pytest.fail(f"{tool} is not installed (see .ci/run)")
+    from conftest import need_tools
+    need_tools("arm-none-eabi-gcc", "qemu-system-arm")
     from tripgen.constants import IK_DEFAULTS
     rows_json = tmp_path / "rows.json"
     result = subprocess.run([sys.executable, "-m", "tripgen", "budget",
@@ -117,10 +116,12 @@ def test_the_budget_gives_a_distribution_and_the_numeric_iks_worst_case(tmp_path
     for name in ("fk_tool0", "jacobian_tool0", "ik_tool0", "ik_all_tool0"):
         row = rows[f"ur5f_{name}"]
         assert row["samples"] >= 90 and 0 < row["median"] <= row["p99"] <= row["max"], row
-    ik, step, fk = rows["ur5f_ik_tool0"], rows["ur5f_ik_step_tool0"], rows["ur5f_fk_tool0"]
+    ik, step = rows["ur5f_ik_tool0"], rows["ur5f_ik_step_tool0"]
     defaults = IK_DEFAULTS["float"]
-    assert ik["bound"] == (1 + defaults["max_restarts"]) * defaults["max_iterations"] * \
-        (step["max"] + defaults["max_halvings"] * fk["max"])
+    largest = lambda row: max(row["instructions"], row["max"])  # noqa: E731
+    # an open chain: no closure halvings
+    assert ik["bound"] == (1 + defaults["max_restarts"]) * (defaults["max_iterations"] + 1) * \
+        largest(step)
     assert ik["max"] < ik["bound"] and rows["ur5f_fk_tool0"]["bound"] is None
     footer = result.stdout.strip().splitlines()[-1]
     assert "qemu -icount" in footer and "SysTick ticks of 40 (m4f)" in footer and \

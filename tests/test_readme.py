@@ -9,7 +9,7 @@ import shutil
 import subprocess
 import sys
 
-import pytest
+from conftest import need_tools
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 README = os.path.join(ROOT, "README.md")
@@ -67,9 +67,7 @@ def test_every_figure_is_quoted_from_the_file_it_names():
 
 
 def test_the_commands_and_python_run_in_a_fresh_folder(tmp_path):
-    for tool in ("gcc", "cmake", "arm-none-eabi-gcc", "qemu-system-arm"):
-        if shutil.which(tool) is None:
-            pytest.fail(f"{tool} is not installed (see .ci/run)")
+    need_tools("gcc", "cmake", "arm-none-eabi-gcc", "qemu-system-arm")
     work = tmp_path / "work"
     work.mkdir()
     shutil.copy(UR5, work / "arm.urdf")
@@ -77,7 +75,7 @@ def test_the_commands_and_python_run_in_a_fresh_folder(tmp_path):
     commands = blocks("sh")
     assert len(commands) >= 2
     output = "".join(run(block, work, env) for block in commands)
-    assert "0 failed" in output and "ik tool0: status 0" in output
+    assert re.search(r"\b0 failed", output) and "ik tool0: status 0" in output
     (work / "readme.py").write_text(blocks("python")[0] + "\nassert reached and len(solutions) >= 1 and result.converged"
                                     "\nprint('python ok')\n")
     assert "python ok" in run(f"{sys.executable} readme.py", work, env)
@@ -88,12 +86,11 @@ def test_make_demo_generates_and_validates_the_shipped_arm(tmp_path):
     skipped = BLOCK.findall(readme())[0]
     assert skipped[0] and "make demo" in skipped[2] and "make test" in skipped[2]
     output = run(f"make demo BIN={os.path.dirname(sys.executable)}", ROOT, fresh_env(tmp_path))
-    assert "shoulder_pan_joint" in output and "0 failed" in output
+    assert "shoulder_pan_joint" in output and re.search(r"\b0 failed", output)
 
 
 def test_the_cmake_block_builds_with_the_editable_install(tmp_path):
-    if shutil.which("cmake") is None:
-        pytest.fail("cmake is not installed (apt-get install cmake)")
+    need_tools("gcc", "cmake")
     build_readme_cmake_project(tmp_path, sys.prefix)
 
 

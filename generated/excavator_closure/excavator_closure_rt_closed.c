@@ -1584,6 +1584,35 @@ static inline bool excavator_closure_rt_cf_settle(const excavator_closure_rt_cha
     return lands;
 }
 
+/* A branch that misses by rounding (a tangent's angle is good to the square root of the
+ * precision, and a subproblem after it near its own edge -- a stretched elbow under a singular
+ * shoulder or a nearly straight wrist -- misses by as much), placed as ik_all places it: where it
+ * misses by at most bound (m and rad), EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE more steps, damped as the IK's are (a
+ * stretched elbow's radial miss, which a nearly undamped float step cannot take), then as many
+ * from the branch again with light's damping, nearly undamped (a weakly determined direction --
+ * a near-singular shoulder's q1 with a joint clamped onto its limit -- that a damped step covers
+ * a fraction of). Whether it lands; q where it ends, residuals its misses there. */
+static bool excavator_closure_rt_cf_rescue(const excavator_closure_rt_chain_t *chain, const excavator_closure_rt_ik_kernels_t *kernels,
+                           excavator_closure_rt_eval_t fk, const excavator_closure_rt_real_t t[16],
+                           const excavator_closure_rt_ik_settings_t *settings, const excavator_closure_rt_ik_settings_t *light,
+                           const excavator_closure_rt_closed_form_t *g, const excavator_closure_rt_angle_t angles[6],
+                           excavator_closure_rt_real_t bound, int given, excavator_closure_rt_real_t *q, excavator_closure_rt_real_t residuals[2])
+{
+    bool clamped, lands;
+    (void)excavator_closure_rt_cf_place(chain, g, angles, NULL, false, q, &clamped);
+    lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
+    if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
+        lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
+                            residuals);
+        if (!lands) {
+            (void)excavator_closure_rt_cf_place(chain, g, angles, NULL, false, q, &clamped);
+            lands = excavator_closure_rt_polish(chain, kernels, fk, t, light, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
+                                residuals);
+        }
+    }
+    return lands;
+}
+
 /* ik_nearest where ik_all's placement landed (its second pass, its rescue): each angle of q moved
  * by whole turns to the one nearest q_near within the limits, kept where the kernels' check still
  * lands there (in float a whole turn rounds). (Placed nearest q_near
@@ -1627,7 +1656,7 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
     excavator_closure_rt_real_t q[EXCAVATOR_CLOSURE_RT_NQ], near_copy[EXCAVATOR_CLOSURE_RT_NQ];
     const excavator_closure_rt_real_t *near = NULL;   /* q_near's copy */
     excavator_closure_rt_real_t best_error = EXCAVATOR_CLOSURE_RT_HUGE, bound;
-    int i, j, b, pass, nq = chain->nq, missed[EXCAVATOR_CLOSURE_RT_CLOSED_MAX], n_missed = 0;
+    int i, j, b, pass, nq = chain->nq;
     int given = -1;
     bool keep_nearest = q_near != NULL;
     if ((target == NULL) || (count == NULL) || ((solutions == NULL) && (max_solutions > 0)) ||
@@ -1696,6 +1725,13 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
      * at a singularity the polish cannot mend), ik_all's representatives, placement and polish,
      * each angle then turned nearest q_near's (excavator_closure_rt_cf_turn_near), so that ik_nearest reaches
      * exactly where ik_all does */
+    /* a branch that misses by rounding is rescued (excavator_closure_rt_cf_rescue), also where other branches
+     * landed: it is a solution of its own (the own state's branch; another's landing says
+     * nothing of it) */
+    bound = EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_MISS * (EXCAVATOR_CLOSURE_RT_R(1.0) + excavator_closure_rt_cf_norm(t + 12));
+    rescue = own;
+    rescue.damping = (own.damping < EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING) ? own.damping
+                                                                 : EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING;
     answer.nq = nq;
     answer.max = max_solutions;
     answer.near = near;
@@ -1704,7 +1740,6 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
     answer.best_distance = EXCAVATOR_CLOSURE_RT_HUGE;
     for (pass = 0; (pass < (keep_nearest ? 2 : 1)) && !answer.reachable; ++pass) {
         branches.count = 0;
-        n_missed = 0;
         branches.settings = settings;
         branches.lower = chain->q_lower;
         branches.upper = chain->q_upper;
@@ -1742,54 +1777,23 @@ int excavator_closure_rt_ik_all(const excavator_closure_rt_chain_t *chain, const
                 continue;
             }
             if (!lands) {
-                missed[n_missed] = b;
-                ++n_missed;
-                continue;
+                /* in its place in the branch order (ik_nearest then turns it nearest q_near) */
+                lands = excavator_closure_rt_cf_rescue(chain, kernels, fk, t, settings, &rescue, g,
+                                       branches.q[b], bound, given, q, residuals);
+                if (lands && keep_nearest) {
+                    excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
+                }
             }
-            excavator_closure_rt_cf_keep(&answer, g, q, solutions);
-        }
-    }
-    /* a branch that misses by rounding (a tangent's angle is good to the square root of the
-     * precision, and a subproblem after it near its own edge -- a stretched elbow under a
-     * singular shoulder or a nearly straight wrist -- misses by as much) is polished by
-     * EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE steps and kept where it lands, also where other branches landed (it
-     * is a solution of its own: the own state's branch, another's landing says nothing of it);
-     * where none lands, the least-squares closest of them, by its position error */
-    bound = EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_MISS * (EXCAVATOR_CLOSURE_RT_R(1.0) + excavator_closure_rt_cf_norm(t + 12));
-    /* (the second try's nearly Gauss-Newton steps: a branch that misses by rounding starts near
-     * its solution, which may lie along a weakly determined direction -- a near-singular
-     * shoulder's q1 with a joint clamped onto its limit -- that a damped step covers a fraction
-     * of) */
-    rescue = own;
-    rescue.damping = (own.damping < EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING) ? own.damping
-                                                                 : EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE_DAMPING;
-    for (i = 0; i < n_missed; ++i) {
-        bool clamped, lands;
-        /* (placed as ik_all places it; ik_nearest then turns it nearest q_near) */
-        (void)excavator_closure_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
-        lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, 0, given, q, residuals);
-        if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
-            /* first damped as the IK is (a stretched elbow's radial miss, which a nearly
-             * undamped step cannot take in float), then, from the branch again, nearly
-             * undamped (a weakly determined direction: a near-singular shoulder's q1) */
-            lands = excavator_closure_rt_polish(chain, kernels, fk, t, settings, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given, q,
-                                residuals);
-            if (!lands) {
-                (void)excavator_closure_rt_cf_place(chain, g, branches.q[missed[i]], NULL, false, q, &clamped);
-                lands = excavator_closure_rt_polish(chain, kernels, fk, t, &rescue, EXCAVATOR_CLOSURE_RT_CLOSED_RESCUE, given,
-                                    q, residuals);
+            if (lands) {
+                excavator_closure_rt_cf_keep(&answer, g, q, solutions);
+            } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
+                /* none landed so far: the least-squares closest, by its position error (a
+                 * solution landing later is written over it) */
+                best_error = residuals[0];
+                excavator_closure_rt_copy(q, solutions, nq);
+            } else {
+                /* neither */
             }
-        }
-        if (lands) {
-            if (keep_nearest) {
-                excavator_closure_rt_cf_turn_near(chain, kernels, fk, t, settings, g, near, given, q);
-            }
-            excavator_closure_rt_cf_keep(&answer, g, q, solutions);
-        } else if (!answer.reachable && (max_solutions > 0) && (residuals[0] < best_error)) {
-            best_error = residuals[0];   /* (a solution landing later is written over it) */
-            excavator_closure_rt_copy(q, solutions, nq);
-        } else {
-            /* neither */
         }
     }
     *count = answer.found;

@@ -128,7 +128,7 @@ int ur5f_ik_step_tool0(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t target[16
  * them, in the fixed order of the subproblems' branches (each first at base + spread), each
  * angle in [-pi, pi) where that lies within its limits, else the nearest turn of it within them
  * (a branch with none is dropped), each checked against the target (full pose) to
- * 2e-05f m and rad and, where it misses, polished by at most 2 Newton steps (any given
+ * 1.8e-05f m and rad (below the tolerance, 2e-05f, by the FK's rounding) and, where it misses, polished by at most 2 Newton steps (any given
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
  * that miss by at most 0.01f (times 1 + |target position|: rounding at a tangent, as
  * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps,

@@ -11,12 +11,15 @@ How each figure is measured:
   virtual clock per instruction), converted with the ticks of a loop of known length: exact to
   one SysTick tick (40 instructions on the mps2 boards);
 * their distribution: the same call at each of ``vectors.BUDGET_SAMPLES`` seeded states within
-  the limits (an IK, ik_all, ik_nearest at the FK of the state, the IK from zeros; a tracked call
-  as the third sample of a loop there) -- median, p99 (nearest rank) and maximum over those the
-  C's FK takes;
-* the numeric IK's worst-case bound under the default options: every attempt (1 + restarts) runs
-  every iteration, each one step at the largest ik_step measured plus every step halving at the
-  largest FK measured: ``(1 + max_restarts) * max_iterations * (ik_step + max_halvings * fk)``.
+  the limits that the mechanism takes (its ``actuated_to_virtual`` OK; an IK, ik_all, ik_nearest
+  at the FK of the state, the IK from zeros; a tracked call as the third sample of a loop there;
+  virtual_to_actuated at the state's virtual state) -- median, p99 (nearest rank) and maximum;
+* the numeric IK's worst-case bound under the default options, from the runtime's loops
+  (tgrt_ik.c): every attempt (1 + restarts) evaluates its step up to max_iterations + 1 times
+  and, on a closed chain, in up to max_iterations of them closes the mechanism at up to
+  max_halvings + 1 step lengths (each at most an FK's work):
+  ``(1 + R) * ((I + 1) * ik_step + I * (H + 1) * fk)``, the last term on closed chains only,
+  ik_step and fk each their largest count measured.
 
 The image runs sandboxed, semihosting off, printing over the board's UART
 (:mod:`tripgen.firmware.emulator`): a folder from elsewhere cannot reach the host through it.
@@ -167,6 +170,7 @@ def _bounds(rows, spec):
     from ..constants import IK_DEFAULTS
     defaults = IK_DEFAULTS[spec.real]
     by_function = {row["function"]: row for row in rows}
+    closes = {ee.name: ee.nvc > 0 for ee in spec.endeffectors}
     for row in rows:
         row["bound"] = None
     for entry in spec.entry_points:
@@ -174,11 +178,13 @@ def _bounds(rows, spec):
             continue
         step = by_function.get(spec.entry("ik_step", entry.owner).name)
         fk = by_function.get(spec.entry("fk", entry.owner).name)
-        if step is None or fk is None or step["max"] is None or fk["max"] is None:
+        if step is None or fk is None:
             continue
-        by_function[entry.name]["bound"] = (
-            (1 + defaults["max_restarts"]) * defaults["max_iterations"] *
-            (step["max"] + defaults["max_halvings"] * fk["max"]))
+        largest = lambda row: max(row["instructions"], row["max"] or 0)  # noqa: E731
+        iterations, halvings = defaults["max_iterations"], defaults["max_halvings"]
+        by_function[entry.name]["bound"] = (1 + defaults["max_restarts"]) * (
+            (iterations + 1) * largest(step) +
+            (iterations * (halvings + 1) * largest(fk) if closes[entry.owner] else 0))
 
 
 def _write(path, text):
@@ -277,13 +283,18 @@ def resolution(rows):
     per_target = {}
     for row in rows:
         per_target[row["target"]] = row["resolution"]
+    from ..constants import IK_DEFAULTS
     samples = max((row.get("samples") or 0 for row in rows), default=0)
+    defaults = IK_DEFAULTS["double"]
     return ("Instructions are those executed under qemu -icount, read in SysTick ticks of " +
             ", ".join(f"{value:g} ({target})" for target, value in per_target.items()) +
             " instructions: once at the reference state and target (IK from zeros), and as "
-            f"median, p99 and maximum over up to {samples} seeded states within the limits; "
-            "the numeric IK's worst-case bound is (1 + restarts) x iterations x (its largest "
-            "step + 8 halvings at the largest FK) under the default options.")
+            f"median, p99 and maximum over up to {samples} seeded states within the limits "
+            "that the mechanism takes; the numeric IK's worst-case bound is (1 + restarts) x "
+            "((iterations + 1) x its largest step, plus on a closed chain iterations x "
+            "(halvings + 1) x the largest FK) at the default limits "
+            f"({defaults['max_iterations']} iterations, "
+            f"{defaults['max_restarts']} restarts, {defaults['max_halvings']} halvings).")
 
 
 def summary(rows):
