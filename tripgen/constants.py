@@ -75,8 +75,9 @@ SAMPLING_BOUND = 1e3
 # limit is inside. A branch that misses by at most "rescue_miss" (m and rad,
 # relative to 1 + |target position|; the square root of "exact": a tangent's angle is good to the
 # square root of the precision, and a subproblem after it near its own edge misses by as much) is
-# polished by at most "rescue" steps and kept where it lands; where it does not, by at most
-# "rescue" more from the branch again with a damping floor of at most "rescue_damping" (nearly
+# polished by at most "rescue" steps and kept where it lands; where it does not and its placement
+# clamped an angle onto a limit, by at most "rescue" more from the branch again with a damping
+# floor of at most "rescue_damping" (nearly
 # Gauss-Newton steps, so that it moves along a weakly determined direction -- a near-singular
 # shoulder's q1, with a joint clamped on its limit -- as far as the target asks, not a damped
 # fraction of it per step; the first, damped try takes a stretched elbow's radial miss, which

@@ -135,7 +135,7 @@ int panda_ik_step_panda_hand_tcp(const panda_real_t q[PANDA_NQ], const panda_rea
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
  * that miss by at most 3e-05 (times 1 + |target position|: rounding at a tangent, as
  * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps,
- * then up to 6 nearly undamped ones from the branch again.
+ * then, where an angle was clamped onto a limit, up to 6 nearly undamped ones from the branch again.
  * (Solved from the tool: the check is of the pose's inverse, so a solution's position may miss
  * by up to the position tolerance plus the orientation tolerance times |target position|.)
  * PANDA_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the

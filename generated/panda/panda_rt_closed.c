@@ -1588,10 +1588,11 @@ static inline bool panda_rt_cf_settle(const panda_rt_chain_t *chain, const panda
  * precision, and a subproblem after it near its own edge -- a stretched elbow under a singular
  * shoulder or a nearly straight wrist -- misses by as much), placed as ik_all places it: where it
  * misses by at most bound (m and rad), PANDA_RT_CLOSED_RESCUE more steps, damped as the IK's are (a
- * stretched elbow's radial miss, which a nearly undamped float step cannot take), then as many
- * from the branch again with light's damping, nearly undamped (a weakly determined direction --
- * a near-singular shoulder's q1 with a joint clamped onto its limit -- that a damped step covers
- * a fraction of). Whether it lands; q where it ends, residuals its misses there. */
+ * stretched elbow's radial miss, which a nearly undamped float step cannot take), then, where
+ * its placement clamped an angle onto a limit, as many from the branch again with light's
+ * damping, nearly undamped (the clamp leaves the rest a weakly determined direction to move
+ * along -- a near-singular shoulder's q1 -- that a damped step covers a fraction of). Whether
+ * it lands; q where it ends, residuals its misses there. */
 static bool panda_rt_cf_rescue(const panda_rt_chain_t *chain, const panda_rt_ik_kernels_t *kernels,
                            panda_rt_eval_t fk, const panda_rt_real_t t[16],
                            const panda_rt_ik_settings_t *settings, const panda_rt_ik_settings_t *light,
@@ -1604,7 +1605,7 @@ static bool panda_rt_cf_rescue(const panda_rt_chain_t *chain, const panda_rt_ik_
     if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
         lands = panda_rt_polish(chain, kernels, fk, t, settings, PANDA_RT_CLOSED_RESCUE, given, q,
                             residuals);
-        if (!lands) {
+        if (!lands && clamped) {
             (void)panda_rt_cf_place(chain, g, angles, NULL, false, q, &clamped);
             lands = panda_rt_polish(chain, kernels, fk, t, light, PANDA_RT_CLOSED_RESCUE, given, q,
                                 residuals);

@@ -136,7 +136,7 @@ int pandaf_ik_step_panda_hand_tcp(const pandaf_real_t q[PANDAF_NQ], const pandaf
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
  * that miss by at most 0.01f (times 1 + |target position|: rounding at a tangent, as
  * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps,
- * then up to 6 nearly undamped ones from the branch again.
+ * then, where an angle was clamped onto a limit, up to 6 nearly undamped ones from the branch again.
  * In float, a target within a hair of a singularity (several axes nearly aligned, a joint at a
  * limit) can still be unreachable by rounding (the fuzz harness: about 1 in 10^6 calls); the
  * numeric pandaf_ik_panda_hand_tcp from a nearby seed reaches it.

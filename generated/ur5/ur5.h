@@ -132,7 +132,7 @@ int ur5_ik_step_tool0(const ur5_real_t q[UR5_NQ], const ur5_real_t target[16],
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
  * that miss by at most 3e-05 (times 1 + |target position|: rounding at a tangent, as
  * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps,
- * then up to 6 nearly undamped ones from the branch again.
+ * then, where an angle was clamped onto a limit, up to 6 nearly undamped ones from the branch again.
  * UR5_ERR_UNREACHABLE: no solution (*count 0: out of reach, or every solution outside the
  * limits); where a branch gives one, solutions[0] then holds the least-squares closest pose.
  * A singular target (a joint left free, as a wrist with two axes aligned) gets one solution per

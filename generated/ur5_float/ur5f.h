@@ -132,7 +132,7 @@ int ur5f_ik_step_tool0(const ur5f_real_t q[UR5F_NQ], const ur5f_real_t target[16
  * joint held) or dropped; the other coordinates of q are 0 clamped into the limits. Branches
  * that miss by at most 0.01f (times 1 + |target position|: rounding at a tangent, as
  * a stretched elbow under a singular shoulder or a nearly straight wrist) get up to 6 more steps,
- * then up to 6 nearly undamped ones from the branch again.
+ * then, where an angle was clamped onto a limit, up to 6 nearly undamped ones from the branch again.
  * In float, a target within a hair of a singularity (several axes nearly aligned, a joint at a
  * limit) can still be unreachable by rounding (the fuzz harness: about 1 in 10^6 calls); the
  * numeric ur5f_ik_tool0 from a nearby seed reaches it.

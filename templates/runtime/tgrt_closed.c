@@ -1587,10 +1587,11 @@ static inline bool tgrt_cf_settle(const tgrt_chain_t *chain, const tgrt_ik_kerne
  * precision, and a subproblem after it near its own edge -- a stretched elbow under a singular
  * shoulder or a nearly straight wrist -- misses by as much), placed as ik_all places it: where it
  * misses by at most bound (m and rad), TGRT_CLOSED_RESCUE more steps, damped as the IK's are (a
- * stretched elbow's radial miss, which a nearly undamped float step cannot take), then as many
- * from the branch again with light's damping, nearly undamped (a weakly determined direction --
- * a near-singular shoulder's q1 with a joint clamped onto its limit -- that a damped step covers
- * a fraction of). Whether it lands; q where it ends, residuals its misses there. */
+ * stretched elbow's radial miss, which a nearly undamped float step cannot take), then, where
+ * its placement clamped an angle onto a limit, as many from the branch again with light's
+ * damping, nearly undamped (the clamp leaves the rest a weakly determined direction to move
+ * along -- a near-singular shoulder's q1 -- that a damped step covers a fraction of). Whether
+ * it lands; q where it ends, residuals its misses there. */
 static bool tgrt_cf_rescue(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels,
                            tgrt_eval_t fk, const tgrt_real_t t[16],
                            const tgrt_ik_settings_t *settings, const tgrt_ik_settings_t *light,
@@ -1603,7 +1604,7 @@ static bool tgrt_cf_rescue(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *k
     if (!lands && (residuals[0] <= bound) && (residuals[1] <= bound)) {
         lands = tgrt_polish(chain, kernels, fk, t, settings, TGRT_CLOSED_RESCUE, given, q,
                             residuals);
-        if (!lands) {
+        if (!lands && clamped) {
             (void)tgrt_cf_place(chain, g, angles, NULL, false, q, &clamped);
             lands = tgrt_polish(chain, kernels, fk, t, light, TGRT_CLOSED_RESCUE, given, q,
                                 residuals);
