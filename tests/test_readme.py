@@ -49,6 +49,18 @@ def test_the_readme_is_a_front_door_with_its_guide():
         assert page == "README.md" or f"]({page})" in index, f"docs/{page} not in the guide's index"
 
 
+def test_every_relative_link_of_the_readme_and_the_guide_resolves():
+    pages = [README] + [os.path.join(ROOT, "docs", name)
+                        for name in os.listdir(os.path.join(ROOT, "docs"))]
+    for page in pages:
+        text = open(page, encoding="utf-8").read()
+        for link in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
+            if "://" in link:
+                continue
+            target = os.path.normpath(os.path.join(os.path.dirname(page), link))
+            assert os.path.exists(target), f"{os.path.relpath(page, ROOT)}: {link}"
+
+
 def test_every_figure_is_quoted_from_the_file_it_names():
     text = readme()
     table = text[text.index("<!-- readme-figures -->"):text.index("<!-- /readme-figures -->")]
