@@ -159,8 +159,10 @@ def test_budget_report_is_current(tmp_path):
     text = out.read_text()
     assert "Float images pull in no double-precision runtime." in text
     rows = [line for line in text.splitlines() if line.startswith("| m")]
+    header = next(line for line in text.splitlines() if line.startswith("| target"))
+    status = [cell.strip() for cell in header.split("|")].index("status")
     # per target: a row of every function of each robot's table of entry points, each OK
-    assert all(line.split("|")[6].strip() == "0" for line in rows)
+    assert all(line.split("|")[status].strip() == "0" for line in rows)
     budget = load_module("budget", os.path.join(ROOT, "firmware_tests", "budget.py"))
     for target, folders in budget.BUDGET_ROBOTS.items():
         expected = set()
