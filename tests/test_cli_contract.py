@@ -64,14 +64,36 @@ def test_a_model_that_loops_is_stopped_by_the_timeout(tmp_path):
     assert result.returncode == 3 and "did not finish within 1 s" in one_line_error(result)
 
 
+def as_from_a_terminal():
+    """A terminal's process: SIGINT at its default and not blocked (a test runner's worker may
+    hand on its own ignored or blocked SIGINT, which tripgen then rightly keeps)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def signal_state(pid):
+    """The signal lines of /proc/<pid>/status (blocked, ignored, caught), for a failure."""
+    try:
+        with open(f"/proc/{pid}/status") as handle:
+            return " ".join(line.strip() for line in handle if line.startswith("Sig"))
+    except OSError:
+        return "(gone)"
+
+
 def test_ctrl_c_exits_130_with_one_line(tmp_path):
     model = tmp_path / "slow.py"
     model.write_text("import time\nprint('loading', flush=True)\ntime.sleep(60)\n")
     process = subprocess.Popen([sys.executable, "-m", "tripgen", "info", f"{model}:robot"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=as_from_a_terminal)
     assert process.stdout.readline().strip() == "loading"
     process.send_signal(signal.SIGINT)
-    out, err = process.communicate(timeout=30)
+    try:
+        out, err = process.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        state = signal_state(process.pid)
+        process.kill()
+        pytest.fail(f"tripgen did not end within 30 s of SIGINT; its signals: {state}")
     assert process.returncode == 130
     assert err.strip() == "tripgen: interrupted"
 
