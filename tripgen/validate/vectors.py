@@ -89,8 +89,8 @@ def closed_form_vectors(robot, spec, ee, targets, states):
 
 
 # the budget's distribution: seeded states within the limits (unbounded: [-pi, pi]), each call
-# measured at each (an IK at the FK of the state, from zeros); the figures are over those that
-# the C's FK takes (a closed chain's state may not close)
+# measured at each that the mechanism takes (its actuated_to_virtual OK: a closed chain's state
+# may not close; an IK at the FK of the state, from zeros)
 BUDGET_SAMPLES = 100
 BUDGET_SEED = 11
 
