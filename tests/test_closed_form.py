@@ -194,6 +194,12 @@ def test_subproblem_4_says_where_its_angle_is_free_and_where_two_meet():
     for d in (1.0, 1.0 - 2e-16):
         angles, exact, free = sp4_branches(x, x, z, d)
         assert exact and not free and len(angles) == 1 and close_angle(angles[0], 0.0)
+    # the zone is relative to the terms, not to a 1 m arm: on a 1 mm vector two angles 5e-7 rad
+    # apart miss their middle by 1.25e-16 (below TANGENT of 1) but by 1e3 times their rounding
+    size, spread = 1e-3, 5e-7
+    angles, exact, free = sp4_branches(x, size * x, z, size * math.cos(spread))
+    assert exact and not free and len(angles) == 2
+    assert sorted(angles) == pytest.approx([-spread, spread], abs=1e-9)
 
 
 EDGE_ARMS = {"ur5": lambda tmp: (EXAMPLES["ur5"](), "tool0"),

@@ -449,6 +449,20 @@ def test_a_reachable_target_at_a_limit_and_two_edges_is_reached_in_float(compile
         assert np.all(s >= arm.lower) and np.all(s <= arm.upper)
 
 
+def test_an_elbow_near_stretched_keeps_both_angles_in_float(compiled):
+    """The Panda in float with its elbow 1.6e-3 rad from stretched (q4 = -0.4686, stretched at
+    -0.4670): subproblem 3's two elbow angles miss their middle by 1.6e-7, within the tangent
+    zone as it was relative to a 1 m arm, but 10 times its terms' rounding (squared lengths of
+    about 0.1). It used to return the middle, whose wrist then landed 0.06 rad from the state
+    (4 solutions, none of them it); the split angles keep the state's branch."""
+    from tripgen.validate.edges import wrapped
+    arm, _, ee, _ = compiled("panda float")
+    reference = compiled("panda")[0]
+    q = np.array([-1.0693, -1.5847, -0.9957, -0.4686, -1.6570, 2.4542, -1.6555])
+    solutions = arm.ik_all(ee, reference.fk(ee, q), given=q[6])
+    assert wrapped(solutions, q).min() < 1e-2
+
+
 def test_joined_tells_a_near_singular_self_motion_from_another_branch(compiled):
     """check_targets' path test: the Panda at q2 = 1e-9 (joints 1 and 3 nearly aligned) reaches
     its target along q1 + q3 = const, so a solution 2e-3 rad away on q1 and q3 is joined to the

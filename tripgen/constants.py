@@ -67,8 +67,9 @@ SAMPLING_BOUND = 1e3
 # tolerance) leaves that angle free -- a singular branch (a straight wrist, a wrist centre on axis
 # 1): any value reaches the target, and the solvers choose one, q_near's for ik_nearest, else 0,
 # where the joints after it reach and fit their limits (a straight wrist's two aligned joints).
-# Two angles of a subproblem whose middle misses it by at most "tangent" (relative to the arm: the
-# rounding of its terms) are its tangent's one angle (a stretched or folded elbow: rounding, not
+# Two angles of a subproblem whose middle misses it by at most "tangent" (relative to the terms it
+# is rounded from, not to the arm: an elbow's squared lengths are a tenth of it) are its tangent's
+# one angle (a stretched or folded elbow: rounding, not
 # the target, decides their spread there). An angle at most "limit_slack" outside a limit
 # (relative to 1 + |limit|; near a tangent an angle is good to the square root of the precision)
 # is clamped onto it, and its solution checked and polished by the FK kernels: a state at its

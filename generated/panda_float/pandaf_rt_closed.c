@@ -311,16 +311,23 @@ static void pandaf_rt_cf_harmonic(const pandaf_rt_closed_form_t *g, int j, const
     }
 }
 
+/* |v| bounded cheaply from above (within sqrt(3)): the size of the terms a product with v rounds */
+static pandaf_rt_real_t pandaf_rt_cf_size(const pandaf_rt_real_t v[3])
+{
+    return (pandaf_rt_abs(v[0]) + pandaf_rt_abs(v[1])) + pandaf_rt_abs(v[2]);
+}
+
 /* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d, k joint j's
- * axis; the count, in *exact whether they solve it (else the one angle nearest to it), and in
+ * axis, d_size the size of the terms d was computed from (subproblem 3's squared lengths, else 0);
+ * the count, in *exact whether they solve it (else the one angle nearest to it), and in
  * *singular whether the angle is free: h^T R p moves by less than PANDAF_RT_CLOSED_FREE (relative to the
  * arm) as theta turns, so that any angle solves it as well as another (a singular branch: the
  * caller picks its representative; theta[0] is 0). */
 static int pandaf_rt_sp4(const pandaf_rt_closed_form_t *g, int j, const pandaf_rt_real_t h[3],
-                    const pandaf_rt_real_t p[3], pandaf_rt_real_t d, pandaf_rt_angle_t theta[2], bool *exact,
-                    bool *singular)
+                    const pandaf_rt_real_t p[3], pandaf_rt_real_t d, pandaf_rt_real_t d_size,
+                    pandaf_rt_angle_t theta[2], bool *exact, bool *singular)
 {
-    pandaf_rt_real_t abc[3], a, b, c, r, rest, base, scale;
+    pandaf_rt_real_t abc[3], a, b, c, r, rest, base, scale, rounded;
     pandaf_rt_real_t cb, sb, cs, ss, spread, inverse;
     pandaf_rt_cf_harmonic(g, j, h, p, abc);
     a = abc[0];
@@ -342,10 +349,12 @@ static int pandaf_rt_sp4(const pandaf_rt_closed_form_t *g, int j, const pandaf_r
     sb = b * inverse;
     base = PANDAF_RT_ATAN2(sb, cb);   /* (of the sine and cosine the angles carry) */
     /* at the tangent (the elbow stretched or folded) one angle, also where the two lie so close
-     * that their middle's residual, r - |rest|, is within PANDAF_RT_CLOSED_TANGENT (the rounding of
-     * these terms: it then decides their spread, of the order of its square root, not the
-     * target) */
-    if ((r - pandaf_rt_abs(rest)) <= (PANDAF_RT_CLOSED_TANGENT * scale)) {
+     * that their middle's residual, r - |rest|, is within PANDAF_RT_CLOSED_TANGENT of the terms it was
+     * rounded from (their rounding then decides the spread, of the order of its square root, not
+     * the target; relative to the terms, not to the arm: an elbow's squared lengths are a tenth
+     * of the arm's size, and a zone that wide merges two solutions float tells apart) */
+    rounded = pandaf_rt_cf_max(pandaf_rt_cf_size(h) * pandaf_rt_cf_size(p), pandaf_rt_cf_max(pandaf_rt_abs(d), d_size));
+    if ((r - pandaf_rt_abs(rest)) <= (PANDAF_RT_CLOSED_TANGENT * rounded)) {
         bool positive = rest > PANDAF_RT_R(0.0);
         theta[0].theta = positive ? base : (base + PANDAF_RT_CF_PI);
         theta[0].s = positive ? sb : -sb;
@@ -374,9 +383,9 @@ static int pandaf_rt_sp3(const pandaf_rt_closed_form_t *g, int j, const pandaf_r
                     const pandaf_rt_real_t p2[3], pandaf_rt_real_t d2, pandaf_rt_angle_t theta[2], bool *exact)
 {
     bool singular;   /* (only where a link lies along its axis: no arm's elbow) */
-    return pandaf_rt_sp4(g, j, p2, p1,
-                    PANDAF_RT_R(0.5) * ((pandaf_rt_cf_dot(p1, p1) + pandaf_rt_cf_dot(p2, p2)) - d2), theta,
-                    exact, &singular);
+    pandaf_rt_real_t squares = pandaf_rt_cf_dot(p1, p1) + pandaf_rt_cf_dot(p2, p2);
+    return pandaf_rt_sp4(g, j, p2, p1, PANDAF_RT_R(0.5) * (squares - d2), PANDAF_RT_R(0.5) * (squares + d2),
+                    theta, exact, &singular);
 }
 
 /* ---- the two decoupled cases: their branch solutions, in joint order ----------------------- */
@@ -864,7 +873,8 @@ static pandaf_rt_angle_t pandaf_rt_cf_free_shoulder(const pandaf_rt_cf_branches_
         /* the wrist's q4 branches at q1 = 0 (R13 = R23) */
         pandaf_rt_cf_product_tn(r23, r06, r36);
         pandaf_rt_cf_apply(r36, false, g->h[5], w);
-        n4 = pandaf_rt_sp4(g, 3, g->h[4], w, pandaf_rt_cf_dot(g->h[4], g->h[5]), t4, &exact, &singular);
+        n4 = pandaf_rt_sp4(g, 3, g->h[4], w, pandaf_rt_cf_dot(g->h[4], g->h[5]), PANDAF_RT_R(0.0), t4, &exact,
+                      &singular);
         chosen = pref;
         for (i = 0; (i < n4) && !singular && !found; ++i) {
             chosen = pandaf_rt_cf_pair(pref, out->lower[a], out->upper[a], -t4[i].theta, sigma,
@@ -947,7 +957,7 @@ static void pandaf_rt_cf_three_parallel(const pandaf_rt_closed_form_t *g, const 
     along = pandaf_rt_cf_dot(g->h[1], sum);
     pandaf_rt_cf_across(g->h[1], x);
     /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
-    n1 = pandaf_rt_sp4(g, 0, g->h[1], p16, along, t1, &e1, &free1);
+    n1 = pandaf_rt_sp4(g, 0, g->h[1], p16, along, PANDAF_RT_R(0.0), t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = free1 ? pandaf_rt_cf_preferred(out, g, 0) : pandaf_rt_cf_negated(t1[b1]);
         if (!pandaf_rt_cf_fits(out, g, 0, q[0].theta)) {
@@ -961,7 +971,8 @@ static void pandaf_rt_cf_three_parallel(const pandaf_rt_closed_form_t *g, const 
          * nearly straight (axis 6 along axis 2), where q6 is free and q5 follows it */
         pandaf_rt_cf_apply(r1_r06, true, g->h[1], h2_6);
         pandaf_rt_cf_apply(r1, true, p16, p16_1);
-        n6 = pandaf_rt_sp4(g, 5, g->h[4], h2_6, pandaf_rt_cf_dot(g->h[4], g->h[1]), t6, &e6, &free6);
+        n6 = pandaf_rt_sp4(g, 5, g->h[4], h2_6, pandaf_rt_cf_dot(g->h[4], g->h[1]), PANDAF_RT_R(0.0), t6, &e6,
+                      &free6);
         for (b6 = 0; b6 < n6; ++b6) {
             q[5] = free6 ? pandaf_rt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x,
                                                pandaf_rt_cf_preferred(out, g, 5).theta)
@@ -1077,7 +1088,7 @@ static void pandaf_rt_cf_wrist(const pandaf_rt_closed_form_t *g, const pandaf_rt
     pandaf_rt_copy(out->across6, x, 3);
     pandaf_rt_cf_apply(r36, false, x, m);
     /* R(h4, -q4) w = R5 h6 */
-    n4 = pandaf_rt_sp4(g, 3, g->h[4], w, pandaf_rt_cf_dot(g->h[4], g->h[5]), t4, &e4, &free4);
+    n4 = pandaf_rt_sp4(g, 3, g->h[4], w, pandaf_rt_cf_dot(g->h[4], g->h[5]), PANDAF_RT_R(0.0), t4, &e4, &free4);
     for (b4 = 0; b4 < n4; ++b4) {
         bool fit;
         q[3] = free4 ? pandaf_rt_cf_straight_wrist(out, g, w, x, m,
@@ -1144,7 +1155,7 @@ static void pandaf_rt_cf_spherical_wrist(const pandaf_rt_closed_form_t *g, const
         a[i] = g->p[0][i] + g->p[1][i] + p3w[i];
     }
     along = pandaf_rt_cf_dot(g->h[1], a);
-    n1 = pandaf_rt_sp4(g, 0, g->h[1], wc, along, t1, &e1, &free1);
+    n1 = pandaf_rt_sp4(g, 0, g->h[1], wc, along, PANDAF_RT_R(0.0), t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
         /* (free: the centre on axis 1, a singular shoulder) */
         q[0] = free1 ? pandaf_rt_cf_preferred(out, g, 0) : pandaf_rt_cf_negated(t1[b1]);
@@ -1213,7 +1224,7 @@ static void pandaf_rt_cf_spherical_wrist_meet(const pandaf_rt_closed_form_t *g, 
         }
         /* R1 R2 v = u: h2^T R1^T u = h2^T v (subproblem 4 -- well conditioned where u lies
          * nearly along axis 1, where q1 is free), then R2 v = R1^T u (1) */
-        n1 = pandaf_rt_sp4(g, 0, g->h[1], u, pandaf_rt_cf_dot(g->h[1], v), t1, &e1, &free1);
+        n1 = pandaf_rt_sp4(g, 0, g->h[1], u, pandaf_rt_cf_dot(g->h[1], v), PANDAF_RT_R(0.0), t1, &e1, &free1);
         for (b1 = 0; b1 < n1; ++b1) {
             q[0] = free1 ? pandaf_rt_cf_preferred(out, g, 0) : pandaf_rt_cf_negated(t1[b1]);
             if (!pandaf_rt_cf_fits(out, g, 0, q[0].theta)) {

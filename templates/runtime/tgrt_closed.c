@@ -310,16 +310,23 @@ static void tgrt_cf_harmonic(const tgrt_closed_form_t *g, int j, const tgrt_real
     }
 }
 
+/* |v| bounded cheaply from above (within sqrt(3)): the size of the terms a product with v rounds */
+static tgrt_real_t tgrt_cf_size(const tgrt_real_t v[3])
+{
+    return (tgrt_abs(v[0]) + tgrt_abs(v[1])) + tgrt_abs(v[2]);
+}
+
 /* Subproblem 4: the angles (two, one at the tangent) with h^T R(k, theta) p = d, k joint j's
- * axis; the count, in *exact whether they solve it (else the one angle nearest to it), and in
+ * axis, d_size the size of the terms d was computed from (subproblem 3's squared lengths, else 0);
+ * the count, in *exact whether they solve it (else the one angle nearest to it), and in
  * *singular whether the angle is free: h^T R p moves by less than TGRT_CLOSED_FREE (relative to the
  * arm) as theta turns, so that any angle solves it as well as another (a singular branch: the
  * caller picks its representative; theta[0] is 0). */
 static int tgrt_sp4(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
-                    const tgrt_real_t p[3], tgrt_real_t d, tgrt_angle_t theta[2], bool *exact,
-                    bool *singular)
+                    const tgrt_real_t p[3], tgrt_real_t d, tgrt_real_t d_size,
+                    tgrt_angle_t theta[2], bool *exact, bool *singular)
 {
-    tgrt_real_t abc[3], a, b, c, r, rest, base, scale;
+    tgrt_real_t abc[3], a, b, c, r, rest, base, scale, rounded;
     tgrt_real_t cb, sb, cs, ss, spread, inverse;
     tgrt_cf_harmonic(g, j, h, p, abc);
     a = abc[0];
@@ -341,10 +348,12 @@ static int tgrt_sp4(const tgrt_closed_form_t *g, int j, const tgrt_real_t h[3],
     sb = b * inverse;
     base = TGRT_ATAN2(sb, cb);   /* (of the sine and cosine the angles carry) */
     /* at the tangent (the elbow stretched or folded) one angle, also where the two lie so close
-     * that their middle's residual, r - |rest|, is within TGRT_CLOSED_TANGENT (the rounding of
-     * these terms: it then decides their spread, of the order of its square root, not the
-     * target) */
-    if ((r - tgrt_abs(rest)) <= (TGRT_CLOSED_TANGENT * scale)) {
+     * that their middle's residual, r - |rest|, is within TGRT_CLOSED_TANGENT of the terms it was
+     * rounded from (their rounding then decides the spread, of the order of its square root, not
+     * the target; relative to the terms, not to the arm: an elbow's squared lengths are a tenth
+     * of the arm's size, and a zone that wide merges two solutions float tells apart) */
+    rounded = tgrt_cf_max(tgrt_cf_size(h) * tgrt_cf_size(p), tgrt_cf_max(tgrt_abs(d), d_size));
+    if ((r - tgrt_abs(rest)) <= (TGRT_CLOSED_TANGENT * rounded)) {
         bool positive = rest > TGRT_R(0.0);
         theta[0].theta = positive ? base : (base + TGRT_CF_PI);
         theta[0].s = positive ? sb : -sb;
@@ -373,9 +382,9 @@ static int tgrt_sp3(const tgrt_closed_form_t *g, int j, const tgrt_real_t p1[3],
                     const tgrt_real_t p2[3], tgrt_real_t d2, tgrt_angle_t theta[2], bool *exact)
 {
     bool singular;   /* (only where a link lies along its axis: no arm's elbow) */
-    return tgrt_sp4(g, j, p2, p1,
-                    TGRT_R(0.5) * ((tgrt_cf_dot(p1, p1) + tgrt_cf_dot(p2, p2)) - d2), theta,
-                    exact, &singular);
+    tgrt_real_t squares = tgrt_cf_dot(p1, p1) + tgrt_cf_dot(p2, p2);
+    return tgrt_sp4(g, j, p2, p1, TGRT_R(0.5) * (squares - d2), TGRT_R(0.5) * (squares + d2),
+                    theta, exact, &singular);
 }
 
 /* ---- the two decoupled cases: their branch solutions, in joint order ----------------------- */
@@ -863,7 +872,8 @@ static tgrt_angle_t tgrt_cf_free_shoulder(const tgrt_cf_branches_t *out,
         /* the wrist's q4 branches at q1 = 0 (R13 = R23) */
         tgrt_cf_product_tn(r23, r06, r36);
         tgrt_cf_apply(r36, false, g->h[5], w);
-        n4 = tgrt_sp4(g, 3, g->h[4], w, tgrt_cf_dot(g->h[4], g->h[5]), t4, &exact, &singular);
+        n4 = tgrt_sp4(g, 3, g->h[4], w, tgrt_cf_dot(g->h[4], g->h[5]), TGRT_R(0.0), t4, &exact,
+                      &singular);
         chosen = pref;
         for (i = 0; (i < n4) && !singular && !found; ++i) {
             chosen = tgrt_cf_pair(pref, out->lower[a], out->upper[a], -t4[i].theta, sigma,
@@ -946,7 +956,7 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
     along = tgrt_cf_dot(g->h[1], sum);
     tgrt_cf_across(g->h[1], x);
     /* h2^T R(h1, -q1) p16 = h2^T (p12 + ... + p56) */
-    n1 = tgrt_sp4(g, 0, g->h[1], p16, along, t1, &e1, &free1);
+    n1 = tgrt_sp4(g, 0, g->h[1], p16, along, TGRT_R(0.0), t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
         q[0] = free1 ? tgrt_cf_preferred(out, g, 0) : tgrt_cf_negated(t1[b1]);
         if (!tgrt_cf_fits(out, g, 0, q[0].theta)) {
@@ -960,7 +970,8 @@ static void tgrt_cf_three_parallel(const tgrt_closed_form_t *g, const tgrt_real_
          * nearly straight (axis 6 along axis 2), where q6 is free and q5 follows it */
         tgrt_cf_apply(r1_r06, true, g->h[1], h2_6);
         tgrt_cf_apply(r1, true, p16, p16_1);
-        n6 = tgrt_sp4(g, 5, g->h[4], h2_6, tgrt_cf_dot(g->h[4], g->h[1]), t6, &e6, &free6);
+        n6 = tgrt_sp4(g, 5, g->h[4], h2_6, tgrt_cf_dot(g->h[4], g->h[1]), TGRT_R(0.0), t6, &e6,
+                      &free6);
         for (b6 = 0; b6 < n6; ++b6) {
             q[5] = free6 ? tgrt_cf_straight_ur(out, g, r1_r06, h2_6, p16_1, x,
                                                tgrt_cf_preferred(out, g, 5).theta)
@@ -1076,7 +1087,7 @@ static void tgrt_cf_wrist(const tgrt_closed_form_t *g, const tgrt_real_t r1[9],
     tgrt_copy(out->across6, x, 3);
     tgrt_cf_apply(r36, false, x, m);
     /* R(h4, -q4) w = R5 h6 */
-    n4 = tgrt_sp4(g, 3, g->h[4], w, tgrt_cf_dot(g->h[4], g->h[5]), t4, &e4, &free4);
+    n4 = tgrt_sp4(g, 3, g->h[4], w, tgrt_cf_dot(g->h[4], g->h[5]), TGRT_R(0.0), t4, &e4, &free4);
     for (b4 = 0; b4 < n4; ++b4) {
         bool fit;
         q[3] = free4 ? tgrt_cf_straight_wrist(out, g, w, x, m,
@@ -1143,7 +1154,7 @@ static void tgrt_cf_spherical_wrist(const tgrt_closed_form_t *g, const tgrt_real
         a[i] = g->p[0][i] + g->p[1][i] + p3w[i];
     }
     along = tgrt_cf_dot(g->h[1], a);
-    n1 = tgrt_sp4(g, 0, g->h[1], wc, along, t1, &e1, &free1);
+    n1 = tgrt_sp4(g, 0, g->h[1], wc, along, TGRT_R(0.0), t1, &e1, &free1);
     for (b1 = 0; b1 < n1; ++b1) {
         /* (free: the centre on axis 1, a singular shoulder) */
         q[0] = free1 ? tgrt_cf_preferred(out, g, 0) : tgrt_cf_negated(t1[b1]);
@@ -1212,7 +1223,7 @@ static void tgrt_cf_spherical_wrist_meet(const tgrt_closed_form_t *g, const tgrt
         }
         /* R1 R2 v = u: h2^T R1^T u = h2^T v (subproblem 4 -- well conditioned where u lies
          * nearly along axis 1, where q1 is free), then R2 v = R1^T u (1) */
-        n1 = tgrt_sp4(g, 0, g->h[1], u, tgrt_cf_dot(g->h[1], v), t1, &e1, &free1);
+        n1 = tgrt_sp4(g, 0, g->h[1], u, tgrt_cf_dot(g->h[1], v), TGRT_R(0.0), t1, &e1, &free1);
         for (b1 = 0; b1 < n1; ++b1) {
             q[0] = free1 ? tgrt_cf_preferred(out, g, 0) : tgrt_cf_negated(t1[b1]);
             if (!tgrt_cf_fits(out, g, 0, q[0].theta)) {

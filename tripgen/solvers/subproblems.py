@@ -47,11 +47,17 @@ def harmonic(h, p, k):
             float(np.dot(h, k)) * kp)
 
 
-def sp4_branches(h, p, k, d):
+def _size(v):
+    """|v| bounded from above within √3 (tgrt_cf_size)."""
+    return abs(float(v[0])) + abs(float(v[1])) + abs(float(v[2]))
+
+
+def sp4_branches(h, p, k, d, d_size=0.0):
     """``([θ ...], exact, free)`` with ``hᵀ R(k, θ) p = d``: two, or one at the tangent (also
-    where the two lie closer than rounding decides: their middle misses by at most TANGENT), else
-    the θ nearest to it; ``free``: ``hᵀ R p`` moves by at most FREE as θ turns, so any θ solves
-    it as well (a singular branch, θ = 0; the caller chooses). tgrt_sp4's rules."""
+    where the two lie closer than rounding decides: their middle misses by at most TANGENT of the
+    terms it is rounded from, ``d_size`` those of d), else the θ nearest to it; ``free``:
+    ``hᵀ R p`` moves by at most FREE as θ turns, so any θ solves it as well (a singular branch,
+    θ = 0; the caller chooses). tgrt_sp4's rules."""
     a, b, c = harmonic(h, p, k)
     r = math.hypot(a, b)
     target = d - c
@@ -59,7 +65,7 @@ def sp4_branches(h, p, k, d):
     if r <= FREE * scale:
         return [0.0], abs(target) <= EXACT * scale, True
     base = math.atan2(b / r, a / r)
-    if r - abs(target) <= TANGENT * scale:
+    if r - abs(target) <= TANGENT * max(_size(h) * _size(p), abs(d), d_size):
         return ([base if target > 0 else base + math.pi], abs(target) - r <= EXACT * scale,
                 False)
     # acos(target / r), as atan2 (well conditioned near the tangent; tgrt_closed.c's form)
@@ -67,10 +73,10 @@ def sp4_branches(h, p, k, d):
     return [base + spread, base - spread], True, False
 
 
-def sp4(h, p, k, d):
+def sp4(h, p, k, d, d_size=0.0):
     """``([θ ...], exact)`` with ``hᵀ R(k, θ) p = d``: two (or one at the tangent), else the θ
     nearest to it (:func:`sp4_branches` without its ``free``)."""
-    angles, exact, _ = sp4_branches(h, p, k, d)
+    angles, exact, _ = sp4_branches(h, p, k, d, d_size)
     return angles, exact
 
 
@@ -79,7 +85,8 @@ def sp3(p1, p2, k, d, squared=False):
     tgrt_sp3 takes it)."""
     # |R p1 - p2|² = |p1|² + |p2|² - 2 p2ᵀ R p1
     d2 = d if squared else d * d
-    return sp4(p2, p1, k, 0.5 * (float(np.dot(p1, p1)) + float(np.dot(p2, p2)) - d2))
+    squares = float(np.dot(p1, p1)) + float(np.dot(p2, p2))
+    return sp4(p2, p1, k, 0.5 * (squares - d2), 0.5 * (squares + d2))
 
 
 def sp2(p1, p2, k1, k2):
