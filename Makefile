@@ -7,13 +7,18 @@ STAMP   = $(VENV)/.installed
 
 .PHONY: demo test test-quick venv clean generate check-generated firmware fuzz budget misra bench bench-smoke
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	@# setuptools' note that an install is editable is information, not a warning about the project
 	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/python -m pip install --quiet -e '.[test]'
 	@# an editable install installs no package config: this one finds the venv's program and
 	@# the checkout's glue, so find_package(tripgen) works with -DCMAKE_PREFIX_PATH=<clone>/.venv
+	@# an editable install's finder comes after the folders on sys.path, so a clone named tripgen
+	@# beside a script would be imported as an empty namespace package: this .pth (read after
+	@# setuptools' own, by name) puts the finder first
+	echo "import sys; [sys.meta_path.insert(0, sys.meta_path.pop(sys.meta_path.index(f))) for f in list(sys.meta_path) if getattr(f, '__module__', '').startswith('__editable___tripgen_')]" \
+	    > $$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_path("purelib"))')/tripgen_finder_first.pth
 	mkdir -p $(VENV)/share/tripgen/cmake
 	sed 's|"$${CMAKE_CURRENT_LIST_DIR}/tripgen.cmake"|"$(CURDIR)/templates/glue/tripgen.cmake"|' \
 	    templates/glue/tripgenConfig.cmake > $(VENV)/share/tripgen/cmake/tripgenConfig.cmake

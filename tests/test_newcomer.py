@@ -126,3 +126,20 @@ def test_the_budget_gives_a_distribution_and_the_numeric_iks_worst_case(tmp_path
     footer = result.stdout.strip().splitlines()[-1]
     assert "qemu -icount" in footer and "SysTick ticks of 40 (m4f)" in footer and \
         "p99" in footer and "worst-case bound" in footer
+
+
+def test_a_script_beside_a_clone_named_tripgen_imports_the_package(tmp_path):
+    """`git clone …/tripgen` makes a folder named tripgen; a script beside it must still get the
+    installed package (make venv installs the checkout as a path entry), not the clone's folder
+    as a namespace package without load."""
+    import subprocess
+    import sys
+    clone = tmp_path / "tripgen"
+    (clone / "tripgen").mkdir(parents=True)
+    (clone / "README.md").write_text("a clone\n")
+    (clone / "pyproject.toml").write_text("[project]\nname = 'tripgen'\n")
+    (tmp_path / "script.py").write_text("import tripgen\nprint(callable(tripgen.load))\n")
+    result = subprocess.run([sys.executable, "script.py"], cwd=tmp_path, capture_output=True,
+                            text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "True"
