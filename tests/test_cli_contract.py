@@ -283,3 +283,33 @@ def test_leftovers_of_a_killed_run_are_reported_and_cleaned(tmp_path):
     assert not any(n.startswith(".tripgen") for n in os.listdir(out))
     assert sorted(os.listdir(tmp_path)) == ["gen"]
     assert tripgen("check", model, "--name", "arm", "--out", str(out)).returncode == 0
+
+
+def _errors():
+    from tripgen.codegen.naming import NamingClash, NamingError
+    from tripgen.codegen.write import OutputError
+    from tripgen.errors import (ClosureError, DHError, ModelError, UsageError, URDFError)
+    from tripgen.loading import ModelArgumentError
+    from tripgen.settings import SettingError
+    from tripgen.validate.build import BuildError, CacheError
+    from tripgen.validate.trusted import NotAsGenerated
+    return [(UsageError("u"), 2), (NamingError("n"), 2), (OutputError("o"), 2),
+            (SettingError("s"), 2), (ModelArgumentError("a"), 2), (CacheError("c"), 2),
+            (BuildError("b"), 1), (NotAsGenerated("g"), 1), (ModelError("m"), 3),
+            (URDFError("r.urdf", 3, "joint j1", "bad"), 3), (DHError("t", 0, "bad"), 3),
+            (ClosureError("c"), 3), (NamingClash("x"), 3)]
+
+
+@pytest.mark.parametrize("index", range(len(_errors())))
+def test_each_error_class_carries_the_exit_code_the_command_line_gives(index, monkeypatch,
+                                                                       capsys):
+    """The exit code is the error's class's (errors.py), not which except clause catches it."""
+    import tripgen.cli
+    error, code = _errors()[index]
+    assert error.exit_code == code
+
+    def raising(*args, **kwargs):
+        raise error
+    monkeypatch.setattr(tripgen.cli, "load_robot", raising)
+    assert main(["info", "r.urdf"]) == code
+    assert capsys.readouterr().err.strip() == f"tripgen: error: {error}"

@@ -17,14 +17,11 @@ import numpy as np
 from . import __version__
 from .codegen.api import generate
 from .codegen.naming import NamingError, check_prefix
-from .codegen.write import OutputError, stale_files, write_files
-from .errors import TripgenError
-from .validate.build import BuildError, CacheError
-from .loading import ModelArgumentError, load_robot, reference_from
-from .settings import SettingError
+from .codegen.write import stale_files, write_files
+from .errors import EXIT_MODEL, EXIT_OK, EXIT_STALE, EXIT_USAGE, TripgenError, UsageError
+from .loading import load_robot, reference_from
 from .model import forward_kinematics
 
-EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
 EXIT_INTERRUPTED, EXIT_BROKEN_PIPE = 130, 141   # 128 + SIGINT / SIGPIPE, as a shell reports them
 MANY_LEAVES = 6   # more leaf end effectors than this by default: say so
 
@@ -134,10 +131,6 @@ def _plot(args):
     print(f"tripgen: {args.output}: {what['segments']} links, {what['joint_axes']} joint axes, "
           f"{what['triads']} frames drawn")
     return EXIT_OK
-
-
-class UsageError(TripgenError):
-    """A command-line argument is wrong."""
 
 
 def _render(args):
@@ -592,13 +585,8 @@ def _main(argv=None):
         except OSError:
             pass
         return EXIT_BROKEN_PIPE
-    except (NamingError, OutputError, UsageError, SettingError, ModelArgumentError,
-            CacheError) as exc:
-        return _fail(f"error: {exc}", EXIT_USAGE)
-    except BuildError as exc:   # generated C that does not build or is stale fails validation
-        return _fail(f"error: {exc}", EXIT_STALE)
-    except TripgenError as exc:
-        return _fail(f"error: {exc}", EXIT_MODEL)
+    except TripgenError as exc:   # its class says whose fault it is (errors.py)
+        return _fail(f"error: {exc}", exc.exit_code)
     except RecursionError as exc:
         return _fail(f"error: the model is nested too deeply for Python ({exc})", EXIT_MODEL)
     except Exception as exc:  # a bug in tripgen: one line, not a traceback (TRIPGEN_DEBUG=1 shows it)

@@ -8,9 +8,15 @@ also raise ElementTree's ``ParseError``).
 """
 from xml.etree.ElementTree import ParseError
 
+# the command line's exit codes (the contract of spec/tripgen.md); each error class carries its own
+EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
+
 
 class TripgenError(ValueError):
-    """Base class of every error tripgen raises for bad input."""
+    """Base class of every error tripgen raises for bad input; ``exit_code`` is the command
+    line's exit code for it (a model's fault unless a subclass says otherwise)."""
+
+    exit_code = EXIT_MODEL
 
     def __str__(self):  # KeyError would otherwise quote the message
         return str(self.args[0]) if self.args else ""
@@ -68,6 +74,12 @@ class MJCFError(FileModelError):
 
 class MJCFSyntaxError(MJCFError, ParseError):
     """An MJCF file is not well-formed XML; also ElementTree's ParseError."""
+
+
+class UsageError(TripgenError):
+    """The command line, the environment or the output folder is wrong, not the model (exit 2)."""
+
+    exit_code = EXIT_USAGE
 
 
 class GeneratedCError(TripgenError):

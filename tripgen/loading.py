@@ -15,7 +15,7 @@ import signal
 import sys
 import threading
 
-from .errors import ModelError, TripgenError
+from .errors import ModelError, UsageError
 from .settings import seconds_from_environment
 from .model import Robot
 from .constants import MODEL_FILE_SUFFIXES
@@ -210,7 +210,7 @@ def _time_limit(spec):
         signal.signal(signal.SIGALRM, previous)
 
 
-class ModelArgumentError(TripgenError):
+class ModelArgumentError(UsageError):
     """A model argument (``name:=value``) is malformed or given to a model that takes none: a
     usage error."""
 

@@ -1,10 +1,10 @@
 """Settings tripgen reads from the environment (TRIPGEN_MODEL_TIMEOUT, TRIPGEN_LOCK_TIMEOUT)."""
 import os
 
-from .errors import TripgenError
+from .errors import UsageError
 
 
-class SettingError(TripgenError):
+class SettingError(UsageError):
     """An environment variable tripgen reads has a value it cannot use (a usage error)."""
 
 

@@ -22,7 +22,7 @@ Rules (documented for users in the README):
 """
 import re
 
-from ..errors import ModelError, TripgenError
+from ..errors import ModelError, UsageError
 
 C_KEYWORDS = frozenset("""
 auto break case char const continue default do double else enum extern float for goto if inline int
@@ -102,7 +102,7 @@ def check_unique(prefix, entries, endeffectors, groups):
 MAX_PREFIX = 32
 
 
-class NamingError(TripgenError):
+class NamingError(UsageError):
     """A name given on the command line cannot be used as a C prefix."""
 
 

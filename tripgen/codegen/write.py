@@ -27,11 +27,11 @@ try:
 except ImportError:     # not POSIX: no lock (concurrent runs are then the caller's business)
     fcntl = None
 
-from ..errors import TripgenError
+from ..errors import UsageError
 from ..settings import seconds_from_environment
 
 
-class OutputError(TripgenError):
+class OutputError(UsageError):
     """The output directory cannot be written."""
 
 

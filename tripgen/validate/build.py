@@ -26,7 +26,7 @@ import sys
 import sysconfig
 import tempfile
 
-from ..errors import TripgenError
+from ..errors import EXIT_STALE, EXIT_USAGE, TripgenError
 
 
 class ValidationError(TripgenError):
@@ -50,9 +50,13 @@ class CacheError(ValidationError):
     """The build cache cannot be created or written (exit 2: the environment's, not the
     model's)."""
 
+    exit_code = EXIT_USAGE
+
 
 class BuildError(ValidationError):
     """The generated C of a directory does not compile: validation fails (exit 1)."""
+
+    exit_code = EXIT_STALE
 
 
 MANIFEST_BYTES = 1 << 20
