@@ -16,7 +16,8 @@ import numpy as np
 
 from . import __version__
 from .codegen.api import generate
-from .codegen.naming import NamingError, check_prefix
+from .constants import MODEL_FILE_SUFFIXES
+from .codegen.naming import NamingError, c_headers, c_sources, check_prefix
 from .codegen.write import stale_files, write_files
 from .errors import EXIT_MODEL, EXIT_OK, EXIT_STALE, EXIT_USAGE, TripgenError, UsageError
 from .loading import load_robot, reference_from
@@ -238,6 +239,10 @@ def _run_validation(directory, args, model=None, model_args=None, allow_edited=F
     return EXIT_OK if report.passed else EXIT_STALE
 
 
+GLUE_LISTS = {"sources": lambda: c_sources("PREFIX"), "headers": lambda: c_headers("PREFIX"),
+              "model-suffixes": lambda: MODEL_FILE_SUFFIXES}
+
+
 def _glue(args):
     from importlib import resources
     if args.what == "deps":
@@ -252,6 +257,9 @@ def _glue(args):
         print("\n".join(sorted(paths)))
     elif args.what == "cmake-dir":
         print(_cmake_package_dir())
+    elif args.what in GLUE_LISTS:
+        # the glue asks for these instead of spelling them (PREFIX: the --name it generates with)
+        print("\n".join(GLUE_LISTS[args.what]()))
     else:
         name = {"cmake": "tripgen.cmake", "make": "tripgen.mk"}[args.what]
         print(resources.files("tripgen.templates").joinpath("glue", name))
@@ -328,16 +336,13 @@ def _prefix_from_model(model):
     """A C prefix from the model's name: its file stem or attribute, lower case, other characters
     as ``_`` (``UR5e-arm.urdf`` → ``ur5e_arm``)."""
     stem = model.rpartition(":")[2] if ":" in model and not model.lower().endswith(
-        MODEL_SUFFIXES) else os.path.basename(model)
-    for suffix in MODEL_SUFFIXES:
+        MODEL_FILE_SUFFIXES) else os.path.basename(model)
+    for suffix in MODEL_FILE_SUFFIXES:
         if stem.lower().endswith(suffix):
             stem = stem[:-len(suffix)]
             break
     name = re.sub(r"[^a-z0-9]+", "_", stem.lower()).strip("_") or "robot"
     return name if name[0].isalpha() else f"robot_{name}"
-
-
-MODEL_SUFFIXES = (".urdf.xacro", ".xacro", ".urdf", ".xml", ".dh.json", ".dh.yaml", ".dh.yml")
 
 
 def _cmake_package_dir():
@@ -473,9 +478,11 @@ def build_parser():
     budget.add_argument("--allow-edited", action="store_true", help=ALLOW_EDITED_HELP)
     budget.set_defaults(run=_budget)
     glue = verbs.add_parser("glue", help="print the path of the CMake or Make build glue, the "
-                                         "folder of tripgenConfig.cmake (cmake-dir), or (deps) "
-                                         "the files a build should depend on")
-    glue.add_argument("what", choices=("cmake", "make", "deps", "cmake-dir"))
+                                         "folder of tripgenConfig.cmake (cmake-dir), (deps) "
+                                         "the files a build should depend on, or the names of "
+                                         "a generated folder's sources and headers (PREFIX for "
+                                         "its --name) and of the model files' suffixes")
+    glue.add_argument("what", choices=("cmake", "make", "deps", "cmake-dir", *GLUE_LISTS))
     glue.set_defaults(run=_glue)
     return parser
 

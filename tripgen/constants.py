@@ -4,8 +4,11 @@ The generated C receives them through the IR; the Python solvers and model read 
 """
 from enum import IntEnum
 
-# MODEL arguments that are data files (by suffix): URDF, xacro, MuJoCo XML and DH tables
-MODEL_FILE_SUFFIXES = (".urdf", ".xacro", ".xml", ".dh.json", ".dh.yaml", ".dh.yml")
+# MODEL arguments that are data files, by suffix (longest first: a name loses the first that
+# matches), and the reader of each (tripgen.loading)
+MODEL_FILE_FORMATS = ((".urdf.xacro", "urdf"), (".xacro", "urdf"), (".urdf", "urdf"),
+                      (".xml", "mjcf"), (".dh.json", "dh"), (".dh.yaml", "dh"), (".dh.yml", "dh"))
+MODEL_FILE_SUFFIXES = tuple(suffix for suffix, _ in MODEL_FILE_FORMATS)
 
 # defaults of the damped Newton IK (NewtonSolver and <p>_ik_options_default), per real type
 IK_DEFAULTS = {

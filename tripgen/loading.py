@@ -18,12 +18,14 @@ import threading
 from .errors import ModelError, UsageError
 from .settings import seconds_from_environment
 from .model import Robot
-from .constants import MODEL_FILE_SUFFIXES
+from .constants import MODEL_FILE_FORMATS, MODEL_FILE_SUFFIXES
 from .dh import from_dh
 from .mjcf import from_mjcf
 from .urdf import from_urdf
 
-DH_SUFFIXES = tuple(s for s in MODEL_FILE_SUFFIXES if s.startswith(".dh."))
+# each reader of MODEL_FILE_FORMATS: what a missing file is called, and how it is read
+READERS = {"urdf": ("URDF file", from_urdf), "mjcf": ("MuJoCo (MJCF) file", from_mjcf),
+           "dh": ("DH table file", from_dh)}
 
 
 def reference_from(spec, out_dir):
@@ -243,18 +245,13 @@ def load_robot(spec, args=None, defined_there=False):
 def _load_robot(spec, args, defined_there=False):
     if not isinstance(spec, str) or not spec:
         raise ModelError(f"model {spec!r}: expected a .urdf or .dh.json file or module:attribute")
-    if spec.lower().endswith((".urdf", ".xacro")):
-        if not os.path.isfile(spec):
-            raise ModelError(f"model {spec!r}: no such URDF file")
-        return Robot(from_urdf(spec, args))
-    if spec.lower().endswith(".xml"):
-        if not os.path.isfile(spec):
-            raise ModelError(f"model {spec!r}: no such MuJoCo (MJCF) file")
-        return Robot(from_mjcf(spec))
-    if spec.lower().endswith(DH_SUFFIXES):
-        if not os.path.isfile(spec):
-            raise ModelError(f"model {spec!r}: no such DH table file")
-        return Robot(from_dh(spec))
+    for suffix, reader in MODEL_FILE_FORMATS:
+        if spec.lower().endswith(suffix):
+            what, read = READERS[reader]
+            if not os.path.isfile(spec):
+                raise ModelError(f"model {spec!r}: no such {what}")
+            # (only a xacro file takes arguments: the check above refused them elsewhere)
+            return Robot(read(spec, args) if reader == "urdf" else read(spec))
     target, sep, attribute = spec.rpartition(":")
     if not sep or not target or not attribute:
         raise ModelError(f"model {spec!r}: expected a .urdf or .dh.json file, "

@@ -1,0 +1,50 @@
+"""Facts that live in one place (issue 28): each test fails if a second copy appears or the one
+source stops being what its users read."""
+import os
+import re
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PACKAGE = os.path.join(ROOT, "tripgen")
+
+
+def package_sources():
+    for dirpath, _, names in os.walk(PACKAGE):
+        for name in sorted(names):
+            if name.endswith(".py"):
+                path = os.path.join(dirpath, name)
+                with open(path, encoding="utf-8") as handle:
+                    yield os.path.relpath(path, ROOT), handle.read()
+
+
+def test_the_model_file_suffixes_are_spelled_once():
+    from tripgen.constants import MODEL_FILE_FORMATS
+    from tripgen.loading import READERS
+    assert {reader for _, reader in MODEL_FILE_FORMATS} == set(READERS)
+    spelled = [path for path, text in package_sources() if '".dh.yml"' in text]
+    assert spelled == [os.path.join("tripgen", "constants.py")]
+
+
+@pytest.mark.parametrize("suffix", [".urdf.xacro", ".xacro", ".urdf", ".xml", ".dh.json",
+                                    ".dh.yaml", ".dh.yml"])
+def test_every_model_suffix_has_its_reader(suffix, tmp_path):
+    from tripgen.constants import MODEL_FILE_FORMATS
+    from tripgen.errors import ModelError
+    from tripgen.loading import READERS, load_robot
+    what = READERS[dict(MODEL_FILE_FORMATS)[suffix]][0]
+    with pytest.raises(ModelError, match=re.escape(f"no such {what}")):
+        load_robot(str(tmp_path / f"missing{suffix}"))
+
+
+def test_the_version_is_spelled_once():
+    import tomllib
+    import tripgen
+    with open(os.path.join(ROOT, "pyproject.toml"), "rb") as handle:
+        project = tomllib.load(handle)["project"]
+    assert "version" not in project and "version" in project["dynamic"]
+    spelled = [path for path, text in package_sources()
+               if re.search(r"^__version__ = ", text, re.M)]
+    assert spelled == [os.path.join("tripgen", "__init__.py")]
+    from importlib.metadata import version
+    assert version("tripgen") == tripgen.__version__
