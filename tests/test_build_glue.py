@@ -19,16 +19,27 @@ def run(command, **kwargs):
     return result.stdout + result.stderr
 
 
-def test_the_glue_compiles_every_source_of_a_generated_folder():
-    """The CMake function and the Make fragment list the folder's .c files by name: each of them
-    (a runtime file added later must join both lists)."""
-    from tripgen.codegen.naming import c_sources
-    sources = [name.replace("arm", "", 1) for name in c_sources("arm")]
-    cmake = open(os.path.join(ROOT, "templates", "glue", "tripgen.cmake")).read()
-    make = open(os.path.join(ROOT, "templates", "glue", "tripgen.mk")).read()
-    for source in sources:
-        assert "${TG_NAME}" + source in cmake, source
-        assert "$(1)" + source in make, source
+def test_the_glue_asks_tripgen_for_the_files_generation_writes(tmp_path):
+    """The CMake function and the Make fragment spell no generated file name and no model
+    suffix: they ask `tripgen glue sources|headers|model-suffixes`, whose lists are exactly the
+    .c and .h files generation writes (a runtime file added later joins the build by itself)."""
+    from tripgen.codegen.api import generate
+    from tripgen.codegen.write import write_files
+    from tripgen.constants import MODEL_FILE_SUFFIXES
+    from tripgen.loading import load_robot
+    for glue in ("tripgen.cmake", "tripgen.mk"):
+        text = open(os.path.join(ROOT, "templates", "glue", glue)).read()
+        code = "\n".join(line for line in text.splitlines() if not line.startswith("#"))
+        for spelled in ("_rt_util", "_kernels.c", "_rt_config.h", "dh\\\\.json", "xacro|"):
+            assert spelled not in code, (glue, spelled)
+    listed = {what: run([TRIPGEN, "glue", what]).split() for what in
+              ("sources", "headers", "model-suffixes")}
+    assert tuple(listed["model-suffixes"]) == MODEL_FILE_SUFFIXES
+    robot = load_robot(UR5)
+    write_files(generate(robot, "arm", ["tool0"], "double"), str(tmp_path / "arm"))
+    written = sorted(n for n in os.listdir(tmp_path / "arm") if n.endswith((".c", ".h")))
+    assert written == sorted(n.replace("PREFIX", "arm") for n in
+                             listed["sources"] + listed["headers"])
 
 
 def test_cmake_example_builds_runs_and_regenerates_when_the_model_changes(tmp_path):

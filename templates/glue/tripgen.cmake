@@ -28,6 +28,26 @@ if(NOT _tripgen_status EQUAL 0)
                       "reinstall tripgen or pass -DTRIPGEN_EXECUTABLE=/path/to/venv/bin/tripgen")
 endif()
 string(REPLACE "\n" ";" TRIPGEN_DEPENDS "${_tripgen_deps}")
+# the names of a generated folder's files (PREFIX for the --name) and the model files' suffixes:
+# tripgen says them, so that this file never lists them
+foreach(_tripgen_list sources headers model-suffixes)
+  execute_process(COMMAND ${TRIPGEN_EXECUTABLE} glue ${_tripgen_list}
+                  OUTPUT_VARIABLE _tripgen_names OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _tripgen_status)
+  if(NOT _tripgen_status EQUAL 0)
+    message(FATAL_ERROR "tripgen: '${TRIPGEN_EXECUTABLE} glue ${_tripgen_list}' failed "
+                        "(${_tripgen_status}): use the glue of that tripgen (tripgen glue cmake)")
+  endif()
+  string(MAKE_C_IDENTIFIER "${_tripgen_list}" _tripgen_list)
+  string(REPLACE "\n" ";" TRIPGEN_GLUE_${_tripgen_list} "${_tripgen_names}")
+endforeach()
+set(_tripgen_suffixes)
+foreach(_tripgen_suffix IN LISTS TRIPGEN_GLUE_model_suffixes)
+  string(REPLACE "." "\\." _tripgen_suffix "${_tripgen_suffix}")
+  list(APPEND _tripgen_suffixes "${_tripgen_suffix}")
+endforeach()
+list(JOIN _tripgen_suffixes "|" _tripgen_suffixes)
+set(TRIPGEN_MODEL_FILE_REGEX "(${_tripgen_suffixes})$")
 
 function(tripgen_generate target)
   cmake_parse_arguments(TG "" "MODEL;NAME;OUT;REAL" "ENDEFFECTORS;DEPENDS;ARGS" ${ARGN})
@@ -40,7 +60,7 @@ function(tripgen_generate target)
     set(TG_REAL double)
   endif()
   set(model_files ${TG_DEPENDS})
-  if(TG_MODEL MATCHES "\\.(urdf|xacro|xml|dh\\.json|dh\\.yaml|dh\\.yml)$")
+  if(TG_MODEL MATCHES "${TRIPGEN_MODEL_FILE_REGEX}")
     list(APPEND model_files ${TG_MODEL})
   elseif(TG_MODEL MATCHES "^(.*\\.py):[^:]+$")
     list(APPEND model_files ${CMAKE_MATCH_1})
@@ -49,14 +69,18 @@ function(tripgen_generate target)
   foreach(ee IN LISTS TG_ENDEFFECTORS)
     list(APPEND ee_args --endeffector ${ee})
   endforeach()
-  set(sources ${TG_OUT}/${TG_NAME}.c ${TG_OUT}/${TG_NAME}_kernels.c ${TG_OUT}/${TG_NAME}_rt_util.c
-              ${TG_OUT}/${TG_NAME}_rt_closed.c ${TG_OUT}/${TG_NAME}_rt_closure.c
-              ${TG_OUT}/${TG_NAME}_rt_ik.c ${TG_OUT}/${TG_NAME}_rt_math.c)
+  set(sources)
+  set(headers)
+  foreach(kind sources headers)
+    foreach(name IN LISTS TRIPGEN_GLUE_${kind})
+      string(REPLACE "PREFIX" "${TG_NAME}" name "${name}")
+      list(APPEND ${kind} ${TG_OUT}/${name})
+    endforeach()
+  endforeach()
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/${target}.tripgen-stamp)
   add_custom_command(
     OUTPUT ${stamp}
-    BYPRODUCTS ${sources} ${TG_OUT}/${TG_NAME}.h ${TG_OUT}/${TG_NAME}_kernels.h
-               ${TG_OUT}/${TG_NAME}_rt.h ${TG_OUT}/${TG_NAME}_rt_config.h
+    BYPRODUCTS ${sources} ${headers}
     COMMAND ${TRIPGEN_EXECUTABLE} generate ${TG_MODEL} ${TG_ARGS} --name ${TG_NAME} --out ${TG_OUT}
             --real ${TG_REAL} ${ee_args}
     COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
@@ -69,8 +93,8 @@ function(tripgen_generate target)
   target_include_directories(${target} PUBLIC ${TG_OUT})
   set_source_files_properties(${sources} PROPERTIES GENERATED TRUE)
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(${TG_OUT}/${TG_NAME}_kernels.c PROPERTIES
-                                COMPILE_OPTIONS -Wno-unused-parameter)
+    # (casadi's kernels take parameters they do not use; the folder's other files have none)
+    set_source_files_properties(${sources} PROPERTIES COMPILE_OPTIONS -Wno-unused-parameter)
   endif()
   if(NOT MSVC)
     target_link_libraries(${target} PUBLIC m)

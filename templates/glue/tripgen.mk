@@ -13,15 +13,20 @@ TRIPGEN_DEPS := $(shell $(TRIPGEN) glue deps 2>/dev/null)
 ifeq ($(strip $(TRIPGEN_DEPS)),)
 $(error tripgen: '$(TRIPGEN) glue deps' failed: install tripgen (pip install tripgen) or set TRIPGEN=/path/to/venv/bin/tripgen)
 endif
+# the names of a generated folder's files, PREFIX for its --name: tripgen says them
+TRIPGEN_SOURCE_NAMES := $(shell $(TRIPGEN) glue sources 2>/dev/null)
+TRIPGEN_HEADER_NAMES := $(shell $(TRIPGEN) glue headers 2>/dev/null)
+ifeq ($(strip $(TRIPGEN_SOURCE_NAMES)),)
+$(error tripgen: '$(TRIPGEN) glue sources' failed: use the glue of that tripgen ($(TRIPGEN) glue make))
+endif
 
 define tripgen_generate
 _tripgen_goal := $$(.DEFAULT_GOAL)
 $(3)/.tripgen-stamp: $(5) $$(TRIPGEN_DEPS)
 	$$(TRIPGEN) generate $(2) --name $(1) --out $(3) $(4)
 	@touch $$@
-$(1)_SOURCES := $(3)/$(1).c $(3)/$(1)_kernels.c $(3)/$(1)_rt_util.c $(3)/$(1)_rt_closed.c \
-                $(3)/$(1)_rt_closure.c $(3)/$(1)_rt_ik.c $(3)/$(1)_rt_math.c
-$$($(1)_SOURCES) $(3)/$(1).h $(3)/$(1)_kernels.h $(3)/$(1)_rt.h $(3)/$(1)_rt_config.h: $(3)/.tripgen-stamp
+$(1)_SOURCES := $$(addprefix $(3)/,$$(subst PREFIX,$(1),$$(TRIPGEN_SOURCE_NAMES)))
+$$($(1)_SOURCES) $$(addprefix $(3)/,$$(subst PREFIX,$(1),$$(TRIPGEN_HEADER_NAMES))): $(3)/.tripgen-stamp
 $(1)_INCLUDE := $(3)
 .DEFAULT_GOAL := $$(_tripgen_goal)
 endef

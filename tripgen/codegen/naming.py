@@ -221,3 +221,9 @@ def c_sources(prefix):
     """The .c files of a generated folder: every one is its own compilation unit."""
     return [f"{prefix}.c", f"{prefix}_kernels.c"] + [
         runtime_file_name(n, prefix) for n in RUNTIME_FILES if n.endswith(".c")]
+
+
+def c_headers(prefix):
+    """The .h files of a generated folder (the build glue's byproducts besides c_sources)."""
+    return [f"{prefix}.h", f"{prefix}_kernels.h", f"{prefix}_rt_config.h"] + [
+        runtime_file_name(n, prefix) for n in RUNTIME_FILES if n.endswith(".h")]
