@@ -19,23 +19,23 @@ import shutil
 import subprocess
 import sys
 
+from tripgen.robots.examples import PREFIXES
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 GENERATED = os.path.join(ROOT, "generated")
 # startup code, semihosting and linker scripts: those `tripgen init firmware` ships
 FIRMWARE = os.path.join(ROOT, "templates", "firmware")
 
-# generated folder -> prefix
-HOST_ROBOTS = {"ur5": "ur5", "ur5_float": "ur5f", "panda": "panda", "panda_float": "pandaf",
-               "excavator": "excavator", "excavator_closure": "excavator_closure",
-               "triped_leg": "leg", "triped_leg_float": "legf", "triped": "triped"}
+# generated folder -> prefix: every example of tripgen.robots.examples
+HOST_ROBOTS = dict(PREFIXES)
 TARGETS = {
     # two different robots linked into one image per target (CPU flags and qemu board:
     # tripgen.firmware.targets)
     # (and the Panda: the closed-form IK of a 7R arm with one joint given, on both)
-    "m4f": {"robots": {"ur5_float": "ur5f", "triped_leg_float": "legf", "panda_float": "pandaf"}},
-    "m7": {"robots": {"ur5": "ur5", "triped_leg": "leg", "excavator_closure": "excavator_closure",
-                      "panda": "panda"}},
+    "m4f": {"robots": {f: PREFIXES[f] for f in ("ur5_float", "triped_leg_float", "panda_float")}},
+    "m7": {"robots": {f: PREFIXES[f] for f in ("ur5", "triped_leg", "excavator_closure",
+                                               "panda")}},
 }
 TOOLS = {"gcc": "gcc", "valgrind": "valgrind", "arm-none-eabi-gcc": "gcc-arm-none-eabi",
          "qemu-system-arm": "qemu-system-arm"}

@@ -12,6 +12,7 @@ from tripgen import KinematicGroup, ModelError, Robot, Transformation
 from tripgen.cli import main
 from tripgen.codegen import write
 from tripgen.codegen.api import generate
+from tripgen.robots.examples import PREFIXES
 from tripgen.codegen.naming import (NamingError, c_comment, c_identifier, c_sources, c_string,
                                     check_prefix)
 from tripgen.robots import examples, geometric_excavator, panda, ur5
@@ -116,8 +117,9 @@ int main(void) {
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("folder", ["ur5", "ur5_float", "panda", "excavator", "excavator_closure",
-                                    "triped_leg", "triped_leg_float", "triped"])
+# every committed example (panda_float's code is panda's in float: its runtime and closed form are
+# validated through the float fixtures of test_closed_form_c)
+@pytest.mark.parametrize("folder", [f for f in PREFIXES if f != "panda_float"])
 def test_validation_of_examples_passes(folder, tmp_path):
     report = validate_directory(os.path.join(GENERATED, folder), samples=60, ik_samples=30,
                                 build_dir=str(tmp_path))

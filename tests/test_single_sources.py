@@ -48,3 +48,26 @@ def test_the_version_is_spelled_once():
     assert spelled == [os.path.join("tripgen", "__init__.py")]
     from importlib.metadata import version
     assert version("tripgen") == tripgen.__version__
+
+
+def test_the_examples_are_listed_once():
+    """generated/ holds exactly tripgen.robots.examples' folders, each built by a builder of
+    tripgen.robots.EXAMPLES; the firmware tests build from that list."""
+    import sys
+    from tripgen.robots import EXAMPLES as BUILDERS
+    from tripgen.robots.examples import EXAMPLES, PREFIXES
+    builders = {builder.__name__ for builder in BUILDERS.values()}
+    for model, _, _, _ in EXAMPLES:
+        module, _, attribute = model.partition(":")
+        assert module == "tripgen.robots" and attribute in builders, model
+    folders = {n for n in os.listdir(os.path.join(ROOT, "generated"))
+               if os.path.isdir(os.path.join(ROOT, "generated", n))}
+    assert folders == set(PREFIXES)
+    sys.path.insert(0, os.path.join(ROOT, "firmware_tests"))
+    try:
+        import build
+    finally:
+        sys.path.pop(0)
+    assert build.HOST_ROBOTS == PREFIXES
+    for target in build.TARGETS.values():
+        assert target["robots"].items() <= PREFIXES.items()

@@ -22,6 +22,10 @@ EXAMPLES = [
 ]
 
 
+# output folder -> C prefix (what the firmware tests and the budget build from generated/)
+PREFIXES = {folder: name for _, name, _, folder in EXAMPLES}
+
+
 def render_all():
     """``{folder: {file: text}}`` for every example."""
     from ..codegen.api import generate
