@@ -4,7 +4,6 @@ import math
 
 import numpy as np
 import os
-import re
 from dataclasses import replace
 
 import casadi
@@ -18,7 +17,7 @@ from ..frames import rigid_inverse
 from ..progress import silent
 from ..symbolic.codegen_functions import KernelSet
 from ..symbolic.kinematics import moving_frame
-from . import emit, entry_points, fit, ir
+from . import casadi_text, emit, entry_points, fit, ir
 from .naming import Names, c_sources, check_unique
 from .runtime import runtime_files
 
@@ -320,8 +319,8 @@ def generate_with_spec(robot, name, endeffectors=None, real="double", model="",
     progress.add(2)
     spec, functions = build_spec(robot, name, endeffectors, real, model, progress)
     files = dict(spec.files)
-    source, header = emit.casadi_sources(functions, spec.prefix, real,
-                                         files["kernels"][:-2])
+    source, header = casadi_text.kernel_sources(functions, spec.prefix, real,
+                                                files["kernels"][:-2])
     progress.step("casadi code generation")
     fit.check_kernel_literals(source, real, f"{files['kernels']} (from the model's mappings or "
                                             f"closure equations)")
@@ -332,11 +331,7 @@ def generate_with_spec(robot, name, endeffectors=None, real="double", model="",
               f"#undef casadi_int\n#define casadi_int int\n")
     # the kernels' entry points declared before their definitions (MISRA 8.4)
     source_banner = banner + f'#include "{files["kernels_header"]}"\n'
-    if real == "float":
-        # the runtime's float sine, cosine and atan2 (tgrt_math.c) in place of libm's, declared
-        # in the runtime's header only (MISRA 8.5: one declaration)
-        source = emit.share_sincos(re.sub(r"\b(sin|cos|atan2)f\(", rf"{spec.prefix}_rt_\1(",
-                                          source), spec.prefix)
+    if real == "float":   # (the runtime's sine, cosine and atan2: casadi_text.runtime_trig)
         source_banner += f'#include "{files["runtime:tgrt.h"]}"\n'
     runtime_banner = (f"/* Part of the C runtime of tripgen {spec.tripgen_version}, copied for "
                       f"{spec.prefix}.h with its prefix. Do not edit. */\n")
