@@ -3,7 +3,8 @@ import math
 
 import numpy as np
 
-from .utility import matrix_to_euler_xyz
+from .utility import (matrix_to_euler_xyz, x_axis_rotation_matrix, y_axis_rotation_matrix,
+                      z_axis_rotation_matrix)
 
 
 def axis_rotation(axis, angle):
@@ -28,15 +29,13 @@ def align_z_to(axis):
 def euler_axis(values, key, parent_rotation):
     """World axis of the Euler coordinate ``key`` (rx, ry, rz) of a transformation whose rotation
     is ``Rx·Ry·Rz`` with ``values`` (its constants and state), after ``parent_rotation`` (3×3)."""
-    rx, ry = values.get("rx", 0.0), values.get("ry", 0.0)
+    rx, ry = float(values.get("rx", 0.0)), float(values.get("ry", 0.0))
     if key == "rx":
         return parent_rotation[:, 0]
-    cx, sx = math.cos(rx), math.sin(rx)
-    after_x = parent_rotation @ np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    after_x = parent_rotation @ x_axis_rotation_matrix(rx)
     if key == "ry":
         return after_x[:, 1]
-    cy, sy = math.cos(ry), math.sin(ry)
-    return (after_x @ np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]]))[:, 2]
+    return (after_x @ y_axis_rotation_matrix(ry))[:, 2]
 
 
 def rigid_inverse(pose):
@@ -72,12 +71,8 @@ def align_vectors(target, to_align):
 
 def rpy_matrix(roll, pitch, yaw):
     """URDF's rpy: ``Rz(yaw)·Ry(pitch)·Rx(roll)``."""
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    return rz @ ry @ rx
+    return (z_axis_rotation_matrix(float(yaw)) @ y_axis_rotation_matrix(float(pitch))
+            @ x_axis_rotation_matrix(float(roll)))
 
 
 def transformation_values(rotation, translation):
