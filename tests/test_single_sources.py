@@ -71,3 +71,28 @@ def test_the_examples_are_listed_once():
     assert build.HOST_ROBOTS == PREFIXES
     for target in build.TARGETS.values():
         assert target["robots"].items() <= PREFIXES.items()
+
+
+def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
+    """The hash names the generated files (rendered without the model's name), so that a
+    change of tripgen that writes the same C keeps it: recomputed from the files here, equal for
+    two spellings of one model, and different for another limit."""
+    from tripgen.codegen.api import generate_with_spec
+    from tripgen.codegen.ir import HASH_PLACEHOLDER, output_hash
+    from tripgen.loading import load_robot
+    from tripgen.robots import urdf_path
+    spec, files = generate_with_spec(load_robot("tripgen.robots:ur5"), "arm", None, "double", "")
+    blank = {path: text.replace(spec.model_hash, HASH_PLACEHOLDER)
+             for path, text in files.items() if path != "tripgen.json"}
+    assert spec.model_hash in files["arm.h"] and output_hash(blank) == spec.model_hash
+    path = str(urdf_path("ur5"))
+    again, _ = generate_with_spec(load_robot(path), "arm", None, "double", path, path)
+    assert again.model_hash == spec.model_hash
+    text = open(path, encoding="utf-8").read().replace('upper="6.283185307179586"',
+                                                        'upper="6.2"', 1)
+    assert text != open(path, encoding="utf-8").read()
+    other = str(tmp_path / "ur5.urdf")
+    with open(other, "w", encoding="utf-8") as handle:
+        handle.write(text)
+    changed, _ = generate_with_spec(load_robot(other), "arm", None, "double", other)
+    assert changed.model_hash != spec.model_hash

@@ -208,9 +208,15 @@ def bound(value):
     return None if math.isinf(value) else float(value)
 
 
-def model_hash(spec_json, kernel_texts):
-    """SHA-256 over the IR (without the hash) and the kernels' casadi expressions."""
-    digest = hashlib.sha256(spec_json.encode())
-    for text in kernel_texts:
-        digest.update(text.encode())
+# what a folder is rendered with while its hash is computed (as long as a hash, so that no line
+# wraps otherwise)
+HASH_PLACEHOLDER = "0" * 64
+
+
+def output_hash(files):
+    """SHA-256 over ``{relative path: text}`` (the generated files, rendered with
+    HASH_PLACEHOLDER for the hash and no model name), in path order."""
+    digest = hashlib.sha256()
+    for path in sorted(files):
+        digest.update(path.encode() + b"\0" + files[path].encode() + b"\0")
     return digest.hexdigest()
