@@ -6,8 +6,7 @@ import subprocess
 
 from tripgen.codegen.naming import RUNTIME_FILES
 from tripgen.codegen.runtime import renamed, runtime_source
-from tripgen.constants import CLOSURE_SOLVE, LIMIT_SLACK, MAX_WEIGHT, RIGID_TOLERANCE, \
-    SAMPLING_BOUND, Status
+from tripgen.constants import CLOSED_FORM, MAX_WEIGHT, RIGID_TOLERANCE, Status, runtime_constants
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RUNTIME = os.path.join(ROOT, "templates", "runtime")
@@ -58,10 +57,11 @@ def test_the_test_configuration_has_the_constants_of_tripgen():
         assert int(defined[status.name]) == int(status)
     assert float(defined["RIGID_TOLERANCE"]) == RIGID_TOLERANCE["double"]
     assert float(defined["MAX_WEIGHT"]) == MAX_WEIGHT
-    assert float(defined["LIMIT_SLACK"]) == LIMIT_SLACK["double"]
-    assert float(defined["SAMPLING_BOUND"]) == SAMPLING_BOUND
-    for name, value in CLOSURE_SOLVE.items():
-        assert float(defined[f"CLOSURE_{name.upper()}"]) == value
+    # every constant of the table the generated <p>_rt_config.h is written from
+    for name, value, form in runtime_constants("double"):
+        if form == "header":
+            value = {"IK_ALL_MAX": CLOSED_FORM["max_solutions"]}[value]
+        assert float(defined[name]) == value, name
 
 
 def test_copies_rename_every_runtime_identifier():

@@ -122,3 +122,34 @@ STATUS_MEANINGS = {
     Status.ERR_NOT_RIGID: "an IK target is not a rigid transform",
     Status.ERR_UNREACHABLE: "closed-form IK: no solution within the limits reaches the target",
 }
+
+
+# the pose error's log map (tgrt_ik.c and solvers/dls.py): below this sine of the angle its factor
+# angle / sin is 1, and the square of its axis' pivot is at least this
+LOG_FLOOR = 1e-12
+
+# the closure solve's constants that are counts (the rest are reals)
+CLOSURE_COUNTS = ("polish", "max_pieces", "track_steps")
+
+
+def runtime_constants(real):
+    """The algorithm's constants the C runtime is built with, as <p>_rt_config.h defines them
+    (<P>_RT_<name>), in its order: ``(name, value, form)`` with form "real" (a literal of the
+    real type), "count" (an int) or "header" (the header's macro <P>_<value>). One table: the
+    Python solvers read the same dicts above."""
+    closed = CLOSED_FORM
+    return (("LIMIT_SLACK", LIMIT_SLACK[real], "real"), ("SAMPLING_BOUND", SAMPLING_BOUND, "real"),
+            ("LOG_FLOOR", LOG_FLOOR, "real"),
+            ("CLOSED_EXACT", closed["exact"][real], "real"),
+            ("CLOSED_FREE", closed["free"][real], "real"),
+            ("CLOSED_TANGENT", closed["tangent"][real], "real"),
+            ("CLOSED_SLACK", closed["limit_slack"][real], "real"),
+            ("CLOSED_POLISH", closed["polish"], "count"),
+            ("CLOSED_RESCUE", closed["rescue"], "count"),
+            ("CLOSED_RESCUE_MISS", closed["rescue_miss"][real], "real"),
+            ("CLOSED_RESCUE_DAMPING", closed["rescue_damping"][real], "real"),
+            ("CLOSED_TOLERANCE", closed["tolerance"][real], "real"),
+            ("CLOSED_CHECK", closed["check"][real], "real"),
+            ("CLOSED_MAX", "IK_ALL_MAX", "header")) + tuple(
+        (f"CLOSURE_{name.upper()}", value, "count" if name in CLOSURE_COUNTS else "real")
+        for name, value in CLOSURE_SOLVE.items())

@@ -409,7 +409,7 @@ static void panda_rt_pose_error(const panda_rt_real_t pose[16], const panda_rt_r
     angle = PANDA_RT_ATAN2(s, c);
     if (c > PANDA_RT_R(0.0)) {
         /* near 0 the factor angle / sin(angle) tends to 1 */
-        d = s > PANDA_RT_R(1e-12) ? angle / s : PANDA_RT_R(1.0);
+        d = s > PANDA_RT_LOG_FLOOR ? angle / s : PANDA_RT_R(1.0);
         for (i = 0; i < 3; ++i) {
             err[3 + i] = d * v[i];
         }
@@ -428,7 +428,7 @@ static void panda_rt_pose_error(const panda_rt_real_t pose[16], const panda_rt_r
         k = 2;
     }
     d = (PANDA_RT_R(1.0) - c) * diagonal[k];
-    d = PANDA_RT_SQRT(d > PANDA_RT_R(1e-12) ? d : PANDA_RT_R(1e-12));
+    d = PANDA_RT_SQRT(d > PANDA_RT_LOG_FLOOR ? d : PANDA_RT_LOG_FLOOR);
     for (i = 0; i < 3; ++i) {
         axis[i] = (i == k ? diagonal[i] : PANDA_RT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
     }

@@ -409,7 +409,7 @@ static void pandaf_rt_pose_error(const pandaf_rt_real_t pose[16], const pandaf_r
     angle = PANDAF_RT_ATAN2(s, c);
     if (c > PANDAF_RT_R(0.0)) {
         /* near 0 the factor angle / sin(angle) tends to 1 */
-        d = s > PANDAF_RT_R(1e-12) ? angle / s : PANDAF_RT_R(1.0);
+        d = s > PANDAF_RT_LOG_FLOOR ? angle / s : PANDAF_RT_R(1.0);
         for (i = 0; i < 3; ++i) {
             err[3 + i] = d * v[i];
         }
@@ -428,7 +428,7 @@ static void pandaf_rt_pose_error(const pandaf_rt_real_t pose[16], const pandaf_r
         k = 2;
     }
     d = (PANDAF_RT_R(1.0) - c) * diagonal[k];
-    d = PANDAF_RT_SQRT(d > PANDAF_RT_R(1e-12) ? d : PANDAF_RT_R(1e-12));
+    d = PANDAF_RT_SQRT(d > PANDAF_RT_LOG_FLOOR ? d : PANDAF_RT_LOG_FLOOR);
     for (i = 0; i < 3; ++i) {
         axis[i] = (i == k ? diagonal[i] : PANDAF_RT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
     }

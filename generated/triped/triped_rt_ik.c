@@ -409,7 +409,7 @@ static void triped_rt_pose_error(const triped_rt_real_t pose[16], const triped_r
     angle = TRIPED_RT_ATAN2(s, c);
     if (c > TRIPED_RT_R(0.0)) {
         /* near 0 the factor angle / sin(angle) tends to 1 */
-        d = s > TRIPED_RT_R(1e-12) ? angle / s : TRIPED_RT_R(1.0);
+        d = s > TRIPED_RT_LOG_FLOOR ? angle / s : TRIPED_RT_R(1.0);
         for (i = 0; i < 3; ++i) {
             err[3 + i] = d * v[i];
         }
@@ -428,7 +428,7 @@ static void triped_rt_pose_error(const triped_rt_real_t pose[16], const triped_r
         k = 2;
     }
     d = (TRIPED_RT_R(1.0) - c) * diagonal[k];
-    d = TRIPED_RT_SQRT(d > TRIPED_RT_R(1e-12) ? d : TRIPED_RT_R(1e-12));
+    d = TRIPED_RT_SQRT(d > TRIPED_RT_LOG_FLOOR ? d : TRIPED_RT_LOG_FLOOR);
     for (i = 0; i < 3; ++i) {
         axis[i] = (i == k ? diagonal[i] : TRIPED_RT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
     }

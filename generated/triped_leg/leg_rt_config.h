@@ -44,6 +44,7 @@ typedef leg_real_t leg_rt_real_t;
 #define LEG_RT_MAX_WEIGHT LEG_MAX_WEIGHT
 #define LEG_RT_LIMIT_SLACK 1e-09
 #define LEG_RT_SAMPLING_BOUND 1000.0
+#define LEG_RT_LOG_FLOOR 1e-12
 #define LEG_RT_CLOSED_EXACT 1e-09
 #define LEG_RT_CLOSED_FREE 5e-13
 #define LEG_RT_CLOSED_TANGENT 4e-16

@@ -44,6 +44,7 @@ typedef legf_real_t legf_rt_real_t;
 #define LEGF_RT_MAX_WEIGHT LEGF_MAX_WEIGHT
 #define LEGF_RT_LIMIT_SLACK 1e-05f
 #define LEGF_RT_SAMPLING_BOUND 1000.0f
+#define LEGF_RT_LOG_FLOOR 1e-12f
 #define LEGF_RT_CLOSED_EXACT 0.0001f
 #define LEGF_RT_CLOSED_FREE 1e-05f
 #define LEGF_RT_CLOSED_TANGENT 2.4e-07f

@@ -44,6 +44,7 @@ typedef ur5_real_t ur5_rt_real_t;
 #define UR5_RT_MAX_WEIGHT UR5_MAX_WEIGHT
 #define UR5_RT_LIMIT_SLACK 1e-09
 #define UR5_RT_SAMPLING_BOUND 1000.0
+#define UR5_RT_LOG_FLOOR 1e-12
 #define UR5_RT_CLOSED_EXACT 1e-09
 #define UR5_RT_CLOSED_FREE 5e-13
 #define UR5_RT_CLOSED_TANGENT 4e-16

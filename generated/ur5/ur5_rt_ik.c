@@ -409,7 +409,7 @@ static void ur5_rt_pose_error(const ur5_rt_real_t pose[16], const ur5_rt_real_t 
     angle = UR5_RT_ATAN2(s, c);
     if (c > UR5_RT_R(0.0)) {
         /* near 0 the factor angle / sin(angle) tends to 1 */
-        d = s > UR5_RT_R(1e-12) ? angle / s : UR5_RT_R(1.0);
+        d = s > UR5_RT_LOG_FLOOR ? angle / s : UR5_RT_R(1.0);
         for (i = 0; i < 3; ++i) {
             err[3 + i] = d * v[i];
         }
@@ -428,7 +428,7 @@ static void ur5_rt_pose_error(const ur5_rt_real_t pose[16], const ur5_rt_real_t 
         k = 2;
     }
     d = (UR5_RT_R(1.0) - c) * diagonal[k];
-    d = UR5_RT_SQRT(d > UR5_RT_R(1e-12) ? d : UR5_RT_R(1e-12));
+    d = UR5_RT_SQRT(d > UR5_RT_LOG_FLOOR ? d : UR5_RT_LOG_FLOOR);
     for (i = 0; i < 3; ++i) {
         axis[i] = (i == k ? diagonal[i] : UR5_RT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
     }

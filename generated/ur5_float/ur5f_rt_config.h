@@ -44,6 +44,7 @@ typedef ur5f_real_t ur5f_rt_real_t;
 #define UR5F_RT_MAX_WEIGHT UR5F_MAX_WEIGHT
 #define UR5F_RT_LIMIT_SLACK 1e-05f
 #define UR5F_RT_SAMPLING_BOUND 1000.0f
+#define UR5F_RT_LOG_FLOOR 1e-12f
 #define UR5F_RT_CLOSED_EXACT 0.0001f
 #define UR5F_RT_CLOSED_FREE 1e-05f
 #define UR5F_RT_CLOSED_TANGENT 2.4e-07f

@@ -408,7 +408,7 @@ static void tgrt_pose_error(const tgrt_real_t pose[16], const tgrt_real_t target
     angle = TGRT_ATAN2(s, c);
     if (c > TGRT_R(0.0)) {
         /* near 0 the factor angle / sin(angle) tends to 1 */
-        d = s > TGRT_R(1e-12) ? angle / s : TGRT_R(1.0);
+        d = s > TGRT_LOG_FLOOR ? angle / s : TGRT_R(1.0);
         for (i = 0; i < 3; ++i) {
             err[3 + i] = d * v[i];
         }
@@ -427,7 +427,7 @@ static void tgrt_pose_error(const tgrt_real_t pose[16], const tgrt_real_t target
         k = 2;
     }
     d = (TGRT_R(1.0) - c) * diagonal[k];
-    d = TGRT_SQRT(d > TGRT_R(1e-12) ? d : TGRT_R(1e-12));
+    d = TGRT_SQRT(d > TGRT_LOG_FLOOR ? d : TGRT_LOG_FLOOR);
     for (i = 0; i < 3; ++i) {
         axis[i] = (i == k ? diagonal[i] : TGRT_R(0.5) * (m[3 * i + k] + m[3 * k + i])) / d;
     }

@@ -41,6 +41,7 @@ typedef double tgrt_real_t;
 #define TGRT_MAX_WEIGHT 1000000.0
 #define TGRT_LIMIT_SLACK 1e-09
 #define TGRT_SAMPLING_BOUND 1000.0
+#define TGRT_LOG_FLOOR 1e-12
 #define TGRT_CLOSED_EXACT 1e-09
 #define TGRT_CLOSED_FREE 5e-13
 #define TGRT_CLOSED_TANGENT 4e-16

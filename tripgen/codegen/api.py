@@ -9,9 +9,9 @@ from dataclasses import replace
 import casadi
 
 from .. import __version__, families
-from ..constants import (CLOSED_FORM, CLOSURE_SOLVE, FULL_POSE_COORDINATES, IK_DEFAULTS,
-                         LIMIT_SLACK, MAX_WEIGHT, MODEL_FILE_SUFFIXES, RIGID_TOLERANCE,
-                         SAMPLING_BOUND, STATUS_MEANINGS, Status)
+from ..constants import (CLOSED_FORM, FULL_POSE_COORDINATES, IK_DEFAULTS, MAX_WEIGHT,
+                         MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, STATUS_MEANINGS, Status,
+                         runtime_constants)
 from ..errors import ModelError
 from ..frames import rigid_inverse
 from ..progress import silent
@@ -173,16 +173,7 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         groups=tuple(group_specs), robot_kernels=robot_kernels,
         statuses=tuple((status.name, int(status), STATUS_MEANINGS[status]) for status in Status),
         rigid_tolerance=RIGID_TOLERANCE[real], max_weight=MAX_WEIGHT,
-        limit_slack=LIMIT_SLACK[real], sampling_bound=SAMPLING_BOUND,
-        closed_exact=CLOSED_FORM["exact"][real], closed_free=CLOSED_FORM["free"][real],
-        closed_tangent=CLOSED_FORM["tangent"][real], closed_slack=CLOSED_FORM["limit_slack"][real],
-        closed_polish=CLOSED_FORM["polish"], closed_rescue=CLOSED_FORM["rescue"],
-        closed_rescue_miss=CLOSED_FORM["rescue_miss"][real],
-        closed_rescue_damping=CLOSED_FORM["rescue_damping"][real],
-        closed_max=CLOSED_FORM["max_solutions"],
-        closed_tolerance=CLOSED_FORM["tolerance"][real],
-        closed_check=CLOSED_FORM["check"][real],
-        closure_solve=tuple(CLOSURE_SOLVE.items()),
+        closed_max=CLOSED_FORM["max_solutions"], runtime_constants=runtime_constants(real),
         runtime=_runtime_bounds(ee_specs, group_specs, len(kernels.names), functions),
         runtime_files=tuple(c_sources(names.prefix)),
         tripgen_version=__version__, casadi_version=casadi.__version__,

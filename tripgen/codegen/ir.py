@@ -159,20 +159,9 @@ class GenSpec:
     statuses: Tuple[Tuple[str, int, str], ...] = ()   # (name, code, meaning) of every status
     rigid_tolerance: float = 0.0
     max_weight: float = 0.0
-    limit_slack: float = 0.0
-    sampling_bound: float = 0.0
-    closed_exact: float = 0.0      # closed-form IK: a subproblem's exactness threshold
-    closed_free: float = 0.0       # ... the motion below which its angle is free (singular)
-    closed_tangent: float = 0.0    # ... the miss below which two angles are the tangent's one
-    closed_slack: float = 0.0      # ... how far outside a limit an angle is clamped onto it
-    closed_polish: int = 0         # ... and its Newton steps per solution
-    closed_rescue: int = 0         # ... and per branch that misses by rounding
-    closed_rescue_miss: float = 0.0   # ... such a branch's largest miss
-    closed_rescue_damping: float = 0.0   # ... the damping floor of its steps
-    closed_max: int = 0            # ... and its most solutions
-    closed_tolerance: float = 0.0  # ... and the tolerance its solutions reach the target to
-    closed_check: float = 0.0      # ... and its own check's, below it by the FK's rounding
-    closure_solve: Tuple[Tuple[str, float], ...] = ()   # constants of the closure solve
+    closed_max: int = 0            # closed-form IK: its most solutions (<P>_IK_ALL_MAX)
+    # the runtime's algorithm constants: (name, value, form) of constants.runtime_constants
+    runtime_constants: Tuple[Tuple[str, object, str], ...] = ()
     runtime: Tuple[Tuple[str, int], ...] = ()   # the runtime's array bounds (MAX_N, MAX_W, ...)
     runtime_files: Tuple[str, ...] = ()          # the runtime's files in the folder
     tripgen_version: str = ""
@@ -181,6 +170,10 @@ class GenSpec:
     files: Tuple[Tuple[str, str], ...] = field(default_factory=tuple)
     # every public C function, one row each (tripgen.codegen.entry_points.table)
     entry_points: Tuple[EntryPoint, ...] = ()
+
+    def constant(self, name):
+        """The value of the runtime constant ``name`` (constants.runtime_constants)."""
+        return next(value for key, value, _ in self.runtime_constants if key == name)
 
     def entry(self, kind, owner=""):
         """The row of the function of ``kind`` owned by ``owner`` (a model name; "" for the

@@ -22,6 +22,7 @@ import math
 import numpy as np
 
 from ..linalg import cholesky_solve
+from ..constants import LOG_FLOOR
 
 
 def residuals(error, weights):
@@ -124,7 +125,7 @@ def pose_error(pose, target):
     angle = math.atan2(s, c)
     if c > 0.0:
         # near 0 the factor angle / sin(angle) tends to 1
-        scale = angle / s if s > 1e-12 else 1.0
+        scale = angle / s if s > LOG_FLOOR else 1.0
         for i in range(3):
             error[3 + i] = scale * v[i]
         return error
@@ -135,7 +136,7 @@ def pose_error(pose, target):
         (1 if diagonal[1] >= diagonal[2] else 2)
     column = [diagonal[i] if i == k else 0.5 * (m[3 * i + k] + m[3 * k + i]) for i in range(3)]
     d = (1.0 - c) * diagonal[k]
-    d = math.sqrt(d if d > 1e-12 else 1e-12)
+    d = math.sqrt(d if d > LOG_FLOOR else LOG_FLOOR)
     axis = [column[i] / d for i in range(3)]
     if v[0] * axis[0] + v[1] * axis[1] + v[2] * axis[2] < 0.0:
         axis = [-a for a in axis]
