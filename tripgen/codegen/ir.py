@@ -175,6 +175,14 @@ class GenSpec:
         """The value of the runtime constant ``name`` (constants.runtime_constants)."""
         return next(value for key, value, _ in self.runtime_constants if key == name)
 
+    @property
+    def runtime_defines(self):
+        """``(name, C text)`` of each runtime constant, as <p>_rt_config.h defines it."""
+        from .emit import c_real
+        text = {"real": lambda v: c_real(v, self.real), "count": str,
+                "header": lambda v: f"{self.macro}_{v}"}
+        return tuple((name, text[form](value)) for name, value, form in self.runtime_constants)
+
     def entry(self, kind, owner=""):
         """The row of the function of ``kind`` owned by ``owner`` (a model name; "" for the
         robot)."""
