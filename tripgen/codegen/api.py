@@ -16,6 +16,7 @@ from ..errors import ModelError
 from ..frames import rigid_inverse
 from ..progress import silent
 from ..symbolic.codegen_functions import KernelSet
+from ..symbolic.group_kinds import kind_of
 from ..symbolic.kinematics import moving_frame
 from . import casadi_text, emit, entry_points, fit, ir
 from .naming import Names, c_sources, check_unique
@@ -55,8 +56,8 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
     fit.check_names(endeffectors, "end effector")
     fit.check_model_values(robot, real)
     kernels = KernelSet(robot, endeffectors)
-    names = Names(name, endeffectors, [g.get_name() for g in kernels.groups
-                                       if g.kind in ("closure", "mapped")])
+    generated = [g for g in kernels.groups if kind_of(g).generated]
+    names = Names(name, endeffectors, [g.get_name() for g in generated])
     fit.check_names(kernels.names, "actuated coordinate")
     fit.check_names([f"{t}.{k}" for t, k in kernels.virtual_keys], "virtual coordinate")
     fit.check_names([g.get_name() for g in kernels.groups], "group")
@@ -68,49 +69,42 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
     actuated = robot.get_actuated_state()
     virtual = robot.get_virtual_state()
     functions = []
-    progress.add(sum(g.kind in ("closure", "mapped") for g in kernels.groups)
-                 + len(endeffectors) + 1)
-    group_specs, vc_offsets, offset, number = [], {}, 0, 0
-    mode_offsets, mode_offset, slope_offsets, slope_offset = {}, 0, {}, 0
-    for g in kernels.groups:
-        if g.kind not in ("closure", "mapped"):
-            continue
+    progress.add(len(generated) + len(endeffectors) + 1)
+    group_specs, offset, mode_offset, slope_offset, number = [], 0, 0, 0, 0
+    for g in generated:
+        kind = kind_of(g)
         kernel_name = lambda kind, g=g: names.group_kernel(kind, g.get_name())  # noqa: E731
-        if g.kind == "closure":
-            fset = kernels.closure_functions(g, kernel_name)
-            vc_offsets[g.get_name()] = offset
-            mode_offsets[g.get_name()] = mode_offset
-            slope_offsets[g.get_name()] = slope_offset
-        else:
-            fset = kernels.mapping_functions(g, kernel_name)
+        fset = kind.kernel_functions(kernels, g, kernel_name)
+        solve = kind.closure(g, real)
+        closure = None
+        if solve is not None:
+            # its place in the robot's closure state (vc, the signs, the slopes): after those
+            # of the closure groups before it
+            closure = ir.ClosureSpec(
+                tolerance=solve.tolerance, max_iterations=solve.max_iterations,
+                mode_v=solve.mode_v, mode_a=solve.mode_a, equations=solve.equations,
+                fallback_a=solve.fallback_a, fallback_v=solve.fallback_v, slopes=solve.slopes,
+                number=number, vc_start=offset, mode_start=mode_offset, slope_start=slope_offset)
+            offset += len(g.virtual_keys)
+            mode_offset += solve.mode_v
+            slope_offset += solve.slopes
+            number += 1
         group_specs.append(ir.GroupSpec(
-            name=g.get_name(), ident=names.groups[g.get_name()], kind=g.kind,
+            name=g.get_name(), ident=names.groups[g.get_name()], label=kind.label,
             q_index=tuple(kernels.names.index(n) for n in g.actuated_names),
             v_index=tuple(kernels.virtual_keys.index(vk) for vk in g.virtual_keys),
-            vc_start=offset if g.kind == "closure" else -1,
             actuated_names=tuple(g.actuated_names),
             virtual_names=tuple(f"{t}.{k}" for t, k in g.virtual_keys),
             initial_a=tuple(float(actuated[n]) for n in g.actuated_names),
             initial_v=tuple(float(virtual[t][k]) for t, k in g.virtual_keys),
-            tolerance=_closure_tolerance(g, real), max_iterations=_closure_iterations(g),
-            mode_v=_signature_size(g, "virtual"), mode_a=_signature_size(g, "actuated"),
-            equations=_equations(g),
             kernels=_kernel_specs(fset, functions),
             a_lower=tuple(ir.bound(g.actuated_limits[n][0]) for n in g.actuated_names),
             a_upper=tuple(ir.bound(g.actuated_limits[n][1]) for n in g.actuated_names),
             v_lower=tuple(ir.bound(robot.virtual_limits[vk][0]) for vk in g.virtual_keys),
             v_upper=tuple(ir.bound(robot.virtual_limits[vk][1]) for vk in g.virtual_keys),
-            fallback_a=_fallback(g, "actuated"), fallback_v=_fallback(g, "virtual"),
-            number=number if g.kind == "closure" else -1,
-            mode_start=mode_offsets.get(g.get_name(), -1),
-            slope_start=slope_offsets.get(g.get_name(), -1)))
+            closure=closure))
         progress.step(f"group {g.get_name()}")
-        if g.kind == "closure":
-            offset += len(g.virtual_keys)
-            mode_offset += _signature_size(g, "virtual")
-            slope_offset += _slope_size(g)
-            number += 1
-    signatures = {g.name: g.mode_v for g in group_specs}
+    solves = {g.name: g.closure for g in group_specs if g.closure}
     ee_specs = []
     # end effectors fixed to one moving frame share the kernels of the first of them; the
     # runtime applies each other's fixed transform from it (kernel code grows with the moving
@@ -135,12 +129,12 @@ def build_spec(robot, name, endeffectors=None, real="double", model="", progress
         problem = kernels.problems[ee]
         closures, nmode, nslope = [], 0, 0
         for g, start, a_index in kernels.closure_layout(ee):
+            solve = solves[g.get_name()]
             closures.append(ir.ClosureUse(names.groups[g.get_name()], start, tuple(a_index),
-                                          vc_offsets[g.get_name()], nmode,
-                                          mode_offsets[g.get_name()], nslope,
-                                          slope_offsets[g.get_name()]))
-            nmode += signatures[g.get_name()]
-            nslope += _slope_size(g)
+                                          solve.vc_start, nmode, solve.mode_start, nslope,
+                                          solve.slope_start))
+            nmode += solve.mode_v
+            nslope += solve.slopes
         ee_specs.append(ir.EndEffectorSpec(
             name=ee, ident=names.endeffectors[ee], frame=frame,
             indices=tuple(kernels.indices(ee)), coordinate_names=tuple(problem.names),
@@ -220,13 +214,13 @@ def _closed_form(robot, endeffector, names, problem):
 
 def _runtime_bounds(ee_specs, group_specs, nq, functions):
     """The runtime's array bounds for this robot (its arrays live on the stack)."""
-    closures = [g for g in group_specs if g.kind == "closure"]
-    equations = {g.ident: g.equations for g in closures}
+    closures = [g.closure for g in group_specs if g.closure]
+    equations = {g.ident: g.closure.equations for g in group_specs if g.closure}
     return (("MAX_N", max(len(e.indices) for e in ee_specs)), ("MAX_NQ", nq),
             # a chain's closure state: vc, signs, slopes, a flag per closure group
             ("MAX_VC", max(e.nvc + e.nmode + e.nslope + len(e.closures) for e in ee_specs)),
-            ("MAX_CLOSURE", max([max(len(g.q_index), len(g.v_index)) for g in closures],
-                                default=0)),
+            ("MAX_CLOSURE", max([max(len(g.q_index), len(g.v_index)) for g in group_specs
+                                 if g.closure], default=0)),
             ("MAX_EQUATIONS", max([g.equations for g in closures], default=0)),
             ("MAX_CHAIN_EQUATIONS", max(sum(equations[use.group] for use in e.closures)
                                         for e in ee_specs)),
@@ -252,34 +246,6 @@ def _tool(owner_fixed, fixed):
     """An end effector's pose in the frame of the end effector whose kernels it shares, 4×4
     column-major: ``owner_fixed⁻¹ · fixed`` (both rigid, from the same moving frame)."""
     return tuple(float(v) for v in (rigid_inverse(owner_fixed) @ fixed).ravel(order="F"))
-
-
-def _fallback(group, side):
-    return () if group.kind != "closure" else \
-        tuple(float(v) for v in group.closure.initial[side])
-
-
-def _signature_size(group, unknown):
-    return group.closure.signature_size(unknown) if group.kind == "closure" else 0
-
-
-def _slope_size(group):
-    return len(group.virtual_keys) * len(group.actuated_names) if group.kind == "closure" else 0
-
-
-def _equations(group):
-    return group.closure.expression.numel() if group.kind == "closure" else 0
-
-
-def _closure_tolerance(group, real):
-    if group.kind != "closure":
-        return 0.0
-    tolerance = group.closure.tolerance
-    return max(tolerance, ir.FLOAT_CLOSURE_TOLERANCE) if real == "float" else tolerance
-
-
-def _closure_iterations(group):
-    return group.closure.max_iterations if group.kind == "closure" else 0
 
 
 def _dense(function):

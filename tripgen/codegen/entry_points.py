@@ -182,7 +182,7 @@ def table(spec):
         rows.append(_row(spec, "group_virtual_to_actuated", g.name, g.ident,
                          [(f"const {{R}} v[{nv}]", "v"), (f"const {{R}} a_warm[{na}]", "warm"),
                           (f"{{R}} a_out[{na}]", "a", True)]))
-    tracked = any(g.kind == "closure" for g in spec.groups)
+    tracked = bool(spec.closure_groups)
     if tracked:
         rows.append(_row(spec, "track_reset", "", "",
                          [("{p}_track_t *track", "track", True)], returns="void"))

@@ -11,9 +11,6 @@ from .entry_points import EntryPoint
 MAX_ITERATIONS = 1000
 MAX_RESTARTS = 32
 
-# closure solves in float stop at this residual norm at the latest (rounding floor)
-FLOAT_CLOSURE_TOLERANCE = 1e-6
-
 
 @dataclass(frozen=True)
 class KernelSpec:
@@ -39,33 +36,40 @@ class ClosureUse:
 
 
 @dataclass(frozen=True)
+class ClosureSpec:
+    """A closure group's solve (tgrt_closure_t) and its place in the robot's closure state."""
+    tolerance: float               # |g| at a solution
+    max_iterations: int            # Gauss-Newton bound per solve
+    mode_v: int                    # size of the assembly-mode signature (0: none)
+    mode_a: int
+    equations: int                 # residuals of the closure equation
+    fallback_a: Tuple[float, ...]  # the state the group was built in
+    fallback_v: Tuple[float, ...]
+    slopes: int                    # entries of its d v / d a (tracking predictions)
+    number: int                    # position among the robot's closure groups
+    vc_start: int                  # first coordinate in the robot's vc
+    mode_start: int                # first of its signs in the tracking state
+    slope_start: int               # first of its d v / d a in the tracking state
+
+
+@dataclass(frozen=True)
 class GroupSpec:
-    """A closure-equation or mapped group: its own C mappings."""
+    """A group with C mappings of its own (a mapped or a closure group)."""
     name: str
     ident: str
-    kind: str                      # "closure" or "mapped"
+    label: str                     # its kind's name, for comments ("mapped", "closure")
     q_index: Tuple[int, ...]       # its actuated coordinates in q
     v_index: Tuple[int, ...]       # its virtual coordinates in v
-    vc_start: int                  # closure groups: first coordinate in the robot's vc
     actuated_names: Tuple[str, ...]
     virtual_names: Tuple[str, ...]
     initial_a: Tuple[float, ...]
     initial_v: Tuple[float, ...]
-    tolerance: float               # closure groups: |g| at a solution
-    max_iterations: int            # closure groups: Gauss-Newton bound per solve
-    mode_v: int                    # closure groups: size of the assembly-mode signature (0: none)
-    mode_a: int
-    equations: int                 # closure groups: residuals of the closure equation (else 0)
     kernels: Tuple[KernelSpec, ...]
     a_lower: Tuple[Optional[float], ...] = ()   # limits of each side (None: unbounded)
     a_upper: Tuple[Optional[float], ...] = ()
     v_lower: Tuple[Optional[float], ...] = ()
     v_upper: Tuple[Optional[float], ...] = ()
-    fallback_a: Tuple[float, ...] = ()  # closure groups: the state the group was built in
-    fallback_v: Tuple[float, ...] = ()
-    number: int = -1               # closure groups: position among the robot's closure groups
-    mode_start: int = -1           # closure groups: first of its signs in the tracking state
-    slope_start: int = -1          # closure groups: first of its d v / d a in the tracking state
+    closure: Optional[ClosureSpec] = None   # a closure group's solve (None: traced mappings)
 
     def kernel(self, kind):
         return next(k for k in self.kernels if k.kind == kind)
@@ -199,7 +203,7 @@ class GenSpec:
 
     @property
     def closure_groups(self):
-        return tuple(g for g in self.groups if g.kind == "closure")
+        return tuple(g for g in self.groups if g.closure)
 
     def to_json(self):
         return json.dumps(asdict(self), sort_keys=True, separators=(",", ":"))

@@ -218,7 +218,7 @@ def closure_condition(robot, frame):
     owners = {robot.group_of(t.get_name()) for t in robot.chain_to(frame)}
     condition = 1.0
     for group in robot.groups:
-        if group not in owners or group.kind != "closure":
+        if group not in owners or group.closure is None:
             continue
         virtual = group.get_virtual_state()
         actuated = group.get_actuated_state()

@@ -243,7 +243,7 @@ def box_closes(robot, samples=400):
     from ..solvers.targets import box_point, halton, sampling_box
     result = {}
     for group in robot.groups:
-        if group.kind != "closure":
+        if group.closure is None:
             continue
         closure = group.closure
         limits = group.actuated_limits
