@@ -16,6 +16,7 @@ import numpy as np
 
 from .errors import ModelError
 from .frames import euler_axis, rigid_inverse
+from .symbolic.group_kinds import kind_of
 
 ANGLE_TOLERANCE = 1e-9      # rad: axes this close to parallel are parallel
 DISTANCE_TOLERANCE = 1e-9   # m (times the chain's size, at least 1 m): lines this close meet
@@ -67,8 +68,9 @@ def chain_joints(robot, endeffector):
     joints = []
     for trafo in robot.chain_to(frame):
         group = robot.group_of(trafo.get_name())
-        if trafo.state_variables and group.kind != "open":
-            return None, (f"{trafo.get_name()!r} is in a {group.kind} group: the closed forms "
+        kind = kind_of(group)
+        if trafo.state_variables and not kind.identity:
+            return None, (f"{trafo.get_name()!r} is in a {kind.label} group: the closed forms "
                           f"here are of serial chains")
         zero = {k: (1.0 if k == "qw" else 0.0) for k in trafo.state_variables}
         values = {**trafo.constants, **zero}

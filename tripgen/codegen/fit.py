@@ -5,7 +5,7 @@ import re
 
 from ..constants import REAL_MAX, REAL_MIN_NORMAL
 from ..errors import ModelError
-from ..model.group import MimicGroup
+from ..symbolic.group_kinds import kind_of
 from .naming import c_string
 
 # C99 5.2.4.1: 4095 characters in a string literal and in a logical source line; 63 significant
@@ -47,9 +47,9 @@ def check_model_values(robot, real):
         for name, bounds in group.actuated_limits.items():
             for side, value in zip(("lower", "upper"), bounds):
                 _check(value, real, f"{gname}: {side} limit of {name!r}")
-        if isinstance(group, MimicGroup):
-            _check(group.multiplier, real, f"mimic {gname}: multiplier")
-            _check(group.offset, real, f"mimic {gname}: offset")
+        kind = kind_of(group)
+        for what, value in kind.constants(group).items():
+            _check(value, real, f"{kind.label} {gname}: {what}")
 
 
 def check_kernel_literals(text, real, where):

@@ -34,6 +34,7 @@ import numpy as np
 
 from ..frames import axis_rotation, euler_axis
 from ..utility import Rotation
+from ..symbolic.group_kinds import kind_of
 from .base import Solver
 from .newton import NewtonSolver
 
@@ -49,7 +50,7 @@ class CCDSolver(Solver):
                        "tolerance_orientation": 1e-9}
 
     def solve(self, target, seed=None, coordinates="actuated"):
-        if coordinates == "virtual" or all(g.kind == "open"
+        if coordinates == "virtual" or all(kind_of(g).identity
                                            for g in self.functions("actuated").groups):
             return super().solve(target, seed, coordinates)
         return self._solve_through_virtual(target, seed)

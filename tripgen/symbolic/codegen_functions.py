@@ -20,6 +20,7 @@ import casadi
 from ..errors import NotTraceableError
 from ..model.group import call_mapping
 from .ik import IKFunctions
+from .group_kinds import kind_of
 from .kinematics import _first_line, group_virtual_of_actuated, symbols
 
 
@@ -46,8 +47,7 @@ class KernelSet:
         # (its virtual coordinates are what virtual_to_actuated reads it back from)
         groups.update(id(g) for g in robot.groups if moving.intersection(g.actuated_names))
         self.groups = [g for g in robot.groups if id(g) in groups]
-        self.closure_groups = [g for g in self.groups if g.kind == "closure"]
-        self.mapped_groups = [g for g in self.groups if g.kind == "mapped"]
+        self.closure_groups = [g for g in self.groups if kind_of(g).solved]
         self.virtual_keys = [vk for g in self.groups for vk in g.virtual_keys]
 
     def indices(self, ee):
@@ -135,7 +135,7 @@ class KernelSet:
         vc = symbols(vc_names)
         values, offset = [], 0
         for g in self.groups:
-            if g.kind == "closure":
+            if kind_of(g).solved:
                 values += [vc[offset + i] for i in range(len(g.virtual_keys))]
                 offset += len(g.virtual_keys)
             else:
@@ -144,14 +144,7 @@ class KernelSet:
         v_of = {vk: v[i] for i, vk in enumerate(self.virtual_keys)}
         q_values = {n: casadi.SX(0.0) for n in self.names}
         for g in self.groups:
-            if g.kind == "open":
-                for vk, name in g.actuated_of_virtual_key.items():
-                    q_values[name] = v_of[vk]
-            elif g.kind == "mapped":
-                v2a = self.mapping_functions(g, lambda kind: kind)["v2a"]
-                q_g = v2a(casadi.vertcat(*[v_of[vk] for vk in g.virtual_keys]))
-                for i, name in enumerate(g.actuated_names):
-                    q_values[name] = q_g[i]
+            q_values.update(kind_of(g).actuated_of_virtual(self, g, v_of))
         return {"virtual": casadi.Function(kernel_name("virtual"), [self.q, vc],
                                            [casadi.vertcat(*values)]),
                 "actuated": casadi.Function(kernel_name("actuated"), [v],

@@ -8,6 +8,11 @@ adding a kind is one class here (and its model class).
 from dataclasses import dataclass
 from typing import Tuple
 
+import numpy as np
+
+from ..errors import NotTraceableError
+from . import kinematics, numeric_mapping
+
 # float closure solves are held to at least this residual (float rounding of |g|)
 FLOAT_CLOSURE_TOLERANCE = 1e-6
 
@@ -28,7 +33,44 @@ class ClosureNumbers:
 class GroupKind:
     """A group without C of its own (open, mimic): its coordinates are the chain's."""
     label = ""
+    identity = False       # each virtual coordinate is an actuated one (a serial chain's joints)
     generated = False      # the group has its own C mappings (group_*_to_* entry points)
+    maps = False           # its virtual coordinates are a mapping of its actuated ones (a NaN
+    #                        pose: the mechanism cannot take q)
+    explicit = False       # ... given as an explicit function, which may be NaN anywhere
+    solved = False         # ... solved at q by the closure solve (the chain's vc)
+    numeric = False        # ... evaluated at q on numbers where it cannot be traced
+
+    virtual_ik = True      # its virtual coordinates are free coordinates of a virtual IK
+
+    def identity_keys(self, group):
+        """``{actuated name: virtual key}`` where a virtual coordinate is an actuated one."""
+        return {}
+
+    def inputs(self, group):
+        """The actuated coordinates its virtual ones depend on."""
+        return list(group.actuated_names)
+
+    def constants(self, group):
+        """``{what: value}`` of the numbers of its own that reach the C."""
+        return {}
+
+    def actuated_of_virtual(self, kernels, group, v_of):
+        """``{actuated name: SX}`` of the group's actuated coordinates from the virtual symbols
+        ``v_of`` ({virtual key: SX}) where the generated virtual_to_actuated maps them (a
+        closure group's are solved by the runtime instead; a mimic's are its master's)."""
+        return {}
+
+    def virtual_of_actuated(self, group, a_of):
+        """The group's virtual coordinates (``virtual_keys`` order) as SX expressions of the
+        actuated symbols ``a_of`` ({name: SX})."""
+        raise NotImplementedError
+
+    def derivative(self, robot, group, block, column, moving):
+        """Fill ``block`` (the group's virtual coordinates x the robot's actuated ones, zeros) with
+        d virtual / d actuated at the current state; ``column``: {actuated name: its column};
+        ``moving``: whether any of the group's virtual coordinates moves the frame asked for."""
+        raise NotImplementedError
 
     def kernel_functions(self, kernels, group, kernel_name):
         raise NotImplementedError(f"a {self.label} group has no kernels of its own")
@@ -39,28 +81,102 @@ class GroupKind:
 
 
 class OpenKind(GroupKind):
+    """Each virtual coordinate is an actuated one."""
     label = "open"
+    identity = True
+
+    def identity_keys(self, group):
+        return {name: vk for vk, name in group.actuated_of_virtual_key.items()}
+
+    def actuated_of_virtual(self, kernels, group, v_of):
+        return {name: v_of[vk] for vk, name in group.actuated_of_virtual_key.items()}
+
+    def virtual_of_actuated(self, group, a_of):
+        names = group.actuated_of_virtual_key
+        return [a_of[names[vk]] for vk in group.virtual_keys]
+
+    def derivative(self, robot, group, block, column, moving):
+        names = group.actuated_of_virtual_key
+        for i, vk in enumerate(group.virtual_keys):
+            block[i, column[names[vk]]] = 1.0
 
 
 class MimicKind(GroupKind):
+    """One virtual coordinate, a multiple of its master's plus an offset."""
     label = "mimic"
+    virtual_ik = False     # (its coordinate follows its master's)
+
+    def inputs(self, group):
+        return list(group.actuated_names) + [group.master]
+
+    def constants(self, group):
+        return {"multiplier": group.multiplier, "offset": group.offset}
+
+    def virtual_of_actuated(self, group, a_of):
+        return [group.multiplier * a_of[group.master] + group.offset]
+
+    def derivative(self, robot, group, block, column, moving):
+        block[0, column[group.master]] = group.multiplier
 
 
 class MappedKind(GroupKind):
     """Mappings between actuated and virtual coordinates, traced into two kernels."""
     label = "mapped"
-    generated = True
+    generated = maps = explicit = numeric = True
 
     def kernel_functions(self, kernels, group, kernel_name):
         return kernels.mapping_functions(group, kernel_name)
+
+    def actuated_of_virtual(self, kernels, group, v_of):
+        v2a = kernels.mapping_functions(group, lambda kind: kind)["v2a"]
+        q = v2a(kinematics.casadi.vertcat(*[v_of[vk] for vk in group.virtual_keys]))
+        return {name: q[i] for i, name in enumerate(group.actuated_names)}
+
+    def virtual_of_actuated(self, group, a_of):
+        traced = kinematics.traced_mapping(group)
+        a = kinematics.casadi.vertcat(*[a_of[n] for n in group.actuated_names])
+        return list(kinematics.casadi.vertsplit(traced(a)))
+
+    def derivative(self, robot, group, block, column, moving):
+        state = robot.get_actuated_state()
+        function = kinematics.cached(robot, ("mapping_jacobian", group.get_name()),
+                                     lambda: kinematics.mapping_jacobian(group))
+        values = [state[n] for n in group.actuated_names]
+        if function is not None:
+            d = np.array(function(values), dtype=float)
+        elif moving:   # a mapping that runs on numbers only: by differences
+            vstate = group.get_virtual_state()
+            d = numeric_mapping.derivative(
+                group, values, centre=[vstate[t][k] for t, k in group.virtual_keys])
+        else:          # it does not move the frame asked for: its block does not matter
+            return
+        for j, n in enumerate(group.actuated_names):
+            block[:, column[n]] = d[:, j]
 
 
 class ClosureKind(MappedKind):
     """A closure equation g(a, v) = 0, solved in C by the runtime's damped Gauss-Newton."""
     label = "closure"
+    explicit = numeric = False
+    solved = True
 
     def kernel_functions(self, kernels, group, kernel_name):
         return kernels.closure_functions(group, kernel_name)
+
+    def actuated_of_virtual(self, kernels, group, v_of):
+        return {}
+
+    def virtual_of_actuated(self, group, a_of):
+        raise NotTraceableError(f"KinematicGroup {group.get_name()!r} is defined by a closure "
+                                f"equation and has no explicit actuated-to-virtual expression")
+
+    def derivative(self, robot, group, block, column, moving):
+        state = robot.get_actuated_state()
+        vstate = group.get_virtual_state()
+        d = group.closure.virtual_derivative([vstate[t][k] for t, k in group.virtual_keys],
+                                             [state[n] for n in group.actuated_names])
+        for j, n in enumerate(group.actuated_names):
+            block[:, column[n]] = d[:, j]
 
     def closure(self, group, real):
         equation = group.closure

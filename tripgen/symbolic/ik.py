@@ -21,8 +21,8 @@ import casadi
 import numpy as np
 
 from ..errors import ModelError, NotTraceableError
-from ..model.group import MimicGroup
 from . import kinematics, numeric_mapping
+from .group_kinds import kind_of
 
 
 def project(q, wrapped, quaternions):
@@ -50,11 +50,9 @@ def groups_on_chain(robot, endeffector):
 
 def actuated_coordinates(robot, groups):
     """The actuated coordinates of ``groups`` (a mimic's master included), in model order."""
-    names = []
+    names = set()
     for g in groups:
-        names += g.actuated_names
-        if isinstance(g, MimicGroup) and g.master not in names:
-            names.append(g.master)
+        names.update(kind_of(g).inputs(g))
     return [n for n in robot.actuated_names if n in names]
 
 
@@ -83,10 +81,10 @@ class IKFunctions:
         self.endeffector = robot.resolve_endeffector(endeffector)
         groups = self.groups = self._groups_on_chain()
         # a mapping or closure on the chain: a NaN pose means the mechanism cannot take q
-        self.mapped = any(g.kind in ("closure", "mapped") for g in groups)
+        self.mapped = any(kind_of(g).maps for g in groups)
         # an explicit mapping may be NaN anywhere (outside its domain); a closure's solution is
         # finite, so its pose is a product of rotations and only a translation can overflow
-        self.explicit_mappings = any(g.kind == "mapped" for g in groups)
+        self.explicit_mappings = any(kind_of(g).explicit for g in groups)
         if coordinates == "virtual":
             self._build_virtual(groups)
         else:
@@ -98,7 +96,7 @@ class IKFunctions:
         return groups_on_chain(self.robot, self.endeffector)
 
     def _build_virtual(self, groups):
-        keys = [vk for g in groups if not isinstance(g, MimicGroup) for vk in g.virtual_keys]
+        keys = [vk for g in groups if kind_of(g).virtual_ik for vk in g.virtual_keys]
         self.names = [f"{t}.{k}" for t, k in keys]
         self.q = kinematics.symbols(self.names)
         index = {vk: i for i, vk in enumerate(keys)}
@@ -110,7 +108,7 @@ class IKFunctions:
             group = self.robot.group_of(vk[0])
             if vk in index:
                 values.append(self.q[index[vk]])
-            elif isinstance(group, MimicGroup) and group in groups:
+            elif not kind_of(group).virtual_ik and group in groups:
                 raise ModelError(f"IK in virtual coordinates: mimic joint {group.get_name()!r} "
                                  f"is on the chain; solve in actuated coordinates instead")
             else:
@@ -137,19 +135,19 @@ class IKFunctions:
                 for vk in g.virtual_keys:
                     values[vk] = casadi.SX(0.0)
                 continue
-            expressions = None
-            if g.kind != "closure":
+            expressions, kind = None, kind_of(g)
+            if not kind.solved:
                 try:
-                    expressions = kinematics.group_virtual_of_actuated(g, a_of)
+                    expressions = kind.virtual_of_actuated(g, a_of)
                 except NotTraceableError as exc:
-                    if g.kind != "mapped":
+                    if not kind.numeric:
                         raise
                     self.untraceable = self.untraceable or exc
             if expressions is None:   # solved (closure) or evaluated (numeric mapping) at q
                 start = len(vc_names)
                 vc_names += [f"{t}.{k}" for t, k in g.virtual_keys]
                 entry = (g, slice(start, len(vc_names)))
-                (self.closure_groups if g.kind == "closure" else self.numeric_groups).append(entry)
+                (self.closure_groups if kind.solved else self.numeric_groups).append(entry)
                 self.vc_groups.append(entry)
                 continue
             for vk, expr in zip(g.virtual_keys, expressions):
@@ -161,9 +159,7 @@ class IKFunctions:
         self.virtual = casadi.vertcat(*[values[vk] for vk in robot.virtual_keys])
         open_keys = {}
         for g in groups:
-            if g.kind == "open":
-                for vk, name in g.actuated_of_virtual_key.items():
-                    open_keys[name] = vk
+            open_keys.update(kind_of(g).identity_keys(g))
         self._angle_keys([open_keys.get(n) for n in self.names])
 
     def _angle_keys(self, keys):

@@ -10,8 +10,7 @@ import casadi
 import numpy as np
 
 from ..errors import ModelError, NotTraceableError
-from ..model.group import MimicGroup, call_mapping
-from . import numeric_mapping
+from ..model.group import call_mapping
 
 
 def cached(robot, key, build):
@@ -56,20 +55,12 @@ def virtual_of_actuated(robot, a):
 
 
 def group_virtual_of_actuated(group, a_of):
-    """List of SX virtual coordinates of one group (``virtual_keys`` order)."""
-    if group.kind == "open":
-        names = group.actuated_of_virtual_key
-        return [a_of[names[vk]] for vk in group.virtual_keys]
-    if isinstance(group, MimicGroup):
-        return [group.multiplier * a_of[group.master] + group.offset]
-    if group.kind == "closure":
-        raise NotTraceableError(f"KinematicGroup {group.get_name()!r} is defined by a closure "
-                                f"equation and has no explicit actuated-to-virtual expression")
-    traced = _traced_mapping(group)
-    return list(casadi.vertsplit(traced(casadi.vertcat(*[a_of[n] for n in group.actuated_names]))))
+    """List of SX virtual coordinates of one group (``virtual_keys`` order): its kind's."""
+    from .group_kinds import kind_of
+    return kind_of(group).virtual_of_actuated(group, a_of)
 
 
-def _traced_mapping(group):
+def traced_mapping(group):
     """The group's actuated_to_virtual mapping as a casadi Function, checked against its numeric
     result at the current state (``math`` functions silently turn casadi symbols into NaN)."""
     name = group.get_name()
@@ -256,51 +247,26 @@ def actuated_derivative(robot, moving=None):
     """d(virtual)/d(actuated) at the current state, NV×NQ (numpy).  ``moving``: a boolean per
     virtual coordinate; a mapping that runs only on numbers is differentiated only where one of
     its coordinates moves the frame asked for (each difference costs two mapping calls)."""
+    from .group_kinds import kind_of
     names = robot.actuated_names
-    col = {n: i for i, n in enumerate(names)}
-    state = robot.get_actuated_state()
+    column = {n: i for i, n in enumerate(names)}
     blocks, start = [], 0
     for group in robot.groups:
         block = np.zeros((len(group.virtual_keys), len(names)))
         rows = slice(start, start + len(group.virtual_keys))
         start = rows.stop
-        if isinstance(group, MimicGroup):
-            block[0, col[group.master]] = group.multiplier
-        elif group.kind == "open":
-            amap = group.actuated_of_virtual_key
-            for i, vk in enumerate(group.virtual_keys):
-                block[i, col[amap[vk]]] = 1.0
-        elif group.kind == "closure":
-            vstate = group.get_virtual_state()
-            vvec = [vstate[t][k] for t, k in group.virtual_keys]
-            avec = [state[n] for n in group.actuated_names]
-            d = group.closure.virtual_derivative(vvec, avec)
-            for j, n in enumerate(group.actuated_names):
-                block[:, col[n]] = d[:, j]
-        else:
-            func = cached(robot, ("mapping_jacobian", group.get_name()),
-                          lambda g=group: _mapping_jacobian(g))
-            values = [state[n] for n in group.actuated_names]
-            if func is not None:
-                d = np.array(func(values), dtype=float)
-            elif moving is None or np.any(moving[rows]):   # a mapping that runs on numbers only
-                vstate = group.get_virtual_state()
-                d = numeric_mapping.derivative(
-                    group, values, centre=[vstate[t][k] for t, k in group.virtual_keys])
-            else:           # it does not move the frame asked for: its block does not matter
-                d = np.zeros((len(group.virtual_keys), len(values)))
-            for j, n in enumerate(group.actuated_names):
-                block[:, col[n]] = d[:, j]
+        kind_of(group).derivative(robot, group, block, column,
+                                  moving is None or bool(np.any(moving[rows])))
         blocks.append(block)
     return np.vstack(blocks) if blocks else np.zeros((0, len(names)))
 
 
-def _mapping_jacobian(group):
+def mapping_jacobian(group):
     """d virtual / d actuated of a mapped group as a casadi Function; None if the mapping cannot
     be traced (its derivative is then taken numerically)."""
     a = symbols([f"{group.get_name()}.{n}" for n in group.actuated_names])
     try:
-        traced = _traced_mapping(group)
+        traced = traced_mapping(group)
     except NotTraceableError:
         return None
     return casadi.Function("dmap", [a], [casadi.jacobian(traced(a), a)])
