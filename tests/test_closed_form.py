@@ -8,10 +8,10 @@ import pytest
 from test_families import iiwa_arm, spherical_wrist_arm, wall_arm
 from tripgen import NewtonSolver, forward_kinematics
 from tripgen.errors import ModelError
-from tripgen.families import classify
+from tripgen.closed_form.families import classify
 from tripgen.robots import EXAMPLES
-from tripgen.solvers.closed_form import ClosedFormSolver
-from tripgen.solvers.subproblems import rotation, sp1, sp2, sp3, sp4
+from tripgen.closed_form import ClosedFormSolver
+from tripgen.closed_form.subproblems import rotation, sp1, sp2, sp3, sp4
 
 
 def unit(v):
@@ -180,7 +180,7 @@ def test_planar_and_scara_chains_have_every_solution(arm, tmp_path):
 
 
 def test_subproblem_4_says_where_its_angle_is_free_and_where_two_meet():
-    from tripgen.solvers.subproblems import sp4_branches
+    from tripgen.closed_form.subproblems import sp4_branches
     z, x = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])
     # p along the axis: h^T R p does not move, any angle solves it (a singular branch)
     angles, exact, free = sp4_branches(x, z, z, 0.0)

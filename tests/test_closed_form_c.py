@@ -15,7 +15,7 @@ from tripgen.cli import main
 from tripgen.constants import CLOSED_FORM, Status
 from tripgen.errors import GeneratedCError, ModelKeyError
 from tripgen.robots import EXAMPLES, urdf_path
-from tripgen.solvers.closed_form import ClosedFormSolver
+from tripgen.closed_form import ClosedFormSolver
 from test_families import spherical_wrist_arm, tilted
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -8,7 +8,7 @@ import pytest
 
 from tripgen import Robot, Transformation, from_urdf
 from tripgen.cli import main
-from tripgen.families import DISTANCE_TOLERANCE, axis_code, classify, closed_form_geometry
+from tripgen.closed_form.families import DISTANCE_TOLERANCE, axis_code, classify, closed_form_geometry
 from tripgen.robots import EXAMPLES, urdf_path
 
 

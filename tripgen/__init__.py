@@ -13,9 +13,7 @@ from .errors import (ClosureError, ModelError, NotTraceableError, TripgenError, 
 from .model import (ClosureEquation, KinematicGroup, MimicGroup, ModelWarning, OpenKinematicGroup,
                     Robot, Transformation, array_find, forward_kinematics)
 from .solvers import CCDSolver, ClosedFormSolver, IKResult, IKSolution, NewtonSolver, SimpleInvKinSolver
-from .dh import from_dh
-from .mjcf import from_mjcf
-from .urdf import from_urdf
+from .readers import from_dh, from_mjcf, from_urdf
 from .validate.compiled import BatchIKResult, CompiledRobot, load
 from .utility import (Rotation, get_rotation, get_translation, hom_rotation,
                       hom_translation_matrix, identity_transformation, quat_rotation_matrix,

@@ -56,7 +56,7 @@ def describe(robot, title):
                      f"({', '.join(outside)}); the poses below are at the nearest state inside "
                      f"them ({', '.join(f'{n} = {v:.6f}' for n, v in outside.items())})")
     lines.append(f"  end effectors (leaf frames): {', '.join(robot.leaf_frames)}")
-    from . import families
+    from .closed_form import families
     lines.append(f"  closed-form IK (axes parallel within {families.ANGLE_TOLERANCE:g} rad, "
                  f"meeting within {families.DISTANCE_TOLERANCE:g} m per metre of the chain):")
     for ee in robot.leaf_frames:

@@ -60,7 +60,7 @@ REAL_MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.175494350822287
 SAMPLING_BOUND = 1e3
 
 
-# closed-form IK (tgrt_closed.c and tripgen.solvers.closed_form): a subproblem's residual below
+# closed-form IK (tgrt_closed.c and tripgen.closed_form): a subproblem's residual below
 # "exact" (relative to the arm's size) solves it; each branch solution is checked to reach the
 # target to "tolerance" (m and rad; tighter than the numeric IK's in double, where the subproblems
 # land near 1e-14) and, where it misses, polished by at most "polish" Newton steps (a branch near a

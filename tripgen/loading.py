@@ -19,9 +19,7 @@ from .errors import ModelError, UsageError
 from .settings import seconds_from_environment
 from .model import Robot
 from .constants import MODEL_FILE_FORMATS, MODEL_FILE_SUFFIXES
-from .dh import from_dh
-from .mjcf import from_mjcf
-from .urdf import from_urdf
+from .readers import from_dh, from_mjcf, from_urdf
 
 # each reader of MODEL_FILE_FORMATS: what a missing file is called, and how it is read
 READERS = {"urdf": ("URDF file", from_urdf), "mjcf": ("MuJoCo (MJCF) file", from_mjcf),

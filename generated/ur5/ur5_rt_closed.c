@@ -25,7 +25,7 @@
  * product of exponentials against the target (ur5_rt_cf_frame_t) and wrapped into the joint limits
  * by whole turns; one outside the IK's tolerances (a branch through a tangent, rounding at the
  * workspace's edge) is checked and polished with the chain's own kernels (ur5_rt_polish, at most
- * UR5_RT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.solvers.closed_form
+ * UR5_RT_CLOSED_POLISH Newton steps, a given joint held) or dropped. tripgen.closed_form (solver.py)
  * is the Python reference, branch for branch.
  *
  * The edges. The angle returned is the angle checked: each carries the sine and cosine its

@@ -8,7 +8,8 @@ from dataclasses import replace
 
 import casadi
 
-from .. import __version__, families
+from .. import __version__
+from ..closed_form import families
 from ..constants import (CLOSED_FORM, FULL_POSE_COORDINATES, IK_DEFAULTS, MAX_WEIGHT,
                          MODEL_FILE_SUFFIXES, RIGID_TOLERANCE, STATUS_MEANINGS, Status,
                          runtime_constants)

@@ -81,7 +81,7 @@ class ClosedFormSpec:
     arms' rows padded with zeros to the 7 of a 7R arm."""
     method: str                    # "three_parallel", "spherical_wrist", "spherical_wrist_meet",
     #                                "planar"
-    family: str                    # tripgen.families' name, for the header's comment
+    family: str                    # tripgen.closed_form.families' name, for the header's comment
     reversed: bool                 # the arm seen from its tool (joints tip to base)
     given: int                     # 7R: the given joint's position in joint; else -1
     joint: Tuple[int, ...]         # 7: the joints' positions in q, in the descriptor's order
@@ -131,7 +131,7 @@ class EndEffectorSpec:
     shares: str = ""
     tool: Tuple[float, ...] = ()
     closed_form: Optional[ClosedFormSpec] = None   # a 6R family with every solution in closed form
-    # why it has no closed-form IK (tripgen.families' words), for the header
+    # why it has no closed-form IK (tripgen.closed_form.families' words), for the header
     no_closed_form: str = ""
 
     def kernel(self, kind):

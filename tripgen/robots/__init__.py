@@ -6,7 +6,7 @@ package beside this module.
 from importlib import resources
 
 from ..model import Robot
-from ..urdf import from_urdf
+from ..readers.urdf import from_urdf
 from .excavator import closure_excavator, geometric_excavator
 from .triped import triped, triped_leg
 

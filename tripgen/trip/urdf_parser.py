@@ -6,6 +6,6 @@ mimic joints are kept.  A file that is not XML raises an error that is also
 ``xml.etree.ElementTree.ParseError``; one that is not a valid URDF robot a ``ValueError``.
 """
 from ..frames import align_vectors
-from ..urdf import from_urdf
+from ..readers.urdf import from_urdf
 
 __all__ = ["align_vectors", "from_urdf"]

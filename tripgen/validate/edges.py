@@ -2,7 +2,7 @@
 singular wrists and shoulders (axes aligned: a joint free), the stretched and folded elbow (two
 branches meeting), the joint limits, the reach boundary and a hair beyond it.
 
-The states are built from the arm's closed-form :class:`~tripgen.families.Geometry` (its axes and
+The states are built from the arm's closed-form :class:`~tripgen.closed_form.families.Geometry` (its axes and
 points at the zero state, turned by the product of exponentials), which says where the edges
 are; the targets are the FK of those states, made by the caller's FK, and the answers are
 checked by the caller (the model's FK, the limits) -- nothing here shares the solver's
@@ -19,9 +19,9 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..constants import CLOSED_FORM
-from ..families import hold
+from ..closed_form.families import hold
 from ..frames import axis_rotation
-from ..solvers.closed_form import ClosedFormSolver
+from ..closed_form import ClosedFormSolver
 
 # offsets from a singular or stretched value: the near-singular states (rad)
 TINY = (1e-9, -1e-9, 1e-7, 1e-5)
@@ -60,7 +60,7 @@ class EdgeClass:
 
 class EdgeStates:
     """The edge states of ``endeffector``'s closed-form IK on ``robot`` (its geometry from
-    :class:`~tripgen.solvers.closed_form.ClosedFormSolver`)."""
+    :class:`~tripgen.closed_form.ClosedFormSolver`)."""
 
     def __init__(self, robot, endeffector):
         self.robot = robot

@@ -4,7 +4,7 @@ check, the IK defaults and the tracked calls.
 
 Each check compares the C with what does not share its algorithm -- the model's FK, the limits,
 the model's mappings, the untracked function -- and, for the closed forms, also with the Python
-mirror of the C solver (tripgen.solvers.closed_form) and for completeness: the state a target
+mirror of the C solver (tripgen.closed_form) and for completeness: the state a target
 was made from is among the solutions (up to whole turns) wherever the arm is not singular there.
 """
 import math
@@ -13,7 +13,7 @@ import numpy as np
 
 from ..constants import CLOSED_FORM, IK_DEFAULTS, Status
 from ..model import forward_kinematics
-from ..solvers.closed_form import ClosedFormSolver
+from ..closed_form import ClosedFormSolver
 from ..utility import Rotation
 from ..errors import GeneratedCError
 from .report import Check

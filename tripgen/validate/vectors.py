@@ -66,7 +66,7 @@ def closed_form_vectors(robot, spec, ee, targets, states):
     """Every closed-form solution of each target (the Python reference, tripgen.solvers.
     closed_form, in the C's order; q vectors of the C, their other coordinates 0 clamped into
     the limits) and, for a 7R arm, the given joint at the target's state."""
-    from ..solvers.closed_form import ClosedFormSolver
+    from ..closed_form import ClosedFormSolver
     g = ee.closed_form
     solver = ClosedFormSolver(robot, ee.name, given=g.given_name or None)
     lower = np.array([-np.inf if x is None else x for x in spec.lower])

@@ -32,12 +32,12 @@ import os
 
 import numpy as np
 
-from .errors import MJCFError, MJCFSyntaxError, ModelError
-from .frames import align_z_to, axis_rotation, rigid_inverse, transformation_values
-from .model.group import OpenKinematicGroup
-from .model.transformation import Transformation
+from ..errors import MJCFError, MJCFSyntaxError, ModelError
+from ..frames import align_z_to, axis_rotation, rigid_inverse, transformation_values
+from ..model.group import OpenKinematicGroup
+from ..model.transformation import Transformation
 from .urdf import NUMBER
-from .utility import quat_rotation_matrix
+from ..utility import quat_rotation_matrix
 from .xmltree import parse_xml
 
 ORIENTATIONS = ("quat", "axisangle", "euler", "xyaxes", "zaxis")

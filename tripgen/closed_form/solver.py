@@ -41,7 +41,7 @@ import numpy as np
 
 from ..constants import CLOSED_FORM
 from ..errors import ModelError
-from ..families import classify, closed_form_geometry, hold
+from .families import classify, closed_form_geometry, hold
 from ..frames import rigid_inverse
 from .subproblems import EXACT, FREE, harmonic, rotation, sp1, sp3, sp4_branches
 

@@ -33,11 +33,11 @@ import re
 
 import numpy as np
 
-from .errors import ModelError, URDFError, URDFSyntaxError
+from ..errors import ModelError, URDFError, URDFSyntaxError
 from . import xacro_guard
-from .frames import align_z_to, rpy_matrix, transformation_values
-from .model.group import MimicGroup, OpenKinematicGroup
-from .model.transformation import Transformation
+from ..frames import align_z_to, rpy_matrix, transformation_values
+from ..model.group import MimicGroup, OpenKinematicGroup
+from ..model.transformation import Transformation
 from .xmltree import parse_xml
 
 MOVABLE = ("revolute", "continuous", "prismatic")

@@ -14,9 +14,9 @@ from typing import List, Tuple
 
 import numpy as np
 
-from .errors import ModelError
-from .frames import euler_axis, rigid_inverse
-from .symbolic.group_kinds import kind_of
+from ..errors import ModelError
+from ..frames import euler_axis, rigid_inverse
+from ..symbolic.group_kinds import kind_of
 
 ANGLE_TOLERANCE = 1e-9      # rad: axes this close to parallel are parallel
 DISTANCE_TOLERANCE = 1e-9   # m (times the chain's size, at least 1 m): lines this close meet
@@ -291,7 +291,7 @@ def closed_form_geometry(robot, endeffector, given=None):
     where it has none: no family, or a family whose subproblems couple. A 7R arm takes as given
     ``given`` (a joint name), else the joint of its family's ``given`` list nearest the arm's
     middle."""
-    from .model import forward_kinematics   # the model's FK: numbers at the zero state
+    from ..model import forward_kinematics   # the model's FK: numbers at the zero state
     family = classify(robot, endeffector)
     joints, _ = chain_joints(robot, endeffector)
     if joints is None or not (family.closed_form or family.given):
@@ -392,7 +392,7 @@ def _method_family(method, reverse):
 def hold(g, theta):
     """The 6R :class:`Geometry` of a 7R one with its given joint at ``theta``: the joints after it
     (and the points resting on them, and the tool) turned about its axis."""
-    from .solvers.subproblems import rotation
+    from .subproblems import rotation
     k = g.given
     turn = rotation(g.h[k], theta)
     points = g.points

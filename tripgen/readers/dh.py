@@ -34,10 +34,10 @@ import math
 import numbers
 import os
 
-from .errors import DHError, ModelError
-from .frames import rpy_matrix, transformation_values
-from .model.group import OpenKinematicGroup
-from .model.transformation import Transformation
+from ..errors import DHError, ModelError
+from ..frames import rpy_matrix, transformation_values
+from ..model.group import OpenKinematicGroup
+from ..model.transformation import Transformation
 
 CONVENTIONS = ("standard", "modified")
 KINDS = ("revolute", "prismatic", "fixed")
