@@ -12,6 +12,8 @@ non-zero if a test failed or a tool is missing.  Missing tools are named with th
 provides them.  Everything is built in --build (default build/firmware), never in the source tree.
 """
 import argparse
+import concurrent.futures
+import hashlib
 import json
 import os
 import re
@@ -69,6 +71,47 @@ def prepare(build, robots, generated=GENERATED):
     return sources
 
 
+# the object files of generated folders' C, by content and flags: the host tests and the fuzz
+# harness compile the same files under the same sanitizer flags (a fresh CI machine compiles
+# each once, on every core)
+OBJECTS = os.environ.get("TRIPGEN_FIRMWARE_OBJECTS") or os.path.join(ROOT, "build", "objects")
+
+
+def _object(source, flags):
+    """``(code, output, object)``: ``source`` compiled with ``flags`` (its own folder's headers
+    included), from the cache where the same source, headers and flags were compiled before."""
+    folder = os.path.dirname(source)
+    digest = hashlib.sha256("\0".join(["gcc", *flags]).encode())
+    for path in [source] + sorted(os.path.join(folder, n) for n in os.listdir(folder)
+                                  if n.endswith(".h")):
+        with open(path, "rb") as handle:
+            digest.update(os.path.basename(path).encode() + b"\0" + handle.read() + b"\0")
+    key = digest.hexdigest()
+    obj = os.path.join(OBJECTS, key[:2], f"{key}.o")
+    if os.path.isfile(obj):
+        return 0, "", obj
+    os.makedirs(os.path.dirname(obj), exist_ok=True)
+    partial = f"{obj}.{os.getpid()}.{os.urandom(4).hex()}"
+    result = subprocess.run(["gcc", *flags, "-I", folder, "-c", source, "-o", partial],
+                            capture_output=True, text=True)
+    if result.returncode:
+        return result.returncode, f"$ gcc ... -c {source}\n{result.stdout}{result.stderr}", obj
+    os.replace(partial, obj)   # (whole or not at all: another worker may be compiling it too)
+    return 0, "", obj
+
+
+def link(flags, generated_sources, other_sources, exe):
+    """``(code, output)`` of building ``exe``: the generated folders' sources through the object
+    cache, compiled in parallel; the others (harness, tests) in the link command."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        results = list(pool.map(lambda source: _object(source, flags), generated_sources))
+    for code, output, _ in results:
+        if code:
+            return code, output
+    return run(["gcc", *flags, *other_sources, *(obj for _, _, obj in results), "-lm",
+                "-o", exe])
+
+
 def robot_sources(generated, folder, prefix):
     """The .c files of one generated folder."""
     from tripgen.codegen.naming import c_sources
@@ -101,11 +144,12 @@ def host(build, sanitize=True, robots=None, generated=GENERATED):
     robots = robots or HOST_ROBOTS
     sources = prepare(build, robots, generated)
     exe = os.path.join(build, "tests")
-    flags = ["-O1", "-g"] + (SANITIZE if sanitize else [])
-    code, output = run(["gcc", *WARNINGS, *flags, *includes(build, robots, generated),
-                        robots_macro(robots), os.path.join(HERE, "main.c"),
-                        os.path.join(HERE, "harness.c"), os.path.join(FIRMWARE, "semihost.c"),
-                        *sources, "-lm", "-o", exe])
+    flags = [*WARNINGS, "-O1", "-g", *(SANITIZE if sanitize else [])]
+    ours = [s for s in sources if s.startswith(os.path.join(generated, ""))]
+    code, output = link(flags, ours, [*includes(build, robots, generated), robots_macro(robots),
+                                      os.path.join(HERE, "main.c"), os.path.join(HERE, "harness.c"),
+                                      os.path.join(FIRMWARE, "semihost.c"),
+                                      *(s for s in sources if s not in ours)], exe)
     if code:
         return code, output
     command = [exe] if sanitize else ["valgrind", "--error-exitcode=99", "--leak-check=full",
@@ -172,19 +216,20 @@ def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED, harn
     build = os.path.join(build, "fuzz")
     if not isinstance(robots, dict):
         robots = {f: HOST_ROBOTS[f] for f in (robots or HOST_ROBOTS)}
-    sources = []
+    harnesses, ours = [], []
     for folder, prefix in robots.items():
         out = os.path.join(build, folder)
         os.makedirs(out, exist_ok=True)
         name, text = fuzz_source(os.path.join(harness, folder))
         with open(os.path.join(out, name), "w", encoding="utf-8") as handle:
             handle.write(text)
-        sources += [os.path.join(out, name), *robot_sources(generated, folder, prefix)]
+        harnesses.append(os.path.join(out, name))
+        ours += robot_sources(generated, folder, prefix)
     exe = os.path.join(build, "fuzz")
-    code, output = run(["gcc", *WARNINGS, "-O1", "-g", *SANITIZE,
-                        *includes(build, robots, generated), robots_macro(robots),
-                        os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
-                        *sources, "-lm", "-o", exe])
+    code, output = link([*WARNINGS, "-O1", "-g", *SANITIZE], ours,
+                        [*includes(build, robots, generated), robots_macro(robots),
+                         os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
+                         *harnesses], exe)
     if code:
         return code, output
     return run([exe, str(calls), str(seed)], timeout=3600)
