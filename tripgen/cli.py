@@ -19,11 +19,11 @@ from .codegen.api import generate
 from .constants import MODEL_FILE_SUFFIXES
 from .codegen.naming import NamingError, c_headers, c_sources, check_prefix
 from .codegen.write import stale_files, write_files
-from .errors import EXIT_MODEL, EXIT_OK, EXIT_STALE, EXIT_USAGE, TripgenError, UsageError
+from .errors import (EXIT_BROKEN_PIPE, EXIT_INTERRUPTED, EXIT_MODEL, EXIT_OK, EXIT_STALE,
+                     EXIT_USAGE, TripgenError, UsageError)
 from .loading import load_robot, reference_from
 from .model import forward_kinematics
 
-EXIT_INTERRUPTED, EXIT_BROKEN_PIPE = 130, 141   # 128 + SIGINT / SIGPIPE, as a shell reports them
 MANY_LEAVES = 6   # more leaf end effectors than this by default: say so
 
 
@@ -497,76 +497,15 @@ def _fail(message, code):
     return code
 
 
-# signals by which the work's own code dies (a model, a C extension it loads): an exit-3 line
-CRASHES = ("SIGSEGV", "SIGABRT", "SIGBUS", "SIGFPE", "SIGILL", "SIGSYS", "SIGTRAP")
-
-
 def main(argv=None):
     """The command line; run as the program (``argv`` None, on POSIX) the work runs in a forked
-    child, so that a model that kills its process by a signal (``os.abort``, a segfault in an
-    extension) ends in the contract's one line, exit 3, rather than a dead process."""
+    child (:mod:`tripgen.supervise`), so that a model that kills its process by a signal
+    (``os.abort``, a segfault in an extension) ends in the contract's one line, exit 3, rather
+    than a dead process."""
     if argv is None and hasattr(os, "fork") and not os.environ.get("TRIPGEN_NO_FORK"):
-        return _supervised()
+        from .supervise import supervised
+        return supervised(lambda: _main(None), _fail)
     return _main(argv)
-
-
-def _supervised():
-    import signal
-    sys.stdout.flush()
-    sys.stderr.flush()
-    forwarded = [getattr(signal, n) for n in ("SIGINT", "SIGQUIT", "SIGTERM", "SIGHUP")
-                 if hasattr(signal, n)]
-    # (blocked across the fork: a signal before the parent's handlers are set is held, not lost)
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, forwarded)
-    child = os.fork()
-    if child == 0:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
-        code = EXIT_MODEL
-        try:
-            code = _main(None)
-        except SystemExit as exc:     # argparse: --help, --version, a usage error
-            if isinstance(exc.code, str):
-                print(exc.code, file=sys.stderr)
-            code = exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 1
-        except KeyboardInterrupt:     # a second Ctrl-C during the first one's cleanup
-            code = EXIT_INTERRUPTED
-        finally:
-            try:
-                sys.stdout.flush()
-                sys.stderr.flush()
-            except (BrokenPipeError, OSError):
-                pass
-            os._exit(code if isinstance(code, int) else EXIT_MODEL)
-
-    def forward(signum, frame):   # a signal sent to tripgen alone (a CI timeout) is the work's
-        try:
-            os.kill(child, signum)
-        except ProcessLookupError:
-            pass
-    # (a terminal's Ctrl-C reaches the child too; the one forwarded then finds it ending, and a
-    # second KeyboardInterrupt there is still exit 130)
-    for number in forwarded:
-        signal.signal(number, forward)
-    signal.pthread_sigmask(signal.SIG_SETMASK, previous)
-    while True:
-        try:
-            _, status = os.waitpid(child, 0)
-            break
-        except InterruptedError:
-            continue
-    if os.WIFEXITED(status):
-        return os.WEXITSTATUS(status)
-    number = os.WTERMSIG(status)
-    try:
-        name = signal.Signals(number).name
-    except ValueError:            # a real-time signal
-        name = f"signal {number}"
-    if name in CRASHES:
-        return _fail(f"error: the work died by {name} (a model's code or a library it loads "
-                     f"crashed); nothing was written after it", EXIT_MODEL)
-    signal.signal(number, signal.SIG_DFL)   # killed from outside: end the same way
-    os.kill(os.getpid(), number)
-    return 128 + number
 
 
 def _main(argv=None):

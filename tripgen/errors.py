@@ -10,6 +10,7 @@ from xml.etree.ElementTree import ParseError
 
 # the command line's exit codes (the contract of spec/tripgen.md); each error class carries its own
 EXIT_OK, EXIT_STALE, EXIT_USAGE, EXIT_MODEL = 0, 1, 2, 3
+EXIT_INTERRUPTED, EXIT_BROKEN_PIPE = 130, 141   # 128 + SIGINT / SIGPIPE, as a shell reports them
 
 
 class TripgenError(ValueError):
