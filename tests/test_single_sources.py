@@ -1,5 +1,6 @@
 """Facts that live in one place (issue 28): each test fails if a second copy appears or the one
 source stops being what its users read."""
+import json
 import os
 import re
 
@@ -96,3 +97,71 @@ def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
         handle.write(text)
     changed, _ = generate_with_spec(load_robot(other), "arm", None, "double", other)
     assert changed.model_hash != spec.model_hash
+
+
+# the runtime files still over the bound, until the runtime is split by algorithm (issue 28)
+LONG_RUNTIME = {"tgrt_closed.c", "tgrt_ik.c", "tgrt_closure.c"}
+
+
+def test_no_module_and_no_new_runtime_file_is_over_600_lines():
+    long = []
+    for root in (PACKAGE, os.path.join(ROOT, "templates", "runtime")):
+        for dirpath, _, names in os.walk(root):
+            for name in names:
+                if name.endswith((".py", ".c", ".h")):
+                    with open(os.path.join(dirpath, name), encoding="utf-8") as handle:
+                        if sum(1 for _ in handle) > 600:
+                            long.append(name)
+    assert sorted(long) == sorted(LONG_RUNTIME)
+
+
+def _struct_fields(header):
+    """``{type name: [field, ...]}`` of the structs tgrt.h defines."""
+    text = re.sub(r"/\*.*?\*/", " ", header, flags=re.S)
+    structs = {}
+    for body, name in re.findall(r"typedef struct \{(.*?)\} (tgrt_\w+_t);", text, re.S):
+        structs[name] = body
+    for name, body in re.findall(r"struct (tgrt_\w+) \{(.*?)\};", text, re.S):
+        structs[f"{name}_t"] = body
+    fields = {}
+    for name, body in structs.items():
+        names = []
+        for declaration in body.split(";"):
+            declaration = " ".join(declaration.split())
+            if not declaration:
+                continue
+            pointer = re.match(r".*?\(\s*\*\s*(\w+)\s*\)\s*\(", declaration)   # a function pointer
+            if pointer:
+                names.append(pointer.group(1))
+                continue
+            # "const int *index", "int nx, nf", "tgrt_real_t h[7][3]": the type, then names
+            items = re.sub(r"\[[^\]]*\]", "", declaration).split(",")
+            names.append(re.findall(r"\w+", items[0])[-1])
+            names += [re.findall(r"\w+", item)[0] for item in items[1:]]
+        fields[name] = names
+    return fields
+
+
+def test_the_descriptors_name_every_field_of_the_runtimes_structs():
+    """The generated descriptors are designated initialisers (no field order to keep in step
+    with tgrt.h by hand): each names every field of its struct, exactly once."""
+    with open(os.path.join(ROOT, "templates", "runtime", "tgrt.h"), encoding="utf-8") as handle:
+        fields = _struct_fields(handle.read())
+    assert fields["tgrt_chain_t"][:3] == ["n", "nq", "index"]
+    assert "solve_closures" in fields["tgrt_chain_t"] and "sign4" in fields["tgrt_closed_form_t"]
+    seen = set()
+    for folder in ("ur5", "triped_leg", "excavator_closure", "panda"):
+        with open(os.path.join(ROOT, "generated", folder, "tripgen.json"), encoding="utf-8") as h:
+            prefix = json.load(h)["name"]
+        with open(os.path.join(ROOT, "generated", folder, f"{prefix}.c"), encoding="utf-8") as h:
+            source = h.read()
+        for kind, body in re.findall(rf"static const {prefix}_rt_(\w+_t) \w+(?:\[\d+\])? = "
+                                     r"\{(.*?)\n\};", source, re.S):
+            name = f"tgrt_{kind}"
+            elements = re.split(r"\}\s*,\s*\{", body) if kind == "closure_use_t" else [body]
+            for element in elements:
+                designated = re.findall(r"(?<![\w.])\.(\w+) =", element)
+                assert sorted(designated) == sorted(fields[name]), (folder, name)
+            seen.add(name)
+    assert seen == {"tgrt_closure_t", "tgrt_closure_use_t", "tgrt_chain_t",
+                    "tgrt_ik_kernels_t", "tgrt_closed_form_t"}
