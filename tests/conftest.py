@@ -68,5 +68,5 @@ def fresh_legs(tmp_path_factory):
         out = tmp_path_factory.mktemp(f"fresh_{name}")
         write_files(generate(triped_leg(), name, None, real), str(out / name))
         spec, _ = build_spec(triped_leg(), name, None, real)
-        legs[real] = Generated(str(out / name), spec, str(out / "build"))
+        legs[real] = Generated(str(out / name), spec)   # (through the content-keyed cache)
     return legs

@@ -14,20 +14,21 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NO_CLOSURE, NOT_CONVERGED = 5, 3
 
 
-def load(folder, build, name, real, tmp_path):
+def load(folder, build, name, real):
     from tripgen.validate.compare import Generated
     spec, _ = build_spec(build(), name, None, real)
-    return Generated(os.path.join(ROOT, "generated", folder), spec, str(tmp_path))
+    # (built into the content-keyed cache: every test of a folder shares one build)
+    return Generated(os.path.join(ROOT, "generated", folder), spec)
 
 
 @pytest.fixture(scope="module")
-def leg(tmp_path_factory):
-    return load("triped_leg", triped_leg, "leg", "double", tmp_path_factory.mktemp("leg"))
+def leg():
+    return load("triped_leg", triped_leg, "leg", "double")
 
 
 @pytest.fixture(scope="module")
-def leg_float(tmp_path_factory):
-    return load("triped_leg_float", triped_leg, "legf", "float", tmp_path_factory.mktemp("legf"))
+def leg_float():
+    return load("triped_leg_float", triped_leg, "legf", "float")
 
 
 @pytest.mark.parametrize("swings", [(0.3, 0.2), (-0.3, -0.25), (0.25, -0.3), (-0.3, 0.3), (0.0, 0.33)])
@@ -67,7 +68,7 @@ def test_unreachable_states_are_statuses_not_garbage(leg, tmp_path):
     status, _ = leg.virtual_to_actuated([0.05, -0.3, 0.2, 0.0])
     assert status == NO_CLOSURE
     # a cylinder longer than the triangle allows
-    excavator = load("excavator_closure", closure_excavator, "excavator_closure", "double", tmp_path)
+    excavator = load("excavator_closure", closure_excavator, "excavator_closure", "double")
     status, _ = excavator.fk("link_2", [L_1 + L_2 + 0.2, 1.2])
     assert status == NO_CLOSURE
     status, _ = excavator.fk("link_2", [1.0, 1.2])
@@ -109,7 +110,7 @@ def test_leg_ik_lands_on_targets_and_reports_misses(leg):
 
 
 def test_full_triped_feet_move_independently(tmp_path):
-    generated = load("triped", triped, "triped", "double", tmp_path)
+    generated = load("triped", triped, "triped", "double")
     robot = triped()
     assert generated.spec.nq == 9
     q = np.array([0.1, -0.2, 0.3, -0.25, 0.2, 0.5, 0.3, 0.3, -0.1])

@@ -221,11 +221,11 @@ def test_cli_generate_check_and_errors(tmp_path, capsys):
     assert "Traceback" not in err
 
 
-def test_mapping_outside_its_domain_is_no_closure_not_nan(tmp_path):
+def test_mapping_outside_its_domain_is_no_closure_not_nan():
     from tripgen.validate.compare import Generated
     from tripgen.codegen.api import build_spec
     spec, _ = build_spec(geometric_excavator(), "excavator")
-    generated = Generated(os.path.join(GENERATED, "excavator"), spec, str(tmp_path))
+    generated = Generated(os.path.join(GENERATED, "excavator"), spec)
     status, _ = generated.fk("link_2", [5.0, 1.0])      # the triangle of a_1 = 5 cannot close
     assert status == 5
     assert generated.jacobian("link_2", [5.0, 1.0])[0] == 5

@@ -21,21 +21,22 @@ NO_CLOSURE = Status.ERR_NO_CLOSURE
 HALF_TURN_Z = np.diag([-1.0, -1.0, 1.0, 1.0])
 
 
-def load(folder, build, name, real, tmp_path):
+def load(folder, build, name, real):
     from tripgen.validate.compare import Generated
     spec, _ = build_spec(build(), name, None, real)
-    return Generated(os.path.join(ROOT, "generated", folder), spec, str(tmp_path))
+    # (built into the content-keyed cache: every test of a folder shares one build)
+    return Generated(os.path.join(ROOT, "generated", folder), spec)
 
 
 @pytest.fixture(scope="module")
-def arms(tmp_path_factory):
-    return {real: load(folder, ur5, name, real, tmp_path_factory.mktemp(name))
+def arms():
+    return {real: load(folder, ur5, name, real)
             for folder, name, real in (("ur5", "ur5", "double"), ("ur5_float", "ur5f", "float"))}
 
 
 @pytest.fixture(scope="module")
-def legs(tmp_path_factory):
-    return {real: load(folder, triped_leg, name, real, tmp_path_factory.mktemp(name))
+def legs():
+    return {real: load(folder, triped_leg, name, real)
             for folder, name, real in (("triped_leg", "leg", "double"),
                                        ("triped_leg_float", "legf", "float"))}
 

@@ -73,11 +73,10 @@ class HalfConverged:
         return (3 if self.calls % 2 else status), q, result
 
 
-def test_an_ik_row_fails_below_the_minimum_rate(tmp_path):
+def test_an_ik_row_fails_below_the_minimum_rate():
     robot = EXAMPLES["ur5"]()
     spec, _ = build_spec(robot, "ur5f", ["tool0"], "float")
-    generated = HalfConverged(compare.Generated(os.path.join(GENERATED, "ur5_float"), spec,
-                                                str(tmp_path)))
+    generated = HalfConverged(compare.Generated(os.path.join(GENERATED, "ur5_float"), spec))
     for rate, passes in ((0.95, False), (0.4, True)):
         report = compare.Report("ur5_float", "float", min_ik_rate=rate)
         compare._check_ik(report, generated, copy.deepcopy(robot), spec, spec.endeffectors[0],
