@@ -77,11 +77,23 @@ def prepare(build, robots, generated=GENERATED):
 OBJECTS = os.environ.get("TRIPGEN_FIRMWARE_OBJECTS") or os.path.join(ROOT, "build", "objects")
 
 
+_COMPILER = []
+
+
+def _compiler_identity():
+    """gcc's version and target (an upgraded or other gcc on PATH compiles anew)."""
+    if not _COMPILER:
+        result = subprocess.run(["gcc", "-dumpfullversion", "-dumpmachine"],
+                                capture_output=True, text=True)
+        _COMPILER.append(result.stdout)
+    return _COMPILER[0]
+
+
 def _object(source, flags):
     """``(code, output, object)``: ``source`` compiled with ``flags`` (its own folder's headers
-    included), from the cache where the same source, headers and flags were compiled before."""
+    included), from the cache where the same gcc compiled the same source, headers and flags."""
     folder = os.path.dirname(source)
-    digest = hashlib.sha256("\0".join(["gcc", *flags]).encode())
+    digest = hashlib.sha256("\0".join(["gcc", _compiler_identity(), *flags]).encode())
     for path in [source] + sorted(os.path.join(folder, n) for n in os.listdir(folder)
                                   if n.endswith(".h")):
         with open(path, "rb") as handle:

@@ -2,6 +2,12 @@ import os
 import numpy as np
 import pytest
 
+# the tests' cffi builds (and the tripgen runs they start) go to one content-keyed cache in the
+# checkout's build/ folder, shared by the workers and kept between runs -- not the user's
+# ~/.cache/tripgen (a test that is about the cache sets its own)
+os.environ.setdefault("TRIPGEN_CACHE_DIR", os.path.join(
+    os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "test-cache"))
+
 
 def rot_x(a):
     c, s = np.cos(a), np.sin(a)

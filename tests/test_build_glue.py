@@ -33,7 +33,8 @@ def test_the_glue_asks_tripgen_for_the_files_generation_writes(tmp_path):
         for spelled in ("_rt_util", "_kernels.c", "_rt_config.h", "dh\\\\.json", "xacro|"):
             assert spelled not in code, (glue, spelled)
     listed = {what: run([TRIPGEN, "glue", what]).split() for what in
-              ("sources", "headers", "model-suffixes")}
+              ("sources", "kernel-sources", "headers", "model-suffixes")}
+    assert set(listed["kernel-sources"]) < set(listed["sources"])
     assert tuple(listed["model-suffixes"]) == MODEL_FILE_SUFFIXES
     robot = load_robot(UR5)
     write_files(generate(robot, "arm", ["tool0"], "double"), str(tmp_path / "arm"))

@@ -130,7 +130,7 @@ def test_the_budget_gives_a_distribution_and_the_numeric_iks_worst_case(tmp_path
 
 def test_a_script_beside_a_clone_named_tripgen_imports_the_package(tmp_path):
     """`git clone …/tripgen` makes a folder named tripgen; a script beside it must still get the
-    installed package (make venv installs the checkout as a path entry), not the clone's folder
+    installed package (make venv puts its editable finder first), not the clone's folder
     as a namespace package without load."""
     import subprocess
     import sys

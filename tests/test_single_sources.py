@@ -54,7 +54,6 @@ def test_the_version_is_spelled_once():
 def test_the_examples_are_listed_once():
     """generated/ holds exactly tripgen.robots.examples' folders, each built by a builder of
     tripgen.robots.EXAMPLES; the firmware tests build from that list."""
-    import sys
     from tripgen.robots import EXAMPLES as BUILDERS
     from tripgen.robots.examples import EXAMPLES, PREFIXES
     builders = {builder.__name__ for builder in BUILDERS.values()}
@@ -64,14 +63,17 @@ def test_the_examples_are_listed_once():
     folders = {n for n in os.listdir(os.path.join(ROOT, "generated"))
                if os.path.isdir(os.path.join(ROOT, "generated", n))}
     assert folders == set(PREFIXES)
-    sys.path.insert(0, os.path.join(ROOT, "firmware_tests"))
-    try:
-        import build
-    finally:
-        sys.path.pop(0)
-    assert build.HOST_ROBOTS == PREFIXES
-    for target in build.TARGETS.values():
-        assert target["robots"].items() <= PREFIXES.items()
+    # no second list of them: the firmware tests' folder -> prefix pairs came from PREFIXES
+    pair = re.compile(r"""["']ur5_float["']\s*:\s*["']ur5f["']""")
+    spelled = []
+    for top in ("tripgen", "firmware_tests", "benchmarks"):
+        for dirpath, _, names in os.walk(os.path.join(ROOT, top)):
+            for name in names:
+                if name.endswith(".py"):
+                    with open(os.path.join(dirpath, name), encoding="utf-8") as handle:
+                        if pair.search(handle.read()):
+                            spelled.append(name)
+    assert spelled == []
 
 
 def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):

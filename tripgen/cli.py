@@ -17,7 +17,7 @@ import numpy as np
 from . import __version__
 from .codegen.api import generate
 from .constants import MODEL_FILE_SUFFIXES
-from .codegen.naming import NamingError, c_headers, c_sources, check_prefix
+from .codegen.naming import NamingError, c_headers, c_sources, check_prefix, kernel_source
 from .codegen.write import stale_files, write_files
 from .errors import (EXIT_BROKEN_PIPE, EXIT_INTERRUPTED, EXIT_MODEL, EXIT_OK, EXIT_STALE,
                      EXIT_USAGE, TripgenError, UsageError)
@@ -240,6 +240,7 @@ def _run_validation(directory, args, model=None, model_args=None, allow_edited=F
 
 
 GLUE_LISTS = {"sources": lambda: c_sources("PREFIX"), "headers": lambda: c_headers("PREFIX"),
+              "kernel-sources": lambda: [kernel_source("PREFIX")],
               "model-suffixes": lambda: MODEL_FILE_SUFFIXES}
 
 

@@ -1,6 +1,6 @@
 """Every inverse-kinematics solution of a 6R arm (a 7R arm with one joint given, a planar or SCARA
-chain), in closed form, from the geometric subproblems (``tripgen.solvers.subproblems``): the Python reference of
-tgrt_closed.c, for the decoupled cases most arms have.
+chain), in closed form, from the geometric subproblems (``tripgen.closed_form.subproblems``):
+the Python reference of tgrt_closed.c, for the decoupled cases most arms have.
 
 * three parallel axes 2, 3, 4 with the offset from joint 5 to joint 6 along axis 5 (UR-type):
   θ1 and θ6 by subproblem 4 (the components along the parallel axes, and along axis 5), θ5 by 1,
@@ -17,9 +17,9 @@ tgrt_closed.c, for the decoupled cases most arms have.
 Each case also from the arm's tip (a spherical shoulder is the wrist of the arm seen from its
 tool: the pose's inverse is the product of exponentials of the joints in reverse order, axes
 negated, same angles). A 7R arm's given joint turns the joints after it rigidly
-(``tripgen.families.hold``). Joint axes and offsets are the model's at the zero state. Each
-solution is wrapped into the joint limits (by whole turns) or dropped where no turn fits; the
-order is fixed (the branches' signs, nested: θ1, θ6, θ3; θ1, θ3, θ4; θ3, θ1, θ4). Other
+(``tripgen.closed_form.families.hold``). Joint axes and offsets are the model's at the zero
+state. Each solution is wrapped into the joint limits (by whole turns) or dropped where no turn
+fits; the order is fixed (the branches' signs, nested: θ1, θ6, θ3; θ1, θ3, θ4; θ3, θ1, θ4). Other
 geometries raise a ModelError saying which.
 
 The joint each subproblem 4 solves for is the one before the axis whose alignment makes the branch

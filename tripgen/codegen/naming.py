@@ -200,7 +200,7 @@ class Names:
     def files(self):
         p = self.prefix
         files = {"header": f"{p}.h", "source": f"{p}.c",
-                 "kernels": f"{p}_kernels.c", "kernels_header": f"{p}_kernels.h",
+                 "kernels": kernel_source(p), "kernels_header": f"{p}_kernels.h",
                  "runtime_config": f"{p}_rt_config.h"}
         for name in RUNTIME_FILES:
             files[f"runtime:{name}"] = runtime_file_name(name, p)
@@ -217,9 +217,14 @@ def runtime_file_name(name, prefix):
     return f"{prefix}_rt{name[len('tgrt'):]}"
 
 
+def kernel_source(prefix):
+    """The .c file of casadi's kernels (whose helpers take parameters they do not use)."""
+    return f"{prefix}_kernels.c"
+
+
 def c_sources(prefix):
     """The .c files of a generated folder: every one is its own compilation unit."""
-    return [f"{prefix}.c", f"{prefix}_kernels.c"] + [
+    return [f"{prefix}.c", kernel_source(prefix)] + [
         runtime_file_name(n, prefix) for n in RUNTIME_FILES if n.endswith(".c")]
 
 

@@ -137,7 +137,8 @@ def _forget_lines(root):
 
 def expand_xacro(path, args):
     """The URDF text of the xacro file ``path`` with ``xacro:arg`` values ``args``. Expanding
-    runs the file's expressions (kept from Python's internals: :mod:`tripgen.xacro_guard`)."""
+    runs the file's expressions (kept from Python's internals:
+    :mod:`tripgen.readers.xacro_guard`)."""
     try:
         import xacro
     except ImportError:

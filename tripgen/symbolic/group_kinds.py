@@ -10,7 +10,7 @@ from typing import Tuple
 
 import numpy as np
 
-from ..errors import NotTraceableError
+from ..errors import ModelError, NotTraceableError
 from . import kinematics, numeric_mapping
 
 # float closure solves are held to at least this residual (float rounding of |g|)
@@ -196,4 +196,8 @@ KINDS = {kind.label: kind for kind in (OpenKind(), MimicKind(), MappedKind(), Cl
 
 def kind_of(group):
     """The GroupKind of a model group (the one place that reads the model's kind)."""
-    return KINDS[group.kind]
+    try:
+        return KINDS[group.kind]
+    except (AttributeError, KeyError):
+        raise ModelError(f"group {group.get_name()!r}: tripgen knows groups of the kinds "
+                         f"{sorted(KINDS)}, not {getattr(group, 'kind', None)!r}") from None
