@@ -213,9 +213,10 @@ def bound(value):
     return None if math.isinf(value) else float(value)
 
 
-# what a folder is rendered with while its hash is computed (as long as a hash, so that no line
-# wraps otherwise)
-HASH_PLACEHOLDER = "0" * 64
+# what a folder is rendered with while its hash is computed, then replaced by the hash: as long
+# as one (no line wraps otherwise), and of NULs, which no generated text holds (names reach it
+# escaped), so that only the placeholder is replaced
+HASH_PLACEHOLDER = "\0" * 64
 
 
 def output_hash(files):
