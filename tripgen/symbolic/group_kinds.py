@@ -66,9 +66,10 @@ class GroupKind:
         actuated symbols ``a_of`` ({name: SX})."""
         raise NotImplementedError
 
-    def derivative(self, robot, group, block, column, moving):
+    def derivative(self, robot, group, state, block, column, moving):
         """Fill ``block`` (the group's virtual coordinates x the robot's actuated ones, zeros) with
-        d virtual / d actuated at the current state; ``column``: {actuated name: its column};
+        d virtual / d actuated at the current state (``state``: the robot's actuated state);
+        ``column``: {actuated name: its column};
         ``moving``: whether any of the group's virtual coordinates moves the frame asked for."""
         raise NotImplementedError
 
@@ -95,7 +96,7 @@ class OpenKind(GroupKind):
         names = group.actuated_of_virtual_key
         return [a_of[names[vk]] for vk in group.virtual_keys]
 
-    def derivative(self, robot, group, block, column, moving):
+    def derivative(self, robot, group, state, block, column, moving):
         names = group.actuated_of_virtual_key
         for i, vk in enumerate(group.virtual_keys):
             block[i, column[names[vk]]] = 1.0
@@ -115,7 +116,7 @@ class MimicKind(GroupKind):
     def virtual_of_actuated(self, group, a_of):
         return [group.multiplier * a_of[group.master] + group.offset]
 
-    def derivative(self, robot, group, block, column, moving):
+    def derivative(self, robot, group, state, block, column, moving):
         block[0, column[group.master]] = group.multiplier
 
 
@@ -137,8 +138,7 @@ class MappedKind(GroupKind):
         a = kinematics.casadi.vertcat(*[a_of[n] for n in group.actuated_names])
         return list(kinematics.casadi.vertsplit(traced(a)))
 
-    def derivative(self, robot, group, block, column, moving):
-        state = robot.get_actuated_state()
+    def derivative(self, robot, group, state, block, column, moving):
         function = kinematics.cached(robot, ("mapping_jacobian", group.get_name()),
                                      lambda: kinematics.mapping_jacobian(group))
         values = [state[n] for n in group.actuated_names]
@@ -170,8 +170,7 @@ class ClosureKind(MappedKind):
         raise NotTraceableError(f"KinematicGroup {group.get_name()!r} is defined by a closure "
                                 f"equation and has no explicit actuated-to-virtual expression")
 
-    def derivative(self, robot, group, block, column, moving):
-        state = robot.get_actuated_state()
+    def derivative(self, robot, group, state, block, column, moving):
         vstate = group.get_virtual_state()
         d = group.closure.virtual_derivative([vstate[t][k] for t, k in group.virtual_keys],
                                              [state[n] for n in group.actuated_names])

@@ -250,12 +250,13 @@ def actuated_derivative(robot, moving=None):
     from .group_kinds import kind_of
     names = robot.actuated_names
     column = {n: i for i, n in enumerate(names)}
+    state = robot.get_actuated_state()
     blocks, start = [], 0
     for group in robot.groups:
         block = np.zeros((len(group.virtual_keys), len(names)))
         rows = slice(start, start + len(group.virtual_keys))
         start = rows.stop
-        kind_of(group).derivative(robot, group, block, column,
+        kind_of(group).derivative(robot, group, state, block, column,
                                   moving is None or bool(np.any(moving[rows])))
         blocks.append(block)
     return np.vstack(blocks) if blocks else np.zeros((0, len(names)))
