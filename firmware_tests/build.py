@@ -89,15 +89,23 @@ def _compiler_identity():
     return _COMPILER[0]
 
 
-def _object(source, flags):
+def _headers(folder):
+    """A digest of a folder's headers (what its sources may include)."""
+    digest = hashlib.sha256()
+    for name in sorted(n for n in os.listdir(folder) if n.endswith(".h")):
+        with open(os.path.join(folder, name), "rb") as handle:
+            digest.update(name.encode() + b"\0" + handle.read() + b"\0")
+    return digest.hexdigest()
+
+
+def _object(source, flags, headers):
     """``(code, output, object)``: ``source`` compiled with ``flags`` (its own folder's headers
-    included), from the cache where the same gcc compiled the same source, headers and flags."""
+    included, ``headers`` their digest), from the cache where the same gcc compiled the same
+    source, headers and flags."""
     folder = os.path.dirname(source)
-    digest = hashlib.sha256("\0".join(["gcc", _compiler_identity(), *flags]).encode())
-    for path in [source] + sorted(os.path.join(folder, n) for n in os.listdir(folder)
-                                  if n.endswith(".h")):
-        with open(path, "rb") as handle:
-            digest.update(os.path.basename(path).encode() + b"\0" + handle.read() + b"\0")
+    digest = hashlib.sha256("\0".join(["gcc", _compiler_identity(), *flags, headers]).encode())
+    with open(source, "rb") as handle:
+        digest.update(os.path.basename(source).encode() + b"\0" + handle.read())
     key = digest.hexdigest()
     obj = os.path.join(OBJECTS, key[:2], f"{key}.o")
     if os.path.isfile(obj):
@@ -115,8 +123,12 @@ def _object(source, flags):
 def link(flags, generated_sources, other_sources, exe):
     """``(code, output)`` of building ``exe``: the generated folders' sources through the object
     cache, compiled in parallel; the others (harness, tests) in the link command."""
+    headers = {folder: _headers(folder)   # (once per folder, not per source)
+               for folder in {os.path.dirname(source) for source in generated_sources}}
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        results = list(pool.map(lambda source: _object(source, flags), generated_sources))
+        results = list(pool.map(
+            lambda source: _object(source, flags, headers[os.path.dirname(source)]),
+            generated_sources))
     for code, output, _ in results:
         if code:
             return code, output
