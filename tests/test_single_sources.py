@@ -167,3 +167,53 @@ def test_the_descriptors_name_every_field_of_the_runtimes_structs():
             seen.add(name)
     assert seen == {"tgrt_closure_t", "tgrt_closure_use_t", "tgrt_chain_t",
                     "tgrt_ik_kernels_t", "tgrt_closed_form_t"}
+
+
+def _imports(source):
+    """Every module a source imports, relative imports resolved to their dotted tail."""
+    import ast
+    found = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            base = "." * node.level + (node.module or "")
+            found.add(base)
+            found.update(f"{base}.{alias.name}" if node.module else base + alias.name
+                         for alias in node.names)
+    return found
+
+
+def test_the_model_imports_neither_casadi_nor_the_symbolic_layer():
+    offending = []
+    for path, source in package_sources():
+        if path.startswith(os.path.join("tripgen", "model") + os.sep):
+            offending += [(path, name) for name in _imports(source)
+                          if name.split(".")[0] == "casadi" or "symbolic" in name.split(".")]
+    assert offending == []
+
+
+def test_no_code_outside_the_group_classes_compares_a_group_kind():
+    # a kind compared as a string (g.kind == "closure") or tested by class (isinstance(g,
+    # MimicGroup)) outside model/group.py, which defines the kinds
+    kinds = r"""\s*[(\[{]?\s*["'](open|mimic|mapped|closure)["']"""
+    pattern = re.compile(r"\.kind\s*(==|!=|\bin\b|\bnot in\b)" + kinds +
+                         r"|isinstance\([^)]*(MimicGroup|OpenKinematicGroup)")
+    offending = []
+    for path, source in package_sources():
+        if path == os.path.join("tripgen", "model", "group.py"):
+            continue
+        offending += [f"{path}:{n}" for n, line in enumerate(source.splitlines(), 1)
+                      if pattern.search(line)]
+    for dirpath, _, names in os.walk(os.path.join(ROOT, "templates")):
+        for name in names:
+            if name.endswith(".pyc"):
+                continue
+            with open(os.path.join(dirpath, name), encoding="utf-8") as handle:
+                offending += [f"{name}:{n}" for n, line in enumerate(handle, 1)
+                              if re.search(r"\.kind\s*(==|!=)" + kinds, line)]
+    assert offending == []
+
+
+def test_no_code_changes_the_working_folder():
+    assert [path for path, source in package_sources() if "chdir(" in source] == []

@@ -93,7 +93,7 @@ def test_no_lever_reaches_its_dead_point_inside_the_limits():
 
     def derivatives(swings):
         v = closure.solve_virtual(swings, closure.initial["virtual"], closure.initial["actuated"])
-        g_a = np.array(closure._derivatives(v, swings)[1], dtype=float)
+        g_a = closure.system.derivatives(v, swings)[1]
         return g_a[0, 1], g_a[1, 0]   # rod 1 moves with swing_right, rod 2 with swing_left
 
     at_zero = np.sign(derivatives([0.0, 0.0]))

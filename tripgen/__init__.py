@@ -8,7 +8,7 @@ import sys as _sys
 if _sys.argv[:1] == ["-m"] and _sys.path and \
         _os.path.realpath(_sys.path[0] or _os.curdir) == _os.path.realpath(_os.getcwd()):
     del _sys.path[0]
-from . import utility
+from . import symbolic, utility  # noqa: F401  (symbolic installs itself into the model)
 from .errors import (ClosureError, ModelError, NotTraceableError, TripgenError, URDFError)
 from .model import (ClosureEquation, KinematicGroup, MimicGroup, ModelWarning, OpenKinematicGroup,
                     Robot, Transformation, array_find, forward_kinematics)

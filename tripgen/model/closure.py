@@ -18,15 +18,15 @@ none, the solve starts again from the state the group was built in and follows t
 there (the same fallback as a solve without a warm start).  No solution within the iteration bound
 raises :class:`tripgen.errors.ClosureError`: the state is one the mechanism cannot take.
 """
+import copy
 import math
-import warnings
 
-import casadi
 import numpy as np
 
 from ..constants import CLOSURE_SOLVE, LIMIT_SLACK
 from ..errors import ClosureError, ModelError
-from ..linalg import damped_gauss_newton_candidate, norm_2
+from ..linalg import damped_gauss_newton_candidate
+from . import backend
 
 
 def gauss_newton(evaluate, x0, tolerance, max_iterations):
@@ -71,6 +71,10 @@ class ClosureEquation:
             must run on casadi SX symbols (use casadi or ``tripgen.utility`` maths, not ``math``).
         tolerance: a solve has converged when the residual's 2-norm is at most this.
         max_iterations: bound of the Gauss–Newton iteration of one solve.
+
+    The equation holds numbers only.  Bound to a group, it gets its ``system`` from the symbolic
+    layer (the residual traced, and the kernels each solve evaluates:
+    :class:`tripgen.symbolic.closure_system.ClosureSystem`).
     """
 
     def __init__(self, residual, tolerance=1e-12, max_iterations=60):
@@ -79,64 +83,32 @@ class ClosureEquation:
         self.residual = residual
         self.tolerance = float(tolerance)
         self.max_iterations = int(max_iterations)
-        self.kernels = None
-        self._owner = "closure equation"
+        self.system = None
+        self.owner = "closure equation"
         self.initial = None
         self.bounds = {}
 
-    def __deepcopy__(self, memo):  # immutable once bound: robots built from one group share it
-        return self
+    def __deepcopy__(self, memo):
+        """A copy with its own limits; the residual and the traced system (immutable) are
+        shared, so robots built from one group do not trace it again."""
+        twin = copy.copy(self)
+        twin.initial = copy.deepcopy(self.initial, memo)
+        twin.bounds = copy.deepcopy(self.bounds, memo)
+        return twin
 
     def bind(self, owner, virtual_keys, actuated_names, initial):
-        """A copy bound to one group: the residual traced on symbols of its coordinates; called by KinematicGroup
-        with ``initial = (virtual vector, actuated vector)`` of the group's initial state."""
+        """A copy bound to one group, with its system traced on symbols of the group's
+        coordinates; called by KinematicGroup with ``initial = (virtual vector, actuated vector)``
+        of the group's initial state."""
         bound = ClosureEquation(self.residual, self.tolerance, self.max_iterations)
-        bound._owner = owner
-        v = casadi.SX.sym("v", len(virtual_keys))
-        a = casadi.SX.sym("a", len(actuated_names))
-        virtual = {}
-        for i, (trafo, key) in enumerate(virtual_keys):
-            virtual.setdefault(trafo, {})[key] = v[i]
-        actuated = {name: a[i] for i, name in enumerate(actuated_names)}
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", FutureWarning)
-                g = casadi.vertcat(*[casadi.SX(e) for e in _as_list(self.residual(virtual, actuated))])
-        except Exception as exc:  # user code: report what failed, not where inside casadi
-            raise ModelError(f"{owner}: the closure residual cannot be evaluated on casadi "
-                             f"symbols ({type(exc).__name__}: {exc}); write it with casadi or "
-                             f"tripgen.utility functions") from exc
-        if g.numel() == 0:
-            raise ModelError(f"{owner}: the closure residual returned no equations")
-        # math.sin and friends silently turn casadi symbols into NaN
-        at_start = np.array(casadi.Function("g0", [v, a], [g])(initial[0], initial[1]), dtype=float)
-        if not np.all(np.isfinite(at_start)):
-            raise ModelError(f"{owner}: the closure residual is NaN on casadi symbols at the "
-                             f"initial state; write it with casadi or tripgen.utility functions "
-                             f"(math functions turn casadi symbols into NaN)")
+        bound.owner = owner
         bound.virtual_keys, bound.actuated_names = list(virtual_keys), list(actuated_names)
         bound.initial = {"virtual": np.array(initial[0], dtype=float),
                          "actuated": np.array(initial[1], dtype=float)}
         bound.bounds = {side: (np.full(len(initial[i]), -math.inf),
                                np.full(len(initial[i]), math.inf))
                         for i, side in enumerate(("virtual", "actuated"))}
-        bound.symbols = (v, a)
-        bound.expression = g
-        # per unknown side one kernel: (x, fixed) -> g, dg/dx (dense, column-major), the
-        # assembly-mode signature (empty where the mode is not defined) and dg/dfixed (the C's
-        # tracking solves predict the next solution with it)
-        bound.kernels = {}
-        for unknown, x, fixed, x0, f0 in (("virtual", v, a, initial[0], initial[1]),
-                                          ("actuated", a, v, initial[1], initial[0])):
-            mode = _assembly_mode(g, x, fixed, x0, f0)
-            bound.kernels[unknown] = casadi.Function(
-                f"system_{unknown}", [x, fixed],
-                [g, casadi.densify(casadi.jacobian(g, x)),
-                 casadi.SX(0, 1) if mode is None else mode,
-                 casadi.densify(casadi.jacobian(g, fixed)) if unknown == "virtual"
-                 else casadi.SX(0, 1)], {"cse": True})
-        bound._derivatives = casadi.Function("closure_d", [v, a], [casadi.jacobian(g, v),
-                                                                  casadi.jacobian(g, a)])
+        bound.system = backend.layer().closure_system(bound, self.residual)
         return bound
 
     def set_bounds(self, virtual_bounds, actuated_bounds):
@@ -147,14 +119,10 @@ class ClosureEquation:
 
     def signature_size(self, unknown):
         """Entries of the assembly-mode signature when solving for ``unknown`` (0: none)."""
-        return self.kernels[unknown].size1_out(2)
+        return self.system.signature_size(unknown)
 
     def _evaluate(self, unknown, x, fixed):
-        """``(|g|, g, ∂g/∂x column-major, signature)`` at ``(x, fixed)``, as lists."""
-        g, jac, signature, _ = self.kernels[unknown](x, fixed)
-        g = [float(v) for v in np.array(g, dtype=float).ravel()]
-        return (norm_2(g), g, [float(v) for v in np.array(jac, dtype=float).ravel(order="F")],
-                np.array(signature, dtype=float).ravel())
+        return self.system.evaluate(unknown, x, fixed)
 
     def _within_bounds(self, unknown, x, fixed):
         """``x`` clamped into the limits if it is inside them up to the slack and still closes
@@ -212,7 +180,7 @@ class ClosureEquation:
                               and np.array_equal(previous_fixed, initial_fixed)):
             x, norm = self._follow(unknown, initial_x, fixed, initial_fixed)
         if x is None:
-            raise ClosureError(f"{self._owner}: the closure equation has no solution inside the "
+            raise ClosureError(f"{self.owner}: the closure equation has no solution inside the "
                                f"limits in the mechanism's assembly mode for {what} "
                                f"(residual {norm:.3g}): the mechanism cannot take this state")
         return x
@@ -230,36 +198,10 @@ class ClosureEquation:
 
     def virtual_derivative(self, virtual_vector, actuated_vector):
         """``d virtual / d actuated`` at a solution, by the implicit function theorem."""
-        g_v, g_a = self._derivatives(virtual_vector, actuated_vector)
-        g_v, g_a = np.array(g_v, dtype=float), np.array(g_a, dtype=float)
+        g_v, g_a = self.system.derivatives(virtual_vector, actuated_vector)
         return -np.linalg.lstsq(g_v, g_a, rcond=None)[0]
-
-
-def _assembly_mode(g, x, fixed, x0, f0):
-    """SX whose signs identify the assembly mode when solving ``g = 0`` for ``x``.
-
-    Square systems: ``det(∂g/∂x)``, whose sign changes only through a singularity.  More equations
-    than unknowns: for each unknown, the entry of ``∂g/∂x`` of largest magnitude at the initial
-    state (each unknown's own branch, e.g. each lever of a two-rod linkage).  Fewer: None.
-    """
-    jac = casadi.jacobian(g, x)
-    rows, cols = jac.shape
-    if rows == cols:
-        return casadi.det(jac)
-    if rows < cols:
-        return None
-    at_start = np.array(casadi.Function("j0", [x, fixed], [jac])(x0, f0), dtype=float)
-    return casadi.vertcat(*[jac[int(np.argmax(np.abs(at_start[:, j]))), j] for j in range(cols)])
 
 
 def _same_mode(expected, found):
     """True unless an entry whose expected sign is known has changed sign."""
     return bool(np.all((expected == 0) | (found == expected)))
-
-
-def _as_list(value):
-    if isinstance(value, (casadi.SX, casadi.MX, casadi.DM)):
-        return [value[i] for i in range(value.numel())]
-    if isinstance(value, np.ndarray):
-        return list(value.ravel())
-    return list(value)

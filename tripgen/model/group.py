@@ -256,6 +256,10 @@ class KinematicGroup:
             self._trafo(t).set_state(state)
 
     # --- TriP's API -----------------------------------------------------------------------------
+    def followed(self):
+        """The actuated coordinate this group follows (a mimic joint's master), or None."""
+        return None
+
     def get_name(self):
         return self._name
 
@@ -369,6 +373,12 @@ class KinematicGroup:
         return (None, None) if self.kind in ("open", "closure") else (self._a2v, self._v2a)
 
     @property
+    def mapping_arguments(self):
+        """``(actuated_to_virtual args, virtual_to_actuated args)``: the extra arguments each user
+        mapping is called with (``pass_arg_a_to_v`` / ``pass_arg_v_to_a``)."""
+        return self._a2v_args, self._v2a_args
+
+    @property
     def actuated_of_virtual_key(self):
         """For trivial groups: ``{(transformation, key): actuated name}``."""
         return dict(self._actuated_names) if self.kind == "open" else {}
@@ -414,6 +424,9 @@ class MimicGroup(KinematicGroup):
         self.master = str(master)
         self.multiplier = check_number(multiplier, f"{owner}: multiplier")
         self.offset = check_number(offset, f"{owner}: offset")
+
+    def followed(self):
+        return self.master
 
     def follow(self, master_value):
         trafo, key = self._virtual_keys[0]

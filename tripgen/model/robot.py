@@ -13,7 +13,8 @@ import difflib
 import numpy as np
 
 from ..errors import ModelError, ModelKeyError
-from .group import KinematicGroup, MimicGroup, OpenKinematicGroup
+from . import backend
+from .group import KinematicGroup, OpenKinematicGroup
 from .transformation import Transformation
 
 
@@ -42,7 +43,7 @@ class Robot:
         self._build_tree()
         self._check_actuated_names()
         self._paths = {}
-        self._symbolic_cache = {}
+        self._kernels = None
         self._propagate_mimics()
 
     # --- construction ---------------------------------------------------------------------------
@@ -139,16 +140,16 @@ class Robot:
                                         f"{seen[name]!r} and {group.get_name()!r})")
                 seen[name] = group.get_name()
         for group in self._groups:
-            if isinstance(group, MimicGroup) and group.master not in seen:
+            if group.followed() is not None and group.followed() not in seen:
                 raise ModelError(f"Robot: mimic joint {group.get_name()!r} follows "
-                                 f"{group.master!r}, which is not an actuated coordinate")
+                                 f"{group.followed()!r}, which is not an actuated coordinate")
         self._actuated_owner = seen
 
     def _propagate_mimics(self):
         state = self.get_actuated_state()
         for group in self._groups:
-            if isinstance(group, MimicGroup):
-                group.follow(state[group.master])
+            if group.followed() is not None:
+                group.follow(state[group.followed()])
 
     # --- TriP's API -----------------------------------------------------------------------------
     def get_actuated_state(self):
@@ -215,8 +216,7 @@ class Robot:
     def get_symbolic_rep(self, endeffector):
         """4×4 casadi SX pose of ``endeffector`` in the base frame, a function of
         ``self.virtual_symbols`` (the virtual coordinates in ``virtual_keys`` order)."""
-        from ..symbolic import kinematics
-        return kinematics.pose_of_virtual(self, endeffector, self.virtual_symbols)
+        return self.kernels.pose_of_virtual(endeffector)
 
     def pass_group_arg_a_to_v(self, argv_dict):
         for name, argv in argv_dict.items():
@@ -305,11 +305,17 @@ class Robot:
         return list(self._groups)
 
     @property
+    def kernels(self):
+        """The symbolic layer's kernels of this robot: every casadi expression and Function
+        built from it (:class:`tripgen.symbolic.kernels.Kernels`), built on first use."""
+        if self._kernels is None:
+            self._kernels = backend.layer().kernels(self)
+        return self._kernels
+
+    @property
     def virtual_symbols(self):
         """casadi SX column of the virtual coordinates, named ``transformation.key``."""
-        from ..symbolic import kinematics
-        return kinematics.cached(self, "virtual_symbols", lambda: kinematics.symbols(
-            [f"{t}.{k}" for t, k in self.virtual_keys]))
+        return self.kernels.virtual_symbols
 
     def jacobian(self, endeffector, coordinates="actuated", kind="geometric", q=None):
         """Jacobian of ``endeffector`` at the current state (numpy float64).
@@ -324,10 +330,9 @@ class Robot:
             if coordinates != "actuated" or kind not in ("geometric", "position"):
                 raise ModelError(f"jacobian: with q, coordinates must be 'actuated' and kind "
                                  f"'geometric' or 'position', got {coordinates!r}, {kind!r}")
-            jac = _evaluate().jacobian_at(self, endeffector, q)
+            jac = self.kernels.jacobian_at(endeffector, q)
             return jac[:3] if kind == "position" else jac
-        from ..symbolic import kinematics
-        return kinematics.numeric_jacobian(self, endeffector, coordinates, kind)
+        return self.kernels.jacobian(endeffector, coordinates, kind)
 
     def actuated_owner(self):
         """``{actuated coordinate: name of the group it belongs to}``."""
@@ -363,24 +368,11 @@ def forward_kinematics(robot, endeffector, q=None):
     if not isinstance(robot, Robot):
         raise ModelError(f"forward_kinematics: expected a Robot, got {robot!r}")
     if q is not None:
-        return _evaluate().pose_at(robot, endeffector, q)
+        return robot.kernels.pose_at(endeffector, q)
     pose = np.eye(4)
     for trafo in robot.chain_to(endeffector):
         pose = pose @ trafo.get_transformation_matrix()
     return pose
-
-
-def _evaluate():
-    """tripgen.symbolic.evaluate, imported on first use (the model does not import symbolic code
-    at import time; a loop then pays no import statement per call)."""
-    global _EVALUATE
-    if _EVALUATE is None:
-        from ..symbolic import evaluate
-        _EVALUATE = evaluate
-    return _EVALUATE
-
-
-_EVALUATE = None
 
 
 def _copy_items(items):

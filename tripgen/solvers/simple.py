@@ -53,9 +53,9 @@ class SimpleInvKinSolver(Solver):
                 objective += 0.5 * weights[3 + j] ** 2 * casadi.dot(diff, diff)
             constraints = []
             for g, sl in functions.closure_groups:
-                v, a = g.closure.symbols
+                v, a = g.closure.system.symbols
                 q_of = casadi.vertcat(*[q[functions.names.index(n)] for n in g.actuated_names])
-                constraints.append(casadi.substitute(g.closure.expression, casadi.vertcat(v, a),
+                constraints.append(casadi.substitute(g.closure.system.expression, casadi.vertcat(v, a),
                                                      casadi.vertcat(vc[sl], q_of)))
             for quad in functions.quaternions:
                 constraints.append(casadi.sumsqr(casadi.vertcat(*[q[i] for i in quad])) - 1.0)

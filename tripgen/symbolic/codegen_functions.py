@@ -88,7 +88,7 @@ class KernelSet:
         solves and calls it again)."""
         residuals, signatures = [], []
         for g, sl, a_index in problem.closure_functions:
-            system = g.closure.kernels["virtual"]
+            system = g.closure.system.kernels["virtual"]
             residual, _, signature, _ = system.call(
                 [problem.vc[sl], casadi.vertcat(*[problem.q[i] for i in a_index])])
             residuals.append(residual)
@@ -99,7 +99,7 @@ class KernelSet:
         """The Gauss–Newton kernel of one closure group in each direction: ``(x, fixed)`` → the
         residual, its Jacobian in x, the assembly-mode signature and its Jacobian in fixed
         (empty when solving for the actuated side, which is never tracked)."""
-        return {f"system_{short}": _renamed(group.closure.kernels[direction],
+        return {f"system_{short}": _renamed(group.closure.system.kernels[direction],
                                             kernel_name(f"clsystem_{short}"))
                 for direction, short in (("virtual", "v"), ("actuated", "a"))}
 
@@ -116,7 +116,7 @@ class KernelSet:
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                result = call_mapping(v2a_mapping, state, group._v2a_args)
+                result = call_mapping(v2a_mapping, state, group.mapping_arguments[1])
                 v2a = casadi.vertcat(*[casadi.SX(result[n]) for n in group.actuated_names])
         except Exception as exc:
             raise NotTraceableError(

@@ -107,23 +107,9 @@ class _Evaluator:
         return jac
 
 
-class _Slot:
-    """The robot's cache entry of one end effector's evaluator. A copy of the robot gets an
-    empty slot (the evaluator's buffers and lock are not copied; the copy builds its own)."""
-
-    def __init__(self):
-        self.evaluator = None
-
-    def __deepcopy__(self, memo):
-        return _Slot()
-
-
 def _evaluator(robot, endeffector):
     frame = robot.resolve_endeffector(endeffector)
-    slot = kinematics.cached(robot, ("evaluate", frame), _Slot)
-    if slot.evaluator is None:
-        slot.evaluator = _Evaluator(robot, frame)
-    return slot.evaluator
+    return kinematics.cached(robot, ("evaluate", frame), lambda: _Evaluator(robot, frame))
 
 
 def actuated_vector(robot, q):

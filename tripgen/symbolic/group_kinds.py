@@ -184,7 +184,7 @@ class ClosureKind(MappedKind):
             tolerance=max(tolerance, FLOAT_CLOSURE_TOLERANCE) if real == "float" else tolerance,
             max_iterations=equation.max_iterations,
             mode_v=equation.signature_size("virtual"), mode_a=equation.signature_size("actuated"),
-            equations=equation.expression.numel(),
+            equations=equation.system.equations,
             fallback_a=tuple(float(v) for v in equation.initial["actuated"]),
             fallback_v=tuple(float(v) for v in equation.initial["virtual"]),
             slopes=len(group.virtual_keys) * len(group.actuated_names))

@@ -230,9 +230,9 @@ class IKFunctions:
         """d vc / d q (SX), block by block, by the implicit-function theorem."""
         rows = []
         for g, sl in self.closure_groups:
-            v, a = g.closure.symbols
+            v, a = g.closure.system.symbols
             q_of = casadi.vertcat(*[self.q[self.names.index(n)] for n in g.actuated_names])
-            g_expr = casadi.substitute(g.closure.expression, casadi.vertcat(v, a),
+            g_expr = casadi.substitute(g.closure.system.expression, casadi.vertcat(v, a),
                                        casadi.vertcat(self.vc[sl], q_of))
             g_v = casadi.jacobian(g_expr, self.vc[sl])
             g_q = casadi.jacobian(g_expr, self.q)

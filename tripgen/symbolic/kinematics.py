@@ -1,7 +1,7 @@
 """Symbolic forward kinematics and Jacobians of a Robot, in virtual or actuated coordinates.
 
 Everything here is a pure function of the robot's structure (never of its current state), so the
-results are cached on the robot.  Consecutive static transformations are multiplied numerically
+results are kept with the robot's kernels (``symbolic.kernels``).  Consecutive static transformations are multiplied numerically
 first, so the expressions hold arithmetic only where a coordinate enters.
 """
 import warnings
@@ -11,13 +11,12 @@ import numpy as np
 
 from ..errors import ModelError, NotTraceableError
 from ..model.group import call_mapping
+from . import kernels
 
 
 def cached(robot, key, build):
-    cache = robot._symbolic_cache
-    if key not in cache:
-        cache[key] = build()
-    return cache[key]
+    """``build()`` once per robot and key, kept with the robot's kernels."""
+    return kernels.kernels_of(robot).cached(key, build)
 
 
 def symbols(names):
@@ -72,7 +71,7 @@ def traced_mapping(group):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            result = call_mapping(a2v, state, group._a2v_args)
+            result = call_mapping(a2v, state, group.mapping_arguments[0])
             values = casadi.vertcat(*[casadi.SX(result[t][k]) for t, k in group.virtual_keys])
     except Exception as exc:  # user code that only works on floats
         raise NotTraceableError(
@@ -236,7 +235,7 @@ def virtual_functions(robot, endeffector):
     frame = robot.resolve_endeffector(endeffector)
 
     def build():
-        v = robot.virtual_symbols
+        v = kernels.kernels_of(robot).virtual_symbols
         pose, jac = pose_and_jacobian(robot, frame, v)
         return (casadi.Function("pose", [v], [pose]), casadi.Function("jacobian", [v], [jac]))
 
@@ -290,5 +289,5 @@ def pose_of_actuated(robot, endeffector, a):
     """4×4 SX pose as a function of the actuated column ``a`` (explicitly traceable groups)."""
     frame = robot.resolve_endeffector(endeffector)
     v = virtual_of_actuated(robot, a)
-    pose = pose_of_virtual(robot, frame, robot.virtual_symbols)
-    return casadi.substitute(pose, robot.virtual_symbols, v)
+    pose = pose_of_virtual(robot, frame, kernels.kernels_of(robot).virtual_symbols)
+    return casadi.substitute(pose, kernels.kernels_of(robot).virtual_symbols, v)

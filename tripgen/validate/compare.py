@@ -224,7 +224,7 @@ def closure_condition(robot, frame):
         actuated = group.get_actuated_state()
         v = [virtual[t][k] for t, k in group.virtual_keys]
         a = [actuated[n] for n in group.actuated_names]
-        g_v = np.array(group.closure._derivatives(v, a)[0], dtype=float)
+        g_v = group.closure.system.derivatives(v, a)[0]
         condition = max(condition, float(np.linalg.cond(g_v)))
     return condition
 
