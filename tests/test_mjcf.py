@@ -1,5 +1,6 @@
 """MuJoCo (MJCF) models: FK equal to the mujoco package's on models with awkward frames, and
 every error naming the file, line and element."""
+import math
 import subprocess
 import sys
 
@@ -223,3 +224,24 @@ def test_an_mjcf_file_is_a_cli_model_that_generates_and_validates(tmp_path):
                              "--validate"], capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "arm_ik_tcp" in result.stdout and "FAIL" not in result.stdout
+
+
+# why tripgen reads MJCF itself rather than through MuJoCo's compiler (issue 28): kinematics
+# needs neither masses nor meshes, and MuJoCo's compiler refuses a file without them
+KINEMATIC_ONLY = """<mujoco><worldbody><body name="link"><joint name="j" axis="0 0 1"/>
+<site name="tip" pos="1 0 0"/></body></worldbody></mujoco>"""
+MESH_ELSEWHERE = """<mujoco><asset><mesh name="m" file="meshes/link.stl"/></asset><worldbody>
+<body name="link"><joint name="j" axis="0 0 1"/><geom type="mesh" mesh="m"/>
+<site name="tip" pos="1 0 0"/></body></worldbody></mujoco>"""
+
+
+@pytest.mark.parametrize("text, refusal", [(KINEMATIC_ONLY, "mass and inertia"),
+                                            (MESH_ELSEWHERE, "link.stl")])
+def test_a_file_mujocos_compiler_refuses_for_want_of_masses_or_meshes_loads(tmp_path, text,
+                                                                           refusal):
+    path = write(tmp_path, text)
+    with pytest.raises(ValueError, match=refusal):
+        mujoco.MjModel.from_xml_path(str(path))
+    robot = Robot(from_mjcf(path))
+    robot.set_actuated_state({"j": math.pi / 2})
+    assert np.allclose(forward_kinematics(robot, "tip")[:3, 3], [0.0, 1.0, 0.0])
