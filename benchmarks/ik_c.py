@@ -28,10 +28,12 @@ from tripgen.codegen.naming import c_identifier, c_sources
 from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 from tripgen.utility import Rotation
 
-HARNESS = r"""
+# the C harnesses' head: the robot's header and a monotonic clock (peers.py's harness too)
+CLOCK = r"""
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 #include "{p}.h"
 
@@ -40,6 +42,9 @@ static double now(void) {{
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }}
+"""
+
+HARNESS = CLOCK + r"""
 
 int main(int argc, char **argv) {{
     FILE *in = fopen(argv[1], "rb"), *out = fopen(argv[2], "wb");

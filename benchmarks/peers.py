@@ -75,7 +75,7 @@ from tripgen.robots.examples import EXAMPLES
 from tripgen.validate.compare import Generated
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ik_c import sample_targets  # noqa: E402  (the same target sampling as the C benchmark)
+from ik_c import CLOCK, sample_targets  # noqa: E402  (the same target sampling as the C benchmark)
 from ik_python import check, limits_violated, source_version  # noqa: E402
 
 TOL_POSITION = 1e-6      # m
@@ -229,19 +229,7 @@ def trip_quiet():
 
 
 # --- generated C ----------------------------------------------------------------------------
-HARNESS = r"""
-#define _POSIX_C_SOURCE 199309L
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <time.h>
-#include "{p}.h"
-
-static double now(void) {{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}}
+HARNESS = CLOCK + r"""
 
 /* ik TARGETS OUT N POSITION_ONLY: one record (status, seconds, iterations, q) per target
  * time STATES NSTATES CALLS BATCHES OUT: seconds per FK call and per Jacobian call, per batch */

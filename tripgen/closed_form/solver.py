@@ -448,6 +448,16 @@ def _wrist_orientation(g, r13, r06):
             yield q4, q5, q6
 
 
+def _below_the_elbow(g, q1, q2, q3, r3, r06, free):
+    """A spherical wrist's solutions once q1 to q3 are placed: a free q1 (the centre on axis 1)
+    takes its representative, then the wrist's orientation gives q4 to q6."""
+    r2 = rotation(g.h[1], q2)
+    if free:
+        q1 = _free_shoulder(g, r2, r3, r06)
+    for q4, q5, q6 in _wrist_orientation(g, rotation(g.h[0], q1) @ r2 @ r3, r06):
+        yield [q1, q2, q3, q4, q5, q6]
+
+
 def _spherical_wrist(g, r06, position):
     h, p = g.h, g.p
     p3w = g.centre - (g.p01 + p[0] + p[1])     # from joint 3 to the centre
@@ -464,13 +474,8 @@ def _spherical_wrist(g, r06, position):
                 continue
             r3 = rotation(h[2], q3)
             q2 = sp1(p[1] + r3 @ p3w, v, h[1])[0]
-            if not _fits(g, 1, q2):
-                continue
-            r2 = rotation(h[1], q2)
-            if free:
-                q1 = _free_shoulder(g, r2, r3, r06)
-            for q4, q5, q6 in _wrist_orientation(g, rotation(h[0], q1) @ r2 @ r3, r06):
-                yield [q1, q2, q3, q4, q5, q6]
+            if _fits(g, 1, q2):
+                yield from _below_the_elbow(g, q1, q2, q3, r3, r06, free)
 
 
 def _spherical_wrist_meet(g, r06, position):
@@ -493,13 +498,8 @@ def _spherical_wrist_meet(g, r06, position):
             if not _fits(g, 0, q1):
                 continue
             q2 = sp1(v, rotation(h[0], q1).T @ u, h[1])[0]
-            if not _fits(g, 1, q2):
-                continue
-            r2 = rotation(h[1], q2)
-            if free:
-                q1 = _free_shoulder(g, r2, r3, r06)
-            for q4, q5, q6 in _wrist_orientation(g, rotation(h[0], q1) @ r2 @ r3, r06):
-                yield [q1, q2, q3, q4, q5, q6]
+            if _fits(g, 1, q2):
+                yield from _below_the_elbow(g, q1, q2, q3, r3, r06, free)
 
 
 def _planar(g, r06, position):
