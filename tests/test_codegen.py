@@ -120,9 +120,10 @@ int main(void) {
 # every committed example (panda_float's code is panda's in float: its runtime and closed form are
 # validated through the float fixtures of test_closed_form_c)
 @pytest.mark.parametrize("folder", [f for f in PREFIXES if f != "panda_float"])
-def test_validation_of_examples_passes(folder, tmp_path):
-    report = validate_directory(os.path.join(GENERATED, folder), samples=60, ik_samples=30,
-                                build_dir=str(tmp_path))
+def test_validation_of_examples_passes(folder):
+    # (built into the tests' shared content-keyed cache, where test_load's builds of these
+    # folders are too)
+    report = validate_directory(os.path.join(GENERATED, folder), samples=60, ik_samples=30)
     assert report.passed, report.table()
     assert "0 false claims" in report.table()
     # every row of the table of entry points validated, and nothing else

@@ -10,15 +10,17 @@ from tripgen import forward_kinematics
 from tripgen.constants import Status
 from tripgen.errors import GeneratedCError, ModelKeyError, TripgenError
 from tripgen.robots import EXAMPLES
-from tripgen.validate.build import BuildError, ValidationError
+from tripgen.validate.build import BuildError, ValidationError, cache_root
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GENERATED = os.path.join(ROOT, "generated")
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory):
-    return str(tmp_path_factory.mktemp("cache"))
+def cache():
+    """The tests' shared content-keyed cache (conftest's TRIPGEN_CACHE_DIR): the example
+    folders are built once per suite, whichever test loads them first."""
+    return cache_root()
 
 
 def at(robot, names, q):
@@ -186,3 +188,19 @@ def test_closed_chain_ik_ik_step_and_mappings_against_the_model(cache):
     back, statuses = leg.virtual_to_actuated_batch(v, statuses=True)
     assert not statuses.any()
     np.testing.assert_allclose(back, np.stack([q, q + 0.01]), atol=1e-9)
+
+
+def test_extra_compile_flags_are_part_of_the_cache_key_and_a_bad_one_is_a_build_error(
+        tmp_path, monkeypatch):
+    folder = os.path.join(GENERATED, "excavator")
+    tripgen.load(folder)                        # the shared cache, under conftest's flags
+    shared = {e for e in os.listdir(cache_root()) if e.startswith("_tripgen_excavator_")}
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("TRIPGEN_CFLAGS", os.environ.get("TRIPGEN_CFLAGS", "") +
+                       " -DTRIPGEN_FLAG_PROBE=1")
+    tripgen.load(folder, str(cache))
+    [entry] = os.listdir(cache)
+    assert entry.startswith("_tripgen_excavator_") and entry not in shared
+    monkeypatch.setenv("TRIPGEN_CFLAGS", "-fno-such-flag-in-any-gcc")
+    with pytest.raises(BuildError, match="the generated C does not build"):
+        tripgen.load(folder, str(cache))

@@ -28,8 +28,11 @@ def blocks(language):
 
 
 def fresh_env(tmp_path):
+    """A newcomer's shell: a fresh HOME and nothing of ours but the tests' build cache and its
+    flags (conftest), so the extensions of the shipped examples are built once per suite."""
     return {"PATH": f"{os.path.dirname(sys.executable)}:/usr/local/bin:/usr/bin:/bin",
-            "HOME": str(tmp_path), "TRIPGEN_CACHE_DIR": str(tmp_path / "cache"), "LANG": "C.UTF-8"}
+            "HOME": str(tmp_path), "LANG": "C.UTF-8",
+            **{name: os.environ[name] for name in ("TRIPGEN_CACHE_DIR", "TRIPGEN_CFLAGS")}}
 
 
 def run(command, cwd, env, timeout=900):

@@ -92,6 +92,14 @@ def read_manifest(directory):
 
 
 COMPILE_ARGS = ["-std=c99", "-O2"]
+# flags for the extension's C after tripgen's own (e.g. "-O0 -g" to step into the generated C
+# from Python, "-march=native"); part of the cache key
+EXTRA_FLAGS_VARIABLE = "TRIPGEN_CFLAGS"
+
+
+def compile_args():
+    """The flags the extension's C files are compiled with."""
+    return COMPILE_ARGS + shlex.split(os.environ.get(EXTRA_FLAGS_VARIABLE, ""))
 INTEGER_MACRO = re.compile(r"^#define ([A-Z][A-Z0-9_]*) (-?[0-9]+)(?=[ \t]|$)", re.M)
 
 
@@ -143,7 +151,7 @@ def _folder_digest(directory, binding):
     from .. import __version__
     import cffi
     for part in (__version__, cffi.__version__, sys.version, sysconfig.get_platform(),
-                 " ".join(_compiler() + COMPILE_ARGS), os.environ.get("CFLAGS", ""),
+                 " ".join(_compiler() + compile_args()), os.environ.get("CFLAGS", ""),
                  os.environ.get("LDFLAGS", ""), binding):
         digest.update(part.encode() + b"\0")
     names = sorted(n for n in os.listdir(directory)
@@ -289,7 +297,7 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
                 ffi.set_source(module_name,
                                f'#include <stddef.h>\n#include "{prefix}.h"\n{source}',
                                sources=sources, include_dirs=[directory],
-                               extra_compile_args=COMPILE_ARGS)
+                               extra_compile_args=compile_args())
                 with _captured_stderr(compiler_output):
                     built = ffi.compile(tmpdir=os.path.join(scratch, "work"), verbose=False)
             except Exception as exc:   # a compiler failure: name the directory, the first error
