@@ -11,6 +11,7 @@ with their sizes as numbers, plus its integer macros), and loops over many state
 (templates/cffi/PREFIX_batch.c.j2) for tripgen.load's batch calls.
 """
 import atexit
+import concurrent.futures
 import contextlib
 import glob
 import hashlib
@@ -290,13 +291,14 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
         raise CacheError(f"{root}: cannot write into the build cache ({exc.strerror}); "
                          f"set TRIPGEN_CACHE_DIR to a writable folder") from None
     try:
+        objects = _objects(directory, sources, os.path.join(scratch, "objects"))
         with tempfile.TemporaryFile(mode="w+") as compiler_output:
             try:
                 ffi = cffi.FFI()
                 ffi.cdef(cdef)
                 ffi.set_source(module_name,
                                f'#include <stddef.h>\n#include "{prefix}.h"\n{source}',
-                               sources=sources, include_dirs=[directory],
+                               extra_objects=objects, include_dirs=[directory],
                                extra_compile_args=compile_args())
                 with _captured_stderr(compiler_output):
                     built = ffi.compile(tmpdir=os.path.join(scratch, "work"), verbose=False)
@@ -319,6 +321,33 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
         return _cached(final, module_name)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _objects(directory, sources, out):
+    """The folder's C files compiled into ``out`` for the extension, all at once (one compiler
+    per core: cffi's own build compiles them one after another); raises BuildError naming the
+    folder and the first error."""
+    os.makedirs(out)
+    command = _compiler() + shlex.split(sysconfig.get_config_var("CCSHARED") or "-fPIC") + \
+        shlex.split(os.environ.get("CFLAGS", "")) + compile_args() + ["-I", directory, "-c"]
+
+    def compiled(path):
+        obj = os.path.join(out, os.path.basename(path)[:-2] + ".o")
+        try:
+            result = subprocess.run(command + [path, "-o", obj], capture_output=True, text=True)
+        except FileNotFoundError as exc:
+            raise ValidationError(f"{directory}: no C compiler ({exc.filename}) to build its "
+                                  f"C; install gcc or set CC") from None
+        return obj, result
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        results = list(pool.map(compiled, sources))
+    for obj, result in results:
+        if result.returncode != 0:
+            errors = [line.strip() for line in result.stderr.splitlines() if "error" in line]
+            detail = errors[0] if errors else (result.stderr.strip().splitlines() or [""])[0]
+            raise BuildError(f"{directory}: the generated C does not build: {detail}")
+    return [obj for obj, _ in results]
 
 
 def binding_source(directory):
