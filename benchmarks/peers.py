@@ -69,7 +69,7 @@ from tripgen import (CCDSolver, ClosureError, NewtonSolver, SimpleInvKinSolver,
 from tripgen.codegen.api import build_spec, generate
 from tripgen.codegen.write import write_files
 from tripgen.codegen.naming import c_sources
-from tripgen.loading import load_robot
+from tripgen.readers.loading import load_robot
 from tripgen.robots import panda, triped_leg, ur5, urdf_path
 from tripgen.robots.examples import EXAMPLES
 from tripgen.validate.compare import Generated

@@ -479,7 +479,7 @@ def measure_chain(n, work, arm):
 
 
 def measure_shipped(folder_name, prefix, ee, work, arm):
-    from tripgen.loading import load_robot
+    from tripgen.readers.loading import load_robot
     from tripgen.robots.examples import EXAMPLES
     folder = os.path.join(ROOT, "generated", folder_name)
     model = next(m for m, name, _, f in EXAMPLES if f == folder_name)

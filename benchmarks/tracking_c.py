@@ -330,7 +330,7 @@ def callgrind_costs(folder, work, calls=1000):
 
 
 def build(folder, model, name, real):
-    from tripgen.loading import load_robot
+    from tripgen.readers.loading import load_robot
     write_files(generate(load_robot(model), name, None, real, model), folder)
     return folder
 

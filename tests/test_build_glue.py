@@ -26,7 +26,7 @@ def test_the_glue_asks_tripgen_for_the_files_generation_writes(tmp_path):
     from tripgen.codegen.api import generate
     from tripgen.codegen.write import write_files
     from tripgen.constants import MODEL_FILE_SUFFIXES
-    from tripgen.loading import load_robot
+    from tripgen.readers.loading import load_robot
     for glue in ("tripgen.cmake", "tripgen.mk"):
         text = open(os.path.join(ROOT, "templates", "glue", glue)).read()
         code = "\n".join(line for line in text.splitlines() if not line.startswith("#"))

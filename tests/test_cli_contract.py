@@ -289,7 +289,7 @@ def _errors():
     from tripgen.codegen.naming import NamingClash, NamingError
     from tripgen.codegen.write import OutputError
     from tripgen.errors import (ClosureError, DHError, ModelError, UsageError, URDFError)
-    from tripgen.loading import ModelArgumentError
+    from tripgen.readers.loading import ModelArgumentError
     from tripgen.settings import SettingError
     from tripgen.validate.build import BuildError, CacheError
     from tripgen.validate.trusted import NotAsGenerated

@@ -16,7 +16,7 @@ from tripgen.robots.examples import PREFIXES
 from tripgen.codegen.naming import (NamingError, c_comment, c_identifier, c_sources, c_string,
                                     check_prefix)
 from tripgen.robots import examples, geometric_excavator, panda, ur5
-from tripgen.loading import load_robot
+from tripgen.readers.loading import load_robot
 from tripgen.validate.compare import validate_directory
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from tripgen import forward_kinematics
-from tripgen.loading import load_robot
+from tripgen.readers.loading import load_robot
 from tripgen.validate.compare import validate_directory
 
 from conftest import rot_x, rot_y, rot_z

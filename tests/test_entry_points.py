@@ -11,7 +11,7 @@ import pytest
 from tripgen.codegen import entry_points
 from tripgen.codegen.api import build_spec, generate
 from tripgen.codegen.naming import FUNCTION_NAMES, NamingClash, check_unique
-from tripgen.loading import load_robot
+from tripgen.readers.loading import load_robot
 from tripgen.robots import examples, urdf_path
 from tripgen.validate import vectors
 

@@ -21,7 +21,7 @@ def package_sources():
 
 def test_the_model_file_suffixes_are_spelled_once():
     from tripgen.constants import MODEL_FILE_FORMATS
-    from tripgen.loading import READERS
+    from tripgen.readers.loading import READERS
     assert {reader for _, reader in MODEL_FILE_FORMATS} == set(READERS)
     spelled = [path for path, text in package_sources() if '".dh.yml"' in text]
     assert spelled == [os.path.join("tripgen", "constants.py")]
@@ -32,7 +32,7 @@ def test_the_model_file_suffixes_are_spelled_once():
 def test_every_model_suffix_has_its_reader(suffix, tmp_path):
     from tripgen.constants import MODEL_FILE_FORMATS
     from tripgen.errors import ModelError
-    from tripgen.loading import READERS, load_robot
+    from tripgen.readers.loading import READERS, load_robot
     what = READERS[dict(MODEL_FILE_FORMATS)[suffix]][0]
     with pytest.raises(ModelError, match=re.escape(f"no such {what}")):
         load_robot(str(tmp_path / f"missing{suffix}"))
@@ -82,7 +82,7 @@ def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
     two spellings of one model, and different for another limit."""
     from tripgen.codegen.api import generate_with_spec
     from tripgen.codegen.ir import HASH_PLACEHOLDER, output_hash
-    from tripgen.loading import load_robot
+    from tripgen.readers.loading import load_robot
     from tripgen.robots import urdf_path
     spec, files = generate_with_spec(load_robot("tripgen.robots:ur5"), "arm", None, "double", "")
     blank = {path: text.replace(spec.model_hash, HASH_PLACEHOLDER)

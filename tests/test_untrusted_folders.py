@@ -15,7 +15,7 @@ import pytest
 import tripgen
 from tripgen.cli import main
 from tripgen.errors import TripgenError
-from tripgen.loading import load_recorded
+from tripgen.readers.loading import load_recorded
 from tripgen.validate.trusted import trusted_folder
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

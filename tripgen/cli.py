@@ -21,7 +21,7 @@ from .codegen.naming import NamingError, c_headers, c_sources, check_prefix, ker
 from .codegen.write import stale_files, write_files
 from .errors import (EXIT_BROKEN_PIPE, EXIT_INTERRUPTED, EXIT_MODEL, EXIT_OK, EXIT_STALE,
                      EXIT_USAGE, TripgenError, UsageError)
-from .loading import load_robot, reference_from
+from .readers.loading import load_robot, reference_from
 from .model import forward_kinematics
 
 MANY_LEAVES = 6   # more leaf end effectors than this by default: say so

@@ -5,7 +5,7 @@ The generated C receives them through the IR; the Python solvers and model read 
 from enum import IntEnum
 
 # MODEL arguments that are data files, by suffix (longest first: a name loses the first that
-# matches), and the reader of each (tripgen.loading)
+# matches), and the reader of each (tripgen.readers.loading)
 MODEL_FILE_FORMATS = ((".urdf.xacro", "urdf"), (".xacro", "urdf"), (".urdf", "urdf"),
                       (".xml", "mjcf"), (".dh.json", "dh"), (".dh.yaml", "dh"), (".dh.yml", "dh"))
 MODEL_FILE_SUFFIXES = tuple(suffix for suffix, _ in MODEL_FILE_FORMATS)

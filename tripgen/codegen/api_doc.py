@@ -21,7 +21,7 @@ SCOPE_TITLES = {"robot": "The robot", "group": "Each closure or mapped group",
 def _rows():
     """{kind: (example model, row)}: each kind's row in the first example that has it (for the
     robot's and groups' functions the closed chain first: its statuses include a closure's)."""
-    from ..loading import load_robot
+    from ..readers.loading import load_robot
     from .api import build_spec
     specs = [(model, build_spec(load_robot(model), name)[0]) for model, name in EXAMPLES]
     rows = {}

@@ -15,7 +15,7 @@ import numpy as np
 from ..codegen import emit
 from ..codegen.api import build_spec, generate
 from ..errors import ClosureError, ModelError
-from ..loading import reference_from
+from ..readers.loading import reference_from
 from ..solvers.targets import box_point, halton, sampling_box
 from .targets import TARGETS
 

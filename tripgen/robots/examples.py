@@ -29,7 +29,7 @@ PREFIXES = {folder: name for _, name, _, folder in EXAMPLES}
 def render_all():
     """``{folder: {file: text}}`` for every example."""
     from ..codegen.api import generate
-    from ..loading import load_robot
+    from ..readers.loading import load_robot
     return {folder: generate(load_robot(model), name, None, real, model)
             for model, name, real, folder in EXAMPLES}
 

@@ -3,7 +3,7 @@
 ``validate``, ``budget`` and the fuzz harness compile a folder's C and run it. A folder copied from
 elsewhere must not make them run code of its author's choosing, so they first generate the
 folder again from its model (the recorded one, under the rule of
-:func:`tripgen.loading.resolve_reference`, or the caller's) and compare every file: a folder whose
+:func:`tripgen.readers.loading.resolve_reference`, or the caller's) and compare every file: a folder whose
 files are not exactly what tripgen generates -- an edited, added or missing file, a symbolic
 link -- is refused before anything is compiled, naming the files. What is then built is a
 private copy of tripgen's own text, not the folder (which could change between the comparison
@@ -15,7 +15,7 @@ import shutil
 import tempfile
 
 from ..codegen.api import generate_with_spec
-from ..loading import load_recorded
+from ..readers.loading import load_recorded
 from .build import BuildError, ValidationError, read_manifest
 
 

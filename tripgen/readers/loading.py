@@ -15,11 +15,11 @@ import signal
 import sys
 import threading
 
-from .errors import ModelError, UsageError
-from .settings import seconds_from_environment
-from .model import Robot
-from .constants import MODEL_FILE_FORMATS, MODEL_FILE_SUFFIXES
-from .readers import from_dh, from_mjcf, from_urdf
+from ..constants import MODEL_FILE_FORMATS, MODEL_FILE_SUFFIXES
+from ..errors import ModelError, UsageError
+from ..model import Robot
+from ..settings import seconds_from_environment
+from . import from_dh, from_mjcf, from_urdf
 
 # each reader of MODEL_FILE_FORMATS: what a missing file is called, and how it is read
 READERS = {"urdf": ("URDF file", from_urdf), "mjcf": ("MuJoCo (MJCF) file", from_mjcf),
