@@ -13,8 +13,8 @@ from tripgen.cli import main
 from tripgen.codegen import write
 from tripgen.codegen.api import generate
 from tripgen.robots.examples import PREFIXES
-from tripgen.codegen.naming import (NamingError, c_comment, c_identifier, c_sources, c_string,
-                                    check_prefix)
+from tripgen.codegen.naming import (RUNTIME_FILES, NamingError, c_comment, c_identifier,
+                                    c_sources, c_string, check_prefix, runtime_file_name)
 from tripgen.robots import examples, geometric_excavator, panda, ur5
 from tripgen.readers.loading import load_robot
 from tripgen.validate.compare import validate_directory
@@ -263,11 +263,10 @@ def test_regenerating_with_another_name_removes_the_old_files(tmp_path, capsys):
     assert main(["check", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 1
     assert "old.c" in capsys.readouterr().out
     assert main(["generate", "tripgen.robots:ur5", "--name", "new", "--out", out]) == 0
-    assert sorted(os.listdir(out)) == ["new.c", "new.h", "new_kernels.c", "new_kernels.h",
-                                       "new_rt.h", "new_rt_closed.c", "new_rt_closure.c",
-                                       "new_rt_config.h", "new_rt_ik.c", "new_rt_math.c",
-                                       "new_rt_util.c",
-                                       "tripgen.json"]
+    runtime = [runtime_file_name(name, "new") for name in RUNTIME_FILES]
+    assert sorted(os.listdir(out)) == sorted(["new.c", "new.h", "new_kernels.c", "new_kernels.h",
+                                              "new_rt_config.h", "tripgen.json", *runtime])
+    assert "new_rt_closed.c" in runtime and "new_rt.h" in runtime
 
 
 def test_more_usage_errors(tmp_path, capsys):

@@ -220,7 +220,8 @@ bool excavator_rt_polish(const excavator_rt_chain_t *chain, const excavator_rt_i
                  const excavator_rt_real_t target[16], const excavator_rt_ik_settings_t *settings, int max_steps,
                  int held, excavator_rt_real_t *q, excavator_rt_real_t residuals[2]);
 
-/* The closed-form families of excavator_rt_closed.c (EXCAVATOR_RT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (excavator_rt_closed_parallel.c, excavator_rt_closed_wrist.c; EXCAVATOR_RT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define EXCAVATOR_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define EXCAVATOR_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define EXCAVATOR_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

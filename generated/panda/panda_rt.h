@@ -220,7 +220,8 @@ bool panda_rt_polish(const panda_rt_chain_t *chain, const panda_rt_ik_kernels_t 
                  const panda_rt_real_t target[16], const panda_rt_ik_settings_t *settings, int max_steps,
                  int held, panda_rt_real_t *q, panda_rt_real_t residuals[2]);
 
-/* The closed-form families of panda_rt_closed.c (PANDA_RT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (panda_rt_closed_parallel.c, panda_rt_closed_wrist.c; PANDA_RT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define PANDA_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define PANDA_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define PANDA_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

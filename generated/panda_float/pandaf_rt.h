@@ -220,7 +220,8 @@ bool pandaf_rt_polish(const pandaf_rt_chain_t *chain, const pandaf_rt_ik_kernels
                  const pandaf_rt_real_t target[16], const pandaf_rt_ik_settings_t *settings, int max_steps,
                  int held, pandaf_rt_real_t *q, pandaf_rt_real_t residuals[2]);
 
-/* The closed-form families of pandaf_rt_closed.c (PANDAF_RT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (pandaf_rt_closed_parallel.c, pandaf_rt_closed_wrist.c; PANDAF_RT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define PANDAF_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define PANDAF_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define PANDAF_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

@@ -220,7 +220,8 @@ bool triped_rt_polish(const triped_rt_chain_t *chain, const triped_rt_ik_kernels
                  const triped_rt_real_t target[16], const triped_rt_ik_settings_t *settings, int max_steps,
                  int held, triped_rt_real_t *q, triped_rt_real_t residuals[2]);
 
-/* The closed-form families of triped_rt_closed.c (TRIPED_RT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (triped_rt_closed_parallel.c, triped_rt_closed_wrist.c; TRIPED_RT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define TRIPED_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define TRIPED_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define TRIPED_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

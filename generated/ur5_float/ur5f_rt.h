@@ -220,7 +220,8 @@ bool ur5f_rt_polish(const ur5f_rt_chain_t *chain, const ur5f_rt_ik_kernels_t *ke
                  const ur5f_rt_real_t target[16], const ur5f_rt_ik_settings_t *settings, int max_steps,
                  int held, ur5f_rt_real_t *q, ur5f_rt_real_t residuals[2]);
 
-/* The closed-form families of ur5f_rt_closed.c (UR5F_RT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (ur5f_rt_closed_parallel.c, ur5f_rt_closed_wrist.c; UR5F_RT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define UR5F_RT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define UR5F_RT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define UR5F_RT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

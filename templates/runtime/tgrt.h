@@ -219,7 +219,8 @@ bool tgrt_polish(const tgrt_chain_t *chain, const tgrt_ik_kernels_t *kernels, tg
                  const tgrt_real_t target[16], const tgrt_ik_settings_t *settings, int max_steps,
                  int held, tgrt_real_t *q, tgrt_real_t residuals[2]);
 
-/* The closed-form families of tgrt_closed.c (TGRT_CLOSED_MAX: most branch solutions, 8) */
+/* The closed-form families (tgrt_closed_parallel.c, tgrt_closed_wrist.c; TGRT_CLOSED_MAX: most
+ * branch solutions, 8) */
 #define TGRT_CLOSED_THREE_PARALLEL 1     /* axes 2, 3, 4 parallel, joint 6's point on axis 5 */
 #define TGRT_CLOSED_SPHERICAL_WRIST 2    /* axes 4, 5, 6 meet; axes 2 and 3 parallel */
 #define TGRT_CLOSED_SPHERICAL_WRIST_MEET 3  /* axes 4, 5, 6 meet; axes 1 and 2 meet */

@@ -1,0 +1,401 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
+/* ur5_rt_closed_internal.h: internal to the closed-form IK (ur5_rt_ik_all; not part of the API) --
+ * the constants and types its files share, the 3-vector, rotation, angle and check helpers their
+ * loops call (static inline: gcc inlines them in each file as in one), and the one declaration of
+ * each function that one of its files calls in another. The files:
+ *
+ *   ur5_rt_subproblems.c      subproblems 1, 3 and 4 on a joint's axis; the 3 x 3 products
+ *   ur5_rt_closed_branches.c  a branch's check against the target; a free joint's representative
+ *   ur5_rt_closed_parallel.c  the families of parallel axes: three parallel axes (UR-type), planar
+ *   ur5_rt_closed_wrist.c     the families of a spherical wrist
+ *   ur5_rt_closed.c           the method (its top comment), a 7R arm's given joint, the placement
+ *                           into the limits, polish and rescue, and the entry point ur5_rt_ik_all */
+#ifndef UR5_RT_CLOSED_INTERNAL_H
+#define UR5_RT_CLOSED_INTERNAL_H
+
+#include <math.h>
+
+#include "ur5_rt.h"
+
+#define UR5_RT_CF_PI UR5_RT_R(3.14159265358979323846)
+/* below this a vector's length is no direction (its reciprocal stays finite in float) */
+#define UR5_RT_CF_TINY UR5_RT_R(1e-30)
+
+/* an angle with its sine and cosine */
+typedef struct {
+    ur5_rt_real_t theta, s, c;
+} ur5_rt_angle_t;
+
+/* A family's branch solutions, in joint order, and what it was solved with */
+typedef struct {
+    ur5_rt_angle_t q[UR5_RT_CLOSED_MAX][6];
+    bool exact[UR5_RT_CLOSED_MAX];     /* its subproblems solved exactly */
+    bool lands[UR5_RT_CLOSED_MAX];     /* its product of exponentials reaches the target */
+    int count;
+    const ur5_rt_ik_settings_t *settings;   /* the tolerances of lands */
+    const ur5_rt_real_t *lower, *upper;     /* the robot's q limits */
+    const ur5_rt_real_t *near;              /* ik_nearest's q_near (a free joint's choice), or NULL */
+    ur5_rt_real_t across6[3];               /* spherical wrists: a unit vector across axis 6 */
+} ur5_rt_cf_branches_t;
+
+/* The check of a branch: the arm's product of exponentials from the tip (Horner) down to a joint
+ * f -- the tool's offset from joint f - 1's point (f = 0: the base's origin) and two columns of
+ * the rotation, in the frame after the joints before f -- against the target in that frame. The
+ * joints before f rotate it rigidly, so it is the whole check; the solvers share the tip's part
+ * between branches that share those angles. |dx|^2 + |dy|^2 >= (2 sin(angle/2))^2 bounds the
+ * rotation error's angle from above. */
+typedef struct {
+    ur5_rt_real_t point[3], x[3], y[3];
+} ur5_rt_cf_frame_t;
+
+/* ---- 3-vectors and rotations (row-major 3 x 3) ---------------------------------------------- */
+
+static inline ur5_rt_real_t ur5_rt_cf_dot(const ur5_rt_real_t a[3], const ur5_rt_real_t b[3])
+{
+    return (a[0] * b[0]) + (a[1] * b[1]) + (a[2] * b[2]);
+}
+
+static inline void ur5_rt_cf_cross(const ur5_rt_real_t a[3], const ur5_rt_real_t b[3], ur5_rt_real_t out[3])
+{
+    out[0] = (a[1] * b[2]) - (a[2] * b[1]);
+    out[1] = (a[2] * b[0]) - (a[0] * b[2]);
+    out[2] = (a[0] * b[1]) - (a[1] * b[0]);
+}
+
+static inline ur5_rt_real_t ur5_rt_cf_norm(const ur5_rt_real_t a[3])
+{
+    return UR5_RT_SQRT(ur5_rt_cf_dot(a, a));
+}
+
+/* out = m v (transpose: m^T v) */
+static inline void ur5_rt_cf_apply(const ur5_rt_real_t m[9], bool transpose, const ur5_rt_real_t v[3],
+                                 ur5_rt_real_t out[3])
+{
+    if (transpose) {
+        out[0] = (m[0] * v[0]) + (m[3] * v[1]) + (m[6] * v[2]);
+        out[1] = (m[1] * v[0]) + (m[4] * v[1]) + (m[7] * v[2]);
+        out[2] = (m[2] * v[0]) + (m[5] * v[1]) + (m[8] * v[2]);
+    } else {
+        out[0] = (m[0] * v[0]) + (m[1] * v[1]) + (m[2] * v[2]);
+        out[1] = (m[3] * v[0]) + (m[4] * v[1]) + (m[5] * v[2]);
+        out[2] = (m[6] * v[0]) + (m[7] * v[1]) + (m[8] * v[2]);
+    }
+}
+
+/* The coordinate axis +-e_i of code +-(i + 1), by code + 3: a positive turn about it moves
+ * component first towards second, by the angle's sine times sign (tables, not a switch: an
+ * indirect jump per turn costs more than the turn; defined once, in ur5_rt_subproblems.c) */
+extern const int ur5_rt_cf_first[7];
+extern const int ur5_rt_cf_second[7];
+extern const ur5_rt_real_t ur5_rt_cf_sign[7];
+
+/* R(h_i, a) of joint i of g (row-major; Rodrigues: I + sin K + (1 - cos) K^2, or the plane
+ * rotation of a coordinate axis) */
+static inline void ur5_rt_cf_rotation(const ur5_rt_closed_form_t *g, int i, const ur5_rt_angle_t *a,
+                                    ur5_rt_real_t r[9])
+{
+    const ur5_rt_real_t *k = g->h[i];
+    ur5_rt_real_t s = a->s, c = a->c, v = UR5_RT_R(1.0) - a->c;
+    int code = g->axis[i];
+    if (code != 0) {
+        int j;
+        s *= ur5_rt_cf_sign[code + 3];
+        for (j = 0; j < 9; ++j) {
+            r[j] = UR5_RT_R(0.0);
+        }
+        switch ((code > 0) ? code : -code) {   /* (fixed places: r stays in registers) */
+        case 1:
+            r[0] = UR5_RT_R(1.0);
+            r[4] = c;
+            r[5] = -s;
+            r[7] = s;
+            r[8] = c;
+            break;
+        case 2:
+            r[0] = c;
+            r[2] = s;
+            r[4] = UR5_RT_R(1.0);
+            r[6] = -s;
+            r[8] = c;
+            break;
+        default:
+            r[0] = c;
+            r[1] = -s;
+            r[3] = s;
+            r[4] = c;
+            r[8] = UR5_RT_R(1.0);
+            break;
+        }
+        return;
+    }
+    r[0] = c + (v * k[0] * k[0]);
+    r[1] = (v * k[0] * k[1]) - (s * k[2]);
+    r[2] = (v * k[0] * k[2]) + (s * k[1]);
+    r[3] = (v * k[1] * k[0]) + (s * k[2]);
+    r[4] = c + (v * k[1] * k[1]);
+    r[5] = (v * k[1] * k[2]) - (s * k[0]);
+    r[6] = (v * k[2] * k[0]) - (s * k[1]);
+    r[7] = (v * k[2] * k[1]) + (s * k[0]);
+    r[8] = c + (v * k[2] * k[2]);
+}
+
+/* v turned by a about the coordinate axis of code (in place) */
+static inline void ur5_rt_cf_axis_turn(int code, const ur5_rt_angle_t *a, ur5_rt_real_t v[3])
+{
+    int first = ur5_rt_cf_first[code + 3], second = ur5_rt_cf_second[code + 3];
+    ur5_rt_real_t s = ur5_rt_cf_sign[code + 3] * a->s, c = a->c, x = v[first], y = v[second];
+    v[first] = (c * x) - (s * y);
+    v[second] = (s * x) + (c * y);
+}
+
+/* v rotated about joint i's axis k by a (in place): v c + (k x v) s + k (k.v)(1 - c) */
+static inline void ur5_rt_cf_rotate(const ur5_rt_closed_form_t *g, int i, const ur5_rt_angle_t *a,
+                                  ur5_rt_real_t v[3])
+{
+    const ur5_rt_real_t *k = g->h[i];
+    ur5_rt_real_t kxv[3], along;
+    int j;
+    if (g->axis[i] != 0) {
+        ur5_rt_cf_axis_turn(g->axis[i], a, v);
+        return;
+    }
+    along = ur5_rt_cf_dot(k, v) * (UR5_RT_R(1.0) - a->c);
+    ur5_rt_cf_cross(k, v, kxv);
+    for (j = 0; j < 3; ++j) {
+        v[j] = (v[j] * a->c) + (kxv[j] * a->s) + (k[j] * along);
+    }
+}
+
+/* v = r v in place */
+static inline void ur5_rt_cf_turn(const ur5_rt_real_t r[9], ur5_rt_real_t v[3])
+{
+    ur5_rt_real_t a = v[0], b = v[1], c = v[2];
+    v[0] = (r[0] * a) + (r[1] * b) + (r[2] * c);
+    v[1] = (r[3] * a) + (r[4] * b) + (r[5] * c);
+    v[2] = (r[6] * a) + (r[7] * b) + (r[8] * c);
+}
+
+static inline ur5_rt_angle_t ur5_rt_cf_negated(ur5_rt_angle_t a)
+{
+    ur5_rt_angle_t out;
+    out.theta = -a.theta;
+    out.s = -a.s;
+    out.c = a.c;
+    return out;
+}
+
+static inline ur5_rt_real_t ur5_rt_cf_max(ur5_rt_real_t a, ur5_rt_real_t b)
+{
+    return (a > b) ? a : b;
+}
+
+/* ---- angles and limits ---------------------------------------------------------------------- */
+
+/* an angle from its sine and cosine (one libm call each, or the float kernels' sincos) */
+static inline ur5_rt_angle_t ur5_rt_cf_angle(ur5_rt_real_t theta)
+{
+    ur5_rt_angle_t a;
+    a.theta = theta;
+#if UR5_RT_FAST_TRIG
+    ur5_rt_sincos(theta, &a.s, &a.c);
+#else
+    a.s = sin(theta);
+    a.c = cos(theta);
+#endif
+    return a;
+}
+
+static inline ur5_rt_angle_t ur5_rt_cf_zero(void)
+{
+    ur5_rt_angle_t a;
+    a.theta = UR5_RT_R(0.0);
+    a.s = UR5_RT_R(0.0);
+    a.c = UR5_RT_R(1.0);
+    return a;
+}
+
+/* x in [-pi, pi) by whole turns (one turn, the common case, without floor) */
+static inline ur5_rt_real_t ur5_rt_cf_principal(ur5_rt_real_t x)
+{
+    const ur5_rt_real_t turn = UR5_RT_R(2.0) * UR5_RT_CF_PI;
+    ur5_rt_real_t y = x;
+    if (y >= UR5_RT_CF_PI) {
+        y -= turn;
+    } else if (y < -UR5_RT_CF_PI) {
+        y += turn;
+    } else {
+        /* within */
+    }
+    if ((y < -UR5_RT_CF_PI) || (y >= UR5_RT_CF_PI)) {
+        y = x - (turn * UR5_RT_FLOOR((x + UR5_RT_CF_PI) / turn));
+    }
+    return y;
+}
+
+/* value in [-pi, pi) if that lies within [lower, upper], else moved by whole turns to the
+ * nearest value within them; false if no turn of it lies there. */
+static inline bool ur5_rt_cf_wrap(ur5_rt_real_t *value, ur5_rt_real_t lower, ur5_rt_real_t upper)
+{
+    const ur5_rt_real_t turn = UR5_RT_R(2.0) * UR5_RT_CF_PI;
+    ur5_rt_real_t x = ur5_rt_cf_principal(*value);
+    if (x < lower) {
+        x += turn * UR5_RT_CEIL((lower - x) / turn);
+    } else if (x > upper) {
+        x -= turn * UR5_RT_CEIL((x - upper) / turn);
+    } else {
+        /* within */
+    }
+    if ((x < lower) || (x > upper)) {
+        return false;
+    }
+    *value = x;
+    return true;
+}
+
+/* [lower, upper] widened by UR5_RT_CLOSED_SLACK (relative to 1 + |limit|): an angle computed at a
+ * limit lies within them by rounding, and is then clamped onto it (ur5_rt_cf_place) */
+static inline void ur5_rt_cf_widen(ur5_rt_real_t lower, ur5_rt_real_t upper, ur5_rt_real_t *lo,
+                                 ur5_rt_real_t *hi)
+{
+    *lo = lower - (UR5_RT_CLOSED_SLACK * (UR5_RT_R(1.0) + ur5_rt_abs(lower)));
+    *hi = upper + (UR5_RT_CLOSED_SLACK * (UR5_RT_R(1.0) + ur5_rt_abs(upper)));
+}
+
+/* whether some turn of joint i's angle theta lies within its limits, widened by the slack (else
+ * ur5_rt_cf_place drops every solution of the branch, which the solvers then skip) */
+static inline bool ur5_rt_cf_fits(const ur5_rt_cf_branches_t *out, const ur5_rt_closed_form_t *g, int i,
+                                ur5_rt_real_t theta)
+{
+    int k = g->joint[i];
+    ur5_rt_real_t x = theta, lower = out->lower[k], upper = out->upper[k], lo, hi;
+    bool fits;
+    if (i == g->prismatic) {
+        ur5_rt_cf_widen(lower, upper, &lo, &hi);
+        fits = (x >= lo) && (x <= hi);
+    } else if ((lower <= -UR5_RT_CF_PI) && (upper >= UR5_RT_CF_PI)) {
+        fits = true;   /* [-pi, pi) lies within */
+    } else {
+        fits = ur5_rt_cf_wrap(&x, lower, upper);
+        if (!fits) {
+            ur5_rt_cf_widen(lower, upper, &lo, &hi);
+            fits = ur5_rt_cf_wrap(&x, lo, hi);
+        }
+    }
+    return fits;
+}
+
+/* ---- the check of a branch ------------------------------------------------------------------ */
+
+static inline void ur5_rt_cf_tip(const ur5_rt_closed_form_t *g, ur5_rt_cf_frame_t *t)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        t->point[i] = g->p6t[i];
+        t->x[i] = (i == 0) ? UR5_RT_R(1.0) : UR5_RT_R(0.0);
+        t->y[i] = (i == 1) ? UR5_RT_R(1.0) : UR5_RT_R(0.0);
+    }
+}
+
+/* whether got's point reaches want's, and its x and y columns turn to want's */
+static inline bool ur5_rt_cf_reaches(const ur5_rt_cf_frame_t *got, const ur5_rt_cf_frame_t *want,
+                                   const ur5_rt_ik_settings_t *settings)
+{
+    ur5_rt_real_t d = UR5_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        ur5_rt_real_t dp = got->point[j] - want->point[j];
+        d += dp * dp;
+    }
+    return d <= (settings->tolerance_position * settings->tolerance_position);
+}
+
+static inline bool ur5_rt_cf_turns(const ur5_rt_cf_frame_t *got, const ur5_rt_cf_frame_t *want,
+                                 const ur5_rt_ik_settings_t *settings)
+{
+    ur5_rt_real_t e = UR5_RT_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        ur5_rt_real_t dx = got->x[j] - want->x[j], dy = got->y[j] - want->y[j];
+        e += (dx * dx) + (dy * dy);
+    }
+    return e <= (settings->tolerance_orientation * settings->tolerance_orientation);
+}
+
+static inline void ur5_rt_cf_add(ur5_rt_cf_branches_t *out, const ur5_rt_angle_t q[6], bool exact,
+                               bool lands)
+{
+    int i;
+    if (out->count < UR5_RT_CLOSED_MAX) {
+        for (i = 0; i < 6; ++i) {
+            out->q[out->count][i] = q[i];
+        }
+        out->exact[out->count] = exact;
+        out->lands[out->count] = lands;
+        ++out->count;
+    }
+}
+
+/* ---- ur5_rt_subproblems.c --------------------------------------------------------------------- */
+
+void ur5_rt_cf_product(const ur5_rt_real_t a[9], const ur5_rt_real_t b[9], ur5_rt_real_t out[9]);
+void ur5_rt_cf_product_tn(const ur5_rt_real_t a[9], const ur5_rt_real_t b[9], ur5_rt_real_t out[9]);
+void ur5_rt_cf_across(const ur5_rt_real_t k[3], ur5_rt_real_t x[3]);
+ur5_rt_angle_t ur5_rt_sp1(const ur5_rt_closed_form_t *g, int i, const ur5_rt_real_t p1[3],
+                      const ur5_rt_real_t p2[3]);
+void ur5_rt_cf_harmonic(const ur5_rt_closed_form_t *g, int j, const ur5_rt_real_t h[3],
+                      const ur5_rt_real_t p[3], ur5_rt_real_t abc[3]);
+int ur5_rt_sp4(const ur5_rt_closed_form_t *g, int j, const ur5_rt_real_t h[3], const ur5_rt_real_t p[3],
+             ur5_rt_real_t d, ur5_rt_real_t d_size, ur5_rt_angle_t theta[2], bool *exact, bool *singular);
+int ur5_rt_sp3(const ur5_rt_closed_form_t *g, int j, const ur5_rt_real_t p1[3], const ur5_rt_real_t p2[3],
+             ur5_rt_real_t d2, ur5_rt_angle_t theta[2], bool *exact);
+
+/* a nearly straight wrist (ur5_rt_cf_three_parallel, ur5_rt_cf_wrist) */
+
+/* The motion of joint j's subproblem 4, h^T R(k_j, theta) p (unit h and p), as theta turns: its
+ * r = |(a, b)|. Where that is small but not free (a nearly straight wrist) the angle is
+ * ill-conditioned, and moving it by delta turns the wrist by about r |delta| only: where r is
+ * within sqrt(UR5_RT_CLOSED_EXACT), a move of it with r |delta| within UR5_RT_CLOSED_EXACT is tried
+ * (ur5_rt_cf_moved), the check deciding. */
+static inline ur5_rt_real_t ur5_rt_cf_motion(const ur5_rt_closed_form_t *g, int j, const ur5_rt_real_t h[3],
+                                         const ur5_rt_real_t p[3])
+{
+    ur5_rt_real_t abc[3];
+    ur5_rt_cf_harmonic(g, j, h, p, abc);
+    return UR5_RT_SQRT((abc[0] * abc[0]) + (abc[1] * abc[1]));
+}
+
+static inline bool ur5_rt_cf_moved(ur5_rt_real_t r, ur5_rt_real_t from, ur5_rt_real_t to)
+{
+    return (r * ur5_rt_abs(ur5_rt_cf_principal(to - from))) <= UR5_RT_CLOSED_EXACT;
+}
+
+/* ---- ur5_rt_closed_branches.c ----------------------------------------------------------------- */
+
+void ur5_rt_cf_tail(const ur5_rt_closed_form_t *g, const ur5_rt_angle_t q[6], int last, int first,
+                  bool point_only, ur5_rt_cf_frame_t *t);
+void ur5_rt_cf_expect(const ur5_rt_real_t rpre[9], const ur5_rt_real_t origin[3],
+                    const ur5_rt_real_t r06[9], const ur5_rt_real_t position[3], ur5_rt_cf_frame_t *want);
+bool ur5_rt_cf_lands(const ur5_rt_cf_frame_t *got, const ur5_rt_cf_frame_t *want,
+                   const ur5_rt_ik_settings_t *settings, bool position_only);
+ur5_rt_angle_t ur5_rt_cf_preferred(const ur5_rt_cf_branches_t *out, const ur5_rt_closed_form_t *g, int i);
+ur5_rt_real_t ur5_rt_cf_pair(ur5_rt_real_t pref, ur5_rt_real_t lo_a, ur5_rt_real_t hi_a, ur5_rt_real_t b0,
+                         ur5_rt_real_t sigma, ur5_rt_real_t lo_b, ur5_rt_real_t hi_b, bool *found);
+void ur5_rt_cf_image(const ur5_rt_real_t abc[3], ur5_rt_real_t lower, ur5_rt_real_t upper, ur5_rt_real_t *low,
+                   ur5_rt_real_t *high);
+ur5_rt_angle_t ur5_rt_cf_binding(const ur5_rt_cf_branches_t *out, const ur5_rt_closed_form_t *g, int i,
+                             ur5_rt_real_t pref, ur5_rt_real_t offset, ur5_rt_real_t sign,
+                             const ur5_rt_real_t abc[3], ur5_rt_real_t lo, ur5_rt_real_t hi);
+
+/* ---- the families (ur5_rt_closed_parallel.c, ur5_rt_closed_wrist.c), for ur5_rt_ik_all ------------ */
+
+void ur5_rt_cf_three_parallel(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r06[9],
+                            const ur5_rt_real_t p16[3], const ur5_rt_real_t p16_target[3],
+                            ur5_rt_cf_branches_t *out);
+void ur5_rt_cf_planar(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r06[9],
+                    const ur5_rt_real_t position[3], ur5_rt_cf_branches_t *out);
+void ur5_rt_cf_spherical_wrist(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r06[9],
+                             const ur5_rt_real_t position[3], ur5_rt_cf_branches_t *out);
+void ur5_rt_cf_spherical_wrist_meet(const ur5_rt_closed_form_t *g, const ur5_rt_real_t r06[9],
+                                  const ur5_rt_real_t position[3], ur5_rt_cf_branches_t *out);
+
+#endif /* UR5_RT_CLOSED_INTERNAL_H */
