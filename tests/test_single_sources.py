@@ -102,7 +102,7 @@ def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
 
 
 # the runtime files still over the bound, until the runtime is split by algorithm (issue 28)
-LONG_RUNTIME = {"tgrt_ik.c", "tgrt_closure.c"}
+LONG_RUNTIME = {"tgrt_closure.c"}
 
 
 def test_no_module_and_no_new_runtime_file_is_over_600_lines():

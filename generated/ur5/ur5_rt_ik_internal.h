@@ -1,0 +1,81 @@
+/* Part of the C runtime of tripgen 0.1.0, copied for ur5.h with its prefix. Do not edit. */
+/* ur5_rt_ik_internal.h: internal to the FK and IK of one chain (ur5_rt_fk.c, ur5_rt_dls.c, ur5_rt_ik.c;
+ * not part of the API) -- the helpers on a chain's coordinates, closures and kernels that both
+ * the FK and the IK call (static inline: gcc inlines them in each file as in one), and the one
+ * declaration of each function of the damped step (ur5_rt_dls.c) that the IK calls. */
+#ifndef UR5_RT_IK_INTERNAL_H
+#define UR5_RT_IK_INTERNAL_H
+
+#include "ur5_rt.h"
+
+/* ---- the chain's coordinates and closures --------------------------------------------------- */
+
+static inline void ur5_rt_gather(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, ur5_rt_real_t *local)
+{
+    int i;
+    for (i = 0; i < c->n; ++i) {
+        local[i] = q[c->index[i]];
+    }
+}
+
+/* the chain's closure solve and record, where it has closures */
+static inline int ur5_rt_closures(const ur5_rt_chain_t *c, const ur5_rt_real_t *q,
+                                const ur5_rt_real_t *vc_warm, const ur5_rt_real_t *q_previous,
+                                const ur5_rt_track_t *track, ur5_rt_real_t *vc)
+{
+    return (c->solve_closures == NULL) ? UR5_RT_OK
+                                  : c->solve_closures(c, q, vc_warm, q_previous, track, vc);
+}
+
+static inline void ur5_rt_record(const ur5_rt_chain_t *c, const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                               bool with_slopes, ur5_rt_track_t *track)
+{
+    if (c->record != NULL) {
+        c->record(c, q, vc, with_slopes, track);
+    }
+}
+
+/* The status of a non-finite result at the robot's q: outside a mapping's domain, or an
+ * overflow of the real type. */
+static inline int ur5_rt_nonfinite(const ur5_rt_chain_t *c, const ur5_rt_real_t *q)
+{
+    if ((c->mappings_defined != NULL) && !c->mappings_defined(q)) {
+        return UR5_RT_ERR_NO_CLOSURE;
+    }
+    return UR5_RT_ERR_NONFINITE;
+}
+
+static inline void ur5_rt_kernel(const ur5_rt_eval_t kernel, const ur5_rt_chain_t *c,
+                               const ur5_rt_real_t *q, const ur5_rt_real_t *vc,
+                               const ur5_rt_real_t *target, ur5_rt_real_t *out0, ur5_rt_real_t *out1)
+{
+    const ur5_rt_real_t *arg[3];
+    ur5_rt_real_t *res[2];
+    int k = 0;
+    arg[k++] = q;
+    if (c->nvc > 0) {
+        arg[k++] = vc;
+    }
+    arg[k] = target;
+    res[0] = out0;
+    res[1] = out1;
+    ur5_rt_call(kernel, arg, res);
+}
+
+/* the chain's tool, where it has one (images without tools do not link ur5_rt_tool) */
+static inline void ur5_rt_apply_tool(const ur5_rt_chain_t *c, ur5_rt_real_t pose[16], ur5_rt_real_t *jac)
+{
+    if (c->apply_tool != NULL) {
+        c->apply_tool(c, pose, jac);
+    }
+}
+
+/* ---- ur5_rt_dls.c ----------------------------------------------------------------------------- */
+
+void ur5_rt_residuals(const ur5_rt_real_t err[6], const ur5_rt_real_t w[6], ur5_rt_real_t res[3]);
+void ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6], const ur5_rt_real_t *jac,
+                   const ur5_rt_real_t w[6], const ur5_rt_real_t *lower, const ur5_rt_real_t *upper,
+                   ur5_rt_real_t damping_min, ur5_rt_real_t *q_next);
+void ur5_rt_pose_error(const ur5_rt_real_t pose[16], const ur5_rt_real_t target[16], ur5_rt_real_t err[6]);
+
+#endif /* UR5_RT_IK_INTERNAL_H */
