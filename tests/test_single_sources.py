@@ -101,8 +101,9 @@ def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
     assert changed.model_hash != spec.model_hash
 
 
-# the runtime files still over the bound, until the runtime is split by algorithm (issue 28)
-LONG_RUNTIME = {"tgrt_closure.c"}
+# the runtime files over the bound: none since the runtime was split by algorithm (issue 28); a
+# file that grows past it is split too
+LONG_RUNTIME = set()
 
 
 def test_no_module_and_no_new_runtime_file_is_over_600_lines():

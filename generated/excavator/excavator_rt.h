@@ -86,7 +86,7 @@ struct excavator_rt_chain {
     const excavator_rt_closure_use_t *closures;
     const excavator_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const excavator_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: excavator_rt_chain_closures and excavator_rt_chain_record (excavator_rt_closure.c); NULL on
+    /* closed chains: excavator_rt_chain_closures and excavator_rt_chain_record (excavator_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const excavator_rt_chain_t *chain, const excavator_rt_real_t *q,
                           const excavator_rt_real_t *vc_warm, const excavator_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct panda_rt_chain {
     const panda_rt_closure_use_t *closures;
     const panda_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const panda_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: panda_rt_chain_closures and panda_rt_chain_record (panda_rt_closure.c); NULL on
+    /* closed chains: panda_rt_chain_closures and panda_rt_chain_record (panda_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const panda_rt_chain_t *chain, const panda_rt_real_t *q,
                           const panda_rt_real_t *vc_warm, const panda_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct pandaf_rt_chain {
     const pandaf_rt_closure_use_t *closures;
     const pandaf_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const pandaf_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: pandaf_rt_chain_closures and pandaf_rt_chain_record (pandaf_rt_closure.c); NULL on
+    /* closed chains: pandaf_rt_chain_closures and pandaf_rt_chain_record (pandaf_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const pandaf_rt_chain_t *chain, const pandaf_rt_real_t *q,
                           const pandaf_rt_real_t *vc_warm, const pandaf_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct triped_rt_chain {
     const triped_rt_closure_use_t *closures;
     const triped_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const triped_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: triped_rt_chain_closures and triped_rt_chain_record (triped_rt_closure.c); NULL on
+    /* closed chains: triped_rt_chain_closures and triped_rt_chain_record (triped_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const triped_rt_chain_t *chain, const triped_rt_real_t *q,
                           const triped_rt_real_t *vc_warm, const triped_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct leg_rt_chain {
     const leg_rt_closure_use_t *closures;
     const leg_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const leg_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: leg_rt_chain_closures and leg_rt_chain_record (leg_rt_closure.c); NULL on
+    /* closed chains: leg_rt_chain_closures and leg_rt_chain_record (leg_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const leg_rt_chain_t *chain, const leg_rt_real_t *q,
                           const leg_rt_real_t *vc_warm, const leg_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct legf_rt_chain {
     const legf_rt_closure_use_t *closures;
     const legf_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const legf_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: legf_rt_chain_closures and legf_rt_chain_record (legf_rt_closure.c); NULL on
+    /* closed chains: legf_rt_chain_closures and legf_rt_chain_record (legf_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const legf_rt_chain_t *chain, const legf_rt_real_t *q,
                           const legf_rt_real_t *vc_warm, const legf_rt_real_t *q_previous,

@@ -86,7 +86,7 @@ struct ur5_rt_chain {
     const ur5_rt_closure_use_t *closures;
     const ur5_rt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const ur5_rt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: ur5_rt_chain_closures and ur5_rt_chain_record (ur5_rt_closure.c); NULL on
+    /* closed chains: ur5_rt_chain_closures and ur5_rt_chain_record (ur5_rt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const ur5_rt_chain_t *chain, const ur5_rt_real_t *q,
                           const ur5_rt_real_t *vc_warm, const ur5_rt_real_t *q_previous,

@@ -85,7 +85,7 @@ struct tgrt_chain {
     const tgrt_closure_use_t *closures;
     const tgrt_real_t *initial_vc;   /* nvc: their values in the generation state ... */
     const tgrt_real_t *initial_q;    /* n: ... at these coordinates */
-    /* closed chains: tgrt_chain_closures and tgrt_chain_record (tgrt_closure.c); NULL on
+    /* closed chains: tgrt_chain_closures and tgrt_chain_record (tgrt_closure_chain.c); NULL on
      * open chains, which then link no closure code */
     int (*solve_closures)(const tgrt_chain_t *chain, const tgrt_real_t *q,
                           const tgrt_real_t *vc_warm, const tgrt_real_t *q_previous,

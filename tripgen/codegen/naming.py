@@ -209,10 +209,12 @@ class Names:
 
 # the hand-written C runtime (templates/runtime/), copied into every folder under the robot's
 # prefix: "tgrt" becomes "<p>_rt" in its file names and identifiers, "TGRT_" becomes "<P>_RT_"
-RUNTIME_FILES = ("tgrt.h", "tgrt_ik_internal.h", "tgrt_closed_internal.h", "tgrt_util.c",
-                 "tgrt_closure.c", "tgrt_fk.c", "tgrt_dls.c", "tgrt_ik.c", "tgrt_math.c",
-                 "tgrt_closed.c", "tgrt_subproblems.c", "tgrt_closed_branches.c",
-                 "tgrt_closed_parallel.c", "tgrt_closed_wrist.c")
+# (the API source includes tgrt.h; a *_internal.h header only the runtime files of its algorithm)
+RUNTIME_FILES = ("tgrt.h", "tgrt_ik_internal.h", "tgrt_closure_internal.h",
+                 "tgrt_closed_internal.h", "tgrt_util.c", "tgrt_closure.c", "tgrt_closure_chain.c",
+                 "tgrt_fk.c", "tgrt_dls.c", "tgrt_ik.c", "tgrt_math.c", "tgrt_closed.c",
+                 "tgrt_subproblems.c", "tgrt_closed_branches.c", "tgrt_closed_parallel.c",
+                 "tgrt_closed_wrist.c")
 
 
 def runtime_file_name(name, prefix):
