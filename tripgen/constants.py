@@ -60,12 +60,12 @@ REAL_MIN_NORMAL = {"double": 2.2250738585072014e-308, "float": 1.175494350822287
 SAMPLING_BOUND = 1e3
 
 
-# closed-form IK (tgrt_closed.c and tripgen.closed_form): a subproblem's residual below
-# "exact" (relative to the arm's size) solves it; each branch solution is checked to reach the
-# target to "tolerance" (m and rad; tighter than the numeric IK's in double, where the subproblems
-# land near 1e-14) and, where it misses, polished by at most "polish" Newton steps (a branch near a
-# singularity) or dropped; a 6R arm's decoupled cases have at most "max_solutions"
-# (<P>_IK_ALL_MAX).
+# closed-form IK (the runtime's tgrt_subproblems.c and tgrt_closed*.c, and tripgen.closed_form):
+# a subproblem's residual below "exact" (relative to the arm's size) solves it; each branch
+# solution is checked to reach the target to "tolerance" (m and rad; tighter than the numeric IK's
+# in double, where the subproblems land near 1e-14) and, where it misses, polished by at most
+# "polish" Newton steps (a branch near a singularity) or dropped; a 6R arm's decoupled cases have
+# at most "max_solutions" (<P>_IK_ALL_MAX).
 # A subproblem whose angle moves its vector by at most "free" (relative to the arm's size; half the
 # tolerance) leaves that angle free -- a singular branch (a straight wrist, a wrist centre on axis
 # 1): any value reaches the target, and the solvers choose one, q_near's for ik_nearest, else 0,
@@ -124,7 +124,7 @@ STATUS_MEANINGS = {
 }
 
 
-# the pose error's log map (tgrt_ik.c and solvers/dls.py): below this sine of the angle its factor
+# the pose error's log map (tgrt_dls.c and solvers/dls.py): below this sine of the angle its factor
 # angle / sin is 1, and the square of its axis' pivot is at least this
 LOG_FLOOR = 1e-12
 

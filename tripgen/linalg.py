@@ -1,6 +1,7 @@
 """Small dense linear algebra on Python lists, written operation for operation as the C runtime
-does it (``tgrt_util.c``: the Cholesky solve; ``tgrt_closure.c``: the closure step and norm), so
-the Python reference and the generated C (in double) agree to the last bit."""
+does it (``tgrt_util.c``: the Cholesky solve; ``tgrt_closure.c``: the closure step, with the norm
+of ``tgrt_closure_internal.h``), so the Python reference and the generated C (in double) agree to
+the last bit."""
 import math
 
 

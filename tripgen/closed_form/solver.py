@@ -1,6 +1,7 @@
 """Every inverse-kinematics solution of a 6R arm (a 7R arm with one joint given, a planar or SCARA
 chain), in closed form, from the geometric subproblems (``tripgen.closed_form.subproblems``):
-the Python reference of tgrt_closed.c, for the decoupled cases most arms have.
+the Python reference of the C runtime's closed-form IK (tgrt_closed.c, its families in
+tgrt_closed_parallel.c and tgrt_closed_wrist.c), for the decoupled cases most arms have.
 
 * three parallel axes 2, 3, 4 with the offset from joint 5 to joint 6 along axis 5 (UR-type):
   θ1 and θ6 by subproblem 4 (the components along the parallel axes, and along axis 5), θ5 by 1,
@@ -29,8 +30,8 @@ within its limits, moved where the joints after it reach and fit theirs (a strai
 aligned joints both; three parallel axes' elbow; a singular shoulder's q5). A state at a joint's
 limit, computed with rounding, is within its limits widened by CLOSED_FORM's limit slack and then
 clamped onto them. Each solution is checked to CLOSED_FORM's tolerance and, where it misses,
-polished by at most its "polish" Gauss-Newton steps or dropped. (tgrt_closed.c carries each
-angle with the sine and cosine its check used, from which its angle is taken; it polishes the
+polished by at most its "polish" Gauss-Newton steps or dropped. (The C carries each angle with
+the sine and cosine its check used, from which its angle is taken; tgrt_closed.c polishes the
 branches that miss by rounding further, its "rescue": a float answer at a singular shoulder or
 under a nearly straight wrist, with no counterpart here in double.)
 """
@@ -167,7 +168,7 @@ def _land(g, q, r06, position):
     return None
 
 
-# --- limits (tgrt_closed.c's rules) ---------------------------------------------------------
+# --- limits (the rules of tgrt_closed_internal.h and tgrt_closed.c) -------------------------
 TURN = 2 * math.pi
 SLACK = CLOSED_FORM["limit_slack"]["double"]
 TOLERANCE = CLOSED_FORM["tolerance"]["double"]
@@ -233,7 +234,7 @@ def _wrap(g, q):
     return out
 
 
-# --- singular branches: a free joint's representative (tgrt_closed.c's) ----------------------
+# --- singular branches: a free joint's representative (tgrt_closed_branches.c's) ------------
 def _preferred(g, i):
     """A free joint's representative: 0 by whole turns within its limits (else its lower
     limit). (The C's ik_nearest prefers q_near's value.)"""
@@ -552,5 +553,5 @@ def _across(axis):
 
 
 def _angle(value):
-    # [-π, π) by whole turns, as tgrt_closed.c wraps it
+    # [-π, π) by whole turns, as tgrt_closed_internal.h wraps it
     return value - 2 * math.pi * math.floor((value + math.pi) / (2 * math.pi))

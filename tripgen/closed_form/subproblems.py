@@ -16,11 +16,11 @@ from ..constants import CLOSED_FORM
 from ..frames import axis_rotation
 
 # relative residual below which a solution counts as exact, the motion below which an angle is free
-# and the miss below which two angles are the tangent's one (tgrt_closed.c's, in double)
+# and the miss below which two angles are the tangent's one (the C runtime's, in double)
 EXACT = CLOSED_FORM["exact"]["double"]
 FREE = CLOSED_FORM["free"]["double"]
 TANGENT = CLOSED_FORM["tangent"]["double"]
-# below this a vector's length is no direction (tgrt_closed.c's TGRT_CF_TINY)
+# below this a vector's length is no direction (TGRT_CF_TINY of tgrt_closed_internal.h)
 TINY = 1e-30
 
 
@@ -68,7 +68,7 @@ def sp4_branches(h, p, k, d, d_size=0.0):
     if r - abs(target) <= TANGENT * max(_size(h) * _size(p), abs(d), d_size):
         return ([base if target > 0 else base + math.pi], abs(target) - r <= EXACT * scale,
                 False)
-    # acos(target / r), as atan2 (well conditioned near the tangent; tgrt_closed.c's form)
+    # acos(target / r), as atan2 (well conditioned near the tangent; tgrt_subproblems.c's form)
     spread = math.atan2(math.sqrt((r - target) * (r + target)) / r, target / r)
     return [base + spread, base - spread], True, False
 

@@ -1,4 +1,4 @@
-"""The damped Newton step of the IK: the step the C runtime (``tgrt_ik.c``) takes, operation for
+"""The damped Newton step of the IK: the step the C runtime (``tgrt_dls.c``) takes, operation for
 operation in the same order, so the Python reference and the generated C (in double) take the
 same iterates to the last bit.
 
@@ -108,7 +108,7 @@ def pose_error(pose, target):
     towards π (where ``sin θ ≈ 0`` would read as ``θ ≈ 0``: a half turn would look like no error),
     so the axis comes from the symmetric part ``(R + Rᵀ)/2 − cos θ·I = (1 − cos θ)·n nᵀ``, pivoting
     on its largest diagonal entry; the skew part only picks the sign (either is right at π).
-    The C runtime (``tgrt_ik.c``) computes it operation for operation the same way.
+    The C runtime (``tgrt_dls.c``) computes it operation for operation the same way.
     """
     error = [0.0] * 6
     m = [0.0] * 9   # R_target · Rᵀ, row-major
