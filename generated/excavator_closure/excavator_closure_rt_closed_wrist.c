@@ -165,11 +165,29 @@ static void excavator_closure_rt_cf_centre(const excavator_closure_rt_closed_for
     }
 }
 
+/* A spherical wrist's solutions once q1 to q3 are placed (r1, r3 their rotations): a free q1
+ * (the centre on axis 1) takes its representative, r1 turning with it; then the wrist */
+static void excavator_closure_rt_cf_below_elbow(const excavator_closure_rt_closed_form_t *g, bool free1, excavator_closure_rt_real_t r1[9],
+                                const excavator_closure_rt_real_t r3[9], const excavator_closure_rt_real_t r06[9],
+                                const excavator_closure_rt_real_t position[3], bool exact, excavator_closure_rt_angle_t q[6],
+                                excavator_closure_rt_cf_branches_t *out)
+{
+    excavator_closure_rt_real_t r2[9], r12[9], r13[9];
+    excavator_closure_rt_cf_rotation(g, 1, &q[1], r2);
+    if (free1) {
+        q[0] = excavator_closure_rt_cf_free_shoulder(out, g, r2, r3, r06);
+        excavator_closure_rt_cf_rotation(g, 0, &q[0], r1);
+    }
+    excavator_closure_rt_cf_product(r1, r2, r12);
+    excavator_closure_rt_cf_product(r12, r3, r13);
+    excavator_closure_rt_cf_wrist(g, r1, r12, r13, r06, position, q, exact, out);
+}
+
 void excavator_closure_rt_cf_spherical_wrist(const excavator_closure_rt_closed_form_t *g, const excavator_closure_rt_real_t r06[9],
                              const excavator_closure_rt_real_t position[3], excavator_closure_rt_cf_branches_t *out)
 {
     excavator_closure_rt_angle_t t1[2], t3[2], q[6];
-    excavator_closure_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    excavator_closure_rt_real_t r1[9], r3[9];
     excavator_closure_rt_real_t p3w[3], wc[3], v[3], a[3], p2[3], along;
     bool e1, e3, free1;
     int i, n1, n3, b1, b3;
@@ -209,14 +227,7 @@ void excavator_closure_rt_cf_spherical_wrist(const excavator_closure_rt_closed_f
             if (!excavator_closure_rt_cf_fits(out, g, 1, q[1].theta)) {
                 continue;
             }
-            excavator_closure_rt_cf_rotation(g, 1, &q[1], r2);
-            if (free1) {
-                q[0] = excavator_closure_rt_cf_free_shoulder(out, g, r2, r3, r06);
-                excavator_closure_rt_cf_rotation(g, 0, &q[0], r1);
-            }
-            excavator_closure_rt_cf_product(r1, r2, r12);
-            excavator_closure_rt_cf_product(r12, r3, r13);
-            excavator_closure_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
+            excavator_closure_rt_cf_below_elbow(g, free1, r1, r3, r06, position, e1 && e3, q, out);
         }
     }
 }
@@ -227,7 +238,7 @@ void excavator_closure_rt_cf_spherical_wrist_meet(const excavator_closure_rt_clo
                                   const excavator_closure_rt_real_t position[3], excavator_closure_rt_cf_branches_t *out)
 {
     excavator_closure_rt_angle_t t3[2], t1[2], q[6];
-    excavator_closure_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    excavator_closure_rt_real_t r1[9], r3[9];
     excavator_closure_rt_real_t u[3], v[3], w[3], to_centre[3], to_meet[3];
     bool e3, e1, free1;
     int i, n3, n1, b3, b1;
@@ -263,14 +274,7 @@ void excavator_closure_rt_cf_spherical_wrist_meet(const excavator_closure_rt_clo
             if (!excavator_closure_rt_cf_fits(out, g, 1, q[1].theta)) {
                 continue;
             }
-            excavator_closure_rt_cf_rotation(g, 1, &q[1], r2);
-            if (free1) {
-                q[0] = excavator_closure_rt_cf_free_shoulder(out, g, r2, r3, r06);
-                excavator_closure_rt_cf_rotation(g, 0, &q[0], r1);
-            }
-            excavator_closure_rt_cf_product(r1, r2, r12);
-            excavator_closure_rt_cf_product(r12, r3, r13);
-            excavator_closure_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e1, out);
+            excavator_closure_rt_cf_below_elbow(g, free1, r1, r3, r06, position, e3 && e1, q, out);
         }
     }
 }

@@ -165,11 +165,29 @@ static void ur5f_rt_cf_centre(const ur5f_rt_closed_form_t *g, const ur5f_rt_real
     }
 }
 
+/* A spherical wrist's solutions once q1 to q3 are placed (r1, r3 their rotations): a free q1
+ * (the centre on axis 1) takes its representative, r1 turning with it; then the wrist */
+static void ur5f_rt_cf_below_elbow(const ur5f_rt_closed_form_t *g, bool free1, ur5f_rt_real_t r1[9],
+                                const ur5f_rt_real_t r3[9], const ur5f_rt_real_t r06[9],
+                                const ur5f_rt_real_t position[3], bool exact, ur5f_rt_angle_t q[6],
+                                ur5f_rt_cf_branches_t *out)
+{
+    ur5f_rt_real_t r2[9], r12[9], r13[9];
+    ur5f_rt_cf_rotation(g, 1, &q[1], r2);
+    if (free1) {
+        q[0] = ur5f_rt_cf_free_shoulder(out, g, r2, r3, r06);
+        ur5f_rt_cf_rotation(g, 0, &q[0], r1);
+    }
+    ur5f_rt_cf_product(r1, r2, r12);
+    ur5f_rt_cf_product(r12, r3, r13);
+    ur5f_rt_cf_wrist(g, r1, r12, r13, r06, position, q, exact, out);
+}
+
 void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_real_t r06[9],
                              const ur5f_rt_real_t position[3], ur5f_rt_cf_branches_t *out)
 {
     ur5f_rt_angle_t t1[2], t3[2], q[6];
-    ur5f_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    ur5f_rt_real_t r1[9], r3[9];
     ur5f_rt_real_t p3w[3], wc[3], v[3], a[3], p2[3], along;
     bool e1, e3, free1;
     int i, n1, n3, b1, b3;
@@ -209,14 +227,7 @@ void ur5f_rt_cf_spherical_wrist(const ur5f_rt_closed_form_t *g, const ur5f_rt_re
             if (!ur5f_rt_cf_fits(out, g, 1, q[1].theta)) {
                 continue;
             }
-            ur5f_rt_cf_rotation(g, 1, &q[1], r2);
-            if (free1) {
-                q[0] = ur5f_rt_cf_free_shoulder(out, g, r2, r3, r06);
-                ur5f_rt_cf_rotation(g, 0, &q[0], r1);
-            }
-            ur5f_rt_cf_product(r1, r2, r12);
-            ur5f_rt_cf_product(r12, r3, r13);
-            ur5f_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e1 && e3, out);
+            ur5f_rt_cf_below_elbow(g, free1, r1, r3, r06, position, e1 && e3, q, out);
         }
     }
 }
@@ -227,7 +238,7 @@ void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, const ur5f_
                                   const ur5f_rt_real_t position[3], ur5f_rt_cf_branches_t *out)
 {
     ur5f_rt_angle_t t3[2], t1[2], q[6];
-    ur5f_rt_real_t r1[9], r2[9], r3[9], r12[9], r13[9];
+    ur5f_rt_real_t r1[9], r3[9];
     ur5f_rt_real_t u[3], v[3], w[3], to_centre[3], to_meet[3];
     bool e3, e1, free1;
     int i, n3, n1, b3, b1;
@@ -263,14 +274,7 @@ void ur5f_rt_cf_spherical_wrist_meet(const ur5f_rt_closed_form_t *g, const ur5f_
             if (!ur5f_rt_cf_fits(out, g, 1, q[1].theta)) {
                 continue;
             }
-            ur5f_rt_cf_rotation(g, 1, &q[1], r2);
-            if (free1) {
-                q[0] = ur5f_rt_cf_free_shoulder(out, g, r2, r3, r06);
-                ur5f_rt_cf_rotation(g, 0, &q[0], r1);
-            }
-            ur5f_rt_cf_product(r1, r2, r12);
-            ur5f_rt_cf_product(r12, r3, r13);
-            ur5f_rt_cf_wrist(g, r1, r12, r13, r06, position, q, e3 && e1, out);
+            ur5f_rt_cf_below_elbow(g, free1, r1, r3, r06, position, e3 && e1, q, out);
         }
     }
 }
