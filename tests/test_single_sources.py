@@ -101,21 +101,18 @@ def test_the_model_hash_is_the_hash_of_what_is_generated(tmp_path):
     assert changed.model_hash != spec.model_hash
 
 
-# the runtime files over the bound: none since the runtime was split by algorithm (issue 28); a
-# file that grows past it is split too
-LONG_RUNTIME = set()
-
-
-def test_no_module_and_no_new_runtime_file_is_over_600_lines():
+def test_no_module_runtime_file_or_template_is_over_600_lines():
+    # (the runtime was split by algorithm and the fuzz harness's template into includes, issue
+    # 28: a file that grows past the bound is split too)
     long = []
-    for root in (PACKAGE, os.path.join(ROOT, "templates", "runtime")):
+    for root in (PACKAGE, os.path.join(ROOT, "templates")):
         for dirpath, _, names in os.walk(root):
             for name in names:
-                if name.endswith((".py", ".c", ".h")):
+                if name.endswith((".py", ".c", ".h", ".j2")):
                     with open(os.path.join(dirpath, name), encoding="utf-8") as handle:
                         if sum(1 for _ in handle) > 600:
                             long.append(name)
-    assert sorted(long) == sorted(LONG_RUNTIME)
+    assert long == []
 
 
 def _struct_fields(header):
