@@ -215,3 +215,15 @@ def test_no_code_outside_the_group_classes_compares_a_group_kind():
 
 def test_no_code_changes_the_working_folder():
     assert [path for path, source in package_sources() if "chdir(" in source] == []
+
+
+def test_templates_compare_no_type_name():
+    # templates are layout: they test the IR's booleans (spec.single), never "float" by name
+    offending = []
+    for dirpath, _, names in os.walk(os.path.join(ROOT, "templates")):
+        for name in names:
+            if name.endswith(".j2"):
+                with open(os.path.join(dirpath, name), encoding="utf-8") as handle:
+                    offending += [f"{name}:{n}" for n, line in enumerate(handle, 1)
+                                  if re.search(r"""(==|!=)\s*["'](float|double)["']""", line)]
+    assert offending == []

@@ -195,6 +195,12 @@ class GenSpec:
                 return row
         raise KeyError(f"{self.prefix}: no {kind} function of {owner!r}")
 
+    @property
+    def single(self):
+        """True where the robot's reals are single precision (what templates test, never the
+        type's name)."""
+        return self.real == "float"
+
     def has(self, kind, owner=""):
         return any(row.kind == kind and row.owner == owner for row in self.entry_points)
 
