@@ -59,10 +59,32 @@ def need_tools(*tools):
         pytest.skip(message)
 
 
+# the longest tests (measured from a clean clone, longest first) run first: each worker takes
+# the next test when it is free, so a long test started last would end the run alone
+LONGEST_FIRST = (
+    "test_misra.py::test_misra_report_is_current_and_every_required_finding_deviated",
+    "test_firmware.py::test_host[asan-ubsan]",
+    "test_firmware.py::test_fuzz_harness_finds_no_false_ok_on_any_example",
+    "test_firmware.py::test_budget_report_is_current",
+    "test_build_glue.py::test_wheel_installs_and_generates_outside_the_source_tree",
+    "test_readme.py::test_the_commands_and_python_run_in_a_fresh_folder",
+    "test_bench_smoke.py::test_peers_smoke_tripgen_only",
+    "test_firmware.py::test_host[valgrind]",
+    "test_fixed_frames.py::test_validation_fuzz_and_firmware_tests_pass_without_it",
+    "test_readme.py::test_make_demo_generates_and_validates_the_shipped_arm",
+    "test_cli_contract.py::test_validate_uses_a_recorded_model_inside_the_project",
+    "test_untrusted_folders.py::test_the_cache_is_private_and_a_planted_or_corrupt_entry_is_built_again",
+    "test_closed_chains_c.py::test_open_end_effectors_of_a_closed_robot_and_shared_kernels_by_coordinates",
+    "test_runtime.py::test_runtime_c_tests_pass_under_sanitizers",
+)
+
+
 def pytest_collection_modifyitems(items):
     for item in items:
         if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
             item.add_marker(pytest.mark.slow)
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.rsplit("/", 1)[-1], len(rank)))
 
 
 @pytest.fixture(scope="session")
