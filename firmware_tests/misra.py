@@ -109,29 +109,60 @@ def cppcheck(sources, include=None):
     return out
 
 
-def folder_findings(folder):
-    """``[(writer, rule, file, line)]`` of one generated folder; runtime files are named without
-    the robot's prefix (the same finding in every folder)."""
+def _manifest(folder):
     with open(os.path.join(folder, "tripgen.json"), encoding="utf-8") as handle:
-        prefix = json.load(handle)["name"]
+        return json.load(handle)
+
+
+def folder_findings(folder, runtime=True):
+    """``[(writer, rule, file, line)]`` of one generated folder; runtime files are named without
+    the robot's prefix (the same finding in every folder).
+
+    ``runtime=False``: the runtime's sources are not analysed (another folder of the same
+    precision analyses the same runtime) and none of its findings is kept. The one rule that
+    spans files and reaches the folder's own files, 2.5 (a macro no file uses), is then decided
+    as cppcheck decides it with the runtime: a macro of the folder's headers that a runtime file
+    names is used."""
+    prefix = _manifest(folder)["name"]
     # (on a copy: cppcheck writes its .dump and .ctu-info files beside the sources, and a
     # generated folder must hold what tripgen wrote only)
     with tempfile.TemporaryDirectory(prefix="misra_") as copy:
         for name in os.listdir(folder):
             if name.endswith((".c", ".h")):
                 shutil.copy(os.path.join(folder, name), copy)
-        sources = sorted(os.path.join(copy, n) for n in os.listdir(copy) if n.endswith(".c"))
-        findings = cppcheck(sources)
-    out = []
-    for path, line, rule in findings:
-        name = os.path.basename(path)
-        if name == f"{prefix}_kernels.c":
-            out.append((KERNELS, rule, name, line))
-        elif name.startswith(f"{prefix}_rt"):
-            out.append((RUNTIME, rule, "tgrt" + name[len(prefix) + 3:], line))
-        else:
-            out.append((API, rule, name, line))
-    return out
+        own = {n for n in os.listdir(copy) if n.endswith(".c")
+               and (runtime or not n.startswith(f"{prefix}_rt"))}
+        findings = cppcheck(sorted(os.path.join(copy, n) for n in own))
+        used = set()
+        if not runtime:
+            for name in os.listdir(copy):
+                if name.startswith(f"{prefix}_rt") and name not in own:
+                    with open(os.path.join(copy, name), encoding="utf-8") as handle:
+                        used.update(re.findall(r"\b[A-Za-z_]\w*\b", handle.read()))
+        headers = {}
+        out = []
+        for path, line, rule in findings:
+            name = os.path.basename(path)
+            if name == f"{prefix}_kernels.c":
+                who, shown = KERNELS, name
+            elif name.startswith(f"{prefix}_rt"):
+                who, shown = RUNTIME, "tgrt" + name[len(prefix) + 3:]
+            else:
+                who, shown = API, name
+            if not runtime and (who == RUNTIME or (rule == "2.5" and _defines(
+                    headers, path, line) in used)):
+                continue
+            out.append((who, rule, shown, line))
+        return out
+
+
+def _defines(cache, path, line):
+    """The macro that line ``line`` of ``path`` defines (None if it defines none)."""
+    if path not in cache:
+        with open(path, encoding="utf-8") as handle:
+            cache[path] = handle.read().splitlines()
+    match = re.match(r"\s*#\s*define\s+(\w+)", cache[path][line - 1])
+    return match.group(1) if match else None
 
 
 def kit_findings(model, target):
@@ -149,9 +180,19 @@ def kit_findings(model, target):
                 if os.path.basename(path) in KIT_SOURCES]
 
 
-def collect(folders, kits=KITS):
-    """Every finding, the runtime's and the kit's once per file and line."""
-    jobs = [(folder_findings, (folder,)) for folder in folders]
+def collect(folders, kits=KITS, full=False):
+    """Every finding, the runtime's and the kit's once per file and line.
+
+    The runtime is analysed in one folder per precision (``full``: in every folder): each
+    folder holds the same runtime under its own prefix, and only its config header's sizes
+    differ, which change none of its findings (all 9 folders of generated/ gave one set per
+    precision when this was introduced, and the report was the same: `make misra` writes it
+    from the full analysis, `--check` from this one, and a difference fails the check)."""
+    first_of = {}
+    for folder in folders:
+        first_of.setdefault(_manifest(folder)["real"], folder)
+    jobs = [(folder_findings, (folder, full or folder in first_of.values()))
+            for folder in folders]
     jobs += [(kit_findings, kit) for kit in kits]
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
         results = list(pool.map(lambda job: job[0](*job[1]), jobs))
@@ -245,7 +286,7 @@ def main(argv=None):
                              text=True).stdout.strip()
     folders = sorted(os.path.join(GENERATED, n) for n in os.listdir(GENERATED)
                      if os.path.isfile(os.path.join(GENERATED, n, "tripgen.json")))
-    findings = collect(folders)
+    findings = collect(folders, full=not args.check)
     text = report(findings, version, len(folders))
     if not args.check:
         with open(args.out, "w", encoding="utf-8") as handle:
