@@ -204,3 +204,6 @@ def test_extra_compile_flags_are_part_of_the_cache_key_and_a_bad_one_is_a_build_
     monkeypatch.setenv("TRIPGEN_CFLAGS", "-fno-such-flag-in-any-gcc")
     with pytest.raises(BuildError, match="the generated C does not build"):
         tripgen.load(folder, str(cache))
+    monkeypatch.setenv("TRIPGEN_CFLAGS", "-DX='unclosed")
+    with pytest.raises(TripgenError, match="TRIPGEN_CFLAGS=.* cannot be split into flags"):
+        tripgen.load(folder, str(cache))

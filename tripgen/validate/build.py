@@ -100,7 +100,8 @@ EXTRA_FLAGS_VARIABLE = "TRIPGEN_CFLAGS"
 
 def compile_args():
     """The flags the extension's C files are compiled with."""
-    return COMPILE_ARGS + shlex.split(os.environ.get(EXTRA_FLAGS_VARIABLE, ""))
+    from ..settings import flags_from_environment
+    return COMPILE_ARGS + flags_from_environment(EXTRA_FLAGS_VARIABLE)
 INTEGER_MACRO = re.compile(r"^#define ([A-Z][A-Z0-9_]*) (-?[0-9]+)(?=[ \t]|$)", re.M)
 
 
