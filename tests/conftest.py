@@ -41,11 +41,12 @@ def rng():
 
 
 # the full suite is `make test` (CI); `make test-quick` leaves out what builds firmware, runs
-# qemu, cppcheck, installs wheels or generates and validates whole corpora: tests marked slow,
-# by module here or one by one with @pytest.mark.slow
+# qemu, cppcheck, installs wheels or generates and validates whole corpora (test_closed_form_c:
+# the closed forms of ten arm variants in C, both precisions): tests marked slow, by module here
+# or one by one with @pytest.mark.slow
 SLOW_MODULES = {"test_firmware", "test_firmware_kit", "test_misra", "test_bench_smoke",
                 "test_build_glue", "test_corpus", "test_xacro", "test_mjcf", "test_dh",
-                "test_readme", "test_fixed_frames"}
+                "test_readme", "test_fixed_frames", "test_closed_form_c"}
 
 
 def need_tools(*tools):

@@ -66,6 +66,7 @@ def test_two_runs_are_byte_identical_across_processes():
     assert generate(panda(), "p", real="float") == generate(panda(), "p", real="float")
 
 
+@pytest.mark.slow   # (every shipped example compiled: a whole corpus, as below)
 @pytest.mark.parametrize("folder,prefix", [(f, n) for _, n, _, f in examples.EXAMPLES])
 def test_examples_compile_strictly_and_float_has_no_double_runtime(folder, prefix, tmp_path):
     objects = compile_objects(os.path.join(GENERATED, folder), prefix, str(tmp_path))
