@@ -131,7 +131,9 @@ def test_validate_uses_a_recorded_model_inside_the_project(tmp_path):
     (project / "models" / "arm.urdf").write_text(urdf_path("ur5").read_text())
     assert tripgen("generate", "models/arm.urdf", "--name", "arm", "--out", "gen/arm",
                    cwd=project).returncode == 0
-    result = tripgen("validate", str(project / "gen" / "arm"), "--samples", "3", cwd=tmp_path)
+    # (what is asked is which model validate uses: a few samples show it)
+    result = tripgen("validate", str(project / "gen" / "arm"), "--samples", "3",
+                     "--ik-samples", "5", cwd=tmp_path)
     assert result.returncode == 0, result.stdout + result.stderr
 
 
