@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 
+from ..errors import ModelError
+
 _LAYER = None      # the installed symbolic layer (tripgen.symbolic.layer)
 _SYMBOL_TYPES = ()
 
@@ -24,7 +26,6 @@ def install(layer):
 def layer():
     """The symbolic layer: ``kernels(robot)`` and ``closure_system(equation, residual)``."""
     if _LAYER is None:  # only if tripgen.model was loaded without the tripgen package
-        from ..errors import ModelError
         raise ModelError("tripgen's symbolic layer is not installed: import tripgen")
     return _LAYER
 

@@ -7,11 +7,6 @@ robot builds its own.
 from . import evaluate, kinematics
 
 
-def kernels_of(robot):
-    """The robot's :class:`Kernels` (built on first use)."""
-    return robot.kernels
-
-
 class Kernels:
     """The symbolic view of one robot: its virtual symbols, poses and Jacobians as casadi
     expressions and Functions, and the quick numeric paths built from them."""

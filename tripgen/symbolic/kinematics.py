@@ -11,12 +11,11 @@ import numpy as np
 
 from ..errors import ModelError, NotTraceableError
 from ..model.group import call_mapping
-from . import kernels
 
 
 def cached(robot, key, build):
     """``build()`` once per robot and key, kept with the robot's kernels."""
-    return kernels.kernels_of(robot).cached(key, build)
+    return robot.kernels.cached(key, build)
 
 
 def symbols(names):
@@ -235,7 +234,7 @@ def virtual_functions(robot, endeffector):
     frame = robot.resolve_endeffector(endeffector)
 
     def build():
-        v = kernels.kernels_of(robot).virtual_symbols
+        v = robot.virtual_symbols
         pose, jac = pose_and_jacobian(robot, frame, v)
         return (casadi.Function("pose", [v], [pose]), casadi.Function("jacobian", [v], [jac]))
 
@@ -289,5 +288,5 @@ def pose_of_actuated(robot, endeffector, a):
     """4×4 SX pose as a function of the actuated column ``a`` (explicitly traceable groups)."""
     frame = robot.resolve_endeffector(endeffector)
     v = virtual_of_actuated(robot, a)
-    pose = pose_of_virtual(robot, frame, kernels.kernels_of(robot).virtual_symbols)
-    return casadi.substitute(pose, kernels.kernels_of(robot).virtual_symbols, v)
+    pose = pose_of_virtual(robot, frame, robot.virtual_symbols)
+    return casadi.substitute(pose, robot.virtual_symbols, v)
