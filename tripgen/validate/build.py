@@ -305,10 +305,7 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
                     built = ffi.compile(tmpdir=os.path.join(scratch, "work"), verbose=False)
             except Exception as exc:   # a compiler failure: name the directory, the first error
                 compiler_output.seek(0)
-                errors = [line.strip() for line in compiler_output if "error" in line]
-                detail = errors[0] if errors else (str(exc).splitlines() or [""])[0]
-                raise BuildError(f"{directory}: the generated C does not build: {detail}") \
-                    from None
+                raise _does_not_build(directory, compiler_output.read(), str(exc)) from None
         staged = os.path.join(scratch, "done")
         os.makedirs(staged, mode=0o700)
         os.chmod(staged, 0o700)
@@ -345,10 +342,16 @@ def _objects(directory, sources, out):
         results = list(pool.map(compiled, sources))
     for obj, result in results:
         if result.returncode != 0:
-            errors = [line.strip() for line in result.stderr.splitlines() if "error" in line]
-            detail = errors[0] if errors else (result.stderr.strip().splitlines() or [""])[0]
-            raise BuildError(f"{directory}: the generated C does not build: {detail}")
+            raise _does_not_build(directory, result.stderr, result.stderr)
     return [obj for obj, _ in results]
+
+
+def _does_not_build(directory, compiler_output, fallback):
+    """The BuildError of a failed compile: the folder and the compiler's first error (else the
+    first line of ``fallback``)."""
+    errors = [line.strip() for line in compiler_output.splitlines() if "error" in line]
+    detail = errors[0] if errors else (fallback.strip().splitlines() or [""])[0]
+    return BuildError(f"{directory}: the generated C does not build: {detail}")
 
 
 def binding_source(directory):
