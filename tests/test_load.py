@@ -7,9 +7,11 @@ import pytest
 
 import tripgen
 from tripgen import forward_kinematics
+from tripgen.codegen.naming import c_sources
 from tripgen.constants import Status
 from tripgen.errors import GeneratedCError, ModelKeyError, TripgenError
 from tripgen.robots import EXAMPLES
+from tripgen.validate import objects
 from tripgen.validate.build import BuildError, ValidationError, cache_root
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -130,17 +132,29 @@ def test_cache_is_keyed_by_content_and_keeps_no_scratch(tmp_path):
     folder = tmp_path / "arm"
     shutil.copytree(os.path.join(GENERATED, "ur5"), folder)
     cache = tmp_path / "cache"
+
+    def extensions():
+        return sorted(e for e in os.listdir(cache) if e != objects.FOLDER)
+
     tripgen.load(str(folder), str(cache))
-    assert len(os.listdir(cache)) == 1
+    assert len(extensions()) == 1
+    stored = sorted(os.listdir(cache / objects.FOLDER))
+    assert len(stored) == len(c_sources("ur5"))            # an object per C file
     tripgen.load(str(folder), str(cache))            # from the cache
-    assert len(os.listdir(cache)) == 1
+    assert len(extensions()) == 1
     source = folder / "ur5.c"
     source.write_text(source.read_text() + "\n/* changed */\n")
-    tripgen.load(str(folder), str(cache))            # a changed folder: built anew
-    entries = sorted(os.listdir(cache))
+    tripgen.load(str(folder), str(cache))            # a changed folder: built anew ...
+    entries = extensions()
     assert len(entries) == 2 and not [e for e in entries if e.startswith(".build")]
     assert all(len(os.listdir(cache / e)) == 1 for e in entries)   # the extension alone
+    # ... of the objects it had: a comment changes none of them
+    assert sorted(os.listdir(cache / objects.FOLDER)) == stored
+    source.write_text(source.read_text() + "\nint ur5_probe(void) { return 1; }\n")
+    tripgen.load(str(folder), str(cache))            # one changed object, compiled anew
+    assert len(set(os.listdir(cache / objects.FOLDER)) - set(stored)) == 1
     # a folder that does not build: a clear error, and no scratch folder left behind
+    entries = sorted(os.listdir(cache))
     source.write_text(source.read_text() + "\nthis is not C;\n")
     with pytest.raises(BuildError, match="the generated C does not build"):
         tripgen.load(str(folder), str(cache))
@@ -199,7 +213,7 @@ def test_extra_compile_flags_are_part_of_the_cache_key_and_a_bad_one_is_a_build_
     monkeypatch.setenv("TRIPGEN_CFLAGS", os.environ.get("TRIPGEN_CFLAGS", "") +
                        " -DTRIPGEN_FLAG_PROBE=1")
     tripgen.load(folder, str(cache))
-    [entry] = os.listdir(cache)
+    [entry] = set(os.listdir(cache)) - {objects.FOLDER}
     assert entry.startswith("_tripgen_excavator_") and entry not in shared
     monkeypatch.setenv("TRIPGEN_CFLAGS", "-fno-such-flag-in-any-gcc")
     with pytest.raises(BuildError, match="the generated C does not build"):

@@ -211,6 +211,30 @@ def test_the_cache_is_private_and_a_planted_or_corrupt_entry_is_built_again(tmp_
     assert os.path.getsize(entry_of(cache)[1]) > 100
 
 
+def test_a_cached_object_others_could_write_or_that_is_corrupt_is_compiled_again(tmp_path):
+    out = project(tmp_path)
+    cache = tmp_path / "cache"
+    assert load_in_child(str(out), str(cache)).returncode == 0
+    store = cache / "objects"
+    stored = sorted(store.iterdir())
+    assert stored and all(not o.stat().st_mode & 0o077 for o in stored)
+    # an object others could have written is not linked: the extension is built without it
+    os.chmod(stored[0], 0o666)
+    shutil.rmtree(entry_of(cache)[0])
+    planted = load_in_child(str(out), str(cache))
+    assert planted.returncode == 0 and "a cached object not yours alone" in planted.stderr, \
+        planted.stderr
+    assert not stored[0].stat().st_mode & 0o077
+    # a truncated object does not link: it is compiled again, not a build error of the folder
+    with open(stored[1], "r+b") as handle:
+        handle.truncate(100)
+    shutil.rmtree(entry_of(cache)[0])
+    corrupt = load_in_child(str(out), str(cache))
+    assert corrupt.returncode == 0 and "does not link; compiling it again" in corrupt.stderr, \
+        corrupt.stderr
+    assert stored[1].stat().st_size > 100 and "loaded" in corrupt.stdout
+
+
 def test_a_cache_of_another_user_is_not_used_and_ones_own_is_made_private(tmp_path):
     out = project(tmp_path)
     own = tmp_path / "own"

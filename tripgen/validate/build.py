@@ -11,7 +11,6 @@ with their sizes as numbers, plus its integer macros), and loops over many state
 (templates/cffi/PREFIX_batch.c.j2) for tripgen.load's batch calls.
 """
 import atexit
-import concurrent.futures
 import contextlib
 import glob
 import hashlib
@@ -28,6 +27,8 @@ import sysconfig
 import tempfile
 
 from ..errors import EXIT_STALE, EXIT_USAGE, TripgenError
+from . import objects as object_store
+from .objects import owned_privately
 
 
 class ValidationError(TripgenError):
@@ -226,16 +227,6 @@ def _import(module_name, library):
     return module
 
 
-def _owned_privately(path):
-    """Whether ``path`` (not followed if a link) is the user's and no one else may write it."""
-    try:
-        info = os.lstat(path)
-    except OSError:
-        return False
-    return info.st_uid == os.getuid() and not info.st_mode & 0o022 and \
-        not os.path.islink(path)
-
-
 _FALLBACK = {}
 
 
@@ -248,7 +239,7 @@ def _private_root(root):
     except OSError as exc:
         raise CacheError(f"{root}: cannot create the build cache there ({exc.strerror}); "
                          f"set TRIPGEN_CACHE_DIR to a writable folder") from None
-    if _owned_privately(root):
+    if owned_privately(root):
         return root
     try:
         if os.lstat(root).st_uid == os.getuid() and not os.path.islink(root):
@@ -271,7 +262,7 @@ def _cached(folder, module_name):
                                    (sysconfig.get_config_var("EXT_SUFFIX") or ".so")))
     if not found:
         return None
-    if not (_owned_privately(folder) and _owned_privately(found[0])):
+    if not (owned_privately(folder) and owned_privately(found[0])):
         warn(f"{folder}: a cached build not yours alone (owner or mode); building it again")
         try:
             shutil.rmtree(folder)
@@ -284,28 +275,26 @@ def _cached(folder, module_name):
 
 
 def _compile(directory, prefix, cdef, source, sources, root, final, module_name):
-    import cffi
-
     try:
         scratch = tempfile.mkdtemp(prefix=f".build-{prefix}-", dir=root)
     except OSError as exc:
         raise CacheError(f"{root}: cannot write into the build cache ({exc.strerror}); "
                          f"set TRIPGEN_CACHE_DIR to a writable folder") from None
     try:
-        objects = _objects(directory, sources, os.path.join(scratch, "objects"))
-        with tempfile.TemporaryFile(mode="w+") as compiler_output:
-            try:
-                ffi = cffi.FFI()
-                ffi.cdef(cdef)
-                ffi.set_source(module_name,
-                               f'#include <stddef.h>\n#include "{prefix}.h"\n{source}',
-                               extra_objects=objects, include_dirs=[directory],
-                               extra_compile_args=compile_args())
-                with _captured_stderr(compiler_output):
-                    built = ffi.compile(tmpdir=os.path.join(scratch, "work"), verbose=False)
-            except Exception as exc:   # a compiler failure: name the directory, the first error
-                compiler_output.seek(0)
-                raise _does_not_build(directory, compiler_output.read(), str(exc)) from None
+        objects, cached = _objects(directory, sources, root, os.path.join(scratch, "objects"))
+        try:
+            built = _link(directory, prefix, cdef, source, objects, module_name,
+                          os.path.join(scratch, "work"))
+        except BuildError:
+            if not cached:
+                raise
+            # (a cached object that does not link -- truncated, or not an object -- is
+            # compiled again, and the extension with it)
+            warn(f"{root}: a cached object of {directory} does not link; compiling it again")
+            object_store.forget(root, cached)
+            objects, _ = _objects(directory, sources, root, os.path.join(scratch, "again"))
+            built = _link(directory, prefix, cdef, source, objects, module_name,
+                          os.path.join(scratch, "work-again"))
         staged = os.path.join(scratch, "done")
         os.makedirs(staged, mode=0o700)
         os.chmod(staged, 0o700)
@@ -321,29 +310,42 @@ def _compile(directory, prefix, cdef, source, sources, root, final, module_name)
         shutil.rmtree(scratch, ignore_errors=True)
 
 
-def _objects(directory, sources, out):
-    """The folder's C files compiled into ``out`` for the extension, all at once (one compiler
-    per core: cffi's own build compiles them one after another); raises BuildError naming the
-    folder and the first error."""
-    os.makedirs(out)
-    command = _compiler() + shlex.split(sysconfig.get_config_var("CCSHARED") or "-fPIC") + \
-        shlex.split(os.environ.get("CFLAGS", "")) + compile_args() + ["-I", directory, "-c"]
+def _link(directory, prefix, cdef, source, objects, module_name, work):
+    """The extension of ``objects`` and the binding, built by cffi in ``work``: its path."""
+    import cffi
 
-    def compiled(path):
-        obj = os.path.join(out, os.path.basename(path)[:-2] + ".o")
+    with tempfile.TemporaryFile(mode="w+") as compiler_output:
         try:
-            result = subprocess.run(command + [path, "-o", obj], capture_output=True, text=True)
-        except FileNotFoundError as exc:
-            raise ValidationError(f"{directory}: no C compiler ({exc.filename}) to build its "
-                                  f"C; install gcc or set CC") from None
-        return obj, result
+            ffi = cffi.FFI()
+            ffi.cdef(cdef)
+            ffi.set_source(module_name, f'#include <stddef.h>\n#include "{prefix}.h"\n{source}',
+                           extra_objects=objects, include_dirs=[directory],
+                           extra_compile_args=compile_args())
+            with _captured_stderr(compiler_output):
+                return ffi.compile(tmpdir=work, verbose=False)
+        except Exception as exc:   # a compiler failure: name the directory, the first error
+            compiler_output.seek(0)
+            raise _does_not_build(directory, compiler_output.read(), str(exc)) from None
 
-    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        results = list(pool.map(compiled, sources))
-    for obj, result in results:
-        if result.returncode != 0:
+
+def _objects(directory, sources, root, out):
+    """The folder's C files compiled for the extension, all at once (one compiler per core:
+    cffi's own build compiles them one after another), each taken from the cache's objects where
+    it holds one (tripgen.validate.objects): ``(objects, keys of those taken from the cache)``;
+    raises BuildError naming the folder and the first error."""
+    os.makedirs(out)
+    flags = shlex.split(sysconfig.get_config_var("CCSHARED") or "-fPIC") + \
+        shlex.split(os.environ.get("CFLAGS", "")) + compile_args()
+    try:
+        results = object_store.compile_all(_compiler(), flags, directory, sources, root, out,
+                                           warn)
+    except FileNotFoundError as exc:
+        raise ValidationError(f"{directory}: no C compiler ({exc.filename}) to build its "
+                              f"C; install gcc or set CC") from None
+    for _, _, result in results:
+        if result is not None and result.returncode != 0:
             raise _does_not_build(directory, result.stderr, result.stderr)
-    return [obj for obj, _ in results]
+    return [obj for obj, _, _ in results], [key for _, key, _ in results if key]
 
 
 def _does_not_build(directory, compiler_output, fallback):
