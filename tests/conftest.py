@@ -7,10 +7,12 @@ import pytest
 # ~/.cache/tripgen (a test that is about the cache sets its own)
 os.environ.setdefault("TRIPGEN_CACHE_DIR", os.path.join(
     os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "test-cache"))
-# ... compiled at -O1: on x86-64 (SSE2, no contraction into FMA) the same results as -O2 for
-# C99 without fast-math, at half gcc's time, which is most of the suite's. The C as shipped is
-# compiled at -O2 by test_codegen's strict build, under sanitizers and for the Cortex-M targets
-os.environ.setdefault("TRIPGEN_CFLAGS", "-O1")
+# ... compiled at -O0: on x86-64 (SSE2, no contraction into FMA, no fast-math) C99 gives the
+# same results at every level, and gcc's optimisers are most of the suite's compile time while
+# the C it runs through cffi is a small part of its run time. The C as shipped is compiled at
+# -O2 (-Werror) by test_codegen's strict build, at -O1 under sanitizers and valgrind by the
+# firmware tests, and at -Os for the Cortex-M targets
+os.environ.setdefault("TRIPGEN_CFLAGS", "-O0")
 
 
 def rot_x(a):
