@@ -12,8 +12,6 @@ non-zero if a test failed or a tool is missing.  Missing tools are named with th
 provides them.  Everything is built in --build (default build/firmware), never in the source tree.
 """
 import argparse
-import concurrent.futures
-import hashlib
 import json
 import os
 import re
@@ -71,69 +69,30 @@ def prepare(build, robots, generated=GENERATED):
     return sources
 
 
-# the object files of generated folders' C, by content and flags: the host tests and the fuzz
-# harness compile the same files under the same sanitizer flags (a fresh CI machine compiles
-# each once, on every core)
-OBJECTS = os.environ.get("TRIPGEN_FIRMWARE_OBJECTS") or os.path.join(ROOT, "build", "objects")
+# the object files of generated folders' C, kept by what they are compiled from
+# (tripgen.validate.objects, the store the cffi builds use): the host tests and the fuzz harness
+# compile the same files under the same sanitizer flags, so a fresh CI machine compiles each once
+OBJECTS_ROOT = os.path.join(ROOT, "build")
 
 
-_COMPILER = []
-
-
-def _compiler_identity():
-    """gcc's version and target (an upgraded or other gcc on PATH compiles anew)."""
-    if not _COMPILER:
-        result = subprocess.run(["gcc", "-dumpfullversion", "-dumpmachine"],
-                                capture_output=True, text=True)
-        _COMPILER.append(result.stdout)
-    return _COMPILER[0]
-
-
-def _headers(folder):
-    """A digest of a folder's headers (what its sources may include)."""
-    digest = hashlib.sha256()
-    for name in sorted(n for n in os.listdir(folder) if n.endswith(".h")):
-        with open(os.path.join(folder, name), "rb") as handle:
-            digest.update(name.encode() + b"\0" + handle.read() + b"\0")
-    return digest.hexdigest()
-
-
-def _object(source, flags, headers):
-    """``(code, output, object)``: ``source`` compiled with ``flags`` (its own folder's headers
-    included, ``headers`` their digest), from the cache where the same gcc compiled the same
-    source, headers and flags."""
-    folder = os.path.dirname(source)
-    digest = hashlib.sha256("\0".join(["gcc", _compiler_identity(), *flags, headers]).encode())
-    with open(source, "rb") as handle:
-        digest.update(os.path.basename(source).encode() + b"\0" + handle.read())
-    key = digest.hexdigest()
-    obj = os.path.join(OBJECTS, key[:2], f"{key}.o")
-    if os.path.isfile(obj):
-        return 0, "", obj
-    os.makedirs(os.path.dirname(obj), exist_ok=True)
-    partial = f"{obj}.{os.getpid()}.{os.urandom(4).hex()}"
-    result = subprocess.run(["gcc", *flags, "-I", folder, "-c", source, "-o", partial],
-                            capture_output=True, text=True)
-    if result.returncode:
-        return result.returncode, f"$ gcc ... -c {source}\n{result.stdout}{result.stderr}", obj
-    os.replace(partial, obj)   # (whole or not at all: another worker may be compiling it too)
-    return 0, "", obj
-
-
-def link(flags, generated_sources, other_sources, exe):
-    """``(code, output)`` of building ``exe``: the generated folders' sources through the object
-    cache, compiled in parallel; the others (harness, tests) in the link command."""
-    headers = {folder: _headers(folder)   # (once per folder, not per source)
-               for folder in {os.path.dirname(source) for source in generated_sources}}
-    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        results = list(pool.map(
-            lambda source: _object(source, flags, headers[os.path.dirname(source)]),
-            generated_sources))
-    for code, output, _ in results:
-        if code:
-            return code, output
-    return run(["gcc", *flags, *other_sources, *(obj for _, _, obj in results), "-lm",
-                "-o", exe])
+def link(flags, generated_sources, other_sources, defines, exe):
+    """``(code, output)`` of building ``exe``: the generated folders' sources with ``flags`` (and
+    their own folder's headers: one object serves every build of these flags), the others
+    (harness, tests) with ``defines`` too (include folders, macros), each through the object
+    store, in parallel."""
+    from tripgen.validate import objects
+    out = os.path.join(os.path.dirname(exe), "objects")
+    os.makedirs(out, exist_ok=True)
+    compiled = []
+    for sources, extra in ((generated_sources, []), (other_sources, defines)):
+        results = objects.compile_all(["gcc"], [*flags, *extra], sources, OBJECTS_ROOT, out,
+                                      lambda message: print(message, file=sys.stderr))
+        for source, (obj, _, result) in zip(sources, results):
+            if result is not None and result.returncode:
+                return result.returncode, \
+                    f"$ gcc ... -c {source}\n{result.stdout}{result.stderr}"
+            compiled.append(obj)
+    return run(["gcc", *flags, *compiled, "-lm", "-o", exe])
 
 
 def robot_sources(generated, folder, prefix):
@@ -170,10 +129,10 @@ def host(build, sanitize=True, robots=None, generated=GENERATED):
     exe = os.path.join(build, "tests")
     flags = [*WARNINGS, "-O1", "-g", *(SANITIZE if sanitize else [])]
     ours = [s for s in sources if s.startswith(os.path.join(generated, ""))]
-    code, output = link(flags, ours, [*includes(build, robots, generated), robots_macro(robots),
-                                      os.path.join(HERE, "main.c"), os.path.join(HERE, "harness.c"),
+    code, output = link(flags, ours, [os.path.join(HERE, "main.c"), os.path.join(HERE, "harness.c"),
                                       os.path.join(FIRMWARE, "semihost.c"),
-                                      *(s for s in sources if s not in ours)], exe)
+                                      *(s for s in sources if s not in ours)],
+                        [*includes(build, robots, generated), robots_macro(robots)], exe)
     if code:
         return code, output
     command = [exe] if sanitize else ["valgrind", "--error-exitcode=99", "--leak-check=full",
@@ -251,9 +210,9 @@ def fuzz(build, calls=FUZZ_CALLS, seed=1, robots=None, generated=GENERATED, harn
         ours += robot_sources(generated, folder, prefix)
     exe = os.path.join(build, "fuzz")
     code, output = link([*WARNINGS, "-O1", "-g", *SANITIZE], ours,
-                        [*includes(build, robots, generated), robots_macro(robots),
-                         os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
-                         *harnesses], exe)
+                        [os.path.join(HERE, "fuzz_main.c"), os.path.join(HERE, "fuzz.c"),
+                         *harnesses],
+                        [*includes(build, robots, generated), robots_macro(robots)], exe)
     if code:
         return code, output
     return run([exe, str(calls), str(seed)], timeout=3600)

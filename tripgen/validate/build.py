@@ -337,8 +337,7 @@ def _objects(directory, sources, root, out):
     flags = shlex.split(sysconfig.get_config_var("CCSHARED") or "-fPIC") + \
         shlex.split(os.environ.get("CFLAGS", "")) + compile_args()
     try:
-        results = object_store.compile_all(_compiler(), flags, directory, sources, root, out,
-                                           warn)
+        results = object_store.compile_all(_compiler(), flags, sources, root, out, warn)
     except FileNotFoundError as exc:
         raise ValidationError(f"{directory}: no C compiler ({exc.filename}) to build its "
                               f"C; install gcc or set CC") from None

@@ -89,9 +89,9 @@ def _store(obj, store, key):
         pass
 
 
-def compile_all(compiler, flags, include, sources, root, out, warn):
-    """Each of ``sources`` compiled with ``compiler``, ``flags`` and the headers of the folder
-    ``include``, taken from the store in ``root`` where it holds it: ``[(object, key or None,
+def compile_all(compiler, flags, sources, root, out, warn):
+    """Each of ``sources`` compiled with ``compiler``, ``flags`` and the headers of its own
+    folder, taken from the store in ``root`` where it holds it: ``[(object, key or None,
     result or None)]``, one per source in order, ``key`` where the object came from the store,
     ``result`` the compiler's run where it was compiled now (check its return code). ``out``:
     where the objects compiled now go. ``warn``: how an entry not the user's alone is
@@ -99,6 +99,7 @@ def compile_all(compiler, flags, include, sources, root, out, warn):
     store = os.path.join(root, FOLDER)
 
     def one(path):
+        include = os.path.dirname(os.path.abspath(path))
         key = _key(compiler, flags, include, path)
         cached = os.path.join(store, key + ".o") if key else None
         if cached and os.path.lexists(cached):
