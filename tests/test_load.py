@@ -87,6 +87,78 @@ def test_float_robot_gives_float64_of_the_float_results(cache):
     assert arm.fk_batch("tool0", q[None, :])[0].tolist() == pose.tolist()
 
 
+@pytest.mark.parametrize("folder", ["ur5", "ur5_float", "panda_float"])
+def test_single_calls_give_what_the_public_c_writes_whatever_the_inputs_layout(cache, folder):
+    # the single calls (templates/cffi/PREFIX_calls.c.j2: doubles, row-major) against the
+    # batch loops, which call the public C functions in their own layout
+    arm = tripgen.load(os.path.join(GENERATED, folder), cache)
+    ee = arm.endeffectors[0]
+    rng = np.random.default_rng(11)
+    states = np.clip(rng.uniform(-1.2, 1.2, (6, arm.nq)), arm.lower, arm.upper)
+    poses, jacobians = arm.fk_batch(ee, states), arm.jacobian_batch(ee, states)
+    wide = np.zeros((arm.nq, 3))
+    for q, pose, jac in zip(states, poses, jacobians):
+        wide[:, 1] = q
+        for given in (q, list(q), tuple(q), wide[:, 1], q.astype(np.float32).astype(float)
+                      if arm.real == "float" else q):
+            assert np.array_equal(arm.fk(ee, given), pose)
+            assert np.array_equal(arm.jacobian(ee, given), jac)
+        assert arm.fk(ee, q).flags.c_contiguous and arm.jacobian(ee, q).shape == (6, arm.nq)
+        assert np.array_equal(arm.fk(ee, q.astype(np.float32)),
+                              arm.fk(ee, q.astype(np.float32).astype(float)))
+        # a target as an array, a strided view of one, nested lists: the same IK
+        strided = np.asfortranarray(pose)
+        result = arm.ik(ee, pose, seed=q + 0.02)
+        for target in (strided, pose.tolist()):
+            assert np.array_equal(arm.ik(ee, target, seed=q + 0.02).vector, result.vector)
+        batch = arm.ik_batch(ee, pose[None], seeds=(q + 0.02)[None])
+        assert np.array_equal(batch.q[0], result.vector)
+        assert batch.iterations[0] == result.iterations and \
+            batch.position_error[0] == result.position_error
+        if arm.has_closed_form(ee):
+            held = arm.closed_form_given(ee)   # (a 7R arm: the joint given, at q's angle)
+            given = {} if held is None else {"given": q[held]}
+            solutions = arm.ik_all(ee, pose, **given)
+            assert np.array_equal(arm.ik_all(ee, strided, **given), solutions) and len(solutions)
+            assert np.array_equal(arm.ik_all(ee, pose.tolist(), max_solutions=np.int64(1),
+                                             **given), solutions[:1])
+            assert arm.ik_all(ee, pose, max_solutions=0, **given).shape == (0, arm.nq)
+            near, reached = arm.ik_nearest(ee, pose, q)
+            assert reached and np.array_equal(arm.ik_nearest(ee, strided, list(q))[0], near)
+    with pytest.raises(TripgenError, match=r"q must hold \d+ values"):
+        arm.fk(ee, np.zeros(arm.nq + 1))
+    with pytest.raises(TripgenError, match="q must be numbers"):
+        arm.jacobian(ee, ["a"] * arm.nq)
+    with pytest.raises(TripgenError, match="target must be a 4x4 pose, got shape"):
+        arm.ik(ee, np.eye(3))
+
+
+def test_an_ik_result_is_made_when_read_and_carries_every_field_when_pickled(cache):
+    import dataclasses
+    import pickle
+    from tripgen.solvers.result import IKResult
+    arm = tripgen.load(os.path.join(GENERATED, "ur5"), cache)
+    q = np.linspace(-0.9, 0.9, arm.nq)
+    result = arm.ik("tool0", arm.fk("tool0", q), seed=q + 0.05)
+    assert isinstance(result, IKResult) and result and result.converged
+    assert "pose" not in vars(result)              # nothing but the C's answer yet
+    assert np.array_equal(result.pose, arm.fk("tool0", result.vector))
+    assert result.q == dict(zip(arm.actuated_names, result.vector.tolist()))
+    assert result.actuated_state == result.q and result.virtual_state
+    assert result.message == "reached the target within the tolerances"
+    assert result.solver == "C ur5_ik_tool0" and result.coordinates == "actuated"
+    copy = pickle.loads(pickle.dumps(arm.ik("tool0", arm.fk("tool0", q), seed=q + 0.05)))
+    fields = [f.name for f in dataclasses.fields(IKResult)]
+    for name in fields:
+        assert np.array_equal(getattr(copy, name), getattr(result, name)), name
+    assert "_source" not in vars(copy)
+    moved = dataclasses.replace(result, message="moved")
+    assert moved.message == "moved" and np.array_equal(moved.pose, result.pose)
+    far = arm.ik("tool0", arm.fk("tool0", q), seed=q + 0.5, max_iterations=1, max_restarts=0)
+    assert not far and far.status == "not_converged" and far.iterations == 1
+    assert far.message.startswith("did not reach the target")
+
+
 def test_closed_chain_mappings_and_failed_rows(cache):
     leg = tripgen.load(os.path.join(GENERATED, "triped_leg"), cache)
     q = np.array([0.1, -0.1, 0.2])

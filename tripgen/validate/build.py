@@ -357,7 +357,7 @@ def _does_not_build(directory, compiler_output, fallback):
 
 def binding_source(directory):
     """``(cdef, source)`` of a generated folder: a function making its header's declarations
-    (the batch loops' with them), and the batch loops."""
+    (the batch loops' and single calls' with them), and the batch loops and single calls."""
     from ..codegen import emit
 
     manifest = read_manifest(directory)
@@ -368,9 +368,15 @@ def binding_source(directory):
     batches = {kind: [dict(row, batch=batch_name(prefix, row["name"]))
                       for row in entry_table(manifest) if row["kind"] == kind]
                for kind in BATCHED}
+    # the single calls in numpy's layout, called <p>_py_<the name after <p>_>
+    calls = {kind: [dict(row, call=call_name(prefix, row["name"]))
+                    for row in entry_table(manifest) if row["kind"] == kind]
+             for kind in CALLED}
     context = {"p": prefix, "P": prefix.upper(), "R": f"{prefix}_real_t", "nq": nq, "nv": nv,
-               "batches": batches}
-    source = emit.environment().get_template("cffi/PREFIX_batch.c.j2").render(**context)
+               "batches": batches, "calls": calls}
+    env = emit.environment()
+    source = "".join(env.get_template(f"cffi/{name}").render(**context)
+                     for name in ("PREFIX_batch.c.j2", "PREFIX_calls.c.j2"))
     declarations = "".join(f"int {name}({' '.join(arguments.split())});\n" for name, arguments
                            in re.findall(r"^static int (\w+)\(([^)]*)\)", source, re.M))
     return (lambda: header_cdef(directory, prefix) + declarations), source
@@ -384,6 +390,15 @@ def _macro(macros, name, directory):
 
 
 BATCHED = ("fk", "jacobian", "ik", "actuated_to_virtual", "virtual_to_actuated")
+
+
+CALLED = ("fk", "jacobian", "ik", "ik_all", "ik_all_given", "ik_nearest")
+
+
+def call_name(prefix, function):
+    """The cffi single call of a generated function, in numpy's layout: ``<p>_fk_tool0`` ->
+    ``<p>_py_fk_tool0``."""
+    return f"{prefix}_py_{function[len(prefix) + 1:]}"
 
 
 def batch_name(prefix, function):

@@ -11,19 +11,51 @@ float64 arrays also for float robots (their values are the C's floats). The buil
 :func:`tripgen.validate.build.cache_root`.
 """
 import os
-from dataclasses import dataclass
 
 import numpy as np
 
 from ..constants import CLOSED_FORM, FULL_POSE_COORDINATES, STATUS_MEANINGS, Status
 from ..errors import GeneratedCError, ModelKeyError, TripgenError
-from ..solvers.result import IKResult, active_limits
-from .build import (ValidationError, batch_name, build_folder, c_names, entry_table,
+from .build import (ValidationError, batch_name, build_folder, c_names, call_name, entry_table,
                     read_manifest)
+from .results import BatchIKResult, CompiledIKResult
 
 OPTION_NAMES = ("max_iterations", "max_restarts", "tolerance_position", "tolerance_orientation",
                 "weights", "damping", "stall_iterations", "stall_ratio", "max_halvings")
 IK_ANSWERS = (Status.OK, Status.ERR_NOT_CONVERGED, Status.ERR_NO_CLOSURE)
+CLOSED_ANSWERS = (Status.OK, Status.ERR_UNREACHABLE)
+# an ik_all single call returns status * COUNTS + count (templates/cffi/PREFIX_calls.c.j2)
+COUNTS = 65536
+F64 = np.dtype(np.float64)
+ndarray, _empty = np.ndarray, np.empty
+
+
+def _at_state(robot, kind, calls):
+    """``robot``'s call of the single call of ``<p>_<kind>_<ee>`` at one state ``q``: a new
+    array. ``calls``: ``{end effector: (call, C name, shape)}``. (A closure over what each call
+    needs, bound to the instance: a validation loop or a controller's Python prototype calls
+    these most, and each is then one frame of as few steps as numpy and cffi allow.)"""
+    from_buffer, double, q_shape = robot.ffi.from_buffer, robot._double, robot._q_shape
+
+    def at_state(endeffector, q):
+        try:
+            call, name, shape = calls[endeffector]
+        except (KeyError, TypeError):   # not an end effector: _function says so
+            call, name = robot._single(kind, endeffector)
+        if q.__class__ is not ndarray or q.dtype is not F64 or q.shape != q_shape:
+            q = robot._doubles(q, q_shape, "q", name)
+        try:
+            q_in = from_buffer(double, q)
+        except ValueError:    # (a strided view)
+            q_in = from_buffer(double, np.ascontiguousarray(q))
+        out = _empty(shape)
+        status = call(q_in, from_buffer(double, out))
+        if status:
+            robot._check(status, name)
+        return out
+    at_state.__name__ = at_state.__qualname__ = kind
+    at_state.__doc__ = getattr(CompiledRobot, kind).__doc__
+    return at_state
 
 
 def load(directory, cache_dir=None):
@@ -34,19 +66,6 @@ def load(directory, cache_dir=None):
     is compiled and run as it is: load only folders you trust (``tripgen validate DIR`` refuses
     one that is not what tripgen generates from its model)."""
     return CompiledRobot(directory, cache_dir)
-
-
-@dataclass
-class BatchIKResult:
-    """IK of many targets: row i is target i. ``q``: (N, NQ) in the order of
-    ``actuated_names``; ``status``: each call's :class:`Status` code; ``converged``: status OK."""
-    q: np.ndarray
-    status: np.ndarray
-    converged: np.ndarray
-    iterations: np.ndarray
-    restarts: np.ndarray
-    position_error: np.ndarray
-    orientation_error: np.ndarray
 
 
 class CompiledRobot:
@@ -91,13 +110,19 @@ class CompiledRobot:
         self._entry_names = {(row["kind"], owners.get(row["owner"], "")): row["name"]
                              for row in entry_table(manifest)}
         self._functions = {}
-        self._fk, self._jacobian = ({**{name: self._function(kind, name) for name in
-                                        self.endeffectors},
-                                     **{i: self._function(kind, i) for i in
-                                        names["endeffectors"].values()}}
-                                    for kind in ("fk", "jacobian"))
         self._q_shape = (self.nq,)
+        self._double = ffi.typeof("double[]")
         self.ik_all_max = getattr(lib, f"{p.upper()}_IK_ALL_MAX", CLOSED_FORM["max_solutions"])
+        # the calls made most, by end effector (its name and its identifier): closures over
+        # the single calls in numpy's layout (build.call_name)
+        every = {**{n: n for n in self.endeffectors}, **{i: i for i in self._idents.values()}}
+        # (each a closure over the compiled module's from_buffer: a fresh cffi.FFI()'s takes
+        # 1.7 times as long)
+        self.fk, self.jacobian = (
+            _at_state(self, kind, {key: (*self._single(kind, key), shape) for key in every})
+            for kind, shape in (("fk", (4, 4)), ("jacobian", (6, self.nq))))
+        self._zero_seed = np.clip(np.zeros(self.nq), self.lower, self.upper)
+        self._closed, self._ik_calls, self._null = {}, {}, ffi.NULL
 
     def __repr__(self):
         return (f"<CompiledRobot {self.name} ({self.real}) from {self.directory}: "
@@ -183,45 +208,34 @@ class CompiledRobot:
 
     # ---- forward kinematics and Jacobians ---------------------------------------------------
 
-    def _lookup(self, table, kind, endeffector):
-        try:
-            function = table.get(endeffector)
-        except TypeError:   # not a name at all (a list ...): ident says so
-            function = None
-        return function or self._function(kind, endeffector)
+    def _single(self, kind, endeffector):
+        """``(single call, C name)`` of a function of ``endeffector`` (ModelKeyError naming what
+        is missing)."""
+        name = self._function(kind, endeffector).__name__
+        return getattr(self.lib, call_name(self.name, name)), name
 
-    def _fast_vector(self, q, function):
+    def _doubles(self, values, shape, what, function):
+        """``values`` as a C-ordered float64 array of ``shape``, or an error naming them."""
         try:
-            q = np.ascontiguousarray(q, dtype=self._dtype)
+            array = np.ascontiguousarray(values, dtype=np.float64)
         except (TypeError, ValueError):
-            raise TripgenError(f"{function.__name__}: q must be numbers, got {q!r}") from None
-        if q.shape != self._q_shape:
-            self._vector(q, self.nq, "q", function.__name__)
-        return q
+            raise TripgenError(f"{function}: {what} must be numbers, got {_shown(values)}") \
+                from None
+        if array.shape != shape:
+            raise TripgenError(f"{function}: {what} must hold {shape[0]} values, got shape "
+                               f"{array.shape}" if len(shape) == 1 else
+                               f"{function}: {what} must be a 4x4 pose, got shape "
+                               f"{array.shape}")
+        return array
 
-    # the two calls a validation loop makes most: every step costs (C writes column-major, so
-    # the result is the transpose of a C-ordered buffer)
+    # (each instance calls its own closures of these: _at_state)
     def fk(self, endeffector, q):
         """``<p>_fk_<ee>``: the 4x4 pose of ``endeffector`` at ``q`` (NQ actuated coordinates)."""
-        function = self._lookup(self._fk, "fk", endeffector)
-        q = self._fast_vector(q, function)
-        pose = np.empty((4, 4), dtype=self._dtype)
-        status = function(self.ffi.from_buffer(self._cdecl, q),
-                          self.ffi.from_buffer(self._cdecl, pose))
-        if status:
-            self._check(status, function.__name__)
-        return pose.T if self._dtype is np.float64 else pose.T.astype(np.float64)
+        return self.fk(endeffector, q)
 
     def jacobian(self, endeffector, q):
         """``<p>_jacobian_<ee>``: 6 x NQ, rows (vx, vy, vz, wx, wy, wz) in the base frame."""
-        function = self._lookup(self._jacobian, "jacobian", endeffector)
-        q = self._fast_vector(q, function)
-        jac = np.empty((self.nq, 6), dtype=self._dtype)
-        status = function(self.ffi.from_buffer(self._cdecl, q),
-                          self.ffi.from_buffer(self._cdecl, jac))
-        if status:
-            self._check(status, function.__name__)
-        return jac.T if self._dtype is np.float64 else jac.T.astype(np.float64)
+        return self.jacobian(endeffector, q)
 
     def jacobian_compact(self, endeffector, q):
         """``<p>_jacobian_compact_<ee>``: 6 x n, the columns of :meth:`coordinates` only."""
@@ -368,57 +382,44 @@ class CompiledRobot:
         return self._vector(seed, self.nq, "seed", function)
 
     def _target(self, target, function):
+        """A 4x4 pose as the single calls read it (float64, row-major), or an error naming it."""
         try:
-            target = np.asarray(target, dtype=float)
+            target = np.ascontiguousarray(target, dtype=np.float64)
         except (TypeError, ValueError):
             raise TripgenError(f"{function}: target must be a 4x4 pose of numbers, got "
                                f"{_shown(target)}") from None
         if target.shape != (4, 4):
             raise TripgenError(f"{function}: target must be a 4x4 pose, got shape "
                                f"{target.shape}")
-        return np.ascontiguousarray(target.ravel(order="F"), dtype=self._dtype)
+        return target
+
+    def _c_target(self, target, function):
+        """A 4x4 pose as the C reads it (column-major, in its real type)."""
+        return np.ascontiguousarray(self._target(target, function).T, dtype=self._dtype)
 
     def ik(self, endeffector, target, seed=None, **options):
         """``<p>_ik_<ee>``: q with ``endeffector`` at the 4x4 ``target`` from ``seed`` (default
         0, clamped into the limits); ``options`` by name (see :meth:`ik_options`). Returns an
-        :class:`IKResult` whose ``vector`` is the robot's whole q; not converging is an answer
+        :class:`IKResult` whose ``vector`` is the robot's whole q (its pose, virtual state,
+        limits and message are made when first read); not converging is an answer
         (``converged`` False, the best state found), bad input raises GeneratedCError."""
-        function = self._function("ik", endeffector)
-        name = function.__name__
-        target_c = self._target(target, name)
-        seed = self._seed(seed, name)
-        q_out = np.empty(self.nq, dtype=self._dtype)
-        result = self.ffi.new(f"{self.name}_ik_result_t *")
-        status = function(self._buffer(target_c), self._buffer(seed),
-                          self._options(endeffector, options), self._buffer(q_out), result)
-        if status not in IK_ANSWERS:
+        try:
+            call, name = self._ik_calls[endeffector]
+        except (KeyError, TypeError):
+            call, name = self._ik_calls[endeffector] = self._single("ik", endeffector)
+        if target.__class__ is not ndarray or target.dtype is not F64 or target.shape != (4, 4) \
+                or not target.flags.c_contiguous:
+            target = self._target(target, name)
+        seed = self._zero_seed if seed is None else self._doubles(seed, self._q_shape, "seed",
+                                                                   name)
+        q, info = _empty(self.nq), _empty(4)
+        from_buffer, double = self.ffi.from_buffer, self._double
+        status = call(from_buffer(double, target), from_buffer(double, seed),
+                      self._options(endeffector, options) if options else self._null,
+                      from_buffer(double, q), from_buffer(double, info))
+        if status and status not in IK_ANSWERS:
             self._check(status, name)
-        q = self._out(q_out)
-        outcome = {Status.OK: "converged", Status.ERR_NOT_CONVERGED: "not_converged",
-                   Status.ERR_NO_CLOSURE: "unreachable_seed"}[Status(status)]
-        pose = self.fk(endeffector, q) if status != Status.ERR_NO_CLOSURE else \
-            np.full((4, 4), np.nan)
-        limits = active_limits(self.actuated_names, q, self.lower, self.upper)
-        try:   # the virtual state at the answer, as the Python solvers report it
-            v = self.actuated_to_virtual(q) if status != Status.ERR_NO_CLOSURE else None
-        except GeneratedCError:
-            v = None
-        virtual = {}
-        for name, value in zip(self.virtual_names, v if v is not None else ()):
-            transformation, key = name.rsplit(".", 1)
-            virtual.setdefault(transformation, {})[key] = float(value)
-        message = {"converged": "reached the target within the tolerances",
-                   "not_converged": f"did not reach the target: closest pose found is "
-                                    f"{result.position_error:.3g} m / "
-                                    f"{result.orientation_error:.3g} rad away",
-                   "unreachable_seed": "no seed the mechanism can take was found"}[outcome]
-        state = dict(zip(self.actuated_names, (float(v) for v in q)))
-        return IKResult(converged=status == Status.OK, status=outcome, coordinates="actuated",
-                        q=state, actuated_state=dict(state), virtual_state=virtual, pose=pose,
-                        position_error=float(result.position_error),
-                        orientation_error=float(result.orientation_error),
-                        iterations=int(result.iterations), restarts=int(result.restarts),
-                        active_limits=limits, message=message, solver=f"C {name}", vector=q)
+        return CompiledIKResult.from_c(self, endeffector, status, q, info, name)
 
     # ---- closed-form IK ----------------------------------------------------------------------
 
@@ -447,6 +448,20 @@ class CompiledRobot:
                                f"given) is outside its limits [{self.lower[held]}, "
                                f"{self.upper[held]}]")
 
+    def _closed_calls(self, endeffector):
+        """``(ik_all call, its name, ik_all_given call or None, its name, the given joint's
+        position or None, ik_nearest call, its name)`` of an end effector, made once."""
+        entry = self._closed.get(endeffector)
+        if entry is None:
+            self._closed_form("ik_all", endeffector)
+            held = self.closed_form_given(endeffector)
+            given = self._single("ik_all_given", endeffector) if held is not None else \
+                (None, None)
+            entry = (*self._single("ik_all", endeffector), *given, held,
+                     *self._single("ik_nearest", endeffector))
+            self._closed[endeffector] = entry
+        return entry
+
     def ik_all(self, endeffector, target, max_solutions=CLOSED_FORM["max_solutions"], closest=False,
                given=None):
         """``<p>_ik_all_<ee>``: every closed-form solution within the limits, a (count, NQ)
@@ -455,52 +470,75 @@ class CompiledRobot:
         (``<p>_ik_all_given_<ee>``), else the generation state's. With ``closest``, (solutions,
         closest pose's q or None): where none reaches, the least-squares closest one the C
         gives."""
-        held = self.closed_form_given(endeffector)
-        given_kind = held is not None and given is not None
-        function = self._closed_form("ik_all_given" if given_kind else "ik_all", endeffector)
-        name = function.__name__
-        if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
-            raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
-                               f"{max_solutions!r}")
-        # (the C writes at most <P>_IK_ALL_MAX: more rows would be allocated for nothing)
-        max_solutions = min(int(max_solutions), self.ik_all_max)
-        if held is None and given is not None:
-            raise TripgenError(f"{name}: this arm takes no given joint (a 6R arm: every "
-                               f"solution is of all its joints)")
+        try:
+            call, name, given_call, given_name, held, _, _ = self._closed[endeffector]
+        except (KeyError, TypeError):
+            call, name, given_call, given_name, held, _, _ = self._closed_calls(endeffector)
         if given is not None:
-            value = float(self._vector([given], 1, "given", name)[0])
+            if held is None:
+                raise TripgenError(f"{name}: this arm takes no given joint (a 6R arm: every "
+                                   f"solution is of all its joints)")
+            call, name = given_call, given_name
+            value = float(self._doubles([given], (1,), "given", name)[0])
             self._check_given(name, held, value, "given")
-        target_c = self._target(target, name)
-        solutions = np.full((max(int(max_solutions), 1), self.nq), np.nan, dtype=self._dtype)
-        count = self.ffi.new("int *")
-        rows = self.ffi.from_buffer(f"{self._cdecl[:-2]}(*)[{self.nq}]", solutions)
-        head = (self._buffer(target_c),) if given is None else (self._buffer(target_c), value)
-        status = function(*head, rows, int(max_solutions), count)
-        if status not in (Status.OK, Status.ERR_UNREACHABLE):
-            self._check(status, name)
-        found = self._out(solutions[:count[0]].copy())
-        if not closest:
-            return found
-        least = self._out(solutions[0].copy()) if status == Status.ERR_UNREACHABLE and \
-            max_solutions > 0 and np.all(np.isfinite(solutions[0])) else None
-        return found, least
+        if max_solutions.__class__ is not int or max_solutions < 0:
+            if not isinstance(max_solutions, (int, np.integer)) or max_solutions < 0:
+                raise TripgenError(f"{name}: max_solutions must be a whole number >= 0, got "
+                                   f"{max_solutions!r}")
+            max_solutions = int(max_solutions)
+        # (the C writes at most <P>_IK_ALL_MAX: more rows would be allocated for nothing)
+        if max_solutions > self.ik_all_max:
+            max_solutions = self.ik_all_max
+        if target.__class__ is not ndarray or target.dtype is not F64 or target.shape != (4, 4):
+            target = self._target(target, name)
+        from_buffer, double = self.ffi.from_buffer, self._double
+        try:
+            target_in = from_buffer(double, target)
+        except ValueError:    # (a strided view)
+            target_in = from_buffer(double, np.ascontiguousarray(target))
+        solutions = _empty((max_solutions or 1, self.nq))
+        if given is None:
+            code = call(target_in, from_buffer(double, solutions), max_solutions)
+        else:
+            code = call(target_in, value, from_buffer(double, solutions), max_solutions)
+        count = code
+        if code >= COUNTS:
+            status, count = divmod(code, COUNTS)
+            if status != Status.ERR_UNREACHABLE:
+                self._check(status, name)
+            if closest:
+                least = solutions[0] if max_solutions > 0 and \
+                    np.all(np.isfinite(solutions[0])) else None
+                return solutions[:count], least
+        return (solutions[:count], None) if closest else solutions[:count]
 
     def ik_nearest(self, endeffector, target, q_near):
         """``<p>_ik_nearest_<ee>``: (q, reached): the closed-form solution nearest to
         ``q_near`` (a 7R arm: with its given joint at q_near's); where none reaches, (the
         least-squares closest pose or q_near, False)."""
-        function = self._closed_form("ik_nearest", endeffector)
-        name = function.__name__
-        target_c = self._target(target, name)
-        near = self._vector(q_near, self.nq, "q_near", name)
-        held = self.closed_form_given(endeffector)
+        try:
+            entry = self._closed[endeffector]
+        except (KeyError, TypeError):
+            entry = self._closed_calls(endeffector)
+        held, call, name = entry[4:]
+        if target.__class__ is not ndarray or target.dtype is not F64 or target.shape != (4, 4):
+            target = self._target(target, name)
+        if q_near.__class__ is not ndarray or q_near.dtype is not F64 or \
+                q_near.shape != self._q_shape:
+            q_near = self._doubles(q_near, self._q_shape, "q_near", name)
         if held is not None:
-            self._check_given(name, held, near[held], "q_near's")
-        q_out = np.empty(self.nq, dtype=self._dtype)
-        status = function(self._buffer(target_c), self._buffer(near), self._buffer(q_out))
-        if status not in (Status.OK, Status.ERR_UNREACHABLE):
+            self._check_given(name, held, q_near[held], "q_near's")
+        q = _empty(self.nq)
+        from_buffer, double = self.ffi.from_buffer, self._double
+        try:
+            inputs = from_buffer(double, target), from_buffer(double, q_near)
+        except ValueError:    # (a strided view)
+            inputs = (from_buffer(double, np.ascontiguousarray(target)),
+                      from_buffer(double, np.ascontiguousarray(q_near)))
+        status = call(*inputs, from_buffer(double, q))
+        if status and status != Status.ERR_UNREACHABLE:
             self._check(status, name)
-        return self._out(q_out), status == Status.OK
+        return q, status == Status.OK
 
     def ik_step(self, endeffector, q, target, **options):
         """``<p>_ik_step_<ee>``: one damped Newton step from ``q``; returns (q_next, residuals
@@ -510,7 +548,7 @@ class CompiledRobot:
         q = self._vector(q, self.nq, "q", name)
         q_next = np.empty(self.nq, dtype=self._dtype)
         residuals = np.empty(3, dtype=self._dtype)
-        self._check(function(self._buffer(q), self._buffer(self._target(target, name)),
+        self._check(function(self._buffer(q), self._buffer(self._c_target(target, name)),
                              self._options(endeffector, options), self._buffer(q_next),
                              self._buffer(residuals)), name)
         return self._out(q_next), self._out(residuals)
