@@ -67,8 +67,9 @@ misra: $(STAMP)
 clean:
 	rm -rf $(VENV) build *.egg-info
 
-# tripgen beside TriP 1.0.4, ikpy and Pinocchio -> benchmarks/RESULTS.md, benchmarks/ik_times.png and
-# benchmarks/python_side.md (FK and Jacobian calls from Python),
+# tripgen beside TriP 1.0.4, ikpy and Pinocchio -> benchmarks/RESULTS.md, benchmarks/ik_times.png,
+# benchmarks/python_side.md (FK and Jacobian calls from Python) and benchmarks/wrappers.md (each
+# tripgen.load call beyond its raw cffi call, beside EAIK's, ik-geo's and Pinocchio's),
 # in a separate venv (the peers never enter tripgen's own dependencies; trip-kinematics pins an
 # old numpy, hence --no-deps plus the two packages it really imports)
 BENCH_VENV ?= .venv-bench
@@ -82,9 +83,12 @@ bench:
 	$(BENCH_SETUP)
 	$(BENCH_VENV)/bin/python benchmarks/peers.py --out benchmarks/RESULTS.md --plot benchmarks/ik_times.png
 	$(BENCH_VENV)/bin/python benchmarks/python_side.py --out benchmarks/python_side.md
+	$(BENCH_VENV)/bin/python benchmarks/wrappers.py --out benchmarks/wrappers.md
 
 # the same with tiny counts, into a temporary folder (figures meaningless; for CI)
 bench-smoke:
 	$(BENCH_SETUP)
 	out=$$(mktemp -d) && $(BENCH_VENV)/bin/python benchmarks/peers.py --smoke --n 20 --fk-calls 200 \
-		--out $$out/RESULTS.md --plot $$out/ik_times.png && echo "smoke results in $$out"
+		--out $$out/RESULTS.md --plot $$out/ik_times.png \
+		&& $(BENCH_VENV)/bin/python benchmarks/wrappers.py --smoke --out $$out/wrappers.md \
+		&& echo "smoke results in $$out"

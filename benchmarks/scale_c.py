@@ -47,6 +47,10 @@ import tripgen
 from tripgen import Robot, forward_kinematics, from_urdf
 from tripgen.codegen.api import generate
 from tripgen.codegen.write import write_files
+from tripgen.errors import ClosureError
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_python import source_version  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHIPPED = [("ur5", "ur5", "tool0"), ("panda", "panda", "panda_hand_tcp"),
@@ -423,16 +427,26 @@ def callgrind_counts(exe, data, work, k=STATES):
 
 
 def write_states(robot, endeffector, names, path, rng):
-    """STATES rows of (q, FK(q) as the target, q + 0.3 rad noise clamped as the seed)."""
+    """STATES rows of (q, FK(q) as the target, q + 0.3 rad noise clamped as the seed), each
+    state and seed one the mechanism can take: a closed chain's limits hold states its rods
+    cannot reach (the TriPed's), which are drawn again."""
     limits = robot.actuated_limits
     lower = np.array([max(limits[n][0], -math.pi) for n in names])
     upper = np.array([min(limits[n][1], math.pi) for n in names])
-    rows = []
-    for _ in range(STATES):
+    rows, draws = [], 0
+    while len(rows) < STATES:
+        draws += 1
+        if draws > 100 * STATES:
+            raise SystemExit(f"scale_c: fewer than {STATES} of {draws} states within the limits "
+                             f"of {endeffector}'s robot can be taken")
         q = rng.uniform(lower, upper)
-        robot.set_actuated_state(dict(zip(names, q)))
-        target = np.array(forward_kinematics(robot, endeffector), dtype=float)
         seed = np.clip(q + rng.uniform(-0.3, 0.3, q.size), lower, upper)
+        try:
+            robot.set_actuated_state(dict(zip(names, seed)))
+            robot.set_actuated_state(dict(zip(names, q)))
+        except ClosureError:
+            continue
+        target = np.array(forward_kinematics(robot, endeffector), dtype=float)
         rows.append(np.concatenate([q, target.ravel(order="F"), seed]))
     np.array(rows).tofile(path)
 
@@ -554,7 +568,9 @@ def report(rows, shipped, humanoid, times, note, arm):
     out = ["# The generated C as the robot grows", "",
            f"Regenerate with `python benchmarks/scale_c.py --out benchmarks/SCALE.md` (method: its "
            f"docstring). tripgen {tripgen.__version__}, casadi {casadi.__version__}, "
-           f"{platform.platform()}, {run(['gcc', '--version']).stdout.splitlines()[0]}.", "",
+           f"{platform.platform()}, {os.cpu_count()} cores, "
+           f"{run(['gcc', '--version']).stdout.splitlines()[0]}; tripgen source: "
+           f"{source_version()}.", "",
            "## Size and build time (one end effector, double; the humanoid: every leaf)", "",
            "| chain | lines | -Os text (x86-64) | " + ("-Os text (Cortex-M4F) | " if arm else "")
            + "gcc -O2 compile s | generate s |",

@@ -35,3 +35,14 @@ def test_peers_smoke_tripgen_only(tmp_path):
     assert "| ur5 | pose | tripgen Newton (Python) | 5 |" in text
     assert "| triped | `tripgen.robots:triped` |" in text
     assert not (tmp_path / "ik_times.png").exists()
+
+
+def test_wrappers_smoke_checks_every_call_against_its_raw_c_call():
+    # benchmarks/wrappers.py first checks that each tripgen.load call returns what its raw cffi
+    # call writes (an assert), then times them: the smoke run does both with tiny counts
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "wrappers.py"),
+                          "--smoke"], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-4000:]
+    for robot in ("ur5", "panda"):
+        for call in ("fk", "jacobian", "ik", "ik_all", "ik_nearest"):
+            assert f"| {robot} | {call} |" in run.stdout, (robot, call)

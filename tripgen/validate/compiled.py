@@ -23,7 +23,6 @@ from .results import BatchIKResult, CompiledIKResult
 OPTION_NAMES = ("max_iterations", "max_restarts", "tolerance_position", "tolerance_orientation",
                 "weights", "damping", "stall_iterations", "stall_ratio", "max_halvings")
 IK_ANSWERS = (Status.OK, Status.ERR_NOT_CONVERGED, Status.ERR_NO_CLOSURE)
-CLOSED_ANSWERS = (Status.OK, Status.ERR_UNREACHABLE)
 # an ik_all single call returns status * COUNTS + count (templates/cffi/PREFIX_calls.c.j2)
 COUNTS = 65536
 F64 = np.dtype(np.float64)
@@ -40,8 +39,8 @@ def _at_state(robot, kind, calls):
     def at_state(endeffector, q):
         try:
             call, name, shape = calls[endeffector]
-        except (KeyError, TypeError):   # not an end effector: _function says so
-            call, name = robot._single(kind, endeffector)
+        except (KeyError, TypeError):   # not an end effector: ident says so
+            call, name, shape = calls[robot.ident(endeffector)]
         if q.__class__ is not ndarray or q.dtype is not F64 or q.shape != q_shape:
             q = robot._doubles(q, q_shape, "q", name)
         try:
@@ -113,11 +112,10 @@ class CompiledRobot:
         self._q_shape = (self.nq,)
         self._double = ffi.typeof("double[]")
         self.ik_all_max = getattr(lib, f"{p.upper()}_IK_ALL_MAX", CLOSED_FORM["max_solutions"])
-        # the calls made most, by end effector (its name and its identifier): closures over
-        # the single calls in numpy's layout (build.call_name)
+        # the calls made most: closures over the single calls in numpy's layout
+        # (build.call_name) by end effector, its name and its identifier, and over the compiled
+        # module's from_buffer (a fresh cffi.FFI()'s takes 1.7 times as long)
         every = {**{n: n for n in self.endeffectors}, **{i: i for i in self._idents.values()}}
-        # (each a closure over the compiled module's from_buffer: a fresh cffi.FFI()'s takes
-        # 1.7 times as long)
         self.fk, self.jacobian = (
             _at_state(self, kind, {key: (*self._single(kind, key), shape) for key in every})
             for kind, shape in (("fk", (4, 4)), ("jacobian", (6, self.nq))))
