@@ -105,7 +105,8 @@ def compile_all(compiler, flags, sources, root, out, warn):
         if cached and os.path.lexists(cached):
             if owned_privately(cached) and os.path.isfile(cached) and os.path.getsize(cached):
                 return cached, key, None
-            warn(f"{cached}: a cached object not yours alone (owner or mode); compiling it again")
+            warn(f"{cached}: a cached object not yours alone (owner or mode) or empty; "
+                 f"compiling it again")
             try:
                 os.remove(cached)
             except OSError:
