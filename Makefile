@@ -84,8 +84,15 @@ bench:
 	$(BENCH_VENV)/bin/python benchmarks/peers.py --out benchmarks/RESULTS.md --plot benchmarks/ik_times.png
 	$(BENCH_VENV)/bin/python benchmarks/python_side.py --out benchmarks/python_side.md
 	$(BENCH_VENV)/bin/python benchmarks/wrappers.py --out benchmarks/wrappers.md
+	$(BENCH_VENV)/bin/python benchmarks/scale_c.py --out benchmarks/SCALE.md
+	$(BENCH_VENV)/bin/python benchmarks/closed_form_c.py --n 10000 --dense 1000 --out benchmarks/closed_form_c.md
+	$(BENCH_VENV)/bin/python benchmarks/closed_form_edges.py --n 800 --uniform 10000 --classes --out benchmarks/closed_form_edges.md
+	$(BENCH_VENV)/bin/python benchmarks/ik_c.py --out benchmarks/ik_c.md
+	$(BENCH_VENV)/bin/python benchmarks/ik_python.py --out benchmarks/ik_python.md
+	$(BENCH_VENV)/bin/python benchmarks/trip_sequential.py --out benchmarks/trip_sequential.md
 
-# the same with tiny counts, into a temporary folder (figures meaningless; for CI)
+# the same with tiny counts, into a temporary folder (figures meaningless; CI runs every script's
+# --smoke in tests/test_bench_smoke.py)
 bench-smoke:
 	$(BENCH_SETUP)
 	out=$$(mktemp -d) && $(BENCH_VENV)/bin/python benchmarks/peers.py --smoke --n 20 --fk-calls 200 \

@@ -305,12 +305,17 @@ def main():
     parser.add_argument("--n", type=int, default=10000)
     parser.add_argument("--dense", type=int, default=1000)
     parser.add_argument("--out", help="write the table (markdown) here too")
+    parser.add_argument("--smoke", action="store_true",
+                        help="the first arm, 20 targets, 2 dense searches (CI)")
     args = parser.parse_args()
+    arms = ARMS[:1] if args.smoke else ARMS
+    if args.smoke:
+        args.n, args.dense = 20, 2
     rows = []
     speed = reference_speed()
     with tempfile.TemporaryDirectory() as workdir:
         reference = reference_folder(workdir)
-        for name, build, ee in ARMS:
+        for name, build, ee in arms:
             robot = build()
             folder = os.path.join(workdir, name)
             write_files(generate(robot, "arm", [ee], "double"), folder)

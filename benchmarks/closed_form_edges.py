@@ -122,7 +122,11 @@ def main():
     parser.add_argument("--real", default="double,float")
     parser.add_argument("--out", help="write the tables (markdown) here too")
     parser.add_argument("--classes", action="store_true", help="a row per class too")
+    parser.add_argument("--smoke", action="store_true",
+                        help="the first arm in double, 2 states per class (CI)")
     args = parser.parse_args()
+    if args.smoke:
+        args.n, args.uniform, args.arms, args.real = 2, 5, next(iter(ARMS)), "double"
     rows, class_rows = [], []
     with tempfile.TemporaryDirectory() as workdir:
         for name in args.arms.split(","):

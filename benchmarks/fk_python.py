@@ -1,7 +1,9 @@
 """Time per call of tripgen's Python forward kinematics, state update and Jacobian.
 
 Run: python benchmarks/fk_python.py   (prints a table; nothing is asserted)
+     python benchmarks/fk_python.py --smoke   (tiny counts, figures meaningless: CI)
 """
+import argparse
 import platform
 import timeit
 
@@ -14,12 +16,20 @@ CASES = [("triped_leg", "A_LL_Joint_FCS"), ("ur5", "tool0"), ("panda", "panda_ha
          ("excavator", "link_2"), ("excavator_closure", "link_2")]
 
 
+SCALE = [1]   # (--smoke: a hundredth of the calls)
+
+
 def per_call_us(statement, number):
-    best = min(timeit.repeat(statement, number=number, repeat=5))
+    number = max(1, number // SCALE[0])
+    best = min(timeit.repeat(statement, number=number, repeat=5 if SCALE[0] == 1 else 1))
     return best / number * 1e6
 
 
-def main():
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--smoke", action="store_true", help="tiny counts (CI)")
+    if parser.parse_args(argv).smoke:
+        SCALE[0] = 100
     rng = np.random.default_rng(1)
     print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.machine()}")
     print(f"{'robot':<18} {'end effector':<16} {'FK (us)':>9} {'set state + FK (us)':>20} "

@@ -154,15 +154,20 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--n", type=int, default=1000)
     parser.add_argument("--out", help="also write the table to this Markdown file")
+    parser.add_argument("--smoke", action="store_true",
+                        help="the first robot in double, 3 targets (CI)")
     args = parser.parse_args()
+    cases, reals = (CASES[:1], ("double",)) if args.smoke else (CASES, ("double", "float"))
+    if args.smoke:
+        args.n = 3
     lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "
              f"python {platform.python_version()}, casadi {casadi.__version__}", "",
              "| robot | target | real | targets | success % | false OK | outside limits | "
              "median µs | p95 µs | max µs | median iterations | FK ns | Jacobian ns |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as workdir:
-        for build, prefix, ee, full in CASES:
-            for real in ("double", "float"):
+        for build, prefix, ee, full in cases:
+            for real in reals:
                 r = run_case(build, prefix, ee, full, real, args.n, workdir)
                 lines.append(f"| {r['robot']} | {r['kind']} | {r['real']} | {r['n']} | "
                              f"{r['success']:.1f} | "

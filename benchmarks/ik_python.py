@@ -4,6 +4,7 @@ Run (from the repository root, in a venv with tripgen installed):
 
     python benchmarks/ik_python.py                          # N = 500 targets per row
     python benchmarks/ik_python.py --n 20                   # quick look
+    python benchmarks/ik_python.py --smoke                  # 2 targets, the UR5 (CI)
     python benchmarks/ik_python.py --solvers newton,ccd --robots ur5,panda --out ik.md
 
 For every solver (NewtonSolver, CCDSolver, SimpleInvKinSolver), robot / end effector and target
@@ -249,7 +250,11 @@ def main(argv=None):
     parser.add_argument("--rows", help="comma-separated solver:kind pairs to run (e.g. "
                                        "simple:pose,ccd:position); default: every pair")
     parser.add_argument("--out", help="also write the report to this Markdown file")
+    parser.add_argument("--smoke", action="store_true",
+                        help="2 targets on the UR5, figures meaningless (CI)")
     args = parser.parse_args(argv)
+    if args.smoke:
+        args.n, args.robots = 2, "ur5"
     chosen = {tuple(r.strip().split(":", 1)) for r in args.rows.split(",")} if args.rows else None
     solvers = [s.strip() for s in args.solvers.split(",") if s.strip()]
     robots = [r.strip() for r in args.robots.split(",") if r.strip()]

@@ -2,6 +2,7 @@
 least-squares loop and Pinocchio's C++, side by side in one run.
 
     python benchmarks/scale_c.py [--sizes 6 12 24 48] [--out benchmarks/SCALE.md] [--no-pinocchio]
+    python benchmarks/scale_c.py --smoke     # chains of 2 and 3 joints, figures meaningless (CI)
 
 Chains: random serial chains of n revolute joints (numpy seed 2026 + n), each joint's axis one of
 +-x, +-y, +-z of its own frame, its origin a random offset and a random rpy rotation, limits +-2.9
@@ -631,7 +632,11 @@ def main(argv=None):
     parser.add_argument("--no-shipped", action="store_true")
     parser.add_argument("--no-humanoid", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="work in DIR and keep it (to look inside)")
+    parser.add_argument("--smoke", action="store_true",
+                        help="chains of 2 and 3 joints only, figures meaningless (CI)")
     args = parser.parse_args(argv)
+    if args.smoke:
+        args.sizes, args.no_pinocchio, args.no_shipped, args.no_humanoid = [2, 3], True, True, True
     for tool in ("gcc", "valgrind", "callgrind_annotate"):
         if shutil.which(tool) is None:
             raise SystemExit(f"scale_c.py needs {tool}")

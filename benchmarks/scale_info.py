@@ -2,6 +2,7 @@
 of revolute joints), side by side in one run.
 
     python benchmarks/scale_info.py [--sizes 1000 2000 4000 8000 16000]
+    python benchmarks/scale_info.py --smoke      # two tiny sizes, figures meaningless (CI)
 
 Prints seconds per run and the log-log slope between the smallest and largest size (1.0 is
 linear); nothing is asserted.
@@ -55,4 +56,6 @@ def run(sizes):
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 2000, 4000, 8000, 16000])
-    run(parser.parse_args().sizes)
+    parser.add_argument("--smoke", action="store_true", help="sizes 20 and 40 (CI)")
+    arguments = parser.parse_args()
+    run([20, 40] if arguments.smoke else arguments.sizes)

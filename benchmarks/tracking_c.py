@@ -346,7 +346,12 @@ def main(argv=None):
                         help="generated folders to load instead of generating")
     parser.add_argument("--cost", action="store_true",
                         help="instructions per call under callgrind instead of the counts")
+    parser.add_argument("--smoke", action="store_true",
+                        help="the first robot, 50 calls and 5 IK calls (CI)")
     args = parser.parse_args(argv)
+    if args.smoke:
+        args.calls, args.ik = 50, 5
+        args.robot = next(name for name in sorted(ROBOTS) if name != "all")
     with tempfile.TemporaryDirectory(prefix="tracking_c_") as work:
         cache = os.path.join(work, "cache")
         if args.dir:

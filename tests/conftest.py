@@ -72,6 +72,7 @@ LONGEST_FIRST = (
     "test_build_glue.py::test_wheel_installs_and_generates_outside_the_source_tree",
     "test_readme.py::test_the_commands_and_python_run_in_a_fresh_folder",
     "test_bench_smoke.py::test_peers_smoke_tripgen_only",
+    "test_bench_smoke.py::test_smoke_mode[scale_c.py]",
     "test_firmware.py::test_host[valgrind]",
     "test_fixed_frames.py::test_validation_fuzz_and_firmware_tests_pass_without_it",
     "test_readme.py::test_make_demo_generates_and_validates_the_shipped_arm",

@@ -46,3 +46,27 @@ def test_wrappers_smoke_checks_every_call_against_its_raw_c_call():
     for robot in ("ur5", "panda"):
         for call in ("fk", "jacobian", "ik", "ik_all", "ik_nearest"):
             assert f"| {robot} | {call} |" in run.stdout, (robot, call)
+
+
+# every script in benchmarks/ runs here in its smoke mode (tiny counts: the figures mean nothing,
+# the script's whole path runs), except those that need a peer CI does not install, each named
+# with what it needs
+SMOKED = ("closed_form_c.py", "closed_form_edges.py", "fk_python.py", "ik_c.py", "ik_python.py",
+          "scale_c.py", "scale_info.py", "tracking_c.py")
+OWN_TEST = ("peers.py", "wrappers.py")   # (the tests above)
+NEEDS_PEERS = {"python_side.py": "Pinocchio and ikpy (make bench)",
+               "trip_sequential.py": "TriP 1.0.4 (make bench)",
+               "trip_suite.py": "a checkout of TriP 1.0.4's tests"}
+
+
+def test_every_benchmark_script_is_smoked_or_named_with_what_it_needs():
+    scripts = sorted(n for n in os.listdir(os.path.join(ROOT, "benchmarks")) if n.endswith(".py"))
+    assert scripts == sorted(SMOKED + OWN_TEST + tuple(NEEDS_PEERS)), scripts
+
+
+@pytest.mark.parametrize("script", SMOKED)
+def test_smoke_mode(script):
+    run = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", script), "--smoke"],
+                         capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert run.stdout.strip(), f"{script} --smoke printed nothing"
