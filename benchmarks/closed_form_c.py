@@ -158,6 +158,9 @@ int main(int argc, char **argv)
 """
 
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_python import source_version  # noqa: E402
+
 def sample_targets(arm, ee, n, rng):
     lower, upper = np.maximum(arm.lower, -math.pi), np.minimum(arm.upper, math.pi)
     states = rng.uniform(lower, upper, size=(n, arm.nq))
@@ -343,7 +346,8 @@ def main():
                          instructions["run_all"], instructions["run_numeric"]))
             print(f"{name}: done", file=sys.stderr)
     header = (f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2, double; python "
-              f"{platform.python_version()}, casadi {casadi.__version__}\n\n"
+              f"{platform.python_version()}, casadi {casadi.__version__}; tripgen source: "
+              f"{source_version()}\n\n"
               "| arm | ee | targets | solved % | solutions per target | max FK error m | "
               "max FK error (rotation) | dense-search targets | missed branches | all solutions "
               "median µs | p95 µs | numeric IK median µs | p95 µs | numeric / closed form | "

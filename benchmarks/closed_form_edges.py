@@ -61,6 +61,9 @@ ARMS = {"ur5": (os.path.join(ROOT, "tripgen", "robots", "ur5.urdf"), "tool0"),
 ALIASING_TARGETS = 50
 
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_python import source_version  # noqa: E402
+
 def build(robot, ee, real, workdir, name):
     folder = os.path.join(workdir, name)
     write_files(generate(robot, "arm", [ee], real), folder)
@@ -169,6 +172,7 @@ def main():
                      f"{u.nearest_missed} | {calls} | {differences} | {worst_p:.1e} | "
                      f"{worst_r:.1e} |")
     text = (f"machine: {platform.platform()}; python {platform.python_version()}; "
+            f"tripgen source: {source_version()}; "
             f"tolerances {CLOSED_FORM['tolerance']}; own state within {OWN} rad (strict), "
             f"plus e/s + sqrt(e/s) for e = {EPS} and s the Jacobian's smallest singular value, "
             f"at most {CAP}\n\n" +

@@ -89,6 +89,9 @@ CASES = [(ur5, "ur5", "tool0", True), (panda, "panda", "panda_hand_tcp", True),
          (closure_excavator, "excc", "link_2", False)]
 
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_python import source_version  # noqa: E402
+
 def sample_targets(build, ee, n, rng):
     names = build().actuated_names
     targets = []
@@ -161,7 +164,8 @@ def main():
     if args.smoke:
         args.n = 3
     lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "
-             f"python {platform.python_version()}, casadi {casadi.__version__}", "",
+             f"python {platform.python_version()}, casadi {casadi.__version__}; tripgen "
+             f"source: {source_version()}", "",
              "| robot | target | real | targets | success % | false OK | outside limits | "
              "median µs | p95 µs | max µs | median iterations | FK ns | Jacobian ns |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]

@@ -69,6 +69,9 @@ with quiet():   # trip_kinematics prints at import, the leg's mapping starts IPO
     from trip_robots.triped_leg import triped_leg
 
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_python import source_version  # noqa: E402
+
 def foot(state):
     """TriP's foot position for an actuated state (TriP's FK returns an object array)."""
     with quiet():
@@ -156,6 +159,7 @@ def main(argv=None):
              f"- machine: {platform.platform()}, {platform.machine()}, {os.cpu_count()} CPUs",
              f"- python {platform.python_version()}, numpy {np.__version__}, casadi "
              f"{casadi.__version__}, trip-kinematics {trip_version}",
+             f"- tripgen source: {source_version()}",
              f"- targets: TriP's FK of '{ENDEFFECTOR}' at uniform random actuated states "
              f"(numpy seed {args.seed}); solve_actuated(target) from TriP's default initial "
              f"state; miss = |FK(returned actuated state) - target|", "", HEADER]
