@@ -127,9 +127,9 @@ def test_single_calls_give_what_the_public_c_writes_whatever_the_inputs_layout(c
             assert reached and np.array_equal(arm.ik_nearest(ee, strided, list(q))[0], near)
     with pytest.raises(TripgenError, match=r"q must hold \d+ values"):
         arm.fk(ee, np.zeros(arm.nq + 1))
-    # (a double beyond a float robot's range is an infinity there, as numpy's astype makes it)
-    with pytest.raises(GeneratedCError, match="ERR_NONFINITE"):
-        arm.jacobian(ee, np.full(arm.nq, 1e300))
+    if arm.real == "float":   # (a double beyond float's range is an infinity, as in numpy)
+        with pytest.raises(GeneratedCError, match="ERR_NONFINITE"):
+            arm.jacobian(ee, np.full(arm.nq, 1e300))
     with pytest.raises(TripgenError, match="q must be numbers"):
         arm.jacobian(ee, ["a"] * arm.nq)
     with pytest.raises(TripgenError, match="target must be a 4x4 pose, got shape"):
