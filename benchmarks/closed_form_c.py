@@ -161,6 +161,7 @@ int main(int argc, char **argv)
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ik_python import source_version  # noqa: E402
 
+
 def sample_targets(arm, ee, n, rng):
     lower, upper = np.maximum(arm.lower, -math.pi), np.minimum(arm.upper, math.pi)
     states = rng.uniform(lower, upper, size=(n, arm.nq))

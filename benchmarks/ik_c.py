@@ -25,6 +25,7 @@ from tripgen import forward_kinematics
 from tripgen.codegen.api import generate
 from tripgen.codegen.write import write_files
 from tripgen.codegen.naming import c_identifier, c_sources
+from tripgen.errors import ClosureError
 from tripgen.robots import closure_excavator, geometric_excavator, panda, triped_leg, ur5
 from tripgen.utility import Rotation
 
@@ -92,17 +93,27 @@ CASES = [(ur5, "ur5", "tool0", True), (panda, "panda", "panda_hand_tcp", True),
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ik_python import source_version  # noqa: E402
 
+
 def sample_targets(build, ee, n, rng):
+    """FK of n uniform states within the limits; a state a closed chain cannot take (the
+    TriPed's limits hold some its rods cannot reach) is drawn again."""
     names = build().actuated_names
-    targets = []
-    for _ in range(n):
+    targets, draws = [], 0
+    while len(targets) < n:
+        draws += 1
+        if draws > 100 * n:
+            raise SystemExit(f"ik_c: fewer than {n} of {draws} states of {ee}'s robot can be "
+                             f"taken")
         robot = build()     # a fresh model: closure solves start where the C's do
         state = {}
         for name in names:
             lo, hi = robot.actuated_limits[name]
             state[name] = rng.uniform(max(lo, -math.pi), min(hi, math.pi)) \
                 if math.isinf(lo) or math.isinf(hi) else rng.uniform(lo, hi)
-        robot.set_actuated_state(state)
+        try:
+            robot.set_actuated_state(state)
+        except ClosureError:
+            continue
         targets.append(forward_kinematics(robot, ee))
     return targets
 
@@ -134,8 +145,14 @@ def run_case(build, prefix, ee, full, real, n, workdir):
     success = false_claims = outside = 0
     for target, record in zip(targets, records):
         q = record[3:]
-        robot.set_actuated_state(dict(zip(robot.actuated_names, q)))
-        pose = forward_kinematics(robot, ee)
+        # (a fresh model for each check, as for each target: a closed chain's closure solve
+        # starts where the C's does, not on the branch the previous answer left it on)
+        check = build()
+        try:
+            check.set_actuated_state(dict(zip(check.actuated_names, q)))
+            pose = forward_kinematics(check, ee)
+        except ClosureError:    # (an answer the model cannot take: not reached)
+            pose = np.full((4, 4), np.nan)
         p_err = np.linalg.norm(pose[:3, 3] - target[:3, 3])
         o_err = np.linalg.norm(Rotation.from_matrix(target[:3, :3] @ pose[:3, :3].T).as_rotvec())
         reached = p_err < tol and (o_err < tol or not full)
@@ -158,9 +175,11 @@ def main():
     parser.add_argument("--n", type=int, default=1000)
     parser.add_argument("--out", help="also write the table to this Markdown file")
     parser.add_argument("--smoke", action="store_true",
-                        help="the first robot in double, 3 targets (CI)")
+                        help="the UR5 and the TriPed leg (a closed chain) in double, 3 targets "
+                             "(CI)")
     args = parser.parse_args()
-    cases, reals = (CASES[:1], ("double",)) if args.smoke else (CASES, ("double", "float"))
+    cases, reals = ([CASES[0], CASES[2]], ("double",)) if args.smoke else \
+        (CASES, ("double", "float"))
     if args.smoke:
         args.n = 3
     lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "

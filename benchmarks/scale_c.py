@@ -2,7 +2,7 @@
 least-squares loop and Pinocchio's C++, side by side in one run.
 
     python benchmarks/scale_c.py [--sizes 6 12 24 48] [--out benchmarks/SCALE.md] [--no-pinocchio]
-    python benchmarks/scale_c.py --smoke     # chains of 2 and 3 joints, figures meaningless (CI)
+    python benchmarks/scale_c.py --smoke     # chains of 2 and 3 joints, the TriPed leg (CI)
 
 Chains: random serial chains of n revolute joints (numpy seed 2026 + n), each joint's axis one of
 +-x, +-y, +-z of its own frame, its origin a random offset and a random rpy rotation, limits +-2.9
@@ -633,10 +633,11 @@ def main(argv=None):
     parser.add_argument("--no-humanoid", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="work in DIR and keep it (to look inside)")
     parser.add_argument("--smoke", action="store_true",
-                        help="chains of 2 and 3 joints only, figures meaningless (CI)")
+                        help="chains of 2 and 3 joints and the TriPed leg, figures "
+                             "meaningless (CI)")
     args = parser.parse_args(argv)
     if args.smoke:
-        args.sizes, args.no_pinocchio, args.no_shipped, args.no_humanoid = [2, 3], True, True, True
+        args.sizes, args.no_pinocchio, args.no_humanoid = [2, 3], True, True
     for tool in ("gcc", "valgrind", "callgrind_annotate"):
         if shutil.which(tool) is None:
             raise SystemExit(f"scale_c.py needs {tool}")
@@ -647,8 +648,10 @@ def main(argv=None):
         for n in args.sizes:
             rows.append(measure_chain(n, work, arm))
             print(f"chain {n}: measured", file=sys.stderr)
+        # (the smoke run: the TriPed leg alone, whose sampler once crashed)
         shipped = [] if args.no_shipped else [measure_shipped(f, p, e, work, arm)
-                                              for f, p, e in SHIPPED]
+                                              for f, p, e in SHIPPED
+                                              if not args.smoke or f == "triped_leg"]
         humanoid = [] if args.no_humanoid else [measure_humanoid(work, arm, real)
                                                 for real in ("double", "float")]
         times, note = (None, "--no-pinocchio") if args.no_pinocchio else \

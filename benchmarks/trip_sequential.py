@@ -72,6 +72,7 @@ with quiet():   # trip_kinematics prints at import, the leg's mapping starts IPO
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ik_python import source_version  # noqa: E402
 
+
 def foot(state):
     """TriP's foot position for an actuated state (TriP's FK returns an object array)."""
     with quiet():

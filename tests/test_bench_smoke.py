@@ -64,8 +64,16 @@ def test_every_benchmark_script_is_smoked_or_named_with_what_it_needs():
     assert scripts == sorted(SMOKED + OWN_TEST + tuple(NEEDS_PEERS)), scripts
 
 
+# what each needs besides Python (skipped without it, a failure under CI)
+TOOLS = {"closed_form_c.py": ("gcc", "valgrind", "callgrind_annotate"),
+         "scale_c.py": ("gcc", "valgrind", "callgrind_annotate"), "ik_c.py": ("gcc",),
+         "tracking_c.py": ("gcc",), "closed_form_edges.py": ("gcc",)}
+
+
 @pytest.mark.parametrize("script", SMOKED)
 def test_smoke_mode(script):
+    from conftest import need_tools
+    need_tools(*TOOLS.get(script, ()))
     run = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", script), "--smoke"],
                          capture_output=True, text=True, timeout=900)
     assert run.returncode == 0, run.stderr[-4000:]
