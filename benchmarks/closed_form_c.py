@@ -186,7 +186,7 @@ def held_arm(model, joint, value, workdir, ee):
         f.write(text[:start] + block + text[end:])
     folder = os.path.join(workdir, "held")
     write_files(generate(tripgen.Robot(tripgen.from_urdf(path)), "arm", [ee], "double"), folder)
-    return tripgen.load(folder, os.path.join(workdir, "cache"))
+    return tripgen.load(folder)   # (the build cache: one compile per folder ever)
 
 
 def check(arm, ee, states, targets, dense, rng, held=None, search=None):
@@ -297,7 +297,7 @@ def reference_folder(workdir):
     """The shipped UR5 generated as 'ref', with 1,000 random targets (targets.bin)."""
     folder = os.path.join(workdir, "ref")
     write_files(generate(ur5(), "ref", ["tool0"], "double"), folder)
-    arm = tripgen.load(folder, os.path.join(workdir, "cache"))
+    arm = tripgen.load(folder)   # (the build cache: one compile per folder ever)
     _, targets = sample_targets(arm, "tool0", 1000, np.random.default_rng(7))
     np.ascontiguousarray(targets.transpose(0, 2, 1)).astype(np.float64).tofile(
         os.path.join(folder, "targets.bin"))
@@ -323,7 +323,7 @@ def main():
             robot = build()
             folder = os.path.join(workdir, name)
             write_files(generate(robot, "arm", [ee], "double"), folder)
-            arm = tripgen.load(folder, os.path.join(workdir, "cache"))
+            arm = tripgen.load(folder)   # (the build cache: one compile per folder ever)
             rng = np.random.default_rng(16)
             states, targets = sample_targets(arm, ee, args.n, rng)
             held = arm.closed_form_given(ee)

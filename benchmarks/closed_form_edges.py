@@ -68,7 +68,7 @@ from ik_python import source_version  # noqa: E402
 def build(robot, ee, real, workdir, name):
     folder = os.path.join(workdir, name)
     write_files(generate(robot, "arm", [ee], real), folder)
-    return tripgen.load(folder, os.path.join(workdir, "cache"))
+    return tripgen.load(folder)   # (the build cache: one compile per folder ever)
 
 
 def aliasing(arm, ee, rng, n=ALIASING_TARGETS):

@@ -317,7 +317,7 @@ class GeneratedRobot:
         subprocess.run(["gcc", "-std=c99", "-O2", "-I", self.out, source,
                         *[os.path.join(self.out, f) for f in c_sources(prefix)], "-lm", "-o",
                         self.exe], check=True)
-        self.cffi = Generated(self.out, self.spec, os.path.join(workdir, f"{prefix}_cffi"))
+        self.cffi = Generated(self.out, self.spec)   # (the build cache)
 
     def ik(self, targets, position_only):
         """[(status, seconds, q in model order)] for the 4x4 targets."""

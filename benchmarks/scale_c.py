@@ -641,7 +641,8 @@ def main(argv=None):
     for tool in ("gcc", "valgrind", "callgrind_annotate"):
         if shutil.which(tool) is None:
             raise SystemExit(f"scale_c.py needs {tool}")
-    arm = shutil.which("arm-none-eabi-gcc") is not None
+    # (the smoke run measures no Cortex-M text: a compile per folder more)
+    arm = shutil.which("arm-none-eabi-gcc") is not None and not args.smoke
     work = args.keep or tempfile.mkdtemp(prefix="tripgen_scale_")
     try:
         rows = []

@@ -305,7 +305,7 @@ def callgrind_costs(folder, work, calls=1000):
     with open(os.path.join(folder, "tripgen.json"), encoding="utf-8") as handle:
         manifest = json.load(handle)
     p = manifest["name"]
-    robot = tripgen.load(folder, os.path.join(work, "cache"))
+    robot = tripgen.load(folder)   # (the build cache)
     ee = robot.ident(robot.endeffectors[0])
     source = os.path.join(work, f"{p}_cost.c")
     with open(source, "w", encoding="utf-8") as handle:
@@ -353,7 +353,7 @@ def main(argv=None):
         args.calls, args.ik = 50, 5
         args.robot = next(name for name in sorted(ROBOTS) if name != "all")
     with tempfile.TemporaryDirectory(prefix="tracking_c_") as work:
-        cache = os.path.join(work, "cache")
+        cache = None   # (the build cache)
         if args.dir:
             folders = [(d, None) for d in args.dir]
         else:
