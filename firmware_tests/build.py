@@ -85,8 +85,10 @@ def link(flags, generated_sources, other_sources, defines, exe):
     os.makedirs(out, exist_ok=True)
     compiled = []
     for sources, extra in ((generated_sources, []), (other_sources, defines)):
+        # (anywhere: an edited copy of a folder compiles only the files that differ)
         results = objects.compile_all(["gcc"], [*flags, *extra], sources, OBJECTS_ROOT, out,
-                                      lambda message: print(message, file=sys.stderr))
+                                      lambda message: print(message, file=sys.stderr),
+                                      anywhere=True)
         for source, (obj, _, result) in zip(sources, results):
             if result is not None and result.returncode:
                 return result.returncode, \

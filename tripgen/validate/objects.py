@@ -42,7 +42,7 @@ def _path_dependent(flags):
     return any(f.startswith(PATH_FLAGS) and f != "-g0" for f in flags)
 
 
-def _key(compiler, flags, include, path):
+def _key(compiler, flags, include, path, anywhere=False):
     """The key of ``path`` compiled by ``compiler`` with ``flags`` and the headers of the folder
     ``include`` (whose path is not part of it: the text its headers give is); None where it
     cannot be preprocessed or the compiler not named (then it is compiled as it is, and the
@@ -50,18 +50,24 @@ def _key(compiler, flags, include, path):
     identity = _identity(tuple(compiler))
     if identity is None:
         return None
+    # with debug information the object holds its lines and its folder: keyed by the path, or
+    # (anywhere) by the text with its line markers, the folder's path taken out
+    debug = _path_dependent(flags)
     try:
-        result = subprocess.run(compiler + flags + ["-I", include, "-E", "-P", path],
+        result = subprocess.run(compiler + flags + ["-I", include, "-E"] +
+                                ([] if debug and anywhere else ["-P"]) + [path],
                                 capture_output=True)
     except OSError:
         return None
     if result.returncode != 0:
         return None
+    text = result.stdout.replace(include.encode(), b"<folder>") if debug and anywhere else \
+        result.stdout
     digest = hashlib.sha256(KEY_VERSION)
     for part in (identity, "\0".join(compiler + flags),
-                 os.path.abspath(path) if _path_dependent(flags) else ""):
+                 os.path.abspath(path) if debug and not anywhere else ""):
         digest.update(part.encode() + b"\0")
-    digest.update(result.stdout)
+    digest.update(text)
     return digest.hexdigest()
 
 
@@ -89,18 +95,19 @@ def _store(obj, store, key):
         pass
 
 
-def compile_all(compiler, flags, sources, root, out, warn):
+def compile_all(compiler, flags, sources, root, out, warn, anywhere=False):
     """Each of ``sources`` compiled with ``compiler``, ``flags`` and the headers of its own
     folder, taken from the store in ``root`` where it holds it: ``[(object, key or None,
     result or None)]``, one per source in order, ``key`` where the object came from the store,
     ``result`` the compiler's run where it was compiled now (check its return code). ``out``:
     where the objects compiled now go. ``warn``: how an entry not the user's alone is
-    reported."""
+    reported. ``anywhere``: with debug flags, one object serves the same file in any folder
+    (its debug information then names the first; the firmware tests' edited copies)."""
     store = os.path.join(root, FOLDER)
 
     def one(path):
         include = os.path.dirname(os.path.abspath(path))
-        key = _key(compiler, flags, include, path)
+        key = _key(compiler, flags, include, path, anywhere)
         cached = os.path.join(store, key + ".o") if key else None
         if cached and os.path.lexists(cached):
             if owned_privately(cached) and os.path.isfile(cached) and os.path.getsize(cached):
