@@ -227,6 +227,10 @@ def check(arm, ee, states, targets, dense, rng, held=None, search=None):
     return solved, counts, worst_position, worst_rotation, missing
 
 
+# the harness's optimisation level; the smoke run builds at -O0 (its figures mean nothing)
+OPT = ["-O2"]
+
+
 def timed(folder, targets, given, reference, workdir):
     """Per-call times (µs) of the pass the reference ran fastest in: all solutions and the numeric
     IK (n x 2), the reference's calls; instructions per call of the first two."""
@@ -244,7 +248,7 @@ def timed(folder, targets, given, reference, workdir):
                 .replace("@CALLS@", str(REFERENCE_CALLS))
                 .replace('#include "arm.h"\n', '#include "arm.h"\n' + call + "\n"))
     exe = os.path.join(workdir, "harness")
-    subprocess.run(["gcc", "-std=c99", "-O2", "-I", folder, "-I", reference, harness, *files, "-lm",
+    subprocess.run(["gcc", "-std=c99", OPT[0], "-I", folder, "-I", reference, harness, *files, "-lm",
                     "-o", exe], check=True)
     data, times_file = os.path.join(workdir, "targets.bin"), os.path.join(workdir, "times.bin")
     np.concatenate([np.ascontiguousarray(targets.transpose(0, 2, 1)).reshape(-1),
@@ -310,11 +314,12 @@ def main():
     parser.add_argument("--dense", type=int, default=1000)
     parser.add_argument("--out", help="write the table (markdown) here too")
     parser.add_argument("--smoke", action="store_true",
-                        help="the first arm, 20 targets, 2 dense searches (CI)")
+                        help="the first arm, 20 targets, 2 dense searches, built at -O0 (CI)")
     args = parser.parse_args()
     arms = ARMS[:1] if args.smoke else ARMS
     if args.smoke:
         args.n, args.dense = 20, 2
+        OPT[0] = "-O0"
     rows = []
     speed = reference_speed()
     with tempfile.TemporaryDirectory() as workdir:
@@ -346,7 +351,7 @@ def main():
                          median_reference, median_all * speed / median_reference,
                          instructions["run_all"], instructions["run_numeric"]))
             print(f"{name}: done", file=sys.stderr)
-    header = (f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2, double; python "
+    header = (f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc {OPT[0]}, double; python "
               f"{platform.python_version()}, casadi {casadi.__version__}; tripgen source: "
               f"{source_version()}\n\n"
               "| arm | ee | targets | solved % | solutions per target | max FK error m | "

@@ -118,6 +118,10 @@ def sample_targets(build, ee, n, rng):
     return targets
 
 
+# the harness's optimisation level; the smoke run builds at -O0 (its figures mean nothing)
+OPT = ["-O2"]
+
+
 def run_case(build, prefix, ee, full, real, n, workdir):
     name = prefix + ("f" if real == "float" else "")
     out = os.path.join(workdir, name)
@@ -126,7 +130,7 @@ def run_case(build, prefix, ee, full, real, n, workdir):
     with open(harness, "w") as handle:
         handle.write(HARNESS.format(p=name, P=name.upper(), ee=c_identifier(ee)))
     exe = os.path.join(workdir, f"{name}_bench")
-    subprocess.run(["gcc", "-std=c99", "-O2", "-I", out, harness,
+    subprocess.run(["gcc", "-std=c99", OPT[0], "-I", out, harness,
                     *[os.path.join(out, f) for f in c_sources(name)], "-lm", "-o", exe],
                    check=True)
     rng = np.random.default_rng(2026)
@@ -175,14 +179,15 @@ def main():
     parser.add_argument("--n", type=int, default=1000)
     parser.add_argument("--out", help="also write the table to this Markdown file")
     parser.add_argument("--smoke", action="store_true",
-                        help="the UR5 and the TriPed leg (a closed chain) in double, 3 targets "
-                             "(CI)")
+                        help="the UR5 and the TriPed leg (a closed chain) in double, 3 targets, "
+                             "built at -O0 (CI)")
     args = parser.parse_args()
     cases, reals = ([CASES[0], CASES[2]], ("double",)) if args.smoke else \
         (CASES, ("double", "float"))
     if args.smoke:
         args.n = 3
-    lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc -O2; "
+        OPT[0] = "-O0"
+    lines = [f"machine: {platform.platform()}, {os.cpu_count()} cpus; gcc {OPT[0]}; "
              f"python {platform.python_version()}, casadi {casadi.__version__}; tripgen "
              f"source: {source_version()}", "",
              "| robot | target | real | targets | success % | false OK | outside limits | "

@@ -138,7 +138,7 @@ def environment():
                 "matplotlib"]
     return [f"- machine: {platform.platform()}, CPU {cpu_model()}, {os.cpu_count()} cores",
             f"- Python {platform.python_version()} ({platform.python_implementation()}); "
-            f"{gcc_version()} (generated C built with -std=c99 -O2)",
+            f"{gcc_version()} (generated C built with -std=c99 {OPT[0]})",
             "- packages: " + ", ".join(f"{p} {version(p)}" for p in packages),
             f"- tripgen source: {source_version()}"]
 
@@ -297,6 +297,10 @@ int main(int argc, char **argv) {{
 """
 
 
+# the C-loop harness's optimisation level; the smoke run builds at -O0 (its figures mean nothing)
+OPT = ["-O2"]
+
+
 class GeneratedRobot:
     """One robot's generated C (double): the C-loop harness and the cffi module."""
 
@@ -314,7 +318,7 @@ class GeneratedRobot:
         with open(source, "w", encoding="utf-8") as handle:
             handle.write(HARNESS.format(p=prefix, P=prefix.upper(), ee=self.ident))
         self.exe = os.path.join(workdir, f"{prefix}_bench")
-        subprocess.run(["gcc", "-std=c99", "-O2", "-I", self.out, source,
+        subprocess.run(["gcc", "-std=c99", OPT[0], "-I", self.out, source,
                         *[os.path.join(self.out, f) for f in c_sources(prefix)], "-lm", "-o",
                         self.exe], check=True)
         self.cffi = Generated(self.out, self.spec)   # (the build cache)
@@ -573,7 +577,7 @@ def time_fk(name, peers, states, calls):
         c_states = [[q[names.index(n)] for n in generated.names] for q in states]
         fk_us, jac_us = generated.time_loop(c_states, max(1000, 20 * calls))
         rows.append((C_LOOP, fk_us, jac_us, 5 * max(1000, 20 * calls),
-                     "gcc -O2, clock_gettime around a batch"))
+                     f"gcc {OPT[0]}, clock_gettime around a batch"))
         fk_c = per_call_us(lambda q: generated.cffi.fk(generated.ident, q), c_states, calls)
         jac_c = per_call_us(lambda q: generated.cffi.jacobian(generated.ident, q), c_states, calls)
         rows.append((CFFI, fk_c[0], jac_c[0], fk_c[1], "validate.compare.Generated: numpy in/out"))
@@ -1025,7 +1029,8 @@ def main(argv=None):
     parser.add_argument("--robots", default=",".join(ROBOTS),
                         help=f"comma-separated subset of {','.join(ROBOTS)}")
     parser.add_argument("--smoke", action="store_true",
-                        help="tiny counts (the defaults of every count below become small)")
+                        help="tiny counts (the defaults of every count below become small), "
+                             "the C built at -O0")
     parser.add_argument("--n", type=int, help="IK targets (default 1000; smoke 20)")
     parser.add_argument("--n-slow", type=int,
                         help="targets for tripgen's CCD and SimpleInvKin (default N; smoke 3)")
@@ -1046,6 +1051,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     args.argv = argv
     small = args.smoke
+    if small:
+        OPT[0] = "-O0"
     counts = {"n": args.n or (20 if small else 1000), "seed": args.seed}
     counts["slow"] = args.n_slow or (3 if small else counts["n"])
     counts["ccd_pose"] = args.n_ccd_pose or (1 if small else 20)

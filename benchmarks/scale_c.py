@@ -57,6 +57,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHIPPED = [("ur5", "ur5", "tool0"), ("panda", "panda", "panda_hand_tcp"),
            ("triped_leg", "leg", "A_LL_Joint_FCS")]
 STATES = 64
+# the optimisation levels of the size and speed builds; the smoke run compiles everything at -O0
+# (its figures mean nothing; it runs the whole path in a few seconds)
+OPT = {"size": "-Os", "speed": "-O2"}
 AXES = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
 
 
@@ -387,7 +390,7 @@ def text_bytes(folder, work, compiler, flags):
     total = 0
     for i, source in enumerate(sources_of(folder)):
         obj = os.path.join(work, f"size_{os.path.basename(compiler)}_{i}.o")
-        run([compiler, "-std=c99", "-Os", *flags, "-I", folder, "-c", source, "-o", obj])
+        run([compiler, "-std=c99", OPT["size"], *flags, "-I", folder, "-c", source, "-o", obj])
         size = compiler.replace("gcc", "size")
         total += int(run([size, obj]).stdout.splitlines()[1].split()[0])
     return total
@@ -396,7 +399,7 @@ def text_bytes(folder, work, compiler, flags):
 def compile_seconds(folder, work):
     start = time.perf_counter()
     for i, source in enumerate(sources_of(folder)):
-        run(["gcc", "-std=c99", "-O2", "-I", folder, "-c", source,
+        run(["gcc", "-std=c99", OPT["speed"], "-I", folder, "-c", source,
              "-o", os.path.join(work, f"o2_{i}.o")])
     return time.perf_counter() - start
 
@@ -407,7 +410,7 @@ def build_harness(folder, prefix, ident, work, direct=None):
         handle.write(HARNESS.format(p=prefix, P=prefix.upper(), ee=ident, states=STATES))
     exe = os.path.join(work, f"{prefix}_bench")
     extra = ["-DWITH_DIRECT", "-I", direct, os.path.join(direct, "direct.c")] if direct else []
-    run(["gcc", "-std=c99", "-O2", "-g", "-I", folder, source, *sources_of(folder), *extra,
+    run(["gcc", "-std=c99", OPT["speed"], "-g", "-I", folder, source, *sources_of(folder), *extra,
          "-lm", "-o", exe])
     return exe
 
@@ -573,8 +576,9 @@ def report(rows, shipped, humanoid, times, note, arm):
            f"{run(['gcc', '--version']).stdout.splitlines()[0]}; tripgen source: "
            f"{source_version()}.", "",
            "## Size and build time (one end effector, double; the humanoid: every leaf)", "",
-           "| chain | lines | -Os text (x86-64) | " + ("-Os text (Cortex-M4F) | " if arm else "")
-           + "gcc -O2 compile s | generate s |",
+           f"| chain | lines | {OPT['size']} text (x86-64) | "
+           + (f"{OPT['size']} text (Cortex-M4F) | " if arm else "")
+           + f"gcc {OPT['speed']} compile s | generate s |",
            "|---|---:|---:|" + ("---:|" if arm else "") + "---:|---:|"]
     for r in rows + shipped + humanoid:
         out.append(f"| {r['name']} | {r['lines']:,} | {r['text']:,} | "
@@ -588,7 +592,7 @@ def report(rows, shipped, humanoid, times, note, arm):
                    f"{slope(ns, [r['lines'] for r in rows]):.2f}, -Os text "
                    f"{slope(ns, [r['text'] for r in rows]):.2f}, compile time "
                    f"{slope(ns, [r['compile s'] for r in rows]):.2f}.")
-    out += ["", "## Instructions per call (callgrind, -O2, mean over 64 states)", "",
+    out += ["", f"## Instructions per call (callgrind, {OPT['speed']}, mean over {STATES} states)", "",
             "| chain | FK | direct FK | FK ratio | Jacobian | direct Jacobian | Jacobian ratio | "
             "IK step (pose) | IK step (position) | plain DLS iteration | position IK per solve | "
             "plain DLS per solve | solve ratio | converged (ours / DLS) |",
@@ -633,11 +637,12 @@ def main(argv=None):
     parser.add_argument("--no-humanoid", action="store_true")
     parser.add_argument("--keep", metavar="DIR", help="work in DIR and keep it (to look inside)")
     parser.add_argument("--smoke", action="store_true",
-                        help="chains of 2 and 3 joints and the TriPed leg, figures "
+                        help="chains of 2 and 3 joints and the TriPed leg at -O0, figures "
                              "meaningless (CI)")
     args = parser.parse_args(argv)
     if args.smoke:
         args.sizes, args.no_pinocchio, args.no_humanoid = [2, 3], True, True
+        OPT.update(size="-O0", speed="-O0")
     for tool in ("gcc", "valgrind", "callgrind_annotate"):
         if shutil.which(tool) is None:
             raise SystemExit(f"scale_c.py needs {tool}")

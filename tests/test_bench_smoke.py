@@ -21,7 +21,7 @@ def test_peers_smoke_tripgen_only(tmp_path):
         pytest.skip(message)
     out = tmp_path / "RESULTS.md"
     run = subprocess.run([sys.executable, os.path.join(ROOT, "benchmarks", "peers.py"),
-                          "--smoke", "--n", "5", "--tools", "tripgen", "--no-plot",
+                          "--smoke", "--n", "5", "--n-slow", "1", "--tools", "tripgen", "--no-plot",
                           "--out", str(out)],
                          cwd=str(tmp_path), capture_output=True, text=True, timeout=1200)
     assert run.returncode == 0, run.stderr[-4000:]
