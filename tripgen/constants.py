@@ -128,6 +128,13 @@ STATUS_MEANINGS = {
 # angle / sin is 1, and the square of its axis' pivot is at least this
 LOG_FLOOR = 1e-12
 
+# the numeric IK's damping (tgrt_ik.c and solvers/newton.py): lambda = scale * e^T e / 2 + damping,
+# scale from "start", times "down" after a step that lowers the weighted error and times "up"
+# after one that does not (which is not taken), within [min, max]; on a chain with closures it
+# starts at and never falls below "closed" (Sugihara's damping: a longer step costs the closures'
+# solve more than it saves in steps -- 6x the instructions per TriPed leg solve at 0.1)
+DAMPING_SCALE = {"start": 0.3, "down": 0.5, "up": 4.0, "min": 0.1, "max": 1e12, "closed": 1.0}
+
 # the closure solve's constants that are counts (the rest are reals)
 CLOSURE_COUNTS = ("polish", "max_pieces", "track_steps")
 
@@ -140,6 +147,12 @@ def runtime_constants(real):
     closed = CLOSED_FORM
     return (("LIMIT_SLACK", LIMIT_SLACK[real], "real"), ("SAMPLING_BOUND", SAMPLING_BOUND, "real"),
             ("LOG_FLOOR", LOG_FLOOR, "real"),
+            ("DAMPING_SCALE_START", DAMPING_SCALE["start"], "real"),
+            ("DAMPING_SCALE_DOWN", DAMPING_SCALE["down"], "real"),
+            ("DAMPING_SCALE_UP", DAMPING_SCALE["up"], "real"),
+            ("DAMPING_SCALE_MIN", DAMPING_SCALE["min"], "real"),
+            ("DAMPING_SCALE_MAX", DAMPING_SCALE["max"], "real"),
+            ("DAMPING_SCALE_CLOSED", DAMPING_SCALE["closed"], "real"),
             ("CLOSED_EXACT", closed["exact"][real], "real"),
             ("CLOSED_FREE", closed["free"][real], "real"),
             ("CLOSED_TANGENT", closed["tangent"][real], "real"),

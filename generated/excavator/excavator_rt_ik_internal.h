@@ -73,9 +73,10 @@ static inline void excavator_rt_apply_tool(const excavator_rt_chain_t *c, excava
 /* ---- excavator_rt_dls.c ----------------------------------------------------------------------------- */
 
 void excavator_rt_residuals(const excavator_rt_real_t err[6], const excavator_rt_real_t w[6], excavator_rt_real_t res[3]);
-void excavator_rt_dls_step(int n, const excavator_rt_real_t *q, const excavator_rt_real_t err[6], const excavator_rt_real_t *jac,
-                   const excavator_rt_real_t w[6], const excavator_rt_real_t *lower, const excavator_rt_real_t *upper,
-                   excavator_rt_real_t damping_min, excavator_rt_real_t *q_next);
+excavator_rt_real_t excavator_rt_dls_step(int n, const excavator_rt_real_t *q, const excavator_rt_real_t err[6],
+                          const excavator_rt_real_t *jac, const excavator_rt_real_t w[6],
+                          const excavator_rt_real_t *lower, const excavator_rt_real_t *upper, excavator_rt_real_t scale,
+                          excavator_rt_real_t damping_min, excavator_rt_real_t *q_next);
 void excavator_rt_pose_error(const excavator_rt_real_t pose[16], const excavator_rt_real_t target[16], excavator_rt_real_t err[6]);
 
 #endif /* EXCAVATOR_RT_IK_INTERNAL_H */

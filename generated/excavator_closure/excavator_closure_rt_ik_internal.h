@@ -73,9 +73,10 @@ static inline void excavator_closure_rt_apply_tool(const excavator_closure_rt_ch
 /* ---- excavator_closure_rt_dls.c ----------------------------------------------------------------------------- */
 
 void excavator_closure_rt_residuals(const excavator_closure_rt_real_t err[6], const excavator_closure_rt_real_t w[6], excavator_closure_rt_real_t res[3]);
-void excavator_closure_rt_dls_step(int n, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t err[6], const excavator_closure_rt_real_t *jac,
-                   const excavator_closure_rt_real_t w[6], const excavator_closure_rt_real_t *lower, const excavator_closure_rt_real_t *upper,
-                   excavator_closure_rt_real_t damping_min, excavator_closure_rt_real_t *q_next);
+excavator_closure_rt_real_t excavator_closure_rt_dls_step(int n, const excavator_closure_rt_real_t *q, const excavator_closure_rt_real_t err[6],
+                          const excavator_closure_rt_real_t *jac, const excavator_closure_rt_real_t w[6],
+                          const excavator_closure_rt_real_t *lower, const excavator_closure_rt_real_t *upper, excavator_closure_rt_real_t scale,
+                          excavator_closure_rt_real_t damping_min, excavator_closure_rt_real_t *q_next);
 void excavator_closure_rt_pose_error(const excavator_closure_rt_real_t pose[16], const excavator_closure_rt_real_t target[16], excavator_closure_rt_real_t err[6]);
 
 #endif /* EXCAVATOR_CLOSURE_RT_IK_INTERNAL_H */

@@ -73,9 +73,10 @@ static inline void panda_rt_apply_tool(const panda_rt_chain_t *c, panda_rt_real_
 /* ---- panda_rt_dls.c ----------------------------------------------------------------------------- */
 
 void panda_rt_residuals(const panda_rt_real_t err[6], const panda_rt_real_t w[6], panda_rt_real_t res[3]);
-void panda_rt_dls_step(int n, const panda_rt_real_t *q, const panda_rt_real_t err[6], const panda_rt_real_t *jac,
-                   const panda_rt_real_t w[6], const panda_rt_real_t *lower, const panda_rt_real_t *upper,
-                   panda_rt_real_t damping_min, panda_rt_real_t *q_next);
+panda_rt_real_t panda_rt_dls_step(int n, const panda_rt_real_t *q, const panda_rt_real_t err[6],
+                          const panda_rt_real_t *jac, const panda_rt_real_t w[6],
+                          const panda_rt_real_t *lower, const panda_rt_real_t *upper, panda_rt_real_t scale,
+                          panda_rt_real_t damping_min, panda_rt_real_t *q_next);
 void panda_rt_pose_error(const panda_rt_real_t pose[16], const panda_rt_real_t target[16], panda_rt_real_t err[6]);
 
 #endif /* PANDA_RT_IK_INTERNAL_H */

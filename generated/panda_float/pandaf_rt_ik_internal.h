@@ -73,9 +73,10 @@ static inline void pandaf_rt_apply_tool(const pandaf_rt_chain_t *c, pandaf_rt_re
 /* ---- pandaf_rt_dls.c ----------------------------------------------------------------------------- */
 
 void pandaf_rt_residuals(const pandaf_rt_real_t err[6], const pandaf_rt_real_t w[6], pandaf_rt_real_t res[3]);
-void pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pandaf_rt_real_t err[6], const pandaf_rt_real_t *jac,
-                   const pandaf_rt_real_t w[6], const pandaf_rt_real_t *lower, const pandaf_rt_real_t *upper,
-                   pandaf_rt_real_t damping_min, pandaf_rt_real_t *q_next);
+pandaf_rt_real_t pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pandaf_rt_real_t err[6],
+                          const pandaf_rt_real_t *jac, const pandaf_rt_real_t w[6],
+                          const pandaf_rt_real_t *lower, const pandaf_rt_real_t *upper, pandaf_rt_real_t scale,
+                          pandaf_rt_real_t damping_min, pandaf_rt_real_t *q_next);
 void pandaf_rt_pose_error(const pandaf_rt_real_t pose[16], const pandaf_rt_real_t target[16], pandaf_rt_real_t err[6]);
 
 #endif /* PANDAF_RT_IK_INTERNAL_H */

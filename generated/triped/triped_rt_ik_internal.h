@@ -73,9 +73,10 @@ static inline void triped_rt_apply_tool(const triped_rt_chain_t *c, triped_rt_re
 /* ---- triped_rt_dls.c ----------------------------------------------------------------------------- */
 
 void triped_rt_residuals(const triped_rt_real_t err[6], const triped_rt_real_t w[6], triped_rt_real_t res[3]);
-void triped_rt_dls_step(int n, const triped_rt_real_t *q, const triped_rt_real_t err[6], const triped_rt_real_t *jac,
-                   const triped_rt_real_t w[6], const triped_rt_real_t *lower, const triped_rt_real_t *upper,
-                   triped_rt_real_t damping_min, triped_rt_real_t *q_next);
+triped_rt_real_t triped_rt_dls_step(int n, const triped_rt_real_t *q, const triped_rt_real_t err[6],
+                          const triped_rt_real_t *jac, const triped_rt_real_t w[6],
+                          const triped_rt_real_t *lower, const triped_rt_real_t *upper, triped_rt_real_t scale,
+                          triped_rt_real_t damping_min, triped_rt_real_t *q_next);
 void triped_rt_pose_error(const triped_rt_real_t pose[16], const triped_rt_real_t target[16], triped_rt_real_t err[6]);
 
 #endif /* TRIPED_RT_IK_INTERNAL_H */

@@ -73,9 +73,10 @@ static inline void leg_rt_apply_tool(const leg_rt_chain_t *c, leg_rt_real_t pose
 /* ---- leg_rt_dls.c ----------------------------------------------------------------------------- */
 
 void leg_rt_residuals(const leg_rt_real_t err[6], const leg_rt_real_t w[6], leg_rt_real_t res[3]);
-void leg_rt_dls_step(int n, const leg_rt_real_t *q, const leg_rt_real_t err[6], const leg_rt_real_t *jac,
-                   const leg_rt_real_t w[6], const leg_rt_real_t *lower, const leg_rt_real_t *upper,
-                   leg_rt_real_t damping_min, leg_rt_real_t *q_next);
+leg_rt_real_t leg_rt_dls_step(int n, const leg_rt_real_t *q, const leg_rt_real_t err[6],
+                          const leg_rt_real_t *jac, const leg_rt_real_t w[6],
+                          const leg_rt_real_t *lower, const leg_rt_real_t *upper, leg_rt_real_t scale,
+                          leg_rt_real_t damping_min, leg_rt_real_t *q_next);
 void leg_rt_pose_error(const leg_rt_real_t pose[16], const leg_rt_real_t target[16], leg_rt_real_t err[6]);
 
 #endif /* LEG_RT_IK_INTERNAL_H */

@@ -73,9 +73,10 @@ static inline void legf_rt_apply_tool(const legf_rt_chain_t *c, legf_rt_real_t p
 /* ---- legf_rt_dls.c ----------------------------------------------------------------------------- */
 
 void legf_rt_residuals(const legf_rt_real_t err[6], const legf_rt_real_t w[6], legf_rt_real_t res[3]);
-void legf_rt_dls_step(int n, const legf_rt_real_t *q, const legf_rt_real_t err[6], const legf_rt_real_t *jac,
-                   const legf_rt_real_t w[6], const legf_rt_real_t *lower, const legf_rt_real_t *upper,
-                   legf_rt_real_t damping_min, legf_rt_real_t *q_next);
+legf_rt_real_t legf_rt_dls_step(int n, const legf_rt_real_t *q, const legf_rt_real_t err[6],
+                          const legf_rt_real_t *jac, const legf_rt_real_t w[6],
+                          const legf_rt_real_t *lower, const legf_rt_real_t *upper, legf_rt_real_t scale,
+                          legf_rt_real_t damping_min, legf_rt_real_t *q_next);
 void legf_rt_pose_error(const legf_rt_real_t pose[16], const legf_rt_real_t target[16], legf_rt_real_t err[6]);
 
 #endif /* LEGF_RT_IK_INTERNAL_H */

@@ -7,7 +7,9 @@
  *     dq = J~^T (J~ J~^T + lambda I)^-1 e     (m x m, m = rows of non-zero weight), or
  *     dq = (J~^T J~ + lambda I)^-1 J~^T e     (n x n) where fewer coordinates than rows,
  * the same step either way; its cost grows linearly with the coordinates. q_next is
- * q + dq clamped into the limits. The pose error (ur5_rt_pose_error) is p_target - p and the
+ * q + dq clamped into the limits. The IK loop scales the damping's error term (scale) by whether
+ * its steps lower the error, and ends an attempt whose step, by the linear model, leaves almost
+ * all of the error: the share it leaves is returned. The pose error (ur5_rt_pose_error) is p_target - p and the
  * rotation vector of R_target R^T. tripgen.solvers.dls runs both in Python, operation for
  * operation. */
 #include <math.h>
@@ -36,12 +38,16 @@ void ur5_rt_residuals(const ur5_rt_real_t err[6], const ur5_rt_real_t w[6], ur5_
 }
 
 /* The damped step of n coordinates q from the pose error err and the 6 x n Jacobian jac
- * (column-major); see the top of this file. Only the rows of non-zero weight take part. */
-void ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6], const ur5_rt_real_t *jac,
-                   const ur5_rt_real_t w[6], const ur5_rt_real_t *lower, const ur5_rt_real_t *upper,
-                   ur5_rt_real_t damping_min, ur5_rt_real_t *q_next)
+ * (column-major); see the top of this file. Only the rows of non-zero weight take part. Returns
+ * |e - J~ dq|^2 / |e|^2, the share of e^T e the linear model leaves after the step before it is
+ * clamped into the limits (1 where e = 0): clamped, a step that a limit stops for now would read
+ * as no progress. */
+ur5_rt_real_t ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6],
+                          const ur5_rt_real_t *jac, const ur5_rt_real_t w[6],
+                          const ur5_rt_real_t *lower, const ur5_rt_real_t *upper, ur5_rt_real_t scale,
+                          ur5_rt_real_t damping_min, ur5_rt_real_t *q_next)
 {
-    ur5_rt_real_t e[6], jw[6 * UR5_RT_N], step[UR5_RT_N], lambda = UR5_RT_R(0.0);
+    ur5_rt_real_t e[6], jw[6 * UR5_RT_N], step[UR5_RT_N], lambda = UR5_RT_R(0.0), energy, rest;
     ur5_rt_real_t a[(6 > UR5_RT_N ? 6 : UR5_RT_N) * (6 > UR5_RT_N ? 6 : UR5_RT_N)];
     ur5_rt_real_t b[6 > UR5_RT_N ? 6 : UR5_RT_N];
     int m = 0, i, j, r, k;
@@ -74,7 +80,8 @@ void ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6], 
     for (r = 0; r < m; ++r) {
         lambda += e[r] * e[r];
     }
-    lambda = UR5_RT_R(0.5) * lambda + damping_min;
+    energy = lambda;
+    lambda = (UR5_RT_R(0.5) * scale) * lambda + damping_min;
     if (n >= m) {
         /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
         k = m;
@@ -131,6 +138,15 @@ void ur5_rt_dls_step(int n, const ur5_rt_real_t *q, const ur5_rt_real_t err[6], 
         ur5_rt_real_t x = q[i] + step[i];
         q_next[i] = x < lower[i] ? lower[i] : (x > upper[i] ? upper[i] : x);
     }
+    rest = UR5_RT_R(0.0);
+    for (r = 0; r < m; ++r) {
+        ur5_rt_real_t d = e[r];
+        for (i = 0; i < n; ++i) {
+            d -= jw[r * n + i] * step[i];
+        }
+        rest += d * d;
+    }
+    return (energy > UR5_RT_R(0.0)) ? rest / energy : UR5_RT_R(1.0);
 }
 
 /* The IK's error of pose from target (both 4x4 column-major): p_target - p, then the rotation

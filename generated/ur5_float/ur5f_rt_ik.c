@@ -28,6 +28,18 @@ static void ur5f_rt_project(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t
     ur5f_rt_copy(projected, q, c->n);
 }
 
+/* The damping scale's start and floor: on a chain with closures never below Sugihara's (1), where a
+ * longer step costs its closures' solve more than it saves in steps. */
+static ur5f_rt_real_t ur5f_rt_scale_floor(const ur5f_rt_chain_t *c)
+{
+    return (c->nvc > 0) ? UR5F_RT_DAMPING_SCALE_CLOSED : UR5F_RT_DAMPING_SCALE_MIN;
+}
+
+static ur5f_rt_real_t ur5f_rt_scale_start(const ur5f_rt_chain_t *c)
+{
+    return (c->nvc > 0) ? UR5F_RT_DAMPING_SCALE_CLOSED : UR5F_RT_DAMPING_SCALE_START;
+}
+
 /* The chain's limits (local). */
 static void ur5f_rt_limits(const ur5f_rt_chain_t *c, ur5f_rt_real_t *lower, ur5f_rt_real_t *upper)
 {
@@ -100,7 +112,8 @@ int ur5f_rt_ik_step(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernel
     {
         ur5f_rt_real_t err[6], jac[6 * UR5F_RT_N];
         ur5f_rt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
-        ur5f_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
+        (void)ur5f_rt_dls_step(c->n, local, err, jac, s.weights, lower, upper, ur5f_rt_scale_start(c),
+                            s.damping, next);
     }
     ur5f_rt_project(c, kernels, next);
     if (!ur5f_rt_all_finite(res, 3) || !ur5f_rt_all_finite(next, c->n)) {
@@ -152,8 +165,8 @@ bool ur5f_rt_polish(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernel
                 }
             }
         }
-        ur5f_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
-                      next);
+        (void)ur5f_rt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, UR5F_RT_R(1.0),
+                            settings->damping, next);
         ur5f_rt_project(c, kernels, next);
         ur5f_rt_copy(next, local, c->n);
         ur5f_rt_kernel(fk, c, local, vc, NULL, pose, NULL);
@@ -210,8 +223,13 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, co
     ur5f_rt_real_t state[3][UR5F_RT_N], lower[UR5F_RT_N], upper[UR5F_RT_N];
     /* the current, next and best states rotate through three buffers instead of being copied */
     ur5f_rt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
-    ur5f_rt_real_t residuals[3], best_residuals[3], stall_best, t[16];
-    ur5f_rt_real_t vc[UR5F_RT_VC], vc_next[UR5F_RT_VC], best_vc[UR5F_RT_VC], err[6], jac[6 * UR5F_RT_N];
+    /* the pose error and Jacobian at q and at the trial state: two buffers, swapped */
+    ur5f_rt_real_t err_of[2][6], jac_of[2][6 * UR5F_RT_N];
+    ur5f_rt_real_t *err = err_of[0], *jac = jac_of[0], *trial_err = err_of[1];
+    ur5f_rt_real_t *trial_jac = jac_of[1], *swap;
+    ur5f_rt_real_t residuals[3], trial[3], best_residuals[3], stall_best, t[16], scale, remaining;
+    const ur5f_rt_real_t scale_floor = ur5f_rt_scale_floor(c);
+    ur5f_rt_real_t vc[UR5F_RT_VC], vc_next[UR5F_RT_VC], best_vc[UR5F_RT_VC];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0, halving;
     bool have_best = false, best_is_q = false, converged = false, overflow = false, closed;
     if ((target == NULL) || (q_seed == NULL) || (q_out == NULL)) {
@@ -249,22 +267,24 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, co
         if (ur5f_rt_closures(c, q, NULL, NULL, (attempt == 0) ? track : NULL, vc) != UR5F_RT_OK) {
             continue;
         }
-        stall_best = UR5F_RT_HUGE;
+        ur5f_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
+        if (isfinite(residuals[2]) == 0) {
+            /* an overflow if the mechanism takes q, else outside a mapping's domain */
+            if (!overflow) {
+                ur5f_rt_real_t full[UR5F_RT_NQ];
+                ur5f_rt_copy(q_out, full, c->nq);
+                for (i = 0; i < c->n; ++i) {
+                    full[c->index[i]] = q[i];
+                }
+                overflow = (ur5f_rt_nonfinite(c, full) == UR5F_RT_ERR_NONFINITE);
+            }
+            continue;
+        }
+        scale = ur5f_rt_scale_start(c);
+        stall_best = residuals[2];
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            ur5f_rt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
-            if (isfinite(residuals[2]) == 0) {
-                /* an overflow if the mechanism takes q, else outside a mapping's domain */
-                if ((iteration == 0) && !overflow) {
-                    ur5f_rt_real_t full[UR5F_RT_NQ];
-                    ur5f_rt_copy(q_out, full, c->nq);
-                    for (i = 0; i < c->n; ++i) {
-                        full[c->index[i]] = q[i];
-                    }
-                    overflow = (ur5f_rt_nonfinite(c, full) == UR5F_RT_ERR_NONFINITE);
-                }
-                break;
-            }
+            /* q is the attempt's best state so far: the best of all where it is better */
             if (!have_best || (residuals[2] < best_residuals[2])) {
                 have_best = true;
                 best_is_q = true;
@@ -276,22 +296,35 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, co
                 converged = true;
                 break;
             }
-            if (residuals[2] < (UR5F_RT_R(1.0) - o.stall_ratio) * stall_best) {
-                stall_best = residuals[2];
-                stall_count = 0;
-            } else {
-                ++stall_count;
-                if (stall_count >= o.stall_iterations) {
-                    break;
+            /* the attempt stalls where the weighted error has not fallen by the stall ratio in
+             * stall_iterations steps, taken or not */
+            if (iteration > 0) {
+                if (residuals[2] < (UR5F_RT_R(1.0) - o.stall_ratio) * stall_best) {
+                    stall_best = residuals[2];
+                    stall_count = 0;
+                } else {
+                    ++stall_count;
+                    if (stall_count >= o.stall_iterations) {
+                        break;
+                    }
                 }
             }
             if (iteration == o.max_iterations) {
                 break;
             }
+            /* a trial step from q; taken where it lowers the weighted error (the damping then
+             * falls), else q stays and the damping rises (a step that overflows, too). Where by
+             * the linear model it would not lower the error by the stall ratio, q is a
+             * stationary point of the error (a local minimum, or a limit holds it): it stalls */
+            remaining = ur5f_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, scale, o.damping,
+                                      next);
+            if ((iteration > 0) &&
+                (remaining > (UR5F_RT_R(1.0) - o.stall_ratio) * (UR5F_RT_R(1.0) - o.stall_ratio))) {
+                break;
+            }
             ++iterations;
-            /* (a step that overflows shows as a non-finite residual at the next iteration) */
-            ur5f_rt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             ur5f_rt_project(c, kernels, next);
+            closed = true;
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = false;
@@ -307,15 +340,33 @@ int ur5f_rt_ik(const ur5f_rt_chain_t *c, const ur5f_rt_ik_kernels_t *kernels, co
                 if (!closed) {
                     break;
                 }
-                ur5f_rt_copy(vc_next, vc, c->nvc + c->nmode);
             }
-            spare = best_is_q ? best : q;
-            if (best_is_q) {
-                best = q;
-                best_is_q = false;
+            ur5f_rt_terms(c, kernels, next, (c->nvc > 0) ? vc_next : vc, t, o.weights, trial_err,
+                       trial_jac, trial);
+            if (isfinite(trial[2]) && (trial[2] < residuals[2])) {
+                ur5f_rt_copy(trial, residuals, 3);
+                if (c->nvc > 0) {
+                    ur5f_rt_copy(vc_next, vc, c->nvc + c->nmode);
+                }
+                swap = err;
+                err = trial_err;
+                trial_err = swap;
+                swap = jac;
+                jac = trial_jac;
+                trial_jac = swap;
+                spare = best_is_q ? best : q;
+                if (best_is_q) {
+                    best = q;
+                    best_is_q = false;
+                }
+                q = next;
+                next = spare;
+                scale = scale * UR5F_RT_DAMPING_SCALE_DOWN;
+                scale = (scale > scale_floor) ? scale : scale_floor;
+            } else {
+                scale = scale * UR5F_RT_DAMPING_SCALE_UP;
+                scale = (scale < UR5F_RT_DAMPING_SCALE_MAX) ? scale : UR5F_RT_DAMPING_SCALE_MAX;
             }
-            q = next;
-            next = spare;
         }
     }
     if (!have_best) {

@@ -73,9 +73,10 @@ static inline void ur5f_rt_apply_tool(const ur5f_rt_chain_t *c, ur5f_rt_real_t p
 /* ---- ur5f_rt_dls.c ----------------------------------------------------------------------------- */
 
 void ur5f_rt_residuals(const ur5f_rt_real_t err[6], const ur5f_rt_real_t w[6], ur5f_rt_real_t res[3]);
-void ur5f_rt_dls_step(int n, const ur5f_rt_real_t *q, const ur5f_rt_real_t err[6], const ur5f_rt_real_t *jac,
-                   const ur5f_rt_real_t w[6], const ur5f_rt_real_t *lower, const ur5f_rt_real_t *upper,
-                   ur5f_rt_real_t damping_min, ur5f_rt_real_t *q_next);
+ur5f_rt_real_t ur5f_rt_dls_step(int n, const ur5f_rt_real_t *q, const ur5f_rt_real_t err[6],
+                          const ur5f_rt_real_t *jac, const ur5f_rt_real_t w[6],
+                          const ur5f_rt_real_t *lower, const ur5f_rt_real_t *upper, ur5f_rt_real_t scale,
+                          ur5f_rt_real_t damping_min, ur5f_rt_real_t *q_next);
 void ur5f_rt_pose_error(const ur5f_rt_real_t pose[16], const ur5f_rt_real_t target[16], ur5f_rt_real_t err[6]);
 
 #endif /* UR5F_RT_IK_INTERNAL_H */

@@ -27,6 +27,18 @@ static void tgrt_project(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels
     tgrt_copy(projected, q, c->n);
 }
 
+/* The damping scale's start and floor: on a chain with closures never below Sugihara's (1), where a
+ * longer step costs its closures' solve more than it saves in steps. */
+static tgrt_real_t tgrt_scale_floor(const tgrt_chain_t *c)
+{
+    return (c->nvc > 0) ? TGRT_DAMPING_SCALE_CLOSED : TGRT_DAMPING_SCALE_MIN;
+}
+
+static tgrt_real_t tgrt_scale_start(const tgrt_chain_t *c)
+{
+    return (c->nvc > 0) ? TGRT_DAMPING_SCALE_CLOSED : TGRT_DAMPING_SCALE_START;
+}
+
 /* The chain's limits (local). */
 static void tgrt_limits(const tgrt_chain_t *c, tgrt_real_t *lower, tgrt_real_t *upper)
 {
@@ -99,7 +111,8 @@ int tgrt_ik_step(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const 
     {
         tgrt_real_t err[6], jac[6 * TGRT_N];
         tgrt_terms(c, kernels, local, vc, t, s.weights, err, jac, res);
-        tgrt_dls_step(c->n, local, err, jac, s.weights, lower, upper, s.damping, next);
+        (void)tgrt_dls_step(c->n, local, err, jac, s.weights, lower, upper, tgrt_scale_start(c),
+                            s.damping, next);
     }
     tgrt_project(c, kernels, next);
     if (!tgrt_all_finite(res, 3) || !tgrt_all_finite(next, c->n)) {
@@ -151,8 +164,8 @@ bool tgrt_polish(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, tgrt_e
                 }
             }
         }
-        tgrt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, settings->damping,
-                      next);
+        (void)tgrt_dls_step(c->n, local, err, jac, settings->weights, lower, upper, TGRT_R(1.0),
+                            settings->damping, next);
         tgrt_project(c, kernels, next);
         tgrt_copy(next, local, c->n);
         tgrt_kernel(fk, c, local, vc, NULL, pose, NULL);
@@ -209,8 +222,13 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
     tgrt_real_t state[3][TGRT_N], lower[TGRT_N], upper[TGRT_N];
     /* the current, next and best states rotate through three buffers instead of being copied */
     tgrt_real_t *q = state[0], *next = state[1], *best = state[2], *spare;
-    tgrt_real_t residuals[3], best_residuals[3], stall_best, t[16];
-    tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC], err[6], jac[6 * TGRT_N];
+    /* the pose error and Jacobian at q and at the trial state: two buffers, swapped */
+    tgrt_real_t err_of[2][6], jac_of[2][6 * TGRT_N];
+    tgrt_real_t *err = err_of[0], *jac = jac_of[0], *trial_err = err_of[1];
+    tgrt_real_t *trial_jac = jac_of[1], *swap;
+    tgrt_real_t residuals[3], trial[3], best_residuals[3], stall_best, t[16], scale, remaining;
+    const tgrt_real_t scale_floor = tgrt_scale_floor(c);
+    tgrt_real_t vc[TGRT_VC], vc_next[TGRT_VC], best_vc[TGRT_VC];
     int i, attempt, iteration, status, stall_count, iterations = 0, restarts = 0, halving;
     bool have_best = false, best_is_q = false, converged = false, overflow = false, closed;
     if ((target == NULL) || (q_seed == NULL) || (q_out == NULL)) {
@@ -248,22 +266,24 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
         if (tgrt_closures(c, q, NULL, NULL, (attempt == 0) ? track : NULL, vc) != TGRT_OK) {
             continue;
         }
-        stall_best = TGRT_HUGE;
+        tgrt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
+        if (isfinite(residuals[2]) == 0) {
+            /* an overflow if the mechanism takes q, else outside a mapping's domain */
+            if (!overflow) {
+                tgrt_real_t full[TGRT_NQ];
+                tgrt_copy(q_out, full, c->nq);
+                for (i = 0; i < c->n; ++i) {
+                    full[c->index[i]] = q[i];
+                }
+                overflow = (tgrt_nonfinite(c, full) == TGRT_ERR_NONFINITE);
+            }
+            continue;
+        }
+        scale = tgrt_scale_start(c);
+        stall_best = residuals[2];
         stall_count = 0;
         for (iteration = 0; iteration <= o.max_iterations; ++iteration) {
-            tgrt_terms(c, kernels, q, vc, t, o.weights, err, jac, residuals);
-            if (isfinite(residuals[2]) == 0) {
-                /* an overflow if the mechanism takes q, else outside a mapping's domain */
-                if ((iteration == 0) && !overflow) {
-                    tgrt_real_t full[TGRT_NQ];
-                    tgrt_copy(q_out, full, c->nq);
-                    for (i = 0; i < c->n; ++i) {
-                        full[c->index[i]] = q[i];
-                    }
-                    overflow = (tgrt_nonfinite(c, full) == TGRT_ERR_NONFINITE);
-                }
-                break;
-            }
+            /* q is the attempt's best state so far: the best of all where it is better */
             if (!have_best || (residuals[2] < best_residuals[2])) {
                 have_best = true;
                 best_is_q = true;
@@ -275,22 +295,35 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
                 converged = true;
                 break;
             }
-            if (residuals[2] < (TGRT_R(1.0) - o.stall_ratio) * stall_best) {
-                stall_best = residuals[2];
-                stall_count = 0;
-            } else {
-                ++stall_count;
-                if (stall_count >= o.stall_iterations) {
-                    break;
+            /* the attempt stalls where the weighted error has not fallen by the stall ratio in
+             * stall_iterations steps, taken or not */
+            if (iteration > 0) {
+                if (residuals[2] < (TGRT_R(1.0) - o.stall_ratio) * stall_best) {
+                    stall_best = residuals[2];
+                    stall_count = 0;
+                } else {
+                    ++stall_count;
+                    if (stall_count >= o.stall_iterations) {
+                        break;
+                    }
                 }
             }
             if (iteration == o.max_iterations) {
                 break;
             }
+            /* a trial step from q; taken where it lowers the weighted error (the damping then
+             * falls), else q stays and the damping rises (a step that overflows, too). Where by
+             * the linear model it would not lower the error by the stall ratio, q is a
+             * stationary point of the error (a local minimum, or a limit holds it): it stalls */
+            remaining = tgrt_dls_step(c->n, q, err, jac, o.weights, lower, upper, scale, o.damping,
+                                      next);
+            if ((iteration > 0) &&
+                (remaining > (TGRT_R(1.0) - o.stall_ratio) * (TGRT_R(1.0) - o.stall_ratio))) {
+                break;
+            }
             ++iterations;
-            /* (a step that overflows shows as a non-finite residual at the next iteration) */
-            tgrt_dls_step(c->n, q, err, jac, o.weights, lower, upper, o.damping, next);
             tgrt_project(c, kernels, next);
+            closed = true;
             if (c->nvc > 0) {
                 /* the mechanism must close at the new state: halve the step until it does */
                 closed = false;
@@ -306,15 +339,33 @@ int tgrt_ik(const tgrt_chain_t *c, const tgrt_ik_kernels_t *kernels, const tgrt_
                 if (!closed) {
                     break;
                 }
-                tgrt_copy(vc_next, vc, c->nvc + c->nmode);
             }
-            spare = best_is_q ? best : q;
-            if (best_is_q) {
-                best = q;
-                best_is_q = false;
+            tgrt_terms(c, kernels, next, (c->nvc > 0) ? vc_next : vc, t, o.weights, trial_err,
+                       trial_jac, trial);
+            if (isfinite(trial[2]) && (trial[2] < residuals[2])) {
+                tgrt_copy(trial, residuals, 3);
+                if (c->nvc > 0) {
+                    tgrt_copy(vc_next, vc, c->nvc + c->nmode);
+                }
+                swap = err;
+                err = trial_err;
+                trial_err = swap;
+                swap = jac;
+                jac = trial_jac;
+                trial_jac = swap;
+                spare = best_is_q ? best : q;
+                if (best_is_q) {
+                    best = q;
+                    best_is_q = false;
+                }
+                q = next;
+                next = spare;
+                scale = scale * TGRT_DAMPING_SCALE_DOWN;
+                scale = (scale > scale_floor) ? scale : scale_floor;
+            } else {
+                scale = scale * TGRT_DAMPING_SCALE_UP;
+                scale = (scale < TGRT_DAMPING_SCALE_MAX) ? scale : TGRT_DAMPING_SCALE_MAX;
             }
-            q = next;
-            next = spare;
         }
     }
     if (!have_best) {

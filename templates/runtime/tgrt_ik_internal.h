@@ -72,9 +72,10 @@ static inline void tgrt_apply_tool(const tgrt_chain_t *c, tgrt_real_t pose[16], 
 /* ---- tgrt_dls.c ----------------------------------------------------------------------------- */
 
 void tgrt_residuals(const tgrt_real_t err[6], const tgrt_real_t w[6], tgrt_real_t res[3]);
-void tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6], const tgrt_real_t *jac,
-                   const tgrt_real_t w[6], const tgrt_real_t *lower, const tgrt_real_t *upper,
-                   tgrt_real_t damping_min, tgrt_real_t *q_next);
+tgrt_real_t tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
+                          const tgrt_real_t *jac, const tgrt_real_t w[6],
+                          const tgrt_real_t *lower, const tgrt_real_t *upper, tgrt_real_t scale,
+                          tgrt_real_t damping_min, tgrt_real_t *q_next);
 void tgrt_pose_error(const tgrt_real_t pose[16], const tgrt_real_t target[16], tgrt_real_t err[6]);
 
 #endif /* TGRT_IK_INTERNAL_H */

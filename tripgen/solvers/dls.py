@@ -8,7 +8,7 @@ Weighted Levenberg–Marquardt with error-dependent damping (after Sugihara 2011
     J̃ = W · J(q) over the m rows of non-zero weight (3 for position only), the columns of
         coordinates at a limit that the descent direction J̃ᵀe pushes further out set to zero
         (they stay where they are this step)
-    λ = ½ eᵀe + λ_min
+    λ = s · ½ eᵀe + λ_min      (s: the loop's damping scale, solvers/newton.py)
     Δq = J̃ᵀ (J̃ J̃ᵀ + λ I)⁻¹ e  (an m×m system), or the same step as (J̃ᵀJ̃ + λ I)⁻¹ J̃ᵀ e where
          fewer coordinates than rows: a k×k Cholesky solve, k = min(m, n), so a step costs what
          the Jacobian costs, linear in the coordinates
@@ -38,8 +38,11 @@ def residuals(error, weights):
     return math.sqrt(p), math.sqrt(o), math.sqrt(e)
 
 
-def damped_step(q, error, jac, weights, lower, upper, damping_min):
-    """``q_next`` (numpy) of one step from the 6-vector ``error`` and the 6×n ``jac``."""
+def damped_step(q, error, jac, weights, lower, upper, scale, damping_min):
+    """``(q_next, remaining)`` of one step from the 6-vector ``error`` and the 6×n ``jac``, the
+    damping ``scale · ½eᵀe + damping_min``: q_next (numpy), and ``|e − J̃·Δq|² / |e|²``, the
+    share of ``eᵀe`` the linear model leaves after the step before it is clamped into the limits
+    (1 where e = 0)."""
     q = [float(v) for v in q]
     n = len(q)
     lower, upper = [float(v) for v in lower], [float(v) for v in upper]
@@ -60,7 +63,8 @@ def damped_step(q, error, jac, weights, lower, upper, damping_min):
     damping = 0.0
     for r in range(m):
         damping += e[r] * e[r]
-    damping = 0.5 * damping + float(damping_min)
+    energy = damping
+    damping = (0.5 * float(scale)) * damping + float(damping_min)
     step = [0.0] * n
     if n >= m:
         k, a, b = m, [0.0] * (m * m), list(e)
@@ -96,7 +100,13 @@ def damped_step(q, error, jac, weights, lower, upper, damping_min):
     for i in range(n):
         x = q[i] + step[i]
         out.append(lower[i] if x < lower[i] else (upper[i] if x > upper[i] else x))
-    return np.array(out)
+    rest = 0.0
+    for r in range(m):
+        d = e[r]
+        for i in range(n):
+            d -= jw[r][i] * step[i]
+        rest += d * d
+    return np.array(out), (rest / energy if energy > 0.0 else 1.0)
 
 
 def pose_error(pose, target):
@@ -158,12 +168,18 @@ def _error(functions, q, vc, target, weights):
     return error, jac
 
 
-def step(functions, q, vc, target, weights, lower, upper, damping_min):
-    """One step of ``functions`` (an IKFunctions): ``(q_next, residuals at q)``."""
+def terms(functions, q, vc, target, weights):
+    """``(error, jac, residuals)`` at ``q``: what a step from q needs, and how far q is."""
     error, jac = _error(functions, q, vc, target, weights)
     with np.errstate(all="ignore"):   # an overflow shows as a non-finite residual
-        return damped_step(q, error, jac, weights, lower, upper, damping_min), \
-            residuals(error, weights)
+        return error, jac, residuals(error, weights)
+
+
+def step(functions, q, vc, target, weights, lower, upper, damping_min, scale=1.0):
+    """One step of ``functions`` (an IKFunctions): ``(q_next, residuals at q)``."""
+    error, jac, res = terms(functions, q, vc, target, weights)
+    with np.errstate(all="ignore"):
+        return damped_step(q, error, jac, weights, lower, upper, scale, damping_min)[0], res
 
 
 def residual(functions, q, vc, target, weights):

@@ -5,13 +5,19 @@ around it, which the C runtime (``tgrt_ik.c``) runs the same:
 
 1. Attempt 0 starts from the seed clamped into the limits; attempt ``k ≥ 1`` from point ``k`` of a
    Halton sequence over the limits box (``[-π, π]`` where unbounded) — deterministic restarts.
-2. An attempt iterates at most ``max_iterations`` steps.  After each step unbounded revolute
-   coordinates are wrapped into [−π, π), quaternion joints are normalised, and closure groups are
-   re-solved from the previous state (a step the mechanism cannot take is halved, up to
-   ``max_halvings`` times).
+2. An attempt iterates at most ``max_iterations`` steps, Levenberg–Marquardt fashion: a trial
+   step from q (damping ``scale · ½eᵀe + λ_min``, ``scale`` from ``DAMPING_SCALE["start"]``, on
+   a chain with closures from and never below ``DAMPING_SCALE["closed"]``) is
+   taken where it lowers the weighted error, and the scale then falls (``"down"``); else q stays
+   and the scale rises (``"up"``), so the error never grows and no step oscillates across a
+   singularity.  After each step unbounded revolute coordinates are wrapped into [−π, π),
+   quaternion joints are normalised, and closure groups are re-solved from the previous state (a
+   step the mechanism cannot take is halved, up to ``max_halvings`` times).
 3. It ends when both residuals are within the tolerances (converged), or it stalls: the weighted
    error has not fallen below ``(1 − stall_ratio)`` of its best value in ``stall_iterations``
-   steps.  A stalled attempt is followed by the next restart, up to ``max_restarts``.
+   steps, or a step (after the first) would not lower it by ``stall_ratio`` by the linear model
+   -- q is then a stationary point of the error, a local minimum or held by a limit.  A stalled
+   attempt is followed by the next restart, up to ``max_restarts``.
 4. The state with the smallest weighted error over all attempts is returned; its residuals are
    evaluated, not assumed.
 """
@@ -19,7 +25,7 @@ import math
 
 import numpy as np
 
-from ..constants import FULL_POSE_COORDINATES, IK_DEFAULTS
+from ..constants import DAMPING_SCALE, FULL_POSE_COORDINATES, IK_DEFAULTS
 from ..errors import ModelError
 from ..model import Robot
 from ..symbolic.ik import actuated_coordinates, groups_on_chain
@@ -70,36 +76,53 @@ class NewtonSolver(Solver):
             vc = functions.solve_closures(q, vc_start, q_start)
             if vc is None:
                 continue
-            stall_best, stall_count = math.inf, 0
+            error, jac, res = dls.terms(functions, q, vc, target, weights)
+            if not math.isfinite(res[2]):
+                # an overflow, unless a mapping is outside its domain (its value is NaN)
+                overflow = overflow or not functions.mapped or bool(np.all(np.isfinite(
+                    np.array(functions.virtual_of(q, vc), dtype=float))))
+                continue
+            scale = DAMPING_SCALE["closed" if functions.vc_groups else "start"]
+            scale_floor = DAMPING_SCALE["closed" if functions.vc_groups else "min"]
+            stall_best, stall_count = res[2], 0
             for iteration in range(max_iterations + 1):
-                q_new, res = dls.step(functions, q, vc, target, weights, lower, upper,
-                                      opts["damping"])
                 position, orientation, weighted = res
-                if not math.isfinite(weighted):
-                    # an overflow, unless a mapping is outside its domain (its value is NaN)
-                    overflow = overflow or (iteration == 0 and (
-                        not functions.mapped or bool(np.all(np.isfinite(
-                            np.array(functions.virtual_of(q, vc), dtype=float))))))
-                    break
                 if best is None or weighted < best[0]:
                     best = (weighted, q.copy(), vc.copy())
                 if position <= tol_p and orientation <= tol_o:
                     return self.make_result(functions, q, vc, target, weights, iterations,
                                             restarts, "converged", bool(functions.quaternions))
-                if weighted < (1.0 - opts["stall_ratio"]) * stall_best:
-                    stall_best, stall_count = weighted, 0
-                else:
-                    stall_count += 1
-                    if stall_count >= opts["stall_iterations"]:
-                        break
+                if iteration > 0:
+                    if weighted < (1.0 - opts["stall_ratio"]) * stall_best:
+                        stall_best, stall_count = weighted, 0
+                    else:
+                        stall_count += 1
+                        if stall_count >= opts["stall_iterations"]:
+                            break
                 if iteration == max_iterations:
                     break
-                iterations += 1
-                # (a step that overflows shows as a non-finite residual at the next iteration)
-                q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
-                q, vc = self._close(functions, q, q_new, vc)
-                if q is None:
+                # a trial step, taken where it lowers the weighted error (the damping then
+                # falls), else q stays and the damping rises (a step that overflows, too); where
+                # by the linear model it would not lower the error by the stall ratio, q is a
+                # stationary point of the error (a local minimum, or a limit holds it): it stalls
+                with np.errstate(all="ignore"):
+                    q_new, remaining = dls.damped_step(q, error, jac, weights, lower, upper,
+                                                       scale, opts["damping"])
+                if iteration > 0 and remaining > (1.0 - opts["stall_ratio"]) * (
+                        1.0 - opts["stall_ratio"]):
                     break
+                iterations += 1
+                q_new = self._project(functions, np.array(q_new, dtype=float).ravel())
+                q_new, vc_new = self._close(functions, q, q_new, vc)
+                if q_new is None:
+                    break
+                error_new, jac_new, res_new = dls.terms(functions, q_new, vc_new, target,
+                                                        weights)
+                if math.isfinite(res_new[2]) and res_new[2] < weighted:
+                    q, vc, error, jac, res = q_new, vc_new, error_new, jac_new, res_new
+                    scale = max(scale * DAMPING_SCALE["down"], scale_floor)
+                else:
+                    scale = min(scale * DAMPING_SCALE["up"], DAMPING_SCALE["max"])
         if best is None and overflow:
             raise ModelError(f"{self.owner}: the weighted error overflows (target or weights too "
                              f"large for floating point)")
