@@ -88,6 +88,7 @@ bench:
 	$(BENCH_VENV)/bin/python benchmarks/closed_form_c.py --n 10000 --dense 1000 --out benchmarks/closed_form_c.md
 	$(BENCH_VENV)/bin/python benchmarks/closed_form_edges.py --n 800 --uniform 10000 --classes --out benchmarks/closed_form_edges.md
 	$(BENCH_VENV)/bin/python benchmarks/ik_c.py --out benchmarks/ik_c.md
+	$(BENCH_VENV)/bin/python benchmarks/ik_cost.py --n 1000 --out benchmarks/ik_cost.md
 	$(BENCH_VENV)/bin/python benchmarks/ik_python.py --out benchmarks/ik_python.md
 	$(BENCH_VENV)/bin/python benchmarks/trip_sequential.py --out benchmarks/trip_sequential.md
 

@@ -51,8 +51,8 @@ def test_wrappers_smoke_checks_every_call_against_its_raw_c_call():
 # every script in benchmarks/ runs here in its smoke mode (tiny counts: the figures mean nothing,
 # the script's whole path runs), except those that need a peer CI does not install, each named
 # with what it needs
-SMOKED = ("closed_form_c.py", "closed_form_edges.py", "fk_python.py", "ik_c.py", "ik_python.py",
-          "scale_c.py", "scale_info.py", "tracking_c.py")
+SMOKED = ("closed_form_c.py", "closed_form_edges.py", "fk_python.py", "ik_c.py", "ik_cost.py",
+          "ik_python.py", "scale_c.py", "scale_info.py", "tracking_c.py")
 OWN_TEST = ("peers.py", "wrappers.py")   # (the tests above)
 NEEDS_PEERS = {"python_side.py": "Pinocchio and ikpy (make bench)",
                "trip_sequential.py": "TriP 1.0.4 (make bench)",
@@ -67,6 +67,7 @@ def test_every_benchmark_script_is_smoked_or_named_with_what_it_needs():
 # what each needs besides Python (skipped without it, a failure under CI)
 TOOLS = {"closed_form_c.py": ("gcc", "valgrind", "callgrind_annotate"),
          "scale_c.py": ("gcc", "valgrind", "callgrind_annotate"), "ik_c.py": ("gcc",),
+         "ik_cost.py": ("gcc", "valgrind", "callgrind_annotate"),
          "tracking_c.py": ("gcc",), "closed_form_edges.py": ("gcc",)}
 
 

@@ -81,6 +81,7 @@ pandaf_rt_real_t pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pand
         lambda += e[r] * e[r];
     }
     energy = lambda;
+    rest = energy;   /* (no step: all of it stays) */
     lambda = (PANDAF_RT_R(0.5) * scale) * lambda + damping_min;
     if (n >= m) {
         /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
@@ -107,6 +108,11 @@ pandaf_rt_real_t pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pand
                     step[i] += row[i] * br;
                 }
             }
+            /* e - J~ dq = e - J~ J~^T y = lambda y */
+            rest = PANDAF_RT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                rest += (lambda * b[r]) * (lambda * b[r]);
+            }
         }
     } else {
         /* (J~^T J~ + lambda I) dq = J~^T e */
@@ -132,19 +138,19 @@ pandaf_rt_real_t pandaf_rt_dls_step(int n, const pandaf_rt_real_t *q, const pand
             for (i = 0; i < n; ++i) {
                 step[i] = b[i];
             }
+            rest = PANDAF_RT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                pandaf_rt_real_t d = e[r];
+                for (i = 0; i < n; ++i) {
+                    d -= jw[r * n + i] * step[i];
+                }
+                rest += d * d;
+            }
         }
     }
     for (i = 0; i < n; ++i) {
         pandaf_rt_real_t x = q[i] + step[i];
         q_next[i] = x < lower[i] ? lower[i] : (x > upper[i] ? upper[i] : x);
-    }
-    rest = PANDAF_RT_R(0.0);
-    for (r = 0; r < m; ++r) {
-        pandaf_rt_real_t d = e[r];
-        for (i = 0; i < n; ++i) {
-            d -= jw[r * n + i] * step[i];
-        }
-        rest += d * d;
     }
     return (energy > PANDAF_RT_R(0.0)) ? rest / energy : PANDAF_RT_R(1.0);
 }

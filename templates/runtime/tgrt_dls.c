@@ -80,6 +80,7 @@ tgrt_real_t tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
         lambda += e[r] * e[r];
     }
     energy = lambda;
+    rest = energy;   /* (no step: all of it stays) */
     lambda = (TGRT_R(0.5) * scale) * lambda + damping_min;
     if (n >= m) {
         /* (J~ J~^T + lambda I) y = e, dq = J~^T y */
@@ -106,6 +107,11 @@ tgrt_real_t tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
                     step[i] += row[i] * br;
                 }
             }
+            /* e - J~ dq = e - J~ J~^T y = lambda y */
+            rest = TGRT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                rest += (lambda * b[r]) * (lambda * b[r]);
+            }
         }
     } else {
         /* (J~^T J~ + lambda I) dq = J~^T e */
@@ -131,19 +137,19 @@ tgrt_real_t tgrt_dls_step(int n, const tgrt_real_t *q, const tgrt_real_t err[6],
             for (i = 0; i < n; ++i) {
                 step[i] = b[i];
             }
+            rest = TGRT_R(0.0);
+            for (r = 0; r < m; ++r) {
+                tgrt_real_t d = e[r];
+                for (i = 0; i < n; ++i) {
+                    d -= jw[r * n + i] * step[i];
+                }
+                rest += d * d;
+            }
         }
     }
     for (i = 0; i < n; ++i) {
         tgrt_real_t x = q[i] + step[i];
         q_next[i] = x < lower[i] ? lower[i] : (x > upper[i] ? upper[i] : x);
-    }
-    rest = TGRT_R(0.0);
-    for (r = 0; r < m; ++r) {
-        tgrt_real_t d = e[r];
-        for (i = 0; i < n; ++i) {
-            d -= jw[r * n + i] * step[i];
-        }
-        rest += d * d;
     }
     return (energy > TGRT_R(0.0)) ? rest / energy : TGRT_R(1.0);
 }

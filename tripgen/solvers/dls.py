@@ -63,7 +63,7 @@ def damped_step(q, error, jac, weights, lower, upper, scale, damping_min):
     damping = 0.0
     for r in range(m):
         damping += e[r] * e[r]
-    energy = damping
+    energy = rest = damping   # (no step: all of it stays)
     damping = (0.5 * float(scale)) * damping + float(damping_min)
     step = [0.0] * n
     if n >= m:
@@ -82,6 +82,10 @@ def damped_step(q, error, jac, weights, lower, upper, scale, damping_min):
                 for r in range(m):
                     s += jw[r][i] * b[r]
                 step[i] = s
+            # e − J̃·Δq = e − J̃J̃ᵀ·y = λ·y
+            rest = 0.0
+            for r in range(m):
+                rest += (damping * b[r]) * (damping * b[r])
     else:
         k, a, b = n, [0.0] * (n * n), [0.0] * n
         for i in range(n):
@@ -96,16 +100,16 @@ def damped_step(q, error, jac, weights, lower, upper, scale, damping_min):
                 b[i] += jw[r][i] * e[r]
         if cholesky_solve(a, b, k):
             step = b
+            rest = 0.0
+            for r in range(m):
+                d = e[r]
+                for i in range(n):
+                    d -= jw[r][i] * step[i]
+                rest += d * d
     out = []
     for i in range(n):
         x = q[i] + step[i]
         out.append(lower[i] if x < lower[i] else (upper[i] if x > upper[i] else x))
-    rest = 0.0
-    for r in range(m):
-        d = e[r]
-        for i in range(n):
-            d -= jw[r][i] * step[i]
-        rest += d * d
     return np.array(out), (rest / energy if energy > 0.0 else 1.0)
 
 
