@@ -380,3 +380,30 @@ def test_trip_api_solve_actuated_and_virtual():
         NewtonSolver(robot, "A_LL_Joint_FCS", options={"step": 1})
     with pytest.raises(ModelError, match="'ankle' is not an end effector"):
         CCDSolver(robot, "ankle")
+
+
+# --- the damped step's acceptance and its stationary stop (issue 29) -------------------------
+# A UR5 state whose target, from the zero seed (the arm stretched: the elbow singular), the plain
+# error-damped step overshot across the elbow's singularity and back for 20 steps until it
+# stalled; a step that does not lower the weighted error is now refused and damped more.
+ACROSS_THE_ELBOW = [0.2352, 1.2465, 0.6167, -2.2665, 1.1925, 0.7532]
+
+
+def test_a_step_that_would_raise_the_error_is_refused_so_no_step_oscillates():
+    names = ur5().actuated_names
+    target = fk_at(ur5, dict(zip(names, ACROSS_THE_ELBOW)), "tool0")
+    solver = NewtonSolver(ur5(), "tool0", orientation=True, options={"max_restarts": 0})
+    result = solver.solve(target, np.zeros(6))
+    assert result.converged and result.restarts == 0 and result.iterations <= 12, \
+        (result.converged, result.iterations)
+
+
+def test_an_attempt_ends_at_a_stationary_point_without_waiting_for_the_stall():
+    # beyond the reach of a 2R arm: the first step stretches it, and then no step can lower the
+    # error (the linear model leaves all of it), so the attempt ends there, not
+    # stall_iterations steps later
+    robot = planar([1.0, 0.7])
+    result = NewtonSolver(robot, "l1", options={"max_restarts": 0}).solve([3.0, 0.0, 0.0])
+    assert not result.converged and result.position_error == pytest.approx(1.3, abs=1e-6)
+    assert result.iterations < NewtonSolver.default_options["stall_iterations"], \
+        result.iterations

@@ -296,3 +296,16 @@ def test_extra_compile_flags_are_part_of_the_cache_key_and_a_bad_one_is_a_build_
     monkeypatch.setenv("TRIPGEN_CFLAGS", "-DX='unclosed")
     with pytest.raises(TripgenError, match="TRIPGEN_CFLAGS=.* cannot be split into flags"):
         tripgen.load(folder, str(cache))
+
+
+def test_the_c_ik_refuses_a_step_that_raises_the_error_as_the_python_reference(cache):
+    # (tests/test_ik.py's target across the elbow's singularity: the C takes the same steps)
+    from test_ik import ACROSS_THE_ELBOW
+    arm = tripgen.load(os.path.join(GENERATED, "ur5"), cache)
+    model = EXAMPLES["ur5"]()
+    target = arm.fk("tool0", np.array(ACROSS_THE_ELBOW))
+    result = arm.ik("tool0", target, seed=np.zeros(6), max_restarts=0)
+    reference = tripgen.NewtonSolver(model, "tool0", orientation=True,
+                                     options={"max_restarts": 0}).solve(target, np.zeros(6))
+    assert result.converged and reference.converged
+    assert result.iterations == reference.iterations <= 12
