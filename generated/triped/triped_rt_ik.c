@@ -3,9 +3,12 @@
  * state towards a target (triped_rt_polish: the closed-form IK's check and polish) and the solve
  * (triped_rt_ik): from the clamped seed, then from deterministic restart seeds (Halton points of the
  * limits box), iterations of the step of triped_rt_dls.c until the tolerances are reached or the
- * weighted error stalls; on a closed chain each step's closures solved again, the step halved
- * until the mechanism closes; the best state over all attempts returned. tripgen.solvers.newton
- * runs the same loop in Python. */
+ * weighted error stalls. A step is taken only where it lowers the weighted error, and the
+ * damping's scale then falls, else it rises and the step is tried again from the same state
+ * (Levenberg-Marquardt); an attempt also ends where by the step's linear model the error would
+ * not fall (a stationary point). On a closed chain each step's closures are solved again, the
+ * step halved until the mechanism closes; the best state over all attempts is returned.
+ * tripgen.solvers.newton runs the same loop in Python. */
 #include <math.h>
 
 #include "triped_rt_ik_internal.h"
