@@ -179,13 +179,6 @@ def terms(functions, q, vc, target, weights):
         return error, jac, residuals(error, weights)
 
 
-def step(functions, q, vc, target, weights, lower, upper, damping_min, scale=1.0):
-    """One step of ``functions`` (an IKFunctions): ``(q_next, residuals at q)``."""
-    error, jac, res = terms(functions, q, vc, target, weights)
-    with np.errstate(all="ignore"):
-        return damped_step(q, error, jac, weights, lower, upper, scale, damping_min)[0], res
-
-
 def residual(functions, q, vc, target, weights):
     """(position error, orientation error, weighted error norm) at ``q``."""
     return residuals(_error(functions, q, vc, target, weights)[0], weights)

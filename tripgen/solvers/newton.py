@@ -1,7 +1,7 @@
 """The damped least-squares (Levenberg–Marquardt) IK solver: the algorithm the generated C runs.
 
-Each step is ``tripgen.solvers.dls.step`` on the kernels of ``IKFunctions``; this module is the loop
-around it, which the C runtime (``tgrt_ik.c``) runs the same:
+Each step is ``tripgen.solvers.dls.damped_step`` on the kernels of ``IKFunctions``; this module
+is the loop around it, which the C runtime (``tgrt_ik.c``) runs the same:
 
 1. Attempt 0 starts from the seed clamped into the limits; attempt ``k ≥ 1`` from point ``k`` of a
    Halton sequence over the limits box (``[-π, π]`` where unbounded) — deterministic restarts.
@@ -70,7 +70,6 @@ class NewtonSolver(Solver):
                 q = np.clip(seed, lower, upper)
             else:
                 restarts += 1
-                # (q may be None here: the last attempt's step left where the chain closes)
                 q = box_point(box_lo, box_hi, halton(attempt, len(lower)))
             q = self._project(functions, q)
             vc = functions.solve_closures(q, vc_start, q_start)
