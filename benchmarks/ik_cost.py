@@ -3,8 +3,8 @@ per iteration, and per iteration over the Jacobian kernel, on the UR5 and the Pa
 
 Run: python benchmarks/ik_cost.py [--n 1000] [--out benchmarks/ik_cost.md]
 
-Each arm is generated (double, its tool frame), and a C harness solves N targets (FK of uniform
-random states within the limits, numpy seed 29) from q = 0 with the default options. Valgrind's
+Each arm is generated (double, its tool frame), and a C harness solves N targets (ik_c.py's
+sampler: FK of uniform random states within the limits, numpy seed 29) from q = 0 with the default options. Valgrind's
 callgrind counts, exactly, the instructions inside the IK call and inside the arm's Jacobian
 kernel (``<p>_k_jacobian_<ee>``, the casadi function every iteration evaluates once, sine and
 cosine included); the iterations are the results' own counts. Python checks every answer on a
@@ -12,7 +12,6 @@ fresh model: a success is status OK with the pose within 1e-6 m and 1e-6 rad; st
 that is a false OK. The targets of issue 29 are printed beside the figures; nothing is asserted.
 """
 import argparse
-import math
 import os
 import platform
 import re
@@ -32,6 +31,7 @@ from tripgen.robots import panda, ur5
 from tripgen.utility import Rotation
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ik_c import sample_targets  # noqa: E402
 from ik_python import source_version  # noqa: E402
 
 # (build, prefix, end effector, solve target, per-iteration target over the Jacobian kernel)
@@ -72,18 +72,6 @@ def run(command):
     return result
 
 
-def sample_targets(build, ee, n, rng):
-    robot = build()
-    names = robot.actuated_names
-    lower = [max(robot.actuated_limits[k][0], -math.pi) for k in names]
-    upper = [min(robot.actuated_limits[k][1], math.pi) for k in names]
-    targets = []
-    for _ in range(n):
-        robot.set_actuated_state(dict(zip(names, rng.uniform(lower, upper))))
-        targets.append(np.array(forward_kinematics(robot, ee), dtype=float))
-    return targets
-
-
 def inclusive(log, function):
     """Instructions inside ``function`` (callgrind_annotate's inclusive count)."""
     text = run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", log]).stdout
@@ -105,7 +93,8 @@ def measure(build, prefix, ee, n, workdir):
     exe = os.path.join(workdir, f"{prefix}_cost")
     run(["gcc", "-std=c99", OPT[0], "-g", "-I", folder, source,
          *[os.path.join(folder, f) for f in c_sources(prefix)], "-lm", "-o", exe])
-    targets = sample_targets(build, ee, n, np.random.default_rng(29))
+    targets = [np.asarray(t, dtype=float)
+               for t in sample_targets(build, ee, n, np.random.default_rng(29))]
     data, results = os.path.join(workdir, f"{prefix}.bin"), os.path.join(workdir, f"{prefix}.out")
     np.array([t.ravel(order="F") for t in targets]).tofile(data)
     log = os.path.join(workdir, f"{prefix}.callgrind")
